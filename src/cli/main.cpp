@@ -1,0 +1,129 @@
+// explore: command-line entry point. Subcommands share one configuration system (docs/CONFIG.md);
+// bad input ends with one "error: ..." line on stderr and exit status 2.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "explore/config/config_tree.h"
+#include "explore/config/experiment.h"
+#include "explore/core/error.h"
+#include "explore/core/files.h"
+#include "explore/eval/evaluate.h"
+#include "explore/eval/report.h"
+#include "explore/world/map_import.h"
+
+namespace {
+
+using namespace explore;
+
+/// Progress on stderr: a self-overwriting line on a terminal, otherwise a line every 10%.
+class Progress {
+ public:
+  explicit Progress(std::string label) : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0) {}
+  void operator()(std::size_t done, std::size_t total) {
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const int decile = static_cast<int>(10 * done / total);
+    if (!tty_ && decile == last_decile_ && done != total) return;
+    last_decile_ = decile;
+    std::fprintf(stderr, "%s%s: %zu/%zu instances, %.1f s%s", tty_ ? "\r" : "", label_.c_str(), done, total, secs,
+                 tty_ && done != total ? "" : "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  std::string label_;
+  bool tty_;
+  int last_decile_ = -1;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+ConfigTree load_config(const std::string& path, const std::vector<std::string>& sets, int threads) {
+  ConfigTree tree = path.empty() ? ConfigTree::from_string("{}", "(defaults)") : ConfigTree::from_file(path);
+  for (const auto& s : sets) tree.apply_override(s);
+  if (threads >= 0) tree.apply_override("threads=" + std::to_string(threads));
+  return tree;
+}
+
+int run_eval(const std::string& config_path, const std::string& out_dir, const std::vector<std::string>& sets,
+             int threads) {
+  ConfigTree tree = load_config(config_path, sets, threads);
+  const ExperimentConfig config = read_experiment(tree);
+  ensure_directory(out_dir);
+  std::fprintf(stderr, "eval: %d instances x %zu policies, T = %d, B = %g, |A| = %d\n", config.instance_count(),
+               config.policies.size(), config.episode.horizon, config.episode.budget, config.nodes);
+  Progress progress("eval");
+  const Evaluation eval = evaluate(config, std::ref(progress));
+  write_report(eval, config, tree.resolved(), out_dir);
+  for (const auto& p : eval.policies)
+    std::printf("%-18s final %.4f  [%.4f, %.4f]\n", p.name.c_str(), p.final.mean, p.final.low, p.final.high);
+  std::printf("wrote %s/results.json, curves.png, snapshots_*.png, report.md\n", out_dir.c_str());
+  return 0;
+}
+
+int run_world_export(const std::string& config_path, const std::vector<std::string>& sets, int index,
+                     const std::string& out_path) {
+  ConfigTree tree = load_config(config_path, sets, -1);
+  const ExperimentConfig config = read_experiment(tree);
+  if (index < 0 || index >= config.world_count())
+    throw InputError("--index: must be in [0, " + std::to_string(config.world_count()) + ")");
+  ExperimentConfig one = config;
+  auto worlds = build_worlds(one);
+  save_map_yaml(*worlds[index], out_path);
+  std::printf("wrote %s (%s)\n", out_path.c_str(), worlds[index]->source.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"explore: budgeted information gathering (ExpLOre, ICRA 2017) and information-gain heuristics"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(EXPLORE_VERSION));
+
+  std::string config_path, out_dir, world_out;
+  std::vector<std::string> sets;
+  int threads = -1, world_index = 0;
+
+  auto* eval = app.add_subcommand("eval", "evaluate policies on a test set; writes results.json, pictures, report.md");
+  eval->add_option("--config", config_path, "YAML configuration (docs/CONFIG.md); defaults if omitted");
+  eval->add_option("--out", out_dir, "output directory")->required();
+  eval->add_option("--set", sets, "override a config key, e.g. --set budget=1000 --set policies=[random,greedy]");
+  eval->add_option("--threads", threads, "worker threads (0 = all cores); same results for any count");
+
+  auto* world = app.add_subcommand("world", "world utilities");
+  world->require_subcommand(1);
+  auto* exportc = world->add_subcommand("export", "write a ground-truth world as PGM + map_server YAML");
+  exportc->add_option("--config", config_path, "YAML configuration");
+  exportc->add_option("--set", sets, "override a config key");
+  exportc->add_option("--index", world_index, "which world (0-based) of the configuration");
+  exportc->add_option("--out", world_out, "output .yaml path (the .pgm is written beside it)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "error: %s (see explore --help)\n", e.what());
+    return 2;
+  }
+  try {
+    if (eval->parsed()) return run_eval(config_path, out_dir, sets, threads);
+    if (exportc->parsed()) return run_world_export(config_path, sets, world_index, world_out);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: internal: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,69 @@
+#include "explore/belief/evidence_grid.h"
+
+#include <algorithm>
+
+#include "explore/core/error.h"
+
+namespace explore {
+
+void validate(const BeliefConfig& c, const std::string& prefix) {
+  auto open01 = [&](double v, const char* name) {
+    if (!(v > 0 && v < 1)) throw InputError(prefix + name + ": must be in (0, 1)");
+  };
+  open01(c.prior, "prior");
+  open01(c.hit, "hit");
+  open01(c.miss, "miss");
+  open01(c.clamp_min, "clamp_min");
+  open01(c.clamp_max, "clamp_max");
+  if (c.hit <= 0.5) throw InputError(prefix + "hit: must be above 0.5 (a hit is evidence of occupancy)");
+  if (c.miss >= 0.5) throw InputError(prefix + "miss: must be below 0.5 (a pass-through is evidence of free space)");
+  if (!(c.clamp_min < c.prior && c.prior < c.clamp_max))
+    throw InputError(prefix + "clamp_min/clamp_max: need clamp_min < prior < clamp_max");
+  if (!(c.free_below > 0 && c.free_below <= c.occupied_above && c.occupied_above < 1))
+    throw InputError(prefix + "free_below/occupied_above: need 0 < free_below <= occupied_above < 1");
+  if (c.proximity_depth < 0 || c.proximity_depth > 254)
+    throw InputError(prefix + "proximity_depth: must be in [0, 254]");
+}
+
+EvidenceGrid::EvidenceGrid(const GridGeometry& geometry, const BeliefConfig& config)
+    : geometry_(geometry),
+      config_(config),
+      l_hit_(static_cast<float>(logit(config.hit))),
+      l_miss_(static_cast<float>(logit(config.miss))),
+      l_min_(static_cast<float>(logit(config.clamp_min))),
+      l_max_(static_cast<float>(logit(config.clamp_max))),
+      free_below_(static_cast<float>(config.free_below)),
+      occupied_above_(static_cast<float>(config.occupied_above)),
+      log_odds_(geometry.size(), static_cast<float>(logit(config.prior))),
+      cache_(geometry.size(),
+             CellBelief{static_cast<float>(config.prior), static_cast<float>(binary_entropy(config.prior))}),
+      proximity_(geometry.size(), 0) {}
+
+void EvidenceGrid::update(std::uint32_t cell, float delta) {
+  const float l = std::clamp(log_odds_[cell] + delta, l_min_, l_max_);
+  log_odds_[cell] = l;
+  const double p = 1.0 / (1.0 + std::exp(-static_cast<double>(l)));
+  cache_[cell] = CellBelief{static_cast<float>(p), static_cast<float>(binary_entropy(p))};
+}
+
+void EvidenceGrid::set_probability(std::uint32_t cell, double p) {
+  log_odds_[cell] = static_cast<float>(logit(p));
+  cache_[cell] = CellBelief{static_cast<float>(p), static_cast<float>(binary_entropy(p))};
+}
+
+void EvidenceGrid::integrate(const NodeView& view) {
+  for (std::uint32_t c : view.free_cells) update(c, l_miss_);
+  for (std::uint32_t c : view.hit_cells) update(c, l_hit_);
+  const int depth = config_.proximity_depth;
+  if (depth == 0) return;
+  for (std::size_t r = 0; r < view.ray_count(); ++r) {
+    if (!view.ray_has_hit(r)) continue;
+    const std::uint32_t end = view.ray_begin[r + 1];
+    for (int k = 1; k <= depth && view.ray_hit[r] + k < end; ++k) {
+      const std::uint32_t cell = view.cells[view.ray_hit[r] + k];
+      proximity_[cell] = std::max<std::uint8_t>(proximity_[cell], static_cast<std::uint8_t>(depth + 1 - k));
+    }
+  }
+}
+
+}  // namespace explore

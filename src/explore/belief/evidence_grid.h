@@ -1,0 +1,80 @@
+#pragma once
+// The robot's belief: a log-odds occupancy (evidence) grid updated with Bayes' rule.
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "explore/sensor/laser.h"
+#include "explore/world/grid.h"
+
+namespace explore {
+
+/// Defaults follow the reference implementation of Isler et al. (rpg_ig_active_reconstruction).
+struct BeliefConfig {
+  double prior = 0.5;            ///< occupancy probability of a cell never measured
+  double hit = 0.7;              ///< P(occupied | ray ended here)
+  double miss = 0.4;             ///< P(occupied | ray passed through)
+  double clamp_min = 0.12;       ///< probabilities are clamped to [clamp_min, clamp_max]
+  double clamp_max = 0.97;
+  double free_below = 0.2;       ///< class "free" if p < free_below
+  double occupied_above = 0.8;   ///< class "occupied" if p > occupied_above; in between: "unknown"
+  int proximity_depth = 6;       ///< cells behind an observed surface that Proximity Count weighs
+};
+
+void validate(const BeliefConfig& config, const std::string& prefix);
+
+inline double logit(double p) { return std::log(p / (1.0 - p)); }
+/// Binary entropy in nats; 0 at p = 0 or 1.
+inline double binary_entropy(double p) {
+  if (p <= 0.0 || p >= 1.0) return 0.0;
+  return -p * std::log(p) - (1.0 - p) * std::log(1.0 - p);
+}
+
+enum class BeliefClass : std::uint8_t { Free, Unknown, Occupied };
+
+/// Per-cell values the information-gain metrics read, cached so evaluating a candidate never calls exp
+/// or log: they change only for the cells a measurement touches.
+struct CellBelief {
+  float p;        ///< occupancy probability
+  float entropy;  ///< binary entropy of p (nats)
+};
+
+class EvidenceGrid {
+ public:
+  EvidenceGrid(const GridGeometry& geometry, const BeliefConfig& config);
+
+  /// Integrates one scan: each unique free cell gets one miss, each unique hit cell one hit (so a cell
+  /// crossed by several rays of one scan is updated once), then records, for Proximity Count, how far
+  /// behind each observed surface the cells along the ray lie. Cost: O(cells in the view).
+  void integrate(const NodeView& view);
+
+  double probability(std::uint32_t cell) const { return cache_[cell].p; }
+  BeliefClass classify(std::uint32_t cell) const { return classify_p(cache_[cell].p); }
+  BeliefClass classify_p(float p) const {
+    return p < free_below_ ? BeliefClass::Free : p > occupied_above_ ? BeliefClass::Occupied : BeliefClass::Unknown;
+  }
+  const std::vector<CellBelief>& cells() const { return cache_; }
+  /// Proximity weight of a cell: proximity_depth + 1 − k for a cell k ∈ [1, depth] cells behind an
+  /// observed surface point (along the ray that observed it, minimum k over all rays), else 0.
+  const std::vector<std::uint8_t>& proximity() const { return proximity_; }
+  const GridGeometry& geometry() const { return geometry_; }
+  const BeliefConfig& config() const { return config_; }
+  float free_below() const { return free_below_; }
+  float occupied_above() const { return occupied_above_; }
+
+  /// Sets one cell's log-odds directly (for tests and hand-built beliefs).
+  void set_probability(std::uint32_t cell, double p);
+
+ private:
+  void update(std::uint32_t cell, float delta);
+
+  GridGeometry geometry_;
+  BeliefConfig config_;
+  float l_hit_, l_miss_, l_min_, l_max_, free_below_, occupied_above_;
+  std::vector<float> log_odds_;
+  std::vector<CellBelief> cache_;
+  std::vector<std::uint8_t> proximity_;
+};
+
+}  // namespace explore

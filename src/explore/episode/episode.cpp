@@ -1,0 +1,86 @@
+#include "explore/episode/episode.h"
+
+#include <algorithm>
+
+#include "explore/core/error.h"
+#include "explore/core/rng.h"
+#include "explore/policy/policy.h"
+
+namespace explore {
+
+void validate(const EpisodeConfig& c) {
+  if (!(c.budget > 0)) throw InputError("budget: must be positive (use .inf for no budget)");
+  if (c.horizon < 1) throw InputError("horizon: must be at least 1");
+  if (c.horizon > 100000) throw InputError("horizon: at most 100000 steps supported");
+  validate(c.belief, "belief.");
+}
+
+Episode::Episode(const ProblemInstance& inst, const EpisodeConfig& cfg)
+    : instance(inst),
+      config(cfg),
+      belief(inst.world->geometry, cfg.belief),
+      coverage(inst),
+      visited(inst.nodes.size(), 0) {
+  path.push_back(0);
+  visited[0] = 1;
+  belief.integrate(inst.views[0]);
+  coverage.add(0);
+}
+
+std::vector<int> Episode::feasible_actions() const {
+  std::vector<int> out;
+  const double left = remaining_budget();
+  const int cur = current();
+  for (int a = 0; a < static_cast<int>(instance.nodes.size()); ++a)
+    if (!visited[a] && instance.distance(cur, a) <= left) out.push_back(a);
+  return out;
+}
+
+double Episode::apply(int a) {
+  cost += instance.distance(current(), a);
+  path.push_back(a);
+  visited[a] = 1;
+  ++step;
+  belief.integrate(instance.views[a]);
+  return static_cast<double>(coverage.add(a)) / static_cast<double>(instance.coverable);
+}
+
+EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const EpisodeConfig& config,
+                          std::uint64_t seed, const std::vector<int>& snapshot_steps) {
+  Episode ep(instance, config);
+  Rng rng(seed);
+  EpisodeResult result;
+  auto maybe_snapshot = [&] {
+    if (std::find(snapshot_steps.begin(), snapshot_steps.end(), ep.step) == snapshot_steps.end()) return;
+    Snapshot s;
+    s.step = ep.step;
+    s.path = ep.path;
+    s.probability.reserve(ep.belief.cells().size());
+    for (const auto& c : ep.belief.cells()) s.probability.push_back(c.p);
+    result.snapshots.push_back(std::move(s));
+  };
+  maybe_snapshot();
+  double total = 0.0;
+  bool stuck = false;
+  for (int t = 1; t <= config.horizon; ++t) {
+    if (!stuck) {
+      const std::vector<int> feasible = ep.feasible_actions();
+      if (feasible.empty()) {
+        stuck = true;
+      } else {
+        const int a = policy.select(ep, feasible, rng);
+        if (!std::binary_search(feasible.begin(), feasible.end(), a))
+          throw std::logic_error("policy " + policy.name() + " chose an infeasible action");
+        total += ep.apply(a);
+      }
+    }
+    if (stuck) ++ep.step;  // time passes; nothing is sensed
+    result.cumulative_reward.push_back(total);
+    result.cumulative_cost.push_back(ep.cost);
+    maybe_snapshot();
+  }
+  result.path = ep.path;
+  return result;
+}
+
+}  // namespace explore

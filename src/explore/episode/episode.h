@@ -1,0 +1,65 @@
+#pragma once
+// Running one policy on one instance for up to T steps within the travel budget B.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "explore/belief/evidence_grid.h"
+#include "explore/episode/instance.h"
+
+namespace explore {
+
+struct EpisodeConfig {
+  double budget = 2500.0;  ///< B: maximum Euclidean path length (metres)
+  int horizon = 30;        ///< T: maximum number of sensing steps after the start
+  BeliefConfig belief;
+};
+
+void validate(const EpisodeConfig& config);
+
+/// The state a policy decides on. Non-clairvoyant policies must read only `belief`, `path`, `cost`,
+/// `step` and the instance's node poses and views (geometry); `coverage` is the ground truth, for the
+/// clairvoyant reference policies (greedy, oracle) only.
+struct Episode {
+  Episode(const ProblemInstance& instance, const EpisodeConfig& config);
+
+  const ProblemInstance& instance;
+  const EpisodeConfig& config;
+  EvidenceGrid belief;
+  CoverageTracker coverage;
+  std::vector<int> path;             ///< visited nodes, path[0] = start
+  std::vector<std::uint8_t> visited; ///< per node
+  double cost = 0.0;                 ///< path length so far
+  int step = 0;                      ///< actions taken so far
+
+  int current() const { return path.back(); }
+  double remaining_budget() const { return config.budget - cost; }
+  /// A_feas(s): unvisited nodes reachable within the remaining budget, ascending index.
+  std::vector<int> feasible_actions() const;
+  /// Moves to node `a` (must be feasible), senses there, updates belief and coverage; returns the reward
+  /// ΔF(a | s) / F(V).
+  double apply(int a);
+};
+
+class Policy;
+
+struct Snapshot {
+  int step = 0;
+  std::vector<float> probability;  ///< belief occupancy per cell after `step` actions
+  std::vector<int> path;           ///< path after `step` actions
+};
+
+struct EpisodeResult {
+  std::vector<int> path;
+  std::vector<double> cumulative_reward;  ///< after each step 1..T (held constant once no action is feasible)
+  std::vector<double> cumulative_cost;    ///< path length after each step 1..T
+  std::vector<Snapshot> snapshots;
+};
+
+/// Runs `policy` from the start node for `config.horizon` steps or until no action is feasible. The
+/// policy's random choices come from `seed`. Snapshots are taken after each step listed in
+/// `snapshot_steps` (0 = the belief after the start scan).
+EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const EpisodeConfig& config,
+                          std::uint64_t seed, const std::vector<int>& snapshot_steps = {});
+
+}  // namespace explore

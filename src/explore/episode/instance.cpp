@@ -1,0 +1,39 @@
+#include "explore/episode/instance.h"
+
+#include <algorithm>
+
+#include "explore/core/error.h"
+
+namespace explore {
+
+ProblemInstance build_instance(std::shared_ptr<const World2D> world, std::vector<Pose2D> nodes,
+                               const LaserConfig& laser, std::string label) {
+  ProblemInstance inst;
+  inst.world = std::move(world);
+  inst.nodes = std::move(nodes);
+  inst.label = std::move(label);
+  const auto& cells = inst.world->cells;
+  std::vector<std::int32_t> dense(cells.size(), -1);
+  for (std::uint32_t i = 0; i < cells.size(); ++i)
+    if (cells[i] == CellState::Occupied) {
+      dense[i] = static_cast<std::int32_t>(inst.object_cells.size());
+      inst.object_cells.push_back(i);
+    }
+  inst.views.reserve(inst.nodes.size());
+  inst.object_hits.reserve(inst.nodes.size());
+  std::vector<std::uint8_t> seen(inst.object_cells.size(), 0);
+  for (const Pose2D& pose : inst.nodes) {
+    inst.views.push_back(compute_node_view(*inst.world, pose, laser));
+    std::vector<std::uint32_t> hits;
+    for (std::uint32_t c : inst.views.back().hit_cells) hits.push_back(static_cast<std::uint32_t>(dense[c]));
+    for (std::uint32_t id : hits) seen[id] = 1;
+    inst.object_hits.push_back(std::move(hits));
+  }
+  inst.coverable = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
+  if (inst.coverable == 0)
+    throw InputError(inst.label + ": no node sees any object cell, so the reward F(V) normalisation is undefined "
+                     "(raise nodes or sensor.range)");
+  return inst;
+}
+
+}  // namespace explore

@@ -1,0 +1,61 @@
+#pragma once
+// A problem instance: one ground-truth world with one node set, and everything about it that stays
+// fixed during an episode (per-node ray geometry, true measurements, covered objects).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "explore/sensor/laser.h"
+#include "explore/world/grid.h"
+#include "explore/world/node_set.h"
+
+namespace explore {
+
+struct ProblemInstance {
+  std::shared_ptr<const World2D> world;
+  std::vector<Pose2D> nodes;                             ///< node 0 is the start node v_s
+  std::vector<NodeView> views;                           ///< one per node
+  std::vector<std::vector<std::uint32_t>> object_hits;   ///< per node: dense ids of object cells it covers
+  std::vector<std::uint32_t> object_cells;               ///< dense object id -> cell index
+  std::size_t coverable = 0;  ///< F(V) in cells: objects covered by all nodes together
+  std::string label;          ///< e.g. "parallel_lines seed 5 / node set 2"
+
+  std::size_t object_count() const { return object_cells.size(); }
+  double distance(int a, int b) const { return explore::distance(nodes[a], nodes[b]); }
+};
+
+/// Precomputes every node's view. Throws InputError if no node sees any object (F(V) = 0), because
+/// the reward normalisation ΔF / F(V) is then undefined.
+ProblemInstance build_instance(std::shared_ptr<const World2D> world, std::vector<Pose2D> nodes,
+                               const LaserConfig& laser, std::string label);
+
+/// Set of covered objects during an episode (ground truth; only clairvoyant policies may read it).
+class CoverageTracker {
+ public:
+  explicit CoverageTracker(const ProblemInstance& instance)
+      : instance_(&instance), covered_(instance.object_count(), 0) {}
+  /// Objects node `n` would newly cover.
+  std::size_t marginal(int n) const {
+    std::size_t gain = 0;
+    for (std::uint32_t id : instance_->object_hits[n]) gain += covered_[id] == 0;
+    return gain;
+  }
+  /// Marks node `n`'s objects covered and returns how many were new.
+  std::size_t add(int n) {
+    std::size_t gain = 0;
+    for (std::uint32_t id : instance_->object_hits[n])
+      if (!covered_[id]) covered_[id] = 1, ++gain;
+    count_ += gain;
+    return gain;
+  }
+  std::size_t count() const { return count_; }
+  const std::vector<std::uint8_t>& covered() const { return covered_; }
+
+ private:
+  const ProblemInstance* instance_;
+  std::vector<std::uint8_t> covered_;
+  std::size_t count_ = 0;
+};
+
+}  // namespace explore

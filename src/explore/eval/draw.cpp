@@ -1,0 +1,234 @@
+#include "explore/eval/draw.h"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "explore/core/error.h"
+
+namespace explore {
+namespace {
+
+using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+
+void save_png(cairo_surface_t* surface, const std::string& path) {
+  const std::string tmp = path + ".tmp.png";
+  if (cairo_surface_write_to_png(surface, tmp.c_str()) != CAIRO_STATUS_SUCCESS)
+    throw InputError(path + ": cannot write PNG");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path + ": cannot move PNG into place");
+}
+
+void text(cairo_t* cr, double x, double y, const std::string& s, double size, double align_x = 0.0) {
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t ext;
+  cairo_text_extents(cr, s.c_str(), &ext);
+  cairo_move_to(cr, x - align_x * ext.width, y);
+  cairo_show_text(cr, s.c_str());
+}
+
+}  // namespace
+
+void policy_colour(const std::string& name, double& r, double& g, double& b) {
+  struct Entry {
+    const char* name;
+    double r, g, b;
+  };
+  static const Entry table[] = {
+      {"average_entropy", 0.12, 0.47, 0.71},   {"occlusion_aware", 1.00, 0.50, 0.05},
+      {"unobserved_voxel", 0.17, 0.63, 0.17},  {"rear_side_voxel", 0.84, 0.15, 0.16},
+      {"rear_side_entropy", 0.58, 0.40, 0.74}, {"proximity_count", 0.55, 0.34, 0.29},
+      {"random", 0.50, 0.50, 0.50},            {"greedy", 0.09, 0.75, 0.81},
+      {"oracle", 0.0, 0.0, 0.0},
+  };
+  for (const auto& e : table)
+    if (name == e.name) {
+      r = e.r, g = e.g, b = e.b;
+      return;
+    }
+  // Learned policies and anything else: magenta family, varied by name so two models differ.
+  const double h = static_cast<double>(std::hash<std::string>{}(name) % 7) / 7.0;
+  r = 0.85, g = 0.1 + 0.3 * h, b = 0.65;
+}
+
+void draw_curves(const std::vector<Curve>& curves, const std::string& title, const std::string& png_path) {
+  const int W = 1000, H = 640;
+  const double left = 80, right = 250, top = 50, bottom = 60;
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, W, H), &cairo_surface_destroy);
+  ContextPtr cr_ptr(cairo_create(surface.get()), &cairo_destroy);
+  cairo_t* cr = cr_ptr.get();
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+
+  std::size_t steps = 0;
+  double ymax = 0;
+  for (const auto& c : curves) {
+    steps = std::max(steps, c.per_step.size());
+    for (const auto& m : c.per_step) ymax = std::max(ymax, m.high);
+  }
+  ymax = ymax <= 0 ? 1.0 : std::min(1.0, std::ceil(ymax * 10 + 0.5) / 10);
+  const double pw = W - left - right, ph = H - top - bottom;
+  auto X = [&](double step) { return left + pw * step / std::max<std::size_t>(1, steps); };
+  auto Y = [&](double v) { return top + ph * (1 - v / ymax); };
+
+  // Grid and axes.
+  cairo_set_line_width(cr, 1);
+  for (int i = 0; i <= 10; ++i) {
+    const double v = ymax * i / 10;
+    cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
+    cairo_move_to(cr, left, Y(v));
+    cairo_line_to(cr, left + pw, Y(v));
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+    text(cr, left - 8, Y(v) + 4, buf, 12, 1.0);
+  }
+  const std::size_t tick = steps <= 15 ? 1 : steps <= 40 ? 5 : 10 * ((steps + 99) / 100);
+  for (std::size_t s = 0; s <= steps; s += tick) {
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text(cr, X(static_cast<double>(s)), top + ph + 18, std::to_string(s), 12, 0.5);
+  }
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_rectangle(cr, left, top, pw, ph);
+  cairo_stroke(cr);
+  text(cr, left + pw / 2, H - 15, "time step", 14, 0.5);
+  cairo_save(cr);
+  cairo_move_to(cr, 22, top + ph / 2);
+  cairo_rotate(cr, -M_PI / 2);
+  text(cr, 0, 0, "cumulative reward (mean, 95% CI)", 14, 0.5);
+  cairo_restore(cr);
+  text(cr, left + pw / 2, 30, title, 16, 0.5);
+
+  // Bands first, then lines on top, then the legend sorted by final mean.
+  for (const auto& c : curves) {
+    double r, g, b;
+    policy_colour(c.name, r, g, b);
+    cairo_set_source_rgba(cr, r, g, b, 0.15);
+    cairo_move_to(cr, X(0), Y(0));
+    for (std::size_t t = 0; t < c.per_step.size(); ++t) cairo_line_to(cr, X(t + 1.0), Y(c.per_step[t].high));
+    for (std::size_t t = c.per_step.size(); t-- > 0;) cairo_line_to(cr, X(t + 1.0), Y(c.per_step[t].low));
+    cairo_close_path(cr);
+    cairo_fill(cr);
+  }
+  for (const auto& c : curves) {
+    double r, g, b;
+    policy_colour(c.name, r, g, b);
+    cairo_set_source_rgb(cr, r, g, b);
+    cairo_set_line_width(cr, 2.2);
+    cairo_move_to(cr, X(0), Y(0));
+    for (std::size_t t = 0; t < c.per_step.size(); ++t) cairo_line_to(cr, X(t + 1.0), Y(c.per_step[t].mean));
+    cairo_stroke(cr);
+  }
+  std::vector<const Curve*> order;
+  for (const auto& c : curves) order.push_back(&c);
+  std::sort(order.begin(), order.end(), [](const Curve* a, const Curve* b) {
+    return (a->per_step.empty() ? 0 : a->per_step.back().mean) > (b->per_step.empty() ? 0 : b->per_step.back().mean);
+  });
+  double ly = top + 10;
+  for (const Curve* c : order) {
+    double r, g, b;
+    policy_colour(c->name, r, g, b);
+    cairo_set_source_rgb(cr, r, g, b);
+    cairo_set_line_width(cr, 3);
+    cairo_move_to(cr, left + pw + 15, ly);
+    cairo_line_to(cr, left + pw + 40, ly);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s  %.3f", c->name.c_str(), c->per_step.empty() ? 0.0 : c->per_step.back().mean);
+    text(cr, left + pw + 46, ly + 4, buf, 12);
+    ly += 22;
+  }
+  save_png(surface.get(), png_path);
+}
+
+void draw_snapshots(const World2D& world, const std::vector<Pose2D>& nodes, const std::vector<Snapshot>& snapshots,
+                    const std::string& title, const std::string& png_path) {
+  if (snapshots.empty()) return;
+  const auto& g = world.geometry;
+  const double panel = 420;
+  const double scale = panel / std::max(g.width, g.height);
+  const double pw = g.width * scale, ph = g.height * scale;
+  const double margin = 14, head = 50;
+  const int W = static_cast<int>(margin + snapshots.size() * (pw + margin));
+  const int H = static_cast<int>(head + ph + margin + 10);
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, W, H), &cairo_surface_destroy);
+  ContextPtr cr_ptr(cairo_create(surface.get()), &cairo_destroy);
+  cairo_t* cr = cr_ptr.get();
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  text(cr, W / 2.0, 22, title, 15, 0.5);
+
+  // The evidence grid as an image (one pixel per cell, y up), scaled into each panel.
+  SurfacePtr grid(cairo_image_surface_create(CAIRO_FORMAT_RGB24, g.width, g.height), &cairo_surface_destroy);
+  for (std::size_t s = 0; s < snapshots.size(); ++s) {
+    const Snapshot& snap = snapshots[s];
+    cairo_surface_flush(grid.get());
+    unsigned char* data = cairo_image_surface_get_data(grid.get());
+    const int stride = cairo_image_surface_get_stride(grid.get());
+    for (int cy = 0; cy < g.height; ++cy) {
+      auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::size_t>(g.height - 1 - cy) * stride);
+      for (int cx = 0; cx < g.width; ++cx) {
+        const std::uint32_t idx = g.index(cx, cy);
+        std::uint32_t rgb;
+        if (world.cells[idx] == CellState::Outside) {
+          rgb = 0xC8D2E6;  // not part of the world: pale blue
+        } else {
+          const auto v = static_cast<std::uint32_t>(std::lround(255.0 * (1.0 - snap.probability[idx])));
+          rgb = (v << 16) | (v << 8) | v;
+          if (world.cells[idx] == CellState::Occupied && snap.probability[idx] <= 0.5f) rgb = 0xF5B041;  // unseen object
+        }
+        row[cx] = rgb;
+      }
+    }
+    cairo_surface_mark_dirty(grid.get());
+    const double ox = margin + s * (pw + margin), oy = head;
+    cairo_save(cr);
+    cairo_translate(cr, ox, oy);
+    cairo_scale(cr, scale, scale);
+    cairo_set_source_surface(cr, grid.get(), 0, 0);
+    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+    cairo_paint(cr);
+    cairo_restore(cr);
+    auto PX = [&](double x) { return ox + (x - g.origin_x) / g.resolution * scale; };
+    auto PY = [&](double y) { return oy + ph - (y - g.origin_y) / g.resolution * scale; };
+    cairo_set_source_rgba(cr, 0.2, 0.4, 1.0, 0.6);
+    for (const auto& n : nodes) {
+      cairo_arc(cr, PX(n.x), PY(n.y), 1.3, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0.85, 0.05, 0.05);
+    cairo_set_line_width(cr, 1.8);
+    for (std::size_t i = 0; i < snap.path.size(); ++i) {
+      const auto& n = nodes[snap.path[i]];
+      if (i == 0) cairo_move_to(cr, PX(n.x), PY(n.y));
+      else cairo_line_to(cr, PX(n.x), PY(n.y));
+    }
+    cairo_stroke(cr);
+    for (std::size_t i = 0; i < snap.path.size(); ++i) {
+      const auto& n = nodes[snap.path[i]];
+      cairo_arc(cr, PX(n.x), PY(n.y), i == 0 ? 4.5 : 3.0, 0, 2 * M_PI);
+      cairo_fill(cr);
+      // Heading tick.
+      cairo_move_to(cr, PX(n.x), PY(n.y));
+      cairo_line_to(cr, PX(n.x + std::cos(n.heading) * 8 / scale * g.resolution),
+                    PY(n.y + std::sin(n.heading) * 8 / scale * g.resolution));
+      cairo_stroke(cr);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1);
+    cairo_rectangle(cr, ox, oy, pw, ph);
+    cairo_stroke(cr);
+    text(cr, ox + pw / 2, oy - 8, "t = " + std::to_string(snap.step), 13, 0.5);
+  }
+  save_png(surface.get(), png_path);
+}
+
+}  // namespace explore

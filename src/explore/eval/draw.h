@@ -1,0 +1,28 @@
+#pragma once
+// Pictures drawn with Cairo: reward curves with confidence bands and belief snapshots with the path.
+#include <string>
+#include <vector>
+
+#include "explore/core/stats.h"
+#include "explore/episode/episode.h"
+#include "explore/world/grid.h"
+
+namespace explore {
+
+struct Curve {
+  std::string name;
+  std::vector<MeanCI> per_step;  ///< cumulative reward after steps 1..T
+};
+
+/// Line plot of mean cumulative reward per step with shaded 95% CI bands and a legend (PNG).
+void draw_curves(const std::vector<Curve>& curves, const std::string& title, const std::string& png_path);
+
+/// One panel per snapshot: the evidence grid (black = occupied, white = free, grey = unknown), true
+/// objects outlined in orange, candidate nodes as dots, the path so far in red (PNG).
+void draw_snapshots(const World2D& world, const std::vector<Pose2D>& nodes, const std::vector<Snapshot>& snapshots,
+                    const std::string& title, const std::string& png_path);
+
+/// Stable colour of a policy in every picture.
+void policy_colour(const std::string& name, double& r, double& g, double& b);
+
+}  // namespace explore

@@ -1,0 +1,77 @@
+#include "explore/eval/evaluate.h"
+
+#include <chrono>
+
+#include "explore/core/parallel.h"
+#include "explore/core/rng.h"
+#include "explore/episode/instance.h"
+#include "explore/policy/policy.h"
+#include "explore/world/map_import.h"
+
+namespace explore {
+
+std::vector<std::shared_ptr<const World2D>> build_worlds(const ExperimentConfig& c) {
+  std::vector<std::shared_ptr<const World2D>> worlds(c.world_count());
+  parallel_for(worlds.size(), resolve_threads(c.threads), [&](std::size_t w) {
+    World2D world = c.world.from_maps ? load_map(c.world.maps[w], c.world.map_resolution)
+                                      : generate_world(c.world.generator, derive_seed(c.seed, "world", {w}));
+    world.validate();
+    worlds[w] = std::make_shared<const World2D>(std::move(world));
+  });
+  return worlds;
+}
+
+Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::size_t, std::size_t)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Evaluation out;
+  out.threads = resolve_threads(c.threads);
+  const auto worlds = build_worlds(c);
+  const std::size_t n = static_cast<std::size_t>(c.instance_count());
+  const std::size_t np = c.policies.size();
+  std::vector<std::vector<EpisodeResult>> results(n, std::vector<EpisodeResult>(np));
+  std::vector<double> coverable(n);
+  parallel_for(
+      n, out.threads,
+      [&](std::size_t i) {
+        const std::size_t w = i / c.node_sets, k = i % c.node_sets;
+        auto nodes = sample_nodes(*worlds[w], c.nodes, derive_seed(c.seed, "nodeset", {w, k}), c.start);
+        const ProblemInstance inst = build_instance(worlds[w], std::move(nodes), c.sensor,
+                                                    worlds[w]->source + " / node set " + std::to_string(k));
+        coverable[i] = static_cast<double>(inst.coverable) / static_cast<double>(inst.object_count());
+        const bool snap = static_cast<int>(i) == c.snapshot_instance;
+        for (std::size_t p = 0; p < np; ++p) {
+          auto policy = make_policy(c.policies[p], c.policy);
+          const std::uint64_t seed = derive_seed(derive_seed(c.seed, "episode", {i}), c.policies[p]);
+          results[i][p] = run_episode(inst, *policy, c.episode, seed,
+                                      snap ? c.snapshot_steps : std::vector<int>{});
+        }
+        if (snap) {
+          out.snapshot_world = worlds[w];
+          out.snapshot_nodes = inst.nodes;
+        }
+      },
+      [&](std::size_t done) {
+        if (progress) progress(done, n);
+      });
+  for (std::size_t p = 0; p < np; ++p) {
+    PolicyEvaluation pe;
+    pe.name = c.policies[p];
+    for (std::size_t i = 0; i < n; ++i) {
+      pe.episodes.push_back(results[i][p].cumulative_reward);
+      pe.final_cost.push_back(results[i][p].cumulative_cost.back());
+      if (static_cast<int>(i) == c.snapshot_instance) pe.snapshots = std::move(results[i][p].snapshots);
+    }
+    for (int t = 0; t < c.episode.horizon; ++t) {
+      std::vector<double> xs;
+      for (const auto& e : pe.episodes) xs.push_back(e[t]);
+      pe.per_step.push_back(mean_ci95(xs));
+    }
+    pe.final = pe.per_step.back();
+    out.policies.push_back(std::move(pe));
+  }
+  out.coverable_fraction = mean_ci95(coverable);
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace explore

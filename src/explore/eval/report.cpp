@@ -1,0 +1,80 @@
+#include "explore/eval/report.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "explore/core/files.h"
+#include "explore/eval/draw.h"
+
+namespace explore {
+
+nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, const nlohmann::json& resolved) {
+  nlohmann::json j;
+  j["version"] = EXPLORE_VERSION;
+  j["config"] = resolved;
+  j["instances"] = c.instance_count();
+  j["threads"] = eval.threads;
+  j["wall_seconds"] = eval.wall_seconds;
+  j["coverable_fraction"] = {{"mean", eval.coverable_fraction.mean},
+                             {"ci95", {eval.coverable_fraction.low, eval.coverable_fraction.high}}};
+  nlohmann::json policies = nlohmann::json::object();
+  for (const auto& p : eval.policies) {
+    nlohmann::json pj;
+    pj["final"] = {{"mean", p.final.mean}, {"ci95", {p.final.low, p.final.high}}, {"n", p.final.n}};
+    nlohmann::json per_step = nlohmann::json::array(), per_ci = nlohmann::json::array();
+    for (const auto& m : p.per_step) {
+      per_step.push_back(m.mean);
+      per_ci.push_back({m.low, m.high});
+    }
+    pj["per_step"] = per_step;
+    pj["per_step_ci95"] = per_ci;
+    double cost = 0;
+    for (double x : p.final_cost) cost += x;
+    pj["mean_path_length"] = p.final_cost.empty() ? 0.0 : cost / p.final_cost.size();
+    policies[p.name] = pj;
+  }
+  j["policies"] = policies;
+  return j;
+}
+
+void write_report(const Evaluation& eval, const ExperimentConfig& c, const nlohmann::json& resolved,
+                  const std::string& dir) {
+  ensure_directory(dir);
+  write_file_atomic(dir + "/results.json", results_json(eval, c, resolved).dump(2) + "\n");
+
+  const std::string source = c.world.from_maps ? std::string("maps") : c.world.generator.name;
+  std::ostringstream title;
+  title << source << ": T = " << c.episode.horizon << ", B = " << c.episode.budget << ", |A| = " << c.nodes << ", "
+        << c.instance_count() << " instances";
+  std::vector<Curve> curves;
+  for (const auto& p : eval.policies) curves.push_back({p.name, p.per_step});
+  draw_curves(curves, title.str(), dir + "/curves.png");
+  for (const auto& p : eval.policies)
+    if (eval.snapshot_world)
+      draw_snapshots(*eval.snapshot_world, eval.snapshot_nodes, p.snapshots,
+                     p.name + " on instance " + std::to_string(c.snapshot_instance), dir + "/snapshots_" + p.name + ".png");
+
+  std::ostringstream md;
+  md << "# Evaluation report\n\n" << title.str() << ". Seed " << c.seed << ", " << eval.threads << " thread(s), "
+     << eval.wall_seconds << " s.\n\n";
+  md << "Cumulative reward = ΔF summed over the steps, normalised by F(V) (the coverage all nodes together "
+        "reach; here on average " << eval.coverable_fraction.mean * 100 << "% of all object cells).\n\n";
+  md << "| policy | final reward (mean) | 95% CI | mean path length |\n|---|---|---|---|\n";
+  std::vector<const PolicyEvaluation*> order;
+  for (const auto& p : eval.policies) order.push_back(&p);
+  std::sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->final.mean > b->final.mean; });
+  for (const auto* p : order) {
+    double cost = 0;
+    for (double x : p->final_cost) cost += x;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "| %s | %.4f | [%.4f, %.4f] | %.1f |\n", p->name.c_str(), p->final.mean,
+                  p->final.low, p->final.high, p->final_cost.empty() ? 0.0 : cost / p->final_cost.size());
+    md << buf;
+  }
+  md << "\n![cumulative reward](curves.png)\n\n";
+  if (eval.snapshot_world)
+    for (const auto& p : eval.policies) md << "![" << p.name << "](snapshots_" << p.name << ".png)\n\n";
+  write_file_atomic(dir + "/report.md", md.str());
+}
+
+}  // namespace explore

@@ -1,0 +1,68 @@
+#include "explore/gain/info_gain.h"
+
+namespace explore {
+
+namespace {
+const char* const kNames[kMetricCount] = {"average_entropy",   "occlusion_aware",   "unobserved_voxel",
+                                          "rear_side_voxel",   "rear_side_entropy", "proximity_count"};
+}
+
+const char* metric_name(Metric m) { return kNames[static_cast<int>(m)]; }
+
+bool parse_metric(const std::string& name, Metric& out) {
+  for (int i = 0; i < kMetricCount; ++i)
+    if (name == kNames[i]) {
+      out = static_cast<Metric>(i);
+      return true;
+    }
+  return false;
+}
+
+GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view) {
+  const CellBelief* cells = belief.cells().data();
+  const std::uint8_t* proximity = belief.proximity().data();
+  const float free_below = belief.free_below(), occupied_above = belief.occupied_above();
+  double entropy_sum = 0, occlusion = 0, unobserved = 0, rear_entropy = 0, proximity_sum = 0;
+  long cell_count = 0, rear_rays = 0;
+  const std::size_t rays = view.ray_count();
+  for (std::size_t r = 0; r < rays; ++r) {
+    double visibility = 1.0, unknown_run = 0.0;
+    bool previous_unknown = false;
+    const std::uint32_t end = view.ray_begin[r + 1];
+    for (std::uint32_t i = view.ray_begin[r]; i < end; ++i) {
+      const std::uint32_t c = view.cells[i];
+      const float p = cells[c].p;
+      const double weighted = visibility * cells[c].entropy;
+      entropy_sum += cells[c].entropy;
+      ++cell_count;
+      occlusion += weighted;
+      if (p > occupied_above) {
+        if (previous_unknown) {
+          ++rear_rays;
+          rear_entropy += unknown_run + weighted;
+        }
+        break;
+      }
+      if (p >= free_below) {  // unknown
+        unobserved += weighted;
+        unknown_run += weighted;
+        proximity_sum += proximity[c];
+        previous_unknown = true;
+      } else {
+        unknown_run = 0.0;
+        previous_unknown = false;
+      }
+      visibility *= 1.0 - p;
+    }
+  }
+  GainVector g;
+  g[static_cast<int>(Metric::AverageEntropy)] = cell_count > 0 ? entropy_sum / cell_count : 0.0;
+  g[static_cast<int>(Metric::OcclusionAware)] = occlusion;
+  g[static_cast<int>(Metric::UnobservedVoxel)] = unobserved;
+  g[static_cast<int>(Metric::RearSideVoxel)] = static_cast<double>(rear_rays);
+  g[static_cast<int>(Metric::RearSideEntropy)] = rear_entropy;
+  g[static_cast<int>(Metric::ProximityCount)] = proximity_sum;
+  return g;
+}
+
+}  // namespace explore

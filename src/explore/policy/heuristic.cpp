@@ -1,0 +1,42 @@
+#include "explore/policy/heuristic.h"
+
+#include <vector>
+
+namespace explore {
+
+int HeuristicPolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
+  std::vector<double> gain(feasible.size()), dist(feasible.size());
+  double gain_sum = 0, dist_sum = 0;
+  const int cur = ep.current();
+  for (std::size_t i = 0; i < feasible.size(); ++i) {
+    gain[i] = evaluate_gain(ep.belief, ep.instance.views[feasible[i]])[static_cast<int>(metric_)];
+    dist[i] = ep.instance.distance(cur, feasible[i]);
+    gain_sum += gain[i];
+    dist_sum += dist[i];
+  }
+  std::size_t best = 0;
+  double best_score = -1e300;
+  for (std::size_t i = 0; i < feasible.size(); ++i) {
+    const double score = (gain_sum > 0 ? gain[i] / gain_sum : 0.0) - lambda_ * (dist_sum > 0 ? dist[i] / dist_sum : 0.0);
+    if (score > best_score) best_score = score, best = i;
+  }
+  return feasible[best];
+}
+
+int RandomPolicy::select(const Episode&, const std::vector<int>& feasible, Rng& rng) {
+  return feasible[rng.index(feasible.size())];
+}
+
+int GreedyPolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
+  int best = feasible.front();
+  std::size_t best_gain = 0;
+  double best_dist = 1e300;
+  for (int a : feasible) {
+    const std::size_t g = ep.coverage.marginal(a);
+    const double d = ep.instance.distance(ep.current(), a);
+    if (g > best_gain || (g == best_gain && d < best_dist)) best = a, best_gain = g, best_dist = d;
+  }
+  return best;
+}
+
+}  // namespace explore

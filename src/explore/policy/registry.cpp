@@ -1,0 +1,62 @@
+// Policy registry: a name maps to a factory. Adding a policy is one class plus one line here.
+#include <functional>
+#include <map>
+
+#include "explore/core/error.h"
+#include "explore/policy/heuristic.h"
+#include "explore/policy/policy.h"
+
+namespace explore {
+namespace {
+
+using Factory = std::function<std::unique_ptr<Policy>(const PolicySettings&)>;
+
+std::unique_ptr<Policy> heuristic(Metric m, const PolicySettings& s) {
+  return std::make_unique<HeuristicPolicy>(m, s.lambda);
+}
+
+const std::vector<std::pair<std::string, Factory>>& registry() {
+  static const std::vector<std::pair<std::string, Factory>> r = {
+      {"average_entropy", [](const PolicySettings& s) { return heuristic(Metric::AverageEntropy, s); }},
+      {"occlusion_aware", [](const PolicySettings& s) { return heuristic(Metric::OcclusionAware, s); }},
+      {"unobserved_voxel", [](const PolicySettings& s) { return heuristic(Metric::UnobservedVoxel, s); }},
+      {"rear_side_voxel", [](const PolicySettings& s) { return heuristic(Metric::RearSideVoxel, s); }},
+      {"rear_side_entropy", [](const PolicySettings& s) { return heuristic(Metric::RearSideEntropy, s); }},
+      {"proximity_count", [](const PolicySettings& s) { return heuristic(Metric::ProximityCount, s); }},
+      {"random", [](const PolicySettings&) { return std::make_unique<RandomPolicy>(); }},
+      {"greedy", [](const PolicySettings&) { return std::make_unique<GreedyPolicy>(); }},
+  };
+  return r;
+}
+
+std::string known_names() {
+  std::string out;
+  for (const auto& [n, f] : registry()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& builtin_policy_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const auto& [n, f] : registry()) v.push_back(n);
+    return v;
+  }();
+  return names;
+}
+
+void check_policy_name(const std::string& name) {
+  for (const auto& [n, f] : registry())
+    if (n == name) return;
+  throw InputError("policies: unknown policy '" + name + "' (known: " + known_names() + ")");
+}
+
+std::unique_ptr<Policy> make_policy(const std::string& name, const PolicySettings& settings) {
+  for (const auto& [n, f] : registry())
+    if (n == name) return f(settings);
+  check_policy_name(name);
+  return nullptr;  // unreachable: check_policy_name throws
+}
+
+}  // namespace explore

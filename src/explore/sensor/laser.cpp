@@ -1,0 +1,61 @@
+#include "explore/sensor/laser.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "explore/core/error.h"
+#include "explore/sensor/traversal.h"
+
+namespace explore {
+
+void validate(const LaserConfig& c, const std::string& prefix) {
+  if (!(c.fov_deg > 0 && c.fov_deg <= 360)) throw InputError(prefix + "fov_deg: must be in (0, 360]");
+  if (c.rays < 1) throw InputError(prefix + "rays: must be at least 1");
+  if (c.rays > 100000) throw InputError(prefix + "rays: at most 100000 supported");
+  if (!(c.range > 0)) throw InputError(prefix + "range: must be positive");
+}
+
+NodeView compute_node_view(const World2D& world, const Pose2D& pose, const LaserConfig& laser) {
+  constexpr double kPi = 3.14159265358979323846;
+  const auto& g = world.geometry;
+  NodeView v;
+  v.ray_begin.reserve(laser.rays + 1);
+  v.ray_hit.reserve(laser.rays);
+  const double fov = laser.fov_deg * kPi / 180.0;
+  for (int r = 0; r < laser.rays; ++r) {
+    const double angle = pose.heading - fov / 2 + fov * (r + 0.5) / laser.rays;
+    const auto begin = static_cast<std::uint32_t>(v.cells.size());
+    v.ray_begin.push_back(begin);
+    std::uint32_t hit = UINT32_MAX;
+    traverse_ray(g, pose.x, pose.y, std::cos(angle), std::sin(angle), laser.range, [&](int cx, int cy) {
+      const std::uint32_t idx = g.index(cx, cy);
+      const CellState s = world.cells[idx];
+      if (s == CellState::Outside) return false;
+      if (s == CellState::Occupied && hit == UINT32_MAX) hit = static_cast<std::uint32_t>(v.cells.size());
+      v.cells.push_back(idx);
+      return true;
+    });
+    v.ray_hit.push_back(hit == UINT32_MAX ? static_cast<std::uint32_t>(v.cells.size()) : hit);
+  }
+  v.ray_begin.push_back(static_cast<std::uint32_t>(v.cells.size()));
+  for (std::size_t r = 0; r < v.ray_count(); ++r) {
+    for (std::uint32_t i = v.ray_begin[r]; i < v.ray_hit[r]; ++i) v.free_cells.push_back(v.cells[i]);
+    if (v.ray_has_hit(r)) v.hit_cells.push_back(v.cells[v.ray_hit[r]]);
+  }
+  auto unique_sorted = [](std::vector<std::uint32_t>& xs) {
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  };
+  unique_sorted(v.free_cells);
+  unique_sorted(v.hit_cells);
+  // A cell can be crossed by one ray's free part and be another ray's end point only at grazing angles;
+  // the occupied evidence wins, as in OctoMap's insertPointCloud.
+  std::vector<std::uint32_t> free_only;
+  std::set_difference(v.free_cells.begin(), v.free_cells.end(), v.hit_cells.begin(), v.hit_cells.end(),
+                      std::back_inserter(free_only));
+  v.free_cells = std::move(free_only);
+  return v;
+}
+
+}  // namespace explore
