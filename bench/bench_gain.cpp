@@ -1,1 +1,98 @@
-int main(){}
+// Benchmarks of the 2D hot paths at the paper's scale (500 x 500 cells, |A| = 300, default laser).
+// The target (issue 2): one heuristic decision, all six metrics for 300 candidates on a belief about
+// half explored, in <= 5 ms on one core. Results are recorded in docs/PERFORMANCE.md.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "explore/belief/evidence_grid.h"
+#include "explore/core/rng.h"
+#include "explore/episode/instance.h"
+#include "explore/gain/info_gain.h"
+#include "explore/world/generators.h"
+
+namespace {
+
+using namespace explore;
+
+struct Fixture {
+  ProblemInstance instance;
+  std::unique_ptr<EvidenceGrid> belief;
+  double known_fraction = 0.0;
+};
+
+/// A paper-scale instance and a belief integrated from random nodes' scans until half of the cells the
+/// node set can see have been measured at least once ("half explored").
+const Fixture& fixture(const std::string& generator) {
+  static std::map<std::string, std::unique_ptr<Fixture>> cache;
+  auto& slot = cache[generator];
+  if (slot) return *slot;
+  slot = std::make_unique<Fixture>();
+  GeneratorConfig g;
+  g.name = generator;
+  auto world = std::make_shared<const World2D>(generate_world(g, 7));
+  slot->instance = build_instance(world, sample_nodes(*world, 300, 11), LaserConfig{}, "bench");
+  slot->belief = std::make_unique<EvidenceGrid>(world->geometry, BeliefConfig{});
+  // Cells any node can see: the reachable part of the map.
+  std::vector<std::uint8_t> visible(world->cells.size(), 0);
+  for (const auto& v : slot->instance.views)
+    for (std::uint32_t c : v.cells) visible[c] = 1;
+  std::size_t visible_count = 0;
+  for (auto x : visible) visible_count += x;
+  Rng rng(3);
+  for (int i = 0; i < 300; ++i) {
+    slot->belief->integrate(slot->instance.views[rng.index(300)]);
+    std::size_t known = 0;
+    for (std::uint32_t c = 0; c < visible.size(); ++c)
+      known += visible[c] && slot->belief->probability(c) != static_cast<float>(BeliefConfig{}.prior);
+    slot->known_fraction = static_cast<double>(known) / visible_count;
+    if (slot->known_fraction >= 0.5) break;
+  }
+  return *slot;
+}
+
+void BM_HeuristicDecision(benchmark::State& state, const std::string& generator) {
+  const Fixture& f = fixture(generator);
+  std::size_t cells = 0;
+  for (const auto& v : f.instance.views) cells += v.cells.size();
+  for (auto _ : state) {
+    double sum = 0;
+    for (const auto& view : f.instance.views) {
+      const GainVector g = evaluate_gain(*f.belief, view);
+      sum += g[0] + g[1] + g[2] + g[3] + g[4] + g[5];
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["candidates"] = static_cast<double>(f.instance.views.size());
+  state.counters["known_fraction"] = f.known_fraction;
+  state.counters["fan_cells"] = static_cast<double>(cells);
+}
+BENCHMARK_CAPTURE(BM_HeuristicDecision, parallel_lines, std::string("parallel_lines"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_HeuristicDecision, block_world, std::string("block_world"))->Unit(benchmark::kMillisecond);
+
+void BM_BeliefIntegrate(benchmark::State& state) {
+  const Fixture& f = fixture("block_world");
+  EvidenceGrid belief(f.instance.world->geometry, BeliefConfig{});
+  std::size_t i = 0;
+  for (auto _ : state) {
+    belief.integrate(f.instance.views[i++ % f.instance.views.size()]);
+  }
+}
+BENCHMARK(BM_BeliefIntegrate)->Unit(benchmark::kMicrosecond);
+
+void BM_BuildInstance(benchmark::State& state) {
+  GeneratorConfig g;
+  g.name = "block_world";
+  auto world = std::make_shared<const World2D>(generate_world(g, 7));
+  const auto nodes = sample_nodes(*world, 300, 11);
+  for (auto _ : state) {
+    auto inst = build_instance(world, nodes, LaserConfig{}, "bench");
+    benchmark::DoNotOptimize(inst.coverable);
+  }
+}
+BENCHMARK(BM_BuildInstance)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

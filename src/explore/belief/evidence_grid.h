@@ -20,6 +20,10 @@ struct BeliefConfig {
   double free_below = 0.2;       ///< class "free" if p < free_below
   double occupied_above = 0.8;   ///< class "occupied" if p > occupied_above; in between: "unknown"
   int proximity_depth = 6;       ///< cells behind an observed surface that Proximity Count weighs
+  /// true: every ray is one measurement (a cell crossed by k rays of a scan gets k updates, as in
+  /// beam-based 2D occupancy mapping: near cells become certain faster than far ones). false: OctoMap's
+  /// insertPointCloud behaviour, each cell updated at most once per scan (occupied wins).
+  bool per_ray_updates = true;
 };
 
 void validate(const BeliefConfig& config, const std::string& prefix);
@@ -44,8 +48,7 @@ class EvidenceGrid {
  public:
   EvidenceGrid(const GridGeometry& geometry, const BeliefConfig& config);
 
-  /// Integrates one scan: each unique free cell gets one miss, each unique hit cell one hit (so a cell
-  /// crossed by several rays of one scan is updated once), then records, for Proximity Count, how far
+  /// Integrates one scan (per ray, or per unique cell: see BeliefConfig::per_ray_updates), then records, for Proximity Count, how far
   /// behind each observed surface the cells along the ray lie. Cost: O(cells in the view).
   void integrate(const NodeView& view);
 

@@ -84,6 +84,7 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   b.free_below = t.get_double("belief.free_below", b.free_below);
   b.occupied_above = t.get_double("belief.occupied_above", b.occupied_above);
   b.proximity_depth = t.get_int("belief.proximity_depth", b.proximity_depth);
+  b.per_ray_updates = t.get_bool("belief.per_ray_updates", b.per_ray_updates);
   try {
     validate(c.episode);
   } catch (const InputError& e) {

@@ -20,9 +20,9 @@ class Policy {
 
 /// Parameters shared by the built-in policies.
 struct PolicySettings {
-  /// λ in the heuristic score IG(v)/ΣIG − λ·d(v)/Σd (sums over the feasible nodes). λ = 1 weighs a
+  /// λ in the heuristic score IG(v)/ΣIG − λ·d(v)/Σd (sums over the feasible nodes). λ = 0.1 (chosen by the sweep in docs/CONFIG.md) lets the gain dominate and breaks near-ties toward closer nodes; λ = 1 would weigh a
   /// candidate's share of the total gain and its share of the total travel distance equally.
-  double lambda = 1.0;
+  double lambda = 0.1;
 };
 
 /// Names of the built-in policies, in report order.

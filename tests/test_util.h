@@ -1,0 +1,101 @@
+#pragma once
+// Small helpers shared by the test files: temporary directories, file writing, PGM images, hand-built
+// worlds. Header only (CMake globs tests/*.cpp, so this is not a translation unit of its own).
+#include <unistd.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "explore/world/grid.h"
+
+namespace explore_test {
+
+namespace fs = std::filesystem;
+
+/// A fresh directory under the system temp dir, removed (with its contents) on destruction. The name
+/// includes the process id and a tag, so tests run in parallel by ctest never share one.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag) {
+    static int counter = 0;
+    path_ = fs::temp_directory_path() /
+            ("explore_tests_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+inline void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Writes an 8-bit binary PGM (P5). `rows[0]` is the top row of the image.
+inline void write_pgm_p5(const std::string& path, const std::vector<std::vector<int>>& rows, int maxval = 255) {
+  const int h = static_cast<int>(rows.size()), w = static_cast<int>(rows.at(0).size());
+  std::ofstream out(path, std::ios::binary);
+  out << "P5\n# written by explore_tests\n" << w << " " << h << "\n" << maxval << "\n";
+  for (const auto& row : rows)
+    for (int v : row) {
+      if (maxval < 256) {
+        out.put(static_cast<char>(v));
+      } else {
+        out.put(static_cast<char>((v >> 8) & 0xFF));
+        out.put(static_cast<char>(v & 0xFF));
+      }
+    }
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+/// Writes an ASCII PGM (P2). `rows[0]` is the top row of the image.
+inline void write_pgm_p2(const std::string& path, const std::vector<std::vector<int>>& rows, int maxval = 255) {
+  const int h = static_cast<int>(rows.size()), w = static_cast<int>(rows.at(0).size());
+  std::ostringstream out;
+  out << "P2\n# written by explore_tests\n" << w << " " << h << "\n" << maxval << "\n";
+  for (const auto& row : rows) {
+    for (int v : row) out << v << " ";
+    out << "\n";
+  }
+  write_text(path, out.str());
+}
+
+/// An all-free world of w x h cells at `resolution`, origin (0, 0).
+inline explore::World2D free_world(int w, int h, double resolution = 1.0) {
+  explore::World2D world;
+  world.geometry.width = w;
+  world.geometry.height = h;
+  world.geometry.resolution = resolution;
+  world.cells.assign(world.geometry.size(), explore::CellState::Free);
+  world.source = "test world";
+  return world;
+}
+
+inline void set_cell(explore::World2D& w, int cx, int cy, explore::CellState s) {
+  w.cells[w.geometry.index(cx, cy)] = s;
+}
+
+}  // namespace explore_test
