@@ -4,6 +4,7 @@
 
 #include "explore/core/error.h"
 #include "explore/policy/heuristic.h"
+#include "explore/policy/oracle_policy.h"
 #include "explore/policy/policy.h"
 
 namespace explore {
@@ -25,6 +26,8 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       {"proximity_count", [](const PolicySettings& s) { return heuristic(Metric::ProximityCount, s); }},
       {"random", [](const PolicySettings&) { return std::make_unique<RandomPolicy>(); }},
       {"greedy", [](const PolicySettings&) { return std::make_unique<GreedyPolicy>(); }},
+      {"oracle", [](const PolicySettings&) { return std::make_unique<OraclePolicy>(true); }},
+      {"oracle_open_loop", [](const PolicySettings&) { return std::make_unique<OraclePolicy>(false); }},
   };
   return r;
 }

@@ -1,0 +1,206 @@
+// The six information-gain metrics on tiny hand-built beliefs (EvidenceGrid::set_probability) and
+// hand-built views. Expected values are worked out by hand in the comments; H is the binary entropy in
+// nats: H(0.5) = 0.693147, H(0.3) = 0.610864, H(0.1) = H(0.9) = 0.325083, H(0.6) = 0.673012.
+// Default classes: free p < 0.2, occupied p > 0.8, otherwise unknown.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "explore/belief/evidence_grid.h"
+#include "explore/gain/info_gain.h"
+
+namespace {
+
+using explore::BeliefConfig;
+using explore::EvidenceGrid;
+using explore::GainVector;
+using explore::GridGeometry;
+using explore::Metric;
+using explore::NodeView;
+
+double H(double p) { return explore::binary_entropy(p); }
+double get(const GainVector& g, Metric m) { return g[static_cast<int>(m)]; }
+
+GridGeometry strip(int n) {
+  GridGeometry g;
+  g.width = n;
+  g.height = 1;
+  return g;
+}
+
+/// A view whose rays list the given cells (the metrics read only cells and ray_begin).
+NodeView view_of(const std::vector<std::vector<std::uint32_t>>& rays) {
+  NodeView v;
+  for (const auto& ray : rays) {
+    v.ray_begin.push_back(static_cast<std::uint32_t>(v.cells.size()));
+    v.cells.insert(v.cells.end(), ray.begin(), ray.end());
+    v.ray_hit.push_back(0);
+  }
+  v.ray_begin.push_back(static_cast<std::uint32_t>(v.cells.size()));
+  for (std::size_t r = 0; r < rays.size(); ++r) v.ray_hit[r] = v.ray_begin[r + 1];
+  return v;
+}
+
+/// A belief over a strip whose cell i has probability ps[i].
+EvidenceGrid belief_of(const std::vector<double>& ps) {
+  EvidenceGrid b(strip(static_cast<int>(ps.size())), BeliefConfig{});
+  for (std::uint32_t i = 0; i < ps.size(); ++i) b.set_probability(i, ps[i]);
+  return b;
+}
+
+constexpr double kTol = 1e-6;  // probabilities and entropies are cached as float
+
+TEST(InfoGain, HelperEntropyValues) {
+  EXPECT_NEAR(H(0.5), 0.693147, 1e-6);
+  EXPECT_NEAR(H(0.3), 0.610864, 1e-6);
+  EXPECT_NEAR(H(0.1), 0.325083, 1e-6);
+  EXPECT_NEAR(H(0.9), 0.325083, 1e-6);
+}
+
+TEST(InfoGain, VisibilityIsProductOfOneMinusP) {
+  // One ray through p = 0.3 then p = 0.5 (both unknown).
+  const EvidenceGrid b = belief_of({0.3, 0.5});
+  const GainVector g = explore::evaluate_gain(b, view_of({{0, 1}}));
+  // Occlusion aware = H(0.3) + (1 − 0.3)·H(0.5) = 0.610864 + 0.7·0.693147 = 1.096067.
+  // With the reference code's bug (visibility ∏p) it would be 0.610864 + 0.3·0.693147 = 0.818808.
+  EXPECT_NEAR(get(g, Metric::OcclusionAware), H(0.3) + 0.7 * H(0.5), kTol);
+  EXPECT_NEAR(get(g, Metric::OcclusionAware), 1.096067, 1e-5);
+  EXPECT_GT(std::abs(get(g, Metric::OcclusionAware) - (H(0.3) + 0.3 * H(0.5))), 0.2);
+  // Both cells are unknown, so unobserved voxel is the same sum.
+  EXPECT_NEAR(get(g, Metric::UnobservedVoxel), H(0.3) + 0.7 * H(0.5), kTol);
+  // Average entropy = (0.610864 + 0.693147) / 2 = 0.652006.
+  EXPECT_NEAR(get(g, Metric::AverageEntropy), (H(0.3) + H(0.5)) / 2, kTol);
+  EXPECT_EQ(get(g, Metric::RearSideVoxel), 0.0);
+  EXPECT_EQ(get(g, Metric::RearSideEntropy), 0.0);
+  EXPECT_EQ(get(g, Metric::ProximityCount), 0.0);
+
+  // Three cells 0.3, 0.5, 0.6: the third is weighted by 0.7·0.5 = 0.35 (bug: 0.3·0.5 = 0.15).
+  const EvidenceGrid b3 = belief_of({0.3, 0.5, 0.6});
+  const GainVector g3 = explore::evaluate_gain(b3, view_of({{0, 1, 2}}));
+  EXPECT_NEAR(get(g3, Metric::OcclusionAware), H(0.3) + 0.7 * H(0.5) + 0.35 * H(0.6), kTol);
+}
+
+TEST(InfoGain, VisibilityRestartsOnEveryRay) {
+  // Ray 1: 0.3, 0.5; ray 2: 0.5 alone, seen with visibility 1 (not 0.7·0.5 carried over).
+  const EvidenceGrid b = belief_of({0.3, 0.5});
+  const GainVector g = explore::evaluate_gain(b, view_of({{0, 1}, {1}}));
+  EXPECT_NEAR(get(g, Metric::OcclusionAware), H(0.3) + 0.7 * H(0.5) + H(0.5), kTol);
+}
+
+TEST(InfoGain, RearSideVoxelCountsOccupiedEnteredFromUnknown) {
+  // cells: 0: 0.5 (unknown), 1: 0.9 (occupied), 2: 0.1 (free)
+  const EvidenceGrid b = belief_of({0.5, 0.9, 0.1});
+  // unknown → occupied: counts. Rear side entropy = H(0.5)·1 + H(0.9)·0.5 = 0.693147 + 0.162542 = 0.855689.
+  const GainVector a = explore::evaluate_gain(b, view_of({{0, 1}}));
+  EXPECT_EQ(get(a, Metric::RearSideVoxel), 1.0);
+  EXPECT_NEAR(get(a, Metric::RearSideEntropy), H(0.5) + 0.5 * H(0.9), kTol);
+  // free → occupied: does not count.
+  const GainVector f = explore::evaluate_gain(b, view_of({{2, 1}}));
+  EXPECT_EQ(get(f, Metric::RearSideVoxel), 0.0);
+  EXPECT_EQ(get(f, Metric::RearSideEntropy), 0.0);
+  // unknown → free → occupied: the cell right in front is free, so it does not count.
+  const GainVector uf = explore::evaluate_gain(b, view_of({{0, 2, 1}}));
+  EXPECT_EQ(get(uf, Metric::RearSideVoxel), 0.0);
+  EXPECT_EQ(get(uf, Metric::RearSideEntropy), 0.0);
+  // Occupied as the first cell: nothing in front of it, does not count.
+  const GainVector o = explore::evaluate_gain(b, view_of({{1, 0}}));
+  EXPECT_EQ(get(o, Metric::RearSideVoxel), 0.0);
+  // All four rays in one view: one counting ray.
+  const GainVector all = explore::evaluate_gain(b, view_of({{0, 1}, {2, 1}, {0, 2, 1}, {1, 0}}));
+  EXPECT_EQ(get(all, Metric::RearSideVoxel), 1.0);
+  EXPECT_NEAR(get(all, Metric::RearSideEntropy), H(0.5) + 0.5 * H(0.9), kTol);
+}
+
+TEST(InfoGain, RearSideEntropyUsesOnlyTheUnknownRunBeforeTheSurface) {
+  // cells: 0: 0.5, 1: 0.1, 2: 0.5, 3: 0.9, 4: 0.5; ray 0, 1, 2, 3, 4.
+  // visibilities: 1, 0.5, 0.5·0.9 = 0.45, 0.45·0.5 = 0.225; the walk stops at the occupied cell 3.
+  // The unknown run just before cell 3 is cell 2 alone (cell 1 is free and resets the run):
+  // rear side entropy = 0.45·H(0.5) + 0.225·H(0.9) = 0.311916 + 0.073144 = 0.385060.
+  const EvidenceGrid b = belief_of({0.5, 0.1, 0.5, 0.9, 0.5});
+  const GainVector g = explore::evaluate_gain(b, view_of({{0, 1, 2, 3, 4}}));
+  EXPECT_EQ(get(g, Metric::RearSideVoxel), 1.0);
+  EXPECT_NEAR(get(g, Metric::RearSideEntropy), 0.45 * H(0.5) + 0.225 * H(0.9), kTol);
+  // Two unknown cells right before the surface: both count. Ray 2, 0, 3 (cells 0.5, 0.5, 0.9):
+  // 0.693147 + 0.5·0.693147 + 0.25·0.325083.
+  const GainVector two = explore::evaluate_gain(b, view_of({{2, 0, 3}}));
+  EXPECT_NEAR(get(two, Metric::RearSideEntropy), H(0.5) + 0.5 * H(0.5) + 0.25 * H(0.9), kTol);
+  // Walk ends at the occupied cell: cell 4 behind it is in no metric. Average entropy over 4 cells.
+  EXPECT_NEAR(get(g, Metric::AverageEntropy), (H(0.5) + H(0.1) + H(0.5) + H(0.9)) / 4, kTol);
+  EXPECT_NEAR(get(g, Metric::OcclusionAware), H(0.5) + 0.5 * H(0.1) + 0.45 * H(0.5) + 0.225 * H(0.9), kTol);
+}
+
+TEST(InfoGain, UnobservedVoxelCountsOnlyUnknownCells) {
+  // cells: 0: 0.1 (free), 1: 0.5 (unknown), 2: 0.9 (occupied), 3: 0.5; ray 0, 1, 2, 3.
+  // visibilities 1, 0.9, 0.45; unobserved = 0.9·H(0.5) only (free and occupied cells excluded) = 0.623832;
+  // occlusion aware = H(0.1) + 0.9·H(0.5) + 0.45·H(0.9) = 0.325083 + 0.623832 + 0.146287 = 1.095202.
+  const EvidenceGrid b = belief_of({0.1, 0.5, 0.9, 0.5});
+  const GainVector g = explore::evaluate_gain(b, view_of({{0, 1, 2, 3}}));
+  EXPECT_NEAR(get(g, Metric::UnobservedVoxel), 0.9 * H(0.5), kTol);
+  EXPECT_NEAR(get(g, Metric::OcclusionAware), H(0.1) + 0.9 * H(0.5) + 0.45 * H(0.9), kTol);
+  EXPECT_NEAR(get(g, Metric::AverageEntropy), (H(0.1) + H(0.5) + H(0.9)) / 3, kTol);
+}
+
+TEST(InfoGain, ClassBoundariesInTheWalk) {
+  // p = 0.2 and p = 0.8 are unknown (free is p < 0.2, occupied p > 0.8): the walk goes on past 0.8,
+  // and both cells count as unknown. Cells 0.2, 0.8, 0.5: visibilities 1, 0.8, 0.16.
+  const EvidenceGrid b = belief_of({0.2, 0.8, 0.5});
+  const GainVector g = explore::evaluate_gain(b, view_of({{0, 1, 2}}));
+  EXPECT_NEAR(get(g, Metric::UnobservedVoxel), H(0.2) + 0.8 * H(0.8) + 0.16 * H(0.5), kTol);
+  EXPECT_EQ(get(g, Metric::RearSideVoxel), 0.0);
+  EXPECT_NEAR(get(g, Metric::AverageEntropy), (H(0.2) + H(0.8) + H(0.5)) / 3, kTol);
+}
+
+TEST(InfoGain, AverageEntropyIsMeanOverAllTraversedCells) {
+  // Ray 1: 0.5, 0.3; ray 2: 0.1. Mean over the 3 cells = (0.693147 + 0.610864 + 0.325083) / 3 = 0.543031,
+  // not the mean of per-ray means ((0.652006 + 0.325083) / 2 = 0.488544).
+  const EvidenceGrid b = belief_of({0.5, 0.3, 0.1});
+  const GainVector g = explore::evaluate_gain(b, view_of({{0, 1}, {2}}));
+  EXPECT_NEAR(get(g, Metric::AverageEntropy), (H(0.5) + H(0.3) + H(0.1)) / 3, kTol);
+  EXPECT_NEAR(get(g, Metric::AverageEntropy), 0.543031, 1e-5);
+  // An empty view has no cells: every metric is 0.
+  const GainVector e = explore::evaluate_gain(b, view_of({}));
+  for (double x : e) EXPECT_EQ(x, 0.0);
+}
+
+TEST(InfoGain, ProximityCountSumsWeightsOfUnknownCells) {
+  EvidenceGrid b(strip(12), BeliefConfig{});
+  // A scan along cells 0..9 that hits cell 2 gives cells 3..8 proximity weights 6, 5, 4, 3, 2, 1.
+  NodeView scan = view_of({{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}});
+  scan.ray_hit = {2};
+  scan.free_cells = {0, 1};
+  scan.hit_cells = {2};
+  b.integrate(scan);
+  ASSERT_EQ(b.proximity()[3], 6);
+  ASSERT_EQ(b.proximity()[5], 4);
+  ASSERT_EQ(b.proximity()[6], 3);
+  // Now set the belief by hand: 2 occupied, 3 unknown (w 6), 4 free (w 5), 5 unknown (w 4), 6 unknown (w 3),
+  // 7 unknown (w 2), 9 and 10 unknown (w 0).
+  b.set_probability(2, 0.9);
+  b.set_probability(3, 0.5);
+  b.set_probability(4, 0.1);
+  b.set_probability(5, 0.5);
+  b.set_probability(6, 0.5);
+  b.set_probability(7, 0.5);
+  b.set_probability(9, 0.5);
+  b.set_probability(10, 0.5);
+  // Ray A 3, 4, 5: 6 + 4 = 10 (the free cell 4 is skipped). Ray B 6, 2, 7: 3, then the walk stops at the
+  // occupied cell 2, so cell 7 is not counted. Ray C 9, 10: weights 0. Total 13.
+  const GainVector g = explore::evaluate_gain(b, view_of({{3, 4, 5}, {6, 2, 7}, {9, 10}}));
+  EXPECT_EQ(get(g, Metric::ProximityCount), 13.0);
+}
+
+TEST(InfoGain, MetricNames) {
+  const char* names[] = {"average_entropy",   "occlusion_aware",   "unobserved_voxel",
+                         "rear_side_voxel",   "rear_side_entropy", "proximity_count"};
+  for (int i = 0; i < explore::kMetricCount; ++i) {
+    EXPECT_STREQ(explore::metric_name(static_cast<Metric>(i)), names[i]);
+    Metric m;
+    ASSERT_TRUE(explore::parse_metric(names[i], m));
+    EXPECT_EQ(static_cast<int>(m), i);
+  }
+  Metric m;
+  EXPECT_FALSE(explore::parse_metric("occlusion", m));
+}
+
+}  // namespace
