@@ -16,6 +16,7 @@ find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(dlib REQUIRED)                # random forest regression (the paper's learner)
 find_package(Boost 1.71 REQUIRED)          # header-only Boost.Math (Student-t quantiles)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
@@ -26,7 +27,7 @@ file(GLOB_RECURSE EXPLORE_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/
 add_library(explore_core STATIC ${EXPLORE_LIB_SOURCES})
 target_include_directories(explore_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(explore_core PUBLIC Threads::Threads yaml-cpp nlohmann_json::nlohmann_json
-                      Boost::boost PkgConfig::CAIRO)
+                      Boost::boost PkgConfig::CAIRO dlib::dlib)
 target_compile_definitions(explore_core PUBLIC EXPLORE_VERSION="${PROJECT_VERSION}")
 
 add_executable(explore src/cli/main.cpp)

@@ -1,6 +1,6 @@
 // EvidenceGrid: exact log-odds updates (defaults hit 0.7, miss 0.4, prior 0.5), clamping to
-// [0.12, 0.97], the free/unknown/occupied classes at 0.2 / 0.8, one update per cell per scan, and the
-// proximity weights behind observed surfaces.
+// [0.12, 0.97], the free/unknown/occupied classes at 0.2 / 0.8, one update per cell per scan
+// (per_ray_updates = false) or per ray (the default), and the proximity weights behind observed surfaces.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -113,29 +113,66 @@ TEST(Belief, ClassThresholds) {
   EXPECT_EQ(m.classify(1), BeliefClass::Occupied);
 }
 
-TEST(Belief, CellCrossedBySeveralRaysOfOneScanIsUpdatedOnce) {
-  using explore::CellState;
-  explore::World2D w = explore_test::free_world(20, 20);
-  for (int cy = 0; cy < 20; ++cy) w.cells[w.geometry.index(15, cy)] = CellState::Occupied;
+/// A 20 x 20 world with a wall at x ∈ [15, 16) and a scan of `rays` rays within ±1° of +x from (10.5, 10.5):
+/// every ray starts in the pose's cell (10, 10), crosses (11..14, 10) and hits wall cell (15, 10).
+NodeView fan_at_wall(const explore::World2D& w, int rays) {
   explore::LaserConfig laser;
-  laser.fov_deg = 2.0;  // 8 rays within ±1°: all start in the pose's cell and all hit wall cell (15, 10)
-  laser.rays = 8;
+  laser.fov_deg = 2.0;
+  laser.rays = rays;
   laser.range = 100.0;
-  const NodeView v = explore::compute_node_view(w, explore::Pose2D{10.5, 10.5, 0.0}, laser);
+  return explore::compute_node_view(w, explore::Pose2D{10.5, 10.5, 0.0}, laser);
+}
+
+explore::World2D wall_world() {
+  explore::World2D w = explore_test::free_world(20, 20);
+  for (int cy = 0; cy < 20; ++cy) w.cells[w.geometry.index(15, cy)] = explore::CellState::Occupied;
+  return w;
+}
+
+void expect_fan_premise(const explore::World2D& w, const NodeView& v, int rays) {
   const std::uint32_t pose_cell = w.geometry.index(10, 10), wall_cell = w.geometry.index(15, 10);
   int pose_count = 0, wall_hits = 0;
   for (std::size_t r = 0; r < v.ray_count(); ++r) {
     pose_count += v.cells[v.ray_begin[r]] == pose_cell;
     wall_hits += v.ray_has_hit(r) && v.cells[v.ray_hit[r]] == wall_cell;
   }
-  ASSERT_EQ(pose_count, 8);  // the premise: the cell is on every ray
-  ASSERT_EQ(wall_hits, 8);
+  ASSERT_EQ(pose_count, rays);  // the premise: the cell is on every ray
+  ASSERT_EQ(wall_hits, rays);
+}
+
+TEST(Belief, PerScanModeUpdatesCellCrossedBySeveralRaysOnce) {
+  // belief.per_ray_updates = false (OctoMap insertPointCloud): one update per cell per scan.
+  const explore::World2D w = wall_world();
+  const NodeView v = fan_at_wall(w, 8);
+  expect_fan_premise(w, v, 8);
+  BeliefConfig c;
+  c.per_ray_updates = false;
+  EvidenceGrid b(w.geometry, c);
+  b.integrate(v);
+  EXPECT_NEAR(b.probability(w.geometry.index(10, 10)), 0.4, 1e-6);  // once, not eight times
+  EXPECT_NEAR(b.probability(w.geometry.index(12, 10)), 0.4, 1e-6);
+  EXPECT_NEAR(b.probability(w.geometry.index(15, 10)), 0.7, 1e-6);
+  EXPECT_NEAR(b.probability(w.geometry.index(17, 10)), 0.5, 1e-7);  // behind the wall: not measured
+}
+
+TEST(Belief, PerRayModeUpdatesOncePerRay) {
+  // Default belief.per_ray_updates = true (docs/CONFIG.md): a cell crossed by k rays gets k updates.
+  ASSERT_TRUE(BeliefConfig{}.per_ray_updates);
+  const explore::World2D w = wall_world();
+  const NodeView v = fan_at_wall(w, 2);
+  expect_fan_premise(w, v, 2);
   EvidenceGrid b(w.geometry, BeliefConfig{});
   b.integrate(v);
-  EXPECT_NEAR(b.probability(pose_cell), 0.4, 1e-6);  // once, not 0.4⁸-ish
-  EXPECT_NEAR(b.probability(w.geometry.index(12, 10)), 0.4, 1e-6);
-  EXPECT_NEAR(b.probability(wall_cell), 0.7, 1e-6);
-  EXPECT_NEAR(b.probability(w.geometry.index(17, 10)), 0.5, 1e-7);  // behind the wall: not measured
+  // Two misses: 0.16 / 0.52 = 0.307692; two hits: 0.49 / 0.58 = 0.844828.
+  EXPECT_NEAR(b.probability(w.geometry.index(10, 10)), 0.16 / 0.52, 1e-6);
+  EXPECT_NEAR(b.probability(w.geometry.index(14, 10)), 0.16 / 0.52, 1e-6);
+  EXPECT_NEAR(b.probability(w.geometry.index(15, 10)), 0.49 / 0.58, 1e-6);
+  EXPECT_NEAR(b.probability(w.geometry.index(17, 10)), 0.5, 1e-7);
+  // Eight rays: eight misses clamp at 0.12, eight hits at 0.97.
+  EvidenceGrid b8(w.geometry, BeliefConfig{});
+  b8.integrate(fan_at_wall(w, 8));
+  EXPECT_NEAR(b8.probability(w.geometry.index(10, 10)), 0.12, 1e-6);
+  EXPECT_NEAR(b8.probability(w.geometry.index(15, 10)), 0.97, 1e-6);
 }
 
 TEST(Belief, ProximityWeightsBehindHit) {

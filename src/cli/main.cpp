@@ -15,6 +15,7 @@
 #include "explore/core/files.h"
 #include "explore/eval/evaluate.h"
 #include "explore/eval/report.h"
+#include "explore/learn/trainer.h"
 #include "explore/world/map_import.h"
 
 namespace {
@@ -53,6 +54,8 @@ int run_eval(const std::string& config_path, const std::string& out_dir, const s
              int threads) {
   ConfigTree tree = load_config(config_path, sets, threads);
   const ExperimentConfig config = read_experiment(tree);
+  read_train_config(tree);  // a config may carry the train section it was trained with
+  tree.check_unknown_keys();
   ensure_directory(out_dir);
   std::fprintf(stderr, "eval: %d instances x %zu policies, T = %d, B = %g, |A| = %d\n", config.instance_count(),
                config.policies.size(), config.episode.horizon, config.episode.budget, config.nodes);
@@ -69,12 +72,53 @@ int run_world_export(const std::string& config_path, const std::vector<std::stri
                      const std::string& out_path) {
   ConfigTree tree = load_config(config_path, sets, -1);
   const ExperimentConfig config = read_experiment(tree);
+  read_train_config(tree);
+  tree.check_unknown_keys();
   if (index < 0 || index >= config.world_count())
     throw InputError("--index: must be in [0, " + std::to_string(config.world_count()) + ")");
   ExperimentConfig one = config;
   auto worlds = build_worlds(one);
   save_map_yaml(*worlds[index], out_path);
   std::printf("wrote %s (%s)\n", out_path.c_str(), worlds[index]->source.c_str());
+  return 0;
+}
+
+int run_train(std::string config_path, const std::string& out_dir, const std::string& resume_dir,
+              const std::vector<std::string>& sets, int threads) {
+  const bool resume = !resume_dir.empty();
+  const std::string dir = resume ? resume_dir : out_dir;
+  if (dir.empty()) throw InputError("train: give --out DIR (new run) or --resume DIR (continue a run)");
+  if (resume) {
+    if (!config_path.empty() || !sets.empty())
+      throw InputError("train --resume: the run's own configuration (DIR/config.json) is used; drop --config/--set");
+    config_path = dir + "/config.json";
+  }
+  ConfigTree tree = load_config(config_path, sets, threads);
+  const ExperimentConfig experiment = read_experiment(tree);
+  const TrainConfig train = read_train_config(tree);
+  tree.check_unknown_keys();
+  ensure_directory(dir);
+  std::fprintf(stderr, "train: N = %d iterations x m = %d points, %d x %d training instances, T = %d, B = %g, |A| = %d\n",
+               train.iterations, train.points_per_iteration, train.worlds, train.node_sets, experiment.episode.horizon,
+               experiment.episode.budget, experiment.nodes);
+  const auto t0 = std::chrono::steady_clock::now();
+  const TrainContext ctx = make_train_context(experiment, train);
+  std::fprintf(stderr, "train: built %zu training and %zu validation instances in %.1f s\n", ctx.train_instances.size(),
+               ctx.validation_instances.size(),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  nlohmann::json resolved = tree.resolved();
+  resolved.erase("threads");  // the thread count never changes results, so a resume may use another
+  const auto records = run_training(ctx, dir, resolved.dump(2) + "\n", resume, [&](const IterationRecord& r) {
+    std::fprintf(stderr, "train: iteration %d/%d  beta %.3f  data %zu  validation %.4f [%.4f, %.4f]  %.1f s\n",
+                 r.iteration, train.iterations, r.beta, r.data_points, r.validation.mean, r.validation.low,
+                 r.validation.high, r.wall_seconds);
+  });
+  std::size_t best = 0;
+  for (std::size_t k = 0; k < records.size(); ++k)
+    if (records[k].validation.mean > records[best].validation.mean) best = k;
+  std::printf("best iteration %d (validation %.4f); wrote %s/model.bin, dataset.bin, training.json (%.1f s)\n",
+              records[best].iteration, records[best].validation.mean, dir.c_str(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return 0;
 }
 
@@ -94,6 +138,14 @@ int main(int argc, char** argv) {
   eval->add_option("--out", out_dir, "output directory")->required();
   eval->add_option("--set", sets, "override a config key, e.g. --set budget=1000 --set policies=[random,greedy]");
   eval->add_option("--threads", threads, "worker threads (0 = all cores); same results for any count");
+
+  std::string resume_dir;
+  auto* train = app.add_subcommand("train", "train ExpLOre by imitating the clairvoyant oracle; writes model.bin, dataset.bin, training.json");
+  train->add_option("--config", config_path, "YAML configuration (docs/CONFIG.md, docs/LEARNING.md)");
+  train->add_option("--out", out_dir, "output directory of a new run");
+  train->add_option("--resume", resume_dir, "continue the interrupted run in this directory");
+  train->add_option("--set", sets, "override a config key");
+  train->add_option("--threads", threads, "worker threads (0 = all cores); same model for any count");
 
   auto* world = app.add_subcommand("world", "world utilities");
   world->require_subcommand(1);
@@ -117,6 +169,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (eval->parsed()) return run_eval(config_path, out_dir, sets, threads);
+    if (train->parsed()) return run_train(config_path, out_dir, resume_dir, sets, threads);
     if (exportc->parsed()) return run_world_export(config_path, sets, world_index, world_out);
   } catch (const InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -134,7 +134,6 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   c.snapshot_instance = t.get_int("eval.snapshot_instance", c.snapshot_instance);
   if (c.snapshot_instance < 0 || c.snapshot_instance >= c.instance_count())
     throw InputError(t.where("eval.snapshot_instance") + " must be in [0, worlds x node_sets)");
-  t.check_unknown_keys();
   return c;
 }
 

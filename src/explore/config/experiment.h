@@ -42,8 +42,8 @@ struct ExperimentConfig {
   int instance_count() const { return world_count() * node_sets; }
 };
 
-/// Reads and validates an experiment from a config tree (overrides already applied); records the
-/// resolved values in the tree and rejects unknown keys.
+/// Reads and validates an experiment from a config tree (overrides already applied) and records the
+/// resolved values in the tree. The caller reads any other sections, then calls check_unknown_keys().
 ExperimentConfig read_experiment(ConfigTree& tree);
 
 }  // namespace explore

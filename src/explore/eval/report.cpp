@@ -1,5 +1,6 @@
 #include "explore/eval/report.h"
 
+#include <cctype>
 #include <cstdio>
 #include <sstream>
 
@@ -7,6 +8,15 @@
 #include "explore/eval/draw.h"
 
 namespace explore {
+
+namespace {
+/// Policy names may hold paths (explore:out/model.bin); file names keep letters, digits, '-' and '_'.
+std::string file_safe(const std::string& name) {
+  std::string out;
+  for (char c : name) out.push_back(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_');
+  return out;
+}
+}  // namespace
 
 nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, const nlohmann::json& resolved) {
   nlohmann::json j;
@@ -52,7 +62,7 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const nlohm
   for (const auto& p : eval.policies)
     if (eval.snapshot_world)
       draw_snapshots(*eval.snapshot_world, eval.snapshot_nodes, p.snapshots,
-                     p.name + " on instance " + std::to_string(c.snapshot_instance), dir + "/snapshots_" + p.name + ".png");
+                     p.name + " on instance " + std::to_string(c.snapshot_instance), dir + "/snapshots_" + file_safe(p.name) + ".png");
 
   std::ostringstream md;
   md << "# Evaluation report\n\n" << title.str() << ". Seed " << c.seed << ", " << eval.threads << " thread(s), "
@@ -73,7 +83,7 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const nlohm
   }
   md << "\n![cumulative reward](curves.png)\n\n";
   if (eval.snapshot_world)
-    for (const auto& p : eval.policies) md << "![" << p.name << "](snapshots_" << p.name << ".png)\n\n";
+    for (const auto& p : eval.policies) md << "![" << p.name << "](snapshots_" << file_safe(p.name) << ".png)\n\n";
   write_file_atomic(dir + "/report.md", md.str());
 }
 

@@ -4,6 +4,7 @@
 
 #include "explore/core/error.h"
 #include "explore/policy/heuristic.h"
+#include "explore/policy/learned_policy.h"
 #include "explore/policy/oracle_policy.h"
 #include "explore/policy/policy.h"
 
@@ -49,13 +50,26 @@ const std::vector<std::string>& builtin_policy_names() {
   return names;
 }
 
+constexpr const char* kLearnedPrefix = "explore:";
+
+bool is_learned(const std::string& name) { return name.rfind(kLearnedPrefix, 0) == 0; }
+
 void check_policy_name(const std::string& name) {
+  if (is_learned(name)) {
+    if (name.size() == std::string(kLearnedPrefix).size())
+      throw InputError("policies: 'explore:' must be followed by a model file path");
+    QModel::load_shared(name.substr(std::string(kLearnedPrefix).size()));  // throws InputError if unusable
+    return;
+  }
   for (const auto& [n, f] : registry())
     if (n == name) return;
-  throw InputError("policies: unknown policy '" + name + "' (known: " + known_names() + ")");
+  throw InputError("policies: unknown policy '" + name + "' (known: " + known_names() +
+                   ", or explore:MODEL_FILE for a learned policy)");
 }
 
 std::unique_ptr<Policy> make_policy(const std::string& name, const PolicySettings& settings) {
+  if (is_learned(name))
+    return std::make_unique<LearnedPolicy>(QModel::load_shared(name.substr(std::string(kLearnedPrefix).size())), name);
   for (const auto& [n, f] : registry())
     if (n == name) return f(settings);
   check_policy_name(name);

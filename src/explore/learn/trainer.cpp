@@ -1,0 +1,318 @@
+#include "explore/learn/trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "explore/core/checked_file.h"
+#include "explore/core/error.h"
+#include "explore/core/files.h"
+#include "explore/core/parallel.h"
+#include "explore/core/rng.h"
+#include "explore/eval/evaluate.h"
+#include "explore/policy/heuristic.h"
+#include "explore/policy/learned_policy.h"
+#include "explore/policy/oracle_policy.h"
+
+namespace explore {
+
+namespace {
+constexpr std::uint32_t kDatasetVersion = 1;
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+}  // namespace
+
+TrainConfig read_train_config(ConfigTree& t) {
+  TrainConfig c;
+  c.iterations = t.get_int("train.iterations", c.iterations);
+  c.points_per_iteration = t.get_int("train.points_per_iteration", c.points_per_iteration);
+  c.alpha = t.get_double("train.alpha", c.alpha);
+  c.worlds = t.get_int("train.worlds", c.worlds);
+  c.node_sets = t.get_int("train.node_sets", c.node_sets);
+  c.validation_worlds = t.get_int("train.validation_worlds", c.validation_worlds);
+  c.validation_node_sets = t.get_int("train.validation_node_sets", c.validation_node_sets);
+  c.query_all_actions = t.get_bool("train.query_all_actions", c.query_all_actions);
+  c.online = t.get_bool("train.online", c.online);
+  c.forest.trees = t.get_int("train.forest.trees", c.forest.trees);
+  c.forest.min_samples_per_leaf = t.get_int("train.forest.min_samples_per_leaf", c.forest.min_samples_per_leaf);
+  c.forest.feature_fraction = t.get_double("train.forest.feature_fraction", c.forest.feature_fraction);
+  c.oracle.replan = t.get_bool("train.oracle_replan", c.oracle.replan);
+  auto positive = [&](int v, const char* key) {
+    if (v < 1) throw InputError(t.where(key) + " must be at least 1");
+  };
+  positive(c.iterations, "train.iterations");
+  positive(c.points_per_iteration, "train.points_per_iteration");
+  positive(c.worlds, "train.worlds");
+  positive(c.node_sets, "train.node_sets");
+  positive(c.validation_worlds, "train.validation_worlds");
+  positive(c.validation_node_sets, "train.validation_node_sets");
+  if (c.iterations > 100000) throw InputError(t.where("train.iterations") + " must be at most 100000");
+  if (!(c.alpha >= 0 && c.alpha <= 1)) throw InputError(t.where("train.alpha") + " must be in [0, 1]");
+  try {
+    validate(c.forest, "train.forest.");
+  } catch (const InputError& e) {
+    throw InputError(t.origin() + ": " + e.what());
+  }
+  return c;
+}
+
+void save_dataset(const std::vector<DataPoint>& data, const std::string& path) {
+  // Little-endian raw records: 16 floats, q, iteration.
+  std::string payload;
+  const std::uint64_t n = data.size();
+  payload.append(reinterpret_cast<const char*>(&n), sizeof n);
+  for (const auto& d : data) {
+    payload.append(reinterpret_cast<const char*>(d.features.data()), sizeof(float) * kFeatureCount);
+    payload.append(reinterpret_cast<const char*>(&d.q), sizeof d.q);
+    payload.append(reinterpret_cast<const char*>(&d.iteration), sizeof d.iteration);
+  }
+  write_checked_file(path, "dataset", kDatasetVersion, payload);
+}
+
+std::vector<DataPoint> load_dataset(const std::string& path) {
+  const std::string payload = read_checked_file(path, "dataset", kDatasetVersion);
+  constexpr std::size_t kRecord = sizeof(float) * kFeatureCount + sizeof(float) + sizeof(std::uint32_t);
+  std::uint64_t n = 0;
+  if (payload.size() < sizeof n) throw InputError(path + ": truncated dataset");
+  std::memcpy(&n, payload.data(), sizeof n);
+  if (payload.size() != sizeof n + n * kRecord) throw InputError(path + ": dataset size does not match its record count");
+  std::vector<DataPoint> data(n);
+  const char* p = payload.data() + sizeof n;
+  for (auto& d : data) {
+    std::memcpy(d.features.data(), p, sizeof(float) * kFeatureCount);
+    p += sizeof(float) * kFeatureCount;
+    std::memcpy(&d.q, p, sizeof d.q);
+    p += sizeof d.q;
+    std::memcpy(&d.iteration, p, sizeof d.iteration);
+    p += sizeof d.iteration;
+  }
+  return data;
+}
+
+namespace {
+
+std::vector<ProblemInstance> build_instances(const ExperimentConfig& e, const std::string& tag, int worlds,
+                                             int node_sets, int threads) {
+  std::vector<std::shared_ptr<const World2D>> world_list(worlds);
+  parallel_for(world_list.size(), threads, [&](std::size_t w) {
+    world_list[w] = std::make_shared<const World2D>(
+        generate_world(e.world.generator, derive_seed(e.seed, tag + "_world", {w})));
+  });
+  std::vector<ProblemInstance> out(static_cast<std::size_t>(worlds) * node_sets);
+  parallel_for(out.size(), threads, [&](std::size_t i) {
+    const std::size_t w = i / node_sets, k = i % node_sets;
+    auto nodes = sample_nodes(*world_list[w], e.nodes, derive_seed(e.seed, tag + "_nodeset", {w, k}), e.start);
+    out[i] = build_instance(world_list[w], std::move(nodes), e.sensor,
+                            tag + " " + world_list[w]->source + " / node set " + std::to_string(k));
+  });
+  return out;
+}
+
+}  // namespace
+
+TrainContext make_train_context(const ExperimentConfig& experiment, const TrainConfig& train) {
+  if (experiment.world.from_maps)
+    throw InputError("train: training needs a world generator (world.generator); evaluate on maps with explore eval");
+  TrainContext ctx;
+  ctx.experiment = experiment;
+  ctx.train = train;
+  const int threads = resolve_threads(experiment.threads);
+  ctx.train_instances = build_instances(experiment, "train", train.worlds, train.node_sets, threads);
+  ctx.validation_instances =
+      build_instances(experiment, "validation", train.validation_worlds, train.validation_node_sets, threads);
+  return ctx;
+}
+
+double mixture_beta(const TrainConfig& train, int iteration) { return std::pow(1.0 - train.alpha, iteration - 1); }
+
+std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration, int index, const QModel* learner) {
+  const auto& e = ctx.experiment;
+  Rng rng(derive_seed(e.seed, "datapoint", {static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(index)}));
+  const int T = e.episode.horizon;
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    const ProblemInstance& inst = ctx.train_instances[rng.index(ctx.train_instances.size())];
+    const int t = static_cast<int>(rng.integer(1, T));
+    const bool oracle_rollin = rng.uniform() < mixture_beta(ctx.train, iteration);
+    std::unique_ptr<Policy> rollin;
+    if (oracle_rollin) rollin = std::make_unique<OraclePolicy>(ctx.train.oracle.replan);
+    else if (learner) rollin = std::make_unique<LearnedPolicy>(std::shared_ptr<const QModel>(learner, [](const QModel*) {}), "learner");
+    else rollin = std::make_unique<RandomPolicy>();
+    Episode ep(inst, e.episode);
+    bool stuck = false;
+    while (ep.step < t - 1) {
+      const auto feasible = ep.feasible_actions();
+      if (feasible.empty()) {
+        stuck = true;
+        break;
+      }
+      ep.apply(rollin->select(ep, feasible, rng));
+    }
+    const auto feasible = stuck ? std::vector<int>{} : ep.feasible_actions();
+    if (feasible.empty()) continue;  // this draw reached no decision; draw again (deterministically)
+    const std::vector<FeatureVector> features = compute_features(ep, feasible);
+    std::vector<std::size_t> chosen;
+    if (ctx.train.query_all_actions) {
+      for (std::size_t i = 0; i < feasible.size(); ++i) chosen.push_back(i);
+    } else {
+      chosen.push_back(rng.index(feasible.size()));
+    }
+    std::vector<DataPoint> out;
+    for (std::size_t i : chosen) {
+      const int a = feasible[i];
+      std::vector<std::uint8_t> covered = ep.coverage.covered(), visited = ep.visited;
+      std::size_t gain = 0;
+      for (std::uint32_t id : inst.object_hits[a])
+        if (!covered[id]) covered[id] = 1, ++gain;
+      visited[a] = 1;
+      const double budget_left = ep.remaining_budget() - inst.distance(ep.current(), a);
+      gain += oracle_rollout_gain(inst, std::move(covered), std::move(visited), a, budget_left, T - t, ctx.train.oracle);
+      DataPoint d;
+      d.features = features[i];
+      d.q = static_cast<float>(static_cast<double>(gain) / static_cast<double>(inst.coverable));
+      d.iteration = static_cast<std::uint32_t>(iteration);
+      out.push_back(d);
+    }
+    return out;
+  }
+  return {};
+}
+
+MeanCI validate_model(const TrainContext& ctx, const std::shared_ptr<const QModel>& model, int threads) {
+  std::vector<double> finals(ctx.validation_instances.size());
+  parallel_for(finals.size(), threads, [&](std::size_t i) {
+    LearnedPolicy policy(model, "validation");
+    const auto r = run_episode(ctx.validation_instances[i], policy, ctx.experiment.episode,
+                               derive_seed(ctx.experiment.seed, "validation_episode", {i}));
+    finals[i] = r.cumulative_reward.back();
+  });
+  return mean_ci95(finals);
+}
+
+namespace {
+
+std::string model_path(const std::string& dir, int iteration) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "iter_%03d.model", iteration);
+  return dir + "/models/" + buf;
+}
+
+nlohmann::json to_json(const IterationRecord& r) {
+  return {{"iteration", r.iteration},
+          {"beta", r.beta},
+          {"data_points", r.data_points},
+          {"validation", {{"mean", r.validation.mean}, {"ci95", {r.validation.low, r.validation.high}}, {"n", r.validation.n}}},
+          {"collect_seconds", r.collect_seconds},
+          {"train_seconds", r.train_seconds},
+          {"validate_seconds", r.validate_seconds},
+          {"wall_seconds", r.wall_seconds}};
+}
+
+IterationRecord from_json(const nlohmann::json& j) {
+  IterationRecord r;
+  r.iteration = j.at("iteration").get<int>();
+  r.beta = j.at("beta").get<double>();
+  r.data_points = j.at("data_points").get<std::size_t>();
+  r.validation.mean = j.at("validation").at("mean").get<double>();
+  r.validation.low = j.at("validation").at("ci95").at(0).get<double>();
+  r.validation.high = j.at("validation").at("ci95").at(1).get<double>();
+  r.validation.n = j.at("validation").at("n").get<int>();
+  r.collect_seconds = j.at("collect_seconds").get<double>();
+  r.train_seconds = j.at("train_seconds").get<double>();
+  r.validate_seconds = j.at("validate_seconds").get<double>();
+  r.wall_seconds = j.at("wall_seconds").get<double>();
+  return r;
+}
+
+}  // namespace
+
+std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::string& dir, const std::string& config_json,
+                                          bool resume, const std::function<void(const IterationRecord&)>& on_iteration) {
+  ensure_directory(dir + "/models");
+  const int threads = resolve_threads(ctx.experiment.threads);
+  std::vector<IterationRecord> records;
+  std::vector<DataPoint> data;
+  const std::string json_path = dir + "/training.json", data_path = dir + "/dataset.bin";
+  if (resume) {
+    std::ifstream in(json_path);
+    if (!in) throw InputError(json_path + ": cannot open; nothing to resume (start with explore train --config)");
+    nlohmann::json j;
+    try {
+      in >> j;
+      for (const auto& r : j.at("iterations")) records.push_back(from_json(r));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(json_path + ": malformed training record (" + std::string(e.what()).substr(0, 80) + ")");
+    }
+    if (!records.empty()) {
+      data = load_dataset(data_path);
+      // The data set may hold one more iteration than training.json if the run died in between.
+      std::vector<DataPoint> kept;
+      for (const auto& d : data)
+        if (static_cast<int>(d.iteration) <= records.back().iteration) kept.push_back(d);
+      data = std::move(kept);
+      if (data.size() != records.back().data_points)
+        throw InputError(data_path + ": holds " + std::to_string(data.size()) + " points of finished iterations, " +
+                         json_path + " says " + std::to_string(records.back().data_points));
+    }
+  }
+  write_file_atomic(dir + "/config.json", config_json);
+  std::shared_ptr<const QModel> learner;
+  if (!records.empty()) learner = std::make_shared<const QModel>(QModel::load(model_path(dir, records.back().iteration)));
+
+  for (int i = static_cast<int>(records.size()) + 1; i <= ctx.train.iterations; ++i) {
+    const auto t0 = Clock::now();
+    IterationRecord rec;
+    rec.iteration = i;
+    rec.beta = mixture_beta(ctx.train, i);
+    std::vector<std::vector<DataPoint>> units(ctx.train.points_per_iteration);
+    parallel_for(units.size(), threads,
+                 [&](std::size_t j) { units[j] = collect_data_point(ctx, i, static_cast<int>(j), learner.get()); });
+    std::vector<DataPoint> newest;
+    for (auto& u : units) newest.insert(newest.end(), u.begin(), u.end());
+    data.insert(data.end(), newest.begin(), newest.end());
+    rec.collect_seconds = seconds_since(t0);
+
+    const auto t1 = Clock::now();
+    const std::vector<DataPoint>& train_set = ctx.train.online ? newest : data;
+    if (train_set.empty()) throw InputError("train: iteration " + std::to_string(i) + " collected no data point");
+    std::vector<FeatureVector> x;
+    std::vector<float> y;
+    for (const auto& d : train_set) x.push_back(d.features), y.push_back(d.q);
+    auto model = std::make_shared<const QModel>(
+        QModel::train(x, y, ctx.train.forest, derive_seed(ctx.experiment.seed, "forest", {static_cast<std::uint64_t>(i)})));
+    rec.train_seconds = seconds_since(t1);
+
+    const auto t2 = Clock::now();
+    rec.validation = validate_model(ctx, model, threads);
+    rec.validate_seconds = seconds_since(t2);
+    rec.data_points = data.size();
+    rec.wall_seconds = seconds_since(t0);
+
+    // Commit order: model, data set, then training.json (the record that makes the iteration final).
+    model->save(model_path(dir, i));
+    save_dataset(data, data_path);
+    records.push_back(rec);
+    std::size_t best = 0;
+    for (std::size_t k = 0; k < records.size(); ++k)
+      if (records[k].validation.mean > records[best].validation.mean) best = k;
+    if (best + 1 == records.size()) model->save(dir + "/model.bin");
+    nlohmann::json j;
+    j["version"] = EXPLORE_VERSION;
+    j["iterations_planned"] = ctx.train.iterations;
+    j["iterations_done"] = i;
+    j["best_iteration"] = records[best].iteration;
+    j["best_validation"] = records[best].validation.mean;
+    j["best_model"] = model_path(dir, records[best].iteration);
+    j["iterations"] = nlohmann::json::array();
+    for (const auto& r : records) j["iterations"].push_back(to_json(r));
+    write_file_atomic(json_path, j.dump(2) + "\n");
+    learner = model;
+    if (on_iteration) on_iteration(rec);
+  }
+  return records;
+}
+
+}  // namespace explore

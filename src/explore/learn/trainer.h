@@ -1,0 +1,82 @@
+#pragma once
+// ExpLOre (Algorithm 1 of Choudhury et al. 2017): imitation of the clairvoyant oracle by aggregating
+// Q-value data under a mixture roll-in, training a random-forest Q̂ per iteration.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "explore/config/experiment.h"
+#include "explore/core/stats.h"
+#include "explore/episode/instance.h"
+#include "explore/learn/features.h"
+#include "explore/learn/q_model.h"
+#include "explore/oracle/gcb.h"
+
+namespace explore {
+
+struct TrainConfig {
+  int iterations = 100;            ///< N
+  int points_per_iteration = 100;  ///< m
+  double alpha = 0.3;              ///< β_i = (1 − α)^{i−1}: probability that an episode rolls in with the oracle
+  int worlds = 10;                 ///< training worlds (seeds distinct from evaluation worlds)
+  int node_sets = 10;              ///< random node sets per training world
+  int validation_worlds = 2;       ///< held-out worlds for choosing the best π̂_i
+  int validation_node_sets = 5;
+  bool query_all_actions = false;  ///< label every feasible action at each sampled state, not one random one
+  bool online = false;             ///< train π̂_{i+1} on the newest iteration's data only (no aggregation)
+  ForestConfig forest;
+  OracleConfig oracle;             ///< how roll-outs for Q labels run (re-plan each step or follow the plan)
+};
+
+TrainConfig read_train_config(ConfigTree& tree);
+
+struct DataPoint {
+  FeatureVector features;
+  float q = 0.0f;              ///< Q^{π_OR}_{T−t+1}(s_t, φ, a_t)
+  std::uint32_t iteration = 0; ///< 1-based iteration that collected it
+};
+
+/// Saves / loads the aggregated data set (checked container, kind "dataset").
+void save_dataset(const std::vector<DataPoint>& data, const std::string& path);
+std::vector<DataPoint> load_dataset(const std::string& path);
+
+/// Everything a worker needs, read-only: configuration, seed and the instances. A data point is a pure
+/// function of (context, iteration, index, roll-in learner), so units can run on any thread or machine.
+struct TrainContext {
+  ExperimentConfig experiment;
+  TrainConfig train;
+  std::vector<ProblemInstance> train_instances;
+  std::vector<ProblemInstance> validation_instances;
+};
+
+/// Builds the training and validation instances (in parallel).
+TrainContext make_train_context(const ExperimentConfig& experiment, const TrainConfig& train);
+
+/// β_i for 1-based iteration i.
+double mixture_beta(const TrainConfig& train, int iteration);
+
+/// Collects the data of unit (iteration, index): sample an instance and t ∈ 1..T, roll in with the
+/// mixture (oracle with probability β_i, else `learner`, or a random policy when `learner` is null),
+/// take an exploratory feasible action uniformly at random, and label it with the oracle's roll-out.
+std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration, int index, const QModel* learner);
+
+/// Mean final cumulative reward of the learned policy on the validation instances.
+MeanCI validate_model(const TrainContext& ctx, const std::shared_ptr<const QModel>& model, int threads);
+
+struct IterationRecord {
+  int iteration = 0;
+  double beta = 0.0;
+  std::size_t data_points = 0;  ///< aggregated data set size after this iteration
+  MeanCI validation;            ///< of π̂_{iteration+1}, trained after this iteration
+  double collect_seconds = 0.0, train_seconds = 0.0, validate_seconds = 0.0, wall_seconds = 0.0;
+};
+
+/// Runs (or resumes) training into `dir`: after each iteration it writes models/iter_NNN.model,
+/// dataset.bin and training.json (last, as the commit point), and keeps model.bin = the best model on
+/// validation so far. With `resume`, finished iterations recorded in training.json are kept.
+std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::string& dir, const std::string& config_json,
+                                          bool resume, const std::function<void(const IterationRecord&)>& on_iteration);
+
+}  // namespace explore

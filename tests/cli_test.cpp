@@ -1,0 +1,265 @@
+// The `explore` command line: bad input ends with exit status 2 and an "error: ..." first line on
+// stderr naming the field or file; a small successful run writes results.json (the scripting
+// contract), the pictures and the report; --set overrides reach the resolved config; the thread count
+// does not change the results.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "explore/policy/policy.h"
+#include "test_util.h"
+
+namespace {
+
+using explore_test::read_text;
+using explore_test::TempDir;
+using explore_test::write_text;
+
+struct CliResult {
+  int status = -1;
+  std::string out, err;
+  std::string first_err_line() const { return err.substr(0, err.find('\n')); }
+};
+
+/// Runs `explore <args>` with stdout and stderr captured to files in `dir`.
+CliResult run_cli(const TempDir& dir, const std::string& args) {
+  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
+  const std::string cmd = std::string("'") + EXPLORE_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const int rc = std::system(cmd.c_str());
+  CliResult r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+/// A small valid generator experiment (runs in well under a second).
+const char* kBaseConfig = R"(seed: 3
+budget: 100
+horizon: 5
+nodes: 30
+world:
+  generator: block_world
+  width: 60
+  height: 60
+eval:
+  worlds: 1
+  node_sets: 2
+  snapshot_steps: [1, 5]
+)";
+
+/// A valid experiment on one map file, plus `extra` top-level keys.
+std::string map_config(const std::string& map_path, const std::string& extra = "") {
+  return "seed: 3\nbudget: 100\nhorizon: 5\nnodes: 30\nworld:\n  maps: ['" + map_path +
+         "']\n  resolution: 1.0\neval:\n  node_sets: 1\n  snapshot_steps: [1]\n" + extra;
+}
+
+/// A 20 x 20 map (1 m cells) that is free except for an occupied block covering x, y ∈ [5, 10).
+std::vector<std::vector<int>> block_map() {
+  std::vector<std::vector<int>> rows(20, std::vector<int>(20, 254));
+  for (int row = 0; row < 20; ++row)
+    for (int col = 0; col < 20; ++col) {
+      const int cy = 19 - row;  // image row 0 is the top of the map
+      if (col >= 5 && col < 10 && cy >= 5 && cy < 10) rows[row][col] = 0;
+    }
+  return rows;
+}
+
+/// Exit status 2, stderr's first line starts with "error:", and the error line names every needle.
+void expect_input_error(const CliResult& r, const std::vector<std::string>& needles) {
+  EXPECT_EQ(r.status, 2) << "stderr: " << r.err;
+  EXPECT_EQ(r.first_err_line().rfind("error:", 0), 0u)
+      << "the first stderr line must be the 'error: ...' line; stderr was:\n" << r.err;
+  // The needles are looked up in the error line wherever it is, so a misplaced line is reported once.
+  std::string line;
+  const auto at = r.err.rfind("error:", 0) == 0 ? 0 : r.err.find("\nerror:");
+  if (at != std::string::npos) {
+    const auto begin = at == 0 ? 0 : at + 1;
+    line = r.err.substr(begin, r.err.find('\n', begin) - begin);
+  }
+  ASSERT_FALSE(line.empty()) << "no 'error:' line on stderr:\n" << r.err;
+  for (const auto& n : needles)
+    EXPECT_NE(line.find(n), std::string::npos) << "the error line should name '" << n << "': " << line;
+}
+
+class CliErrors : public ::testing::Test {
+ protected:
+  TempDir dir{"cli"};
+  std::string config(const std::string& text, const std::string& name = "config.yaml") {
+    const std::string path = dir.file(name);
+    write_text(path, text);
+    return path;
+  }
+  CliResult eval(const std::string& config_path, const std::string& extra = "") {
+    return run_cli(dir, "eval --config '" + config_path + "' --out '" + dir.file("out") + "' " + extra);
+  }
+};
+
+TEST_F(CliErrors, MissingConfigFile) {
+  expect_input_error(eval(dir.file("no_such_config.yaml")), {"no_such_config.yaml"});
+}
+
+TEST_F(CliErrors, MalformedYaml) {
+  expect_input_error(eval(config("seed: [1, 2\nbudget: 3\n", "broken.yaml")), {"broken.yaml", "malformed"});
+}
+
+TEST_F(CliErrors, UnknownKey) {
+  expect_input_error(eval(config(std::string(kBaseConfig) + "budgte: 100\n")), {"budgte"});
+  expect_input_error(eval(config(kBaseConfig), "--set sensor.rangee=5"), {"sensor.rangee"});
+}
+
+TEST_F(CliErrors, UnknownGeneratorName) {
+  expect_input_error(eval(config(kBaseConfig), "--set world.generator=spiral"), {"world.generator", "spiral"});
+}
+
+TEST_F(CliErrors, UnknownPolicyName) {
+  expect_input_error(eval(config(kBaseConfig), "--set policies=[greedy,bogus_policy]"), {"policies", "bogus_policy"});
+}
+
+TEST_F(CliErrors, NonPositiveBudget) {
+  expect_input_error(eval(config(kBaseConfig), "--set budget=0"), {"budget"});
+  expect_input_error(eval(config(kBaseConfig), "--set budget=-5"), {"budget"});
+  std::string text = kBaseConfig;
+  text.replace(text.find("budget: 100"), 11, "budget: -5");
+  expect_input_error(eval(config(text)), {"budget"});
+}
+
+TEST_F(CliErrors, ZeroHorizon) { expect_input_error(eval(config(kBaseConfig), "--set horizon=0"), {"horizon"}); }
+
+TEST_F(CliErrors, ZeroSensorRange) {
+  expect_input_error(eval(config(kBaseConfig), "--set sensor.range=0"), {"sensor.range"});
+}
+
+TEST_F(CliErrors, ZeroNodes) { expect_input_error(eval(config(kBaseConfig), "--set nodes=0"), {"nodes"}); }
+
+TEST_F(CliErrors, BadSetSyntax) {
+  expect_input_error(eval(config(kBaseConfig), "--set budget"), {"--set", "budget"});
+}
+
+TEST_F(CliErrors, WorldWithoutObjectCells) {
+  const std::string pgm = dir.file("all_free.pgm");
+  explore_test::write_pgm_p2(pgm, std::vector<std::vector<int>>(8, std::vector<int>(8, 254)));
+  expect_input_error(eval(config(map_config(pgm))), {"all_free.pgm", "object"});
+}
+
+TEST_F(CliErrors, StartInsideObstacle) {
+  const std::string pgm = dir.file("block.pgm");
+  explore_test::write_pgm_p2(pgm, block_map());
+  expect_input_error(eval(config(map_config(pgm, "start: [7.5, 7.5, 0]\n"))), {"start"});
+}
+
+TEST_F(CliErrors, StartOutsideMap) {
+  const std::string pgm = dir.file("block.pgm");
+  explore_test::write_pgm_p2(pgm, block_map());
+  expect_input_error(eval(config(map_config(pgm, "start: [-3, 4, 0]\n"))), {"start"});
+  expect_input_error(eval(config(map_config(pgm, "start: [15, 25, 0]\n"))), {"start"});
+}
+
+TEST_F(CliErrors, MissingMapFile) {
+  expect_input_error(eval(config(map_config(dir.file("no_such_map.pgm")))), {"no_such_map.pgm"});
+}
+
+TEST_F(CliErrors, TruncatedPgm) {
+  const std::string pgm = dir.file("truncated.pgm");
+  std::string data = "P5\n10 10\n255\n" + std::string(50, static_cast<char>(254));  // 50 of 100 pixels
+  write_text(pgm, data);
+  expect_input_error(eval(config(map_config(pgm))), {"truncated.pgm"});
+}
+
+TEST_F(CliErrors, MapYamlMissingField) {
+  explore_test::write_pgm_p2(dir.file("block.pgm"), block_map());
+  const std::string yaml = dir.file("no_resolution.yaml");
+  write_text(yaml, "image: block.pgm\norigin: [0.0, 0.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  expect_input_error(eval(config(map_config(yaml))), {"no_resolution.yaml", "resolution"});
+}
+
+TEST_F(CliErrors, ValidMapConfigRuns) {
+  // The map-based configuration used above is valid without its defect: the errors come from the defect.
+  const std::string pgm = dir.file("block.pgm");
+  explore_test::write_pgm_p2(pgm, block_map());
+  const CliResult r = eval(config(map_config(pgm, "start: [15.5, 15.5, 0]\n")));
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
+nlohmann::json load_results(const std::string& dir) {
+  return nlohmann::json::parse(read_text(dir + "/results.json"));
+}
+
+bool is_png(const std::string& path) {
+  const std::string head = read_text(path).substr(0, 8);
+  return head == std::string("\x89PNG\r\n\x1a\n", 8);
+}
+
+TEST(Cli, SmallRunWritesResultsPicturesAndReport) {
+  TempDir dir("cli_run");
+  write_text(dir.file("config.yaml"), kBaseConfig);
+  const std::string out1 = dir.file("out1"), out2 = dir.file("out2");
+  const std::string common = "eval --config '" + dir.file("config.yaml") + "' --set budget=77.5 ";
+  const CliResult r1 = run_cli(dir, common + "--threads 1 --out '" + out1 + "'");
+  ASSERT_EQ(r1.status, 0) << r1.err;
+  const CliResult r2 = run_cli(dir, common + "--threads 2 --out '" + out2 + "'");
+  ASSERT_EQ(r2.status, 0) << r2.err;
+
+  const nlohmann::json j = load_results(out1);
+  ASSERT_TRUE(j.contains("config"));
+  ASSERT_TRUE(j["config"].is_object());
+  EXPECT_EQ(j["config"]["budget"].get<double>(), 77.5);  // the --set override, not the file's 100
+  EXPECT_EQ(j["config"]["horizon"].get<int>(), 5);
+  EXPECT_EQ(j["config"]["nodes"].get<int>(), 30);
+  ASSERT_TRUE(j.contains("policies"));
+  std::set<std::string> names;
+  for (const auto& [name, p] : j["policies"].items()) {
+    names.insert(name);
+    ASSERT_TRUE(p.contains("final")) << name;
+    const auto& f = p["final"];
+    ASSERT_TRUE(f["mean"].is_number()) << name;
+    ASSERT_TRUE(f["ci95"].is_array()) << name;
+    ASSERT_EQ(f["ci95"].size(), 2u) << name;
+    const double mean = f["mean"].get<double>(), lo = f["ci95"][0].get<double>(), hi = f["ci95"][1].get<double>();
+    EXPECT_LE(lo, mean) << name;
+    EXPECT_GE(hi, mean) << name;
+    EXPECT_GE(mean, 0.0) << name;
+    EXPECT_LE(mean, 1.0) << name;
+    ASSERT_TRUE(p["per_step"].is_array()) << name;
+    ASSERT_EQ(p["per_step"].size(), 5u) << name;
+    double prev = 0;
+    for (const auto& v : p["per_step"]) {
+      EXPECT_GE(v.get<double>(), prev - 1e-12) << name << ": mean cumulative reward must not decrease";
+      prev = v.get<double>();
+    }
+    EXPECT_DOUBLE_EQ(p["per_step"].back().get<double>(), mean) << name;
+    EXPECT_TRUE(is_png(out1 + "/snapshots_" + name + ".png")) << name;
+  }
+  const auto& builtin = explore::builtin_policy_names();
+  EXPECT_EQ(names, std::set<std::string>(builtin.begin(), builtin.end())) << "default: every built-in policy";
+  EXPECT_TRUE(is_png(out1 + "/curves.png"));
+  EXPECT_TRUE(explore_test::fs::exists(out1 + "/report.md"));
+
+  // Same seed, 1 vs 2 threads: identical per-policy results.
+  const nlohmann::json j2 = load_results(out2);
+  EXPECT_EQ(j["policies"], j2["policies"]);
+  EXPECT_EQ(j2["config"]["budget"].get<double>(), 77.5);
+
+  // A different seed changes the results (so the comparison above is not vacuous).
+  const std::string out3 = dir.file("out3");
+  const CliResult r3 = run_cli(dir, common + "--set seed=4 --threads 1 --out '" + out3 + "'");
+  ASSERT_EQ(r3.status, 0) << r3.err;
+  EXPECT_NE(j["policies"], load_results(out3)["policies"]);
+}
+
+TEST(Cli, DefaultSnapshotStepsAcceptAShortHorizon) {
+  // eval.snapshot_steps is not set: its default ([7, 15, 30]) must not make a valid horizon of 5 an error.
+  TempDir dir("cli_snap");
+  write_text(dir.file("config.yaml"),
+             "seed: 3\nbudget: 100\nhorizon: 5\nnodes: 30\nworld:\n  generator: block_world\n  width: 60\n"
+             "  height: 60\neval:\n  worlds: 1\n  node_sets: 2\n");
+  const CliResult r = run_cli(dir, "eval --config '" + dir.file("config.yaml") + "' --out '" + dir.file("out") + "'");
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
+}  // namespace

@@ -1,0 +1,104 @@
+// Every built-in policy respects the travel budget and never revisits a node.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <set>
+#include <vector>
+
+#include "explore/episode/episode.h"
+#include "explore/episode/instance.h"
+#include "explore/policy/policy.h"
+#include "explore/world/generators.h"
+#include "explore/world/node_set.h"
+
+namespace {
+
+std::vector<explore::ProblemInstance> instances() {
+  std::vector<explore::ProblemInstance> out;
+  int k = 0;
+  for (const char* gen : {"block_world", "parallel_lines", "periphery_blocks"}) {
+    explore::GeneratorConfig g;
+    g.name = gen;
+    g.width = 80;
+    g.height = 80;
+    auto world = std::make_shared<const explore::World2D>(explore::generate_world(g, 30 + k));
+    explore::LaserConfig laser;
+    laser.rays = 24;
+    laser.range = 30;
+    out.push_back(explore::build_instance(world, explore::sample_nodes(*world, 60, 7 + k), laser, gen));
+    ++k;
+  }
+  return out;
+}
+
+TEST(Feasibility, EveryPolicyStaysWithinBudgetAndVisitsNodesOnce) {
+  const auto insts = instances();
+  ASSERT_FALSE(explore::builtin_policy_names().empty());
+  int budget_bound = 0;  // runs that stopped before the horizon because nothing was left within budget
+  for (const auto& name : explore::builtin_policy_names()) {
+    for (double budget : {15.0, 40.0, 120.0}) {
+      explore::EpisodeConfig config;
+      config.budget = budget;
+      config.horizon = 25;
+      for (std::size_t i = 0; i < insts.size(); ++i) {
+        const auto& inst = insts[i];
+        auto policy = explore::make_policy(name, explore::PolicySettings{});
+        ASSERT_NE(policy, nullptr) << name;
+        const auto result = explore::run_episode(inst, *policy, config, 1000 + i);
+        const std::string where = name + ", budget " + std::to_string(budget) + ", instance " + std::to_string(i);
+        ASSERT_EQ(result.cumulative_cost.size(), 25u) << where;
+        ASSERT_EQ(result.cumulative_reward.size(), 25u) << where;
+        ASSERT_FALSE(result.path.empty());
+        EXPECT_EQ(result.path.front(), 0) << where;
+        EXPECT_LE(result.path.size(), 26u) << where;
+        const std::set<int> unique(result.path.begin(), result.path.end());
+        EXPECT_EQ(unique.size(), result.path.size()) << where << ": a node was visited twice";
+        double prev = 0, length = 0;
+        for (double c : result.cumulative_cost) {
+          EXPECT_LE(c, budget + 1e-9) << where;
+          EXPECT_GE(c, prev) << where;
+          prev = c;
+        }
+        for (std::size_t t = 1; t < result.path.size(); ++t) {
+          ASSERT_GE(result.path[t], 0);
+          ASSERT_LT(result.path[t], static_cast<int>(inst.nodes.size()));
+          length += inst.distance(result.path[t - 1], result.path[t]);
+        }
+        EXPECT_NEAR(result.cumulative_cost.back(), length, 1e-9) << where;
+        EXPECT_LE(length, budget + 1e-9) << where;
+        budget_bound += result.path.size() < 26u;
+      }
+    }
+  }
+}
+
+TEST(Feasibility, FeasibleActionsAreUnvisitedAndReachable) {
+  const auto insts = instances();
+  const auto& inst = insts[0];
+  explore::EpisodeConfig config;
+  config.budget = 30.0;
+  config.horizon = 10;
+  explore::Episode ep(inst, config);
+  auto check = [&] {
+    const auto feasible = ep.feasible_actions();
+    EXPECT_TRUE(std::is_sorted(feasible.begin(), feasible.end()));
+    for (int a = 0; a < static_cast<int>(inst.nodes.size()); ++a) {
+      const bool expected = !ep.visited[a] && ep.cost + inst.distance(ep.current(), a) <= config.budget + 1e-12;
+      const bool got = std::binary_search(feasible.begin(), feasible.end(), a);
+      if (std::abs(ep.cost + inst.distance(ep.current(), a) - config.budget) > 1e-9) {
+        EXPECT_EQ(got, expected) << "node " << a;
+      }
+    }
+    return feasible;
+  };
+  for (int t = 0; t < 10; ++t) {
+    const auto feasible = check();
+    if (feasible.empty()) break;
+    ep.apply(feasible.back());
+  }
+  EXPECT_LE(ep.cost, config.budget + 1e-9);
+}
+
+}  // namespace

@@ -1,0 +1,157 @@
+// Seeded world generators (all four) and node sets: determinism for a seed, different seeds give
+// different results, every world has objects and free space, nodes lie on free cells, and the start
+// option is honoured and validated.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "explore/core/error.h"
+#include "explore/world/generators.h"
+#include "explore/world/node_set.h"
+#include "test_util.h"
+
+namespace {
+
+using explore::CellState;
+using explore::GeneratorConfig;
+using explore::InputError;
+using explore::Pose2D;
+using explore::World2D;
+constexpr double kPi = 3.14159265358979323846;
+
+GeneratorConfig small(const std::string& name) {
+  GeneratorConfig c;
+  c.name = name;
+  c.width = 120;
+  c.height = 90;
+  c.resolution = 1.0;
+  return c;
+}
+
+bool same_nodes(const std::vector<Pose2D>& a, const std::vector<Pose2D>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].heading != b[i].heading) return false;
+  return true;
+}
+
+TEST(Generators, AllFourNamesAreKnown) {
+  const std::vector<std::string> expected = {"parallel_lines", "periphery_blocks", "poisson_disks", "block_world"};
+  EXPECT_EQ(explore::generator_names(), expected);
+}
+
+TEST(Generators, SameSeedSameWorldDifferentSeedDifferentWorld) {
+  for (const auto& name : explore::generator_names()) {
+    const GeneratorConfig c = small(name);
+    const World2D a = explore::generate_world(c, 17);
+    const World2D b = explore::generate_world(c, 17);
+    const World2D other = explore::generate_world(c, 18);
+    EXPECT_EQ(a.geometry.width, 120) << name;
+    EXPECT_EQ(a.geometry.height, 90) << name;
+    ASSERT_EQ(a.cells.size(), a.geometry.size()) << name;
+    EXPECT_EQ(a.cells, b.cells) << name << ": same seed must give the same world";
+    EXPECT_NE(a.cells, other.cells) << name << ": seeds 17 and 18 gave identical worlds";
+  }
+}
+
+TEST(Generators, EveryWorldHasObjectAndFreeCells) {
+  for (const auto& name : explore::generator_names())
+    for (std::uint64_t seed = 0; seed < 12; ++seed) {
+      const World2D w = explore::generate_world(small(name), seed);
+      EXPECT_GT(w.count(CellState::Occupied), 0u) << name << " seed " << seed;
+      EXPECT_GT(w.count(CellState::Free), 0u) << name << " seed " << seed;
+      EXPECT_EQ(w.count(CellState::Outside), 0u) << name << " seed " << seed;
+      EXPECT_NO_THROW(w.validate()) << name << " seed " << seed;
+    }
+  // A sparse Poisson process often draws zero disks; the generator must redraw, never return an empty world.
+  GeneratorConfig sparse = small("poisson_disks");
+  sparse.poisson_disks.density = 0.5;  // mean 0.54 disks in 120 m x 90 m: P(0 disks) ≈ 0.58
+  for (std::uint64_t seed = 0; seed < 20; ++seed)
+    EXPECT_GT(explore::generate_world(sparse, seed).count(CellState::Occupied), 0u) << "seed " << seed;
+}
+
+TEST(Generators, InvalidConfigurationsThrowInputError) {
+  GeneratorConfig c = small("spiral");
+  EXPECT_THROW(explore::generate_world(c, 1), InputError);
+  c = small("block_world");
+  c.width = 0;
+  EXPECT_THROW(explore::generate_world(c, 1), InputError);
+  c = small("parallel_lines");
+  c.resolution = -1;
+  EXPECT_THROW(explore::generate_world(c, 1), InputError);
+  try {
+    explore::validate(small("spiral"), "world.");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("world.generator"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NodeSet, DeterministicForSeedAndDifferentAcrossSeeds) {
+  const World2D w = explore::generate_world(small("block_world"), 5);
+  const auto a = explore::sample_nodes(w, 200, 9);
+  const auto b = explore::sample_nodes(w, 200, 9);
+  const auto c = explore::sample_nodes(w, 200, 10);
+  ASSERT_EQ(a.size(), 200u);
+  EXPECT_TRUE(same_nodes(a, b));
+  EXPECT_FALSE(same_nodes(a, c));
+  // With a start, the remaining nodes are still a deterministic function of the seed.
+  std::uint32_t free_cell = 0;
+  while (w.cells[free_cell] != CellState::Free) ++free_cell;
+  const Pose2D start{w.geometry.cell_center_x(static_cast<int>(free_cell % w.geometry.width)),
+                     w.geometry.cell_center_y(static_cast<int>(free_cell / w.geometry.width)), 0.0};
+  const auto s1 = explore::sample_nodes(w, 50, 3, start), s2 = explore::sample_nodes(w, 50, 3, start);
+  EXPECT_TRUE(same_nodes(s1, s2));
+  EXPECT_FALSE(same_nodes(s1, explore::sample_nodes(w, 50, 4, start)));
+}
+
+TEST(NodeSet, NodesLieOnFreeCellsWithHeadingsInRange) {
+  for (const auto& name : explore::generator_names()) {
+    const World2D w = explore::generate_world(small(name), 23);
+    const auto nodes = explore::sample_nodes(w, 500, 4);
+    ASSERT_EQ(nodes.size(), 500u);
+    for (const auto& n : nodes) {
+      int cx, cy;
+      ASSERT_TRUE(w.geometry.cell_of(n.x, n.y, cx, cy)) << name << ": node outside the map";
+      EXPECT_EQ(w.at(cx, cy), CellState::Free) << name << ": node at (" << n.x << ", " << n.y << ")";
+      EXPECT_GE(n.heading, -kPi);
+      EXPECT_LT(n.heading, kPi);
+    }
+  }
+}
+
+TEST(NodeSet, StartIsHonouredAndValidated) {
+  World2D w = explore_test::free_world(20, 10, 0.5);  // 10 m x 5 m
+  w.geometry.origin_x = -2.0;
+  w.geometry.origin_y = 1.0;
+  explore_test::set_cell(w, 4, 4, CellState::Occupied);  // covers x ∈ [0, 0.5), y ∈ [3, 3.5)
+  explore_test::set_cell(w, 10, 2, CellState::Outside);  // covers x ∈ [3, 3.5), y ∈ [2, 2.5)
+  const Pose2D start{1.3, 2.2, 0.25};
+  const auto nodes = explore::sample_nodes(w, 30, 7, start);
+  ASSERT_EQ(nodes.size(), 30u);
+  EXPECT_EQ(nodes[0].x, 1.3);
+  EXPECT_EQ(nodes[0].y, 2.2);
+  EXPECT_EQ(nodes[0].heading, 0.25);
+  // count counts the start: one node only is just the start.
+  EXPECT_EQ(explore::sample_nodes(w, 1, 7, start).size(), 1u);
+
+  auto expect_start_error = [&](const Pose2D& p, const char* what) {
+    try {
+      explore::sample_nodes(w, 10, 7, p);
+      FAIL() << what << ": expected InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("start"), std::string::npos) << what << ": " << e.what();
+    }
+  };
+  expect_start_error(Pose2D{0.2, 3.2, 0.0}, "inside an obstacle");
+  expect_start_error(Pose2D{3.2, 2.2, 0.0}, "in an outside cell");
+  expect_start_error(Pose2D{-2.1, 2.0, 0.0}, "left of the map");
+  expect_start_error(Pose2D{0.0, 6.0, 0.0}, "above the map (y = 6 is the top edge)");
+  expect_start_error(Pose2D{8.0, 2.0, 0.0}, "right of the map");
+  EXPECT_THROW(explore::sample_nodes(w, 0, 7), InputError);
+}
+
+}  // namespace
