@@ -104,6 +104,33 @@ TEST(Traversal, MatchesBruteForceOnRandomRays) {
   EXPECT_GT(reached_border, 50);
 }
 
+TEST(Traversal, RaysPassingCloseToCellCorners) {
+  // Near-ties between the next x and y crossings decide which of two diagonal neighbours is visited;
+  // aim rays to miss a grid corner by 1e-7 .. 1e-3 cells (log-uniform).
+  explore::Rng rng(4242);
+  for (int i = 0; i < 300; ++i) {
+    const GridGeometry g = random_geometry(rng);
+    double x, y;
+    random_start(g, rng, x, y);
+    const double kx = static_cast<double>(rng.integer(1, g.width - 1));
+    const double ky = static_cast<double>(rng.integer(1, g.height - 1));
+    const double gx = g.to_grid_x(x), gy = g.to_grid_y(y);
+    double ux = kx - gx, uy = ky - gy;
+    const double dist = std::hypot(ux, uy);
+    if (dist < 1.0) continue;
+    ux /= dist, uy /= dist;
+    const double miss = std::exp(rng.uniform(std::log(1e-7), std::log(1e-3))) * (rng.bernoulli(0.5) ? 1 : -1);
+    // Aim at the corner shifted by `miss` cells perpendicular to the ray.
+    double dx = kx - uy * miss - gx, dy = ky + ux * miss - gy;
+    const double n = std::hypot(dx, dy);
+    dx /= n, dy /= n;
+    const double length = (dist + rng.uniform(0.5, 5.0)) * g.resolution;
+    const Cells expected = brute_force(g, x, y, dx, dy, length);
+    ASSERT_EQ(traversal(g, x, y, dx, dy, length), expected)
+        << "ray " << i << " passing corner (" << kx << ", " << ky << ") at " << miss << " cells";
+  }
+}
+
 TEST(Traversal, AxisAlignedAndZeroComponentRays) {
   explore::Rng rng(77);
   const double dirs[][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, -0.0}, {-0.0, -1}};

@@ -57,7 +57,7 @@ int run_eval(const std::string& config_path, const std::string& out_dir, const s
   read_train_config(tree);  // a config may carry the train section it was trained with
   tree.check_unknown_keys();
   ensure_directory(out_dir);
-  std::fprintf(stderr, "eval: %d instances x %zu policies, T = %d, B = %g, |A| = %d\n", config.instance_count(),
+  std::printf("eval: %d instances x %zu policies, T = %d, B = %g, |A| = %d\n", config.instance_count(),
                config.policies.size(), config.episode.horizon, config.episode.budget, config.nodes);
   Progress progress("eval");
   const Evaluation eval = evaluate(config, std::ref(progress));
@@ -98,12 +98,12 @@ int run_train(std::string config_path, const std::string& out_dir, const std::st
   const TrainConfig train = read_train_config(tree);
   tree.check_unknown_keys();
   ensure_directory(dir);
-  std::fprintf(stderr, "train: N = %d iterations x m = %d points, %d x %d training instances, T = %d, B = %g, |A| = %d\n",
+  std::printf("train: N = %d iterations x m = %d points, %d x %d training instances, T = %d, B = %g, |A| = %d\n",
                train.iterations, train.points_per_iteration, train.worlds, train.node_sets, experiment.episode.horizon,
                experiment.episode.budget, experiment.nodes);
   const auto t0 = std::chrono::steady_clock::now();
   const TrainContext ctx = make_train_context(experiment, train);
-  std::fprintf(stderr, "train: built %zu training and %zu validation instances in %.1f s\n", ctx.train_instances.size(),
+  std::printf("train: built %zu training and %zu validation instances in %.1f s\n", ctx.train_instances.size(),
                ctx.validation_instances.size(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   nlohmann::json resolved = tree.resolved();

@@ -127,7 +127,13 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   }
   c.node_sets = t.get_int("eval.node_sets", c.node_sets);
   if (c.node_sets < 1) throw InputError(t.where("eval.node_sets") + " must be at least 1");
-  c.snapshot_steps = t.get_ints("eval.snapshot_steps", c.snapshot_steps);
+  // Default snapshots: 7, 15 and 30 as in the paper's Fig. 2, clipped to the horizon, which is always
+  // drawn last. Steps given explicitly must lie within the horizon.
+  std::vector<int> default_steps;
+  for (int s : c.snapshot_steps)
+    if (s < c.episode.horizon) default_steps.push_back(s);
+  default_steps.push_back(c.episode.horizon);
+  c.snapshot_steps = t.get_ints("eval.snapshot_steps", default_steps);
   for (int s : c.snapshot_steps)
     if (s < 0 || s > c.episode.horizon)
       throw InputError(t.where("eval.snapshot_steps") + " entries must be in [0, horizon]");

@@ -37,6 +37,13 @@ TrainConfig read_train_config(ConfigTree& t) {
   c.validation_node_sets = t.get_int("train.validation_node_sets", c.validation_node_sets);
   c.query_all_actions = t.get_bool("train.query_all_actions", c.query_all_actions);
   c.online = t.get_bool("train.online", c.online);
+  c.actions_per_state = t.get_int("train.actions_per_state", c.actions_per_state);
+  c.label = t.get_string("train.label", c.label);
+  if (c.actions_per_state < 1) throw InputError(t.where("train.actions_per_state") + " must be at least 1");
+  if (c.label != "q" && c.label != "advantage")
+    throw InputError(t.where("train.label") + " must be 'q' or 'advantage'");
+  if (c.label == "advantage" && c.actions_per_state < 2 && !c.query_all_actions)
+    throw InputError(t.where("train.label") + " 'advantage' needs train.actions_per_state >= 2 or train.query_all_actions");
   c.forest.trees = t.get_int("train.forest.trees", c.forest.trees);
   c.forest.min_samples_per_leaf = t.get_int("train.forest.min_samples_per_leaf", c.forest.min_samples_per_leaf);
   c.forest.feature_fraction = t.get_double("train.forest.feature_fraction", c.forest.feature_fraction);
@@ -129,6 +136,19 @@ TrainContext make_train_context(const ExperimentConfig& experiment, const TrainC
 
 double mixture_beta(const TrainConfig& train, int iteration) { return std::pow(1.0 - train.alpha, iteration - 1); }
 
+double oracle_q_label(const Episode& ep, int a, const OracleConfig& oracle) {
+  const ProblemInstance& inst = ep.instance;
+  std::vector<std::uint8_t> covered = ep.coverage.covered(), visited = ep.visited;
+  std::size_t gain = 0;
+  for (std::uint32_t id : inst.object_hits[a])
+    if (!covered[id]) covered[id] = 1, ++gain;
+  visited[a] = 1;
+  const double cost = ep.cost + inst.distance(ep.current(), a);
+  const int steps_left = ep.config.horizon - (ep.step + 1);
+  gain += oracle_rollout_gain(inst, std::move(covered), std::move(visited), a, ep.config.budget, cost, steps_left, oracle);
+  return static_cast<double>(gain) / static_cast<double>(inst.coverable);
+}
+
 std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration, int index, const QModel* learner) {
   const auto& e = ctx.experiment;
   Rng rng(derive_seed(e.seed, "datapoint", {static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(index)}));
@@ -158,23 +178,29 @@ std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration
     if (ctx.train.query_all_actions) {
       for (std::size_t i = 0; i < feasible.size(); ++i) chosen.push_back(i);
     } else {
-      chosen.push_back(rng.index(feasible.size()));
+      // k distinct actions by a partial Fisher-Yates shuffle (k = 1: one uniformly random action).
+      std::vector<std::size_t> order(feasible.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(ctx.train.actions_per_state), order.size());
+      for (std::size_t i = 0; i < k; ++i) {
+        std::swap(order[i], order[i + rng.index(order.size() - i)]);
+        chosen.push_back(order[i]);
+      }
     }
     std::vector<DataPoint> out;
     for (std::size_t i : chosen) {
       const int a = feasible[i];
-      std::vector<std::uint8_t> covered = ep.coverage.covered(), visited = ep.visited;
-      std::size_t gain = 0;
-      for (std::uint32_t id : inst.object_hits[a])
-        if (!covered[id]) covered[id] = 1, ++gain;
-      visited[a] = 1;
-      const double budget_left = ep.remaining_budget() - inst.distance(ep.current(), a);
-      gain += oracle_rollout_gain(inst, std::move(covered), std::move(visited), a, budget_left, T - t, ctx.train.oracle);
       DataPoint d;
       d.features = features[i];
-      d.q = static_cast<float>(static_cast<double>(gain) / static_cast<double>(inst.coverable));
+      d.q = static_cast<float>(oracle_q_label(ep, a, ctx.train.oracle));
       d.iteration = static_cast<std::uint32_t>(iteration);
       out.push_back(d);
+    }
+    if (ctx.train.label == "advantage") {
+      double mean = 0;
+      for (const auto& d : out) mean += d.q;
+      mean /= static_cast<double>(out.size());
+      for (auto& d : out) d.q = static_cast<float>(d.q - mean);
     }
     return out;
   }

@@ -24,7 +24,12 @@ struct TrainConfig {
   int node_sets = 10;              ///< random node sets per training world
   int validation_worlds = 2;       ///< held-out worlds for choosing the best π̂_i
   int validation_node_sets = 5;
-  bool query_all_actions = false;  ///< label every feasible action at each sampled state, not one random one
+  bool query_all_actions = false;  ///< label every feasible action at each sampled state (the paper's variant)
+  int actions_per_state = 1;       ///< otherwise: distinct random feasible actions labelled per sampled state
+  /// Regression target: "q" (Q^{π_OR} itself, the paper's) or "advantage" (Q minus the mean Q of the
+  /// actions labelled at the same state; needs several actions per state). The argmax is the same for a
+  /// perfect regressor; centring removes the state-dependent part that dominates the variance of Q.
+  std::string label = "q";
   bool online = false;             ///< train π̂_{i+1} on the newest iteration's data only (no aggregation)
   ForestConfig forest;
   OracleConfig oracle;             ///< how roll-outs for Q labels run (re-plan each step or follow the plan)
@@ -56,6 +61,10 @@ TrainContext make_train_context(const ExperimentConfig& experiment, const TrainC
 
 /// β_i for 1-based iteration i.
 double mixture_beta(const TrainConfig& train, int iteration);
+
+/// Q^{π_OR}_{T−t+1}(s, φ, a) for the episode's current state s and feasible action a: the reward of a
+/// plus what the oracle's roll-out from s ∪ a to the horizon covers, normalised by F(V).
+double oracle_q_label(const Episode& episode, int action, const OracleConfig& oracle);
 
 /// Collects the data of unit (iteration, index): sample an instance and t ∈ 1..T, roll in with the
 /// mixture (oracle with probability β_i, else `learner`, or a random policy when `learner` is null),

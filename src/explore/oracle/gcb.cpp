@@ -77,15 +77,15 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
 }
 
 std::size_t oracle_rollout_gain(const ProblemInstance& inst, std::vector<std::uint8_t> covered,
-                                std::vector<std::uint8_t> visited, int current, double budget_left, int steps_left,
-                                const OracleConfig& config) {
-  if (!config.replan) return plan_gcb(inst, covered, visited, current, budget_left, steps_left).gain;
+                                std::vector<std::uint8_t> visited, int current, double budget, double cost,
+                                int steps_left, const OracleConfig& config) {
+  if (!config.replan) return plan_gcb(inst, covered, visited, current, budget - cost, steps_left).gain;
   std::size_t total = 0;
   while (steps_left > 0) {
-    const OraclePlan plan = plan_gcb(inst, covered, visited, current, budget_left, steps_left);
+    const OraclePlan plan = plan_gcb(inst, covered, visited, current, budget - cost, steps_left);
     if (plan.route.empty()) break;  // nothing left to gain within the budget
     const int next = plan.route.front();
-    budget_left -= inst.distance(current, next);
+    cost += inst.distance(current, next);
     current = next;
     visited[next] = 1;
     total += cover(inst, covered, next);

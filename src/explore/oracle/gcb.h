@@ -30,10 +30,11 @@ OraclePlan plan_gcb(const ProblemInstance& instance, const std::vector<std::uint
                     const std::vector<std::uint8_t>& visited, int current, double budget_left, int steps_left);
 
 /// The roll-out value used for Q labels: objects newly covered when the oracle runs from the given
-/// state for `steps_left` steps (re-planning or following its first plan, per `config`). The state
-/// arguments are copied, not modified.
+/// state (path length `cost` so far out of `budget`) for `steps_left` steps, re-planning or following
+/// its first plan per `config`. The remaining budget is budget − cost, accumulated exactly as an
+/// executed Episode does, so a roll-out and an executed episode see the same feasible sets.
 std::size_t oracle_rollout_gain(const ProblemInstance& instance, std::vector<std::uint8_t> covered,
-                                std::vector<std::uint8_t> visited, int current, double budget_left, int steps_left,
-                                const OracleConfig& config);
+                                std::vector<std::uint8_t> visited, int current, double budget, double cost,
+                                int steps_left, const OracleConfig& config);
 
 }  // namespace explore

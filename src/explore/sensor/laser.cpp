@@ -49,12 +49,7 @@ NodeView compute_node_view(const World2D& world, const Pose2D& pose, const Laser
   };
   unique_sorted(v.free_cells);
   unique_sorted(v.hit_cells);
-  // A cell can be crossed by one ray's free part and be another ray's end point only at grazing angles;
-  // the occupied evidence wins, as in OctoMap's insertPointCloud.
-  std::vector<std::uint32_t> free_only;
-  std::set_difference(v.free_cells.begin(), v.free_cells.end(), v.hit_cells.begin(), v.hit_cells.end(),
-                      std::back_inserter(free_only));
-  v.free_cells = std::move(free_only);
+  // Free and hit cells are disjoint: free cells are Free in the world, hit cells Occupied.
   return v;
 }
 

@@ -67,7 +67,7 @@ Image read_pgm(const std::string& path) {
   const std::size_t n = static_cast<std::size_t>(img.width) * img.height;
   img.pixels.resize(n);
   if (magic[1] == '5') {
-    in.get();  // the single whitespace byte after maxval
+    // next_token consumed the single whitespace byte after maxval; the raster starts here.
     const int bytes = img.maxval < 256 ? 1 : 2;
     std::vector<unsigned char> raw(n * bytes);
     in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()));
