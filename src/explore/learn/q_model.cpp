@@ -1,83 +1,94 @@
 #include "explore/learn/q_model.h"
 
-#include <dlib/random_forest.h>
-
+#include <cstring>
 #include <map>
 #include <mutex>
-#include <sstream>
 
 #include "explore/core/checked_file.h"
 #include "explore/core/error.h"
 
 namespace explore {
 
-using Forest = dlib::random_forest_regression_function<dlib::dense_feature_extractor>;
-using Sample = dlib::dense_feature_extractor::sample_type;
-
-struct QModel::Impl {
-  Forest forest;
-};
-
-QModel::QModel() : impl_(std::make_unique<Impl>()) {}
-QModel::~QModel() = default;
-QModel::QModel(QModel&&) noexcept = default;
-QModel& QModel::operator=(QModel&&) noexcept = default;
-
-void validate(const ForestConfig& c, const std::string& prefix) {
-  if (c.trees < 1 || c.trees > 10000) throw InputError(prefix + "trees: must be in [1, 10000]");
-  if (c.min_samples_per_leaf < 1) throw InputError(prefix + "min_samples_per_leaf: must be at least 1");
-  if (!(c.feature_fraction > 0 && c.feature_fraction <= 1)) throw InputError(prefix + "feature_fraction: must be in (0, 1]");
+void validate(const RegressorConfig& c, const std::string& prefix) {
+  if (c.kind != "random_forest" && c.kind != "xgboost_forest" && c.kind != "xgboost_boosted")
+    throw InputError(prefix + "regressor: must be random_forest, xgboost_forest or xgboost_boosted");
+  const auto& f = c.forest;
+  if (f.trees < 1 || f.trees > 10000) throw InputError(prefix + "forest.trees: must be in [1, 10000]");
+  if (f.min_samples_per_leaf < 1) throw InputError(prefix + "forest.min_samples_per_leaf: must be at least 1");
+  if (!(f.feature_fraction > 0 && f.feature_fraction <= 1)) throw InputError(prefix + "forest.feature_fraction: must be in (0, 1]");
+  if (f.max_depth < 1 || f.max_depth > 64) throw InputError(prefix + "forest.max_depth: must be in [1, 64]");
+  const auto& b = c.boost;
+  if (b.rounds < 1 || b.rounds > 100000) throw InputError(prefix + "boost.rounds: must be in [1, 100000]");
+  if (!(b.learning_rate > 0 && b.learning_rate <= 1)) throw InputError(prefix + "boost.learning_rate: must be in (0, 1]");
+  if (b.max_depth < 1 || b.max_depth > 64) throw InputError(prefix + "boost.max_depth: must be in [1, 64]");
+  if (!(b.subsample > 0 && b.subsample <= 1)) throw InputError(prefix + "boost.subsample: must be in (0, 1]");
 }
 
 namespace {
-Sample to_sample(const FeatureVector& f) {
-  Sample s(kFeatureCount);
-  for (int i = 0; i < kFeatureCount; ++i) s(i) = f[i];
-  return s;
+
+std::unique_ptr<Regressor> train_kind(const std::vector<FeatureVector>& x, const std::vector<float>& y,
+                                      const RegressorConfig& c, std::uint64_t seed) {
+  if (c.kind == "random_forest") return train_dlib_forest(x, y, c.forest, seed);
+  throw InputError("regressor '" + c.kind + "' is not available in this build");
 }
+
+std::unique_ptr<Regressor> load_kind(const std::string& kind, const std::string& bytes, const std::string& origin) {
+  if (kind == "random_forest") return load_dlib_forest(bytes, origin);
+  throw InputError(origin + ": unknown regressor kind '" + kind + "'");
+}
+
+void put_u32(std::string& s, std::uint32_t v) { s.append(reinterpret_cast<const char*>(&v), sizeof v); }
+
 }  // namespace
 
-QModel QModel::train(const std::vector<FeatureVector>& x, const std::vector<float>& y, const ForestConfig& config,
+QModel QModel::train(const std::vector<FeatureVector>& x, const std::vector<float>& y, const RegressorConfig& config,
                      std::uint64_t seed) {
   if (x.empty() || x.size() != y.size()) throw std::logic_error("QModel::train: empty or mismatched data");
-  dlib::random_forest_regression_trainer<dlib::dense_feature_extractor> trainer;
-  trainer.set_num_trees(static_cast<std::size_t>(config.trees));
-  trainer.set_min_samples_per_leaf(static_cast<std::size_t>(config.min_samples_per_leaf));
-  trainer.set_feature_subsampling_fraction(config.feature_fraction);
-  trainer.set_seed(std::to_string(seed));
-  std::vector<Sample> xs;
-  xs.reserve(x.size());
-  for (const auto& f : x) xs.push_back(to_sample(f));
-  std::vector<double> ys(y.begin(), y.end());
   QModel m;
-  m.impl_->forest = trainer.train(xs, ys);
+  m.kind_ = config.kind;
+  m.impl_ = train_kind(x, y, config, seed);
   return m;
 }
 
-double QModel::predict(const FeatureVector& f) const { return impl_->forest(to_sample(f)); }
+double QModel::predict(const FeatureVector& f) const {
+  double out = 0;
+  impl_->predict(&f, 1, &out);
+  return out;
+}
+
+std::vector<double> QModel::predict(const std::vector<FeatureVector>& rows) const {
+  std::vector<double> out(rows.size());
+  if (!rows.empty()) impl_->predict(rows.data(), rows.size(), out.data());
+  return out;
+}
 
 void QModel::save(const std::string& path) const {
-  std::ostringstream out;
-  dlib::serialize(static_cast<std::uint32_t>(kFeatureCount), out);
-  serialize(impl_->forest, out);  // hidden friend: found by ADL only
-  write_checked_file(path, "model", kFormatVersion, out.str());
+  // Payload: u32 kind length, kind, u32 feature count, library bytes (little-endian).
+  std::string payload;
+  put_u32(payload, static_cast<std::uint32_t>(kind_.size()));
+  payload += kind_;
+  put_u32(payload, static_cast<std::uint32_t>(kFeatureCount));
+  payload += impl_->serialize();
+  write_checked_file(path, "model", kFormatVersion, payload);
 }
 
 QModel QModel::load(const std::string& path) {
   const std::string payload = read_checked_file(path, "model", kFormatVersion);
-  std::istringstream in(payload);
+  auto u32_at = [&](std::size_t at) {
+    if (payload.size() < at + 4) throw InputError(path + ": truncated model payload");
+    std::uint32_t v;
+    std::memcpy(&v, payload.data() + at, 4);
+    return v;
+  };
+  const std::uint32_t kind_len = u32_at(0);
+  if (kind_len > 64 || payload.size() < 8 + kind_len) throw InputError(path + ": malformed model payload");
   QModel m;
-  try {
-    std::uint32_t features = 0;
-    dlib::deserialize(features, in);
-    if (features != kFeatureCount)
-      throw InputError(path + ": model expects " + std::to_string(features) + " features, this build computes " +
-                       std::to_string(kFeatureCount));
-    deserialize(m.impl_->forest, in);
-  } catch (const dlib::serialization_error& e) {
-    throw InputError(path + ": malformed model payload (" + std::string(e.what()).substr(0, 80) + ")");
-  }
-  if (m.impl_->forest.get_num_trees() == 0) throw InputError(path + ": model has no trees");
+  m.kind_ = payload.substr(4, kind_len);
+  const std::uint32_t features = u32_at(4 + kind_len);
+  if (features != kFeatureCount)
+    throw InputError(path + ": model expects " + std::to_string(features) + " features, this build computes " +
+                     std::to_string(kFeatureCount));
+  m.impl_ = load_kind(m.kind_, payload.substr(8 + kind_len), path);
   return m;
 }
 

@@ -44,9 +44,16 @@ TrainConfig read_train_config(ConfigTree& t) {
     throw InputError(t.where("train.label") + " must be 'q' or 'advantage'");
   if (c.label == "advantage" && c.actions_per_state < 2 && !c.query_all_actions)
     throw InputError(t.where("train.label") + " 'advantage' needs train.actions_per_state >= 2 or train.query_all_actions");
-  c.forest.trees = t.get_int("train.forest.trees", c.forest.trees);
-  c.forest.min_samples_per_leaf = t.get_int("train.forest.min_samples_per_leaf", c.forest.min_samples_per_leaf);
-  c.forest.feature_fraction = t.get_double("train.forest.feature_fraction", c.forest.feature_fraction);
+  auto& r = c.regressor;
+  r.kind = t.get_string("train.regressor", r.kind);
+  r.forest.trees = t.get_int("train.forest.trees", r.forest.trees);
+  r.forest.min_samples_per_leaf = t.get_int("train.forest.min_samples_per_leaf", r.forest.min_samples_per_leaf);
+  r.forest.feature_fraction = t.get_double("train.forest.feature_fraction", r.forest.feature_fraction);
+  r.forest.max_depth = t.get_int("train.forest.max_depth", r.forest.max_depth);
+  r.boost.rounds = t.get_int("train.boost.rounds", r.boost.rounds);
+  r.boost.learning_rate = t.get_double("train.boost.learning_rate", r.boost.learning_rate);
+  r.boost.max_depth = t.get_int("train.boost.max_depth", r.boost.max_depth);
+  r.boost.subsample = t.get_double("train.boost.subsample", r.boost.subsample);
   c.oracle.replan = t.get_bool("train.oracle_replan", c.oracle.replan);
   auto positive = [&](int v, const char* key) {
     if (v < 1) throw InputError(t.where(key) + " must be at least 1");
@@ -60,7 +67,7 @@ TrainConfig read_train_config(ConfigTree& t) {
   if (c.iterations > 100000) throw InputError(t.where("train.iterations") + " must be at most 100000");
   if (!(c.alpha >= 0 && c.alpha <= 1)) throw InputError(t.where("train.alpha") + " must be in [0, 1]");
   try {
-    validate(c.forest, "train.forest.");
+    validate(c.regressor, "train.");
   } catch (const InputError& e) {
     throw InputError(t.origin() + ": " + e.what());
   }
@@ -308,7 +315,7 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     std::vector<float> y;
     for (const auto& d : train_set) x.push_back(d.features), y.push_back(d.q);
     auto model = std::make_shared<const QModel>(
-        QModel::train(x, y, ctx.train.forest, derive_seed(ctx.experiment.seed, "forest", {static_cast<std::uint64_t>(i)})));
+        QModel::train(x, y, ctx.train.regressor, derive_seed(ctx.experiment.seed, "forest", {static_cast<std::uint64_t>(i)})));
     rec.train_seconds = seconds_since(t1);
 
     const auto t2 = Clock::now();

@@ -31,7 +31,7 @@ struct TrainConfig {
   /// perfect regressor; centring removes the state-dependent part that dominates the variance of Q.
   std::string label = "q";
   bool online = false;             ///< train π̂_{i+1} on the newest iteration's data only (no aggregation)
-  ForestConfig forest;
+  RegressorConfig regressor;      ///< the learner of Q̂ (train.regressor, train.forest.*, train.boost.*)
   OracleConfig oracle;             ///< how roll-outs for Q labels run (re-plan each step or follow the plan)
 };
 

@@ -1,0 +1,53 @@
+#pragma once
+// The regressor behind QModel. Each library-backed kind implements this interface in its own file and
+// registers a trainer and a loader in q_model.cpp.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "explore/learn/features.h"
+
+namespace explore {
+
+struct ForestConfig {
+  int trees = 50;                       ///< number of trees
+  int min_samples_per_leaf = 5;         ///< a node with fewer samples becomes a leaf
+  double feature_fraction = 1.0 / 3.0;  ///< fraction of the 16 features tried at each split (as in Breiman's RF)
+  int max_depth = 20;                   ///< xgboost kinds only (dlib grows trees until min_samples_per_leaf)
+};
+
+struct BoostConfig {
+  int rounds = 200;             ///< boosting rounds (xgboost_boosted)
+  double learning_rate = 0.1;   ///< shrinkage
+  int max_depth = 6;
+  double subsample = 0.8;       ///< row subsampling per round
+};
+
+struct RegressorConfig {
+  /// "random_forest" (dlib, the default), "xgboost_forest" (XGBoost in random-forest mode) or
+  /// "xgboost_boosted" (gradient-boosted trees).
+  std::string kind = "random_forest";
+  ForestConfig forest;
+  BoostConfig boost;
+};
+
+void validate(const RegressorConfig& config, const std::string& prefix);
+
+class Regressor {
+ public:
+  virtual ~Regressor() = default;
+  /// Predicts n rows; must be safe to call from several threads at once.
+  virtual void predict(const FeatureVector* rows, std::size_t n, double* out) const = 0;
+  /// Library bytes of the trained model (wrapped by QModel in a checked file).
+  virtual std::string serialize() const = 0;
+};
+
+/// dlib random forest (learn/dlib_forest.cpp).
+std::unique_ptr<Regressor> train_dlib_forest(const std::vector<FeatureVector>& x, const std::vector<float>& y,
+                                             const ForestConfig& config, std::uint64_t seed);
+/// Throws InputError(`origin` + ...) for bytes it cannot read.
+std::unique_ptr<Regressor> load_dlib_forest(const std::string& bytes, const std::string& origin);
+
+}  // namespace explore
