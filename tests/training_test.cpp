@@ -1,0 +1,330 @@
+// ExpLOre training: β schedule, Q labels, aggregation, learned-policy feasibility, model files, resume
+// and determinism.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "explore/config/config_tree.h"
+#include "explore/config/experiment.h"
+#include "explore/core/checked_file.h"
+#include "explore/core/error.h"
+#include "explore/learn/trainer.h"
+#include "explore/policy/learned_policy.h"
+#include "explore/policy/oracle_policy.h"
+#include "test_util.h"
+
+namespace explore {
+namespace {
+
+using explore_test::read_text;
+using explore_test::TempDir;
+using explore_test::write_text;
+
+/// A small training problem: runs in a fraction of a second per iteration.
+const char* kTrainConfig = R"(seed: 5
+budget: 150
+horizon: 8
+nodes: 40
+world:
+  generator: block_world
+  width: 60
+  height: 60
+sensor:
+  range: 20
+  rays: 32
+train:
+  iterations: 3
+  points_per_iteration: 12
+  worlds: 2
+  node_sets: 3
+  validation_worlds: 1
+  validation_node_sets: 2
+  forest:
+    trees: 8
+)";
+
+struct TrainSetup {
+  ExperimentConfig experiment;
+  TrainConfig train;
+  std::string resolved;
+};
+
+TrainSetup make_setup(const std::vector<std::string>& sets = {}) {
+  ConfigTree tree = ConfigTree::from_string(kTrainConfig, "test");
+  for (const auto& s : sets) tree.apply_override(s);
+  TrainSetup s;
+  s.experiment = read_experiment(tree);
+  s.train = read_train_config(tree);
+  tree.check_unknown_keys();
+  s.resolved = tree.resolved().dump();
+  return s;
+}
+
+TEST(Training, BetaScheduleIsGeometric) {
+  TrainConfig t;
+  t.alpha = 0.3;
+  EXPECT_DOUBLE_EQ(mixture_beta(t, 1), 1.0);
+  EXPECT_DOUBLE_EQ(mixture_beta(t, 2), 0.7);
+  EXPECT_NEAR(mixture_beta(t, 3), 0.49, 1e-12);
+  EXPECT_NEAR(mixture_beta(t, 11), std::pow(0.7, 10), 1e-12);
+  t.alpha = 1.0;
+  EXPECT_DOUBLE_EQ(mixture_beta(t, 2), 0.0);
+}
+
+TEST(Training, QLabelEqualsTheRewardOfTheExecutedRollout) {
+  const TrainSetup s = make_setup();
+  const TrainContext ctx = make_train_context(s.experiment, s.train);
+  int checked = 0;
+  for (bool replan : {true, false}) {
+    OracleConfig oc;
+    oc.replan = replan;
+    for (std::size_t i = 0; i < ctx.train_instances.size(); ++i) {
+      const ProblemInstance& inst = ctx.train_instances[i];
+      // Roll in two random steps, then label three feasible actions and execute each.
+      Episode ep(inst, s.experiment.episode);
+      Rng rng(i);
+      for (int k = 0; k < 2; ++k) {
+        const auto f = ep.feasible_actions();
+        if (f.empty()) break;
+        ep.apply(f[rng.index(f.size())]);
+      }
+      const auto feasible = ep.feasible_actions();
+      for (std::size_t j = 0; j < feasible.size() && j < 3; ++j) {
+        const int a = feasible[j];
+        const double label = oracle_q_label(ep, a, oc);
+        Episode replay(inst, s.experiment.episode);
+        for (std::size_t k = 1; k < ep.path.size(); ++k) replay.apply(ep.path[k]);
+        double executed = replay.apply(a);
+        OraclePolicy oracle(replan);
+        Rng unused(0);
+        while (replay.step < s.experiment.episode.horizon) {
+          const auto f = replay.feasible_actions();
+          if (f.empty()) break;
+          executed += replay.apply(oracle.select(replay, f, unused));
+        }
+        EXPECT_NEAR(label, executed, 1e-9) << "instance " << i << " action " << a << " replan " << replan;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 10);
+}
+
+TEST(Training, AggregationGrowsTheDataSetAndEveryModelIsKept) {
+  const TrainSetup s = make_setup();
+  const TrainContext ctx = make_train_context(s.experiment, s.train);
+  TempDir dir("train_agg");
+  const auto records = run_training(ctx, dir.path().string(), s.resolved, false, {});
+  ASSERT_EQ(records.size(), 3u);
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    EXPECT_EQ(records[i].data_points, (i + 1) * 12) << "iteration " << i + 1;
+    EXPECT_TRUE(std::filesystem::exists(dir.file("models/iter_00" + std::to_string(i + 1) + ".model")));
+  }
+  EXPECT_EQ(load_dataset(dir.file("dataset.bin")).size(), 36u);
+  EXPECT_TRUE(std::filesystem::exists(dir.file("model.bin")));
+  const auto j = nlohmann::json::parse(read_text(dir.file("training.json")));
+  EXPECT_EQ(j["iterations"].size(), 3u);
+  EXPECT_EQ(j["iterations_done"], 3);
+}
+
+TEST(Training, LearnedPolicyOnlyPicksFeasibleActions) {
+  const TrainSetup s = make_setup();
+  const TrainContext ctx = make_train_context(s.experiment, s.train);
+  TempDir dir("train_feasible");
+  run_training(ctx, dir.path().string(), s.resolved, false, {});
+  auto model = QModel::load_shared(dir.file("model.bin"));
+  for (double budget : {20.0, 60.0, 150.0}) {
+    EpisodeConfig cfg = s.experiment.episode;
+    cfg.budget = budget;
+    for (const auto& inst : ctx.train_instances) {
+      LearnedPolicy policy(model, "learned");
+      // run_episode throws if a policy picks an action outside A_feas.
+      const auto r = run_episode(inst, policy, cfg, 1);
+      EXPECT_LE(r.cumulative_cost.back(), budget + 1e-9);
+      std::vector<int> sorted = r.path;
+      std::sort(sorted.begin(), sorted.end());
+      EXPECT_EQ(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    }
+  }
+}
+
+TEST(Training, ModelRoundTripGivesIdenticalPredictions) {
+  std::vector<FeatureVector> x;
+  std::vector<float> y;
+  Rng rng(3);
+  for (int i = 0; i < 300; ++i) {
+    FeatureVector f;
+    for (auto& v : f) v = static_cast<float>(rng.uniform());
+    x.push_back(f);
+    y.push_back(f[0] * 2 - f[3] + static_cast<float>(rng.uniform(0, 0.1)));
+  }
+  RegressorConfig rc;
+  rc.forest.trees = 10;
+  const QModel m = QModel::train(x, y, rc, 9);
+  TempDir dir("model_rt");
+  m.save(dir.file("m.model"));
+  const QModel back = QModel::load(dir.file("m.model"));
+  EXPECT_EQ(back.kind(), "random_forest");
+  const auto a = m.predict(x), b = back.predict(x);
+  ASSERT_EQ(a, b);
+  // The forest learned something: predictions correlate with the target's main term.
+  EXPECT_GT(m.predict(FeatureVector{1, 0, 0, 0}), m.predict(FeatureVector{0, 0, 0, 1}));
+}
+
+class BadModelFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::vector<FeatureVector> x(40);
+    std::vector<float> y(40);
+    for (int i = 0; i < 40; ++i) x[i][0] = static_cast<float>(i), y[i] = static_cast<float>(i % 7);
+    RegressorConfig rc;
+    rc.forest.trees = 3;
+    QModel::train(x, y, rc, 1).save(dir_.file("good.model"));
+    good_ = read_text(dir_.file("good.model"));
+  }
+  std::string expect_error(const std::string& bytes) {
+    write_text(dir_.file("bad.model"), bytes);
+    try {
+      QModel::load(dir_.file("bad.model"));
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("bad.model"), std::string::npos) << "error must name the file";
+      return e.what();
+    }
+    ADD_FAILURE() << "no InputError";
+    return "";
+  }
+  TempDir dir_{"bad_model"};
+  std::string good_;
+};
+
+TEST_F(BadModelFile, Missing) {
+  EXPECT_THROW(QModel::load(dir_.file("nope.model")), InputError);
+}
+TEST_F(BadModelFile, NotAModel) { EXPECT_NE(expect_error("hello world, not a model").find("not an explore"), std::string::npos); }
+TEST_F(BadModelFile, Truncated) {
+  EXPECT_NE(expect_error(good_.substr(0, good_.size() / 2)).find("truncated"), std::string::npos);
+  EXPECT_NE(expect_error(good_.substr(0, 12)).find("truncated"), std::string::npos);
+}
+TEST_F(BadModelFile, Corrupted) {
+  std::string bad = good_;
+  bad[bad.size() - 5] ^= 0x5A;
+  EXPECT_NE(expect_error(bad).find("checksum"), std::string::npos);
+}
+TEST_F(BadModelFile, OtherVersion) {
+  // Version field: after magic (8 bytes), kind length (4) and kind ("model", 5 bytes).
+  std::string bad = good_;
+  bad[8 + 4 + 5] = static_cast<char>(QModel::kFormatVersion + 1);
+  EXPECT_NE(expect_error(bad).find("format version"), std::string::npos);
+}
+TEST_F(BadModelFile, WrongFeatureCount) {
+  std::string payload;
+  const std::uint32_t kind_len = 13, features = kFeatureCount - 1;
+  payload.append(reinterpret_cast<const char*>(&kind_len), 4);
+  payload += "random_forest";
+  payload.append(reinterpret_cast<const char*>(&features), 4);
+  write_checked_file(dir_.file("bad.model"), "model", QModel::kFormatVersion, payload);
+  try {
+    QModel::load(dir_.file("bad.model"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("features"), std::string::npos) << e.what();
+  }
+}
+TEST_F(BadModelFile, DatasetIsNotAModel) {
+  save_dataset({}, dir_.file("d.bin"));
+  EXPECT_NE(expect_error(read_text(dir_.file("d.bin"))).find("expected a 'model'"), std::string::npos);
+}
+
+TEST(Training, ResumeGivesTheSameModelAsAnUninterruptedRun) {
+  const TrainSetup full = make_setup({"train.iterations=4"});
+  const TrainSetup half = make_setup({"train.iterations=2"});
+  TempDir a("resume_a"), b("resume_b");
+  run_training(make_train_context(full.experiment, full.train), a.path().string(), full.resolved, false, {});
+  run_training(make_train_context(half.experiment, half.train), b.path().string(), half.resolved, false, {});
+  // Simulate a crash after iteration 2 that left a half-written next iteration behind: a stale temp file.
+  write_text(b.file("dataset.bin.tmp"), "garbage");
+  run_training(make_train_context(full.experiment, full.train), b.path().string(), full.resolved, true, {});
+  EXPECT_EQ(read_text(a.file("model.bin")), read_text(b.file("model.bin")));
+  EXPECT_EQ(read_text(a.file("dataset.bin")), read_text(b.file("dataset.bin")));
+  EXPECT_EQ(read_text(a.file("models/iter_004.model")), read_text(b.file("models/iter_004.model")));
+}
+
+TEST(Training, SameDataAndModelWithOneAndTwoThreads) {
+  const TrainSetup one = make_setup({"threads=1"});
+  const TrainSetup two = make_setup({"threads=2"});
+  TempDir a("threads_1"), b("threads_2");
+  run_training(make_train_context(one.experiment, one.train), a.path().string(), one.resolved, false, {});
+  run_training(make_train_context(two.experiment, two.train), b.path().string(), two.resolved, false, {});
+  EXPECT_EQ(read_text(a.file("dataset.bin")), read_text(b.file("dataset.bin")));
+  EXPECT_EQ(read_text(a.file("model.bin")), read_text(b.file("model.bin")));
+}
+
+TEST(Training, QueryAllActionsAndOnlineVariantsRun) {
+  const TrainSetup s = make_setup({"train.query_all_actions=true", "train.online=true", "train.iterations=2",
+                         "train.points_per_iteration=3", "train.oracle_replan=false"});
+  TempDir dir("variants");
+  const auto records = run_training(make_train_context(s.experiment, s.train), dir.path().string(), s.resolved, false, {});
+  ASSERT_EQ(records.size(), 2u);
+  // Every feasible action of each sampled state is labelled: far more points than states.
+  EXPECT_GT(records[0].data_points, 3u * 5u);
+  EXPECT_GT(records[1].data_points, records[0].data_points);
+}
+
+/// End to end through the CLI: kill -9 a training run at random points, resume, and compare with an
+/// uninterrupted run.
+TEST(TrainingCli, KillNineAndResumeFinishesWithTheSameModel) {
+  TempDir dir("kill9");
+  write_text(dir.file("train.yaml"), std::string(kTrainConfig) + "\n");
+  const std::string bin = EXPLORE_BINARY;
+  const std::string sets = " --set train.iterations=6 --set train.points_per_iteration=150";
+  const std::string ref = dir.file("ref"), run = dir.file("run");
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(std::system(("'" + bin + "' train --config '" + dir.file("train.yaml") + "' --out '" + ref + "'" + sets +
+                         " >/dev/null 2>&1").c_str()),
+            0);
+  const auto full_ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0).count();
+  auto iterations_done = [&] {
+    std::ifstream in(run + "/training.json");
+    if (!in) return 0;
+    return nlohmann::json::parse(in).value("iterations_done", 0);
+  };
+  int interrupted = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const int devnull = ::open("/dev/null", O_WRONLY);
+      dup2(devnull, 1), dup2(devnull, 2);
+      if (attempt == 0)
+        execl(bin.c_str(), bin.c_str(), "train", "--config", dir.file("train.yaml").c_str(), "--out", run.c_str(),
+              "--set", "train.iterations=6", "--set", "train.points_per_iteration=150", static_cast<char*>(nullptr));
+      else
+        execl(bin.c_str(), bin.c_str(), "train", "--resume", run.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    // Kill at different moments: 25%, 35% and 45% of an uninterrupted run's time after each (re)start.
+    std::this_thread::sleep_for(std::chrono::milliseconds(full_ms * (25 + 10 * attempt) / 100));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFSIGNALED(status) && iterations_done() < 6) ++interrupted;
+  }
+  EXPECT_GE(interrupted, 1) << "no kill landed before the run finished (uninterrupted run: " << full_ms << " ms)";
+  ASSERT_TRUE(std::filesystem::exists(run + "/config.json")) << "the first run was killed before it wrote anything";
+  ASSERT_EQ(std::system(("'" + bin + "' train --resume '" + run + "' >/dev/null 2>&1").c_str()), 0);
+  EXPECT_EQ(read_text(ref + "/model.bin"), read_text(run + "/model.bin"));
+  EXPECT_EQ(read_text(ref + "/dataset.bin"), read_text(run + "/dataset.bin"));
+  const auto j = nlohmann::json::parse(read_text(run + "/training.json"));
+  EXPECT_EQ(j["iterations_done"], 6);
+}
+
+}  // namespace
+}  // namespace explore
