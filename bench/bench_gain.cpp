@@ -10,6 +10,9 @@
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/gain/info_gain.h"
+#include "explore/learn/features.h"
+#include "explore/learn/q_model.h"
+#include "explore/oracle/gcb.h"
 #include "explore/world/generators.h"
 
 namespace {
@@ -92,6 +95,50 @@ void BM_BuildInstance(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BuildInstance)->Unit(benchmark::kMillisecond);
+
+/// One oracle query: a GCB plan from the start of the paper-scale instance (T = 30, B = 2500).
+void BM_OraclePlan(benchmark::State& state, const std::string& generator) {
+  const Fixture& f = fixture(generator);
+  std::vector<std::uint8_t> covered(f.instance.object_count(), 0), visited(f.instance.nodes.size(), 0);
+  visited[0] = 1;
+  for (std::uint32_t id : f.instance.object_hits[0]) covered[id] = 1;
+  std::size_t route = 0;
+  for (auto _ : state) {
+    const OraclePlan plan = plan_gcb(f.instance, covered, visited, 0, 2500.0, 30);
+    route = plan.route.size();
+    benchmark::DoNotOptimize(plan.gain);
+  }
+  state.counters["route_nodes"] = static_cast<double>(route);
+}
+BENCHMARK_CAPTURE(BM_OraclePlan, periphery_blocks, std::string("periphery_blocks"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OraclePlan, parallel_lines, std::string("parallel_lines"))->Unit(benchmark::kMillisecond);
+
+/// One learned decision: the 16 features of all 300 candidates on the half-explored belief, and the
+/// forest's prediction for each (50 trees grown on 10,000 rows, min 5 samples per leaf, the defaults).
+void BM_LearnedDecision(benchmark::State& state) {
+  const Fixture& f = fixture("block_world");
+  std::vector<FeatureVector> x;
+  std::vector<float> y;
+  Rng rng(1);
+  for (int i = 0; i < 10000; ++i) {
+    FeatureVector v;
+    for (auto& e : v) e = static_cast<float>(rng.uniform());
+    x.push_back(v);
+    y.push_back(v[0] + v[5] - v[7] + static_cast<float>(rng.uniform(0, 0.3)));
+  }
+  const QModel model = QModel::train(x, y, RegressorConfig{}, 1);
+  EpisodeConfig cfg;
+  Episode ep(f.instance, cfg);
+  ep.belief = *f.belief;
+  const std::vector<int> feasible = ep.feasible_actions();
+  for (auto _ : state) {
+    const auto features = compute_features(ep, feasible);
+    const auto q = model.predict(features);
+    benchmark::DoNotOptimize(q.data());
+  }
+  state.counters["candidates"] = static_cast<double>(feasible.size());
+}
+BENCHMARK(BM_LearnedDecision)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

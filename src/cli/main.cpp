@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -92,7 +93,11 @@ int run_train(std::string config_path, const std::string& out_dir, const std::st
     if (!config_path.empty() || !sets.empty())
       throw InputError("train --resume: the run's own configuration (DIR/config.json) is used; drop --config/--set");
     config_path = dir + "/config.json";
+    if (!std::filesystem::exists(config_path))
+      throw InputError(config_path + ": not found; nothing to resume (start a run with explore train --config --out)");
   }
+  if (!resume && std::filesystem::exists(dir + "/training.json"))
+    throw InputError(dir + ": holds a training run already; continue it with --resume " + dir + " or choose another --out");
   ConfigTree tree = load_config(config_path, sets, threads);
   const ExperimentConfig experiment = read_experiment(tree);
   const TrainConfig train = read_train_config(tree);

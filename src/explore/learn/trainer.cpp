@@ -55,6 +55,9 @@ TrainConfig read_train_config(ConfigTree& t) {
   r.boost.max_depth = t.get_int("train.boost.max_depth", r.boost.max_depth);
   r.boost.subsample = t.get_double("train.boost.subsample", r.boost.subsample);
   c.oracle.replan = t.get_bool("train.oracle_replan", c.oracle.replan);
+  c.rollout = t.get_string("train.rollout", c.rollout);
+  if (c.rollout != "oracle" && c.rollout != "learner" && c.rollout != "mixture")
+    throw InputError(t.where("train.rollout") + " must be 'oracle', 'learner' or 'mixture'");
   auto positive = [&](int v, const char* key) {
     if (v < 1) throw InputError(t.where(key) + " must be at least 1");
   };
@@ -156,6 +159,20 @@ double oracle_q_label(const Episode& ep, int a, const OracleConfig& oracle) {
   return static_cast<double>(gain) / static_cast<double>(inst.coverable);
 }
 
+double policy_q_label(const Episode& ep, int a, Policy& policy, std::uint64_t seed) {
+  // Replay the state into a fresh episode (cheap next to the roll-out), then continue with the policy.
+  Episode replay(ep.instance, ep.config);
+  for (std::size_t k = 1; k < ep.path.size(); ++k) replay.apply(ep.path[k]);
+  double total = replay.apply(a);
+  Rng rng(seed);
+  while (replay.step < ep.config.horizon) {
+    const auto feasible = replay.feasible_actions();
+    if (feasible.empty()) break;
+    total += replay.apply(policy.select(replay, feasible, rng));
+  }
+  return total;
+}
+
 std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration, int index, const QModel* learner) {
   const auto& e = ctx.experiment;
   Rng rng(derive_seed(e.seed, "datapoint", {static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(index)}));
@@ -194,12 +211,20 @@ std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration
         chosen.push_back(order[i]);
       }
     }
+    const std::string& who = ctx.train.rollout;
+    const bool learner_rollout =
+        learner && (who == "learner" || (who == "mixture" && rng.uniform() >= mixture_beta(ctx.train, iteration)));
     std::vector<DataPoint> out;
     for (std::size_t i : chosen) {
       const int a = feasible[i];
       DataPoint d;
       d.features = features[i];
-      d.q = static_cast<float>(oracle_q_label(ep, a, ctx.train.oracle));
+      if (learner_rollout) {
+        LearnedPolicy rollout(std::shared_ptr<const QModel>(learner, [](const QModel*) {}), "learner");
+        d.q = static_cast<float>(policy_q_label(ep, a, rollout, rng.next()));
+      } else {
+        d.q = static_cast<float>(oracle_q_label(ep, a, ctx.train.oracle));
+      }
       d.iteration = static_cast<std::uint32_t>(iteration);
       out.push_back(d);
     }
@@ -269,9 +294,11 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
   std::vector<IterationRecord> records;
   std::vector<DataPoint> data;
   const std::string json_path = dir + "/training.json", data_path = dir + "/dataset.bin";
-  if (resume) {
+  // A run killed before its first iteration finished has config.json but no training.json: it
+  // starts from the beginning.
+  if (resume && std::filesystem::exists(json_path)) {
     std::ifstream in(json_path);
-    if (!in) throw InputError(json_path + ": cannot open; nothing to resume (start with explore train --config)");
+    if (!in) throw InputError(json_path + ": cannot open");
     nlohmann::json j;
     try {
       in >> j;

@@ -33,6 +33,11 @@ struct TrainConfig {
   bool online = false;             ///< train π̂_{i+1} on the newest iteration's data only (no aggregation)
   RegressorConfig regressor;      ///< the learner of Q̂ (train.regressor, train.forest.*, train.boost.*)
   OracleConfig oracle;             ///< how roll-outs for Q labels run (re-plan each step or follow the plan)
+  /// Who rolls out after the exploratory action to form the label: "oracle" (the paper: Q^{π_OR}),
+  /// "learner" (the current π̂_i, as in LOLS / AggreVaTe with the learner as reference: the label then
+  /// values what the robot itself will make of the information), or "mixture" (oracle with probability
+  /// β_i per data point, else the learner). Without a learner yet (iteration 1) the oracle rolls out.
+  std::string rollout = "oracle";
 };
 
 TrainConfig read_train_config(ConfigTree& tree);
@@ -65,6 +70,10 @@ double mixture_beta(const TrainConfig& train, int iteration);
 /// Q^{π_OR}_{T−t+1}(s, φ, a) for the episode's current state s and feasible action a: the reward of a
 /// plus what the oracle's roll-out from s ∪ a to the horizon covers, normalised by F(V).
 double oracle_q_label(const Episode& episode, int action, const OracleConfig& oracle);
+
+/// Q of action a at the episode's state when `policy` rolls out after it: R(a) plus the rewards the
+/// policy collects to the horizon (executed as an episode, belief updates included).
+double policy_q_label(const Episode& episode, int action, Policy& policy, std::uint64_t seed);
 
 /// Collects the data of unit (iteration, index): sample an instance and t ∈ 1..T, roll in with the
 /// mixture (oracle with probability β_i, else `learner`, or a random policy when `learner` is null),

@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+"""Builds the Markdown results table of the 2D reproduction study from the results.json files that
+scripts/reproduce2d.sh writes. Standard library only. Usage: reproduction_table.py OUT_DIR > table.md"""
+import json
+import os
+import sys
+
+HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
+              "rear_side_entropy", "proximity_count"]
+ORDER = HEURISTICS + ["random", "greedy", "oracle", "explore"]
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def short(name):
+    return "explore" if name.startswith("explore:") else name
+
+
+def table(results, title):
+    pol = {short(k): v for k, v in results["policies"].items()}
+    best_h = max((h for h in HEURISTICS if h in pol), key=lambda h: pol[h]["final"]["mean"])
+    lines = [f"**{title}** ({results['instances']} instances, {results['wall_seconds']:.0f} s on "
+             f"{results['threads']} threads)", "",
+             "| policy | final reward | 95% CI | mean path (m) |", "|---|---|---|---|"]
+    for name in ORDER:
+        if name not in pol:
+            continue
+        p = pol[name]
+        lo, hi = p["final"]["ci95"]
+        mark = " (best heuristic)" if name == best_h else ""
+        bold = "**" if name == "explore" else ""
+        lines.append(f"| {bold}{name}{bold}{mark} | {p['final']['mean']:.3f} | [{lo:.3f}, {hi:.3f}] | "
+                     f"{p['mean_path_length']:.0f} |")
+    if "explore" in pol and "oracle" in pol:
+        e, h, o = (pol[n]["final"]["mean"] for n in ("explore", best_h, "oracle"))
+        gap = (e - h) / (o - h) if o > h else float("nan")
+        lines += ["", f"Fraction of the gap between the best heuristic ({best_h}) and the oracle that ExpLOre "
+                      f"closes: {gap:+.3f} (negative: ExpLOre is below the best heuristic)."]
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    out = sys.argv[1]
+    for ds in sorted(os.listdir(out)):
+        base = os.path.join(out, ds)
+        if not os.path.isdir(base):
+            continue
+        print(f"### {ds}\n")
+        tj = os.path.join(base, "train", "training.json")
+        if os.path.exists(tj):
+            t = load(tj)
+            wall = sum(r["wall_seconds"] for r in t["iterations"])
+            print(f"Training: {t['iterations_done']} iterations, {t['iterations'][-1]['data_points']} data points, "
+                  f"{wall:.0f} s; best iteration {t['best_iteration']} (validation {t['best_validation']:.3f}).\n")
+        for sub, title in (("test_10x10", "10 unseen worlds x 10 node sets"),
+                           ("test_1x100", "1 unseen world x 100 node sets (the paper's test)"),
+                           ("test_maps", "real SLAM maps (Intel, ACES, CSAIL) x 10 node sets")):
+            rj = os.path.join(base, sub, "results.json")
+            if os.path.exists(rj):
+                print(table(load(rj), title))
+
+
+if __name__ == "__main__":
+    main()
