@@ -1,5 +1,6 @@
 #include "explore/learn/trainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -37,6 +38,8 @@ TrainConfig read_train_config(ConfigTree& t) {
   c.validation_node_sets = t.get_int("train.validation_node_sets", c.validation_node_sets);
   c.query_all_actions = t.get_bool("train.query_all_actions", c.query_all_actions);
   c.online = t.get_bool("train.online", c.online);
+  c.max_train_points = t.get_int("train.max_train_points", c.max_train_points);
+  if (c.max_train_points < 0) throw InputError(t.where("train.max_train_points") + " must be >= 0 (0 = no cap)");
   c.actions_per_state = t.get_int("train.actions_per_state", c.actions_per_state);
   c.label = t.get_string("train.label", c.label);
   if (c.actions_per_state < 1) throw InputError(t.where("train.actions_per_state") + " must be at least 1");
@@ -258,6 +261,12 @@ std::string model_path(const std::string& dir, int iteration) {
   return dir + "/models/" + buf;
 }
 
+std::string data_part_path(const std::string& dir, int iteration) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "iter_%03d.bin", iteration);
+  return dir + "/data/" + buf;
+}
+
 nlohmann::json to_json(const IterationRecord& r) {
   return {{"iteration", r.iteration},
           {"beta", r.beta},
@@ -293,7 +302,8 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
   const int threads = resolve_threads(ctx.experiment.threads);
   std::vector<IterationRecord> records;
   std::vector<DataPoint> data;
-  const std::string json_path = dir + "/training.json", data_path = dir + "/dataset.bin";
+  ensure_directory(dir + "/data");
+  const std::string json_path = dir + "/training.json";
   // A run killed before its first iteration finished has config.json but no training.json: it
   // starts from the beginning.
   if (resume && std::filesystem::exists(json_path)) {
@@ -306,17 +316,15 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     } catch (const nlohmann::json::exception& e) {
       throw InputError(json_path + ": malformed training record (" + std::string(e.what()).substr(0, 80) + ")");
     }
-    if (!records.empty()) {
-      data = load_dataset(data_path);
-      // The data set may hold one more iteration than training.json if the run died in between.
-      std::vector<DataPoint> kept;
-      for (const auto& d : data)
-        if (static_cast<int>(d.iteration) <= records.back().iteration) kept.push_back(d);
-      data = std::move(kept);
-      if (data.size() != records.back().data_points)
-        throw InputError(data_path + ": holds " + std::to_string(data.size()) + " points of finished iterations, " +
-                         json_path + " says " + std::to_string(records.back().data_points));
+    // Each finished iteration's data is in its own file; a file of an unfinished iteration is ignored
+    // and rewritten.
+    for (const auto& r : records) {
+      const auto part = load_dataset(data_part_path(dir, r.iteration));
+      data.insert(data.end(), part.begin(), part.end());
     }
+    if (!records.empty() && data.size() != records.back().data_points)
+      throw InputError(dir + "/data: holds " + std::to_string(data.size()) + " points of finished iterations, " +
+                       json_path + " says " + std::to_string(records.back().data_points));
   }
   write_file_atomic(dir + "/config.json", config_json);
   std::shared_ptr<const QModel> learner;
@@ -338,9 +346,18 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     const auto t1 = Clock::now();
     const std::vector<DataPoint>& train_set = ctx.train.online ? newest : data;
     if (train_set.empty()) throw InputError("train: iteration " + std::to_string(i) + " collected no data point");
+    std::vector<std::size_t> rows(train_set.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) rows[k] = k;
+    const auto cap = static_cast<std::size_t>(ctx.train.max_train_points);
+    if (cap > 0 && rows.size() > cap) {
+      Rng pick(derive_seed(ctx.experiment.seed, "subsample", {static_cast<std::uint64_t>(i)}));
+      for (std::size_t k = 0; k < cap; ++k) std::swap(rows[k], rows[k + pick.index(rows.size() - k)]);
+      rows.resize(cap);
+      std::sort(rows.begin(), rows.end());
+    }
     std::vector<FeatureVector> x;
     std::vector<float> y;
-    for (const auto& d : train_set) x.push_back(d.features), y.push_back(d.q);
+    for (std::size_t k : rows) x.push_back(train_set[k].features), y.push_back(train_set[k].q);
     auto model = std::make_shared<const QModel>(
         QModel::train(x, y, ctx.train.regressor, derive_seed(ctx.experiment.seed, "forest", {static_cast<std::uint64_t>(i)})));
     rec.train_seconds = seconds_since(t1);
@@ -351,9 +368,10 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     rec.data_points = data.size();
     rec.wall_seconds = seconds_since(t0);
 
-    // Commit order: model, data set, then training.json (the record that makes the iteration final).
+    // Commit order: model, this iteration's data, then training.json (the record that makes the
+    // iteration final). Data files are per iteration so that a checkpoint costs O(new data).
     model->save(model_path(dir, i));
-    save_dataset(data, data_path);
+    save_dataset(newest, data_part_path(dir, i));
     records.push_back(rec);
     std::size_t best = 0;
     for (std::size_t k = 0; k < records.size(); ++k)
@@ -372,6 +390,7 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     learner = model;
     if (on_iteration) on_iteration(rec);
   }
+  save_dataset(data, dir + "/dataset.bin");  // the aggregated data set, for analysis and other learners
   return records;
 }
 

@@ -31,6 +31,9 @@ struct TrainConfig {
   /// perfect regressor; centring removes the state-dependent part that dominates the variance of Q.
   std::string label = "q";
   bool online = false;             ///< train π̂_{i+1} on the newest iteration's data only (no aggregation)
+  /// If > 0 and the training set is larger, each iteration fits Q̂ on a seeded uniform subsample of this
+  /// many points of the aggregate (all iterations stay equally likely), bounding the fit time.
+  int max_train_points = 0;
   RegressorConfig regressor;      ///< the learner of Q̂ (train.regressor, train.forest.*, train.boost.*)
   OracleConfig oracle;             ///< how roll-outs for Q labels run (re-plan each step or follow the plan)
   /// Who rolls out after the exploratory action to form the label: "oracle" (the paper: Q^{π_OR}),
@@ -92,8 +95,9 @@ struct IterationRecord {
 };
 
 /// Runs (or resumes) training into `dir`: after each iteration it writes models/iter_NNN.model,
-/// dataset.bin and training.json (last, as the commit point), and keeps model.bin = the best model on
-/// validation so far. With `resume`, finished iterations recorded in training.json are kept.
+/// data/iter_NNN.bin (that iteration's data points) and training.json (last, as the commit point), and
+/// keeps model.bin = the best model on validation so far; at the end it writes dataset.bin, the whole
+/// aggregated data set. With `resume`, finished iterations recorded in training.json are kept.
 std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::string& dir, const std::string& config_json,
                                           bool resume, const std::function<void(const IterationRecord&)>& on_iteration);
 
