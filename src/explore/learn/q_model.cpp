@@ -29,11 +29,13 @@ namespace {
 std::unique_ptr<Regressor> train_kind(const std::vector<FeatureVector>& x, const std::vector<float>& y,
                                       const RegressorConfig& c, std::uint64_t seed) {
   if (c.kind == "random_forest") return train_dlib_forest(x, y, c.forest, seed);
+  if (c.kind == "xgboost_forest" || c.kind == "xgboost_boosted") return train_xgboost(x, y, c, seed);
   throw InputError("regressor '" + c.kind + "' is not available in this build");
 }
 
 std::unique_ptr<Regressor> load_kind(const std::string& kind, const std::string& bytes, const std::string& origin) {
   if (kind == "random_forest") return load_dlib_forest(bytes, origin);
+  if (kind == "xgboost_forest" || kind == "xgboost_boosted") return load_xgboost(bytes, origin);
   throw InputError(origin + ": unknown regressor kind '" + kind + "'");
 }
 

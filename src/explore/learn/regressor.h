@@ -50,4 +50,12 @@ std::unique_ptr<Regressor> train_dlib_forest(const std::vector<FeatureVector>& x
 /// Throws InputError(`origin` + ...) for bytes it cannot read.
 std::unique_ptr<Regressor> load_dlib_forest(const std::string& bytes, const std::string& origin);
 
+/// XGBoost, config.kind "xgboost_forest" or "xgboost_boosted" (learn/xgboost_regressor.cpp). Deterministic
+/// for a seed whatever the thread count; `threads` > 0 sets XGBoost's nthread for training (tests compare
+/// 1 with 2), 0 leaves XGBoost's default (all cores).
+std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, const std::vector<float>& y,
+                                         const RegressorConfig& config, std::uint64_t seed, int threads = 0);
+/// Either xgboost kind (the model bytes say which). Throws InputError(`origin` + ...) for bytes it cannot read.
+std::unique_ptr<Regressor> load_xgboost(const std::string& bytes, const std::string& origin);
+
 }  // namespace explore

@@ -1,0 +1,174 @@
+// The XGBoost regressors (learn/xgboost_regressor.cpp): save/load round trips, determinism across
+// XGBoost thread counts, thread-safe prediction and clean errors for unreadable payloads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "explore/core/checked_file.h"
+#include "explore/core/error.h"
+#include "explore/core/rng.h"
+#include "explore/learn/q_model.h"
+#include "explore/learn/regressor.h"
+#include "test_util.h"
+
+namespace {
+
+using explore::FeatureVector;
+using explore::kFeatureCount;
+
+struct Data {
+  std::vector<FeatureVector> x;
+  std::vector<float> y;
+};
+
+// A smooth nonlinear target of a few features plus noise: enough structure for several levels of splits.
+Data make_data(std::size_t n, std::uint64_t seed) {
+  explore::Rng rng(seed);
+  Data d;
+  for (std::size_t i = 0; i < n; ++i) {
+    FeatureVector f;
+    for (int j = 0; j < kFeatureCount; ++j) f[j] = static_cast<float>(rng.uniform());
+    const double q = 0.3 * f[0] + 0.2 * std::sin(6.0 * f[1]) * f[2] + 0.1 * (f[3] > 0.5 ? 1 : 0) * f[4] +
+                     0.02 * (rng.uniform() - 0.5);
+    d.x.push_back(f);
+    d.y.push_back(static_cast<float>(q));
+  }
+  return d;
+}
+
+explore::RegressorConfig config(const std::string& kind) {
+  explore::RegressorConfig c;
+  c.kind = kind;
+  c.forest.trees = 20;
+  c.boost.rounds = 40;
+  return c;
+}
+
+std::vector<double> predict_all(const explore::Regressor& r, const std::vector<FeatureVector>& x) {
+  std::vector<double> out(x.size());
+  r.predict(x.data(), x.size(), out.data());
+  return out;
+}
+
+class XGBoostKinds : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(XGBoostKinds, LearnsTheTarget) {
+  const Data train = make_data(4000, 1), test = make_data(1000, 2);
+  const explore::QModel m = explore::QModel::train(train.x, train.y, config(GetParam()), 7);
+  EXPECT_EQ(m.kind(), GetParam());
+  const std::vector<double> p = m.predict(test.x);
+  double mean = 0;
+  for (float v : test.y) mean += v;
+  mean /= static_cast<double>(test.y.size());
+  double ss_res = 0, ss_tot = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ss_res += (p[i] - test.y[i]) * (p[i] - test.y[i]);
+    ss_tot += (test.y[i] - mean) * (test.y[i] - mean);
+  }
+  EXPECT_GT(1 - ss_res / ss_tot, 0.8);
+}
+
+TEST_P(XGBoostKinds, SaveLoadRoundTripGivesIdenticalPredictions) {
+  explore_test::TempDir dir("xgboost_roundtrip");
+  const Data train = make_data(3000, 3), test = make_data(500, 4);
+  const explore::QModel m = explore::QModel::train(train.x, train.y, config(GetParam()), 11);
+  m.save(dir.file("model.bin"));
+  const explore::QModel loaded = explore::QModel::load(dir.file("model.bin"));
+  EXPECT_EQ(loaded.kind(), GetParam());
+  const std::vector<double> a = m.predict(test.x), b = loaded.predict(test.x);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "row " << i;
+  EXPECT_EQ(m.predict(test.x[0]), a[0]);  // a single row predicts as in a batch
+  // Saving the loaded model gives the same bytes.
+  loaded.save(dir.file("again.bin"));
+  EXPECT_EQ(explore_test::read_text(dir.file("model.bin")), explore_test::read_text(dir.file("again.bin")));
+}
+
+TEST_P(XGBoostKinds, SameModelWithOneOrTwoThreads) {
+  const Data train = make_data(6000, 5), test = make_data(500, 6);
+  const explore::RegressorConfig c = config(GetParam());
+  const auto one = explore::train_xgboost(train.x, train.y, c, 42, 1);
+  const auto two = explore::train_xgboost(train.x, train.y, c, 42, 2);
+  const auto dflt = explore::train_xgboost(train.x, train.y, c, 42, 0);
+  EXPECT_TRUE(one->serialize() == two->serialize()) << "saved models differ between nthread 1 and 2";
+  EXPECT_TRUE(one->serialize() == dflt->serialize()) << "saved models differ between nthread 1 and default";
+  EXPECT_EQ(predict_all(*one, test.x), predict_all(*two, test.x));
+  // The seed matters (row and column sampling).
+  const auto other = explore::train_xgboost(train.x, train.y, c, 43, 1);
+  EXPECT_FALSE(one->serialize() == other->serialize());
+}
+
+TEST_P(XGBoostKinds, ConcurrentPredictionMatchesSerial) {
+  const Data train = make_data(2000, 7), test = make_data(1200, 8);
+  const auto model = explore::train_xgboost(train.x, train.y, config(GetParam()), 3);
+  const std::vector<double> serial = predict_all(*model, test.x);
+  constexpr int kThreads = 4, kRows = 300;
+  std::vector<std::vector<double>> got(kThreads);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      std::vector<double> out(kRows);
+      for (int rep = 0; rep < 50; ++rep) {
+        model->predict(test.x.data() + t * kRows, kRows, out.data());
+        if (rep == 0) got[t] = out;
+        else if (out != got[t]) got[t].clear();
+      }
+    });
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < kThreads; ++t) {
+    ASSERT_EQ(got[t].size(), static_cast<std::size_t>(kRows)) << "thread " << t;
+    for (int i = 0; i < kRows; ++i) ASSERT_EQ(got[t][i], serial[t * kRows + i]);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, XGBoostKinds, ::testing::Values("xgboost_forest", "xgboost_boosted"));
+
+void expect_input_error(const std::string& bytes, const std::string& what) {
+  try {
+    explore::load_xgboost(bytes, "model.bin");
+    ADD_FAILURE() << what << ": loaded";
+  } catch (const explore::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("model.bin: ", 0), 0u) << what << ": " << e.what();
+  }
+}
+
+TEST(XGBoostLoad, BadPayloadsAreInputErrors) {
+  expect_input_error("", "empty");
+  expect_input_error("x", "one byte");
+  expect_input_error("not a model at all", "text");
+  expect_input_error(std::string(64, '\0'), "zeros");
+  expect_input_error("{", "lone brace");
+  expect_input_error("{\"learner\": 3}", "wrong JSON");
+  expect_input_error(std::string("{") + std::string(200, '\xff'), "brace then junk");
+  const Data train = make_data(500, 9);
+  const std::string good = explore::train_xgboost(train.x, train.y, config("xgboost_boosted"), 1)->serialize();
+  for (std::size_t cut : {good.size() / 2, good.size() - 1, std::size_t{10}})
+    expect_input_error(good.substr(0, cut), "truncated to " + std::to_string(cut));
+  EXPECT_NO_THROW(explore::load_xgboost(good, "model.bin"));
+}
+
+TEST(XGBoostLoad, QModelNamesTheFileForABadXGBoostPayload) {
+  explore_test::TempDir dir("xgboost_bad");
+  const std::string path = dir.file("model.bin");
+  std::string payload;
+  const std::string kind = "xgboost_forest";
+  auto put_u32 = [&](std::uint32_t v) { payload.append(reinterpret_cast<const char*>(&v), 4); };
+  put_u32(static_cast<std::uint32_t>(kind.size()));
+  payload += kind;
+  put_u32(static_cast<std::uint32_t>(kFeatureCount));
+  payload += "{garbage";
+  explore::write_checked_file(path, "model", explore::QModel::kFormatVersion, payload);
+  try {
+    explore::QModel::load(path);
+    ADD_FAILURE() << "loaded";
+  } catch (const explore::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
