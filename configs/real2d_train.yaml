@@ -23,7 +23,7 @@ eval:
   worlds: 5
   node_sets: 4
 train:
-  iterations: 100
+  iterations: 30      # not the paper's 100: at 0.05 m cells each decision walks 3x more cells
   points_per_iteration: 100
   worlds: 10
   node_sets: 10

@@ -3,7 +3,7 @@
 # settings (configs/paper2d_*.yaml) and evaluate it against every heuristic, random, greedy and the
 # oracle on 10 unseen worlds x 10 node sets and on 1 unseen world x 100 node sets; then train on
 # synthetic block worlds at SLAM-map scale and test on the real maps. Interrupted runs resume.
-# Usage: scripts/reproduce2d.sh [OUT_DIR]   (default out/reproduction; about 40 minutes on 2 cores)
+# Usage: scripts/reproduce2d.sh [OUT_DIR]   (default out/reproduction; about 70 minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/reproduction}
@@ -15,7 +15,7 @@ train() {  # config dir: a fresh run, or resume (a finished run resumes to a no-
   if [[ -f $2/config.json ]]; then $bin train --resume "$2"; else $bin train --config "$1" --out "$2"; fi
 }
 
-for ds in parallel_lines periphery_blocks poisson_disks block_world; do
+for ds in periphery_blocks parallel_lines poisson_disks block_world; do
   cfg=configs/paper2d_$ds.yaml
   dir=$out/$ds
   train "$cfg" "$dir/train"

@@ -47,6 +47,8 @@ train:
   node_sets: 3
   validation_worlds: 1
   validation_node_sets: 2
+  query_all_actions: false
+  label: q
   forest:
     trees: 8
 )";
@@ -166,17 +168,19 @@ TEST(Training, ModelRoundTripGivesIdenticalPredictions) {
     x.push_back(f);
     y.push_back(f[0] * 2 - f[3] + static_cast<float>(rng.uniform(0, 0.1)));
   }
-  RegressorConfig rc;
-  rc.forest.trees = 10;
-  const QModel m = QModel::train(x, y, rc, 9);
-  TempDir dir("model_rt");
-  m.save(dir.file("m.model"));
-  const QModel back = QModel::load(dir.file("m.model"));
-  EXPECT_EQ(back.kind(), "random_forest");
-  const auto a = m.predict(x), b = back.predict(x);
-  ASSERT_EQ(a, b);
-  // The forest learned something: predictions correlate with the target's main term.
-  EXPECT_GT(m.predict(FeatureVector{1, 0, 0, 0}), m.predict(FeatureVector{0, 0, 0, 1}));
+  for (const std::string kind : {"random_forest", "xgboost_boosted", "xgboost_forest"}) {
+    RegressorConfig rc;
+    rc.kind = kind;
+    rc.forest.trees = 10;
+    const QModel m = QModel::train(x, y, rc, 9);
+    TempDir dir("model_rt");
+    m.save(dir.file("m.model"));
+    const QModel back = QModel::load(dir.file("m.model"));
+    EXPECT_EQ(back.kind(), kind);
+    ASSERT_EQ(m.predict(x), back.predict(x)) << kind;
+    // The model learned something: predictions follow the target's main terms.
+    EXPECT_GT(m.predict(FeatureVector{1, 0, 0, 0}), m.predict(FeatureVector{0, 0, 0, 1})) << kind;
+  }
 }
 
 class BadModelFile : public ::testing::Test {
@@ -268,14 +272,31 @@ TEST(Training, SameDataAndModelWithOneAndTwoThreads) {
 }
 
 TEST(Training, QueryAllActionsAndOnlineVariantsRun) {
-  const TrainSetup s = make_setup({"train.query_all_actions=true", "train.online=true", "train.iterations=2",
-                         "train.points_per_iteration=3", "train.oracle_replan=false"});
+  const TrainSetup s = make_setup({"train.query_all_actions=true", "train.label=advantage", "train.online=true",
+                         "train.iterations=2", "train.points_per_iteration=3", "train.oracle_replan=false"});
   TempDir dir("variants");
   const auto records = run_training(make_train_context(s.experiment, s.train), dir.path().string(), s.resolved, false, {});
   ASSERT_EQ(records.size(), 2u);
   // Every feasible action of each sampled state is labelled: far more points than states.
   EXPECT_GT(records[0].data_points, 3u * 5u);
   EXPECT_GT(records[1].data_points, records[0].data_points);
+  // Advantage labels are centred per state: over all data their mean is ~0.
+  double sum = 0;
+  const auto data = load_dataset(dir.file("dataset.bin"));
+  for (const auto& d : data) sum += d.q;
+  EXPECT_NEAR(sum / static_cast<double>(data.size()), 0.0, 1e-4);
+}
+
+TEST(Training, TrainingSetCapSubsamplesDeterministically) {
+  const TrainSetup s = make_setup({"train.max_train_points=10", "train.iterations=2"});
+  TempDir a("cap_a"), b("cap_b");
+  run_training(make_train_context(s.experiment, s.train), a.path().string(), s.resolved, false, {});
+  run_training(make_train_context(s.experiment, s.train), b.path().string(), s.resolved, false, {});
+  EXPECT_EQ(read_text(a.file("model.bin")), read_text(b.file("model.bin")));
+  const TrainSetup uncapped = make_setup({"train.iterations=2"});
+  TempDir c("cap_c");
+  run_training(make_train_context(uncapped.experiment, uncapped.train), c.path().string(), uncapped.resolved, false, {});
+  EXPECT_NE(read_text(a.file("model.bin")), read_text(c.file("model.bin"))) << "the cap must change what is fitted";
 }
 
 /// End to end through the CLI: kill -9 a training run at random points, resume, and compare with an

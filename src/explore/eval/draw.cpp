@@ -22,6 +22,19 @@ void save_png(cairo_surface_t* surface, const std::string& path) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path + ": cannot move PNG into place");
 }
 
+/// A white image surface with a context and the default font.
+struct Canvas {
+  SurfacePtr surface;
+  ContextPtr context;
+  Canvas(int width, int height)
+      : surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height), &cairo_surface_destroy),
+        context(cairo_create(surface.get()), &cairo_destroy) {
+    cairo_set_source_rgb(context.get(), 1, 1, 1);
+    cairo_paint(context.get());
+    cairo_select_font_face(context.get(), "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  }
+};
+
 void text(cairo_t* cr, double x, double y, const std::string& s, double size, double align_x = 0.0) {
   cairo_set_font_size(cr, size);
   cairo_text_extents_t ext;
@@ -57,12 +70,8 @@ void policy_colour(const std::string& name, double& r, double& g, double& b) {
 void draw_curves(const std::vector<Curve>& curves, const std::string& title, const std::string& png_path) {
   const int W = 1000, H = 640;
   const double left = 80, right = 250, top = 50, bottom = 60;
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, W, H), &cairo_surface_destroy);
-  ContextPtr cr_ptr(cairo_create(surface.get()), &cairo_destroy);
-  cairo_t* cr = cr_ptr.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  Canvas canvas(W, H);
+  cairo_t* cr = canvas.context.get();
 
   std::size_t steps = 0;
   double ymax = 0;
@@ -144,7 +153,7 @@ void draw_curves(const std::vector<Curve>& curves, const std::string& title, con
     text(cr, left + pw + 46, ly + 4, buf, 12);
     ly += 22;
   }
-  save_png(surface.get(), png_path);
+  save_png(canvas.surface.get(), png_path);
 }
 
 void draw_snapshots(const World2D& world, const std::vector<Pose2D>& nodes, const std::vector<Snapshot>& snapshots,
@@ -157,12 +166,8 @@ void draw_snapshots(const World2D& world, const std::vector<Pose2D>& nodes, cons
   const double margin = 14, head = 50;
   const int W = static_cast<int>(margin + snapshots.size() * (pw + margin));
   const int H = static_cast<int>(head + ph + margin + 10);
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, W, H), &cairo_surface_destroy);
-  ContextPtr cr_ptr(cairo_create(surface.get()), &cairo_destroy);
-  cairo_t* cr = cr_ptr.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  Canvas canvas(W, H);
+  cairo_t* cr = canvas.context.get();
   cairo_set_source_rgb(cr, 0, 0, 0);
   text(cr, W / 2.0, 22, title, 15, 0.5);
 
@@ -228,7 +233,7 @@ void draw_snapshots(const World2D& world, const std::vector<Pose2D>& nodes, cons
     cairo_stroke(cr);
     text(cr, ox + pw / 2, oy - 8, "t = " + std::to_string(snap.step), 13, 0.5);
   }
-  save_png(surface.get(), png_path);
+  save_png(canvas.surface.get(), png_path);
 }
 
 }  // namespace explore

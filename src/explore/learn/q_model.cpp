@@ -96,9 +96,11 @@ QModel QModel::load(const std::string& path) {
 
 std::shared_ptr<const QModel> QModel::load_shared(const std::string& path) {
   static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const QModel>> cache;
+  // Deliberately never destroyed: a model freed by static destructors at exit would run after
+  // XGBoost's own static state is gone (a crash at exit, seen with xgboost_boosted).
+  static auto* cache = new std::map<std::string, std::shared_ptr<const QModel>>();
   std::lock_guard<std::mutex> lock(mutex);
-  auto& slot = cache[path];
+  auto& slot = (*cache)[path];
   if (!slot) slot = std::make_shared<const QModel>(load(path));
   return slot;
 }

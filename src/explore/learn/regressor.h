@@ -19,16 +19,17 @@ struct ForestConfig {
 };
 
 struct BoostConfig {
-  int rounds = 200;             ///< boosting rounds (xgboost_boosted)
+  int rounds = 100;             ///< boosting rounds (xgboost_boosted)
   double learning_rate = 0.1;   ///< shrinkage
   int max_depth = 6;
   double subsample = 0.8;       ///< row subsampling per round
 };
 
 struct RegressorConfig {
-  /// "random_forest" (dlib, the default), "xgboost_forest" (XGBoost in random-forest mode) or
-  /// "xgboost_boosted" (gradient-boosted trees).
-  std::string kind = "random_forest";
+  /// "xgboost_boosted" (gradient-boosted trees, the default: as accurate as the forest on held-out Q,
+  /// 5x faster to train and predict, and the best policy in docs/LEARNING.md), "random_forest" (dlib,
+  /// the paper's learner) or "xgboost_forest" (XGBoost in random-forest mode).
+  std::string kind = "xgboost_boosted";
   ForestConfig forest;
   BoostConfig boost;
 };

@@ -22,20 +22,24 @@ struct TrainConfig {
   double alpha = 0.3;              ///< β_i = (1 − α)^{i−1}: probability that an episode rolls in with the oracle
   int worlds = 10;                 ///< training worlds (seeds distinct from evaluation worlds)
   int node_sets = 10;              ///< random node sets per training world
-  int validation_worlds = 2;       ///< held-out worlds for choosing the best π̂_i
+  int validation_worlds = 6;       ///< held-out worlds for choosing the best π̂_i
   int validation_node_sets = 5;
-  bool query_all_actions = false;  ///< label every feasible action at each sampled state (the paper's variant)
+  /// Label every feasible action at each sampled state (the paper's remark; the default because it
+  /// was the variant that beat the heuristics, docs/LEARNING.md) instead of actions_per_state of them.
+  bool query_all_actions = true;
   int actions_per_state = 1;       ///< otherwise: distinct random feasible actions labelled per sampled state
   /// Regression target: "q" (Q^{π_OR} itself, the paper's) or "advantage" (Q minus the mean Q of the
   /// actions labelled at the same state; needs several actions per state). The argmax is the same for a
   /// perfect regressor; centring removes the state-dependent part that dominates the variance of Q.
-  std::string label = "q";
+  std::string label = "advantage";
   bool online = false;             ///< train π̂_{i+1} on the newest iteration's data only (no aggregation)
   /// If > 0 and the training set is larger, each iteration fits Q̂ on a seeded uniform subsample of this
   /// many points of the aggregate (all iterations stay equally likely), bounding the fit time.
-  int max_train_points = 0;
+  int max_train_points = 50000;
   RegressorConfig regressor;      ///< the learner of Q̂ (train.regressor, train.forest.*, train.boost.*)
-  OracleConfig oracle;             ///< how roll-outs for Q labels run (re-plan each step or follow the plan)
+  /// How roll-outs for Q labels run: following the first GCB plan (replan = false, the default: one
+  /// plan per label, and what a clairvoyant oracle that executes its plan collects) or re-planning.
+  OracleConfig oracle = OracleConfig{false};
   /// Who rolls out after the exploratory action to form the label: "oracle" (the paper: Q^{π_OR}),
   /// "learner" (the current π̂_i, as in LOLS / AggreVaTe with the learner as reference: the label then
   /// values what the robot itself will make of the information), or "mixture" (oracle with probability
