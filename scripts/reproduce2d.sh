@@ -3,7 +3,9 @@
 # settings (configs/paper2d_*.yaml) and evaluate it against every heuristic, random, greedy and the
 # oracle on 10 unseen worlds x 10 node sets and on 1 unseen world x 100 node sets; then train on
 # synthetic block worlds at SLAM-map scale and test on the real maps. Interrupted runs resume.
-# Usage: scripts/reproduce2d.sh [OUT_DIR]   (default out/reproduction; about 70 minutes on 2 cores)
+# Usage: scripts/reproduce2d.sh [OUT_DIR]   (default out/reproduction; about 15 minutes per dataset
+# on 2 cores at the paper's N = 100). REPRO_ITERATIONS=K trains new runs with N = K instead (a shorter
+# study; the tables then say so through training.json). Finished trainings and evaluations are kept.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/reproduction}
@@ -12,27 +14,36 @@ bin=./build/explore
 heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
 
 train() {  # config dir: a fresh run, or resume (a finished run resumes to a no-op)
-  if [[ -f $2/config.json ]]; then $bin train --resume "$2"; else $bin train --config "$1" --out "$2"; fi
+  if [[ -f $2/config.json ]]; then
+    $bin train --resume "$2"
+  else
+    $bin train --config "$1" --out "$2" ${REPRO_ITERATIONS:+--set train.iterations=$REPRO_ITERATIONS}
+  fi
+}
+
+evaluate() {  # config out_dir model [--set ...]: skipped when results.json is newer than the model
+  local cfg=$1 dir=$2 model=$3
+  shift 3
+  [[ -f $dir/results.json && $dir/results.json -nt $model ]] && return 0
+  $bin eval --config "$cfg" --out "$dir" --set "policies=[$heuristics,random,greedy,oracle,explore:$model]" "$@"
 }
 
 for ds in periphery_blocks parallel_lines poisson_disks block_world; do
   cfg=configs/paper2d_$ds.yaml
   dir=$out/$ds
   train "$cfg" "$dir/train"
-  policies="[$heuristics,random,greedy,oracle,explore:$dir/train/model.bin]"
-  $bin eval --config "$cfg" --out "$dir/test_10x10" --set "policies=$policies"
-  $bin eval --config "$cfg" --out "$dir/test_1x100" --set "policies=$policies" --set eval.worlds=1 --set eval.node_sets=100
+  evaluate "$cfg" "$dir/test_10x10" "$dir/train/model.bin"
+  evaluate "$cfg" "$dir/test_1x100" "$dir/train/model.bin" --set eval.worlds=1 --set eval.node_sets=100
 done
 
 dir=$out/real_maps
 train configs/real2d_train.yaml "$dir/train"
-policies="[$heuristics,random,greedy,oracle,explore:$dir/train/model.bin]"
 if [[ -d ../shared/data/maps2d ]]; then
-  $bin eval --config configs/real2d_maps.yaml --out "$dir/test_maps" --set "policies=$policies"
+  evaluate configs/real2d_maps.yaml "$dir/test_maps" "$dir/train/model.bin"
 else
   echo "reproduce2d: ../shared/data/maps2d is absent; skipping the real-map test" >&2
 fi
-$bin eval --config configs/real2d_train.yaml --out "$dir/test_10x10" --set "policies=$policies" --set eval.worlds=10 --set eval.node_sets=10
+evaluate configs/real2d_train.yaml "$dir/test_10x10" "$dir/train/model.bin" --set eval.worlds=10 --set eval.node_sets=10
 
 python3 scripts/reproduction_table.py "$out" > "$out/results.md"
 mkdir -p docs/reproduction

@@ -38,7 +38,7 @@ def table(results, title):
         e, h, o = (pol[n]["final"]["mean"] for n in ("explore", best_h, "oracle"))
         gap = (e - h) / (o - h) if o > h else float("nan")
         lines += ["", f"Fraction of the gap between the best heuristic ({best_h}) and the oracle that ExpLOre "
-                      f"closes: {gap:+.3f} (negative: ExpLOre is below the best heuristic)."]
+                      f"closes: {gap:+.3f} (a negative value would mean ExpLOre is below it)."]
     return "\n".join(lines) + "\n"
 
 

@@ -148,8 +148,10 @@ void draw_curves(const std::vector<Curve>& curves, const std::string& title, con
     cairo_line_to(cr, left + pw + 40, ly);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
+    // Learned policies are named by their model path; keep the end of a long one.
+    const std::string label = c->name.size() > 24 ? "..." + c->name.substr(c->name.size() - 21) : c->name;
     char buf[96];
-    std::snprintf(buf, sizeof buf, "%s  %.3f", c->name.c_str(), c->per_step.empty() ? 0.0 : c->per_step.back().mean);
+    std::snprintf(buf, sizeof buf, "%s  %.3f", label.c_str(), c->per_step.empty() ? 0.0 : c->per_step.back().mean);
     text(cr, left + pw + 46, ly + 4, buf, 12);
     ly += 22;
   }

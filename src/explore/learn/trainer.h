@@ -51,7 +51,7 @@ TrainConfig read_train_config(ConfigTree& tree);
 
 struct DataPoint {
   FeatureVector features;
-  float q = 0.0f;              ///< Q^{π_OR}_{T−t+1}(s_t, φ, a_t)
+  float q = 0.0f;              ///< the label: Q^{π_OR}_{T−t+1}(s_t, φ, a_t), or its per-state advantage (train.label)
   std::uint32_t iteration = 0; ///< 1-based iteration that collected it
 };
 
