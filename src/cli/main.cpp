@@ -77,10 +77,9 @@ int run_world_export(const std::string& config_path, const std::vector<std::stri
   tree.check_unknown_keys();
   if (index < 0 || index >= config.world_count())
     throw InputError("--index: must be in [0, " + std::to_string(config.world_count()) + ")");
-  ExperimentConfig one = config;
-  auto worlds = build_worlds(one);
-  save_map_yaml(*worlds[index], out_path);
-  std::printf("wrote %s (%s)\n", out_path.c_str(), worlds[index]->source.c_str());
+  const World2D world = build_world(config, static_cast<std::size_t>(index));
+  save_map_yaml(world, out_path);
+  std::printf("wrote %s (%s)\n", out_path.c_str(), world.source.c_str());
   return 0;
 }
 

@@ -10,14 +10,17 @@
 
 namespace explore {
 
+World2D build_world(const ExperimentConfig& c, std::size_t w) {
+  World2D world = c.world.from_maps ? load_map(c.world.maps[w], c.world.map_resolution)
+                                    : generate_world(c.world.generator, derive_seed(c.seed, "world", {w}));
+  world.validate();
+  return world;
+}
+
 std::vector<std::shared_ptr<const World2D>> build_worlds(const ExperimentConfig& c) {
   std::vector<std::shared_ptr<const World2D>> worlds(c.world_count());
-  parallel_for(worlds.size(), resolve_threads(c.threads), [&](std::size_t w) {
-    World2D world = c.world.from_maps ? load_map(c.world.maps[w], c.world.map_resolution)
-                                      : generate_world(c.world.generator, derive_seed(c.seed, "world", {w}));
-    world.validate();
-    worlds[w] = std::make_shared<const World2D>(std::move(world));
-  });
+  parallel_for(worlds.size(), resolve_threads(c.threads),
+               [&](std::size_t w) { worlds[w] = std::make_shared<const World2D>(build_world(c, w)); });
   return worlds;
 }
 

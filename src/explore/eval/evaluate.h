@@ -30,7 +30,11 @@ struct Evaluation {
   int threads = 1;
 };
 
-/// Builds the worlds of an experiment (generated from the seed, or loaded from map files).
+/// Builds world `index` of an experiment (generated from the seed and the index, or loaded from the
+/// index-th map file).
+World2D build_world(const ExperimentConfig& config, std::size_t index);
+
+/// Builds all the worlds of an experiment, in parallel.
 std::vector<std::shared_ptr<const World2D>> build_worlds(const ExperimentConfig& config);
 
 /// The instance list is worlds × node sets (instance i = world i / node_sets, node set i % node_sets).
