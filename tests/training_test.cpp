@@ -331,8 +331,12 @@ TEST(TrainingCli, KillNineAndResumeFinishesWithTheSameModel) {
         execl(bin.c_str(), bin.c_str(), "train", "--resume", run.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
-    // Kill at different moments: 25%, 35% and 45% of an uninterrupted run's time after each (re)start.
-    std::this_thread::sleep_for(std::chrono::milliseconds(full_ms * (25 + 10 * attempt) / 100));
+    // Kill at different points: after the run has committed iteration 1, 2 and 3 of 6 (polling
+    // training.json), plus a few milliseconds so that the kill often lands inside an iteration.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(full_ms * 20 + 60000);
+    while (iterations_done() < attempt + 1 && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(7 * attempt));
     kill(pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);

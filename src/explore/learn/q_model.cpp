@@ -27,9 +27,9 @@ void validate(const RegressorConfig& c, const std::string& prefix) {
 namespace {
 
 std::unique_ptr<Regressor> train_kind(const std::vector<FeatureVector>& x, const std::vector<float>& y,
-                                      const RegressorConfig& c, std::uint64_t seed) {
+                                      const RegressorConfig& c, std::uint64_t seed, int threads) {
   if (c.kind == "random_forest") return train_dlib_forest(x, y, c.forest, seed);
-  if (c.kind == "xgboost_forest" || c.kind == "xgboost_boosted") return train_xgboost(x, y, c, seed);
+  if (c.kind == "xgboost_forest" || c.kind == "xgboost_boosted") return train_xgboost(x, y, c, seed, threads);
   throw InputError("regressor '" + c.kind + "' is not available in this build");
 }
 
@@ -44,11 +44,11 @@ void put_u32(std::string& s, std::uint32_t v) { s.append(reinterpret_cast<const 
 }  // namespace
 
 QModel QModel::train(const std::vector<FeatureVector>& x, const std::vector<float>& y, const RegressorConfig& config,
-                     std::uint64_t seed) {
+                     std::uint64_t seed, int threads) {
   if (x.empty() || x.size() != y.size()) throw std::logic_error("QModel::train: empty or mismatched data");
   QModel m;
   m.kind_ = config.kind;
-  m.impl_ = train_kind(x, y, config, seed);
+  m.impl_ = train_kind(x, y, config, seed, threads);
   return m;
 }
 

@@ -16,8 +16,10 @@ class QModel {
   static constexpr std::uint32_t kFormatVersion = 2;
 
   /// Trains on (x, y); deterministic for a seed whatever the thread count. Requires x.size() == y.size() > 0.
+  /// `threads` > 0 caps XGBoost's training threads (the run's thread setting; XGBoost's default of all
+  /// cores was many times slower when other processes held a core); dlib's forest uses its own pool.
   static QModel train(const std::vector<FeatureVector>& x, const std::vector<float>& y, const RegressorConfig& config,
-                      std::uint64_t seed);
+                      std::uint64_t seed, int threads = 0);
 
   double predict(const FeatureVector& f) const;
   /// Predicts every row; thread-safe.
