@@ -176,7 +176,8 @@ double policy_q_label(const Episode& ep, int a, Policy& policy, std::uint64_t se
   return total;
 }
 
-std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration, int index, const QModel* learner) {
+std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration, int index,
+                                          const std::shared_ptr<const QModel>& learner) {
   const auto& e = ctx.experiment;
   Rng rng(derive_seed(e.seed, "datapoint", {static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(index)}));
   const int T = e.episode.horizon;
@@ -186,7 +187,7 @@ std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration
     const bool oracle_rollin = rng.uniform() < mixture_beta(ctx.train, iteration);
     std::unique_ptr<Policy> rollin;
     if (oracle_rollin) rollin = std::make_unique<OraclePolicy>(ctx.train.oracle.replan);
-    else if (learner) rollin = std::make_unique<LearnedPolicy>(std::shared_ptr<const QModel>(learner, [](const QModel*) {}), "learner");
+    else if (learner) rollin = std::make_unique<LearnedPolicy>(learner, "learner");
     else rollin = std::make_unique<RandomPolicy>();
     Episode ep(inst, e.episode);
     bool stuck = false;
@@ -223,7 +224,7 @@ std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration
       DataPoint d;
       d.features = features[i];
       if (learner_rollout) {
-        LearnedPolicy rollout(std::shared_ptr<const QModel>(learner, [](const QModel*) {}), "learner");
+        LearnedPolicy rollout(learner, "learner");
         d.q = static_cast<float>(policy_q_label(ep, a, rollout, rng.next()));
       } else {
         d.q = static_cast<float>(oracle_q_label(ep, a, ctx.train.oracle));
@@ -330,6 +331,7 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
   std::shared_ptr<const QModel> learner;
   if (!records.empty()) learner = std::make_shared<const QModel>(QModel::load(model_path(dir, records.back().iteration)));
 
+  const bool finished_before = static_cast<int>(records.size()) >= ctx.train.iterations;
   for (int i = static_cast<int>(records.size()) + 1; i <= ctx.train.iterations; ++i) {
     const auto t0 = Clock::now();
     IterationRecord rec;
@@ -337,7 +339,7 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     rec.beta = mixture_beta(ctx.train, i);
     std::vector<std::vector<DataPoint>> units(ctx.train.points_per_iteration);
     parallel_for(units.size(), threads,
-                 [&](std::size_t j) { units[j] = collect_data_point(ctx, i, static_cast<int>(j), learner.get()); });
+                 [&](std::size_t j) { units[j] = collect_data_point(ctx, i, static_cast<int>(j), learner); });
     std::vector<DataPoint> newest;
     for (auto& u : units) newest.insert(newest.end(), u.begin(), u.end());
     data.insert(data.end(), newest.begin(), newest.end());
@@ -390,7 +392,8 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     learner = model;
     if (on_iteration) on_iteration(rec);
   }
-  save_dataset(data, dir + "/dataset.bin");  // the aggregated data set, for analysis and other learners
+  // The aggregated data set, for analysis and other learners; a resume of a finished run keeps it.
+  if (!finished_before || !std::filesystem::exists(dir + "/dataset.bin")) save_dataset(data, dir + "/dataset.bin");
   return records;
 }
 

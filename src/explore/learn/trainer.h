@@ -85,7 +85,8 @@ double policy_q_label(const Episode& episode, int action, Policy& policy, std::u
 /// Collects the data of unit (iteration, index): sample an instance and t ∈ 1..T, roll in with the
 /// mixture (oracle with probability β_i, else `learner`, or a random policy when `learner` is null),
 /// take an exploratory feasible action uniformly at random, and label it with the oracle's roll-out.
-std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration, int index, const QModel* learner);
+std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration, int index,
+                                          const std::shared_ptr<const QModel>& learner);
 
 /// Mean final cumulative reward of the learned policy on the validation instances.
 MeanCI validate_model(const TrainContext& ctx, const std::shared_ptr<const QModel>& model, int threads);

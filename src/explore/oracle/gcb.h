@@ -11,7 +11,8 @@ namespace explore {
 struct OracleConfig {
   /// true: the oracle re-plans from the current state after every step and takes the first node;
   /// false: it follows its plan and re-plans only when the plan is used up. Both are measured in
-  /// docs/REPRODUCTION.md; re-planning is the default because it never does worse in our runs there.
+  /// docs/LEARNING.md. The `oracle` policy re-plans; training labels follow the plan by default
+  /// (TrainConfig::oracle), one GCB plan per label.
   bool replan = true;
 };
 
