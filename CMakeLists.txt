@@ -19,6 +19,8 @@ find_package(CLI11 REQUIRED)
 find_package(dlib REQUIRED)                # random forest regression (the paper's learner)
 find_package(xgboost REQUIRED)             # xgboost_forest / xgboost_boosted regressors (C API)
 find_package(Boost 1.71 REQUIRED)          # header-only Boost.Math (Student-t quantiles)
+find_package(Open3D REQUIRED)              # 3D: mesh / point-cloud / image I/O, voxelisation helpers
+find_package(octomap REQUIRED)             # 3D: OctoMap .bt import and export
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -28,7 +30,9 @@ file(GLOB_RECURSE EXPLORE_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/
 add_library(explore_core STATIC ${EXPLORE_LIB_SOURCES})
 target_include_directories(explore_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(explore_core PUBLIC Threads::Threads yaml-cpp nlohmann_json::nlohmann_json
-                      Boost::boost PkgConfig::CAIRO dlib::dlib xgboost::xgboost)
+                      Boost::boost PkgConfig::CAIRO dlib::dlib xgboost::xgboost Open3D::Open3D
+                      ${OCTOMAP_LIBRARIES})
+target_include_directories(explore_core SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(explore_core PUBLIC EXPLORE_VERSION="${PROJECT_VERSION}")
 
 add_executable(explore src/cli/main.cpp)
@@ -43,7 +47,8 @@ if(EXPLORE_BUILD_TESTS)
   target_compile_definitions(explore_tests PRIVATE
       EXPLORE_BINARY="$<TARGET_FILE:explore>"
       EXPLORE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-      EXPLORE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+      EXPLORE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+      EXPLORE_DATA_CACHE="${CMAKE_SOURCE_DIR}/.cache/data")
   add_dependencies(explore_tests explore)
   include(GoogleTest)
   gtest_discover_tests(explore_tests DISCOVERY_TIMEOUT 60)
@@ -53,6 +58,8 @@ if(EXPLORE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(explore_bench bench/bench_gain.cpp)
   target_link_libraries(explore_bench PRIVATE explore_core benchmark::benchmark)
+  add_executable(explore_bench_3d bench/bench_3d.cpp)
+  target_link_libraries(explore_bench_3d PRIVATE explore_core benchmark::benchmark)
   # Held-out comparison of the regressor kinds on a dataset.bin (docs/LEARNING-REGRESSORS.md).
   add_executable(explore_bench_regressors bench/bench_regressors.cpp)
   target_link_libraries(explore_bench_regressors PRIVATE explore_core)

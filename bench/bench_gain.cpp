@@ -34,7 +34,7 @@ const Fixture& fixture(const std::string& generator) {
   slot = std::make_unique<Fixture>();
   GeneratorConfig g;
   g.name = generator;
-  auto world = std::make_shared<const World2D>(generate_world(g, 7));
+  auto world = std::make_shared<const World>(generate_world(g, 7));
   slot->instance = build_instance(world, sample_nodes(*world, 300, 11), LaserConfig{}, "bench");
   slot->belief = std::make_unique<EvidenceGrid>(world->geometry, BeliefConfig{});
   // Cells any node can see: the reachable part of the map.
@@ -87,7 +87,7 @@ BENCHMARK(BM_BeliefIntegrate)->Unit(benchmark::kMicrosecond);
 void BM_BuildInstance(benchmark::State& state) {
   GeneratorConfig g;
   g.name = "block_world";
-  auto world = std::make_shared<const World2D>(generate_world(g, 7));
+  auto world = std::make_shared<const World>(generate_world(g, 7));
   const auto nodes = sample_nodes(*world, 300, 11);
   for (auto _ : state) {
     auto inst = build_instance(world, nodes, LaserConfig{}, "bench");

@@ -6,6 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libboost-math-dev
   libcairo2-dev libdlib-dev
+  libopen3d-dev liboctomap-dev  # 3D worlds: mesh / point-cloud / PNG I/O, OctoMap files
   libxgboost-dev xgboost  # xgboost (the CLI): Debian's XGBoostTargets.cmake insists that /usr/bin/xgboost exists
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -115,21 +115,21 @@ TEST(Belief, ClassThresholds) {
 
 /// A 20 x 20 world with a wall at x ∈ [15, 16) and a scan of `rays` rays within ±1° of +x from (10.5, 10.5):
 /// every ray starts in the pose's cell (10, 10), crosses (11..14, 10) and hits wall cell (15, 10).
-NodeView fan_at_wall(const explore::World2D& w, int rays) {
+NodeView fan_at_wall(const explore::World& w, int rays) {
   explore::LaserConfig laser;
   laser.fov_deg = 2.0;
   laser.rays = rays;
   laser.range = 100.0;
-  return explore::compute_node_view(w, explore::Pose2D{10.5, 10.5, 0.0}, laser);
+  return explore::compute_laser_view(w, explore::Pose{10.5, 10.5, 0.0}, laser);
 }
 
-explore::World2D wall_world() {
-  explore::World2D w = explore_test::free_world(20, 20);
+explore::World wall_world() {
+  explore::World w = explore_test::free_world(20, 20);
   for (int cy = 0; cy < 20; ++cy) w.cells[w.geometry.index(15, cy)] = explore::CellState::Occupied;
   return w;
 }
 
-void expect_fan_premise(const explore::World2D& w, const NodeView& v, int rays) {
+void expect_fan_premise(const explore::World& w, const NodeView& v, int rays) {
   const std::uint32_t pose_cell = w.geometry.index(10, 10), wall_cell = w.geometry.index(15, 10);
   int pose_count = 0, wall_hits = 0;
   for (std::size_t r = 0; r < v.ray_count(); ++r) {
@@ -142,7 +142,7 @@ void expect_fan_premise(const explore::World2D& w, const NodeView& v, int rays) 
 
 TEST(Belief, PerScanModeUpdatesCellCrossedBySeveralRaysOnce) {
   // belief.per_ray_updates = false (OctoMap insertPointCloud): one update per cell per scan.
-  const explore::World2D w = wall_world();
+  const explore::World w = wall_world();
   const NodeView v = fan_at_wall(w, 8);
   expect_fan_premise(w, v, 8);
   BeliefConfig c;
@@ -158,7 +158,7 @@ TEST(Belief, PerScanModeUpdatesCellCrossedBySeveralRaysOnce) {
 TEST(Belief, PerRayModeUpdatesOncePerRay) {
   // Default belief.per_ray_updates = true (docs/CONFIG.md): a cell crossed by k rays gets k updates.
   ASSERT_TRUE(BeliefConfig{}.per_ray_updates);
-  const explore::World2D w = wall_world();
+  const explore::World w = wall_world();
   const NodeView v = fan_at_wall(w, 2);
   expect_fan_premise(w, v, 2);
   EvidenceGrid b(w.geometry, BeliefConfig{});

@@ -25,7 +25,7 @@ ProblemInstance make_instance(const std::string& generator, std::uint64_t seed, 
   g.name = generator;
   g.width = 80;
   g.height = 80;
-  auto world = std::make_shared<const explore::World2D>(explore::generate_world(g, seed));
+  auto world = std::make_shared<const explore::World>(explore::generate_world(g, seed));
   explore::LaserConfig laser;
   laser.fov_deg = 90;
   laser.rays = 32;

@@ -1,4 +1,4 @@
-// Every built-in policy respects the travel budget and never revisits a node.
+// Every built-in policy respects the travel budget and never revisits a node, in 2D and in 3D.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +12,7 @@
 #include "explore/policy/policy.h"
 #include "explore/world/generators.h"
 #include "explore/world/node_set.h"
+#include "test_util.h"
 
 namespace {
 
@@ -23,13 +24,24 @@ std::vector<explore::ProblemInstance> instances() {
     g.name = gen;
     g.width = 80;
     g.height = 80;
-    auto world = std::make_shared<const explore::World2D>(explore::generate_world(g, 30 + k));
+    auto world = std::make_shared<const explore::World>(explore::generate_world(g, 30 + k));
     explore::LaserConfig laser;
     laser.rays = 24;
     laser.range = 30;
     out.push_back(explore::build_instance(world, explore::sample_nodes(*world, 60, 7 + k), laser, gen));
     ++k;
   }
+  // A 3D scene (two boxes on a floor) seen by a small depth camera: the same runner and policies.
+  auto scene = explore_test::free_world_3d(60, 60, 40, 0.05);
+  explore_test::fill_box(scene, 0, 0, 0, 3, 3, 0.05, explore::CellState::Outside);
+  explore_test::fill_box(scene, 1.2, 1.2, 0.05, 1.6, 1.5, 0.7);
+  explore_test::fill_box(scene, 1.6, 1.5, 0.05, 1.8, 1.9, 1.1);
+  auto world3d = std::make_shared<const explore::World>(std::move(scene));
+  explore::CameraConfig camera;
+  camera.width = 80, camera.height = 60, camera.fx = camera.fy = 66, camera.cx = 39.5, camera.cy = 29.5, camera.stride = 4;
+  explore::ViewSamplingConfig views;
+  views.radius_min = 0.6, views.radius_max = 1.3, views.height_min = 0.3, views.height_max = 1.5;
+  out.push_back(explore::build_instance(world3d, explore::sample_nodes(*world3d, 60, 9, std::nullopt, views), camera, "3d"));
   return out;
 }
 

@@ -15,8 +15,8 @@ namespace {
 using explore::CellState;
 using explore::LaserConfig;
 using explore::NodeView;
-using explore::Pose2D;
-using explore::World2D;
+using explore::Pose;
+using explore::World;
 using explore_test::free_world;
 using explore_test::set_cell;
 constexpr double kPi = 3.14159265358979323846;
@@ -30,17 +30,17 @@ LaserConfig single_ray(double range) {
   return c;
 }
 
-std::vector<std::uint32_t> row_cells(const World2D& w, int from, int to, int cy) {
+std::vector<std::uint32_t> row_cells(const World& w, int from, int to, int cy) {
   std::vector<std::uint32_t> out;
   for (int cx = from; from <= to ? cx <= to : cx >= to; cx += from <= to ? 1 : -1) out.push_back(w.geometry.index(cx, cy));
   return out;
 }
 
 TEST(Laser, RayStopsMeasuringAtFirstOccupiedCellButCellsContinue) {
-  World2D w = free_world(10, 10);
+  World w = free_world(10, 10);
   set_cell(w, 4, 5, CellState::Occupied);
   set_cell(w, 6, 5, CellState::Occupied);  // second obstacle on the same ray: not a hit of this ray
-  const NodeView v = explore::compute_node_view(w, Pose2D{0.5, 5.5, 0.0}, single_ray(100.0));
+  const NodeView v = explore::compute_laser_view(w, Pose{0.5, 5.5, 0.0}, single_ray(100.0));
   ASSERT_EQ(v.ray_count(), 1u);
   ASSERT_EQ(v.ray_begin.size(), 2u);
   // The cell list ignores obstacles and runs to the map border: cells (0..9, 5).
@@ -55,9 +55,9 @@ TEST(Laser, RayStopsMeasuringAtFirstOccupiedCellButCellsContinue) {
 }
 
 TEST(Laser, RayTowardsNegativeX) {
-  World2D w = free_world(10, 4);
+  World w = free_world(10, 4);
   set_cell(w, 3, 2, CellState::Occupied);
-  const NodeView v = explore::compute_node_view(w, Pose2D{8.5, 2.5, kPi}, single_ray(100.0));
+  const NodeView v = explore::compute_laser_view(w, Pose{8.5, 2.5, kPi}, single_ray(100.0));
   EXPECT_EQ(v.cells, row_cells(w, 8, 0, 2));
   EXPECT_EQ(v.ray_hit[0], 5u);  // cells 8, 7, 6, 5, 4 before the hit at 3
   EXPECT_EQ(v.hit_cells, std::vector<std::uint32_t>{w.geometry.index(3, 2)});
@@ -66,10 +66,10 @@ TEST(Laser, RayTowardsNegativeX) {
 }
 
 TEST(Laser, OutsideCellEndsRayWithoutHit) {
-  World2D w = free_world(10, 10);
+  World w = free_world(10, 10);
   set_cell(w, 3, 5, CellState::Outside);
   set_cell(w, 6, 5, CellState::Occupied);  // beyond the Outside cell: never reached
-  const NodeView v = explore::compute_node_view(w, Pose2D{0.5, 5.5, 0.0}, single_ray(100.0));
+  const NodeView v = explore::compute_laser_view(w, Pose{0.5, 5.5, 0.0}, single_ray(100.0));
   EXPECT_EQ(v.cells, row_cells(w, 0, 2, 5));
   EXPECT_FALSE(v.ray_has_hit(0));
   EXPECT_EQ(v.ray_hit[0], v.ray_begin[1]);
@@ -78,29 +78,29 @@ TEST(Laser, OutsideCellEndsRayWithoutHit) {
 }
 
 TEST(Laser, MaximumRangeEndsRayWithoutHit) {
-  World2D w = free_world(10, 10);
+  World w = free_world(10, 10);
   set_cell(w, 6, 5, CellState::Occupied);
   // From x = 0.5 a 3.2 m ray ends at x = 3.7, in cell 3: cells 0..3, the obstacle at 6 is out of range.
-  const NodeView v = explore::compute_node_view(w, Pose2D{0.5, 5.5, 0.0}, single_ray(3.2));
+  const NodeView v = explore::compute_laser_view(w, Pose{0.5, 5.5, 0.0}, single_ray(3.2));
   EXPECT_EQ(v.cells, row_cells(w, 0, 3, 5));
   EXPECT_FALSE(v.ray_has_hit(0));
   EXPECT_TRUE(v.hit_cells.empty());
   // Obstacle at exactly the last cell in range: hit.
   set_cell(w, 3, 5, CellState::Occupied);
-  const NodeView v2 = explore::compute_node_view(w, Pose2D{0.5, 5.5, 0.0}, single_ray(3.2));
+  const NodeView v2 = explore::compute_laser_view(w, Pose{0.5, 5.5, 0.0}, single_ray(3.2));
   EXPECT_TRUE(v2.ray_has_hit(0));
   EXPECT_EQ(v2.ray_hit[0], 3u);
   EXPECT_EQ(v2.hit_cells, std::vector<std::uint32_t>{w.geometry.index(3, 5)});
 }
 
 TEST(Laser, SharedCellsAreListedOnceInFreeAndHitSets) {
-  World2D w = free_world(10, 10);
+  World w = free_world(10, 10);
   for (int cy = 0; cy < 10; ++cy) set_cell(w, 5, cy, CellState::Occupied);  // a wall at x ∈ [5, 6)
   LaserConfig c;
   c.fov_deg = 2.0;  // two rays at ±0.5°: at x = 5 they are 0.02 m off the row centre, both in row 5
   c.rays = 2;
   c.range = 100.0;
-  const NodeView v = explore::compute_node_view(w, Pose2D{2.5, 5.5, 0.0}, c);
+  const NodeView v = explore::compute_laser_view(w, Pose{2.5, 5.5, 0.0}, c);
   ASSERT_EQ(v.ray_count(), 2u);
   for (std::size_t r = 0; r < 2; ++r) {
     ASSERT_TRUE(v.ray_has_hit(r));
@@ -115,8 +115,8 @@ TEST(Laser, SharedCellsAreListedOnceInFreeAndHitSets) {
 }
 
 TEST(Laser, RayCountAndAngularLayout) {
-  const World2D w = free_world(100, 100);
-  const Pose2D pose{50.3, 49.6, 0.7};
+  const World w = free_world(100, 100);
+  const Pose pose{50.3, 49.6, 0.7};
   struct Case {
     double fov_deg;
     int rays;
@@ -126,7 +126,7 @@ TEST(Laser, RayCountAndAngularLayout) {
     c.fov_deg = k.fov_deg;
     c.rays = k.rays;
     c.range = 40.0;
-    const NodeView v = explore::compute_node_view(w, pose, c);
+    const NodeView v = explore::compute_laser_view(w, pose, c);
     ASSERT_EQ(v.ray_count(), static_cast<std::size_t>(k.rays));
     ASSERT_EQ(v.ray_begin.size(), static_cast<std::size_t>(k.rays) + 1);
     EXPECT_EQ(v.ray_begin.back(), v.cells.size());

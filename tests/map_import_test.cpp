@@ -17,7 +17,7 @@ namespace {
 
 using explore::CellState;
 using explore::InputError;
-using explore::World2D;
+using explore::World;
 using explore_test::TempDir;
 using explore_test::write_pgm_p2;
 using explore_test::write_pgm_p5;
@@ -35,7 +35,7 @@ std::string yaml_text(const std::string& image, const std::string& extra) {
   return "image: " + image + "\nresolution: 0.5\norigin: [1.5, -2.0, 0.0]\n" + extra;
 }
 
-void expect_cells(const World2D& w, const std::vector<std::vector<CellState>>& rows_top_down) {
+void expect_cells(const World& w, const std::vector<std::vector<CellState>>& rows_top_down) {
   const int h = static_cast<int>(rows_top_down.size());
   ASSERT_EQ(w.geometry.height, h);
   ASSERT_EQ(w.geometry.width, static_cast<int>(rows_top_down[0].size()));
@@ -48,7 +48,7 @@ TEST(MapImport, MapServerYamlWithRowFlipAndOrigin) {
   TempDir dir("map_yaml");
   write_pgm_p5(dir.file("m.pgm"), kImage);
   write_text(dir.file("m.yaml"), yaml_text("m.pgm", "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"));
-  const World2D w = explore::load_map_yaml(dir.file("m.yaml"));
+  const World w = explore::load_map_yaml(dir.file("m.yaml"));
   EXPECT_EQ(w.geometry.width, 4);
   EXPECT_EQ(w.geometry.height, 3);
   EXPECT_DOUBLE_EQ(w.geometry.resolution, 0.5);
@@ -67,7 +67,7 @@ TEST(MapImport, MapServerYamlWithRowFlipAndOrigin) {
   ASSERT_TRUE(w.geometry.cell_of(2.25, -1.75, cx, cy));  // bottom row, column 1: value 100
   EXPECT_EQ(w.at(cx, cy), X);
   // load_map dispatches on the extension and ignores the resolution argument for YAML.
-  const World2D same = explore::load_map(dir.file("m.yaml"), 0.0);
+  const World same = explore::load_map(dir.file("m.yaml"), 0.0);
   EXPECT_EQ(same.cells, w.cells);
 }
 
@@ -88,14 +88,14 @@ TEST(MapImport, NegateAndCustomThresholds) {
 TEST(MapImport, BarePgmP5AndP2) {
   TempDir dir("map_pgm");
   write_pgm_p5(dir.file("m.pgm"), kImage);
-  const World2D p5 = explore::load_pgm_map(dir.file("m.pgm"), 0.25);
+  const World p5 = explore::load_pgm_map(dir.file("m.pgm"), 0.25);
   EXPECT_DOUBLE_EQ(p5.geometry.resolution, 0.25);
   EXPECT_DOUBLE_EQ(p5.geometry.origin_x, 0.0);
   EXPECT_DOUBLE_EQ(p5.geometry.origin_y, 0.0);
   expect_cells(p5, {{O, F, F, X}, {F, F, F, F}, {F, X, F, O}});
   // ASCII P2 with comments and maxval 1000: p = (1000 − v)/1000.
   write_text(dir.file("a.pgm"), "P2\n# a comment\n3 2\n# another comment\n1000\n0 1000 1000\n500 1000 0\n");
-  const World2D p2 = explore::load_map(dir.file("a.pgm"), 0.1);
+  const World p2 = explore::load_map(dir.file("a.pgm"), 0.1);
   EXPECT_DOUBLE_EQ(p2.geometry.resolution, 0.1);
   expect_cells(p2, {{O, F, F}, {X, F, O}});
   // Same image as P2 and P5 gives the same world.
@@ -113,11 +113,11 @@ TEST(MapImport, SaveAndLoadRoundTrip) {
   g.width = 37;
   g.height = 23;
   g.resolution = 0.5;
-  World2D w = explore::generate_world(g, 4);
+  World w = explore::generate_world(g, 4);
   w.cells[w.geometry.index(0, 0)] = CellState::Outside;
   w.cells[w.geometry.index(36, 22)] = CellState::Outside;
   explore::save_map_yaml(w, dir.file("w.yaml"));
-  const World2D back = explore::load_map_yaml(dir.file("w.yaml"));
+  const World back = explore::load_map_yaml(dir.file("w.yaml"));
   EXPECT_EQ(back.geometry.width, 37);
   EXPECT_EQ(back.geometry.height, 23);
   EXPECT_DOUBLE_EQ(back.geometry.resolution, 0.5);
@@ -161,7 +161,7 @@ TEST(MapImport, NodesAreNeverSampledOnOutsideCells) {
   for (int r = 10; r < 20; ++r)
     for (int c = 5; c < 25; ++c) rows[r][c] = (c == 24 ? 0 : 254);
   write_pgm_p5(dir.file("room.pgm"), rows);
-  const World2D w = explore::load_pgm_map(dir.file("room.pgm"), 0.5);
+  const World w = explore::load_pgm_map(dir.file("room.pgm"), 0.5);
   ASSERT_GT(w.count(CellState::Outside), w.count(CellState::Free));
   const auto nodes = explore::sample_nodes(w, 2000, 11);
   for (const auto& n : nodes) {
@@ -221,7 +221,7 @@ TEST_P(RealMaps, SizesOutsideCellsAndNodes) {
   ASSERT_EQ(raw.width, width);
   ASSERT_EQ(raw.height, height);
 
-  const World2D w = explore::load_pgm_map(path, 0.05);
+  const World w = explore::load_pgm_map(path, 0.05);
   ASSERT_EQ(w.geometry.width, width);
   ASSERT_EQ(w.geometry.height, height);
   EXPECT_DOUBLE_EQ(w.geometry.resolution, 0.05);

@@ -59,7 +59,7 @@ ProblemInstance tiny_instance(std::uint64_t seed, int n) {
   g.block_world.count_max = 5;
   g.block_world.size_min_frac = 0.1;
   g.block_world.size_max_frac = 0.25;
-  auto world = std::make_shared<const World2D>(generate_world(g, seed));
+  auto world = std::make_shared<const World>(generate_world(g, seed));
   LaserConfig laser;
   laser.range = 15;
   laser.rays = 24;

@@ -84,8 +84,8 @@ inline void write_pgm_p2(const std::string& path, const std::vector<std::vector<
 }
 
 /// An all-free world of w x h cells at `resolution`, origin (0, 0).
-inline explore::World2D free_world(int w, int h, double resolution = 1.0) {
-  explore::World2D world;
+inline explore::World free_world(int w, int h, double resolution = 1.0) {
+  explore::World world;
   world.geometry.width = w;
   world.geometry.height = h;
   world.geometry.resolution = resolution;
@@ -94,8 +94,33 @@ inline explore::World2D free_world(int w, int h, double resolution = 1.0) {
   return world;
 }
 
-inline void set_cell(explore::World2D& w, int cx, int cy, explore::CellState s) {
+inline void set_cell(explore::World& w, int cx, int cy, explore::CellState s) {
   w.cells[w.geometry.index(cx, cy)] = s;
+}
+
+/// An all-free 3D world of nx x ny x nz voxels at `resolution`, origin (0, 0, 0).
+inline explore::World free_world_3d(int nx, int ny, int nz, double resolution) {
+  explore::World world;
+  world.geometry.width = nx;
+  world.geometry.height = ny;
+  world.geometry.depth = nz;
+  world.geometry.dims = 3;
+  world.geometry.resolution = resolution;
+  world.cells.assign(world.geometry.size(), explore::CellState::Free);
+  world.source = "test world 3d";
+  return world;
+}
+
+/// Marks every voxel whose centre lies in the axis-aligned box [lo, hi] (metres).
+inline void fill_box(explore::World& w, double x0, double y0, double z0, double x1, double y1, double z1,
+                     explore::CellState s = explore::CellState::Occupied) {
+  const auto& g = w.geometry;
+  for (int cz = 0; cz < g.depth; ++cz)
+    for (int cy = 0; cy < g.height; ++cy)
+      for (int cx = 0; cx < g.width; ++cx) {
+        const double x = g.cell_center_x(cx), y = g.cell_center_y(cy), z = g.cell_center_z(cz);
+        if (x >= x0 && x <= x1 && y >= y0 && y <= y1 && z >= z0 && z <= z1) w.cells[g.index(cx, cy, cz)] = s;
+      }
 }
 
 }  // namespace explore_test

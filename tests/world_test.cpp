@@ -15,11 +15,14 @@
 
 namespace {
 
+/// The 2D generators (the 3D ones are tested in generators3d_test.cpp).
+const std::vector<std::string> kGenerators2d = {"parallel_lines", "periphery_blocks", "poisson_disks", "block_world"};
+
 using explore::CellState;
 using explore::GeneratorConfig;
 using explore::InputError;
-using explore::Pose2D;
-using explore::World2D;
+using explore::Pose;
+using explore::World;
 constexpr double kPi = 3.14159265358979323846;
 
 GeneratorConfig small(const std::string& name) {
@@ -31,7 +34,7 @@ GeneratorConfig small(const std::string& name) {
   return c;
 }
 
-bool same_nodes(const std::vector<Pose2D>& a, const std::vector<Pose2D>& b) {
+bool same_nodes(const std::vector<Pose>& a, const std::vector<Pose>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
     if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].heading != b[i].heading) return false;
@@ -40,15 +43,18 @@ bool same_nodes(const std::vector<Pose2D>& a, const std::vector<Pose2D>& b) {
 
 TEST(Generators, AllFourNamesAreKnown) {
   const std::vector<std::string> expected = {"parallel_lines", "periphery_blocks", "poisson_disks", "block_world"};
-  EXPECT_EQ(explore::generator_names(), expected);
+  std::vector<std::string> all = expected;
+  all.insert(all.end(), {"office_desk", "ladder", "construction_site"});
+  EXPECT_EQ(explore::generator_names(), all);
+  EXPECT_EQ(explore::generator_3d_names(), std::vector<std::string>(all.begin() + 4, all.end()));
 }
 
 TEST(Generators, SameSeedSameWorldDifferentSeedDifferentWorld) {
-  for (const auto& name : explore::generator_names()) {
+  for (const auto& name : kGenerators2d) {
     const GeneratorConfig c = small(name);
-    const World2D a = explore::generate_world(c, 17);
-    const World2D b = explore::generate_world(c, 17);
-    const World2D other = explore::generate_world(c, 18);
+    const World a = explore::generate_world(c, 17);
+    const World b = explore::generate_world(c, 17);
+    const World other = explore::generate_world(c, 18);
     EXPECT_EQ(a.geometry.width, 120) << name;
     EXPECT_EQ(a.geometry.height, 90) << name;
     ASSERT_EQ(a.cells.size(), a.geometry.size()) << name;
@@ -58,9 +64,9 @@ TEST(Generators, SameSeedSameWorldDifferentSeedDifferentWorld) {
 }
 
 TEST(Generators, EveryWorldHasObjectAndFreeCells) {
-  for (const auto& name : explore::generator_names())
+  for (const auto& name : kGenerators2d)
     for (std::uint64_t seed = 0; seed < 12; ++seed) {
-      const World2D w = explore::generate_world(small(name), seed);
+      const World w = explore::generate_world(small(name), seed);
       EXPECT_GT(w.count(CellState::Occupied), 0u) << name << " seed " << seed;
       EXPECT_GT(w.count(CellState::Free), 0u) << name << " seed " << seed;
       EXPECT_EQ(w.count(CellState::Outside), 0u) << name << " seed " << seed;
@@ -91,7 +97,7 @@ TEST(Generators, InvalidConfigurationsThrowInputError) {
 }
 
 TEST(NodeSet, DeterministicForSeedAndDifferentAcrossSeeds) {
-  const World2D w = explore::generate_world(small("block_world"), 5);
+  const World w = explore::generate_world(small("block_world"), 5);
   const auto a = explore::sample_nodes(w, 200, 9);
   const auto b = explore::sample_nodes(w, 200, 9);
   const auto c = explore::sample_nodes(w, 200, 10);
@@ -101,7 +107,7 @@ TEST(NodeSet, DeterministicForSeedAndDifferentAcrossSeeds) {
   // With a start, the remaining nodes are still a deterministic function of the seed.
   std::uint32_t free_cell = 0;
   while (w.cells[free_cell] != CellState::Free) ++free_cell;
-  const Pose2D start{w.geometry.cell_center_x(static_cast<int>(free_cell % w.geometry.width)),
+  const Pose start{w.geometry.cell_center_x(static_cast<int>(free_cell % w.geometry.width)),
                      w.geometry.cell_center_y(static_cast<int>(free_cell / w.geometry.width)), 0.0};
   const auto s1 = explore::sample_nodes(w, 50, 3, start), s2 = explore::sample_nodes(w, 50, 3, start);
   EXPECT_TRUE(same_nodes(s1, s2));
@@ -109,8 +115,8 @@ TEST(NodeSet, DeterministicForSeedAndDifferentAcrossSeeds) {
 }
 
 TEST(NodeSet, NodesLieOnFreeCellsWithHeadingsInRange) {
-  for (const auto& name : explore::generator_names()) {
-    const World2D w = explore::generate_world(small(name), 23);
+  for (const auto& name : kGenerators2d) {
+    const World w = explore::generate_world(small(name), 23);
     const auto nodes = explore::sample_nodes(w, 500, 4);
     ASSERT_EQ(nodes.size(), 500u);
     for (const auto& n : nodes) {
@@ -124,12 +130,12 @@ TEST(NodeSet, NodesLieOnFreeCellsWithHeadingsInRange) {
 }
 
 TEST(NodeSet, StartIsHonouredAndValidated) {
-  World2D w = explore_test::free_world(20, 10, 0.5);  // 10 m x 5 m
+  World w = explore_test::free_world(20, 10, 0.5);  // 10 m x 5 m
   w.geometry.origin_x = -2.0;
   w.geometry.origin_y = 1.0;
   explore_test::set_cell(w, 4, 4, CellState::Occupied);  // covers x ∈ [0, 0.5), y ∈ [3, 3.5)
   explore_test::set_cell(w, 10, 2, CellState::Outside);  // covers x ∈ [3, 3.5), y ∈ [2, 2.5)
-  const Pose2D start{1.3, 2.2, 0.25};
+  const Pose start{1.3, 2.2, 0.25};
   const auto nodes = explore::sample_nodes(w, 30, 7, start);
   ASSERT_EQ(nodes.size(), 30u);
   EXPECT_EQ(nodes[0].x, 1.3);
@@ -138,7 +144,7 @@ TEST(NodeSet, StartIsHonouredAndValidated) {
   // count counts the start: one node only is just the start.
   EXPECT_EQ(explore::sample_nodes(w, 1, 7, start).size(), 1u);
 
-  auto expect_start_error = [&](const Pose2D& p, const char* what) {
+  auto expect_start_error = [&](const Pose& p, const char* what) {
     try {
       explore::sample_nodes(w, 10, 7, p);
       FAIL() << what << ": expected InputError";
@@ -146,11 +152,11 @@ TEST(NodeSet, StartIsHonouredAndValidated) {
       EXPECT_NE(std::string(e.what()).find("start"), std::string::npos) << what << ": " << e.what();
     }
   };
-  expect_start_error(Pose2D{0.2, 3.2, 0.0}, "inside an obstacle");
-  expect_start_error(Pose2D{3.2, 2.2, 0.0}, "in an outside cell");
-  expect_start_error(Pose2D{-2.1, 2.0, 0.0}, "left of the map");
-  expect_start_error(Pose2D{0.0, 6.0, 0.0}, "above the map (y = 6 is the top edge)");
-  expect_start_error(Pose2D{8.0, 2.0, 0.0}, "right of the map");
+  expect_start_error(Pose{0.2, 3.2, 0.0}, "inside an obstacle");
+  expect_start_error(Pose{3.2, 2.2, 0.0}, "in an outside cell");
+  expect_start_error(Pose{-2.1, 2.0, 0.0}, "left of the map");
+  expect_start_error(Pose{0.0, 6.0, 0.0}, "above the map (y = 6 is the top edge)");
+  expect_start_error(Pose{8.0, 2.0, 0.0}, "right of the map");
   EXPECT_THROW(explore::sample_nodes(w, 0, 7), InputError);
 }
 

@@ -15,6 +15,7 @@
 #include "explore/core/error.h"
 #include "explore/core/files.h"
 #include "explore/eval/evaluate.h"
+#include "explore/eval/export3d.h"
 #include "explore/eval/report.h"
 #include "explore/learn/trainer.h"
 #include "explore/world/map_import.h"
@@ -77,8 +78,25 @@ int run_world_export(const std::string& config_path, const std::vector<std::stri
   tree.check_unknown_keys();
   if (index < 0 || index >= config.world_count())
     throw InputError("--index: must be in [0, " + std::to_string(config.world_count()) + ")");
-  const World2D world = build_world(config, static_cast<std::size_t>(index));
-  save_map_yaml(world, out_path);
+  const World world = build_world(config, static_cast<std::size_t>(index));
+  if (!world.geometry.volumetric()) {
+    save_map_yaml(world, out_path);
+  } else {
+    // 3D: the object voxels, as a PLY point cloud or as an OctoMap holding them occupied.
+    const std::string ext = std::filesystem::path(out_path).extension().string();
+    std::vector<std::uint32_t> objects;
+    for (std::uint32_t i = 0; i < world.cells.size(); ++i)
+      if (world.cells[i] == CellState::Occupied) objects.push_back(i);
+    if (ext == ".ply") {
+      save_voxels_ply(world.geometry, objects, {}, out_path);
+    } else if (ext == ".bt") {
+      EvidenceGrid grid(world.geometry, config.episode.belief);
+      for (std::uint32_t i : objects) grid.set_probability(i, config.episode.belief.clamp_max);
+      save_belief_octomap(grid, out_path);
+    } else {
+      throw InputError("--out: a 3D world is written as .ply (object voxels) or .bt (OctoMap), not '" + ext + "'");
+    }
+  }
   std::printf("wrote %s (%s)\n", out_path.c_str(), world.source.c_str());
   return 0;
 }
@@ -153,11 +171,11 @@ int main(int argc, char** argv) {
 
   auto* world = app.add_subcommand("world", "world utilities");
   world->require_subcommand(1);
-  auto* exportc = world->add_subcommand("export", "write a ground-truth world as PGM + map_server YAML");
+  auto* exportc = world->add_subcommand("export", "write a ground-truth world: 2D as PGM + map_server YAML, 3D as .ply or .bt");
   exportc->add_option("--config", config_path, "YAML configuration");
   exportc->add_option("--set", sets, "override a config key");
   exportc->add_option("--index", world_index, "which world (0-based) of the configuration");
-  exportc->add_option("--out", world_out, "output .yaml path (the .pgm is written beside it)")->required();
+  exportc->add_option("--out", world_out, "output path: .yaml for 2D (the .pgm is written beside it), .ply or .bt for 3D")->required();
 
   try {
     app.parse(argc, argv);

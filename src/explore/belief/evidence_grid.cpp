@@ -54,7 +54,7 @@ void EvidenceGrid::set_probability(std::uint32_t cell, double p) {
 void EvidenceGrid::integrate(const NodeView& view) {
   if (config_.per_ray_updates) {
     for (std::size_t r = 0; r < view.ray_count(); ++r) {
-      for (std::uint32_t i = view.ray_begin[r]; i < view.ray_hit[r]; ++i) update(view.cells[i], l_miss_);
+      for (std::uint32_t i = view.ray_begin[r]; i < view.free_end(r); ++i) update(view.cells[i], l_miss_);
       if (view.ray_has_hit(r)) update(view.cells[view.ray_hit[r]], l_hit_);
     }
   } else {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "explore/sensor/laser.h"
+#include "explore/sensor/node_view.h"
 #include "explore/world/grid.h"
 
 namespace explore {

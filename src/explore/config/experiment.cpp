@@ -13,6 +13,11 @@ constexpr double kPi = 3.14159265358979323846;
 
 void read_generator(ConfigTree& t, GeneratorConfig& g) {
   g.name = t.get_string("world.generator", g.name);
+  if (is_generator_3d(g.name)) {  // each 3D generator has its own default grid
+    const GridDefaults d = default_grid_3d(g.name);
+    g.width = d.width, g.height = d.height, g.depth = d.depth, g.resolution = d.resolution;
+    g.depth = t.get_int("world.depth", g.depth);
+  }
   g.width = t.get_int("world.width", g.width);
   g.height = t.get_int("world.height", g.height);
   g.resolution = t.get_double("world.resolution", g.resolution);
@@ -44,7 +49,155 @@ void read_generator(ConfigTree& t, GeneratorConfig& g) {
   validate(g, "world.");
 }
 
+
+/// Reads the world source: exactly one of world.generator (default), world.maps, world.scenes, world.tum.
+void read_world_source(ConfigTree& t, ExperimentConfig& c) {
+  const char* keys[] = {"world.generator", "world.maps", "world.scenes", "world.tum"};
+  int given = 0;
+  for (const char* k : keys) given += t.has(k);
+  if (given > 1)
+    throw InputError(t.origin() + ": world.generator, world.maps, world.scenes and world.tum are exclusive; give one world source");
+  auto& w = c.world;
+  if (t.has("world.maps")) w.kind = WorldKind::Maps;
+  if (t.has("world.scenes")) w.kind = WorldKind::Scenes;
+  if (t.has("world.tum")) w.kind = WorldKind::Tum;
+  if (!w.from_files()) {
+    try {
+      read_generator(t, w.generator);
+    } catch (const InputError& e) {
+      throw InputError(t.origin() + ": " + e.what());
+    }
+    if (w.generator.volumetric()) read_generator_3d_params(t, w.generator.params_3d);  // prefixes its own errors
+    c.worlds = t.get_int("eval.worlds", c.worlds);
+    if (c.worlds < 1) throw InputError(t.where("eval.worlds") + " must be at least 1");
+    return;
+  }
+  const std::string key = w.kind == WorldKind::Maps ? "world.maps" : w.kind == WorldKind::Scenes ? "world.scenes" : "world.tum";
+  w.files = t.get_strings(key, {});
+  if (w.files.empty()) throw InputError(t.where(key) + " must list at least one file");
+  // Relative paths are relative to the config file, as a user writing the config would expect.
+  const auto base = std::filesystem::path(t.origin()).parent_path();
+  for (auto& m : w.files)
+    if (std::filesystem::path(m).is_relative() && !std::filesystem::exists(m) && std::filesystem::exists(base / m))
+      m = (base / m).string();
+  if (t.has("eval.worlds"))
+    throw InputError(t.where("eval.worlds") + " applies to generated worlds; with " + key + " every entry is one world");
+  t.mark_used("eval.worlds");
+  try {
+    if (w.kind == WorldKind::Maps) {
+      w.map_resolution = t.get_double("world.resolution", 0.0);
+    } else if (w.kind == WorldKind::Scenes) {
+      w.scene.resolution = t.get_double("world.resolution", w.scene.resolution);
+      w.scene.up = t.get_string("world.up", w.scene.up);
+      w.scene.margin = t.get_double("world.margin", w.scene.margin);
+      validate(w.scene, "world.");
+    } else {
+      auto& tc = w.tum;
+      tc.resolution = t.get_double("world.resolution", tc.resolution);
+      tc.margin = t.get_double("world.margin", tc.margin);
+      tc.frame_step = t.get_int("world.frame_step", tc.frame_step);
+      tc.depth_scale = t.get_double("world.depth_scale", tc.depth_scale);
+      tc.max_time_difference = t.get_double("world.max_time_difference", tc.max_time_difference);
+      auto& cam = tc.camera;
+      cam.width = t.get_int("world.camera.width", cam.width);
+      cam.height = t.get_int("world.camera.height", cam.height);
+      cam.fx = t.get_double("world.camera.fx", cam.fx);
+      cam.fy = t.get_double("world.camera.fy", cam.fy);
+      cam.cx = t.get_double("world.camera.cx", cam.cx);
+      cam.cy = t.get_double("world.camera.cy", cam.cy);
+      if (!(tc.resolution > 0 && std::isfinite(tc.resolution))) throw InputError("world.resolution: must be positive");
+      if (!(tc.margin >= 0)) throw InputError("world.margin: must be >= 0");
+      if (tc.frame_step < 1) throw InputError("world.frame_step: must be at least 1");
+      if (!(tc.depth_scale > 0)) throw InputError("world.depth_scale: must be positive");
+      if (!(tc.max_time_difference > 0)) throw InputError("world.max_time_difference: must be positive");
+    }
+  } catch (const InputError& e) {
+    throw InputError(t.origin() + ": " + e.what());
+  }
+}
+
+/// sensor.type defaults to the world's kind of sensor: the laser in 2D, the depth camera in 3D.
+void read_sensor(ConfigTree& t, ExperimentConfig& c) {
+  const bool volumetric = c.world.volumetric();
+  const std::string type = t.get_string("sensor.type", volumetric ? "depth_camera" : "laser");
+  if (type != "laser" && type != "depth_camera")
+    throw InputError(t.where("sensor.type") + " must be laser or depth_camera");
+  if ((type == "depth_camera") != volumetric)
+    throw InputError(t.where("sensor.type") + " " + type + " does not fit a " + (volumetric ? "3D" : "2D") + " world (use " +
+                     (volumetric ? "depth_camera" : "laser") + ")");
+  try {
+    if (!volumetric) {
+      c.sensor.kind = SensorKind::Laser;
+      auto& l = c.sensor.laser;
+      l.fov_deg = t.get_double("sensor.fov_deg", l.fov_deg);
+      l.rays = t.get_int("sensor.rays", l.rays);
+      l.range = t.get_double("sensor.range", l.range);
+      validate(l, "sensor.");
+      return;
+    }
+    c.sensor.kind = SensorKind::DepthCamera;
+    auto& cam = c.sensor.camera;
+    cam.width = t.get_int("sensor.camera.width", cam.width);
+    cam.height = t.get_int("sensor.camera.height", cam.height);
+    cam.fx = t.get_double("sensor.camera.fx", cam.fx);
+    cam.fy = t.get_double("sensor.camera.fy", cam.fy);
+    cam.cx = t.get_double("sensor.camera.cx", cam.cx);
+    cam.cy = t.get_double("sensor.camera.cy", cam.cy);
+    cam.min_range = t.get_double("sensor.camera.min_range", cam.min_range);
+    cam.max_range = t.get_double("sensor.camera.max_range", cam.max_range);
+    cam.stride = t.get_int("sensor.camera.stride", cam.stride);
+    validate(cam, "sensor.camera.");
+    // A recording keeps its own intrinsics (world.camera.*) and takes the rays and ranges from here.
+    auto& rec = c.world.tum.camera;
+    rec.min_range = cam.min_range, rec.max_range = cam.max_range, rec.stride = cam.stride;
+    if (c.world.kind == WorldKind::Tum) validate(rec, "world.camera.");
+  } catch (const InputError& e) {
+    throw InputError(t.origin() + ": " + e.what());
+  }
+}
+
+void read_start_and_views(ConfigTree& t, ExperimentConfig& c) {
+  const bool volumetric = c.world.volumetric();
+  if (t.has("start")) {
+    const auto s = t.get_doubles("start", {});
+    if (!volumetric) {
+      if (s.size() != 3) throw InputError(t.where("start") + " must be [x, y, heading_deg]");
+      c.start = Pose{s[0], s[1], s[2] * kPi / 180.0};
+    } else {
+      if (s.size() != 5) throw InputError(t.where("start") + " must be [x, y, z, heading_deg, pitch_deg] in 3D");
+      c.start = Pose{s[0], s[1], s[3] * kPi / 180.0, s[2], s[4] * kPi / 180.0};
+    }
+  } else {
+    t.mark_used("start");
+  }
+  if (!volumetric) {
+    for (const char* k : {"views.radius_min", "views.radius_max", "views.height_min", "views.height_max", "views.aim_jitter_deg"})
+      if (t.has(k)) throw InputError(t.where(k) + " applies to 3D worlds only");
+    return;
+  }
+  auto& v = c.views;
+  v.radius_min = t.get_double("views.radius_min", v.radius_min);
+  v.radius_max = t.get_double("views.radius_max", v.radius_max);
+  v.height_min = t.get_double("views.height_min", v.height_min);
+  v.height_max = t.get_double("views.height_max", v.height_max);
+  v.aim_jitter_deg = t.get_double("views.aim_jitter_deg", v.aim_jitter_deg);
+  try {
+    validate(v, "views.");
+  } catch (const InputError& e) {
+    throw InputError(t.origin() + ": " + e.what());
+  }
+}
+
 }  // namespace
+
+std::string WorldSource::name() const {
+  switch (kind) {
+    case WorldKind::Maps: return "maps";
+    case WorldKind::Scenes: return "scenes";
+    case WorldKind::Tum: return "tum";
+    default: return generator.name;
+  }
+}
 
 ExperimentConfig read_experiment(ConfigTree& t) {
   ExperimentConfig c;
@@ -67,14 +220,6 @@ ExperimentConfig read_experiment(ConfigTree& t) {
       throw InputError(t.origin() + ": " + e.what());
     }
   }
-  if (t.has("start")) {
-    const auto s = t.get_doubles("start", {});
-    if (s.size() != 3) throw InputError(t.where("start") + " must be [x, y, heading_deg]");
-    c.start = Pose2D{s[0], s[1], s[2] * kPi / 180.0};
-  } else {
-    t.mark_used("start");
-  }
-
   auto& b = c.episode.belief;
   b.prior = t.get_double("belief.prior", b.prior);
   b.hit = t.get_double("belief.hit", b.hit);
@@ -91,40 +236,10 @@ ExperimentConfig read_experiment(ConfigTree& t) {
     throw InputError(t.origin() + ": " + e.what());
   }
 
-  c.sensor.fov_deg = t.get_double("sensor.fov_deg", c.sensor.fov_deg);
-  c.sensor.rays = t.get_int("sensor.rays", c.sensor.rays);
-  c.sensor.range = t.get_double("sensor.range", c.sensor.range);
-  try {
-    validate(c.sensor, "sensor.");
-  } catch (const InputError& e) {
-    throw InputError(t.origin() + ": " + e.what());
-  }
-
-  const bool has_maps = t.has("world.maps");
-  if (has_maps && t.has("world.generator"))
-    throw InputError(t.origin() + ": world.maps and world.generator are exclusive; give one world source");
-  if (has_maps) {
-    c.world.from_maps = true;
-    c.world.maps = t.get_strings("world.maps", {});
-    if (c.world.maps.empty()) throw InputError(t.where("world.maps") + " must list at least one map file");
-    c.world.map_resolution = t.get_double("world.resolution", 0.0);
-    // Relative map paths are relative to the config file, as a user writing the config would expect.
-    const auto base = std::filesystem::path(t.origin()).parent_path();
-    for (auto& m : c.world.maps)
-      if (std::filesystem::path(m).is_relative() && !std::filesystem::exists(m) && std::filesystem::exists(base / m))
-        m = (base / m).string();
-    if (t.has("eval.worlds"))
-      throw InputError(t.where("eval.worlds") + " applies to generated worlds; with world.maps every map is one world");
-    t.mark_used("eval.worlds");
-  } else {
-    try {
-      read_generator(t, c.world.generator);
-    } catch (const InputError& e) {
-      throw InputError(t.origin() + ": " + e.what());
-    }
-    c.worlds = t.get_int("eval.worlds", c.worlds);
-    if (c.worlds < 1) throw InputError(t.where("eval.worlds") + " must be at least 1");
-  }
+  read_world_source(t, c);
+  c.world.tum.threads = c.threads;  // fusing a sequence gives the same voxels on any thread count
+  read_sensor(t, c);
+  read_start_and_views(t, c);
   c.node_sets = t.get_int("eval.node_sets", c.node_sets);
   if (c.node_sets < 1) throw InputError(t.where("eval.node_sets") + " must be at least 1");
   // Default snapshots: 7, 15 and 30 as in the paper's Fig. 2, clipped to the horizon, which is always

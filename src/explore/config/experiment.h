@@ -9,26 +9,42 @@
 #include "explore/config/config_tree.h"
 #include "explore/episode/episode.h"
 #include "explore/policy/policy.h"
-#include "explore/sensor/laser.h"
+#include "explore/sensor/sensor.h"
 #include "explore/world/generators.h"
+#include "explore/world/scene_import.h"
+#include "explore/world/tum_sequence.h"
 #include "explore/world/node_set.h"
 
 namespace explore {
 
-/// Where the ground-truth worlds come from: a generator (eval.worlds seeded draws) or map files.
+/// Where the ground-truth worlds come from: a generator (eval.worlds seeded draws), 2D map files, 3D
+/// scene files (meshes, point clouds, OctoMaps) or real RGB-D sequences (TUM format). Each file or
+/// sequence is one world.
+enum class WorldKind { Generator, Maps, Scenes, Tum };
+
 struct WorldSource {
-  bool from_maps = false;
+  WorldKind kind = WorldKind::Generator;
   GeneratorConfig generator;
-  std::vector<std::string> maps;  ///< map_server YAML files or bare PGMs
-  double map_resolution = 0.0;    ///< metres per pixel for bare PGMs (world.resolution)
+  std::vector<std::string> files;  ///< world.maps, world.scenes or world.tum entries
+  double map_resolution = 0.0;     ///< metres per pixel for bare PGMs (world.resolution)
+  SceneImportConfig scene;         ///< world.resolution, world.up, world.margin for world.scenes
+  TumConfig tum;                   ///< world.resolution, world.margin, world.frame_step, ... for world.tum
+
+  bool from_files() const { return kind != WorldKind::Generator; }
+  bool volumetric() const {
+    return kind == WorldKind::Scenes || kind == WorldKind::Tum || (kind == WorldKind::Generator && generator.volumetric());
+  }
+  /// "maps", "scenes", "tum" or the generator's name.
+  std::string name() const;
 };
 
 struct ExperimentConfig {
   std::uint64_t seed = 1;       ///< master seed; every random choice derives from it
   EpisodeConfig episode;        ///< budget, horizon, belief
   int nodes = 300;              ///< |A|: nodes per node set, start included
-  std::optional<Pose2D> start;  ///< start pose [x, y, heading_deg]; default: first sampled node
-  LaserConfig sensor;
+  std::optional<Pose> start;  ///< [x, y, heading_deg] (2D) or [x, y, z, heading_deg, pitch_deg] (3D)
+  SensorConfig sensor;        ///< laser in 2D worlds, depth camera in 3D worlds
+  ViewSamplingConfig views;   ///< 3D node sampling (views.*)
   PolicySettings policy;        ///< lambda
   std::vector<std::string> policies;
   WorldSource world;
@@ -38,7 +54,7 @@ struct ExperimentConfig {
   int snapshot_instance = 0;    ///< which instance's episodes are drawn
   int threads = 0;              ///< 0 = all cores
 
-  int world_count() const { return world.from_maps ? static_cast<int>(world.maps.size()) : worlds; }
+  int world_count() const { return world.from_files() ? static_cast<int>(world.files.size()) : worlds; }
   int instance_count() const { return world_count() * node_sets; }
 };
 

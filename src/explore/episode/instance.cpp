@@ -6,8 +6,8 @@
 
 namespace explore {
 
-ProblemInstance build_instance(std::shared_ptr<const World2D> world, std::vector<Pose2D> nodes,
-                               const LaserConfig& laser, std::string label) {
+ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
+                               const SensorConfig& sensor, std::string label) {
   ProblemInstance inst;
   inst.world = std::move(world);
   inst.nodes = std::move(nodes);
@@ -22,8 +22,8 @@ ProblemInstance build_instance(std::shared_ptr<const World2D> world, std::vector
   inst.views.reserve(inst.nodes.size());
   inst.object_hits.reserve(inst.nodes.size());
   std::vector<std::uint8_t> seen(inst.object_cells.size(), 0);
-  for (const Pose2D& pose : inst.nodes) {
-    inst.views.push_back(compute_node_view(*inst.world, pose, laser));
+  for (const Pose& pose : inst.nodes) {
+    inst.views.push_back(compute_node_view(*inst.world, pose, sensor));
     std::vector<std::uint32_t> hits;
     for (std::uint32_t c : inst.views.back().hit_cells) hits.push_back(static_cast<std::uint32_t>(dense[c]));
     for (std::uint32_t id : hits) seen[id] = 1;

@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "explore/sensor/laser.h"
+#include "explore/sensor/sensor.h"
 #include "explore/world/grid.h"
 #include "explore/world/node_set.h"
 
 namespace explore {
 
 struct ProblemInstance {
-  std::shared_ptr<const World2D> world;
-  std::vector<Pose2D> nodes;                             ///< node 0 is the start node v_s
+  std::shared_ptr<const World> world;
+  std::vector<Pose> nodes;                             ///< node 0 is the start node v_s
   std::vector<NodeView> views;                           ///< one per node
   std::vector<std::vector<std::uint32_t>> object_hits;   ///< per node: dense ids of object cells it covers
   std::vector<std::uint32_t> object_cells;               ///< dense object id -> cell index
@@ -27,8 +27,8 @@ struct ProblemInstance {
 
 /// Precomputes every node's view. Throws InputError if no node sees any object (F(V) = 0), because
 /// the reward normalisation ΔF / F(V) is then undefined.
-ProblemInstance build_instance(std::shared_ptr<const World2D> world, std::vector<Pose2D> nodes,
-                               const LaserConfig& laser, std::string label);
+ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
+                               const SensorConfig& sensor, std::string label);
 
 /// Set of covered objects during an episode (ground truth; only clairvoyant policies may read it).
 class CoverageTracker {

@@ -158,7 +158,7 @@ void draw_curves(const std::vector<Curve>& curves, const std::string& title, con
   save_png(canvas.surface.get(), png_path);
 }
 
-void draw_snapshots(const World2D& world, const std::vector<Pose2D>& nodes, const std::vector<Snapshot>& snapshots,
+void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const std::vector<Snapshot>& snapshots,
                     const std::string& title, const std::string& png_path) {
   if (snapshots.empty()) return;
   const auto& g = world.geometry;

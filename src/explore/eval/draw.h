@@ -19,7 +19,7 @@ void draw_curves(const std::vector<Curve>& curves, const std::string& title, con
 
 /// One panel per snapshot: the evidence grid (black = occupied, white = free, grey = unknown), true
 /// objects outlined in orange, candidate nodes as dots, the path so far in red (PNG).
-void draw_snapshots(const World2D& world, const std::vector<Pose2D>& nodes, const std::vector<Snapshot>& snapshots,
+void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const std::vector<Snapshot>& snapshots,
                     const std::string& title, const std::string& png_path);
 
 /// Stable colour of a policy in every picture.

@@ -7,20 +7,27 @@
 #include "explore/episode/instance.h"
 #include "explore/policy/policy.h"
 #include "explore/world/map_import.h"
+#include "explore/world/scene_import.h"
+#include "explore/world/tum_sequence.h"
 
 namespace explore {
 
-World2D build_world(const ExperimentConfig& c, std::size_t w) {
-  World2D world = c.world.from_maps ? load_map(c.world.maps[w], c.world.map_resolution)
-                                    : generate_world(c.world.generator, derive_seed(c.seed, "world", {w}));
+World build_world(const ExperimentConfig& c, std::size_t w) {
+  World world;
+  switch (c.world.kind) {
+    case WorldKind::Maps: world = load_map(c.world.files[w], c.world.map_resolution); break;
+    case WorldKind::Scenes: world = load_scene(c.world.files[w], c.world.scene); break;
+    case WorldKind::Tum: world = load_tum_sequence(c.world.files[w], c.world.tum); break;
+    case WorldKind::Generator: world = generate_world(c.world.generator, derive_seed(c.seed, "world", {w})); break;
+  }
   world.validate();
   return world;
 }
 
-std::vector<std::shared_ptr<const World2D>> build_worlds(const ExperimentConfig& c) {
-  std::vector<std::shared_ptr<const World2D>> worlds(c.world_count());
+std::vector<std::shared_ptr<const World>> build_worlds(const ExperimentConfig& c) {
+  std::vector<std::shared_ptr<const World>> worlds(c.world_count());
   parallel_for(worlds.size(), resolve_threads(c.threads),
-               [&](std::size_t w) { worlds[w] = std::make_shared<const World2D>(build_world(c, w)); });
+               [&](std::size_t w) { worlds[w] = std::make_shared<const World>(build_world(c, w)); });
   return worlds;
 }
 
@@ -37,9 +44,10 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
       n, out.threads,
       [&](std::size_t i) {
         const std::size_t w = i / c.node_sets, k = i % c.node_sets;
-        auto nodes = sample_nodes(*worlds[w], c.nodes, derive_seed(c.seed, "nodeset", {w, k}), c.start);
-        const ProblemInstance inst = build_instance(worlds[w], std::move(nodes), c.sensor,
-                                                    worlds[w]->source + " / node set " + std::to_string(k));
+        auto nodes = sample_nodes(*worlds[w], c.nodes, derive_seed(c.seed, "nodeset", {w, k}), c.start, c.views);
+        auto shared = std::make_shared<const ProblemInstance>(
+            build_instance(worlds[w], std::move(nodes), c.sensor, worlds[w]->source + " / node set " + std::to_string(k)));
+        const ProblemInstance& inst = *shared;
         coverable[i] = static_cast<double>(inst.coverable) / static_cast<double>(inst.object_count());
         const bool snap = static_cast<int>(i) == c.snapshot_instance;
         for (std::size_t p = 0; p < np; ++p) {
@@ -48,10 +56,7 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
           results[i][p] = run_episode(inst, *policy, c.episode, seed,
                                       snap ? c.snapshot_steps : std::vector<int>{});
         }
-        if (snap) {
-          out.snapshot_world = worlds[w];
-          out.snapshot_nodes = inst.nodes;
-        }
+        if (snap) out.snapshot_instance = shared;
       },
       [&](std::size_t done) {
         if (progress) progress(done, n);

@@ -8,6 +8,7 @@
 #include "explore/config/experiment.h"
 #include "explore/core/stats.h"
 #include "explore/episode/episode.h"
+#include "explore/episode/instance.h"
 #include "explore/world/grid.h"
 
 namespace explore {
@@ -23,8 +24,7 @@ struct PolicyEvaluation {
 
 struct Evaluation {
   std::vector<PolicyEvaluation> policies;  ///< in config order
-  std::shared_ptr<const World2D> snapshot_world;
-  std::vector<Pose2D> snapshot_nodes;
+  std::shared_ptr<const ProblemInstance> snapshot_instance;  ///< the instance the snapshots show
   MeanCI coverable_fraction;  ///< F(V) / all object cells, over instances
   double wall_seconds = 0.0;
   int threads = 1;
@@ -32,10 +32,10 @@ struct Evaluation {
 
 /// Builds world `index` of an experiment (generated from the seed and the index, or loaded from the
 /// index-th map file).
-World2D build_world(const ExperimentConfig& config, std::size_t index);
+World build_world(const ExperimentConfig& config, std::size_t index);
 
 /// Builds all the worlds of an experiment, in parallel.
-std::vector<std::shared_ptr<const World2D>> build_worlds(const ExperimentConfig& config);
+std::vector<std::shared_ptr<const World>> build_worlds(const ExperimentConfig& config);
 
 /// The instance list is worlds × node sets (instance i = world i / node_sets, node set i % node_sets).
 /// Instances run in parallel on config.threads threads; every random choice derives from config.seed

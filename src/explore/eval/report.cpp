@@ -6,6 +6,8 @@
 
 #include "explore/core/files.h"
 #include "explore/eval/draw.h"
+#include "explore/eval/export3d.h"
+#include "explore/eval/render3d.h"
 
 namespace explore {
 
@@ -16,6 +18,27 @@ std::string file_safe(const std::string& name) {
   for (char c : name) out.push_back(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_');
   return out;
 }
+
+/// The last snapshot of a 3D episode for standard viewers: PREFIX_belief.bt (OctoMap) and
+/// PREFIX_covered.ply (the object surface voxels the path covered).
+void export_snapshot_3d(const ProblemInstance& inst, const PolicyEvaluation& p, const BeliefConfig& belief_config,
+                        const std::string& prefix) {
+  if (p.snapshots.empty()) return;
+  const Snapshot& last = p.snapshots.back();
+  EvidenceGrid belief(inst.world->geometry, belief_config);
+  for (std::uint32_t cell = 0; cell < last.probability.size(); ++cell)
+    if (last.probability[cell] != belief.probability(cell)) belief.set_probability(cell, last.probability[cell]);
+  save_belief_octomap(belief, prefix + "_belief.bt");
+  std::vector<std::uint8_t> covered(inst.object_count(), 0);
+  for (int node : last.path)
+    for (std::uint32_t id : inst.object_hits[node]) covered[id] = 1;
+  std::vector<std::uint32_t> cells;
+  for (std::uint32_t id = 0; id < covered.size(); ++id)
+    if (covered[id]) cells.push_back(inst.object_cells[id]);
+  save_voxels_ply(inst.world->geometry, cells, std::vector<std::array<std::uint8_t, 3>>(cells.size(), {40, 170, 60}),
+                  prefix + "_covered.ply");
+}
+
 }  // namespace
 
 nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, const nlohmann::json& resolved) {
@@ -52,17 +75,25 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const nlohm
   ensure_directory(dir);
   write_file_atomic(dir + "/results.json", results_json(eval, c, resolved).dump(2) + "\n");
 
-  const std::string source = c.world.from_maps ? std::string("maps") : c.world.generator.name;
+  const std::string source = c.world.name();
   std::ostringstream title;
   title << source << ": T = " << c.episode.horizon << ", B = " << c.episode.budget << ", |A| = " << c.nodes << ", "
         << c.instance_count() << " instances";
   std::vector<Curve> curves;
   for (const auto& p : eval.policies) curves.push_back({p.name, p.per_step});
   draw_curves(curves, title.str(), dir + "/curves.png");
-  for (const auto& p : eval.policies)
-    if (eval.snapshot_world)
-      draw_snapshots(*eval.snapshot_world, eval.snapshot_nodes, p.snapshots,
-                     p.name + " on instance " + std::to_string(c.snapshot_instance), dir + "/snapshots_" + file_safe(p.name) + ".png");
+  if (eval.snapshot_instance)
+    for (const auto& p : eval.policies) {
+      const std::string title = p.name + " on instance " + std::to_string(c.snapshot_instance);
+      const std::string png = dir + "/snapshots_" + file_safe(p.name) + ".png";
+      const ProblemInstance& inst = *eval.snapshot_instance;
+      if (inst.world->geometry.volumetric()) {
+        draw_snapshots_3d(inst, p.snapshots, title, png, c.episode.belief.occupied_above);
+        export_snapshot_3d(inst, p, c.episode.belief, dir + "/" + file_safe(p.name));
+      } else {
+        draw_snapshots(*inst.world, inst.nodes, p.snapshots, title, png);
+      }
+    }
 
   std::ostringstream md;
   md << "# Evaluation report\n\n" << title.str() << ". Seed " << c.seed << ", " << eval.threads << " thread(s), "
@@ -82,7 +113,7 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const nlohm
     md << buf;
   }
   md << "\n![cumulative reward](curves.png)\n\n";
-  if (eval.snapshot_world)
+  if (eval.snapshot_instance)
     for (const auto& p : eval.policies) md << "![" << p.name << "](snapshots_" << file_safe(p.name) << ".png)\n\n";
   write_file_atomic(dir + "/report.md", md.str());
 }

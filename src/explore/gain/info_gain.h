@@ -5,7 +5,7 @@
 #include <string>
 
 #include "explore/belief/evidence_grid.h"
-#include "explore/sensor/laser.h"
+#include "explore/sensor/node_view.h"
 
 namespace explore {
 

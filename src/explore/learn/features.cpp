@@ -19,10 +19,10 @@ const char* feature_name(int i) {
 std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector<int>& feasible) {
   const auto& inst = ep.instance;
   const auto& g = inst.world->geometry;
-  const double diag = std::hypot(g.extent_x(), g.extent_y());
+  const double diag = g.diagonal();
   const double scale = std::min(ep.config.budget, ep.config.horizon * diag);
   const double remaining = std::min(ep.remaining_budget(), scale);
-  const Pose2D& cur = inst.nodes[ep.current()];
+  const Pose& cur = inst.nodes[ep.current()];
   std::vector<GainVector> gains(feasible.size());
   GainVector gmax{};
   double dmax = 0;
@@ -35,7 +35,7 @@ std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector
   for (std::size_t i = 0; i < feasible.size(); ++i) {
     FeatureVector& f = out[i];
     for (int k = 0; k < kMetricCount; ++k) f[k] = gmax[k] > 0 ? static_cast<float>(gains[i][k] / gmax[k]) : 0.0f;
-    const Pose2D& v = inst.nodes[feasible[i]];
+    const Pose& v = inst.nodes[feasible[i]];
     const double d = inst.distance(ep.current(), feasible[i]);
     const double bearing = std::atan2(v.y - cur.y, v.x - cur.x) - cur.heading;
     const double turn = v.heading - cur.heading;

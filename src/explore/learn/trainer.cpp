@@ -117,15 +117,15 @@ namespace {
 
 std::vector<ProblemInstance> build_instances(const ExperimentConfig& e, const std::string& tag, int worlds,
                                              int node_sets, int threads) {
-  std::vector<std::shared_ptr<const World2D>> world_list(worlds);
+  std::vector<std::shared_ptr<const World>> world_list(worlds);
   parallel_for(world_list.size(), threads, [&](std::size_t w) {
-    world_list[w] = std::make_shared<const World2D>(
+    world_list[w] = std::make_shared<const World>(
         generate_world(e.world.generator, derive_seed(e.seed, tag + "_world", {w})));
   });
   std::vector<ProblemInstance> out(static_cast<std::size_t>(worlds) * node_sets);
   parallel_for(out.size(), threads, [&](std::size_t i) {
     const std::size_t w = i / node_sets, k = i % node_sets;
-    auto nodes = sample_nodes(*world_list[w], e.nodes, derive_seed(e.seed, tag + "_nodeset", {w, k}), e.start);
+    auto nodes = sample_nodes(*world_list[w], e.nodes, derive_seed(e.seed, tag + "_nodeset", {w, k}), e.start, e.views);
     out[i] = build_instance(world_list[w], std::move(nodes), e.sensor,
                             tag + " " + world_list[w]->source + " / node set " + std::to_string(k));
   });
@@ -135,7 +135,7 @@ std::vector<ProblemInstance> build_instances(const ExperimentConfig& e, const st
 }  // namespace
 
 TrainContext make_train_context(const ExperimentConfig& experiment, const TrainConfig& train) {
-  if (experiment.world.from_maps)
+  if (experiment.world.from_files())
     throw InputError("train: training needs a world generator (world.generator); evaluate on maps with explore eval");
   TrainContext ctx;
   ctx.experiment = experiment;

@@ -16,7 +16,7 @@ void validate(const LaserConfig& c, const std::string& prefix) {
   if (!(c.range > 0)) throw InputError(prefix + "range: must be positive");
 }
 
-NodeView compute_node_view(const World2D& world, const Pose2D& pose, const LaserConfig& laser) {
+NodeView compute_laser_view(const World& world, const Pose& pose, const LaserConfig& laser) {
   constexpr double kPi = 3.14159265358979323846;
   const auto& g = world.geometry;
   NodeView v;
@@ -39,17 +39,7 @@ NodeView compute_node_view(const World2D& world, const Pose2D& pose, const Laser
     v.ray_hit.push_back(hit == UINT32_MAX ? static_cast<std::uint32_t>(v.cells.size()) : hit);
   }
   v.ray_begin.push_back(static_cast<std::uint32_t>(v.cells.size()));
-  for (std::size_t r = 0; r < v.ray_count(); ++r) {
-    for (std::uint32_t i = v.ray_begin[r]; i < v.ray_hit[r]; ++i) v.free_cells.push_back(v.cells[i]);
-    if (v.ray_has_hit(r)) v.hit_cells.push_back(v.cells[v.ray_hit[r]]);
-  }
-  auto unique_sorted = [](std::vector<std::uint32_t>& xs) {
-    std::sort(xs.begin(), xs.end());
-    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
-  };
-  unique_sorted(v.free_cells);
-  unique_sorted(v.hit_cells);
-  // Free and hit cells are disjoint: free cells are Free in the world, hit cells Occupied.
+  v.collect_measured_cells();
   return v;
 }
 

@@ -39,4 +39,35 @@ void traverse_ray(const GridGeometry& g, double x, double y, double dx, double d
   }
 }
 
+/// 3D version: visits every voxel that the segment from (x, y, z) in unit direction (dx, dy, dz) with
+/// length `length` passes through, starting with the voxel containing the origin (nothing if the origin
+/// is outside the grid). `visit(cx, cy, cz, t)` gets the distance t (metres) at which the ray enters the
+/// voxel (0 for the first) and returns false to stop. Stops at the grid border.
+template <class Visit>
+void traverse_ray_3d(const GridGeometry& g, double x, double y, double z, double dx, double dy, double dz,
+                     double length, Visit&& visit) {
+  const double gx = g.to_grid_x(x), gy = g.to_grid_y(y), gz = g.to_grid_z(z);
+  const double max_t = length / g.resolution;
+  int c[3] = {static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy)), static_cast<int>(std::floor(gz))};
+  if (!g.contains(c[0], c[1], c[2])) return;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double o[3] = {gx, gy, gz}, d[3] = {dx, dy, dz};
+  int step[3];
+  double delta[3], next[3];
+  for (int k = 0; k < 3; ++k) {
+    step[k] = d[k] > 0 ? 1 : -1;
+    delta[k] = d[k] != 0 ? std::abs(1.0 / d[k]) : kInf;
+    next[k] = d[k] != 0 ? (d[k] > 0 ? (c[k] + 1 - o[k]) : (o[k] - c[k])) * delta[k] : kInf;
+  }
+  double t = 0.0;
+  for (;;) {
+    if (!visit(c[0], c[1], c[2], t * g.resolution)) return;
+    const int k = next[0] < next[1] ? (next[0] < next[2] ? 0 : 2) : (next[1] < next[2] ? 1 : 2);
+    t = next[k];
+    next[k] += delta[k];
+    c[k] += step[k];
+    if (t >= max_t || !g.contains(c[0], c[1], c[2])) return;
+  }
+}
+
 }  // namespace explore

@@ -16,18 +16,22 @@ struct Vec2 {
   double x, y;
 };
 
-World2D empty_world(const GeneratorConfig& c) {
-  World2D w;
+World empty_world(const GeneratorConfig& c) {
+  World w;
   w.geometry.width = c.width;
   w.geometry.height = c.height;
   w.geometry.resolution = c.resolution;
+  if (c.volumetric()) {
+    w.geometry.depth = c.depth;
+    w.geometry.dims = 3;
+  }
   w.cells.assign(w.geometry.size(), CellState::Free);
   return w;
 }
 
 /// Marks every cell whose centre lies in the convex polygon (vertices in metric coordinates, any order
 /// around the boundary).
-void fill_convex(World2D& w, const std::vector<Vec2>& poly) {
+void fill_convex(World& w, const std::vector<Vec2>& poly) {
   const auto& g = w.geometry;
   double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
   for (auto p : poly) {
@@ -54,7 +58,7 @@ void fill_convex(World2D& w, const std::vector<Vec2>& poly) {
 }
 
 /// Marks every cell whose centre is within `half_width` of segment ab.
-void draw_segment(World2D& w, Vec2 a, Vec2 b, double half_width) {
+void draw_segment(World& w, Vec2 a, Vec2 b, double half_width) {
   const auto& g = w.geometry;
   const int x0 = std::max(0, static_cast<int>(std::floor(g.to_grid_x(std::min(a.x, b.x) - half_width))));
   const int x1 = std::min(g.width - 1, static_cast<int>(std::floor(g.to_grid_x(std::max(a.x, b.x) + half_width))));
@@ -81,7 +85,7 @@ std::vector<Vec2> rectangle(Vec2 centre, double sx, double sy, double angle) {
   return out;
 }
 
-void gen_parallel_lines(World2D& w, const ParallelLinesConfig& p, double side, Rng& rng) {
+void gen_parallel_lines(World& w, const ParallelLinesConfig& p, double side, Rng& rng) {
   const double len = rng.uniform(p.length_min_frac, p.length_max_frac) * side;
   const double gap = rng.uniform(p.gap_min_frac, p.gap_max_frac) * side;
   const double theta = rng.uniform(0.0, kPi);
@@ -99,7 +103,7 @@ void gen_parallel_lines(World2D& w, const ParallelLinesConfig& p, double side, R
   for (double off : {-gap / 2, gap / 2}) draw_segment(w, map({-len / 2, off}), map({len / 2, off}), half_width);
 }
 
-void gen_periphery_blocks(World2D& w, const PeripheryBlocksConfig& p, double side, Rng& rng) {
+void gen_periphery_blocks(World& w, const PeripheryBlocksConfig& p, double side, Rng& rng) {
   const double ex = w.geometry.extent_x(), ey = w.geometry.extent_y(), band = p.band_frac * side;
   const int count = static_cast<int>(rng.integer(p.count_min, p.count_max));
   for (int i = 0; i < count; ++i) {
@@ -117,7 +121,7 @@ void gen_periphery_blocks(World2D& w, const PeripheryBlocksConfig& p, double sid
   }
 }
 
-void gen_poisson_disks(World2D& w, const PoissonDisksConfig& p, double side, Rng& rng) {
+void gen_poisson_disks(World& w, const PoissonDisksConfig& p, double side, Rng& rng) {
   const double ex = w.geometry.extent_x(), ey = w.geometry.extent_y();
   const int count = rng.poisson(p.density * ex * ey / 1e4);
   const auto& g = w.geometry;
@@ -136,7 +140,7 @@ void gen_poisson_disks(World2D& w, const PoissonDisksConfig& p, double side, Rng
   }
 }
 
-void gen_block_world(World2D& w, const BlockWorldConfig& p, double side, Rng& rng) {
+void gen_block_world(World& w, const BlockWorldConfig& p, double side, Rng& rng) {
   const double ex = w.geometry.extent_x(), ey = w.geometry.extent_y();
   const int count = static_cast<int>(rng.integer(p.count_min, p.count_max));
   for (int i = 0; i < count; ++i) {
@@ -159,7 +163,11 @@ void require_range(double lo, double hi, const std::string& prefix, const std::s
 }  // namespace
 
 const std::vector<std::string>& generator_names() {
-  static const std::vector<std::string> names = {"parallel_lines", "periphery_blocks", "poisson_disks", "block_world"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"parallel_lines", "periphery_blocks", "poisson_disks", "block_world"};
+    for (const auto& name : generator_3d_names()) n.push_back(name);
+    return n;
+  }();
   return names;
 }
 
@@ -171,7 +179,15 @@ void validate(const GeneratorConfig& c, const std::string& prefix) {
     throw InputError(prefix + "generator: unknown generator '" + c.name + "' (known: " + list + ")");
   }
   require(c.width > 0 && c.height > 0, prefix + "width/height", "must be positive");
-  require(c.resolution > 0, prefix + "resolution", "must be positive");
+  require(c.resolution > 0 && std::isfinite(c.resolution), prefix + "resolution", "must be positive");
+  if (c.volumetric()) {
+    require(c.depth >= 3, prefix + "depth", "must be at least 3 voxel layers for a 3D generator");
+    require(static_cast<double>(c.width) * c.height * c.depth <= 60e6, prefix + "width/height/depth",
+            "grid above 60 million voxels; use a coarser world.resolution");
+    validate(c.params_3d, prefix);
+    return;
+  }
+  require(c.depth == 1, prefix + "depth", "applies to 3D generators only");
   const auto& pl = c.parallel_lines;
   const std::string pp = prefix + "parallel_lines.";
   require_range(pl.length_min_frac, pl.length_max_frac, pp, "length");
@@ -197,13 +213,14 @@ void validate(const GeneratorConfig& c, const std::string& prefix) {
   require(bw.rotated_fraction >= 0 && bw.rotated_fraction <= 1, wp + "rotated_fraction", "must be in [0, 1]");
 }
 
-World2D generate_world(const GeneratorConfig& config, std::uint64_t seed) {
+World generate_world(const GeneratorConfig& config, std::uint64_t seed) {
   validate(config, "world.");
   const double side = std::min(config.width, config.height) * config.resolution;
   for (int attempt = 0; attempt < 100; ++attempt) {
     Rng rng(derive_seed(seed, "world", {static_cast<std::uint64_t>(attempt)}));
-    World2D w = empty_world(config);
-    if (config.name == "parallel_lines") gen_parallel_lines(w, config.parallel_lines, side, rng);
+    World w = empty_world(config);
+    if (config.volumetric()) generate_world_3d(config.name, config.params_3d, w, rng);
+    else if (config.name == "parallel_lines") gen_parallel_lines(w, config.parallel_lines, side, rng);
     else if (config.name == "periphery_blocks") gen_periphery_blocks(w, config.periphery_blocks, side, rng);
     else if (config.name == "poisson_disks") gen_poisson_disks(w, config.poisson_disks, side, rng);
     else gen_block_world(w, config.block_world, side, rng);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "explore/world/generators3d.h"
 #include "explore/world/grid.h"
 
 namespace explore {
@@ -40,21 +41,26 @@ struct BlockWorldConfig {
 
 struct GeneratorConfig {
   std::string name = "parallel_lines";  ///< one of generator_names()
-  int width = 500;                      ///< cells
+  int width = 500;                      ///< cells (3D generators: default_grid_3d(name))
   int height = 500;                     ///< cells
+  int depth = 1;                        ///< voxel layers (1 for the 2D generators)
   double resolution = 1.0;              ///< metres per cell
   ParallelLinesConfig parallel_lines;
   PeripheryBlocksConfig periphery_blocks;
   PoissonDisksConfig poisson_disks;
   BlockWorldConfig block_world;
+  Generator3DParams params_3d;          ///< office_desk, ladder, construction_site
+
+  bool volumetric() const { return is_generator_3d(name); }
 };
 
+/// The 2D generators, then the 3D ones (generator_3d_names()).
 const std::vector<std::string>& generator_names();
 
 /// Generates one world; the same (config, seed) always gives the same grid. Throws InputError for an
 /// unknown generator name or invalid parameters. A generated world is never empty: if a draw leaves no
 /// object cell (e.g. a Poisson draw of zero disks) the generator redraws with a derived seed.
-World2D generate_world(const GeneratorConfig& config, std::uint64_t seed);
+World generate_world(const GeneratorConfig& config, std::uint64_t seed);
 
 /// Checks parameter ranges; throws InputError naming the field (prefix e.g. "world.").
 void validate(const GeneratorConfig& config, const std::string& prefix);

@@ -6,11 +6,11 @@
 
 namespace explore {
 
-std::size_t World2D::count(CellState state) const {
+std::size_t World::count(CellState state) const {
   return static_cast<std::size_t>(std::count(cells.begin(), cells.end(), state));
 }
 
-void World2D::validate() const {
+void World::validate() const {
   if (cells.size() != geometry.size() || geometry.size() == 0)
     throw InputError(source + ": world grid is empty or inconsistent");
   if (count(CellState::Occupied) == 0)

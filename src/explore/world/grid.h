@@ -1,8 +1,11 @@
 #pragma once
-// Ground-truth 2D world: a dense occupancy grid in metric coordinates.
+// Ground-truth world: a dense occupancy grid in metric coordinates, a plane of cells in 2D or a block
+// of voxels in 3D. Everything downstream (belief, gain, coverage) addresses cells by their index only,
+// so it is the same code in both; only the sensor, node sampling and pictures look at the dimension.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,26 +15,45 @@ namespace explore {
 /// region of a SLAM map): no nodes are placed there, rays stop there, and they are not objects.
 enum class CellState : std::uint8_t { Free = 0, Occupied = 1, Outside = 2 };
 
-/// Placement of a grid in the plane. Cell (cx, cy) covers
-/// [origin_x + cx·resolution, origin_x + (cx+1)·resolution) × [origin_y + cy·resolution, ...).
-/// Row cy = 0 is the bottom (smallest y), as in ROS maps after flipping the image.
+/// Placement of a grid in space. Cell (cx, cy, cz) covers
+/// [origin_x + cx·resolution, origin_x + (cx+1)·resolution) × [origin_y + cy·resolution, ...) × [...z...).
+/// Row cy = 0 is the bottom (smallest y), as in ROS maps after flipping the image; layer cz = 0 is the
+/// lowest (z is up). A 2D grid has dims = 2 and depth = 1.
 struct GridGeometry {
   int width = 0;            ///< cells along x
   int height = 0;           ///< cells along y
-  double resolution = 1.0;  ///< metres per cell
-  double origin_x = 0.0;    ///< metric x of the lower-left corner of cell (0, 0)
+  int depth = 1;            ///< cells along z (1 in 2D)
+  double resolution = 1.0;  ///< metres per cell (cubic voxels in 3D)
+  double origin_x = 0.0;    ///< metric x of the lower-left corner of cell (0, 0, 0)
   double origin_y = 0.0;
+  double origin_z = 0.0;
+  int dims = 2;             ///< 2: a plane of cells seen by a laser; 3: voxels seen by a depth camera
 
-  std::size_t size() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height); }
+  bool volumetric() const { return dims == 3; }
+  std::size_t size() const {
+    return static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(depth);
+  }
   bool contains(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width && cy < height; }
-  std::uint32_t index(int cx, int cy) const {
-    return static_cast<std::uint32_t>(cy) * static_cast<std::uint32_t>(width) + static_cast<std::uint32_t>(cx);
+  bool contains(int cx, int cy, int cz) const { return contains(cx, cy) && cz >= 0 && cz < depth; }
+  std::uint32_t index(int cx, int cy, int cz = 0) const {
+    return (static_cast<std::uint32_t>(cz) * static_cast<std::uint32_t>(height) + static_cast<std::uint32_t>(cy)) *
+               static_cast<std::uint32_t>(width) +
+           static_cast<std::uint32_t>(cx);
+  }
+  /// Inverse of index().
+  void coords(std::uint32_t idx, int& cx, int& cy, int& cz) const {
+    cx = static_cast<int>(idx % static_cast<std::uint32_t>(width));
+    const std::uint32_t rest = idx / static_cast<std::uint32_t>(width);
+    cy = static_cast<int>(rest % static_cast<std::uint32_t>(height));
+    cz = static_cast<int>(rest / static_cast<std::uint32_t>(height));
   }
   /// Continuous grid coordinate (in cells) of a metric coordinate.
   double to_grid_x(double x) const { return (x - origin_x) / resolution; }
   double to_grid_y(double y) const { return (y - origin_y) / resolution; }
   double cell_center_x(int cx) const { return origin_x + (cx + 0.5) * resolution; }
+  double to_grid_z(double z) const { return (z - origin_z) / resolution; }
   double cell_center_y(int cy) const { return origin_y + (cy + 0.5) * resolution; }
+  double cell_center_z(int cz) const { return origin_z + (cz + 0.5) * resolution; }
   /// Cell containing a metric point; false if outside the grid.
   bool cell_of(double x, double y, int& cx, int& cy) const {
     const double gx = std::floor(to_grid_x(x)), gy = std::floor(to_grid_y(y));
@@ -40,16 +62,33 @@ struct GridGeometry {
     cy = static_cast<int>(gy);
     return true;
   }
+  /// Voxel containing a metric point; false if outside the grid.
+  bool cell_of(double x, double y, double z, int& cx, int& cy, int& cz) const {
+    const double gz = std::floor(to_grid_z(z));
+    if (gz < 0 || gz >= depth || !cell_of(x, y, cx, cy)) return false;
+    cz = static_cast<int>(gz);
+    return true;
+  }
   double extent_x() const { return width * resolution; }
   double extent_y() const { return height * resolution; }
+  double extent_z() const { return volumetric() ? depth * resolution : 0.0; }
+  /// Length of the grid's diagonal (metres): the scale of distances in this world.
+  double diagonal() const {
+    return std::sqrt(extent_x() * extent_x() + extent_y() * extent_y() + extent_z() * extent_z());
+  }
 };
 
-struct World2D {
-  GridGeometry geometry;
-  std::vector<CellState> cells;  ///< row-major, size geometry.size()
-  std::string source;            ///< human-readable origin ("parallel_lines seed 17", a file path)
+struct RecordedSequence;
 
-  CellState at(int cx, int cy) const { return cells[geometry.index(cx, cy)]; }
+struct World {
+  GridGeometry geometry;
+  std::vector<CellState> cells;  ///< x fastest, then y, then z; size geometry.size()
+  std::string source;            ///< human-readable origin ("parallel_lines seed 17", a file path)
+  /// Set for worlds built from a real recording (TUM RGB-D): nodes are then recorded frames and their
+  /// measurements the recorded depth images, not ray casts (see world/tum_sequence.h).
+  std::shared_ptr<const RecordedSequence> recording;
+
+  CellState at(int cx, int cy, int cz = 0) const { return cells[geometry.index(cx, cy, cz)]; }
   std::size_t count(CellState state) const;
   /// Throws InputError (naming `source`) if the world has no object or no free cell.
   void validate() const;

@@ -88,9 +88,9 @@ Image read_pgm(const std::string& path) {
   return img;
 }
 
-World2D image_to_world(const Image& img, double resolution, double ox, double oy, const MapThresholds& t,
+World image_to_world(const Image& img, double resolution, double ox, double oy, const MapThresholds& t,
                        const std::string& source) {
-  World2D w;
+  World w;
   w.geometry.width = img.width;
   w.geometry.height = img.height;
   w.geometry.resolution = resolution;
@@ -119,14 +119,14 @@ void check_thresholds(const MapThresholds& t, const std::string& where) {
 
 }  // namespace
 
-World2D load_pgm_map(const std::string& pgm_path, double resolution, const MapThresholds& thresholds) {
+World load_pgm_map(const std::string& pgm_path, double resolution, const MapThresholds& thresholds) {
   if (!(resolution > 0))
     throw InputError(pgm_path + ": a bare PGM map needs a positive world.resolution (metres per cell)");
   check_thresholds(thresholds, pgm_path);
   return image_to_world(read_pgm(pgm_path), resolution, 0.0, 0.0, thresholds, pgm_path);
 }
 
-World2D load_map_yaml(const std::string& yaml_path) {
+World load_map_yaml(const std::string& yaml_path) {
   YAML::Node doc;
   try {
     doc = YAML::LoadFile(yaml_path);
@@ -166,13 +166,13 @@ World2D load_map_yaml(const std::string& yaml_path) {
   }
 }
 
-World2D load_map(const std::string& path, double resolution) {
+World load_map(const std::string& path, double resolution) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".yaml" || ext == ".yml") return load_map_yaml(path);
   return load_pgm_map(path, resolution);
 }
 
-void save_map_yaml(const World2D& world, const std::string& yaml_path) {
+void save_map_yaml(const World& world, const std::string& yaml_path) {
   const auto& g = world.geometry;
   std::filesystem::path pgm = std::filesystem::path(yaml_path).replace_extension(".pgm");
   {

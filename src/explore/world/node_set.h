@@ -1,26 +1,51 @@
 #pragma once
-// Candidate sensing nodes: poses in SE(2) sampled in free space.
+// Candidate sensing nodes: poses in SE(2) sampled in free space (2D), or camera views in SE(3) around
+// the scene (3D), or the frames of a real recording. sample_nodes() is the one entry point.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "explore/world/grid.h"
 
 namespace explore {
 
-struct Pose2D {
-  double x = 0.0, y = 0.0;  ///< metres, world frame
-  double heading = 0.0;     ///< radians, counter-clockwise from +x
+/// A sensing pose. Body frame: x forward (the sensor's optical axis), y left, z up. Orientation is
+/// R = Rz(heading) · Ry(pitch) · Rx(roll); positive pitch tilts the sensor down. In 2D, z, pitch and
+/// roll are 0. Field order keeps the 2D form Pose{x, y, heading}.
+struct Pose {
+  double x = 0.0, y = 0.0;           ///< metres, world frame
+  double heading = 0.0;              ///< yaw, radians, counter-clockwise from +x
+  double z = 0.0;                    ///< metres, world frame (up)
+  double pitch = 0.0;                ///< radians, positive looks down
+  double roll = 0.0;                 ///< radians
+  int frame = -1;                    ///< index of the recorded frame this node is (real sequences), else -1
 };
 
-/// Samples `count` nodes uniformly in free space (a uniformly chosen free cell, then a uniform point
-/// inside it) with uniform headings in [-π, π). Node 0 is the start node: `start` if given (validated:
-/// it must lie inside the map on a free cell, otherwise InputError naming the field "start"), else the
-/// first sampled node. The same (world, count, seed, start) always gives the same nodes.
-std::vector<Pose2D> sample_nodes(const World2D& world, int count, std::uint64_t seed,
-                                 const std::optional<Pose2D>& start = std::nullopt);
+/// How 3D views are drawn around the scene. The scene centre is the centre of the bounding box of the
+/// world's object voxels; distances are horizontal, heights are above the lowest object voxel.
+struct ViewSamplingConfig {
+  double radius_min = 0.8;   ///< metres from the scene centre (horizontal)
+  double radius_max = 2.0;
+  double height_min = 0.4;   ///< metres above the bottom of the scene's objects
+  double height_max = 1.8;
+  double aim_jitter_deg = 15.0;  ///< heading and pitch deviate from looking at the centre by up to this
+};
+
+void validate(const ViewSamplingConfig& config, const std::string& prefix);
+
+/// 2D: samples `count` nodes uniformly in free space (a uniformly chosen free cell, then a uniform point
+/// inside it) with uniform headings in [-π, π). 3D: positions uniform in the annulus × height band of
+/// `views` (kept if the voxel is free), aimed at the scene centre with uniform jitter. Real recordings:
+/// `count` distinct frames drawn uniformly (or all frames if fewer), in recording order, node 0 drawn
+/// uniformly among them. Node 0 is the start node: `start` if given (validated: it must lie inside the
+/// world on a free cell, otherwise InputError naming the field "start"), else the first sampled node.
+/// The same (world, count, seed, start) always gives the same nodes.
+std::vector<Pose> sample_nodes(const World& world, int count, std::uint64_t seed,
+                               const std::optional<Pose>& start = std::nullopt,
+                               const ViewSamplingConfig& views = {});
 
 /// Euclidean distance between the positions of two poses.
-double distance(const Pose2D& a, const Pose2D& b);
+double distance(const Pose& a, const Pose& b);
 
 }  // namespace explore

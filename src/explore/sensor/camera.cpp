@@ -1,0 +1,189 @@
+#include "explore/sensor/camera.h"
+
+#include <cmath>
+
+#include "explore/core/error.h"
+#include "explore/sensor/traversal.h"
+
+namespace explore {
+
+void validate(const CameraConfig& c, const std::string& prefix) {
+  if (c.width < 1 || c.width > 10000) throw InputError(prefix + "width: must be in [1, 10000] pixels");
+  if (c.height < 1 || c.height > 10000) throw InputError(prefix + "height: must be in [1, 10000] pixels");
+  if (!(c.fx > 0 && std::isfinite(c.fx))) throw InputError(prefix + "fx: must be a positive focal length in pixels");
+  if (!(c.fy > 0 && std::isfinite(c.fy))) throw InputError(prefix + "fy: must be a positive focal length in pixels");
+  if (!std::isfinite(c.cx)) throw InputError(prefix + "cx: must be finite");
+  if (!std::isfinite(c.cy)) throw InputError(prefix + "cy: must be finite");
+  if (!(c.min_range >= 0)) throw InputError(prefix + "min_range: must be >= 0");
+  if (!(c.max_range > c.min_range && std::isfinite(c.max_range)))
+    throw InputError(prefix + "max_range: must be finite and above min_range");
+  if (c.stride < 1 || c.stride > std::max(c.width, c.height))
+    throw InputError(prefix + "stride: must be in [1, image size]");
+}
+
+std::array<double, 9> pose_rotation(const Pose& p) {
+  const double cy = std::cos(p.heading), sy = std::sin(p.heading);
+  const double cp = std::cos(p.pitch), sp = std::sin(p.pitch);
+  const double cr = std::cos(p.roll), sr = std::sin(p.roll);
+  // Rz(heading) · Ry(pitch) · Rx(roll)
+  return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+          -sp,     cp * sr,                cp * cr};
+}
+
+namespace {
+
+/// Length of the optical-frame direction ((u − cx)/fx, (v − cy)/fy, 1): ray length per metre of z-depth.
+double length_per_depth(const CameraConfig& c, double u, double v) {
+  const double a = (u - c.cx) / c.fx, b = (v - c.cy) / c.fy;
+  return std::sqrt(a * a + b * b + 1.0);
+}
+
+Vec3 rotate(const std::array<double, 9>& R, const Vec3& d) {
+  return {R[0] * d[0] + R[1] * d[1] + R[2] * d[2], R[3] * d[0] + R[4] * d[1] + R[5] * d[2],
+          R[6] * d[0] + R[7] * d[1] + R[8] * d[2]};
+}
+
+Vec3 direction(const CameraConfig& c, const std::array<double, 9>& R, double u, double v) {
+  const double a = (u - c.cx) / c.fx, b = (v - c.cy) / c.fy, n = std::sqrt(a * a + b * b + 1.0);
+  return rotate(R, {1.0 / n, -a / n, -b / n});  // optical (a, b, 1) in the body frame (x fwd, y left, z up)
+}
+
+void check_world(const World& world) {
+  if (!world.geometry.volumetric()) throw InputError(world.source + ": the depth camera needs a 3D world");
+}
+
+/// One ray's cells to max range (stopping at the border or an Outside voxel); calls on_cell(position,
+/// voxel index, entry distance) for each, which returns false to stop early.
+template <class OnCell>
+void walk(const World& world, const Pose& p, const Vec3& d, double range, OnCell&& on_cell) {
+  traverse_ray_3d(world.geometry, p.x, p.y, p.z, d[0], d[1], d[2], range, [&](int cx, int cy, int cz, double t) {
+    const std::uint32_t idx = world.geometry.index(cx, cy, cz);
+    if (world.cells[idx] == CellState::Outside) return false;
+    return on_cell(idx, t);
+  });
+}
+
+}  // namespace
+
+Vec3 pixel_direction(const CameraConfig& c, const Pose& p, double u, double v) {
+  return direction(c, pose_rotation(p), u, v);
+}
+
+NodeView compute_camera_view(const World& world, const Pose& pose, const CameraConfig& c) {
+  check_world(world);
+  const auto R = pose_rotation(pose);
+  NodeView view;
+  view.ray_begin.reserve(c.ray_count() + 1);
+  view.ray_hit.reserve(c.ray_count());
+  view.ray_free_end.reserve(c.ray_count());
+  for (int j = 0; j < c.rays_y(); ++j)
+    for (int i = 0; i < c.rays_x(); ++i) {
+      const Vec3 d = direction(c, R, c.pixel_u(i), c.pixel_v(j));
+      const auto begin = static_cast<std::uint32_t>(view.cells.size());
+      view.ray_begin.push_back(begin);
+      std::uint32_t hit = UINT32_MAX;
+      double hit_t = 0.0;
+      walk(world, pose, d, c.max_range, [&](std::uint32_t idx, double t) {
+        if (hit == UINT32_MAX && world.cells[idx] == CellState::Occupied) {
+          hit = static_cast<std::uint32_t>(view.cells.size());
+          hit_t = t;
+        }
+        view.cells.push_back(idx);
+        return true;
+      });
+      const auto end = static_cast<std::uint32_t>(view.cells.size());
+      if (hit != UINT32_MAX && hit_t < c.min_range) {  // too near: the camera reports nothing
+        view.ray_hit.push_back(end);
+        view.ray_free_end.push_back(begin);
+      } else {
+        view.ray_hit.push_back(hit == UINT32_MAX ? end : hit);
+        view.ray_free_end.push_back(hit == UINT32_MAX ? end : hit);
+      }
+    }
+  view.ray_begin.push_back(static_cast<std::uint32_t>(view.cells.size()));
+  view.collect_measured_cells();
+  return view;
+}
+
+NodeView compute_recorded_view(const World& world, const Pose& pose, const CameraConfig& c,
+                               const std::vector<float>& ray_depth) {
+  check_world(world);
+  if (ray_depth.size() != static_cast<std::size_t>(c.ray_count()))
+    throw InputError(world.source + ": recorded frame has " + std::to_string(ray_depth.size()) + " rays, camera has " +
+                     std::to_string(c.ray_count()));
+  const auto& g = world.geometry;
+  const auto R = pose_rotation(pose);
+  NodeView view;
+  view.ray_begin.reserve(c.ray_count() + 1);
+  std::size_t r = 0;
+  for (int j = 0; j < c.rays_y(); ++j)
+    for (int i = 0; i < c.rays_x(); ++i, ++r) {
+      const double u = c.pixel_u(i), v = c.pixel_v(j);
+      const Vec3 d = direction(c, R, u, v);
+      const auto begin = static_cast<std::uint32_t>(view.cells.size());
+      view.ray_begin.push_back(begin);
+      const double length = ray_depth[r] * length_per_depth(c, u, v);
+      // The returned point's voxel; the ray's cells up to it were seen free.
+      std::int64_t target = -1;
+      if (ray_depth[r] > 0 && length >= c.min_range && length <= c.max_range) {
+        int vx, vy, vz;
+        if (g.cell_of(pose.x + length * d[0], pose.y + length * d[1], pose.z + length * d[2], vx, vy, vz) &&
+            world.at(vx, vy, vz) == CellState::Occupied)
+          target = g.index(vx, vy, vz);
+      }
+      std::uint32_t hit = UINT32_MAX;
+      walk(world, pose, d, c.max_range, [&](std::uint32_t idx, double t) {
+        // Rounding can put the traversal's voxel sequence a hair off the point: accept its voxel within
+        // one voxel of the returned distance.
+        if (hit == UINT32_MAX && static_cast<std::int64_t>(idx) == target && t <= length + g.resolution)
+          hit = static_cast<std::uint32_t>(view.cells.size());
+        view.cells.push_back(idx);
+        return true;
+      });
+      const auto end = static_cast<std::uint32_t>(view.cells.size());
+      view.ray_hit.push_back(hit == UINT32_MAX ? end : hit);
+      view.ray_free_end.push_back(hit == UINT32_MAX ? begin : hit);  // no return: nothing seen
+    }
+  view.ray_begin.push_back(static_cast<std::uint32_t>(view.cells.size()));
+  view.collect_measured_cells();
+  return view;
+}
+
+DepthImage render_depth_image(const World& world, const Pose& pose, const CameraConfig& c) {
+  check_world(world);
+  const auto R = pose_rotation(pose);
+  DepthImage img;
+  img.width = c.width;
+  img.height = c.height;
+  img.depth.assign(static_cast<std::size_t>(c.width) * c.height, 0.0f);
+  for (int v = 0; v < c.height; ++v)
+    for (int u = 0; u < c.width; ++u) {
+      const Vec3 d = direction(c, R, u, v);
+      double hit_t = -1.0;
+      walk(world, pose, d, c.max_range, [&](std::uint32_t idx, double t) {
+        if (world.cells[idx] != CellState::Occupied) return true;
+        hit_t = t;
+        return false;
+      });
+      if (hit_t >= c.min_range) img.depth[static_cast<std::size_t>(v) * c.width + u] =
+          static_cast<float>(hit_t / length_per_depth(c, u, v));
+    }
+  return img;
+}
+
+std::vector<Vec3> depth_to_points(const DepthImage& img, const Pose& pose, const CameraConfig& c) {
+  const auto R = pose_rotation(pose);
+  std::vector<Vec3> points;
+  for (int v = 0; v < img.height; ++v)
+    for (int u = 0; u < img.width; ++u) {
+      const float z = img.at(u, v);
+      if (!(z > 0)) continue;
+      const double a = (u - c.cx) / c.fx, b = (v - c.cy) / c.fy;
+      const Vec3 w = rotate(R, {z, -a * z, -b * z});
+      points.push_back({pose.x + w[0], pose.y + w[1], pose.z + w[2]});
+    }
+  return points;
+}
+
+}  // namespace explore

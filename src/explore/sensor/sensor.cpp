@@ -1,0 +1,26 @@
+#include "explore/sensor/sensor.h"
+
+#include "explore/core/error.h"
+#include "explore/world/tum_sequence.h"
+
+namespace explore {
+
+const char* sensor_kind_name(SensorKind kind) { return kind == SensorKind::Laser ? "laser" : "depth_camera"; }
+
+NodeView compute_node_view(const World& world, const Pose& pose, const SensorConfig& sensor) {
+  const bool volumetric = world.geometry.volumetric();
+  if (volumetric != (sensor.kind == SensorKind::DepthCamera))
+    throw InputError(std::string("sensor.type: ") + sensor_kind_name(sensor.kind) + " does not fit the " +
+                     (volumetric ? "3D" : "2D") + " world " + world.source + " (use " +
+                     (volumetric ? "depth_camera" : "laser") + ")");
+  if (pose.frame >= 0) {
+    if (!world.recording || pose.frame >= static_cast<int>(world.recording->frames.size()))
+      throw InputError(world.source + ": node refers to recorded frame " + std::to_string(pose.frame) +
+                       ", which the world does not have");
+    return compute_recorded_view(world, pose, world.recording->camera, world.recording->frames[pose.frame].ray_depth);
+  }
+  if (volumetric) return compute_camera_view(world, pose, sensor.camera);
+  return compute_laser_view(world, pose, sensor.laser);
+}
+
+}  // namespace explore

@@ -1,0 +1,31 @@
+#pragma once
+// The one place where the sensor depends on the dimension: a 2D world is seen by the laser, a 3D world
+// by the depth camera, and a recorded sequence by its own depth frames.
+#include <string>
+
+#include "explore/sensor/camera.h"
+#include "explore/sensor/laser.h"
+
+namespace explore {
+
+enum class SensorKind { Laser, DepthCamera };
+
+struct SensorConfig {
+  SensorConfig() = default;
+  /// A laser or a camera alone converts implicitly: build_instance(world, nodes, LaserConfig{}, ...).
+  SensorConfig(const LaserConfig& l) : kind(SensorKind::Laser), laser(l) {}          // NOLINT(google-explicit-constructor)
+  SensorConfig(const CameraConfig& c) : kind(SensorKind::DepthCamera), camera(c) {}  // NOLINT(google-explicit-constructor)
+
+  SensorKind kind = SensorKind::Laser;  ///< sensor.type: "laser" (2D worlds) or "depth_camera" (3D worlds)
+  LaserConfig laser;                    ///< sensor.fov_deg, sensor.rays, sensor.range
+  CameraConfig camera;                  ///< sensor.camera.*
+};
+
+const char* sensor_kind_name(SensorKind kind);
+
+/// The view of node `pose`: laser or camera ray casting, or, for a node that is a recorded frame
+/// (pose.frame >= 0), the recorded depth measured at that frame. Throws InputError if the sensor does
+/// not fit the world (a laser in a 3D world, a camera in a 2D one).
+NodeView compute_node_view(const World& world, const Pose& pose, const SensorConfig& sensor);
+
+}  // namespace explore
