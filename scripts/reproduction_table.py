@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Builds the Markdown results table of the 2D reproduction study from the results.json files that
-scripts/reproduce2d.sh writes. Standard library only. Usage: reproduction_table.py OUT_DIR > table.md"""
+scripts/reproduce2d.sh and scripts/study3d.sh write: one section per dataset directory of OUT_DIR, each
+holding train/ and test_*/ directories. Standard library only. Usage: reproduction_table.py OUT_DIR > table.md"""
 import json
 import os
 import sys
@@ -57,7 +58,10 @@ def main():
                   f"{wall:.0f} s; best iteration {t['best_iteration']} (validation {t['best_validation']:.3f}).\n")
         for sub, title in (("test_10x10", "10 unseen worlds x 10 node sets"),
                            ("test_1x100", "1 unseen world x 100 node sets (the paper's test)"),
-                           ("test_maps", "real SLAM maps (Intel, ACES, CSAIL) x 10 node sets")):
+                           ("test_maps", "real SLAM maps (Intel, ACES, CSAIL) x 10 node sets"),
+                           ("test_desks", "unseen office desks (10 worlds x 5 node sets)"),
+                           ("test_scans", "real tabletop scans (3 scans x 10 node sets)"),
+                           ("test_tum", "real RGB-D recording (TUM fr1/desk)")):
             rj = os.path.join(base, sub, "results.json")
             if os.path.exists(rj):
                 print(table(load(rj), title))

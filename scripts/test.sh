@@ -4,4 +4,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
+scripts/fetch-test-data.sh  # real 3D scans for the import tests (skipped with a message if unavailable)
 ctest --test-dir build --output-on-failure -j"$(nproc)" --timeout 600

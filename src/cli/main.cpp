@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -101,6 +102,19 @@ int run_world_export(const std::string& config_path, const std::vector<std::stri
   return 0;
 }
 
+/// Whether `dir` holds a run whose training.json records all `iterations` and whose final files exist.
+bool finished_run(const std::string& dir, int iterations) {
+  if (!std::filesystem::exists(dir + "/model.bin") || !std::filesystem::exists(dir + "/dataset.bin")) return false;
+  std::ifstream in(dir + "/training.json");
+  nlohmann::json j;
+  try {
+    in >> j;
+    return j.at("iterations_done").get<int>() >= iterations;
+  } catch (const std::exception&) {
+    return false;  // unreadable: the full resume path reports it
+  }
+}
+
 int run_train(std::string config_path, const std::string& out_dir, const std::string& resume_dir,
               const std::vector<std::string>& sets, int threads) {
   const bool resume = !resume_dir.empty();
@@ -120,6 +134,11 @@ int run_train(std::string config_path, const std::string& out_dir, const std::st
   const TrainConfig train = read_train_config(tree);
   tree.check_unknown_keys();
   ensure_directory(dir);
+  if (resume && finished_run(dir, train.iterations)) {  // no need to rebuild the instances
+    std::printf("train: %s has finished all %d iterations; nothing to resume (model.bin, dataset.bin are kept)\n",
+                dir.c_str(), train.iterations);
+    return 0;
+  }
   std::printf("train: N = %d iterations x m = %d points, %d x %d training instances, T = %d, B = %g, |A| = %d\n",
                train.iterations, train.points_per_iteration, train.worlds, train.node_sets, experiment.episode.horizon,
                experiment.episode.budget, experiment.nodes);

@@ -90,6 +90,7 @@ void read_world_source(ConfigTree& t, ExperimentConfig& c) {
       w.scene.resolution = t.get_double("world.resolution", w.scene.resolution);
       w.scene.up = t.get_string("world.up", w.scene.up);
       w.scene.margin = t.get_double("world.margin", w.scene.margin);
+      w.scene.max_voxels = static_cast<std::size_t>(t.get_uint64("world.max_voxels", w.scene.max_voxels));
       validate(w.scene, "world.");
     } else {
       auto& tc = w.tum;
@@ -98,6 +99,8 @@ void read_world_source(ConfigTree& t, ExperimentConfig& c) {
       tc.frame_step = t.get_int("world.frame_step", tc.frame_step);
       tc.depth_scale = t.get_double("world.depth_scale", tc.depth_scale);
       tc.max_time_difference = t.get_double("world.max_time_difference", tc.max_time_difference);
+      tc.max_voxels = static_cast<std::size_t>(t.get_uint64("world.max_voxels", tc.max_voxels));
+      tc.interpolate = t.get_bool("world.interpolate", tc.interpolate);
       auto& cam = tc.camera;
       cam.width = t.get_int("world.camera.width", cam.width);
       cam.height = t.get_int("world.camera.height", cam.height);

@@ -8,19 +8,11 @@
 #include <memory>
 
 #include "explore/core/error.h"
+#include "explore/eval/cairo_util.h"
 
 namespace explore {
 namespace {
 
-using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
-
-void save_png(cairo_surface_t* surface, const std::string& path) {
-  const std::string tmp = path + ".tmp.png";
-  if (cairo_surface_write_to_png(surface, tmp.c_str()) != CAIRO_STATUS_SUCCESS)
-    throw InputError(path + ": cannot write PNG");
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path + ": cannot move PNG into place");
-}
 
 /// A white image surface with a context and the default font.
 struct Canvas {
@@ -34,14 +26,6 @@ struct Canvas {
     cairo_select_font_face(context.get(), "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   }
 };
-
-void text(cairo_t* cr, double x, double y, const std::string& s, double size, double align_x = 0.0) {
-  cairo_set_font_size(cr, size);
-  cairo_text_extents_t ext;
-  cairo_text_extents(cr, s.c_str(), &ext);
-  cairo_move_to(cr, x - align_x * ext.width, y);
-  cairo_show_text(cr, s.c_str());
-}
 
 }  // namespace
 
@@ -95,23 +79,23 @@ void draw_curves(const std::vector<Curve>& curves, const std::string& title, con
     cairo_set_source_rgb(cr, 0, 0, 0);
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.2f", v);
-    text(cr, left - 8, Y(v) + 4, buf, 12, 1.0);
+    draw_text(cr, left - 8, Y(v) + 4, buf, 12, 1.0);
   }
   const std::size_t tick = steps <= 15 ? 1 : steps <= 40 ? 5 : 10 * ((steps + 99) / 100);
   for (std::size_t s = 0; s <= steps; s += tick) {
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, X(static_cast<double>(s)), top + ph + 18, std::to_string(s), 12, 0.5);
+    draw_text(cr, X(static_cast<double>(s)), top + ph + 18, std::to_string(s), 12, 0.5);
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_rectangle(cr, left, top, pw, ph);
   cairo_stroke(cr);
-  text(cr, left + pw / 2, H - 15, "time step", 14, 0.5);
+  draw_text(cr, left + pw / 2, H - 15, "time step", 14, 0.5);
   cairo_save(cr);
   cairo_move_to(cr, 22, top + ph / 2);
   cairo_rotate(cr, -M_PI / 2);
-  text(cr, 0, 0, "cumulative reward (mean, 95% CI)", 14, 0.5);
+  draw_text(cr, 0, 0, "cumulative reward (mean, 95% CI)", 14, 0.5);
   cairo_restore(cr);
-  text(cr, left + pw / 2, 30, title, 16, 0.5);
+  draw_text(cr, left + pw / 2, 30, title, 16, 0.5);
 
   // Bands first, then lines on top, then the legend sorted by final mean.
   for (const auto& c : curves) {
@@ -152,7 +136,7 @@ void draw_curves(const std::vector<Curve>& curves, const std::string& title, con
     const std::string label = c->name.size() > 24 ? "..." + c->name.substr(c->name.size() - 21) : c->name;
     char buf[96];
     std::snprintf(buf, sizeof buf, "%s  %.3f", label.c_str(), c->per_step.empty() ? 0.0 : c->per_step.back().mean);
-    text(cr, left + pw + 46, ly + 4, buf, 12);
+    draw_text(cr, left + pw + 46, ly + 4, buf, 12);
     ly += 22;
   }
   save_png(canvas.surface.get(), png_path);
@@ -171,7 +155,7 @@ void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const st
   Canvas canvas(W, H);
   cairo_t* cr = canvas.context.get();
   cairo_set_source_rgb(cr, 0, 0, 0);
-  text(cr, W / 2.0, 22, title, 15, 0.5);
+  draw_text(cr, W / 2.0, 22, title, 15, 0.5);
 
   // The evidence grid as an image (one pixel per cell, y up), scaled into each panel.
   SurfacePtr grid(cairo_image_surface_create(CAIRO_FORMAT_RGB24, g.width, g.height), &cairo_surface_destroy);
@@ -233,7 +217,7 @@ void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const st
     cairo_set_line_width(cr, 1);
     cairo_rectangle(cr, ox, oy, pw, ph);
     cairo_stroke(cr);
-    text(cr, ox + pw / 2, oy - 8, "t = " + std::to_string(snap.step), 13, 0.5);
+    draw_text(cr, ox + pw / 2, oy - 8, "t = " + std::to_string(snap.step), 13, 0.5);
   }
   save_png(canvas.surface.get(), png_path);
 }

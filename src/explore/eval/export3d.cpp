@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "explore/core/error.h"
+#include "explore/world/octomap_messages.h"
 #include "explore/core/files.h"
 
 namespace explore {
@@ -35,35 +36,6 @@ void append_le(std::string& out, const void* data, std::size_t n) {
     for (std::size_t i = n; i-- > 0;) out.push_back(static_cast<char>(bytes[i]));
   }
 }
-
-/// liboctomap as Debian builds it reports progress ("Reading binary octree type OcTree", " done.") and
-/// errors on std::cerr; while OctoMap writes, std::cerr goes into a buffer, so a load prints
-/// nothing and a failure can quote OctoMap's reason. (Messages OctoMap prints with fprintf still reach
-/// stderr.)
-class CerrCapture {
- public:
-  CerrCapture() : lock_(mutex()), previous_(std::cerr.rdbuf(buffer_.rdbuf())) {}
-  ~CerrCapture() { std::cerr.rdbuf(previous_); }
-  CerrCapture(const CerrCapture&) = delete;
-  CerrCapture& operator=(const CerrCapture&) = delete;
-  /// " (OctoMap: <last ERROR line>)" or "".
-  std::string reason() const {
-    std::istringstream lines(buffer_.str());
-    std::string line, last;
-    while (std::getline(lines, line))
-      if (line.rfind("ERROR: ", 0) == 0) last = line.substr(7);
-    return last.empty() ? "" : " (OctoMap: " + last + ")";
-  }
-
- private:
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  std::lock_guard<std::mutex> lock_;
-  std::ostringstream buffer_;
-  std::streambuf* previous_;
-};
 
 }  // namespace
 
@@ -107,7 +79,7 @@ void save_belief_octomap(const EvidenceGrid& belief, const std::string& path) {
   bool ok;
   std::string reason;
   {
-    CerrCapture capture;
+    OctoMapMessages capture;
     ok = ext == ".bt" ? tree.writeBinary(out) : tree.write(out);
     reason = capture.reason();
   }

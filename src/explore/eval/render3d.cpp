@@ -12,13 +12,12 @@
 #include <utility>
 
 #include "explore/core/error.h"
+#include "explore/eval/cairo_util.h"
 #include "explore/sensor/traversal.h"
 
 namespace explore {
 namespace {
 
-using SurfacePtr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
-using ContextPtr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
 using V3 = std::array<double, 3>;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -45,26 +44,6 @@ V3 normalised(const V3& a) {
   return {a[0] / n, a[1] / n, a[2] / n};
 }
 V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-
-void save_png(cairo_surface_t* surface, const std::string& path) {
-  const std::string tmp = path + ".tmp.png";
-  if (cairo_surface_write_to_png(surface, tmp.c_str()) != CAIRO_STATUS_SUCCESS) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write PNG");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot move PNG into place");
-  }
-}
-
-void text(cairo_t* cr, double x, double y, const std::string& s, double size, double align_x = 0.0) {
-  cairo_set_font_size(cr, size);
-  cairo_text_extents_t ext;
-  cairo_text_extents(cr, s.c_str(), &ext);
-  cairo_move_to(cr, x - align_x * ext.width, y);
-  cairo_show_text(cr, s.c_str());
-}
 
 std::uint32_t rgb(double r, double g, double b) {
   auto c = [](double v) { return static_cast<std::uint32_t>(std::lround(255.0 * std::clamp(v, 0.0, 1.0))); };
@@ -355,14 +334,14 @@ void draw_snapshots_3d(const ProblemInstance& instance, const std::vector<Snapsh
   cairo_paint(cr);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_source_rgb(cr, 0, 0, 0);
-  text(cr, W / 2.0, 22, title, 15, 0.5);
+  draw_text(cr, W / 2.0, 22, title, 15, 0.5);
   char buf[128];
   for (int row = 0; row < 2; ++row) {
     cairo_save(cr);
     cairo_translate(cr, layout.left - 9, layout.panel_y(row) + ph / 2.0);
     cairo_rotate(cr, -kPi / 2);
     std::snprintf(buf, sizeof buf, "belief (p > %.2f)", occupied_above);
-    text(cr, 0, 0, row == 0 ? std::string(buf) : std::string("coverage"), 13, 0.5);
+    draw_text(cr, 0, 0, row == 0 ? std::string(buf) : std::string("coverage"), 13, 0.5);
     cairo_restore(cr);
   }
 
@@ -484,11 +463,11 @@ void draw_snapshots_3d(const ProblemInstance& instance, const std::vector<Snapsh
     }
 
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, ox + pw / 2.0, layout.head - 10, "step " + std::to_string(snap.step), 13, 0.5);
+    draw_text(cr, ox + pw / 2.0, layout.head - 10, "step " + std::to_string(snap.step), 13, 0.5);
     const std::size_t total = instance.object_cells.size();
     std::snprintf(buf, sizeof buf, "covered %zu / %zu object voxels (%.0f%%)", covered_count, total,
                   total ? 100.0 * covered_count / total : 0.0);
-    text(cr, ox + pw / 2.0, layout.panel_y(1) + ph + 17, buf, 12, 0.5);
+    draw_text(cr, ox + pw / 2.0, layout.panel_y(1) + ph + 17, buf, 12, 0.5);
   }
   save_png(surface.get(), png_path);
 }

@@ -23,6 +23,7 @@
 #include <sstream>
 
 #include "explore/core/error.h"
+#include "explore/world/octomap_messages.h"
 #include "explore/core/rng.h"
 
 namespace explore {
@@ -192,35 +193,6 @@ class Open3DCapture {
   std::function<void(const std::string&)> previous_print_;
   mutable std::mutex messages_mutex_;
   std::vector<std::string> messages_;
-};
-
-/// liboctomap as Debian builds it reports progress ("Reading binary octree type OcTree", " done.") and
-/// errors on std::cerr; while OctoMap reads or writes, std::cerr goes into a buffer, so a load prints
-/// nothing and a failure can quote OctoMap's reason. (Messages OctoMap prints with fprintf still reach
-/// stderr.)
-class CerrCapture {
- public:
-  CerrCapture() : lock_(mutex()), previous_(std::cerr.rdbuf(buffer_.rdbuf())) {}
-  ~CerrCapture() { std::cerr.rdbuf(previous_); }
-  CerrCapture(const CerrCapture&) = delete;
-  CerrCapture& operator=(const CerrCapture&) = delete;
-  /// " (OctoMap: <last ERROR line>)" or "".
-  std::string reason() const {
-    std::istringstream lines(buffer_.str());
-    std::string line, last;
-    while (std::getline(lines, line))
-      if (line.rfind("ERROR: ", 0) == 0) last = line.substr(7);
-    return last.empty() ? "" : " (OctoMap: " + last + ")";
-  }
-
- private:
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  std::lock_guard<std::mutex> lock_;
-  std::ostringstream buffer_;
-  std::streambuf* previous_;
 };
 
 /// Whether a PLY file declares faces ("element face N" with N > 0 in its header).
@@ -466,7 +438,7 @@ std::vector<Leaf> read_octree(const std::string& path, const std::string& ext) {
     bool ok;
     std::string reason;
     {
-      CerrCapture capture;
+      OctoMapMessages capture;
       ok = tree.readBinary(in);
       reason = capture.reason();
     }
@@ -478,7 +450,7 @@ std::vector<Leaf> read_octree(const std::string& path, const std::string& ext) {
     std::unique_ptr<octomap::AbstractOcTree> tree;
     std::string reason;
     {
-      CerrCapture capture;
+      OctoMapMessages capture;
       tree.reset(octomap::AbstractOcTree::read(in));
       reason = capture.reason();
     }

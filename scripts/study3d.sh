@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The 3D study (docs/STUDY3D.md): train ExpLOre on generated office desks with the paper's 3D setting
+# (configs/paper3d_office_desk.yaml: T = 10, B = 12 m, |A| = 50, N = 10, 100 training desks) and
+# evaluate it against every heuristic, random, greedy and the oracle on unseen desks and on real
+# tabletop scans (configs/real3d_scans.yaml); with a TUM fr1/desk download in
+# data/rgbd_dataset_freiburg1_desk also on that recording. Interrupted runs resume; finished steps are
+# kept. Usage: scripts/study3d.sh [OUT_DIR] (default out/study3d; about 20 minutes on 2 cores, peak
+# memory about 16 GB while training).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/study3d}
+bin=./build/explore
+[[ -x $bin ]] || scripts/build.sh
+scripts/fetch-test-data.sh
+policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,greedy,oracle"
+dir=$out/office_desk
+model=$dir/train/model.bin
+
+if [[ -f $dir/train/config.json ]]; then
+  $bin train --resume "$dir/train"
+else
+  $bin train --config configs/paper3d_office_desk.yaml --out "$dir/train"
+fi
+
+evaluate() {  # config out_dir [--set ...]: skipped when results.json is newer than the model
+  local cfg=$1 sub=$2
+  shift 2
+  [[ -f $sub/results.json && $sub/results.json -nt $model ]] && return 0
+  $bin eval --config "$cfg" --out "$sub" --set "policies=[$policies,explore:$model]" "$@"
+}
+
+evaluate configs/paper3d_office_desk.yaml "$dir/test_desks"
+if [[ -f .cache/data/pcl/table_scene_lms400.pcd ]]; then
+  evaluate configs/real3d_scans.yaml "$dir/test_scans"
+else
+  echo "study3d: the real scans are missing (scripts/fetch-test-data.sh could not fetch them); skipping" >&2
+fi
+if [[ -d data/rgbd_dataset_freiburg1_desk ]]; then
+  evaluate configs/real3d_tum_fr1_desk.yaml "$dir/test_tum"
+fi
+
+python3 scripts/reproduction_table.py "$out" > "$out/results.md"
+mkdir -p docs/study3d
+cp "$out/results.md" docs/study3d/results.md
+for sub in test_desks test_scans test_tum; do
+  [[ -f $dir/$sub/curves.png ]] || continue
+  cp "$dir/$sub/curves.png" "docs/study3d/${sub}_curves.png"
+  for p in occlusion_aware average_entropy oracle; do
+    cp "$dir/$sub/snapshots_$p.png" "docs/study3d/${sub}_snapshots_$p.png"
+  done
+  snap=$(ls "$dir/$sub"/snapshots_explore_*.png | head -1)
+  cp "$snap" "docs/study3d/${sub}_snapshots_explore.png"
+done
+echo "study3d: wrote $out/results.md and docs/study3d/"
