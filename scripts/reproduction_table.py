@@ -3,6 +3,7 @@
 scripts/reproduce2d.sh and scripts/study3d.sh write: one section per dataset directory of OUT_DIR, each
 holding train/ and test_*/ directories. Standard library only. Usage: reproduction_table.py OUT_DIR > table.md"""
 import json
+import math
 import os
 import sys
 
@@ -18,6 +19,33 @@ def load(path):
 
 def short(name):
     return "explore" if name.startswith("explore:") else name
+
+
+def t_quantile_975(df):
+    """0.975 quantile of Student's t with df degrees of freedom (bisection on a Simpson-rule CDF)."""
+    c = math.gamma((df + 1) / 2) / (math.sqrt(df * math.pi) * math.gamma(df / 2))
+    pdf = lambda x: c * (1 + x * x / df) ** (-(df + 1) / 2)
+
+    def cdf(x, n=2000):
+        h = x / n
+        area = pdf(0) + pdf(x) + sum((4 if i % 2 else 2) * pdf(i * h) for i in range(1, n))
+        return 0.5 + area * h / 3
+
+    lo, hi = 0.0, 20.0
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if cdf(mid) < 0.975 else (lo, mid)
+    return (lo + hi) / 2
+
+
+def paired(a, b):
+    """Mean of a - b over instances with its 95% Student-t interval."""
+    d = [x - y for x, y in zip(a, b)]
+    n = len(d)
+    m = sum(d) / n
+    sd = math.sqrt(sum((x - m) ** 2 for x in d) / (n - 1)) if n > 1 else 0.0
+    h = t_quantile_975(n - 1) * sd / math.sqrt(n) if n > 1 else float("nan")
+    return m, m - h, m + h
 
 
 def table(results, title):
@@ -40,6 +68,14 @@ def table(results, title):
         gap = (e - h) / (o - h) if o > h else float("nan")
         lines += ["", f"Fraction of the gap between the best heuristic ({best_h}) and the oracle that ExpLOre "
                       f"closes: {gap:+.3f} (a negative value would mean ExpLOre is below it)."]
+        if all("final_per_instance" in pol[n] for n in ("explore", best_h)):
+            m, lo, hi = paired(pol["explore"]["final_per_instance"], pol[best_h]["final_per_instance"])
+            lines += ["", f"Paired over the same instances, ExpLOre minus {best_h}: {m:+.3f} [{lo:+.3f}, {hi:+.3f}] "
+                          f"(95% CI)."]
+            others = [h for h in HEURISTICS if h in pol and "final_per_instance" in pol[h]]
+            beaten = [h for h in others
+                      if paired(pol["explore"]["final_per_instance"], pol[h]["final_per_instance"])[1] > 0]
+            lines += [f"ExpLOre is above {len(beaten)} of the {len(others)} heuristics beyond the paired 95% CI."]
     return "\n".join(lines) + "\n"
 
 

@@ -22,10 +22,10 @@ else
   $bin train --config configs/paper3d_office_desk.yaml --out "$dir/train"
 fi
 
-evaluate() {  # config out_dir [--set ...]: skipped when results.json is newer than the model
+evaluate() {  # config out_dir [--set ...]: skipped when its report is newer than the model
   local cfg=$1 sub=$2
   shift 2
-  [[ -f $sub/results.json && $sub/results.json -nt $model ]] && return 0
+  [[ -f $sub/report.md && $sub/report.md -nt $model ]] && return 0  # report.md is written last
   $bin eval --config "$cfg" --out "$sub" --set "policies=[$policies,explore:$model]" "$@"
 }
 

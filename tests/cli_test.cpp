@@ -262,4 +262,95 @@ TEST(Cli, DefaultSnapshotStepsAcceptAShortHorizon) {
   EXPECT_EQ(r.status, 0) << r.err;
 }
 
+// --- 3D ---------------------------------------------------------------------------------------
+
+/// A small office desk experiment: a coarse grid and a small camera so the run takes about a second.
+const char* kDeskConfig = R"(seed: 2
+budget: 6
+horizon: 3
+nodes: 12
+world:
+  generator: office_desk
+  resolution: 0.08
+  width: 60
+  height: 60
+  depth: 30
+sensor:
+  camera:
+    width: 160
+    height: 120
+    fx: 131
+    fy: 131
+    cx: 79.5
+    cy: 59.5
+    stride: 4
+eval:
+  worlds: 1
+  node_sets: 2
+  snapshot_steps: [1, 3]
+)";
+
+TEST_F(CliErrors, SensorTypeMustFitTheWorld) {
+  expect_input_error(eval(config(kBaseConfig), "--set sensor.type=depth_camera"), {"sensor.type", "2D"});
+  expect_input_error(eval(config(kDeskConfig), "--set sensor.type=laser"), {"sensor.type", "3D"});
+  expect_input_error(eval(config(kDeskConfig), "--set sensor.type=sonar"), {"sensor.type"});
+}
+
+TEST_F(CliErrors, LaserKeysInA3dWorldAndViewKeysInA2dWorld) {
+  expect_input_error(eval(config(kDeskConfig), "--set sensor.range=5"), {"sensor.range"});
+  expect_input_error(eval(config(kBaseConfig), "--set views.radius_min=1"), {"views.radius_min", "3D"});
+}
+
+TEST_F(CliErrors, Bad3dValuesNameTheirField) {
+  expect_input_error(eval(config(kDeskConfig), "--set sensor.camera.stride=0"), {"sensor.camera.stride"});
+  expect_input_error(eval(config(kDeskConfig), "--set sensor.camera.max_range=0.1"), {"sensor.camera.max_range"});
+  expect_input_error(eval(config(kDeskConfig), "--set views.radius_min=3 --set views.radius_max=2"), {"views.radius_min"});
+  expect_input_error(eval(config(kDeskConfig), "--set start=[1,1,0]"), {"start", "pitch_deg"});
+  expect_input_error(eval(config(kDeskConfig), "--set world.office_desk.clutter_min=20 --set world.office_desk.clutter_max=5"),
+                     {"world.office_desk.clutter_min"});
+  expect_input_error(eval(config(kDeskConfig), "--set world.depth=2"), {"world.depth"});
+  // Views that cannot be placed: a band entirely outside the grid.
+  expect_input_error(eval(config(kDeskConfig), "--set views.radius_min=9 --set views.radius_max=10"), {"views.radius_min"});
+}
+
+TEST_F(CliErrors, TumSourceRefusesStartViewsAndMissingDirectories) {
+  const std::string tum = "seed: 1\nnodes: 5\nworld:\n  tum: ['" + dir.file("no_such_sequence") + "']\n";
+  expect_input_error(eval(config(tum), "--set start=[0,0,1,0,0]"), {"start", "world.tum"});
+  expect_input_error(eval(config(tum), "--set views.radius_min=1"), {"views.radius_min", "world.tum"});
+  expect_input_error(eval(config(tum), "--set sensor.camera.fx=500"), {"sensor.camera.fx", "world.camera"});
+  expect_input_error(eval(config(tum)), {"no_such_sequence"});
+  expect_input_error(eval(config("world:\n  scenes: ['" + dir.file("missing.ply") + "']\n")), {"missing.ply"});
+  expect_input_error(eval(config("world:\n  scenes: []\n")), {"world.scenes"});
+}
+
+TEST(Cli, Small3dRunWritesResultsRendersAndExportsAndIsThreadIndependent) {
+  TempDir dir("cli_3d");
+  write_text(dir.file("config.yaml"), kDeskConfig);
+  const std::string out1 = dir.file("out1"), out2 = dir.file("out2");
+  const std::string common = "eval --config '" + dir.file("config.yaml") + "' --set policies=[occlusion_aware,random,oracle] ";
+  const CliResult r1 = run_cli(dir, common + "--threads 1 --out '" + out1 + "'");
+  ASSERT_EQ(r1.status, 0) << r1.err;
+  const CliResult r2 = run_cli(dir, common + "--threads 2 --out '" + out2 + "'");
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  const nlohmann::json j = load_results(out1);
+  EXPECT_EQ(j["policies"], load_results(out2)["policies"]);
+  EXPECT_EQ(j["config"]["sensor"]["type"].get<std::string>(), "depth_camera");
+  for (const char* name : {"occlusion_aware", "random", "oracle"}) {
+    const auto& p = j["policies"][name];
+    ASSERT_EQ(p["per_step"].size(), 3u) << name;
+    EXPECT_GT(p["final"]["mean"].get<double>(), 0.0) << name;
+    EXPECT_LE(p["mean_path_length"].get<double>(), 6.0 + 1e-9) << name << ": the budget binds the path";
+    EXPECT_TRUE(is_png(out1 + "/snapshots_" + std::string(name) + ".png")) << name;
+    EXPECT_GT(explore_test::fs::file_size(out1 + "/" + name + "_belief.bt"), 100u) << name;
+    EXPECT_GT(explore_test::fs::file_size(out1 + "/" + name + "_covered.ply"), 100u) << name;
+  }
+  EXPECT_GE(j["policies"]["oracle"]["final"]["mean"].get<double>(), j["policies"]["random"]["final"]["mean"].get<double>());
+  // world export writes the ground truth's object voxels.
+  const CliResult w = run_cli(dir, "world export --config '" + dir.file("config.yaml") + "' --out '" + dir.file("desk.ply") + "'");
+  ASSERT_EQ(w.status, 0) << w.err;
+  EXPECT_EQ(read_text(dir.file("desk.ply")).rfind("ply\n", 0), 0u);
+  expect_input_error(run_cli(dir, "world export --config '" + dir.file("config.yaml") + "' --out '" + dir.file("desk.yaml") + "'"),
+                     {"--out", ".ply"});
+}
+
 }  // namespace

@@ -139,6 +139,11 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
       return;
     }
     c.sensor.kind = SensorKind::DepthCamera;
+    if (c.world.kind == WorldKind::Tum)  // a recording has its own intrinsics
+      for (const char* k : {"sensor.camera.width", "sensor.camera.height", "sensor.camera.fx", "sensor.camera.fy",
+                            "sensor.camera.cx", "sensor.camera.cy"})
+        if (t.has(k))
+          throw InputError(t.where(k) + " does not apply to world.tum: the recording's intrinsics are world.camera.*");
     auto& cam = c.sensor.camera;
     cam.width = t.get_int("sensor.camera.width", cam.width);
     cam.height = t.get_int("sensor.camera.height", cam.height);
@@ -153,7 +158,13 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
     // A recording keeps its own intrinsics (world.camera.*) and takes the rays and ranges from here.
     auto& rec = c.world.tum.camera;
     rec.min_range = cam.min_range, rec.max_range = cam.max_range, rec.stride = cam.stride;
-    if (c.world.kind == WorldKind::Tum) validate(rec, "world.camera.");
+    if (c.world.kind == WorldKind::Tum) {
+      CameraConfig intrinsics = rec;  // stride and ranges were checked above as sensor.camera.*
+      intrinsics.stride = 1;
+      validate(intrinsics, "world.camera.");
+      if (rec.stride > std::max(rec.width, rec.height))
+        throw InputError("sensor.camera.stride: must be at most the recording's image size (world.camera.width/height)");
+    }
   } catch (const InputError& e) {
     throw InputError(t.origin() + ": " + e.what());
   }
@@ -161,6 +172,12 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
 
 void read_start_and_views(ConfigTree& t, ExperimentConfig& c) {
   const bool volumetric = c.world.volumetric();
+  if (c.world.kind == WorldKind::Tum) {  // nodes are the recorded frames
+    if (t.has("start")) throw InputError(t.where("start") + " does not apply to world.tum (nodes are recorded frames)");
+    for (const char* k : {"views.radius_min", "views.radius_max", "views.height_min", "views.height_max", "views.aim_jitter_deg"})
+      if (t.has(k)) throw InputError(t.where(k) + " does not apply to world.tum (nodes are recorded frames)");
+    return;
+  }
   if (t.has("start")) {
     const auto s = t.get_doubles("start", {});
     if (!volumetric) {

@@ -31,8 +31,8 @@ ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<P
   }
   inst.coverable = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
   if (inst.coverable == 0)
-    throw InputError(inst.label + ": no node sees any object cell, so the reward F(V) normalisation is undefined "
-                     "(raise nodes or sensor.range)");
+    throw InputError(inst.label + ": no node sees any object cell, so the reward F(V) normalisation is undefined " +
+                     std::string(inst.world->geometry.volumetric() ? "(check views.* and sensor.camera.max_range)" : "(raise nodes or sensor.range)"));
   return inst;
 }
 

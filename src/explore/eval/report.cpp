@@ -59,6 +59,9 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
       per_step.push_back(m.mean);
       per_ci.push_back({m.low, m.high});
     }
+    nlohmann::json finals = nlohmann::json::array();  // instance order: paired comparisons between policies
+    for (const auto& e : p.episodes) finals.push_back(e.back());
+    pj["final_per_instance"] = finals;
     pj["per_step"] = per_step;
     pj["per_step_ci95"] = per_ci;
     double cost = 0;

@@ -1,5 +1,6 @@
 #pragma once
 // Simulated depth camera (pinhole model) for 3D worlds: ray geometry, depth images and point clouds.
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -46,7 +47,9 @@ Vec3 pixel_direction(const CameraConfig& camera, const Pose& pose, double u, dou
 
 /// Casts the subsampled rays into the world (Amanatides–Woo in 3D): a ray's cells run to max_range,
 /// the grid border or the first Outside voxel; its measurement is the first occupied voxel, counted
-/// only if it lies between min_range and max_range (otherwise the ray saw nothing, and marks nothing).
+/// only if it lies between min_range and max_range. A surface nearer than min_range gives no return and
+/// marks nothing; a ray that reaches max_range without a hit marks its cells free (unlike a recorded
+/// pixel without depth, compute_recorded_view, which marks nothing).
 NodeView compute_camera_view(const World& world, const Pose& pose, const CameraConfig& camera);
 
 /// The view of a real depth frame: the same rays as compute_camera_view, but each ray's measurement is

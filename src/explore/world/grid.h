@@ -74,6 +74,7 @@ struct GridGeometry {
   double extent_z() const { return volumetric() ? depth * resolution : 0.0; }
   /// Length of the grid's diagonal (metres): the scale of distances in this world.
   double diagonal() const {
+    if (!volumetric()) return std::hypot(extent_x(), extent_y());  // bit-identical to the 2D features
     return std::sqrt(extent_x() * extent_x() + extent_y() * extent_y() + extent_z() * extent_z());
   }
 };

@@ -69,7 +69,7 @@ void sample_views(const World& world, int count, Rng& rng, const ViewSamplingCon
   while (static_cast<int>(nodes.size()) < count) {
     if (++attempts > max_attempts)
       throw InputError(world.source + ": could not place " + std::to_string(count) +
-                       " views in free space within nodes.radius_min..radius_max and nodes.height_min..height_max");
+                       " views in free space within views.radius_min..radius_max and views.height_min..height_max");
     // Uniform in the annulus: radius with density ∝ r.
     const double r = std::sqrt(rng.uniform(vc.radius_min * vc.radius_min, vc.radius_max * vc.radius_max));
     const double a = rng.uniform(-kPi, kPi);
@@ -115,6 +115,7 @@ void validate(const ViewSamplingConfig& c, const std::string& prefix) {
 
 double distance(const Pose& a, const Pose& b) {
   const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  if (dz == 0) return std::hypot(dx, dy);  // bit-identical to the 2D distance results were recorded with
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
