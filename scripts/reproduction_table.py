@@ -62,7 +62,7 @@ def table(results, title):
         mark = " (best heuristic)" if name == best_h else ""
         bold = "**" if name == "explore" else ""
         lines.append(f"| {bold}{name}{bold}{mark} | {p['final']['mean']:.3f} | [{lo:.3f}, {hi:.3f}] | "
-                     f"{p['mean_path_length']:.0f} |")
+                     f"{p['mean_path_length']:.{1 if p['mean_path_length'] < 100 else 0}f} |")
     if "explore" in pol and "oracle" in pol:
         e, h, o = (pol[n]["final"]["mean"] for n in ("explore", best_h, "oracle"))
         gap = (e - h) / (o - h) if o > h else float("nan")
