@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -351,6 +352,99 @@ TEST(Cli, Small3dRunWritesResultsRendersAndExportsAndIsThreadIndependent) {
   EXPECT_EQ(read_text(dir.file("desk.ply")).rfind("ply\n", 0), 0u);
   expect_input_error(run_cli(dir, "world export --config '" + dir.file("config.yaml") + "' --out '" + dir.file("desk.yaml") + "'"),
                      {"--out", ".ply"});
+}
+
+// --- episodes.jsonl, explore replay and an independent coverage check -----------------------------
+
+std::vector<nlohmann::json> read_jsonl(const std::string& path) {
+  std::vector<nlohmann::json> out;
+  std::istringstream lines(read_text(path));
+  std::string line;
+  while (std::getline(lines, line))
+    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+TEST(Replay, EpisodesAreRecordedReplayedExactlyAndCheckedIndependently) {
+  TempDir dir("cli_replay");
+  write_text(dir.file("config.yaml"), kBaseConfig);
+  const std::string run = dir.file("run");
+  const CliResult r = run_cli(dir, "eval --config '" + dir.file("config.yaml") + "' --episodes --out '" + run +
+                                       "' --set policies=[average_entropy,rear_side_voxel,random,greedy,oracle]");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto episodes = read_jsonl(run + "/episodes.jsonl");
+  ASSERT_EQ(episodes.size(), 2u * 5u) << "instances x policies";
+  const nlohmann::json results = load_results(run);
+  for (const auto& e : episodes) {
+    ASSERT_EQ(e["nodes"].size(), 30u);
+    ASSERT_EQ(e["cumulative_reward"].size(), 5u);
+    ASSERT_EQ(e["path_poses"].size(), e["path"].size());
+    EXPECT_EQ(e["world"]["generator"].get<std::string>(), "block_world");
+    double sum = 0;
+    for (const auto& x : e["step_reward"]) sum += x.get<double>();
+    EXPECT_DOUBLE_EQ(sum, e["final"].get<double>());
+  }
+  // Every episode replays bit for bit.
+  const CliResult all = run_cli(dir, "replay --run '" + run + "'");
+  ASSERT_EQ(all.status, 0) << all.out << all.err;
+  EXPECT_NE(all.out.find("10 of 10 episodes reproduced exactly"), std::string::npos) << all.out;
+  // One episode with its snapshots.
+  const CliResult one = run_cli(dir, "replay --run '" + run + "' --episode 7 --out '" + dir.file("snaps") + "'");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_TRUE(is_png(dir.file("snaps") + "/episode_7.png"));
+  expect_input_error(run_cli(dir, "replay --run '" + run + "' --episode 99"), {"--episode"});
+
+  // A doctored record is caught (exit 1, not an input error).
+  std::string text = read_text(run + "/episodes.jsonl");
+  auto doctored = episodes;
+  doctored[3]["cumulative_reward"][4] = doctored[3]["cumulative_reward"][4].get<double>() + 1e-12;
+  std::string lines;
+  for (const auto& e : doctored) lines += e.dump() + "\n";
+  write_text(run + "/episodes.jsonl", lines);
+  const CliResult bad = run_cli(dir, "replay --run '" + run + "'");
+  EXPECT_EQ(bad.status, 1) << bad.out << bad.err;
+  EXPECT_NE(bad.out.find("MISMATCH"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.err.find("1 of 10 episodes did not reproduce"), std::string::npos) << bad.err;
+  write_text(run + "/episodes.jsonl", text);
+
+  // The exported world and a small independent script (its own ray casting and coverage, no explore
+  // code) give the same coverage: every episode exactly, and the per-policy means of results.json.
+  if (!explore_test::fs::exists("/usr/bin/python3")) GTEST_SKIP() << "/usr/bin/python3 is absent: independent check skipped";
+  const CliResult w = run_cli(dir, "world export --config '" + dir.file("config.yaml") + "' --index 0 --out '" +
+                                       dir.file("world0.yaml") + "'");
+  ASSERT_EQ(w.status, 0) << w.err;
+  const std::string script = std::string(EXPLORE_SOURCE_DIR) + "/scripts/check_coverage.py";
+  const CliResult check = [&] {
+    CliResult c;
+    const std::string cmd = "/usr/bin/python3 '" + script + "' --world '" + dir.file("world0.yaml") + "' --results '" + run +
+                            "/results.json' --episodes '" + run + "/episodes.jsonl' --summary '" + dir.file("summary.json") +
+                            "' >'" + dir.file("check.txt") + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    c.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    c.out = read_text(dir.file("check.txt"));
+    return c;
+  }();
+  ASSERT_EQ(check.status, 0) << check.out;
+  EXPECT_NE(check.out.find("10 of 10 episodes on world 0 match exactly"), std::string::npos) << check.out;
+  const auto summary = nlohmann::json::parse(read_text(dir.file("summary.json")));
+  for (const auto& [name, mean] : summary["mean_final"].items())
+    EXPECT_NEAR(mean.get<double>(), results["policies"][name]["final"]["mean"].get<double>(), 1e-12) << name;
+}
+
+TEST(Replay, A3dRunReplaysExactly) {
+  TempDir dir("cli_replay3d");
+  write_text(dir.file("config.yaml"), kDeskConfig);
+  const std::string run = dir.file("run");
+  const CliResult r = run_cli(dir, "eval --config '" + dir.file("config.yaml") + "' --episodes --out '" + run +
+                                       "' --set policies=[average_entropy,random]");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto episodes = read_jsonl(run + "/episodes.jsonl");
+  ASSERT_EQ(episodes.size(), 4u);
+  EXPECT_EQ(episodes[0]["dims"].get<int>(), 3);
+  EXPECT_EQ(episodes[0]["nodes"][0].size(), 6u);
+  const CliResult all = run_cli(dir, "replay --run '" + run + "' --episode 1");
+  ASSERT_EQ(all.status, 0) << all.out << all.err;
+  EXPECT_TRUE(is_png(run + "/replay/episode_1.png"));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,10 @@
 #include "explore/config/experiment.h"
 #include "explore/core/error.h"
 #include "explore/core/files.h"
+#include "explore/eval/draw.h"
+#include "explore/eval/episodes.h"
 #include "explore/eval/evaluate.h"
+#include "explore/eval/render3d.h"
 #include "explore/eval/export3d.h"
 #include "explore/eval/report.h"
 #include "explore/learn/trainer.h"
@@ -24,6 +28,11 @@
 namespace {
 
 using namespace explore;
+
+/// A replayed episode that differs from its record: exit status 1 (the input was fine; the result is not).
+struct ReplayMismatch : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// Progress on stderr: a self-overwriting line on a terminal, otherwise a line every 10%.
 class Progress {
@@ -54,7 +63,7 @@ ConfigTree load_config(const std::string& path, const std::vector<std::string>& 
 }
 
 int run_eval(const std::string& config_path, const std::string& out_dir, const std::vector<std::string>& sets,
-             int threads) {
+             int threads, bool episodes) {
   ConfigTree tree = load_config(config_path, sets, threads);
   const ExperimentConfig config = read_experiment(tree);
   read_train_config(tree);  // a config may carry the train section it was trained with
@@ -65,9 +74,11 @@ int run_eval(const std::string& config_path, const std::string& out_dir, const s
   Progress progress("eval");
   const Evaluation eval = evaluate(config, std::ref(progress));
   write_report(eval, config, tree.resolved(), out_dir);
+  if (episodes) write_episodes_jsonl(eval, config, out_dir + "/episodes.jsonl");
   for (const auto& p : eval.policies)
     std::printf("%-18s final %.4f  [%.4f, %.4f]\n", p.name.c_str(), p.final.mean, p.final.low, p.final.high);
-  std::printf("wrote %s/results.json, curves.png, snapshots_*.png, report.md\n", out_dir.c_str());
+  std::printf("wrote %s/results.json, curves.png, snapshots_*.png, report.md%s\n", out_dir.c_str(),
+              episodes ? ", episodes.jsonl" : "");
   return 0;
 }
 
@@ -99,6 +110,57 @@ int run_world_export(const std::string& config_path, const std::vector<std::stri
     }
   }
   std::printf("wrote %s (%s)\n", out_path.c_str(), world.source.c_str());
+  return 0;
+}
+
+/// Re-runs recorded episodes of an `explore eval --episodes` run and checks them bit for bit; with
+/// --episode N also renders that episode's snapshots.
+int run_replay(const std::string& run_dir, int episode, std::string out_dir) {
+  const std::string results_path = run_dir + "/results.json";
+  std::ifstream in(results_path);
+  if (!in) throw InputError(results_path + ": not found (replay needs the directory of an explore eval run)");
+  nlohmann::json results;
+  try {
+    in >> results;
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(results_path + ": not valid JSON");
+  }
+  if (!results.contains("config")) throw InputError(results_path + ": has no config");
+  ConfigTree tree = ConfigTree::from_string(results["config"].dump(), results_path);
+  const ExperimentConfig config = read_experiment(tree);
+  read_train_config(tree);
+  tree.check_unknown_keys();
+  const auto records = read_episodes_jsonl(run_dir + "/episodes.jsonl");
+  if (episode >= static_cast<int>(records.size()))
+    throw InputError("--episode: the run has " + std::to_string(records.size()) + " episodes (0-based)");
+  std::size_t first = 0, last = records.size();
+  if (episode >= 0) first = static_cast<std::size_t>(episode), last = first + 1;
+  std::shared_ptr<const ProblemInstance> inst;
+  std::size_t failed = 0;
+  for (std::size_t e = first; e < last; ++e) {
+    const EpisodeRecord& r = records[e];
+    if (!inst || e == first || r.world != records[e - 1].world || r.node_set != records[e - 1].node_set)
+      inst = rebuild_instance(config, r);
+    const auto steps = episode >= 0 ? config.snapshot_steps : std::vector<int>{};
+    const ReplayOutcome o = replay_episode(config, *inst, r, steps);
+    if (!o.ok()) ++failed;
+    std::printf("episode %zu (%s, instance %zu): %s%s\n", e, r.policy.c_str(), r.instance,
+                o.ok() ? "reproduced exactly" : "MISMATCH: ", o.ok() ? "" : o.detail.c_str());
+    if (episode >= 0) {
+      if (out_dir.empty()) out_dir = run_dir + "/replay";
+      ensure_directory(out_dir);
+      const std::string png = out_dir + "/episode_" + std::to_string(e) + ".png";
+      const std::string title = r.policy + ", instance " + std::to_string(r.instance) + " (replayed)";
+      if (inst->world->geometry.volumetric())
+        draw_snapshots_3d(*inst, o.result.snapshots, title, png, config.episode.belief.occupied_above);
+      else
+        draw_snapshots(*inst->world, inst->nodes, o.result.snapshots, title, png);
+      std::printf("wrote %s\n", png.c_str());
+    }
+  }
+  if (failed > 0)
+    throw ReplayMismatch(std::to_string(failed) + " of " + std::to_string(last - first) + " episodes did not reproduce");
+  std::printf("replay: %zu of %zu episodes reproduced exactly\n", last - first, last - first);
   return 0;
 }
 
@@ -179,6 +241,15 @@ int main(int argc, char** argv) {
   eval->add_option("--out", out_dir, "output directory")->required();
   eval->add_option("--set", sets, "override a config key, e.g. --set budget=1000 --set policies=[random,greedy]");
   eval->add_option("--threads", threads, "worker threads (0 = all cores); same results for any count");
+  bool episodes = false;
+  eval->add_flag("--episodes", episodes, "also write episodes.jsonl: every episode's world, nodes, path, rewards, costs");
+
+  std::string run_dir, replay_out;
+  int replay_episode_index = -1;
+  auto* replay = app.add_subcommand("replay", "re-run the episodes of an explore eval --episodes run and check them exactly");
+  replay->add_option("--run", run_dir, "the eval output directory (results.json, episodes.jsonl)")->required();
+  replay->add_option("--episode", replay_episode_index, "only this episode (0-based line of episodes.jsonl); also renders its snapshots");
+  replay->add_option("--out", replay_out, "where the snapshots go (default RUN/replay)");
 
   std::string resume_dir;
   auto* train = app.add_subcommand("train", "train ExpLOre by imitating the clairvoyant oracle; writes model.bin, dataset.bin, training.json");
@@ -209,12 +280,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (eval->parsed()) return run_eval(config_path, out_dir, sets, threads);
+    if (eval->parsed()) return run_eval(config_path, out_dir, sets, threads, episodes);
+    if (replay->parsed()) return run_replay(run_dir, replay_episode_index, replay_out);
     if (train->parsed()) return run_train(config_path, out_dir, resume_dir, sets, threads);
     if (exportc->parsed()) return run_world_export(config_path, sets, world_index, world_out);
   } catch (const InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
+  } catch (const ReplayMismatch& e) {
+    std::fprintf(stderr, "error: replay: %s\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: internal: %s\n", e.what());
     return 1;

@@ -63,6 +63,7 @@ EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const
   double total = 0.0;
   bool stuck = false;
   for (int t = 1; t <= config.horizon; ++t) {
+    double reward = 0.0;
     if (!stuck) {
       const std::vector<int> feasible = ep.feasible_actions();
       if (feasible.empty()) {
@@ -71,10 +72,12 @@ EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const
         const int a = policy.select(ep, feasible, rng);
         if (!std::binary_search(feasible.begin(), feasible.end(), a))
           throw std::logic_error("policy " + policy.name() + " chose an infeasible action");
-        total += ep.apply(a);
+        reward = ep.apply(a);
+        total += reward;
       }
     }
     if (stuck) ++ep.step;  // time passes; nothing is sensed
+    result.step_reward.push_back(reward);
     result.cumulative_reward.push_back(total);
     result.cumulative_cost.push_back(ep.cost);
     maybe_snapshot();

@@ -51,6 +51,7 @@ struct Snapshot {
 
 struct EpisodeResult {
   std::vector<int> path;
+  std::vector<double> step_reward;        ///< ΔF / F(V) of each step 1..T (0 once no action is feasible)
   std::vector<double> cumulative_reward;  ///< after each step 1..T (held constant once no action is feasible)
   std::vector<double> cumulative_cost;    ///< path length after each step 1..T
   std::vector<Snapshot> snapshots;

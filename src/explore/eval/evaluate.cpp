@@ -31,6 +31,17 @@ std::vector<std::shared_ptr<const World>> build_worlds(const ExperimentConfig& c
   return worlds;
 }
 
+ProblemInstance build_eval_instance(const ExperimentConfig& c, std::shared_ptr<const World> world, std::size_t w,
+                                    std::size_t k) {
+  auto nodes = sample_nodes(*world, c.nodes, derive_seed(c.seed, "nodeset", {w, k}), c.start, c.views);
+  const std::string label = world->source + " / node set " + std::to_string(k);
+  return build_instance(std::move(world), std::move(nodes), c.sensor, label);
+}
+
+std::uint64_t episode_seed(const ExperimentConfig& c, std::size_t i, const std::string& policy) {
+  return derive_seed(derive_seed(c.seed, "episode", {i}), policy);
+}
+
 Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::size_t, std::size_t)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   Evaluation out;
@@ -40,19 +51,19 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
   const std::size_t np = c.policies.size();
   std::vector<std::vector<EpisodeResult>> results(n, std::vector<EpisodeResult>(np));
   std::vector<double> coverable(n);
+  out.instances.resize(n);
   parallel_for(
       n, out.threads,
       [&](std::size_t i) {
         const std::size_t w = i / c.node_sets, k = i % c.node_sets;
-        auto nodes = sample_nodes(*worlds[w], c.nodes, derive_seed(c.seed, "nodeset", {w, k}), c.start, c.views);
-        auto shared = std::make_shared<const ProblemInstance>(
-            build_instance(worlds[w], std::move(nodes), c.sensor, worlds[w]->source + " / node set " + std::to_string(k)));
+        auto shared = std::make_shared<const ProblemInstance>(build_eval_instance(c, worlds[w], w, k));
         const ProblemInstance& inst = *shared;
         coverable[i] = static_cast<double>(inst.coverable) / static_cast<double>(inst.object_count());
+        out.instances[i] = InstanceRecord{w, k, inst.label, inst.nodes, inst.coverable, inst.object_count()};
         const bool snap = static_cast<int>(i) == c.snapshot_instance;
         for (std::size_t p = 0; p < np; ++p) {
           auto policy = make_policy(c.policies[p], c.policy);
-          const std::uint64_t seed = derive_seed(derive_seed(c.seed, "episode", {i}), c.policies[p]);
+          const std::uint64_t seed = episode_seed(c, i, c.policies[p]);
           results[i][p] = run_episode(inst, *policy, c.episode, seed,
                                       snap ? c.snapshot_steps : std::vector<int>{});
         }
@@ -66,6 +77,10 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
     pe.name = c.policies[p];
     for (std::size_t i = 0; i < n; ++i) {
       pe.episodes.push_back(results[i][p].cumulative_reward);
+      pe.steps.push_back(results[i][p].step_reward);
+      pe.costs.push_back(results[i][p].cumulative_cost);
+      pe.paths.push_back(results[i][p].path);
+      pe.seeds.push_back(episode_seed(c, i, c.policies[p]));
       pe.final_cost.push_back(results[i][p].cumulative_cost.back());
       if (static_cast<int>(i) == c.snapshot_instance) pe.snapshots = std::move(results[i][p].snapshots);
     }

@@ -16,14 +16,28 @@ namespace explore {
 struct PolicyEvaluation {
   std::string name;
   std::vector<std::vector<double>> episodes;  ///< per instance: cumulative reward after steps 1..T
+  std::vector<std::vector<double>> steps;     ///< per instance: reward of each step 1..T
+  std::vector<std::vector<double>> costs;     ///< per instance: path length after steps 1..T
+  std::vector<std::vector<int>> paths;        ///< per instance: visited nodes, start first
+  std::vector<std::uint64_t> seeds;           ///< per instance: the episode's seed (episode_seed)
   std::vector<MeanCI> per_step;               ///< mean and 95% CI of cumulative reward after each step
   MeanCI final;                               ///< per_step.back()
   std::vector<double> final_cost;             ///< per instance: path length used
   std::vector<Snapshot> snapshots;            ///< of the snapshot instance
 };
 
+/// What identifies instance i, for episodes.jsonl and explore replay.
+struct InstanceRecord {
+  std::size_t world = 0, node_set = 0;  ///< instance i = world · node_sets + node_set
+  std::string label;
+  std::vector<Pose> nodes;
+  std::size_t coverable = 0;            ///< F(V) in object cells
+  std::size_t objects = 0;              ///< object cells of the world
+};
+
 struct Evaluation {
   std::vector<PolicyEvaluation> policies;  ///< in config order
+  std::vector<InstanceRecord> instances;
   std::shared_ptr<const ProblemInstance> snapshot_instance;  ///< the instance the snapshots show
   MeanCI coverable_fraction;  ///< F(V) / all object cells, over instances
   double wall_seconds = 0.0;
@@ -36,6 +50,14 @@ World build_world(const ExperimentConfig& config, std::size_t index);
 
 /// Builds all the worlds of an experiment, in parallel.
 std::vector<std::shared_ptr<const World>> build_worlds(const ExperimentConfig& config);
+
+/// Instance (world w, node set k) of an experiment, on world w already built: the node set drawn from
+/// the seed, the views computed. What evaluate() runs and explore replay rebuilds.
+ProblemInstance build_eval_instance(const ExperimentConfig& config, std::shared_ptr<const World> world, std::size_t w,
+                                    std::size_t k);
+
+/// The seed of policy `policy`'s episode on instance i.
+std::uint64_t episode_seed(const ExperimentConfig& config, std::size_t instance, const std::string& policy);
 
 /// The instance list is worlds × node sets (instance i = world i / node_sets, node set i % node_sets).
 /// Instances run in parallel on config.threads threads; every random choice derives from config.seed

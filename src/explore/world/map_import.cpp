@@ -186,6 +186,7 @@ void save_map_yaml(const World& world, const std::string& yaml_path) {
     if (!out) throw InputError(pgm.string() + ": cannot write map image");
   }
   std::ofstream out(yaml_path);
+  out.precision(17);  // resolution and origin read back exactly, so coverage can be recomputed bit for bit
   out << "image: " << pgm.filename().string() << "\nresolution: " << g.resolution << "\norigin: [" << g.origin_x
       << ", " << g.origin_y << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
   if (!out) throw InputError(yaml_path + ": cannot write map YAML");

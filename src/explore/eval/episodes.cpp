@@ -1,0 +1,165 @@
+#include "explore/eval/episodes.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "explore/core/error.h"
+#include "explore/core/files.h"
+#include "explore/policy/policy.h"
+
+namespace explore {
+
+namespace {
+
+const char* kind_name(WorldKind k) {
+  switch (k) {
+    case WorldKind::Maps: return "maps";
+    case WorldKind::Scenes: return "scenes";
+    case WorldKind::Tum: return "tum";
+    default: return "generator";
+  }
+}
+
+nlohmann::json pose_json(const Pose& p, bool volumetric) {
+  if (!volumetric) return {p.x, p.y, p.heading};
+  return {p.x, p.y, p.z, p.heading, p.pitch, p.roll};
+}
+
+Pose pose_from_json(const nlohmann::json& j) {
+  Pose p;
+  const auto v = j.get<std::vector<double>>();
+  if (v.size() == 3) {
+    p.x = v[0], p.y = v[1], p.heading = v[2];
+  } else if (v.size() == 6) {
+    p.x = v[0], p.y = v[1], p.z = v[2], p.heading = v[3], p.pitch = v[4], p.roll = v[5];
+  } else {
+    throw InputError("a node pose must have 3 (2D) or 6 (3D) numbers");
+  }
+  return p;
+}
+
+bool same_pose(const Pose& a, const Pose& b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z && a.heading == b.heading && a.pitch == b.pitch && a.roll == b.roll;
+}
+
+}  // namespace
+
+void write_episodes_jsonl(const Evaluation& eval, const ExperimentConfig& c, const std::string& path) {
+  const bool volumetric = c.world.volumetric();
+  std::ostringstream out;
+  for (std::size_t i = 0; i < eval.instances.size(); ++i) {
+    const InstanceRecord& inst = eval.instances[i];
+    nlohmann::json world = {{"index", inst.world}, {"kind", kind_name(c.world.kind)}};
+    if (c.world.from_files())
+      world["file"] = c.world.files[inst.world];
+    else
+      world["generator"] = c.world.generator.name;
+    world["source"] = inst.label.substr(0, inst.label.rfind(" / node set "));
+    nlohmann::json nodes = nlohmann::json::array(), frames = nlohmann::json::array();
+    for (const Pose& p : inst.nodes) {
+      nodes.push_back(pose_json(p, volumetric));
+      frames.push_back(p.frame);
+    }
+    for (const PolicyEvaluation& pe : eval.policies) {
+      nlohmann::json j;
+      j["instance"] = i;
+      j["policy"] = pe.name;
+      j["seed"] = pe.seeds[i];
+      j["world"] = world;
+      j["node_set"] = inst.node_set;
+      j["dims"] = volumetric ? 3 : 2;
+      j["nodes"] = nodes;
+      if (c.world.kind == WorldKind::Tum) j["frames"] = frames;
+      j["path"] = pe.paths[i];
+      nlohmann::json poses = nlohmann::json::array();
+      for (int n : pe.paths[i]) poses.push_back(pose_json(inst.nodes[n], volumetric));
+      j["path_poses"] = poses;
+      const auto& cum = pe.episodes[i];
+      j["step_reward"] = pe.steps[i];
+      j["cumulative_reward"] = cum;
+      j["cumulative_cost"] = pe.costs[i];
+      j["coverable"] = inst.coverable;
+      j["objects"] = inst.objects;
+      j["final"] = cum.empty() ? 0.0 : cum.back();
+      out << j.dump() << "\n";  // nlohmann writes doubles in the shortest form that reads back exactly
+    }
+  }
+  write_file_atomic(path, out.str());
+}
+
+std::vector<EpisodeRecord> read_episodes_jsonl(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open (write it with explore eval --episodes)");
+  std::vector<EpisodeRecord> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const std::string where = path + ":" + std::to_string(number);
+    try {
+      const auto j = nlohmann::json::parse(line);
+      EpisodeRecord r;
+      r.instance = j.at("instance").get<std::size_t>();
+      r.policy = j.at("policy").get<std::string>();
+      r.seed = j.at("seed").get<std::uint64_t>();
+      r.world = j.at("world").at("index").get<std::size_t>();
+      r.node_set = j.at("node_set").get<std::size_t>();
+      const auto& frames = j.contains("frames") ? j.at("frames") : nlohmann::json::array();
+      for (std::size_t n = 0; n < j.at("nodes").size(); ++n) {
+        Pose p = pose_from_json(j.at("nodes")[n]);
+        if (n < frames.size()) p.frame = frames[n].get<int>();
+        r.nodes.push_back(p);
+      }
+      r.path = j.at("path").get<std::vector<int>>();
+      r.step_reward = j.at("step_reward").get<std::vector<double>>();
+      r.cumulative_reward = j.at("cumulative_reward").get<std::vector<double>>();
+      r.cumulative_cost = j.at("cumulative_cost").get<std::vector<double>>();
+      r.coverable = j.at("coverable").get<std::size_t>();
+      for (int n : r.path)
+        if (n < 0 || n >= static_cast<int>(r.nodes.size())) throw InputError("path refers to a node that is not listed");
+      out.push_back(std::move(r));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(where + ": malformed episode (" + std::string(e.what()).substr(0, 100) + ")");
+    } catch (const InputError& e) {
+      throw InputError(where + ": " + e.what());
+    }
+  }
+  if (out.empty()) throw InputError(path + ": no episodes");
+  return out;
+}
+
+std::shared_ptr<const ProblemInstance> rebuild_instance(const ExperimentConfig& c, const EpisodeRecord& r) {
+  if (r.world >= static_cast<std::size_t>(c.world_count()) || r.node_set >= static_cast<std::size_t>(c.node_sets))
+    throw InputError("episode of instance " + std::to_string(r.instance) + ": world " + std::to_string(r.world) +
+                     " / node set " + std::to_string(r.node_set) + " is not part of the run's configuration");
+  auto world = std::make_shared<const World>(build_world(c, r.world));
+  return std::make_shared<const ProblemInstance>(build_eval_instance(c, world, r.world, r.node_set));
+}
+
+ReplayOutcome replay_episode(const ExperimentConfig& c, const ProblemInstance& instance, const EpisodeRecord& r,
+                             const std::vector<int>& snapshot_steps) {
+  const ProblemInstance* inst = &instance;
+  ReplayOutcome o;
+  o.nodes_match = inst->nodes.size() == r.nodes.size();
+  for (std::size_t n = 0; o.nodes_match && n < r.nodes.size(); ++n)
+    if (!same_pose(inst->nodes[n], r.nodes[n])) {
+      o.nodes_match = false;
+      o.detail = "node " + std::to_string(n) + " differs from the recorded pose";
+    }
+  if (!o.nodes_match && o.detail.empty()) o.detail = "the node set has a different size";
+  auto policy = make_policy(r.policy, c.policy);
+  o.result = run_episode(*inst, *policy, c.episode, r.seed, snapshot_steps);
+  o.path_match = o.result.path == r.path;
+  o.rewards_match = o.result.cumulative_reward == r.cumulative_reward && o.result.step_reward == r.step_reward;
+  o.costs_match = o.result.cumulative_cost == r.cumulative_cost;
+  if (o.detail.empty()) {
+    if (!o.path_match) o.detail = "the path differs";
+    else if (!o.rewards_match) o.detail = "the rewards differ";
+    else if (!o.costs_match) o.detail = "the costs differ";
+  }
+  return o;
+}
+
+}  // namespace explore
