@@ -21,6 +21,11 @@ find_package(xgboost REQUIRED)             # xgboost_forest / xgboost_boosted re
 find_package(Boost 1.71 REQUIRED)          # header-only Boost.Math (Student-t quantiles)
 find_package(Open3D REQUIRED)              # 3D: mesh / point-cloud / image I/O, voxelisation helpers
 find_package(octomap REQUIRED)             # 3D: OctoMap .bt import and export
+# Optional: MPI spreads eval and training work units over processes (mpirun -np K explore ...).
+option(EXPLORE_WITH_MPI "Build with MPI support when an MPI library is found" ON)
+if(EXPLORE_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -34,6 +39,13 @@ target_link_libraries(explore_core PUBLIC Threads::Threads yaml-cpp nlohmann_jso
                       ${OCTOMAP_LIBRARIES})
 target_include_directories(explore_core SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(explore_core PUBLIC EXPLORE_VERSION="${PROJECT_VERSION}")
+if(MPI_CXX_FOUND)
+  target_link_libraries(explore_core PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(explore_core PUBLIC EXPLORE_WITH_MPI=1)
+  message(STATUS "explore: MPI support on (MPI ${MPI_CXX_VERSION})")
+else()
+  message(STATUS "explore: MPI not found; building without it (one process)")
+endif()
 
 add_executable(explore src/cli/main.cpp)
 target_link_libraries(explore PRIVATE explore_core CLI11::CLI11)

@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libboost-math-dev
   libcairo2-dev libdlib-dev
   libopen3d-dev liboctomap-dev  # 3D worlds: mesh / point-cloud / PNG I/O, OctoMap files
+  openmpi-bin libopenmpi-dev    # optional at build time; installed so the MPI tests run
   libxgboost-dev xgboost  # xgboost (the CLI): Debian's XGBoostTargets.cmake insists that /usr/bin/xgboost exists
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -14,6 +14,7 @@
 
 #include "explore/config/config_tree.h"
 #include "explore/config/experiment.h"
+#include "explore/core/cluster.h"
 #include "explore/core/error.h"
 #include "explore/core/files.h"
 #include "explore/eval/draw.h"
@@ -39,6 +40,7 @@ class Progress {
  public:
   explicit Progress(std::string label) : label_(std::move(label)), tty_(isatty(STDERR_FILENO) != 0) {}
   void operator()(std::size_t done, std::size_t total) {
+    if (!Cluster::root()) return;
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const int decile = static_cast<int>(10 * done / total);
     if (!tty_ && decile == last_decile_ && done != total) return;
@@ -68,11 +70,12 @@ int run_eval(const std::string& config_path, const std::string& out_dir, const s
   const ExperimentConfig config = read_experiment(tree);
   read_train_config(tree);  // a config may carry the train section it was trained with
   tree.check_unknown_keys();
-  ensure_directory(out_dir);
+  if (Cluster::root()) ensure_directory(out_dir);
   std::printf("eval: %d instances x %zu policies, T = %d, B = %g, |A| = %d\n", config.instance_count(),
                config.policies.size(), config.episode.horizon, config.episode.budget, config.nodes);
   Progress progress("eval");
   const Evaluation eval = evaluate(config, std::ref(progress));
+  if (!Cluster::root()) return 0;
   write_report(eval, config, tree.resolved(), out_dir);
   if (episodes) write_episodes_jsonl(eval, config, out_dir + "/episodes.jsonl");
   for (const auto& p : eval.policies)
@@ -195,7 +198,7 @@ int run_train(std::string config_path, const std::string& out_dir, const std::st
   const ExperimentConfig experiment = read_experiment(tree);
   const TrainConfig train = read_train_config(tree);
   tree.check_unknown_keys();
-  ensure_directory(dir);
+  if (Cluster::root()) ensure_directory(dir);
   if (resume && finished_run(dir, train.iterations)) {  // no need to rebuild the instances
     std::printf("train: %s has finished all %d iterations; nothing to resume (model.bin, dataset.bin are kept)\n",
                 dir.c_str(), train.iterations);
@@ -212,6 +215,7 @@ int run_train(std::string config_path, const std::string& out_dir, const std::st
   nlohmann::json resolved = tree.resolved();
   resolved.erase("threads");  // the thread count never changes results, so a resume may use another
   const auto records = run_training(ctx, dir, resolved.dump(2) + "\n", resume, [&](const IterationRecord& r) {
+    if (!Cluster::root()) return;
     std::fprintf(stderr, "train: iteration %d/%d  beta %.3f  data %zu  validation %.4f [%.4f, %.4f]  %.1f s\n",
                  r.iteration, train.iterations, r.beta, r.data_points, r.validation.mean, r.validation.low,
                  r.validation.high, r.wall_seconds);
@@ -227,7 +231,7 @@ int run_train(std::string config_path, const std::string& out_dir, const std::st
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run_command(int argc, char** argv) {
   CLI::App app{"explore: budgeted information gathering (ExpLOre, ICRA 2017) and information-gain heuristics"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(EXPLORE_VERSION));
@@ -285,7 +289,8 @@ int main(int argc, char** argv) {
     if (train->parsed()) return run_train(config_path, out_dir, resume_dir, sets, threads);
     if (exportc->parsed()) return run_world_export(config_path, sets, world_index, world_out);
   } catch (const InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    // Every rank reads the same input, so rank 0's line speaks for all (mpirun then ends the job).
+    if (Cluster::root()) std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   } catch (const ReplayMismatch& e) {
     std::fprintf(stderr, "error: replay: %s\n", e.what());
@@ -295,4 +300,17 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+/// Under mpirun every rank runs the same command on the same configuration; the work units are shared
+/// (core/cluster.h) and only rank 0 prints and writes files.
+int main(int argc, char** argv) {
+  Cluster::init(argc, argv);
+  if (!Cluster::root()) {  // quiet ranks: rank 0 speaks for the job
+    std::fflush(stdout);
+    if (!std::freopen("/dev/null", "w", stdout)) return 1;
+  }
+  const int status = run_command(argc, argv);
+  Cluster::finalize();
+  return status;
 }

@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "explore/core/bytes.h"
+#include "explore/core/cluster.h"
 #include "explore/core/parallel.h"
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
@@ -31,6 +33,58 @@ std::vector<std::shared_ptr<const World>> build_worlds(const ExperimentConfig& c
   return worlds;
 }
 
+namespace {
+
+std::string encode_unit(const InstanceRecord& rec, const std::vector<EpisodeResult>& episodes) {
+  ByteWriter w;
+  w.put<std::uint64_t>(rec.world);
+  w.put<std::uint64_t>(rec.node_set);
+  w.put_string(rec.label);
+  w.put_vector(rec.nodes);
+  w.put<std::uint64_t>(rec.coverable);
+  w.put<std::uint64_t>(rec.objects);
+  w.put<std::uint64_t>(episodes.size());
+  for (const auto& e : episodes) {
+    w.put_vector(e.path);
+    w.put_vector(e.step_reward);
+    w.put_vector(e.cumulative_reward);
+    w.put_vector(e.cumulative_cost);
+    w.put<std::uint64_t>(e.snapshots.size());
+    for (const auto& s : e.snapshots) {
+      w.put<std::int32_t>(s.step);
+      w.put_vector(s.path);
+      w.put_vector(s.probability);
+    }
+  }
+  return w.take();
+}
+
+void decode_unit(const std::string& bytes, InstanceRecord& rec, std::vector<EpisodeResult>& episodes) {
+  ByteReader r(bytes);
+  rec.world = r.get<std::uint64_t>();
+  rec.node_set = r.get<std::uint64_t>();
+  rec.label = r.get_string();
+  rec.nodes = r.get_vector<Pose>();
+  rec.coverable = r.get<std::uint64_t>();
+  rec.objects = r.get<std::uint64_t>();
+  episodes.resize(r.get<std::uint64_t>());
+  for (auto& e : episodes) {
+    e.path = r.get_vector<int>();
+    e.step_reward = r.get_vector<double>();
+    e.cumulative_reward = r.get_vector<double>();
+    e.cumulative_cost = r.get_vector<double>();
+    e.snapshots.resize(r.get<std::uint64_t>());
+    for (auto& s : e.snapshots) {
+      s.step = r.get<std::int32_t>();
+      s.path = r.get_vector<int>();
+      s.probability = r.get_vector<float>();
+    }
+  }
+  if (!r.done()) throw std::logic_error("evaluation work unit: trailing bytes");
+}
+
+}  // namespace
+
 ProblemInstance build_eval_instance(const ExperimentConfig& c, std::shared_ptr<const World> world, std::size_t w,
                                     std::size_t k) {
   auto nodes = sample_nodes(*world, c.nodes, derive_seed(c.seed, "nodeset", {w, k}), c.start, c.views);
@@ -52,26 +106,38 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
   std::vector<std::vector<EpisodeResult>> results(n, std::vector<EpisodeResult>(np));
   std::vector<double> coverable(n);
   out.instances.resize(n);
-  parallel_for(
+  // One work unit per instance, spread over the MPI ranks (if any) and their threads; each unit's
+  // results travel as bytes and are decoded in instance order on every rank.
+  std::shared_ptr<const ProblemInstance> snapshot;
+  const std::size_t mine = (n + Cluster::size() - 1 - Cluster::rank()) / Cluster::size();
+  const auto payloads = Cluster::map_all(
       n, out.threads,
       [&](std::size_t i) {
         const std::size_t w = i / c.node_sets, k = i % c.node_sets;
         auto shared = std::make_shared<const ProblemInstance>(build_eval_instance(c, worlds[w], w, k));
         const ProblemInstance& inst = *shared;
-        coverable[i] = static_cast<double>(inst.coverable) / static_cast<double>(inst.object_count());
-        out.instances[i] = InstanceRecord{w, k, inst.label, inst.nodes, inst.coverable, inst.object_count()};
         const bool snap = static_cast<int>(i) == c.snapshot_instance;
+        std::vector<EpisodeResult> episodes(np);
         for (std::size_t p = 0; p < np; ++p) {
           auto policy = make_policy(c.policies[p], c.policy);
-          const std::uint64_t seed = episode_seed(c, i, c.policies[p]);
-          results[i][p] = run_episode(inst, *policy, c.episode, seed,
-                                      snap ? c.snapshot_steps : std::vector<int>{});
+          episodes[p] = run_episode(inst, *policy, c.episode, episode_seed(c, i, c.policies[p]),
+                                    snap ? c.snapshot_steps : std::vector<int>{});
         }
-        if (snap) out.snapshot_instance = shared;
+        if (snap) snapshot = shared;
+        return encode_unit(InstanceRecord{w, k, inst.label, inst.nodes, inst.coverable, inst.object_count()}, episodes);
       },
       [&](std::size_t done) {
-        if (progress) progress(done, n);
+        if (progress) progress(done, mine);
       });
+  for (std::size_t i = 0; i < n; ++i) {
+    decode_unit(payloads[i], out.instances[i], results[i]);
+    coverable[i] = static_cast<double>(out.instances[i].coverable) / static_cast<double>(out.instances[i].objects);
+  }
+  // The pictures need the snapshot instance itself; a rank that did not run it rebuilds it.
+  out.snapshot_instance = snapshot ? snapshot
+                                   : std::make_shared<const ProblemInstance>(build_eval_instance(
+                                         c, worlds[c.snapshot_instance / c.node_sets], c.snapshot_instance / c.node_sets,
+                                         c.snapshot_instance % c.node_sets));
   for (std::size_t p = 0; p < np; ++p) {
     PolicyEvaluation pe;
     pe.name = c.policies[p];

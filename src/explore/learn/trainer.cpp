@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "explore/core/bytes.h"
 #include "explore/core/checked_file.h"
+#include "explore/core/cluster.h"
 #include "explore/core/error.h"
 #include "explore/core/files.h"
 #include "explore/core/parallel.h"
@@ -244,13 +246,17 @@ std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration
 }
 
 MeanCI validate_model(const TrainContext& ctx, const std::shared_ptr<const QModel>& model, int threads) {
-  std::vector<double> finals(ctx.validation_instances.size());
-  parallel_for(finals.size(), threads, [&](std::size_t i) {
+  // One unit per validation episode, over the MPI ranks (if any) and their threads.
+  const auto payloads = Cluster::map_all(ctx.validation_instances.size(), threads, [&](std::size_t i) {
     LearnedPolicy policy(model, "validation");
     const auto r = run_episode(ctx.validation_instances[i], policy, ctx.experiment.episode,
                                derive_seed(ctx.experiment.seed, "validation_episode", {i}));
-    finals[i] = r.cumulative_reward.back();
+    ByteWriter w;
+    w.put<double>(r.cumulative_reward.back());
+    return w.take();
   });
+  std::vector<double> finals;
+  for (const auto& p : payloads) finals.push_back(ByteReader(p).get<double>());
   return mean_ci95(finals);
 }
 
@@ -299,11 +305,13 @@ IterationRecord from_json(const nlohmann::json& j) {
 
 std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::string& dir, const std::string& config_json,
                                           bool resume, const std::function<void(const IterationRecord&)>& on_iteration) {
-  ensure_directory(dir + "/models");
+  // Under MPI every rank runs this loop on the same data; only rank 0 writes the run's files.
+  const bool writer = Cluster::root();
+  if (writer) ensure_directory(dir + "/models");
   const int threads = resolve_threads(ctx.experiment.threads);
   std::vector<IterationRecord> records;
   std::vector<DataPoint> data;
-  ensure_directory(dir + "/data");
+  if (writer) ensure_directory(dir + "/data");
   const std::string json_path = dir + "/training.json";
   // A run killed before its first iteration finished has config.json but no training.json: it
   // starts from the beginning.
@@ -327,7 +335,7 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
       throw InputError(dir + "/data: holds " + std::to_string(data.size()) + " points of finished iterations, " +
                        json_path + " says " + std::to_string(records.back().data_points));
   }
-  write_file_atomic(dir + "/config.json", config_json);
+  if (writer) write_file_atomic(dir + "/config.json", config_json);
   std::shared_ptr<const QModel> learner;
   if (!records.empty()) learner = std::make_shared<const QModel>(QModel::load(model_path(dir, records.back().iteration)));
 
@@ -337,11 +345,18 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     IterationRecord rec;
     rec.iteration = i;
     rec.beta = mixture_beta(ctx.train, i);
-    std::vector<std::vector<DataPoint>> units(ctx.train.points_per_iteration);
-    parallel_for(units.size(), threads,
-                 [&](std::size_t j) { units[j] = collect_data_point(ctx, i, static_cast<int>(j), learner); });
+    // Data points are pure functions of (context, iteration, index, learner): each one is a work unit
+    // for any rank and thread, gathered in index order, so every rank holds the same data set.
+    const auto units = Cluster::map_all(static_cast<std::size_t>(ctx.train.points_per_iteration), threads, [&](std::size_t j) {
+      ByteWriter w;
+      w.put_vector(collect_data_point(ctx, i, static_cast<int>(j), learner));
+      return w.take();
+    });
     std::vector<DataPoint> newest;
-    for (auto& u : units) newest.insert(newest.end(), u.begin(), u.end());
+    for (const auto& u : units) {
+      const auto part = ByteReader(u).get_vector<DataPoint>();
+      newest.insert(newest.end(), part.begin(), part.end());
+    }
     data.insert(data.end(), newest.begin(), newest.end());
     rec.collect_seconds = seconds_since(t0);
 
@@ -372,13 +387,15 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
 
     // Commit order: model, this iteration's data, then training.json (the record that makes the
     // iteration final). Data files are per iteration so that a checkpoint costs O(new data).
-    model->save(model_path(dir, i));
-    save_dataset(newest, data_part_path(dir, i));
+    if (writer) {
+      model->save(model_path(dir, i));
+      save_dataset(newest, data_part_path(dir, i));
+    }
     records.push_back(rec);
     std::size_t best = 0;
     for (std::size_t k = 0; k < records.size(); ++k)
       if (records[k].validation.mean > records[best].validation.mean) best = k;
-    if (best + 1 == records.size()) model->save(dir + "/model.bin");
+    if (writer && best + 1 == records.size()) model->save(dir + "/model.bin");
     nlohmann::json j;
     j["version"] = EXPLORE_VERSION;
     j["iterations_planned"] = ctx.train.iterations;
@@ -388,12 +405,13 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     j["best_model"] = model_path(dir, records[best].iteration);
     j["iterations"] = nlohmann::json::array();
     for (const auto& r : records) j["iterations"].push_back(to_json(r));
-    write_file_atomic(json_path, j.dump(2) + "\n");
+    if (writer) write_file_atomic(json_path, j.dump(2) + "\n");
     learner = model;
     if (on_iteration) on_iteration(rec);
   }
   // The aggregated data set, for analysis and other learners; a resume of a finished run keeps it.
-  if (!finished_before || !std::filesystem::exists(dir + "/dataset.bin")) save_dataset(data, dir + "/dataset.bin");
+  if (writer && (!finished_before || !std::filesystem::exists(dir + "/dataset.bin")))
+    save_dataset(data, dir + "/dataset.bin");
   return records;
 }
 
