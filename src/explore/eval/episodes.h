@@ -25,7 +25,7 @@ struct EpisodeRecord {
 };
 
 /// Writes DIR/episodes.jsonl: instances in order, policies in config order within each. Each line:
-/// {"instance", "policy", "seed", "world": {"index", "source", "kind", "generator" | "file"},
+/// {"instance", "policy", "seed", "world": {"index", "source", "kind", "generator" and its "seed" | "file"},
 ///  "node_set", "dims", "nodes": [[x, y, heading] (2D) | [x, y, z, heading, pitch, roll] (3D)],
 ///  "frames" (recorded sequences: each node's frame index), "path": [node indices],
 ///  "path_poses", "step_reward", "cumulative_reward", "cumulative_cost", "coverable", "objects",

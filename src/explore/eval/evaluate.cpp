@@ -20,7 +20,7 @@ World build_world(const ExperimentConfig& c, std::size_t w) {
     case WorldKind::Maps: world = load_map(c.world.files[w], c.world.map_resolution); break;
     case WorldKind::Scenes: world = load_scene(c.world.files[w], c.world.scene); break;
     case WorldKind::Tum: world = load_tum_sequence(c.world.files[w], c.world.tum); break;
-    case WorldKind::Generator: world = generate_world(c.world.generator, derive_seed(c.seed, "world", {w})); break;
+    case WorldKind::Generator: world = generate_world(c.world.generator, world_seed(c, w)); break;
   }
   world.validate();
   return world;
@@ -91,6 +91,8 @@ ProblemInstance build_eval_instance(const ExperimentConfig& c, std::shared_ptr<c
   const std::string label = world->source + " / node set " + std::to_string(k);
   return build_instance(std::move(world), std::move(nodes), c.sensor, label);
 }
+
+std::uint64_t world_seed(const ExperimentConfig& c, std::size_t w) { return derive_seed(c.seed, "world", {w}); }
 
 std::uint64_t episode_seed(const ExperimentConfig& c, std::size_t i, const std::string& policy) {
   return derive_seed(derive_seed(c.seed, "episode", {i}), policy);

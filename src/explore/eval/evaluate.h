@@ -56,6 +56,9 @@ std::vector<std::shared_ptr<const World>> build_worlds(const ExperimentConfig& c
 ProblemInstance build_eval_instance(const ExperimentConfig& config, std::shared_ptr<const World> world, std::size_t w,
                                     std::size_t k);
 
+/// The seed generated world w is drawn from.
+std::uint64_t world_seed(const ExperimentConfig& config, std::size_t w);
+
 /// The seed of policy `policy`'s episode on instance i.
 std::uint64_t episode_seed(const ExperimentConfig& config, std::size_t instance, const std::string& policy);
 
