@@ -50,6 +50,16 @@ void read_generator(ConfigTree& t, GeneratorConfig& g) {
 }
 
 
+/// Image size and pinhole intrinsics of a camera under `prefix` (sensor.camera. or world.camera.).
+void read_intrinsics(ConfigTree& t, const std::string& prefix, CameraConfig& cam) {
+  cam.width = t.get_int(prefix + "width", cam.width);
+  cam.height = t.get_int(prefix + "height", cam.height);
+  cam.fx = t.get_double(prefix + "fx", cam.fx);
+  cam.fy = t.get_double(prefix + "fy", cam.fy);
+  cam.cx = t.get_double(prefix + "cx", cam.cx);
+  cam.cy = t.get_double(prefix + "cy", cam.cy);
+}
+
 /// Reads the world source: exactly one of world.generator (default), world.maps, world.scenes, world.tum.
 void read_world_source(ConfigTree& t, ExperimentConfig& c) {
   const char* keys[] = {"world.generator", "world.maps", "world.scenes", "world.tum"};
@@ -101,18 +111,8 @@ void read_world_source(ConfigTree& t, ExperimentConfig& c) {
       tc.max_time_difference = t.get_double("world.max_time_difference", tc.max_time_difference);
       tc.max_voxels = static_cast<std::size_t>(t.get_uint64("world.max_voxels", tc.max_voxels));
       tc.interpolate = t.get_bool("world.interpolate", tc.interpolate);
-      auto& cam = tc.camera;
-      cam.width = t.get_int("world.camera.width", cam.width);
-      cam.height = t.get_int("world.camera.height", cam.height);
-      cam.fx = t.get_double("world.camera.fx", cam.fx);
-      cam.fy = t.get_double("world.camera.fy", cam.fy);
-      cam.cx = t.get_double("world.camera.cx", cam.cx);
-      cam.cy = t.get_double("world.camera.cy", cam.cy);
-      if (!(tc.resolution > 0 && std::isfinite(tc.resolution))) throw InputError("world.resolution: must be positive");
-      if (!(tc.margin >= 0)) throw InputError("world.margin: must be >= 0");
-      if (tc.frame_step < 1) throw InputError("world.frame_step: must be at least 1");
-      if (!(tc.depth_scale > 0)) throw InputError("world.depth_scale: must be positive");
-      if (!(tc.max_time_difference > 0)) throw InputError("world.max_time_difference: must be positive");
+      read_intrinsics(t, "world.camera.", tc.camera);
+      validate(tc, "world.");  // stride and ranges are the defaults here; sensor.camera.* replaces them
     }
   } catch (const InputError& e) {
     throw InputError(t.origin() + ": " + e.what());
@@ -145,12 +145,7 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
         if (t.has(k))
           throw InputError(t.where(k) + " does not apply to world.tum: the recording's intrinsics are world.camera.*");
     auto& cam = c.sensor.camera;
-    cam.width = t.get_int("sensor.camera.width", cam.width);
-    cam.height = t.get_int("sensor.camera.height", cam.height);
-    cam.fx = t.get_double("sensor.camera.fx", cam.fx);
-    cam.fy = t.get_double("sensor.camera.fy", cam.fy);
-    cam.cx = t.get_double("sensor.camera.cx", cam.cx);
-    cam.cy = t.get_double("sensor.camera.cy", cam.cy);
+    read_intrinsics(t, "sensor.camera.", cam);
     cam.min_range = t.get_double("sensor.camera.min_range", cam.min_range);
     cam.max_range = t.get_double("sensor.camera.max_range", cam.max_range);
     cam.stride = t.get_int("sensor.camera.stride", cam.stride);
@@ -158,10 +153,7 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
     // A recording keeps its own intrinsics (world.camera.*) and takes the rays and ranges from here.
     auto& rec = c.world.tum.camera;
     rec.min_range = cam.min_range, rec.max_range = cam.max_range, rec.stride = cam.stride;
-    if (c.world.kind == WorldKind::Tum) {
-      CameraConfig intrinsics = rec;  // stride and ranges were checked above as sensor.camera.*
-      intrinsics.stride = 1;
-      validate(intrinsics, "world.camera.");
+    if (c.world.kind == WorldKind::Tum) {  // the intrinsics were checked with the world source
       if (rec.stride > std::max(rec.width, rec.height))
         throw InputError("sensor.camera.stride: must be at most the recording's image size (world.camera.width/height)");
     }
