@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "explore/policy/policy.h"
+#include "explore/world/generators.h"
+#include "explore/world/tum_sequence.h"
 #include "test_util.h"
 
 namespace {
@@ -445,6 +447,38 @@ TEST(Replay, A3dRunReplaysExactly) {
   const CliResult all = run_cli(dir, "replay --run '" + run + "' --episode 1");
   ASSERT_EQ(all.status, 0) << all.out << all.err;
   EXPECT_TRUE(is_png(run + "/replay/episode_1.png"));
+}
+
+TEST(Cli, TumSequenceRunsEndToEndAndReplays) {
+  // A recording written in TUM format (rendered from a generated desk), then evaluated through
+  // world.tum: nodes are its frames, measurements its depth images. Replay must reproduce it.
+  TempDir dir("cli_tum");
+  explore::GeneratorConfig g;
+  g.name = "office_desk";
+  g.width = 60, g.height = 60, g.depth = 30, g.resolution = 0.08;
+  const explore::World desk = explore::generate_world(g, 4);
+  explore::CameraConfig camera = explore::freiburg1_camera();
+  camera.width = 160, camera.height = 120, camera.fx /= 4, camera.fy /= 4, camera.cx /= 4, camera.cy /= 4;
+  explore::ViewSamplingConfig views;
+  const auto poses = explore::sample_nodes(desk, 24, 3, std::nullopt, views);
+  explore::write_tum_sequence(dir.file("seq"), desk, poses, camera);
+  write_text(dir.file("tum.yaml"), "seed: 1\nbudget: 6\nhorizon: 4\nnodes: 12\nworld:\n  tum: ['" + dir.file("seq") +
+                                       "']\n  resolution: 0.08\n  camera: {width: 160, height: 120, fx: " +
+                                       std::to_string(camera.fx) + ", fy: " + std::to_string(camera.fy) + ", cx: " +
+                                       std::to_string(camera.cx) + ", cy: " + std::to_string(camera.cy) +
+                                       "}\nsensor:\n  camera: {stride: 4}\neval:\n  node_sets: 2\n  snapshot_steps: [4]\n");
+  const std::string run = dir.file("run");
+  const CliResult r = run_cli(dir, "eval --config '" + dir.file("tum.yaml") + "' --episodes --out '" + run +
+                                       "' --set policies=[average_entropy,random,oracle]");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = load_results(run);
+  EXPECT_GT(j["policies"]["oracle"]["final"]["mean"].get<double>(), 0.0);
+  const auto episodes = read_jsonl(run + "/episodes.jsonl");
+  ASSERT_EQ(episodes.size(), 6u);
+  ASSERT_EQ(episodes[0]["frames"].size(), 12u) << "each node is a recorded frame";
+  for (const auto& f : episodes[0]["frames"]) EXPECT_GE(f.get<int>(), 0);
+  const CliResult replayed = run_cli(dir, "replay --run '" + run + "'");
+  EXPECT_EQ(replayed.status, 0) << replayed.out << replayed.err;
 }
 
 }  // namespace

@@ -145,7 +145,7 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
         if (t.has(k))
           throw InputError(t.where(k) + " does not apply to world.tum: the recording's intrinsics are world.camera.*");
     auto& cam = c.sensor.camera;
-    read_intrinsics(t, "sensor.camera.", cam);
+    if (c.world.kind != WorldKind::Tum) read_intrinsics(t, "sensor.camera.", cam);  // else world.camera.*
     cam.min_range = t.get_double("sensor.camera.min_range", cam.min_range);
     cam.max_range = t.get_double("sensor.camera.max_range", cam.max_range);
     cam.stride = t.get_int("sensor.camera.stride", cam.stride);
