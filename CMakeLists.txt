@@ -70,6 +70,9 @@ if(EXPLORE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(explore_bench bench/bench_gain.cpp)
   target_link_libraries(explore_bench PRIVATE explore_core benchmark::benchmark)
+  # Our information gain against an OctoMap castRay / computeRayKeys reference (docs/PERFORMANCE.md).
+  add_executable(explore_bench_octomap_reference bench/bench_octomap_reference.cpp)
+  target_link_libraries(explore_bench_octomap_reference PRIVATE explore_core)
   add_executable(explore_bench_3d bench/bench_3d.cpp)
   target_link_libraries(explore_bench_3d PRIVATE explore_core benchmark::benchmark)
   # Held-out comparison of the regressor kinds on a dataset.bin (docs/LEARNING-REGRESSORS.md).

@@ -6,7 +6,9 @@
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "explore/belief/evidence_grid.h"
 #include "explore/core/rng.h"
@@ -75,6 +77,7 @@ void BM_Gain3d50(benchmark::State& state) {
     benchmark::DoNotOptimize(sum);
   }
   state.counters["fan_cells"] = static_cast<double>(f.fan_cells);
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(f.fan_cells), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Gain3d50)->Unit(benchmark::kMillisecond);
 
@@ -121,6 +124,23 @@ void BM_BeliefIntegrate3dOctoMap(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BeliefIntegrate3dOctoMap)->Unit(benchmark::kMillisecond);
+
+/// The hardware limit to compare the traversal with: one core summing a 256 MiB array (far beyond the
+/// caches), in bytes per second. An information-gain step reads about 13 bytes (a 4-byte voxel index,
+/// the voxel's 8-byte cached probability and entropy, its 1-byte proximity weight), so the counter
+/// "steps_per_s_at_13B" is the voxel-step rate that pure streaming would allow.
+void BM_MemoryStream(benchmark::State& state) {
+  std::vector<std::uint64_t> data(256u << 17, 1);  // 256 MiB
+  for (auto _ : state) {
+    std::uint64_t sum = 0;
+    for (std::uint64_t v : data) sum += v;
+    benchmark::DoNotOptimize(sum);
+  }
+  const double bytes = static_cast<double>(data.size() * sizeof(std::uint64_t));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
+  state.counters["steps_per_s_at_13B"] = benchmark::Counter(bytes / 13.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_MemoryStream)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

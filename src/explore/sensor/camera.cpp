@@ -102,7 +102,7 @@ NodeView compute_camera_view(const World& world, const Pose& pose, const CameraC
       }
     }
   view.ray_begin.push_back(static_cast<std::uint32_t>(view.cells.size()));
-  view.collect_measured_cells();
+  view.collect_measured_cells(world.geometry.size());
   return view;
 }
 
@@ -146,7 +146,7 @@ NodeView compute_recorded_view(const World& world, const Pose& pose, const Camer
       view.ray_free_end.push_back(hit == UINT32_MAX ? begin : hit);  // no return: nothing seen
     }
   view.ray_begin.push_back(static_cast<std::uint32_t>(view.cells.size()));
-  view.collect_measured_cells();
+  view.collect_measured_cells(world.geometry.size());
   return view;
 }
 

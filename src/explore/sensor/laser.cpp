@@ -39,7 +39,7 @@ NodeView compute_laser_view(const World& world, const Pose& pose, const LaserCon
     v.ray_hit.push_back(hit == UINT32_MAX ? static_cast<std::uint32_t>(v.cells.size()) : hit);
   }
   v.ray_begin.push_back(static_cast<std::uint32_t>(v.cells.size()));
-  v.collect_measured_cells();
+  v.collect_measured_cells(g.size());
   return v;
 }
 

@@ -27,8 +27,9 @@ struct NodeView {
   bool ray_has_hit(std::size_t r) const { return ray_hit[r] < ray_begin[r + 1]; }
   std::uint32_t free_end(std::size_t r) const { return ray_free_end.empty() ? ray_hit[r] : ray_free_end[r]; }
 
-  /// Fills free_cells and hit_cells (sorted, unique) from the rays.
-  void collect_measured_cells();
+  /// Fills free_cells and hit_cells (sorted, unique; a cell both passed and hit counts as hit) from the
+  /// rays. `cell_count` is the grid's size: one linear pass over marks replaces sorting the cells.
+  void collect_measured_cells(std::size_t cell_count);
 };
 
 }  // namespace explore
