@@ -21,6 +21,10 @@ void read_generator(ConfigTree& t, GeneratorConfig& g) {
   g.width = t.get_int("world.width", g.width);
   g.height = t.get_int("world.height", g.height);
   g.resolution = t.get_double("world.resolution", g.resolution);
+  if (g.volumetric()) {  // the 2D generators' keys do not apply (they are then unknown keys)
+    validate(g, "world.");
+    return;
+  }
   auto& pl = g.parallel_lines;
   pl.length_min_frac = t.get_double("world.parallel_lines.length_min_frac", pl.length_min_frac);
   pl.length_max_frac = t.get_double("world.parallel_lines.length_max_frac", pl.length_max_frac);
