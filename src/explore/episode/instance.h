@@ -12,6 +12,9 @@
 
 namespace explore {
 
+/// Node sets up to this size get a distance table (8 · 2048² bytes = 32 MiB at most).
+constexpr std::size_t kMaxDistanceTableNodes = 2048;
+
 struct ProblemInstance {
   std::shared_ptr<const World> world;
   std::vector<Pose> nodes;                             ///< node 0 is the start node v_s
@@ -20,9 +23,17 @@ struct ProblemInstance {
   std::vector<std::uint32_t> object_cells;               ///< dense object id -> cell index
   std::size_t coverable = 0;  ///< F(V) in cells: objects covered by all nodes together
   std::string label;          ///< e.g. "parallel_lines seed 5 / node set 2"
+  /// Travel cost between every pair of nodes, row-major (|A|² doubles, filled by build_instance): the
+  /// oracle's route search and every feasibility check read it, and computing it on the fly (hypot) was
+  /// a fifth of training time. Empty for a hand-built instance or above kMaxDistanceTableNodes nodes;
+  /// distances are then computed when asked, with the same function (so the same values).
+  std::vector<double> distances;
 
   std::size_t object_count() const { return object_cells.size(); }
-  double distance(int a, int b) const { return explore::distance(nodes[a], nodes[b]); }
+  double distance(int a, int b) const {
+    if (distances.empty()) return explore::distance(nodes[a], nodes[b]);
+    return distances[static_cast<std::size_t>(a) * nodes.size() + static_cast<std::size_t>(b)];
+  }
 };
 
 /// Precomputes every node's view. Throws InputError if no node sees any object (F(V) = 0), because
