@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "explore/core/error.h"
+#include "explore/core/files.h"
 
 namespace explore {
 namespace {
@@ -175,21 +176,21 @@ World load_map(const std::string& path, double resolution) {
 void save_map_yaml(const World& world, const std::string& yaml_path) {
   const auto& g = world.geometry;
   std::filesystem::path pgm = std::filesystem::path(yaml_path).replace_extension(".pgm");
-  {
-    std::ofstream out(pgm, std::ios::binary);
-    out << "P5\n" << g.width << " " << g.height << "\n255\n";
-    for (int row = 0; row < g.height; ++row)
-      for (int cx = 0; cx < g.width; ++cx) {
-        const CellState s = world.at(cx, g.height - 1 - row);
-        out.put(static_cast<char>(s == CellState::Occupied ? 0 : s == CellState::Free ? 254 : 205));
-      }
-    if (!out) throw InputError(pgm.string() + ": cannot write map image");
-  }
-  std::ofstream out(yaml_path);
+  // Both files go through a temporary file and a rename (write_file_atomic, which names the path on
+  // failure), the image first, so a YAML never points at half an image.
+  std::string image = "P5\n" + std::to_string(g.width) + " " + std::to_string(g.height) + "\n255\n";
+  image.reserve(image.size() + g.size());
+  for (int row = 0; row < g.height; ++row)
+    for (int cx = 0; cx < g.width; ++cx) {
+      const CellState s = world.at(cx, g.height - 1 - row);
+      image.push_back(static_cast<char>(s == CellState::Occupied ? 0 : s == CellState::Free ? 254 : 205));
+    }
+  write_file_atomic(pgm.string(), image);
+  std::ostringstream out;
   out.precision(17);  // resolution and origin read back exactly, so coverage can be recomputed bit for bit
   out << "image: " << pgm.filename().string() << "\nresolution: " << g.resolution << "\norigin: [" << g.origin_x
       << ", " << g.origin_y << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
-  if (!out) throw InputError(yaml_path + ": cannot write map YAML");
+  write_file_atomic(yaml_path, out.str());
 }
 
 }  // namespace explore
