@@ -166,12 +166,17 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
   }
 }
 
+/// Throws if any views.* key is given: `why` says why they do not apply.
+void refuse_view_keys(ConfigTree& t, const std::string& why) {
+  for (const char* k : {"views.radius_min", "views.radius_max", "views.height_min", "views.height_max", "views.aim_jitter_deg"})
+    if (t.has(k)) throw InputError(t.where(k) + " " + why);
+}
+
 void read_start_and_views(ConfigTree& t, ExperimentConfig& c) {
   const bool volumetric = c.world.volumetric();
   if (c.world.kind == WorldKind::Tum) {  // nodes are the recorded frames
     if (t.has("start")) throw InputError(t.where("start") + " does not apply to world.tum (nodes are recorded frames)");
-    for (const char* k : {"views.radius_min", "views.radius_max", "views.height_min", "views.height_max", "views.aim_jitter_deg"})
-      if (t.has(k)) throw InputError(t.where(k) + " does not apply to world.tum (nodes are recorded frames)");
+    refuse_view_keys(t, "does not apply to world.tum (nodes are recorded frames)");
     return;
   }
   if (t.has("start")) {
@@ -187,8 +192,7 @@ void read_start_and_views(ConfigTree& t, ExperimentConfig& c) {
     t.mark_used("start");
   }
   if (!volumetric) {
-    for (const char* k : {"views.radius_min", "views.radius_max", "views.height_min", "views.height_max", "views.aim_jitter_deg"})
-      if (t.has(k)) throw InputError(t.where(k) + " applies to 3D worlds only");
+    refuse_view_keys(t, "applies to 3D worlds only");
     return;
   }
   auto& v = c.views;

@@ -140,17 +140,16 @@ std::shared_ptr<const ProblemInstance> rebuild_instance(const ExperimentConfig& 
 
 ReplayOutcome replay_episode(const ExperimentConfig& c, const ProblemInstance& instance, const EpisodeRecord& r,
                              const std::vector<int>& snapshot_steps) {
-  const ProblemInstance* inst = &instance;
   ReplayOutcome o;
-  o.nodes_match = inst->nodes.size() == r.nodes.size();
+  o.nodes_match = instance.nodes.size() == r.nodes.size();
   for (std::size_t n = 0; o.nodes_match && n < r.nodes.size(); ++n)
-    if (!same_pose(inst->nodes[n], r.nodes[n])) {
+    if (!same_pose(instance.nodes[n], r.nodes[n])) {
       o.nodes_match = false;
       o.detail = "node " + std::to_string(n) + " differs from the recorded pose";
     }
   if (!o.nodes_match && o.detail.empty()) o.detail = "the node set has a different size";
   auto policy = make_policy(r.policy, c.policy);
-  o.result = run_episode(*inst, *policy, c.episode, r.seed, snapshot_steps);
+  o.result = run_episode(instance, *policy, c.episode, r.seed, snapshot_steps);
   o.path_match = o.result.path == r.path;
   o.rewards_match = o.result.cumulative_reward == r.cumulative_reward && o.result.step_reward == r.step_reward;
   o.costs_match = o.result.cumulative_cost == r.cumulative_cost;
