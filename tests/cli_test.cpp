@@ -174,6 +174,21 @@ TEST_F(CliErrors, TruncatedPgm) {
   expect_input_error(eval(config(map_config(pgm))), {"truncated.pgm"});
 }
 
+/// Valid but huge inputs (issue 6): each is refused before anything is allocated, naming its limit.
+TEST_F(CliErrors, HugeInputsAreRefusedWithTheirLimit) {
+  expect_input_error(eval(config(kBaseConfig), "--set world.width=50000 --set world.height=50000"),
+                     {"world.width/height", "400 million"});
+  const std::string pgm = dir.file("huge.pgm");
+  write_text(pgm, "P5\n50000 50000\n255\n" + std::string(64, static_cast<char>(254)));  // the header alone
+  expect_input_error(eval(config(map_config(pgm))), {"huge.pgm", "50000 x 50000", "400 million"});
+  expect_input_error(eval(config(kBaseConfig), "--set nodes=1000000"), {"nodes", "200000"});
+  expect_input_error(eval(config(kBaseConfig), "--set horizon=1000000"), {"horizon", "100000"});
+  expect_input_error(eval(config(kBaseConfig), "--set sensor.rays=1000000"), {"rays", "100000"});
+  expect_input_error(eval(config(kBaseConfig), "--set world.generator=office_desk --set world.width=4000 "
+                                               "--set world.height=4000 --set world.depth=4000"),
+                     {"world.width/height/depth", "60 million"});
+}
+
 TEST_F(CliErrors, MapYamlMissingField) {
   explore_test::write_pgm_p2(dir.file("block.pgm"), block_map());
   const std::string yaml = dir.file("no_resolution.yaml");

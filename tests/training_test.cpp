@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <thread>
 
 #include "explore/config/config_tree.h"
@@ -261,6 +262,52 @@ TEST(Training, ResumeGivesTheSameModelAsAnUninterruptedRun) {
   EXPECT_EQ(read_text(a.file("models/iter_004.model")), read_text(b.file("models/iter_004.model")));
 }
 
+/// A checkpoint damaged on disk (one flipped byte, a truncated file, a damaged model) is detected by
+/// its checksum; the resume keeps the iterations before it, redoes the rest and ends with the same files.
+TEST(Training, DamagedCheckpointsAreDetectedAndTheRunResumesFromTheLastGoodOne) {
+  const TrainSetup s = make_setup({"train.iterations=4"});
+  TempDir ref("damaged_ref");
+  run_training(make_train_context(s.experiment, s.train), ref.path().string(), s.resolved, false, {});
+  const auto checkpoint = load_iteration_checkpoint(ref.file("data/iter_002.bin"));
+  EXPECT_EQ(checkpoint.record.iteration, 2);
+  EXPECT_FALSE(checkpoint.data.empty());
+
+  struct Damage {
+    const char* file;
+    bool truncate;
+  };
+  for (const Damage d : {Damage{"data/iter_003.bin", false}, Damage{"data/iter_002.bin", true},
+                         Damage{"models/iter_003.model", false}, Damage{"training.json", true}}) {
+    SCOPED_TRACE(std::string(d.file) + (d.truncate ? " truncated" : " with a flipped byte"));
+    TempDir run("damaged_run");
+    run_training(make_train_context(s.experiment, s.train), run.path().string(), s.resolved, false, {});
+    std::string bytes = read_text(run.file(d.file));
+    if (d.truncate) {
+      bytes.resize(bytes.size() / 2);
+    } else {
+      bytes[bytes.size() * 2 / 3] ^= 0x10;
+    }
+    write_text(run.file(d.file), bytes);
+    if (std::string(d.file).rfind("data/", 0) == 0) {
+      EXPECT_THROW(load_iteration_checkpoint(run.file(d.file)), InputError);
+    }
+    // model.bin also stale: the damaged iteration might have been the best.
+    write_text(run.file("model.bin"), "stale");
+    std::vector<int> redone;
+    run_training(make_train_context(s.experiment, s.train), run.path().string(), s.resolved, true,
+                 [&](const IterationRecord& r) { redone.push_back(r.iteration); });
+    if (std::string(d.file) == "training.json") {
+      EXPECT_TRUE(redone.empty()) << "the summary is not needed to resume";
+    } else {
+      ASSERT_FALSE(redone.empty());
+      EXPECT_EQ(redone.front(), std::string(d.file).find("002") != std::string::npos ? 2 : 3);
+    }
+    EXPECT_EQ(read_text(ref.file("model.bin")), read_text(run.file("model.bin")));
+    EXPECT_EQ(read_text(ref.file("dataset.bin")), read_text(run.file("dataset.bin")));
+    EXPECT_EQ(nlohmann::json::parse(read_text(run.file("training.json")))["iterations_done"], 4);
+  }
+}
+
 TEST(Training, SameDataAndModelWithOneAndTwoThreads) {
   const TrainSetup one = make_setup({"threads=1"});
   const TrainSetup two = make_setup({"threads=2"});
@@ -318,7 +365,8 @@ TEST(TrainingCli, KillNineAndResumeFinishesWithTheSameModel) {
     return nlohmann::json::parse(in).value("iterations_done", 0);
   };
   int interrupted = 0;
-  for (int attempt = 0; attempt < 3; ++attempt) {
+  std::mt19937 kill_points(20261213);
+  for (int attempt = 0; attempt < 4; ++attempt) {
     const pid_t pid = fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
@@ -331,12 +379,14 @@ TEST(TrainingCli, KillNineAndResumeFinishesWithTheSameModel) {
         execl(bin.c_str(), bin.c_str(), "train", "--resume", run.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
-    // Kill at different points: after the run has committed iteration 1, 2 and 3 of 6 (polling
-    // training.json), plus a few milliseconds so that the kill often lands inside an iteration.
+    // Kill at random points (seeded, so a failure can be rerun): once the run has committed at least
+    // `attempt` iterations (polling training.json, so every attempt makes progress), after a random
+    // delay of up to one iteration's time, which lands anywhere inside an iteration or its commit.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(full_ms * 20 + 60000);
-    while (iterations_done() < attempt + 1 && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    std::this_thread::sleep_for(std::chrono::milliseconds(7 * attempt));
+    while ((iterations_done() < attempt || !std::filesystem::exists(run + "/config.json")) &&
+           std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<long>(0, full_ms / 6)(kill_points)));
     kill(pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);

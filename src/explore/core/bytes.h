@@ -47,7 +47,7 @@ class ByteReader {
   template <class T>
   std::vector<T> get_vector() {
     const auto n = get<std::uint64_t>();
-    need(n * sizeof(T));
+    if (n > (bytes_.size() - pos_) / sizeof(T)) throw std::logic_error("work-unit payload truncated");
     std::vector<T> v(n);
     if (n) std::memcpy(v.data(), bytes_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);

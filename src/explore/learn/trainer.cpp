@@ -25,6 +25,7 @@ namespace explore {
 
 namespace {
 constexpr std::uint32_t kDatasetVersion = 1;
+constexpr std::uint32_t kCheckpointVersion = 1;
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
@@ -113,6 +114,46 @@ std::vector<DataPoint> load_dataset(const std::string& path) {
     p += sizeof d.iteration;
   }
   return data;
+}
+
+void save_iteration_checkpoint(const IterationCheckpoint& c, const std::string& path) {
+  ByteWriter w;
+  const IterationRecord& r = c.record;
+  w.put<std::int32_t>(r.iteration);
+  w.put<double>(r.beta);
+  w.put<std::uint64_t>(r.data_points);
+  w.put<double>(r.validation.mean), w.put<double>(r.validation.low), w.put<double>(r.validation.high);
+  w.put<std::int32_t>(r.validation.n);
+  w.put<double>(r.collect_seconds), w.put<double>(r.train_seconds), w.put<double>(r.validate_seconds);
+  w.put<double>(r.wall_seconds);
+  w.put_vector(c.data);
+  write_checked_file(path, "checkpoint", kCheckpointVersion, w.take());
+}
+
+IterationCheckpoint load_iteration_checkpoint(const std::string& path) {
+  const std::string payload = read_checked_file(path, "checkpoint", kCheckpointVersion);
+  IterationCheckpoint c;
+  IterationRecord& r = c.record;
+  try {
+    ByteReader in(payload);
+    r.iteration = in.get<std::int32_t>();
+    r.beta = in.get<double>();
+    r.data_points = in.get<std::uint64_t>();
+    r.validation.mean = in.get<double>(), r.validation.low = in.get<double>(), r.validation.high = in.get<double>();
+    r.validation.n = in.get<std::int32_t>();
+    r.collect_seconds = in.get<double>(), r.train_seconds = in.get<double>(), r.validate_seconds = in.get<double>();
+    r.wall_seconds = in.get<double>();
+    c.data = in.get_vector<DataPoint>();
+    if (!in.done()) throw InputError(path + ": checkpoint has trailing bytes");
+  } catch (const std::logic_error&) {
+    throw InputError(path + ": truncated checkpoint");
+  }
+  if (r.iteration < 1 || r.data_points < c.data.size())
+    throw InputError(path + ": checkpoint record is inconsistent (iteration " + std::to_string(r.iteration) + ")");
+  for (const auto& d : c.data)
+    if (d.iteration != static_cast<std::uint32_t>(r.iteration))
+      throw InputError(path + ": checkpoint holds a data point of another iteration");
+  return c;
 }
 
 namespace {
@@ -268,6 +309,14 @@ std::string model_path(const std::string& dir, int iteration) {
   return dir + "/models/" + buf;
 }
 
+/// The iteration with the best validation mean (the first of equals).
+std::size_t best_record(const std::vector<IterationRecord>& records) {
+  std::size_t best = 0;
+  for (std::size_t k = 0; k < records.size(); ++k)
+    if (records[k].validation.mean > records[best].validation.mean) best = k;
+  return best;
+}
+
 std::string data_part_path(const std::string& dir, int iteration) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "iter_%03d.bin", iteration);
@@ -285,21 +334,6 @@ nlohmann::json to_json(const IterationRecord& r) {
           {"wall_seconds", r.wall_seconds}};
 }
 
-IterationRecord from_json(const nlohmann::json& j) {
-  IterationRecord r;
-  r.iteration = j.at("iteration").get<int>();
-  r.beta = j.at("beta").get<double>();
-  r.data_points = j.at("data_points").get<std::size_t>();
-  r.validation.mean = j.at("validation").at("mean").get<double>();
-  r.validation.low = j.at("validation").at("ci95").at(0).get<double>();
-  r.validation.high = j.at("validation").at("ci95").at(1).get<double>();
-  r.validation.n = j.at("validation").at("n").get<int>();
-  r.collect_seconds = j.at("collect_seconds").get<double>();
-  r.train_seconds = j.at("train_seconds").get<double>();
-  r.validate_seconds = j.at("validate_seconds").get<double>();
-  r.wall_seconds = j.at("wall_seconds").get<double>();
-  return r;
-}
 
 }  // namespace
 
@@ -313,31 +347,66 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
   std::vector<DataPoint> data;
   if (writer) ensure_directory(dir + "/data");
   const std::string json_path = dir + "/training.json";
-  // A run killed before its first iteration finished has config.json but no training.json: it
-  // starts from the beginning.
-  if (resume && std::filesystem::exists(json_path)) {
-    std::ifstream in(json_path);
-    if (!in) throw InputError(json_path + ": cannot open");
+  auto write_summary = [&](const std::vector<IterationRecord>& done) {
+    const std::size_t best = best_record(done);
     nlohmann::json j;
-    try {
-      in >> j;
-      for (const auto& r : j.at("iterations")) records.push_back(from_json(r));
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(json_path + ": malformed training record (" + std::string(e.what()).substr(0, 80) + ")");
+    j["version"] = EXPLORE_VERSION;
+    j["iterations_planned"] = ctx.train.iterations;
+    j["iterations_done"] = done.back().iteration;
+    j["best_iteration"] = done[best].iteration;
+    j["best_validation"] = done[best].validation.mean;
+    j["best_model"] = model_path(dir, done[best].iteration);
+    j["iterations"] = nlohmann::json::array();
+    for (const auto& r : done) j["iterations"].push_back(to_json(r));
+    write_file_atomic(json_path, j.dump(2) + "\n");
+  };
+  // Resume: keep iterations 1..k whose model and checkpoint both load and verify (checked containers:
+  // a truncated or corrupted file fails its checksum). The first missing one ends the scan; a damaged
+  // one is reported and it and everything after it are redone.
+  if (resume) {
+    for (int k = 1; k <= ctx.train.iterations; ++k) {
+      const std::string part = data_part_path(dir, k);
+      // Checkpoints after the first unusable one are stale: remove them so that none can be kept later.
+      auto drop_from_here = [&] {
+        if (writer)
+          for (int j = k; j <= ctx.train.iterations; ++j) std::filesystem::remove(data_part_path(dir, j));
+      };
+      if (!std::filesystem::exists(part)) {
+        drop_from_here();
+        break;
+      }
+      try {
+        IterationCheckpoint c = load_iteration_checkpoint(part);
+        if (c.record.iteration != k) throw InputError(part + ": holds iteration " + std::to_string(c.record.iteration));
+        if (c.record.data_points != data.size() + c.data.size())
+          throw InputError(part + ": records " + std::to_string(c.record.data_points) + " points so far, the earlier checkpoints and this one hold " +
+                           std::to_string(data.size() + c.data.size()));
+        QModel::load(model_path(dir, k));  // verifies the model file; the last one is loaded again below
+        records.push_back(c.record);
+        data.insert(data.end(), c.data.begin(), c.data.end());
+      } catch (const InputError& e) {
+        if (writer)
+          std::fprintf(stderr, "warning: %s; resuming after iteration %d\n", e.what(), k - 1);
+        drop_from_here();
+        break;
+      }
     }
-    // Each finished iteration's data is in its own file; a file of an unfinished iteration is ignored
-    // and rewritten.
-    for (const auto& r : records) {
-      const auto part = load_dataset(data_part_path(dir, r.iteration));
-      data.insert(data.end(), part.begin(), part.end());
-    }
-    if (!records.empty() && data.size() != records.back().data_points)
-      throw InputError(dir + "/data: holds " + std::to_string(data.size()) + " points of finished iterations, " +
-                       json_path + " says " + std::to_string(records.back().data_points));
   }
   if (writer) write_file_atomic(dir + "/config.json", config_json);
   std::shared_ptr<const QModel> learner;
-  if (!records.empty()) learner = std::make_shared<const QModel>(QModel::load(model_path(dir, records.back().iteration)));
+  if (!records.empty()) {
+    learner = std::make_shared<const QModel>(QModel::load(model_path(dir, records.back().iteration)));
+    // A kill between the checkpoint and model.bin, or a dropped iteration that was the best, leaves
+    // model.bin stale: restore it (byte for byte) from the best kept iteration, and the summary.
+    if (writer) {
+      const std::string best_path = model_path(dir, records[best_record(records)].iteration);
+      std::ifstream in(best_path, std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (!in.good() && !in.eof()) throw InputError(best_path + ": cannot read");
+      write_file_atomic(dir + "/model.bin", bytes);
+      write_summary(records);
+    }
+  }
 
   const bool finished_before = static_cast<int>(records.size()) >= ctx.train.iterations;
   for (int i = static_cast<int>(records.size()) + 1; i <= ctx.train.iterations; ++i) {
@@ -385,27 +454,16 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     rec.data_points = data.size();
     rec.wall_seconds = seconds_since(t0);
 
-    // Commit order: model, this iteration's data, then training.json (the record that makes the
-    // iteration final). Data files are per iteration so that a checkpoint costs O(new data).
+    // Commit order: the model, then the iteration's checkpoint (record and new data: the file that
+    // makes the iteration final; per iteration, so a checkpoint costs O(new data)), then the summaries.
+    records.push_back(rec);
     if (writer) {
       model->save(model_path(dir, i));
-      save_dataset(newest, data_part_path(dir, i));
+      save_iteration_checkpoint({rec, newest}, data_part_path(dir, i));
     }
-    records.push_back(rec);
-    std::size_t best = 0;
-    for (std::size_t k = 0; k < records.size(); ++k)
-      if (records[k].validation.mean > records[best].validation.mean) best = k;
+    const std::size_t best = best_record(records);
     if (writer && best + 1 == records.size()) model->save(dir + "/model.bin");
-    nlohmann::json j;
-    j["version"] = EXPLORE_VERSION;
-    j["iterations_planned"] = ctx.train.iterations;
-    j["iterations_done"] = i;
-    j["best_iteration"] = records[best].iteration;
-    j["best_validation"] = records[best].validation.mean;
-    j["best_model"] = model_path(dir, records[best].iteration);
-    j["iterations"] = nlohmann::json::array();
-    for (const auto& r : records) j["iterations"].push_back(to_json(r));
-    if (writer) write_file_atomic(json_path, j.dump(2) + "\n");
+    if (writer) write_summary(records);
     learner = model;
     if (on_iteration) on_iteration(rec);
   }

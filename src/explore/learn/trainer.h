@@ -99,10 +99,22 @@ struct IterationRecord {
   double collect_seconds = 0.0, train_seconds = 0.0, validate_seconds = 0.0, wall_seconds = 0.0;
 };
 
-/// Runs (or resumes) training into `dir`: after each iteration it writes models/iter_NNN.model,
-/// data/iter_NNN.bin (that iteration's data points) and training.json (last, as the commit point), and
-/// keeps model.bin = the best model on validation so far; at the end it writes dataset.bin, the whole
-/// aggregated data set. With `resume`, finished iterations recorded in training.json are kept.
+/// One iteration's checkpoint: its record and the data points it collected (checked container, kind
+/// "checkpoint"). Together with models/iter_NNN.model it is everything a resume needs of the iteration.
+struct IterationCheckpoint {
+  IterationRecord record;
+  std::vector<DataPoint> data;
+};
+void save_iteration_checkpoint(const IterationCheckpoint& checkpoint, const std::string& path);
+/// Throws InputError naming the file for a missing, truncated, corrupted or inconsistent checkpoint.
+IterationCheckpoint load_iteration_checkpoint(const std::string& path);
+
+/// Runs (or resumes) training into `dir`: after each iteration it writes models/iter_NNN.model, then
+/// data/iter_NNN.bin (the iteration's checkpoint, the commit point), then model.bin (the best model on
+/// validation so far) and training.json (a summary for people and scripts); at the end it writes
+/// dataset.bin, the whole aggregated data set. With `resume`, it keeps iterations 1..k whose model and
+/// checkpoint both load and verify; the first missing or damaged one (a warning names it) and all
+/// after it are redone.
 std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::string& dir, const std::string& config_json,
                                           bool resume, const std::function<void(const IterationRecord&)>& on_iteration);
 

@@ -188,6 +188,9 @@ void validate(const GeneratorConfig& c, const std::string& prefix) {
     return;
   }
   require(c.depth == 1, prefix + "depth", "applies to 3D generators only");
+  // The same bound as imported maps (map_import.cpp): 400 M cells is about 4 GB of working state.
+  require(static_cast<double>(c.width) * c.height <= 400e6, prefix + "width/height",
+          "grid above the supported 400 million cells; use a coarser world.resolution");
   const auto& pl = c.parallel_lines;
   const std::string pp = prefix + "parallel_lines.";
   require_range(pl.length_min_frac, pl.length_max_frac, pp, "length");
