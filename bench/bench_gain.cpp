@@ -67,6 +67,7 @@ void BM_HeuristicDecision(benchmark::State& state, const std::string& generator)
     }
     benchmark::DoNotOptimize(sum);
   }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["candidates"] = static_cast<double>(f.instance.views.size());
   state.counters["known_fraction"] = f.known_fraction;
   state.counters["fan_cells"] = static_cast<double>(cells);

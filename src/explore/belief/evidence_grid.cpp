@@ -47,11 +47,13 @@ void EvidenceGrid::update(std::uint32_t cell, float delta) {
 }
 
 void EvidenceGrid::set_probability(std::uint32_t cell, double p) {
+  ++revision_;
   log_odds_[cell] = static_cast<float>(logit(p));
   cache_[cell] = CellBelief{static_cast<float>(p), static_cast<float>(binary_entropy(p))};
 }
 
 void EvidenceGrid::integrate(const NodeView& view) {
+  ++revision_;
   if (config_.per_ray_updates) {
     for (std::size_t r = 0; r < view.ray_count(); ++r) {
       for (std::uint32_t i = view.ray_begin[r]; i < view.free_end(r); ++i) update(view.cells[i], l_miss_);

@@ -69,6 +69,10 @@ class EvidenceGrid {
   /// Sets one cell's log-odds directly (for tests and hand-built beliefs).
   void set_probability(std::uint32_t cell, double p);
 
+  /// Counts changes (integrate, set_probability), so a cache of values read from the belief can tell
+  /// whether it is still current.
+  std::uint64_t revision() const { return revision_; }
+
  private:
   void update(std::uint32_t cell, float delta);
 
@@ -78,6 +82,7 @@ class EvidenceGrid {
   std::vector<float> log_odds_;
   std::vector<CellBelief> cache_;
   std::vector<std::uint8_t> proximity_;
+  std::uint64_t revision_ = 0;
 };
 
 }  // namespace explore

@@ -20,11 +20,29 @@ Episode::Episode(const ProblemInstance& inst, const EpisodeConfig& cfg)
       config(cfg),
       belief(inst.world->geometry, cfg.belief),
       coverage(inst),
-      visited(inst.nodes.size(), 0) {
+      visited(inst.nodes.size(), 0),
+      gain_(inst.nodes.size()),
+      gain_current_(inst.nodes.size(), 0) {
   path.push_back(0);
   visited[0] = 1;
   belief.integrate(inst.views[0]);
+  gain_revision_ = belief.revision();
   coverage.add(0);
+}
+
+void Episode::sync_gain_revision() const {
+  if (gain_revision_ == belief.revision()) return;
+  std::fill(gain_current_.begin(), gain_current_.end(), 0);  // changed outside apply(): nothing is known
+  gain_revision_ = belief.revision();
+}
+
+const GainVector& Episode::gain(int n) const {
+  sync_gain_revision();
+  if (!gain_current_[n]) {
+    gain_[n] = evaluate_gain(belief, instance.views[n]);
+    gain_current_[n] = 1;
+  }
+  return gain_[n];
 }
 
 std::vector<int> Episode::feasible_actions() const {
@@ -41,7 +59,15 @@ double Episode::apply(int a) {
   path.push_back(a);
   visited[a] = 1;
   ++step;
+  const bool cache_was_current = gain_revision_ == belief.revision();
   belief.integrate(instance.views[a]);
+  if (cache_was_current && !instance.view_boxes.empty()) {
+    // Only views whose cells can share a cell with view a may have changed.
+    const CellBox& changed = instance.view_boxes[a];
+    for (std::size_t n = 0; n < gain_current_.size(); ++n)
+      if (gain_current_[n] && instance.view_boxes[n].overlaps(changed)) gain_current_[n] = 0;
+    gain_revision_ = belief.revision();
+  }
   return static_cast<double>(coverage.add(a)) / static_cast<double>(instance.coverable);
 }
 

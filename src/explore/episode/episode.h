@@ -6,6 +6,7 @@
 
 #include "explore/belief/evidence_grid.h"
 #include "explore/episode/instance.h"
+#include "explore/gain/info_gain.h"
 
 namespace explore {
 
@@ -39,6 +40,17 @@ struct Episode {
   /// Moves to node `a` (must be feasible), senses there, updates belief and coverage; returns the reward
   /// ΔF(a | s) / F(V).
   double apply(int a);
+
+  /// evaluate_gain(belief, view of node n), kept between steps while no belief update could have
+  /// changed it (the views' cell boxes do not overlap): the same values, computed once per change.
+  const GainVector& gain(int n) const;
+
+ private:
+  void sync_gain_revision() const;
+
+  mutable std::vector<GainVector> gain_;
+  mutable std::vector<std::uint8_t> gain_current_;  ///< per node: gain_[n] is up to date
+  mutable std::uint64_t gain_revision_ = 0;         ///< the belief revision gain_current_ refers to
 };
 
 class Policy;

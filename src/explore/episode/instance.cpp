@@ -30,14 +30,28 @@ ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<P
     inst.object_hits.push_back(std::move(hits));
   }
   inst.coverable = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
+  if (inst.coverable == 0)
+    throw InputError(inst.label + ": no node sees any object cell, so the reward F(V) normalisation is undefined " +
+                     std::string(inst.world->geometry.volumetric() ? "(check views.* and sensor.camera.max_range)" : "(raise nodes or sensor.range)"));
+  const auto& g = inst.world->geometry;
+  inst.view_boxes.resize(inst.views.size());
+  for (std::size_t n = 0; n < inst.views.size(); ++n) {
+    CellBox& box = inst.view_boxes[n];
+    for (std::uint32_t c : inst.views[n].cells) {
+      int xyz[3];
+      g.coords(c, xyz[0], xyz[1], xyz[2]);
+      for (int k = 0; k < 3; ++k) {
+        if (box.lo[k] > box.hi[k]) box.lo[k] = box.hi[k] = xyz[k];  // first cell
+        box.lo[k] = std::min(box.lo[k], xyz[k]);
+        box.hi[k] = std::max(box.hi[k], xyz[k]);
+      }
+    }
+  }
   const std::size_t n = inst.nodes.size();
   if (n > kMaxDistanceTableNodes) return inst;  // 8·n² bytes would be too many: compute on the fly
   inst.distances.resize(n * n);
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = 0; b < n; ++b) inst.distances[a * n + b] = explore::distance(inst.nodes[a], inst.nodes[b]);
-  if (inst.coverable == 0)
-    throw InputError(inst.label + ": no node sees any object cell, so the reward F(V) normalisation is undefined " +
-                     std::string(inst.world->geometry.volumetric() ? "(check views.* and sensor.camera.max_range)" : "(raise nodes or sensor.range)"));
   return inst;
 }
 

@@ -15,6 +15,17 @@ namespace explore {
 /// Node sets up to this size get a distance table (8 · 2048² bytes = 32 MiB at most).
 constexpr std::size_t kMaxDistanceTableNodes = 2048;
 
+/// Axis-aligned box of grid cells, inclusive bounds (cell coordinates).
+struct CellBox {
+  int lo[3] = {0, 0, 0};
+  int hi[3] = {-1, -1, -1};  ///< lo > hi: empty
+  bool overlaps(const CellBox& o) const {
+    for (int k = 0; k < 3; ++k)
+      if (hi[k] < o.lo[k] || o.hi[k] < lo[k]) return false;
+    return true;
+  }
+};
+
 struct ProblemInstance {
   std::shared_ptr<const World> world;
   std::vector<Pose> nodes;                             ///< node 0 is the start node v_s
@@ -28,6 +39,10 @@ struct ProblemInstance {
   /// a fifth of training time. Empty for a hand-built instance or above kMaxDistanceTableNodes nodes;
   /// distances are then computed when asked, with the same function (so the same values).
   std::vector<double> distances;
+  /// Per node, the box around every cell of its view's rays: a belief update by one view can change the
+  /// information gain of another only if their boxes overlap (both read and write ray cells only), which
+  /// lets an episode keep gains of distant views. Empty for a hand-built instance (nothing is kept).
+  std::vector<CellBox> view_boxes;
 
   std::size_t object_count() const { return object_cells.size(); }
   double distance(int a, int b) const {

@@ -1,5 +1,7 @@
 #include "explore/gain/info_gain.h"
 
+#include <algorithm>
+
 namespace explore {
 
 namespace {
@@ -25,12 +27,16 @@ GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view) {
   double entropy_sum = 0, occlusion = 0, unobserved = 0, rear_entropy = 0, proximity_sum = 0;
   long cell_count = 0, rear_rays = 0;
   const std::size_t rays = view.ray_count();
+  const std::size_t last = view.cells.empty() ? 0 : view.cells.size() - 1;
   for (std::size_t r = 0; r < rays; ++r) {
     double visibility = 1.0, unknown_run = 0.0;
     bool previous_unknown = false;
     const std::uint32_t end = view.ray_begin[r + 1];
     for (std::uint32_t i = view.ray_begin[r]; i < end; ++i) {
       const std::uint32_t c = view.cells[i];
+      // The belief record of a cell a few steps ahead: the walk jumps through the grid (a 3D ray
+      // crosses its layers), and its next addresses are known from the index list long before use.
+      __builtin_prefetch(&cells[view.cells[std::min<std::size_t>(i + 24, last)]]);
       const float p = cells[c].p;
       const double weighted = visibility * cells[c].entropy;
       entropy_sum += cells[c].entropy;
@@ -43,15 +49,14 @@ GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view) {
         }
         break;
       }
-      if (p >= free_below) {  // unknown
-        unobserved += weighted;
-        unknown_run += weighted;
-        proximity_sum += proximity[c];
-        previous_unknown = true;
-      } else {
-        unknown_run = 0.0;
-        previous_unknown = false;
-      }
+      // Unknown or free, without a branch (the class changes unpredictably along a ray). Adding +0.0
+      // leaves a sum of non-negative terms bit for bit unchanged, so the values are those of the
+      // branching form.
+      const bool unknown = p >= free_below;
+      unobserved += unknown ? weighted : 0.0;
+      unknown_run = unknown ? unknown_run + weighted : 0.0;
+      proximity_sum += unknown ? static_cast<double>(proximity[c]) : 0.0;
+      previous_unknown = unknown;
       visibility *= 1.0 - p;
     }
   }

@@ -27,7 +27,7 @@ std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector
   GainVector gmax{};
   double dmax = 0;
   for (std::size_t i = 0; i < feasible.size(); ++i) {
-    gains[i] = evaluate_gain(ep.belief, inst.views[feasible[i]]);
+    gains[i] = ep.gain(feasible[i]);
     for (int k = 0; k < kMetricCount; ++k) gmax[k] = std::max(gmax[k], gains[i][k]);
     dmax = std::max(dmax, inst.distance(ep.current(), feasible[i]));
   }

@@ -27,7 +27,7 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
                     const std::vector<std::uint8_t>& visited, int current, double budget_left, int steps_left) {
   OraclePlan plan;
   if (steps_left <= 0) return plan;
-  const DistanceFn d = [&](int a, int b) { return inst.distance(a, b); };
+  const auto d = [&inst](int a, int b) { return inst.distance(a, b); };
   // Candidates: unvisited, reachable directly, with something to gain.
   std::vector<int> candidates;
   std::vector<std::size_t> gain(inst.nodes.size(), 0);
