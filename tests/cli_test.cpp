@@ -189,6 +189,22 @@ TEST_F(CliErrors, HugeInputsAreRefusedWithTheirLimit) {
                      {"world.width/height/depth", "60 million"});
 }
 
+/// A run whose grids would not fit in memory is refused up front with what it needs and what to change
+/// (EXPLORE_MEMORY_LIMIT stands in for a small machine), for eval and train alike.
+TEST_F(CliErrors, RunsThatWouldNotFitInMemoryAreRefusedUpFront) {
+  setenv("EXPLORE_MEMORY_LIMIT", "20000000", 1);  // 20 MB
+  const std::string big = "--set world.width=2000 --set world.height=2000 --threads 2";
+  const CliResult e = eval(config(kBaseConfig), big);
+  const CliResult t = run_cli(dir, "train --config '" + config(kBaseConfig) + "' --out '" + dir.file("train") + "' " + big);
+  setenv("EXPLORE_MEMORY_LIMIT", "not-a-number", 1);
+  const CliResult bad = eval(config(kBaseConfig));
+  unsetenv("EXPLORE_MEMORY_LIMIT");
+  expect_input_error(e, {"eval needs about", "GB", "2 episodes at a time", "available", "fewer threads"});
+  expect_input_error(t, {"train needs about", "available"});
+  expect_input_error(bad, {"EXPLORE_MEMORY_LIMIT"});
+  EXPECT_EQ(eval(config(kBaseConfig)).status, 0) << "without the cap the small run fits";
+}
+
 TEST_F(CliErrors, MapYamlMissingField) {
   explore_test::write_pgm_p2(dir.file("block.pgm"), block_map());
   const std::string yaml = dir.file("no_resolution.yaml");

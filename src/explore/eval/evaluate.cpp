@@ -1,9 +1,12 @@
 #include "explore/eval/evaluate.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "explore/core/bytes.h"
 #include "explore/core/cluster.h"
+#include "explore/core/memory.h"
 #include "explore/core/parallel.h"
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
@@ -24,6 +27,21 @@ World build_world(const ExperimentConfig& c, std::size_t w) {
   }
   world.validate();
   return world;
+}
+
+void require_memory_for_episodes(const std::vector<std::shared_ptr<const World>>& worlds, std::size_t concurrent,
+                                 std::size_t snapshots, const std::string& what) {
+  double held = 0, largest = 0;
+  for (const auto& w : worlds) {
+    held += static_cast<double>(w->cells.size());
+    largest = std::max(largest, static_cast<double>(w->cells.size()));
+  }
+  const double bytes = held + static_cast<double>(concurrent) * kEpisodeBytesPerCell * largest +
+                       static_cast<double>(snapshots) * 4.0 * largest;
+  char detail[160];
+  std::snprintf(detail, sizeof detail, "%zu worlds of up to %.0f cells, %zu episodes at a time at %.0f bytes per cell",
+                worlds.size(), largest, concurrent, kEpisodeBytesPerCell);
+  require_memory(bytes, what, detail, "use fewer threads, a coarser world.resolution or a smaller world");
 }
 
 std::vector<std::shared_ptr<const World>> build_worlds(const ExperimentConfig& c) {
@@ -105,6 +123,8 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
   const auto worlds = build_worlds(c);
   const std::size_t n = static_cast<std::size_t>(c.instance_count());
   const std::size_t np = c.policies.size();
+  require_memory_for_episodes(worlds, std::min<std::size_t>(n, static_cast<std::size_t>(out.threads)), c.snapshot_steps.size(),
+                              "eval");
   std::vector<std::vector<EpisodeResult>> results(n, std::vector<EpisodeResult>(np));
   std::vector<double> coverable(n);
   out.instances.resize(n);

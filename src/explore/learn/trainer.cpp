@@ -166,6 +166,7 @@ std::vector<ProblemInstance> build_instances(const ExperimentConfig& e, const st
         generate_world(e.world.generator, derive_seed(e.seed, tag + "_world", {w})));
   });
   std::vector<ProblemInstance> out(static_cast<std::size_t>(worlds) * node_sets);
+  require_memory_for_episodes(world_list, static_cast<std::size_t>(threads), 0, "train");
   parallel_for(out.size(), threads, [&](std::size_t i) {
     const std::size_t w = i / node_sets, k = i % node_sets;
     auto nodes = sample_nodes(*world_list[w], e.nodes, derive_seed(e.seed, tag + "_nodeset", {w, k}), e.start, e.views);

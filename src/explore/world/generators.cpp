@@ -206,8 +206,10 @@ void validate(const GeneratorConfig& c, const std::string& prefix) {
   const auto& pd = c.poisson_disks;
   const std::string dp = prefix + "poisson_disks.";
   require(pd.density > 0, dp + "density", "must be positive");
-  require(pd.density * c.width * c.resolution * c.height * c.resolution / 1e4 < 700, dp + "density",
-          "expected disk count must be below 700");
+  // Size-dependent, so only for the generator in use (a large periphery_blocks world is fine).
+  if (c.name == "poisson_disks")
+    require(pd.density * c.width * c.resolution * c.height * c.resolution / 1e4 < 700, dp + "density",
+            "expected disk count must be below 700");
   require_range(pd.radius_min_frac, pd.radius_max_frac, dp, "radius");
   const auto& bw = c.block_world;
   const std::string wp = prefix + "block_world.";
