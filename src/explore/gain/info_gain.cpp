@@ -31,8 +31,9 @@ GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view) {
   for (std::size_t r = 0; r < rays; ++r) {
     double visibility = 1.0, unknown_run = 0.0;
     bool previous_unknown = false;
-    const std::uint32_t end = view.ray_begin[r + 1];
-    for (std::uint32_t i = view.ray_begin[r]; i < end; ++i) {
+    const std::uint32_t begin = view.ray_begin[r], end = view.ray_begin[r + 1];
+    std::uint32_t i = begin;
+    for (; i < end; ++i) {
       const std::uint32_t c = view.cells[i];
       // The belief record of a cell a few steps ahead: the walk jumps through the grid (a 3D ray
       // crosses its layers), and its next addresses are known from the index list long before use.
@@ -40,13 +41,13 @@ GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view) {
       const float p = cells[c].p;
       const double weighted = visibility * cells[c].entropy;
       entropy_sum += cells[c].entropy;
-      ++cell_count;
       occlusion += weighted;
       if (p > occupied_above) {
         if (previous_unknown) {
           ++rear_rays;
           rear_entropy += unknown_run + weighted;
         }
+        ++i;  // the occupied cell counts
         break;
       }
       // Unknown or free, without a branch (the class changes unpredictably along a ray). Adding +0.0
@@ -59,6 +60,7 @@ GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view) {
       previous_unknown = unknown;
       visibility *= 1.0 - p;
     }
+    cell_count += i - begin;  // cells walked on this ray
   }
   GainVector g;
   g[static_cast<int>(Metric::AverageEntropy)] = cell_count > 0 ? entropy_sum / cell_count : 0.0;
