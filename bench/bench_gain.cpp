@@ -132,14 +132,20 @@ void BM_LearnedDecision(benchmark::State& state) {
   Episode ep(f.instance, cfg);
   ep.belief = *f.belief;
   const std::vector<int> feasible = ep.feasible_actions();
+  const bool cached = state.range(0) != 0;
+  const double p0 = ep.belief.probability(0);
   for (auto _ : state) {
+    // Cold: a belief change (one cell set to its own value) makes every cached gain stale, so all 300
+    // views are walked, as at an episode's first decision. Cached: the gains are kept (what a decision
+    // costs when no belief update reached any candidate; in an episode it is in between).
+    if (!cached) ep.belief.set_probability(0, p0);
     const auto features = compute_features(ep, feasible);
     const auto q = model.predict(features);
     benchmark::DoNotOptimize(q.data());
   }
   state.counters["candidates"] = static_cast<double>(feasible.size());
 }
-BENCHMARK(BM_LearnedDecision)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LearnedDecision)->ArgName("cached")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -26,9 +26,10 @@ STAGES = [
 def parse(lines):
     rows = []
     for line in lines:
-        m = re.match(r"\s*([\d,]+)\s+\(\s*([\d.]+)%\)\s+(?:\S+:)?(.*)$", line)  # callgrind_annotate
+        m = re.match(r"\s*([\d,]+)\s+\(\s*([\d.]+)%\)\s+(.*)$", line)  # callgrind_annotate: "N (p%)  file:function"
         if m:
-            rows.append((float(m.group(2)), m.group(3).strip()))
+            if "PROGRAM TOTALS" not in m.group(3):
+                rows.append((float(m.group(2)), re.sub(r"^(\?\?\?|[^\s:]+\.[A-Za-z+]+):", "", m.group(3).strip())))
             continue
         m = re.match(r"\s*([\d.]+)%\s+\S+\s+\[[.k]\]\s+(.*)$", line)  # perf (with a comm/dso column)
         if not m:
@@ -62,7 +63,7 @@ def main():
             print(f"| {name} | {100.0 * shares[name] / total:.1f}% |")
     print(f"\nTop {top} functions (self):\n\n| share | function | stage |\n|---|---|---|")
     for p, sym in sorted(rows, reverse=True)[:top]:
-        short = re.sub(r"\(.*", "", sym)[:90].replace("|", "\\|")
+        short = re.sub(r"\(.*", "", sym)[:90].strip().replace("|", "\\|")
         print(f"| {100.0 * p / total:.1f}% | `{short}` | {stage_of(sym)} |")
 
 if __name__ == "__main__":
