@@ -31,6 +31,25 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Sanitizer builds (scripts/test-sanitizers.sh, docs/ROBUSTNESS.md "Sanitizers"): every target below is
+# compiled and linked with -fsanitize=<EXPLORE_SANITIZE>; any finding, UBSan's included, fails the test.
+set(EXPLORE_SANITIZE "" CACHE STRING "Sanitizers for every target: \"address,undefined\", \"thread\" or empty")
+if(EXPLORE_SANITIZE)
+  if(NOT EXPLORE_SANITIZE MATCHES "^(address,undefined|undefined,address|address|undefined|thread)$")
+    message(FATAL_ERROR "EXPLORE_SANITIZE=${EXPLORE_SANITIZE}: use address,undefined or thread")
+  endif()
+  set(explore_sanitize_flags -fsanitize=${EXPLORE_SANITIZE})
+  if(EXPLORE_SANITIZE MATCHES "undefined" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND explore_sanitize_flags -fsanitize=float-cast-overflow)  # in clang's "undefined", not gcc's
+  endif()
+  if(EXPLORE_SANITIZE MATCHES "address")
+    add_compile_definitions(_GLIBCXX_ASSERTIONS)  # bounds checks in std::vector::operator[] and friends
+  endif()
+  add_compile_options(${explore_sanitize_flags} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(${explore_sanitize_flags})
+  message(STATUS "explore: sanitizers on (${EXPLORE_SANITIZE})")
+endif()
+
 file(GLOB_RECURSE EXPLORE_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/explore/*.cpp)
 add_library(explore_core STATIC ${EXPLORE_LIB_SOURCES})
 target_include_directories(explore_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
@@ -78,4 +97,33 @@ if(EXPLORE_BUILD_BENCH)
   # Held-out comparison of the regressor kinds on a dataset.bin (docs/LEARNING-REGRESSORS.md).
   add_executable(explore_bench_regressors bench/bench_regressors.cpp)
   target_link_libraries(explore_bench_regressors PRIVATE explore_core)
+endif()
+
+# libFuzzer targets, one per input parser (fuzz/fuzz_*.cpp; docs/FUZZING.md, scripts/fuzz.sh). clang
+# only: explore_core is instrumented for coverage (fuzzer-no-link) and built with ASan + UBSan, so every
+# target that links it (the CLI included) links the sanitizer runtimes.
+option(EXPLORE_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(EXPLORE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "EXPLORE_BUILD_FUZZERS=ON needs clang (libFuzzer), but the C++ compiler is "
+                        "${CMAKE_CXX_COMPILER_ID} (${CMAKE_CXX_COMPILER}); configure a fresh build directory with "
+                        "CC=clang CXX=clang++ (Debian: apt-get install clang libclang-rt-14-dev)")
+  endif()
+  set(EXPLORE_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_compile_options(explore_core PRIVATE -fsanitize=fuzzer-no-link ${EXPLORE_FUZZ_SANITIZERS})
+  target_link_options(explore_core INTERFACE -fsanitize=address,undefined)
+  file(GLOB EXPLORE_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/fuzz/fuzz_*.cpp)
+  foreach(fuzz_source ${EXPLORE_FUZZ_SOURCES})
+    get_filename_component(fuzz_name ${fuzz_source} NAME_WE)
+    add_executable(${fuzz_name} ${fuzz_source})
+    target_compile_options(${fuzz_name} PRIVATE -fsanitize=fuzzer ${EXPLORE_FUZZ_SANITIZERS})
+    target_link_options(${fuzz_name} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${fuzz_name} PRIVATE explore_core)
+  endforeach()
+  # Writes the binary seeds of fuzz/corpus with the project's own writers (docs/FUZZING.md).
+  add_executable(explore_fuzz_seeds fuzz/make_seeds.cpp)
+  target_link_libraries(explore_fuzz_seeds PRIVATE explore_core)
+  target_compile_definitions(explore_fuzz_seeds PRIVATE EXPLORE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  list(LENGTH EXPLORE_FUZZ_SOURCES fuzz_count)
+  message(STATUS "explore: libFuzzer targets on (${fuzz_count} in fuzz/; scripts/fuzz.sh runs them)")
 endif()

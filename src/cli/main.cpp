@@ -119,20 +119,7 @@ int run_world_export(const std::string& config_path, const std::vector<std::stri
 /// Re-runs recorded episodes of an `explore eval --episodes` run and checks them bit for bit; with
 /// --episode N also renders that episode's snapshots.
 int run_replay(const std::string& run_dir, int episode, std::string out_dir) {
-  const std::string results_path = run_dir + "/results.json";
-  std::ifstream in(results_path);
-  if (!in) throw InputError(results_path + ": not found (replay needs the directory of an explore eval run)");
-  nlohmann::json results;
-  try {
-    in >> results;
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(results_path + ": not valid JSON");
-  }
-  if (!results.contains("config")) throw InputError(results_path + ": has no config");
-  ConfigTree tree = ConfigTree::from_string(results["config"].dump(), results_path);
-  const ExperimentConfig config = read_experiment(tree);
-  read_train_config(tree);
-  tree.check_unknown_keys();
+  const ExperimentConfig config = read_results_config(run_dir + "/results.json");
   const auto records = read_episodes_jsonl(run_dir + "/episodes.jsonl");
   if (episode >= static_cast<int>(records.size()))
     throw InputError("--episode: the run has " + std::to_string(records.size()) + " episodes (0-based)");

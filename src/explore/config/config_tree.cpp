@@ -32,6 +32,33 @@ double parse_double_text(const std::string& text, bool& ok) {
   return 0;
 }
 
+/// Whether `s` is well-formed UTF-8 (no overlong forms, surrogates or code points above U+10FFFF): the
+/// resolved configuration is written as JSON (results.json, config.json), which must be UTF-8.
+bool valid_utf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int n = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // allowed range of the first continuation byte
+    if (c < 0x80) n = 0;
+    else if (c >= 0xC2 && c <= 0xDF) n = 1;
+    else if (c == 0xE0) n = 2, lo = 0xA0;
+    else if (c >= 0xE1 && c <= 0xEC) n = 2;
+    else if (c == 0xED) n = 2, hi = 0x9F;
+    else if (c >= 0xEE && c <= 0xEF) n = 2;
+    else if (c == 0xF0) n = 3, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) n = 3;
+    else if (c == 0xF4) n = 3, hi = 0x8F;
+    else return false;
+    if (s.size() - i <= static_cast<std::size_t>(n)) return false;  // truncated sequence
+    for (int k = 1; k <= n; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) return false;
+    }
+    i += static_cast<std::size_t>(n) + 1;
+  }
+  return true;
+}
+
 }  // namespace
 
 ConfigTree ConfigTree::from_file(const std::string& path) {
@@ -189,6 +216,7 @@ std::string ConfigTree::get_string(const std::string& key, const std::string& fa
   if (n.IsDefined() && !n.IsNull()) {
     if (!n.IsScalar()) throw InputError(where(key) + " must be a string");
     v = n.Scalar();
+    if (!valid_utf8(v)) throw InputError(where(key) + " must be UTF-8 text");
   }
   record(key, v);
   return v;
@@ -202,6 +230,7 @@ std::vector<std::string> ConfigTree::get_strings(const std::string& key, const s
     v.clear();
     for (const auto& item : n) {
       if (!item.IsScalar()) throw InputError(where(key) + " must be a list of strings");
+      if (!valid_utf8(item.Scalar())) throw InputError(where(key) + " must be a list of UTF-8 strings");
       v.push_back(item.Scalar());
     }
   }

@@ -11,6 +11,13 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/// Prefixes the config file to a message from validate() ("world.width: ..."). The tree's own messages
+/// (ConfigTree::where) already start with it and are kept as they are, so the file is named once.
+InputError with_origin(const ConfigTree& t, const InputError& e) {
+  const std::string message = e.what(), prefix = t.origin() + ": ";
+  return InputError(message.rfind(prefix, 0) == 0 ? message : prefix + message);
+}
+
 void read_generator(ConfigTree& t, GeneratorConfig& g) {
   g.name = t.get_string("world.generator", g.name);
   if (is_generator_3d(g.name)) {  // each 3D generator has its own default grid
@@ -79,7 +86,7 @@ void read_world_source(ConfigTree& t, ExperimentConfig& c) {
     try {
       read_generator(t, w.generator);
     } catch (const InputError& e) {
-      throw InputError(t.origin() + ": " + e.what());
+      throw with_origin(t, e);
     }
     if (w.generator.volumetric()) read_generator_3d_params(t, w.generator.params_3d);  // prefixes its own errors
     c.worlds = t.get_int("eval.worlds", c.worlds);
@@ -91,8 +98,10 @@ void read_world_source(ConfigTree& t, ExperimentConfig& c) {
   if (w.files.empty()) throw InputError(t.where(key) + " must list at least one file");
   // Relative paths are relative to the config file, as a user writing the config would expect.
   const auto base = std::filesystem::path(t.origin()).parent_path();
+  // (error_code forms: a name the file system refuses, e.g. one too long, is simply not found here.)
+  std::error_code ec;
   for (auto& m : w.files)
-    if (std::filesystem::path(m).is_relative() && !std::filesystem::exists(m) && std::filesystem::exists(base / m))
+    if (std::filesystem::path(m).is_relative() && !std::filesystem::exists(m, ec) && std::filesystem::exists(base / m, ec))
       m = (base / m).string();
   if (t.has("eval.worlds"))
     throw InputError(t.where("eval.worlds") + " applies to generated worlds; with " + key + " every entry is one world");
@@ -119,7 +128,7 @@ void read_world_source(ConfigTree& t, ExperimentConfig& c) {
       validate(tc, "world.");  // stride and ranges are the defaults here; sensor.camera.* replaces them
     }
   } catch (const InputError& e) {
-    throw InputError(t.origin() + ": " + e.what());
+    throw with_origin(t, e);
   }
 }
 
@@ -162,7 +171,7 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
         throw InputError("sensor.camera.stride: must be at most the recording's image size (world.camera.width/height)");
     }
   } catch (const InputError& e) {
-    throw InputError(t.origin() + ": " + e.what());
+    throw with_origin(t, e);
   }
 }
 
@@ -204,7 +213,7 @@ void read_start_and_views(ConfigTree& t, ExperimentConfig& c) {
   try {
     validate(v, "views.");
   } catch (const InputError& e) {
-    throw InputError(t.origin() + ": " + e.what());
+    throw with_origin(t, e);
   }
 }
 
@@ -237,7 +246,7 @@ ExperimentConfig read_experiment(ConfigTree& t) {
     try {
       check_policy_name(p);
     } catch (const InputError& e) {
-      throw InputError(t.origin() + ": " + e.what());
+      throw with_origin(t, e);
     }
   }
   auto& b = c.episode.belief;
@@ -253,7 +262,7 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   try {
     validate(c.episode);
   } catch (const InputError& e) {
-    throw InputError(t.origin() + ": " + e.what());
+    throw with_origin(t, e);
   }
 
   read_world_source(t, c);
@@ -262,6 +271,14 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   read_start_and_views(t, c);
   c.node_sets = t.get_int("eval.node_sets", c.node_sets);
   if (c.node_sets < 1) throw InputError(t.where("eval.node_sets") + " must be at least 1");
+  // instance_count() multiplies in int: bound the product first (100000 x 100000 overflowed; UBSan in
+  // fuzz/fuzz_config.cpp). A million instances is far beyond any evaluation this tool runs.
+  constexpr long long kMaxInstances = 1000000;
+  const long long instances = static_cast<long long>(c.world_count()) * c.node_sets;
+  if (instances > kMaxInstances)
+    throw InputError(t.where("eval.node_sets") + " times " + (c.world.from_files() ? "the world files" : "eval.worlds") +
+                     " gives " + std::to_string(instances) + " instances; at most " + std::to_string(kMaxInstances) +
+                     " are supported");
   // Default snapshots: 7, 15 and 30 as in the paper's Fig. 2, clipped to the horizon, which is always
   // drawn last. Steps given explicitly must lie within the horizon.
   std::vector<int> default_steps;

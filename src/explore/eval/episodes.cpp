@@ -1,11 +1,13 @@
 #include "explore/eval/episodes.h"
 
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "explore/core/error.h"
 #include "explore/core/files.h"
+#include "explore/learn/trainer.h"
 #include "explore/policy/policy.h"
 
 namespace explore {
@@ -24,6 +26,25 @@ const char* kind_name(WorldKind k) {
 nlohmann::json pose_json(const Pose& p, bool volumetric) {
   if (!volumetric) return {p.x, p.y, p.heading};
   return {p.x, p.y, p.z, p.heading, p.pitch, p.roll};
+}
+
+/// An integer field within T's range. nlohmann's get<int>() of a float or of an out-of-range number is
+/// undefined behaviour (UBSan: "-9.2e+19 is outside the range of representable values", found by
+/// fuzz/fuzz_episodes.cpp); the file always holds plain integers here.
+template <class T>
+T integer(const nlohmann::json& j, const char* what) {
+  if (j.is_number_unsigned()) {
+    const auto v = j.get<std::uint64_t>();
+    if (v <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())) return static_cast<T>(v);
+  } else if (j.is_number_integer()) {
+    const auto v = j.get<std::int64_t>();
+    if (std::numeric_limits<T>::is_signed ? v >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
+                                                v <= static_cast<std::int64_t>(std::numeric_limits<T>::max())
+                                          : v >= 0)
+      return static_cast<T>(v);
+  }
+  throw InputError(std::string(what) + " must be an integer in range, not " +
+                   j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).substr(0, 40));
 }
 
 Pose pose_from_json(const nlohmann::json& j) {
@@ -101,22 +122,23 @@ std::vector<EpisodeRecord> read_episodes_jsonl(const std::string& path) {
     try {
       const auto j = nlohmann::json::parse(line);
       EpisodeRecord r;
-      r.instance = j.at("instance").get<std::size_t>();
+      r.instance = integer<std::size_t>(j.at("instance"), "instance");
       r.policy = j.at("policy").get<std::string>();
-      r.seed = j.at("seed").get<std::uint64_t>();
-      r.world = j.at("world").at("index").get<std::size_t>();
-      r.node_set = j.at("node_set").get<std::size_t>();
+      r.seed = integer<std::uint64_t>(j.at("seed"), "seed");
+      r.world = integer<std::size_t>(j.at("world").at("index"), "world.index");
+      r.node_set = integer<std::size_t>(j.at("node_set"), "node_set");
       const auto& frames = j.contains("frames") ? j.at("frames") : nlohmann::json::array();
       for (std::size_t n = 0; n < j.at("nodes").size(); ++n) {
         Pose p = pose_from_json(j.at("nodes")[n]);
-        if (n < frames.size()) p.frame = frames[n].get<int>();
+        if (n < frames.size()) p.frame = integer<int>(frames[n], "frames");
         r.nodes.push_back(p);
       }
-      r.path = j.at("path").get<std::vector<int>>();
+      if (!j.at("path").is_array()) throw InputError("path must be a list of node indices");
+      for (const auto& n : j.at("path")) r.path.push_back(integer<int>(n, "path"));
       r.step_reward = j.at("step_reward").get<std::vector<double>>();
       r.cumulative_reward = j.at("cumulative_reward").get<std::vector<double>>();
       r.cumulative_cost = j.at("cumulative_cost").get<std::vector<double>>();
-      r.coverable = j.at("coverable").get<std::size_t>();
+      r.coverable = integer<std::size_t>(j.at("coverable"), "coverable");
       for (int n : r.path)
         if (n < 0 || n >= static_cast<int>(r.nodes.size())) throw InputError("path refers to a node that is not listed");
       out.push_back(std::move(r));
@@ -128,6 +150,23 @@ std::vector<EpisodeRecord> read_episodes_jsonl(const std::string& path) {
   }
   if (out.empty()) throw InputError(path + ": no episodes");
   return out;
+}
+
+ExperimentConfig read_results_config(const std::string& results_path) {
+  std::ifstream in(results_path);
+  if (!in) throw InputError(results_path + ": not found (replay needs the directory of an explore eval run)");
+  nlohmann::json results;
+  try {
+    in >> results;
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(results_path + ": not valid JSON");
+  }
+  if (!results.contains("config")) throw InputError(results_path + ": has no config");
+  ConfigTree tree = ConfigTree::from_string(results["config"].dump(), results_path);
+  ExperimentConfig config = read_experiment(tree);
+  read_train_config(tree);
+  tree.check_unknown_keys();
+  return config;
 }
 
 std::shared_ptr<const ProblemInstance> rebuild_instance(const ExperimentConfig& c, const EpisodeRecord& r) {

@@ -35,6 +35,11 @@ void write_episodes_jsonl(const Evaluation& eval, const ExperimentConfig& config
 /// Reads every line; throws InputError naming the file and line for anything malformed.
 std::vector<EpisodeRecord> read_episodes_jsonl(const std::string& path);
 
+/// The configuration of an `explore eval` run as `explore replay` reads it: the "config" object of its
+/// results.json (the resolved configuration), validated as a config file is (read_experiment, the
+/// train section, no unknown keys). Throws InputError naming the file.
+ExperimentConfig read_results_config(const std::string& results_path);
+
 struct ReplayOutcome {
   bool nodes_match = false, path_match = false, rewards_match = false, costs_match = false;
   std::string detail;  ///< the first difference, if any

@@ -25,11 +25,14 @@
 #include <xgboost/c_api.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -149,6 +152,238 @@ std::uint64_t xgboost_seed(std::uint64_t seed) {
   return (seed ^ (seed >> 31) ^ (seed >> 62)) & 0x7FFFFFFFull;
 }
 
+// ------------------------------------------------------------------------------------------------
+// Checks of a model payload before XGBoost reads it. XGBoost's UBJSON reader resizes arrays to the
+// counts in the bytes (about 400 TB for one typed array of a mutated model, found by
+// fuzz/fuzz_model.cpp) and its loader and predictor follow parent and child indices and split features
+// unchecked, so a payload is decoded here first (with every count bounded by the bytes left), and its
+// trees are checked: as many array entries as nodes, children that form a tree with matching parents,
+// split features within the feature vector, numerical splits only.
+
+/// A JSON value for an error message: at most 40 characters, bytes that are not UTF-8 replaced (a plain
+/// dump() of a decoded UBJSON string throws on them, found by fuzz/fuzz_model.cpp).
+std::string shown(const nlohmann::json& j) {
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).substr(0, 40);
+}
+
+[[noreturn]] void malformed(const std::string& origin, const std::string& why) {
+  throw InputError(origin + ": malformed xgboost payload (" + why + ")");
+}
+
+/// UBJSON as XGBoost writes it (big-endian numbers; objects with 'L'-length keys; strings 'S' 'L' n;
+/// arrays "[$<type>#L n" of fixed-size numbers, "[#L n" of values, or "[" ... "]").
+class UbjDecoder {
+ public:
+  UbjDecoder(const std::string& bytes, const std::string& origin) : b_(bytes), origin_(origin) {}
+
+  nlohmann::json document() {
+    nlohmann::json j = value(next(), 0);
+    return j;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& why) const {
+    malformed(origin_, "UBJSON at byte " + std::to_string(at_) + ": " + why);
+  }
+  char next() {
+    if (at_ >= b_.size()) fail("truncated");
+    return b_[at_++];
+  }
+  std::uint64_t big_endian(int bytes) {
+    if (b_.size() - at_ < static_cast<std::size_t>(bytes)) fail("truncated");
+    std::uint64_t v = 0;
+    for (int i = 0; i < bytes; ++i) v = (v << 8) | static_cast<unsigned char>(b_[at_++]);
+    return v;
+  }
+  static int number_size(char type) {
+    switch (type) {
+      case 'i': case 'U': return 1;
+      case 'I': return 2;
+      case 'l': case 'd': return 4;
+      case 'L': case 'D': return 8;
+      default: return 0;
+    }
+  }
+  nlohmann::json number(char type) {
+    const std::uint64_t raw = big_endian(number_size(type));
+    switch (type) {
+      case 'i': return static_cast<std::int8_t>(raw);
+      case 'U': return static_cast<std::uint8_t>(raw);
+      case 'I': return static_cast<std::int16_t>(raw);
+      case 'l': return static_cast<std::int32_t>(raw);
+      case 'L': return static_cast<std::int64_t>(raw);
+      case 'd': {
+        const std::uint32_t r = static_cast<std::uint32_t>(raw);
+        float f;
+        std::memcpy(&f, &r, 4);
+        return f;
+      }
+      default: {
+        double d;
+        std::memcpy(&d, &raw, 8);
+        return d;
+      }
+    }
+  }
+  /// A length: 'L' and an int64 that the bytes left can hold at `min_bytes` each.
+  std::size_t length(std::size_t min_bytes) {
+    if (next() != 'L') fail("expected an 'L' length");
+    const std::uint64_t n = big_endian(8);
+    if (n > (b_.size() - at_) / min_bytes) fail("a length of " + std::to_string(n) + " exceeds the bytes left");
+    return static_cast<std::size_t>(n);
+  }
+  std::string text() {
+    const std::size_t n = length(1);
+    std::string out = b_.substr(at_, n);
+    at_ += n;
+    return out;
+  }
+  nlohmann::json value(char type, int depth) {
+    if (depth > 32) fail("nested too deeply");
+    if (number_size(type) > 0) return number(type);
+    switch (type) {
+      case 'Z': return nullptr;
+      case 'T': return true;
+      case 'F': return false;
+      case 'S': return text();
+      case '[': {
+        nlohmann::json a = nlohmann::json::array();
+        if (at_ < b_.size() && b_[at_] == '$') {
+          ++at_;
+          const char element = next();
+          const int size = number_size(element);
+          if (size == 0) fail("typed array of a non-numeric type");
+          if (next() != '#') fail("typed array without a count");
+          const std::size_t n = length(static_cast<std::size_t>(size));
+          for (std::size_t i = 0; i < n; ++i) a.push_back(number(element));
+        } else if (at_ < b_.size() && b_[at_] == '#') {
+          ++at_;
+          const std::size_t n = length(1);
+          for (std::size_t i = 0; i < n; ++i) a.push_back(value(next(), depth + 1));
+        } else {
+          for (char c = next(); c != ']'; c = next()) a.push_back(value(c, depth + 1));
+        }
+        return a;
+      }
+      case '{': {
+        nlohmann::json o = nlohmann::json::object();
+        while (at_ < b_.size() && b_[at_] != '}') {
+          const std::string key = text();
+          o[key] = value(next(), depth + 1);
+        }
+        next();  // '}'
+        return o;
+      }
+      default: fail(std::string("unsupported type marker '") + type + "'");
+    }
+  }
+
+  const std::string& b_;
+  const std::string& origin_;
+  std::size_t at_ = 0;
+};
+
+/// The depth of a JSON document, counted up to `limit` + 1 (so the walk is bounded too).
+int depth_of(const nlohmann::json& j, int limit) {
+  if (limit < 0 || !j.is_structured()) return 0;
+  int d = 0;
+  for (const auto& item : j) d = std::max(d, depth_of(item, limit - 1));
+  return d + 1;
+}
+
+/// An integer stored as XGBoost stores parameters: a decimal string.
+long long int_param(const nlohmann::json& j, const char* key, const std::string& origin) {
+  if (!j.is_object() || !j.contains(key) || !j.at(key).is_string()) malformed(origin, std::string("no ") + key);
+  const std::string& s = j.at(key).get_ref<const std::string&>();
+  if (s.empty() || s.size() > 12 || s.find_first_not_of("0123456789") != std::string::npos)
+    malformed(origin, std::string(key) + " '" + s.substr(0, 20) + "'");
+  return std::stoll(s);
+}
+
+const nlohmann::json& member(const nlohmann::json& j, const char* key, const std::string& origin) {
+  if (!j.is_object() || !j.contains(key)) malformed(origin, std::string("no ") + key);
+  return j.at(key);
+}
+
+/// The trees of a gbtree model: see the comment above UbjDecoder.
+void check_xgboost_model(const nlohmann::json& doc, const std::string& origin) {
+  const auto& learner = member(doc, "learner", origin);
+  const auto& param = member(learner, "learner_model_param", origin);
+  if (int_param(param, "num_feature", origin) != kFeatureCount)
+    throw InputError(origin + ": xgboost model expects " + std::to_string(int_param(param, "num_feature", origin)) +
+                     " features, not " + std::to_string(kFeatureCount));
+  if (param.contains("num_class") && int_param(param, "num_class", origin) > 1) malformed(origin, "a multi-class model");
+  if (param.contains("num_target") && int_param(param, "num_target", origin) != 1) malformed(origin, "num_target is not 1");
+  const auto& booster = member(learner, "gradient_booster", origin);
+  const auto& name = member(booster, "name", origin);
+  if (name != "gbtree") malformed(origin, "booster " + shown(name) + " is not supported (gbtree is)");
+  const auto& model = member(booster, "model", origin);
+  const auto& trees = member(model, "trees", origin);
+  const auto& info = member(model, "tree_info", origin);
+  const long long num_trees = int_param(member(model, "gbtree_model_param", origin), "num_trees", origin);
+  if (!trees.is_array() || !info.is_array() || static_cast<long long>(trees.size()) != num_trees ||
+      info.size() != trees.size())
+    malformed(origin, "tree count does not match num_trees");
+  for (const auto& group : info)
+    if (group != 0) malformed(origin, "tree_info names an output group other than 0");
+  for (std::size_t t = 0; t < trees.size(); ++t) {
+    const auto& tree = trees[t];
+    const std::string at = "tree " + std::to_string(t);
+    const auto& tp = member(tree, "tree_param", origin);
+    const long long n = int_param(tp, "num_nodes", origin);
+    if (n < 1) malformed(origin, at + " has no nodes");
+    if (int_param(tp, "size_leaf_vector", origin) != 0) malformed(origin, at + " has leaf vectors");
+    if (int_param(tp, "num_deleted", origin) != 0) malformed(origin, at + " has deleted nodes");
+    for (const char* key : {"left_children", "right_children", "parents", "split_indices", "split_conditions",
+                            "default_left", "base_weights", "loss_changes", "sum_hessian", "split_type"}) {
+      const auto& a = member(tree, key, origin);
+      if (!a.is_array() || static_cast<long long>(a.size()) != n) malformed(origin, at + " " + key + " has the wrong size");
+      for (const auto& v : a)
+        if (!v.is_number()) malformed(origin, at + " " + key + " holds a non-number");
+    }
+    for (const char* key : {"categories", "categories_nodes", "categories_segments", "categories_sizes"})
+      if (tree.contains(key) && !(tree.at(key).is_array() && tree.at(key).empty()))
+        malformed(origin, at + " has categorical splits");
+    const auto& left = tree.at("left_children");
+    const auto& right = tree.at("right_children");
+    const auto& parents = tree.at("parents");
+    const auto& split = tree.at("split_indices");
+    const auto& type = tree.at("split_type");
+    for (long long i = 0; i < n; ++i) {
+      const double f = split[i].get<double>(), d = tree.at("default_left")[i].get<double>();
+      if (!(f >= 0 && f < kFeatureCount && f == std::floor(f)))
+        malformed(origin, at + " node " + std::to_string(i) + " splits on feature " + shown(split[i]));
+      if (d != 0 && d != 1) malformed(origin, at + " node " + std::to_string(i) + " has default_left " + shown(tree.at("default_left")[i]));
+    }
+    // XGBoost rebuilds each node's parent link from "parents" (an index past the nodes crashed its
+    // RegTree::LoadModel, found by fuzz/fuzz_model.cpp); the root's parent is stored as 2^31 - 1.
+    if (parents[0] != 2147483647) malformed(origin, at + " root has parent " + shown(parents[0]));
+    // Every node is reached exactly once from the root: a tree, and every walk ends at a leaf.
+    std::vector<char> seen(static_cast<std::size_t>(n), 0);
+    std::vector<long long> stack = {0};
+    seen[0] = 1;
+    long long reached = 1;
+    while (!stack.empty()) {
+      const long long i = stack.back();
+      stack.pop_back();
+      const auto l = left[i].get<double>(), r = right[i].get<double>();
+      if (l == -1 && r == -1) continue;  // a leaf
+      if (type[i] != 0) malformed(origin, at + " has a categorical split");
+      for (const double c : {l, r}) {
+        if (!(c >= 1 && c < static_cast<double>(n) && c == std::floor(c)) || seen[static_cast<std::size_t>(c)])
+          malformed(origin, at + " node " + std::to_string(i) + " has child " + std::to_string(static_cast<long long>(c)));
+        if (parents[static_cast<std::size_t>(c)] != i)
+          malformed(origin, at + " node " + std::to_string(static_cast<long long>(c)) + " has parent " +
+                                shown(parents[static_cast<std::size_t>(c)]) + ", not " + std::to_string(i));
+        seen[static_cast<std::size_t>(c)] = 1;
+        ++reached;
+        stack.push_back(static_cast<long long>(c));
+      }
+    }
+    if (reached != n) malformed(origin, at + " has nodes that are not part of the tree");
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, const std::vector<float>& y,
@@ -215,6 +450,20 @@ std::unique_ptr<Regressor> load_xgboost(const std::string& bytes, const std::str
   // read lengths from unchecked bytes, so it is refused before XGBoost sees it.
   if (bytes.size() < 2 || bytes.front() != '{')
     throw InputError(origin + ": malformed xgboost payload (not a UBJSON/JSON model)");
+  // XGBoost takes JSON text when the first non-blank after '{' is '"', UBJSON when it is a letter.
+  std::size_t first = 1;
+  while (first < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[first]))) ++first;
+  nlohmann::json doc;
+  if (first < bytes.size() && bytes[first] == '"') {
+    doc = nlohmann::json::parse(bytes, nullptr, false);
+    if (doc.is_discarded()) throw InputError(origin + ": malformed xgboost payload (not valid JSON)");
+    if (depth_of(doc, 32) > 32) malformed(origin, "JSON nested too deeply");
+  } else if (first < bytes.size() && std::isalpha(static_cast<unsigned char>(bytes[first]))) {
+    doc = UbjDecoder(bytes, origin).document();
+  } else {
+    throw InputError(origin + ": malformed xgboost payload (not a UBJSON/JSON model)");
+  }
+  check_xgboost_model(doc, origin);
   BoosterPtr booster = new_booster(nullptr, 0);
   if (XGBoosterLoadModelFromBuffer(booster.get(), bytes.data(), static_cast<bst_ulong>(bytes.size())) != 0)
     throw InputError(origin + ": malformed xgboost payload (" + last_error() + ")");

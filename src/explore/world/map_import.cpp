@@ -66,6 +66,17 @@ Image read_pgm(const std::string& path) {
     throw InputError(path + ": map of " + std::to_string(img.width) + " x " + std::to_string(img.height) +
                      " cells exceeds the supported 400 million cells");
   const std::size_t n = static_cast<std::size_t>(img.width) * img.height;
+  // The raster must be in the file before anything is allocated for it: a 20-byte header that promises
+  // 20000 x 20000 pixels otherwise cost 2 GB (seen in fuzz/fuzz_pgm.cpp's memory use).
+  const std::streampos here = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff left = in.tellg() - here;
+  in.seekg(here);
+  const std::size_t needed = magic[1] == '5' ? n * (img.maxval < 256 ? 1 : 2) : 2 * n - 1;  // P2: a digit and a blank each
+  if (!in || left < 0 || static_cast<std::size_t>(left) < needed)
+    throw InputError(path + ": truncated PGM data (" + std::to_string(img.width) + " x " + std::to_string(img.height) +
+                     " pixels need at least " + std::to_string(needed) + " bytes, the file has " +
+                     std::to_string(left < 0 ? 0 : left) + " after the header)");
   img.pixels.resize(n);
   if (magic[1] == '5') {
     // next_token consumed the single whitespace byte after maxval; the raster starts here.

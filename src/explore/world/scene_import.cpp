@@ -24,6 +24,7 @@
 
 #include "explore/core/error.h"
 #include "explore/world/octomap_messages.h"
+#include "explore/world/scene_file_checks.h"
 #include "explore/core/rng.h"
 
 namespace explore {
@@ -195,24 +196,6 @@ class Open3DCapture {
   std::vector<std::string> messages_;
 };
 
-/// Whether a PLY file declares faces ("element face N" with N > 0 in its header).
-bool ply_has_faces(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open");
-  std::string line;
-  if (!std::getline(in, line) || line.rfind("ply", 0) != 0)
-    throw InputError(path + ": not a PLY file (no 'ply' magic on the first line)");
-  for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line == "end_header") return false;
-    std::istringstream words(line);
-    std::string keyword, element;
-    long long count = 0;
-    if (words >> keyword >> element >> count && keyword == "element" && element == "face" && count > 0) return true;
-  }
-  throw InputError(path + ": malformed PLY header (no end_header)");
-}
-
 /// The objects' extent in the world frame. For points and meshes: the points themselves. For an
 /// octree: the union of the occupied leaf cubes.
 struct Bounds {
@@ -234,6 +217,9 @@ struct Bounds {
 /// as Open3D's voxelisers do, so no point or axis-aligned face sits on a voxel boundary.
 GridGeometry make_geometry(const std::string& path, const Bounds& b, const SceneImportConfig& cfg, bool cell_aligned) {
   const double r = cfg.resolution;
+  for (int a = 0; a < 3; ++a)
+    if (!(std::isfinite(b.lo[a]) && std::isfinite(b.hi[a]) && b.lo[a] <= b.hi[a]))
+      throw InputError(path + ": the objects have no finite extent");
   const double mc = std::ceil(cfg.margin / r - 1e-9);  // margin in voxels
   const double shift = cell_aligned ? 0.0 : 0.5;
   double n[3];
@@ -434,6 +420,7 @@ std::vector<Leaf> read_octree(const std::string& path, const std::string& ext) {
     if (first.rfind("# Octomap OcTree binary file", 0) != 0)
       throw InputError(path +
                        ": not an OctoMap binary file (expected '# Octomap OcTree binary file' on the first line)");
+    check_octree_file(path, true);
     octomap::OcTree tree(0.1);
     bool ok;
     std::string reason;
@@ -447,6 +434,7 @@ std::vector<Leaf> read_octree(const std::string& path, const std::string& ext) {
   } else {
     if (first.rfind("# Octomap OcTree file", 0) != 0)
       throw InputError(path + ": not an OctoMap file (expected '# Octomap OcTree file' on the first line)");
+    check_octree_file(path, false);
     std::unique_ptr<octomap::AbstractOcTree> tree;
     std::string reason;
     {
@@ -597,12 +585,16 @@ World load_scene(const std::string& path, const SceneImportConfig& config, Scene
 
   const std::string ext = extension_of(path);
   enum class Kind { Mesh, Points, Octree } kind;
+  // Open3D's and liboctomap's readers trust the file's counts and indices: each file is checked first
+  // (scene_file_checks.h).
   if (ext == ".ply")
-    kind = ply_has_faces(path) ? Kind::Mesh : Kind::Points;
-  else if (ext == ".obj" || ext == ".stl")
+    kind = check_ply_file(path) ? Kind::Mesh : Kind::Points;
+  else if (ext == ".obj")
+    check_obj_file(path), kind = Kind::Mesh;
+  else if (ext == ".stl")
     kind = Kind::Mesh;
   else if (ext == ".pcd")
-    kind = Kind::Points;
+    check_pcd_file(path), kind = Kind::Points;
   else if (ext == ".bt" || ext == ".ot")
     kind = Kind::Octree;
   else
@@ -635,7 +627,13 @@ World load_scene(const std::string& path, const SceneImportConfig& config, Scene
   }
   info.up = up.vector;
   const Rotation& R = up.rotation;
-  for (Vec3& p : points) p = R(p);
+  for (Vec3& p : points) {
+    const bool was_finite = finite(p);  // a mesh may hold unused non-finite vertices (dropped triangles)
+    p = R(p);
+    // Coordinates near the limit of a double overflow in the rotation (found by fuzz/fuzz_ply.cpp).
+    if (was_finite && !finite(p))
+      throw InputError(path + ": a coordinate is too large to use (about 1e308; the rotation to world.up overflows)");
+  }
 
   World world;
   world.source = path;

@@ -1,0 +1,27 @@
+# The paper's 2D setting (Choudhury et al. 2017, Fig. 2 and Table I) on block_world:
+# T = 30, B = 2500, |A| = 300; ExpLOre with N = 100 iterations x m = 100 data points, trained on
+# 10 worlds x 10 random node sets. A 500 m x 500 m map at 1 m per cell with a 50 m, 90-degree laser, so
+# that the budget binds (docs/CONFIG.md). Test set: 10 unseen worlds x 10 node sets; the paper's
+# "100 random node sets of one unseen world" is --set eval.worlds=1 --set eval.node_sets=100.
+seed: 1
+budget: 2500
+horizon: 30
+nodes: 300
+world:
+  generator: block_world
+  width: 500
+  height: 500
+  resolution: 1.0
+sensor:
+  fov_deg: 90
+  rays: 64
+  range: 50
+eval:
+  worlds: 10
+  node_sets: 10
+  snapshot_steps: [7, 15, 30]
+train:
+  iterations: 100
+  points_per_iteration: 100
+  worlds: 10
+  node_sets: 10

@@ -1,0 +1,16 @@
+# Test on the three real SLAM maps (Intel Research Lab, ACES, MIT CSAIL; see ../shared/data/maps2d/README.md)
+# with the problem of configs/real2d_train.yaml: 8 m laser, T = 30, B = 150 m, |A| = 300.
+# Each map is one world with eval.node_sets random node sets. Paths are relative to the repository root.
+seed: 1
+budget: 150
+horizon: 30
+nodes: 300
+world:
+  maps: [../shared/data/maps2d/intel.pgm, ../shared/data/maps2d/aces.pgm, ../shared/data/maps2d/csail.pgm]
+  resolution: 0.05
+sensor:
+  fov_deg: 90
+  rays: 64
+  range: 8
+eval:
+  node_sets: 10

@@ -1,0 +1,3 @@
+eval:
+  worlds: 100000
+  node_sets: 100000

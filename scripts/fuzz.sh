@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer targets (fuzz/fuzz_*.cpp, docs/FUZZING.md).
+#   scripts/fuzz.sh [SECONDS_PER_TARGET=30] [TARGET...]     (TARGET: config, pgm, ply, ... ; default: all)
+# Installs what is missing (scripts/install-deps.sh), configures and builds build-fuzz/ with clang
+# (ASan + UBSan + libFuzzer) if needed, then runs each target for SECONDS on a copy of its seed corpus
+# (fuzz/corpus/TARGET) in .cache/fuzz/TARGET/ (the repository corpus is never changed), with its
+# dictionary (fuzz/dict) when there is one. Prints one line per target and exits non-zero if any target
+# found a crash, leak, timeout or out-of-memory input, naming the reproducer.
+# Environment: FUZZ_JOBS (build jobs, default 2), FUZZ_KEEP_CORPUS=1 (keep growing .cache/fuzz/T/corpus
+# across runs instead of starting from the seeds), FUZZ_SKIP_DEPS=1 (do not run install-deps.sh),
+# FUZZ_ARGS (extra libFuzzer flags).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+
+seconds=30
+if [[ $# -gt 0 && $1 =~ ^[0-9]+$ ]]; then
+  seconds=$1
+  shift
+fi
+all_targets=()
+for f in fuzz/fuzz_*.cpp; do
+  t=${f#fuzz/fuzz_}
+  all_targets+=("${t%.cpp}")
+done
+targets=("$@")
+((${#targets[@]})) || targets=("${all_targets[@]}")
+for t in "${targets[@]}"; do
+  [[ -f fuzz/fuzz_$t.cpp ]] || { echo "fuzz: unknown target '$t' (known: ${all_targets[*]})" >&2; exit 2; }
+done
+
+[[ ${FUZZ_SKIP_DEPS:-0} == 1 ]] || scripts/install-deps.sh
+build=build-fuzz
+if [[ ! -f $build/CMakeCache.txt ]]; then
+  CC=clang CXX=clang++ cmake -S . -B $build -DEXPLORE_BUILD_FUZZERS=ON -DEXPLORE_BUILD_TESTS=OFF \
+    -DEXPLORE_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+fi
+build_targets=()
+for t in "${targets[@]}"; do build_targets+=(--target "fuzz_$t"); done
+cmake --build $build -j"${FUZZ_JOBS:-2}" "${build_targets[@]}" >/dev/null
+
+# The dictionary of each target (fuzz/dict/NAME.dict).
+dict_for() {
+  case $1 in
+    config) echo yaml ;;
+    results | episodes) echo json ;;
+    octomap_bt | octomap_ot) echo octomap ;;
+    *) echo "$1" ;;
+  esac
+}
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:symbolize=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/fuzz/lsan.supp:print_suppressions=0}
+
+failed=0
+printf '%-11s %7s %10s %8s %6s %7s %6s  %s\n' target seconds executions exec/s cov ft crashes result
+for t in "${targets[@]}"; do
+  work=.cache/fuzz/$t
+  artifacts=$work/artifacts/$(date +%Y%m%d-%H%M%S)  # one folder per run: earlier findings are kept
+  mkdir -p "$artifacts"
+  if [[ ${FUZZ_KEEP_CORPUS:-0} != 1 ]]; then rm -rf "$work/corpus"; fi
+  mkdir -p "$work/corpus"
+  cp -r fuzz/corpus/"$t"/. "$work/corpus/"
+  args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+        -artifact_prefix="$artifacts/")
+  d=fuzz/dict/$(dict_for "$t").dict
+  [[ -f $d ]] && args+=(-dict="$d")
+  # shellcheck disable=SC2206
+  args+=(${FUZZ_ARGS:-})
+  status=0
+  start=$SECONDS
+  "$build/fuzz_$t" "${args[@]}" "$work/corpus" </dev/null >"$work/log" 2>&1 || status=$?
+  elapsed=$((SECONDS - start))  # shorter than asked when the target stopped at a finding
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$work/log" | tail -1)
+  # -fork mode prints no stat:: lines: take its last "#N: cov: ... exec/s R" status line instead.
+  [[ -n $execs ]] || execs=$(grep -oE '^#[0-9]+' "$work/log" | tail -1 | tr -d '#')
+  [[ -n $rate ]] || rate=$(grep -oE 'exec/s:? [0-9]+' "$work/log" | tail -1 | grep -oE '[0-9]+$')
+  cov=$(grep -oE 'cov: [0-9]+' "$work/log" | tail -1 | cut -d' ' -f2)
+  ft=$(grep -oE 'ft: [0-9]+' "$work/log" | tail -1 | cut -d' ' -f2)
+  reproducers=()
+  for a in "$artifacts"/crash-* "$artifacts"/leak-* "$artifacts"/timeout-* "$artifacts"/oom-*; do
+    [[ -e $a ]] && reproducers+=("$a")
+  done
+  result=ok
+  if ((${#reproducers[@]})) || ((status != 0)); then
+    result="FAILED (exit $status; log $work/log)"
+    failed=1
+  fi
+  printf '%-11s %7s %10s %8s %6s %7s %6s  %s\n' "$t" "$elapsed" "${execs:-?}" "${rate:-?}" "${cov:-?}" "${ft:-?}" \
+    "${#reproducers[@]}" "$result"
+  for a in "${reproducers[@]}"; do
+    echo "    reproducer: $a   (rerun: $build/fuzz_$t $a)"
+    grep -m1 -E '^(==[0-9]+==ERROR|SUMMARY|.*runtime error)' "$work/log" | sed 's/^/    /' || true
+  done
+done
+exit $failed
