@@ -188,7 +188,7 @@ void validate(const GeneratorConfig& c, const std::string& prefix) {
     return;
   }
   require(c.depth == 1, prefix + "depth", "applies to 3D generators only");
-  // The same bound as imported maps (map_import.cpp): 400 M cells is about 4 GB of working state.
+  // The same bound as imported maps (map_import.cpp): 400 M cells, about 5.4 GB per running episode.
   require(static_cast<double>(c.width) * c.height <= 400e6, prefix + "width/height",
           "grid above the supported 400 million cells; use a coarser world.resolution");
   const auto& pl = c.parallel_lines;
