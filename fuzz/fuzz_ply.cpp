@@ -1,25 +1,9 @@
-// Fuzz target: a PLY mesh or point cloud (ASCII or binary; Open3D's rply reader behind our checks),
-// loaded and voxelised by load_scene. max_voxels is small, so fuzzed extents are refused, not
-// allocated. The up direction varies with the input length (+z, auto, a vector) to reach the
-// rotations and the plane fit.
+// Fuzz target: a PLY mesh or point cloud (ASCII or binary; Open3D's rply reader behind our checks): the
+// fuzzed bytes through load_scene (fuzz_scene.h).
 #include <cstdint>
 
-#include "explore/core/error.h"
-#include "explore/world/scene_import.h"
-#include "fuzz_util.h"
+#include "fuzz_scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string path = fuzz::input_file("scene.ply", data, size);
-  explore::SceneImportConfig config;
-  config.resolution = 0.05;
-  config.margin = 0.1;
-  config.max_voxels = 200000;
-  static const char* ups[] = {"+z", "auto", "0.3 -1 0.2"};
-  config.up = ups[size % 3];
-  try {
-    explore::load_scene(path, config);
-  } catch (const explore::InputError& e) {
-    fuzz::caught(e);
-  }
-  return 0;
+  return fuzz::scene_file("scene.ply", data, size);
 }
