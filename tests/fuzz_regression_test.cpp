@@ -299,12 +299,11 @@ TEST(FuzzRegression, DlibForestsThatCannotBeWalkedAreRefused) {
 // ---------------------------------------------------------------------------------------------------
 // Training files (fuzz_checkpoint)
 
-// OPEN (not fixed here: src/explore/learn/trainer.cpp belongs to the checkpoint-format work). A data
-// set whose record count n makes 8 + n * 72 wrap around to the payload size passes load_dataset's size
-// check; std::vector<DataPoint>(n) then throws std::length_error ("error: internal"). Found by
-// fuzz/fuzz_checkpoint.cpp: the 8-byte payload n = 2^62 in a valid container. Enable this test with the
-// fix (compare (size - 8) / 72 with n instead of multiplying).
-TEST(FuzzRegression, DISABLED_DatasetRecordCountThatOverflowsIsRefused) {
+// A data set whose record count n makes 8 + n * 72 wrap around to the payload size passed
+// load_dataset's size check; std::vector<DataPoint>(n) then threw std::length_error ("error:
+// internal"). Found by fuzz/fuzz_checkpoint.cpp: the 8-byte payload n = 2^62 in a valid container.
+// Fixed by dividing the payload size instead of multiplying the count.
+TEST(FuzzRegression, DatasetRecordCountThatOverflowsIsRefused) {
   TempDir dir("fuzz_dataset");
   const std::string path = dir.file("dataset.bin");
   explore::save_dataset({}, path);  // a valid container of the current kind and version, then its payload replaced

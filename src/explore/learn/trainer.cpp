@@ -102,7 +102,9 @@ std::vector<DataPoint> load_dataset(const std::string& path) {
   std::uint64_t n = 0;
   if (payload.size() < sizeof n) throw InputError(path + ": truncated dataset");
   std::memcpy(&n, payload.data(), sizeof n);
-  if (payload.size() != sizeof n + n * kRecord) throw InputError(path + ": dataset size does not match its record count");
+  // Divide, not multiply: a fuzzed count times the record size can wrap around and match (fuzz_checkpoint).
+  const std::size_t body = payload.size() - sizeof n;
+  if (n > body / kRecord || body != n * kRecord) throw InputError(path + ": dataset size does not match its record count");
   std::vector<DataPoint> data(n);
   const char* p = payload.data() + sizeof n;
   for (auto& d : data) {
