@@ -196,11 +196,15 @@ TEST_F(CliErrors, RunsThatWouldNotFitInMemoryAreRefusedUpFront) {
   const std::string big = "--set world.width=2000 --set world.height=2000 --threads 2";
   const CliResult e = eval(config(kBaseConfig), big);
   const CliResult t = run_cli(dir, "train --config '" + config(kBaseConfig) + "' --out '" + dir.file("train") + "' " + big);
+  // Training keeps every instance: their views are estimated from the first one.
+  const CliResult views = run_cli(dir, "train --config '" + config(kBaseConfig) + "' --out '" + dir.file("train_views") +
+                                           "' --set nodes=3000 --set sensor.rays=720");
   setenv("EXPLORE_MEMORY_LIMIT", "not-a-number", 1);
   const CliResult bad = eval(config(kBaseConfig));
   unsetenv("EXPLORE_MEMORY_LIMIT");
   expect_input_error(e, {"eval needs about", "GB", "2 episodes at a time", "available", "fewer threads"});
   expect_input_error(t, {"train needs about", "available"});
+  expect_input_error(views, {"train needs about", "instances whose views take about", "fewer nodes"});
   expect_input_error(bad, {"EXPLORE_MEMORY_LIMIT"});
   EXPECT_EQ(eval(config(kBaseConfig)).status, 0) << "without the cap the small run fits";
 }

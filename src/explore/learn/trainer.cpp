@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include "explore/core/cluster.h"
 #include "explore/core/error.h"
 #include "explore/core/files.h"
+#include "explore/core/memory.h"
 #include "explore/core/parallel.h"
 #include "explore/core/rng.h"
 #include "explore/eval/evaluate.h"
@@ -169,12 +171,25 @@ std::vector<ProblemInstance> build_instances(const ExperimentConfig& e, const st
   });
   std::vector<ProblemInstance> out(static_cast<std::size_t>(worlds) * node_sets);
   require_memory_for_episodes(world_list, static_cast<std::size_t>(threads), 0, "train");
-  parallel_for(out.size(), threads, [&](std::size_t i) {
+  auto build = [&](std::size_t i) {
     const std::size_t w = i / node_sets, k = i % node_sets;
     auto nodes = sample_nodes(*world_list[w], e.nodes, derive_seed(e.seed, tag + "_nodeset", {w, k}), e.start, e.views);
     out[i] = build_instance(world_list[w], std::move(nodes), e.sensor,
                             tag + " " + world_list[w]->source + " / node set " + std::to_string(k));
-  });
+  };
+  // Training keeps every instance, and their views can dominate memory (3D: about 110 MB per desk of
+  // 50 views): the first instance tells what all of them will need.
+  build(0);
+  double view_bytes = 0;
+  for (const auto& v : out[0].views)
+    view_bytes += 4.0 * static_cast<double>(v.cells.size() + v.ray_begin.size() + v.ray_hit.size() + v.ray_free_end.size() +
+                                            v.free_cells.size() + v.hit_cells.size());
+  char detail[128];
+  std::snprintf(detail, sizeof detail, "%zu %s instances whose views take about %.0f MB each", out.size(), tag.c_str(),
+                view_bytes / 1e6);
+  require_memory(view_bytes * static_cast<double>(out.size()), "train", detail,
+                 "use fewer train.worlds / train.node_sets, fewer nodes, or fewer camera rays (sensor.camera.stride)");
+  parallel_for(out.size() - 1, threads, [&](std::size_t i) { build(i + 1); });
   return out;
 }
 
