@@ -8,7 +8,7 @@
 # found a crash, leak, timeout or out-of-memory input, naming the reproducer.
 # Environment: FUZZ_JOBS (build jobs, default 2), FUZZ_KEEP_CORPUS=1 (keep growing .cache/fuzz/T/corpus
 # across runs instead of starting from the seeds), FUZZ_SKIP_DEPS=1 (do not run install-deps.sh),
-# FUZZ_ARGS (extra libFuzzer flags).
+# FUZZ_ARGS (extra libFuzzer flags), FUZZ_SKIP_BUILD=1 (the targets are built already).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -37,7 +37,8 @@ if [[ ! -f $build/CMakeCache.txt ]]; then
 fi
 build_targets=()
 for t in "${targets[@]}"; do build_targets+=(--target "fuzz_$t"); done
-cmake --build $build -j"${FUZZ_JOBS:-2}" "${build_targets[@]}" >/dev/null
+# FUZZ_SKIP_BUILD=1: the targets are built already (scripts/fuzz-long.sh runs several of these at once).
+[[ ${FUZZ_SKIP_BUILD:-0} == 1 ]] || cmake --build $build -j"${FUZZ_JOBS:-2}" "${build_targets[@]}" >/dev/null
 
 # The dictionary of each target (fuzz/dict/NAME.dict).
 dict_for() {
@@ -75,10 +76,11 @@ for t in "${targets[@]}"; do
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$work/log" | tail -1)
   # -fork mode prints no stat:: lines: take its last "#N: cov: ... exec/s R" status line instead.
-  [[ -n $execs ]] || execs=$(grep -oE '^#[0-9]+' "$work/log" | tail -1 | tr -d '#')
+  [[ -n $execs ]] || execs=$(grep -oE '^#[0-9]+' "$work/log" | tail -1 | tr -d '#' || true)
   [[ -n $rate ]] || rate=$(grep -oE 'exec/s:? [0-9]+' "$work/log" | tail -1 | grep -oE '[0-9]+$')
-  cov=$(grep -oE 'cov: [0-9]+' "$work/log" | tail -1 | cut -d' ' -f2)
-  ft=$(grep -oE 'ft: [0-9]+' "$work/log" | tail -1 | cut -d' ' -f2)
+  # A run that fails on a seed prints no cov / ft: `|| true` keeps set -e from ending the script here.
+  cov=$(grep -oE 'cov: [0-9]+' "$work/log" | tail -1 | cut -d' ' -f2 || true)
+  ft=$(grep -oE 'ft: [0-9]+' "$work/log" | tail -1 | cut -d' ' -f2 || true)
   reproducers=()
   for a in "$artifacts"/crash-* "$artifacts"/leak-* "$artifacts"/timeout-* "$artifacts"/oom-*; do
     [[ -e $a ]] && reproducers+=("$a")
