@@ -184,6 +184,11 @@ TEST_F(CliErrors, HugeInputsAreRefusedWithTheirLimit) {
   expect_input_error(eval(config(kBaseConfig), "--set nodes=1000000"), {"nodes", "200000"});
   expect_input_error(eval(config(kBaseConfig), "--set horizon=1000000"), {"horizon", "100000"});
   expect_input_error(eval(config(kBaseConfig), "--set sensor.rays=1000000"), {"rays", "100000"});
+  const std::string train = "train --config '" + config(kBaseConfig) + "' --out '" + dir.file("huge_train") + "' ";
+  expect_input_error(run_cli(dir, train + "--set train.worlds=2000000000 --set train.node_sets=2"),
+                     {"train.node_sets", "1000000 instances"});
+  expect_input_error(run_cli(dir, train + "--set train.points_per_iteration=2000000000"),
+                     {"train.points_per_iteration", "10000000"});
   expect_input_error(eval(config(kBaseConfig), "--set world.generator=office_desk --set world.width=4000 "
                                                "--set world.height=4000 --set world.depth=4000"),
                      {"world.width/height/depth", "60 million"});

@@ -76,6 +76,14 @@ TrainConfig read_train_config(ConfigTree& t) {
   positive(c.validation_worlds, "train.validation_worlds");
   positive(c.validation_node_sets, "train.validation_node_sets");
   if (c.iterations > 100000) throw InputError(t.where("train.iterations") + " must be at most 100000");
+  // Training holds every instance and every iteration's units: bound them before anything is built
+  // (2e9 worlds overflowed the instance count; the same million as eval.worlds x eval.node_sets).
+  if (static_cast<long long>(c.worlds) * c.node_sets > 1000000)
+    throw InputError(t.where("train.node_sets") + " times train.worlds must be at most 1000000 instances");
+  if (static_cast<long long>(c.validation_worlds) * c.validation_node_sets > 1000000)
+    throw InputError(t.where("train.validation_node_sets") + " times train.validation_worlds must be at most 1000000 instances");
+  if (c.points_per_iteration > 10000000)
+    throw InputError(t.where("train.points_per_iteration") + " must be at most 10000000");
   if (!(c.alpha >= 0 && c.alpha <= 1)) throw InputError(t.where("train.alpha") + " must be in [0, 1]");
   try {
     validate(c.regressor, "train.");
