@@ -8,7 +8,7 @@
 # found a crash, leak, timeout or out-of-memory input, naming the reproducer.
 # Environment: FUZZ_JOBS (build jobs, default 2), FUZZ_KEEP_CORPUS=1 (keep growing .cache/fuzz/T/corpus
 # across runs instead of starting from the seeds), FUZZ_SKIP_DEPS=1 (do not run install-deps.sh),
-# FUZZ_ARGS (extra libFuzzer flags), FUZZ_SKIP_BUILD=1 (the targets are built already).
+# FUZZ_ARGS (extra libFuzzer flags), FUZZ_SKIP_BUILD=1 (the targets are built already), FUZZ_SEED.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -65,6 +65,9 @@ for t in "${targets[@]}"; do
   cp -r fuzz/corpus/"$t"/. "$work/corpus/"
   args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
         -artifact_prefix="$artifacts/")
+  # FUZZ_SEED: libFuzzer's random seed (CI sets 1, so a short run walks the same inputs each time;
+  # unset, libFuzzer picks one and prints it in the log).
+  [[ -n ${FUZZ_SEED:-} ]] && args+=(-seed="$FUZZ_SEED")
   d=fuzz/dict/$(dict_for "$t").dict
   [[ -f $d ]] && args+=(-dict="$d")
   # shellcheck disable=SC2206
