@@ -14,6 +14,7 @@
 #include "explore/policy/policy.h"
 #include "explore/world/generators.h"
 #include "explore/world/node_set.h"
+#include "test_util.h"
 
 namespace {
 
@@ -21,16 +22,7 @@ using explore::EpisodeConfig;
 using explore::ProblemInstance;
 
 ProblemInstance make_instance(const std::string& generator, std::uint64_t seed, int nodes) {
-  explore::GeneratorConfig g;
-  g.name = generator;
-  g.width = 80;
-  g.height = 80;
-  auto world = std::make_shared<const explore::World>(explore::generate_world(g, seed));
-  explore::LaserConfig laser;
-  laser.fov_deg = 90;
-  laser.rays = 32;
-  laser.range = 30;
-  return explore::build_instance(world, explore::sample_nodes(*world, nodes, seed + 100), laser, "test instance");
+  return explore_test::laser_instance(generator, 80, seed, nodes, 32, 30);
 }
 
 EpisodeConfig unlimited(int horizon) {

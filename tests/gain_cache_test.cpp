@@ -13,6 +13,7 @@
 #include "explore/policy/heuristic.h"
 #include "explore/world/generators.h"
 #include "explore/world/node_set.h"
+#include "test_util.h"
 
 namespace {
 
@@ -21,16 +22,7 @@ using explore::GainVector;
 using explore::ProblemInstance;
 
 ProblemInstance instance_2d(std::uint64_t seed, int nodes) {
-  explore::GeneratorConfig g;
-  g.name = "block_world";
-  g.width = 120;
-  g.height = 120;
-  auto world = std::make_shared<const explore::World>(explore::generate_world(g, seed));
-  explore::LaserConfig laser;
-  laser.fov_deg = 90;
-  laser.rays = 32;
-  laser.range = 25;
-  return explore::build_instance(world, explore::sample_nodes(*world, nodes, seed + 100), laser, "cache test");
+  return explore_test::laser_instance("block_world", 120, seed, nodes, 32, 25);
 }
 
 /// Bitwise equality of two gain vectors (EXPECT_EQ on doubles would accept -0.0 == 0.0).

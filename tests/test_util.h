@@ -11,7 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "explore/episode/instance.h"
+#include "explore/world/generators.h"
 #include "explore/world/grid.h"
+#include "explore/world/node_set.h"
 
 namespace explore_test {
 
@@ -121,6 +124,22 @@ inline void fill_box(explore::World& w, double x0, double y0, double z0, double 
         const double x = g.cell_center_x(cx), y = g.cell_center_y(cy), z = g.cell_center_z(cz);
         if (x >= x0 && x <= x1 && y >= y0 && y <= y1 && z >= z0 && z <= z1) w.cells[g.index(cx, cy, cz)] = s;
       }
+}
+
+/// A generated size x size world (1 m cells) with `nodes` sampled nodes seen by a 90-degree laser of
+/// `rays` rays and `range` metres: a small 2D problem instance.
+inline explore::ProblemInstance laser_instance(const std::string& generator, int size, std::uint64_t seed, int nodes,
+                                               int rays, double range) {
+  explore::GeneratorConfig g;
+  g.name = generator;
+  g.width = size;
+  g.height = size;
+  auto world = std::make_shared<const explore::World>(explore::generate_world(g, seed));
+  explore::LaserConfig laser;
+  laser.fov_deg = 90;
+  laser.rays = rays;
+  laser.range = range;
+  return explore::build_instance(world, explore::sample_nodes(*world, nodes, seed + 100), laser, "test instance");
 }
 
 }  // namespace explore_test
