@@ -92,6 +92,9 @@ if(EXPLORE_BUILD_BENCH)
   # Our information gain against an OctoMap castRay / computeRayKeys reference (docs/PERFORMANCE.md).
   add_executable(explore_bench_octomap_reference bench/bench_octomap_reference.cpp)
   target_link_libraries(explore_bench_octomap_reference PRIVATE explore_core)
+  add_executable(explore_bench_hallucinating_oracle bench/bench_hallucinating_oracle.cpp)
+  target_link_libraries(explore_bench_hallucinating_oracle PRIVATE explore_core benchmark::benchmark)
+  target_compile_definitions(explore_bench_hallucinating_oracle PRIVATE EXPLORE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_executable(explore_bench_3d bench/bench_3d.cpp)
   target_link_libraries(explore_bench_3d PRIVATE explore_core benchmark::benchmark)
   # Held-out comparison of the regressor kinds on a dataset.bin (docs/LEARNING-REGRESSORS.md).

@@ -148,3 +148,119 @@ TEST(Oracle, PolicyStaysFeasibleAndBeatsGreedyOnAverage) {
 
 }  // namespace
 }  // namespace explore
+
+namespace explore {
+namespace {
+
+/// GCB as first written (every candidate's insertion and gain recounted after each addition): the
+/// incremental planner must give the same route, gain and cost, bit for bit.
+OraclePlan reference_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>& covered_in,
+                         const std::vector<std::uint8_t>& visited, int current, double budget_left, int steps_left) {
+  OraclePlan plan;
+  if (steps_left <= 0) return plan;
+  const auto d = [&inst](int a, int b) { return inst.distance(a, b); };
+  auto marginal = [&](const std::vector<std::uint8_t>& cov, int n) {
+    std::size_t g = 0;
+    for (std::uint32_t id : inst.object_hits[n]) g += cov[id] == 0;
+    return g;
+  };
+  std::vector<int> candidates;
+  std::vector<std::size_t> gain(inst.nodes.size(), 0);
+  for (int v = 0; v < static_cast<int>(inst.nodes.size()); ++v) {
+    if (visited[v] || d(current, v) > budget_left) continue;
+    gain[v] = marginal(covered_in, v);
+    if (gain[v] > 0) candidates.push_back(v);
+  }
+  if (candidates.empty()) return plan;
+  int best_single = candidates.front();
+  for (int v : candidates)
+    if (gain[v] > gain[best_single] || (gain[v] == gain[best_single] && d(current, v) < d(current, best_single)))
+      best_single = v;
+  std::vector<std::uint8_t> covered = covered_in, in_route(inst.nodes.size(), 0);
+  while (static_cast<int>(plan.route.size()) < steps_left) {
+    int best = -1;
+    std::size_t best_pos = 0;
+    double best_ratio = -1, best_extra = 0;
+    for (int v : candidates) {
+      if (in_route[v] || gain[v] == 0) continue;
+      std::size_t pos;
+      const double extra = cheapest_insertion(current, plan.route, v, d, pos);
+      if (plan.cost + extra > budget_left) continue;
+      const double ratio = static_cast<double>(gain[v]) / std::max(extra, 1e-6);
+      if (ratio > best_ratio) best_ratio = ratio, best = v, best_pos = pos, best_extra = extra;
+    }
+    if (best < 0) break;
+    plan.route.insert(plan.route.begin() + static_cast<long>(best_pos), best);
+    in_route[best] = 1;
+    plan.cost += best_extra;
+    for (std::uint32_t id : inst.object_hits[best])
+      if (!covered[id]) covered[id] = 1, ++plan.gain;
+    plan.cost = two_opt(current, plan.route, d);
+    for (int v : candidates)
+      if (!in_route[v] && gain[v] > 0) gain[v] = marginal(covered, v);
+  }
+  const std::size_t single_gain = marginal(covered_in, best_single);
+  if (single_gain > plan.gain) plan.route = {best_single}, plan.gain = single_gain, plan.cost = d(current, best_single);
+  return plan;
+}
+
+TEST(Gcb, IncrementalPlannerEqualsTheRecountingOneBitForBit) {
+  int plans = 0;
+  for (const char* gen : {"periphery_blocks", "parallel_lines", "block_world"}) {
+    GeneratorConfig g;
+    g.name = gen;
+    g.width = g.height = 150;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      auto world = std::make_shared<const World>(generate_world(g, seed));
+      LaserConfig laser;
+      laser.range = 30;
+      ProblemInstance inst = build_instance(world, sample_nodes(*world, 120, seed + 10), laser, "gcb");
+      ProblemInstance unindexed = inst;  // the recounting path of plan_gcb itself
+      unindexed.object_node_begin.clear(), unindexed.object_nodes.clear();
+      Rng rng(seed);
+      for (int trial = 0; trial < 12; ++trial) {
+        std::vector<std::uint8_t> covered(inst.object_count(), 0), visited(inst.nodes.size(), 0);
+        const int current = static_cast<int>(rng.index(inst.nodes.size()));
+        visited[current] = 1;
+        for (int k = 0; k < trial; ++k) {  // some visited nodes and their coverage
+          const int n = static_cast<int>(rng.index(inst.nodes.size()));
+          visited[n] = 1;
+          for (std::uint32_t id : inst.object_hits[n]) covered[id] = 1;
+        }
+        const double budget = rng.uniform(50, 600);
+        const int steps = 1 + static_cast<int>(rng.index(25));
+        const OraclePlan want = reference_gcb(inst, covered, visited, current, budget, steps);
+        for (const ProblemInstance* in : {&inst, &unindexed}) {
+          const OraclePlan got = plan_gcb(*in, covered, visited, current, budget, steps);
+          ASSERT_EQ(got.route, want.route) << gen << " seed " << seed << " trial " << trial;
+          ASSERT_EQ(got.gain, want.gain);
+          ASSERT_EQ(got.cost, want.cost);  // exact: the same additions in the same order
+        }
+        ++plans;
+      }
+    }
+  }
+  EXPECT_EQ(plans, 108);
+}
+
+TEST(CoverageInstance, HasTheSameCoverageAsTheFullInstance) {
+  for (const char* gen : {"periphery_blocks", "poisson_disks"}) {
+    GeneratorConfig g;
+    g.name = gen;
+    g.width = g.height = 120;
+    auto world = std::make_shared<const World>(generate_world(g, 4));
+    LaserConfig laser;
+    laser.range = 40;
+    const ProblemInstance full = build_instance(world, sample_nodes(*world, 80, 9), laser, "full");
+    const ProblemInstance cov = build_coverage_instance(world, full.nodes, laser, "coverage", full.distances);
+    EXPECT_EQ(cov.object_hits, full.object_hits) << gen;
+    EXPECT_EQ(cov.object_cells, full.object_cells);
+    EXPECT_EQ(cov.coverable, full.coverable);
+    EXPECT_EQ(cov.object_node_begin, full.object_node_begin);
+    EXPECT_EQ(cov.object_nodes, full.object_nodes);
+    EXPECT_TRUE(cov.views.empty());
+  }
+}
+
+}  // namespace
+}  // namespace explore

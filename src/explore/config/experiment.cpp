@@ -1,5 +1,6 @@
 #include "explore/config/experiment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -217,6 +218,55 @@ void read_start_and_views(ConfigTree& t, ExperimentConfig& c) {
   }
 }
 
+
+/// hallucinating_oracle.* and the prior it averages over.
+void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
+  auto& h = c.policy.hallucination;
+  h.pool_size = t.get_int("hallucinating_oracle.pool_size", h.pool_size);
+  if (h.pool_size < 1 || h.pool_size > 4096) throw InputError(t.where("hallucinating_oracle.pool_size") + " must be in [1, 4096]");
+  h.epsilon = t.get_double("hallucinating_oracle.epsilon", h.epsilon);
+  if (!(h.epsilon > 0 && h.epsilon < 0.5))
+    throw InputError(t.where("hallucinating_oracle.epsilon") + " must be in (0, 0.5): a per-cell error probability");
+  h.top_k = t.get_int("hallucinating_oracle.top_k", h.top_k);
+  if (h.top_k < 0) throw InputError(t.where("hallucinating_oracle.top_k") + " must be >= 0 (0 = every pool world)");
+  h.threads = t.get_int("hallucinating_oracle.threads", h.threads);
+  if (h.threads < 0) throw InputError(t.where("hallucinating_oracle.threads") + " must be >= 0 (0 = all cores)");
+  auto& p = c.prior;
+  p.oracle_replan = t.get_bool("train.oracle_replan", p.oracle_replan);
+  p.file = t.get_string("hallucinating_oracle.prior", "");
+  if (!p.file.empty()) {
+    const auto base = std::filesystem::path(t.origin()).parent_path();
+    std::error_code ec;
+    if (std::filesystem::path(p.file).is_relative() && !std::filesystem::exists(p.file, ec) &&
+        std::filesystem::exists(base / p.file, ec))
+      p.file = (base / p.file).string();
+    ConfigTree prior = ConfigTree::from_file(p.file);
+    if (!prior.has("world.generator"))
+      throw InputError(t.where("hallucinating_oracle.prior") + " names " + p.file +
+                       ", which has no world.generator: the prior is a generator's distribution");
+    try {
+      read_generator(prior, p.generator);
+    } catch (const InputError& e) {
+      throw with_origin(prior, e);
+    }
+    if (p.generator.volumetric()) read_generator_3d_params(prior, p.generator.params_3d);
+    if (p.generator.volumetric() != c.world.volumetric())
+      throw InputError(t.where("hallucinating_oracle.prior") + " is a " + (p.generator.volumetric() ? "3D" : "2D") +
+                       " generator for a " + (c.world.volumetric() ? "3D" : "2D") + " evaluation");
+    p.available = true;
+  } else if (!c.world.from_files()) {
+    p.generator = c.world.generator;
+    p.available = true;
+  }
+  const bool wanted = std::find(c.policies.begin(), c.policies.end(), "hallucinating_oracle") != c.policies.end();
+  if (wanted && !p.available)
+    throw InputError(t.where("hallucinating_oracle.prior") + " is needed with " + c.world.name() +
+                     " worlds: name the training config whose world.generator is the prior (e.g. configs/real2d_train.yaml)");
+  if (wanted && c.world.kind == WorldKind::Tum)
+    throw InputError(t.origin() + ": hallucinating_oracle does not apply to world.tum (its nodes are recorded frames, "
+                     "which a prior world cannot replay)");
+}
+
 }  // namespace
 
 std::string WorldSource::name() const {
@@ -231,6 +281,7 @@ std::string WorldSource::name() const {
 ExperimentConfig read_experiment(ConfigTree& t) {
   ExperimentConfig c;
   c.seed = t.get_uint64("seed", c.seed);
+  c.split = parse_eval_split(t.get_string("split", stream_name(c.split)), t.where("split"));
   c.episode.budget = t.get_double("budget", c.episode.budget);
   c.episode.horizon = t.get_int("horizon", c.episode.horizon);
   c.nodes = t.get_int("nodes", c.nodes);
@@ -292,6 +343,7 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   c.snapshot_instance = t.get_int("eval.snapshot_instance", c.snapshot_instance);
   if (c.snapshot_instance < 0 || c.snapshot_instance >= c.instance_count())
     throw InputError(t.where("eval.snapshot_instance") + " must be in [0, worlds x node_sets)");
+  read_hallucination(t, c);
   return c;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "explore/config/config_tree.h"
+#include "explore/config/splits.h"
 #include "explore/episode/episode.h"
 #include "explore/policy/policy.h"
 #include "explore/sensor/sensor.h"
@@ -38,8 +39,24 @@ struct WorldSource {
   std::string name() const;
 };
 
+/// Where the hallucinating oracle's prior worlds come from (hallucinating_oracle.prior).
+struct PriorSource {
+  /// The prior's generator: the evaluation's own (a generated-world evaluation whose config is also the
+  /// training config), or world.generator of the config file named by hallucinating_oracle.prior (the
+  /// training config of a model evaluated on imported maps). Its grid is replaced by each evaluated
+  /// world's grid, so that pool worlds lie in the robot's frame.
+  GeneratorConfig generator;
+  std::string file;              ///< hallucinating_oracle.prior, or empty (the evaluation's generator)
+  bool available = false;        ///< false: file worlds and no prior file (the policy is then refused)
+  bool oracle_replan = false;    ///< train.oracle_replan: the roll-out the training labels use
+};
+
 struct ExperimentConfig {
   std::uint64_t seed = 1;       ///< master seed; every random choice derives from it
+  /// The stream the evaluated worlds and node sets come from (config/splits.h): dev unless the run is
+  /// `explore eval --split test`.
+  Stream split = Stream::Dev;
+  PriorSource prior;
   EpisodeConfig episode;        ///< budget, horizon, belief
   int nodes = 300;              ///< |A|: nodes per node set, start included
   std::optional<Pose> start;  ///< [x, y, heading_deg] (2D) or [x, y, z, heading_deg, pitch_deg] (3D)

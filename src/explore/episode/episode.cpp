@@ -109,6 +109,7 @@ EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const
     maybe_snapshot();
   }
   result.path = ep.path;
+  result.diagnostics = policy.diagnostics();
   return result;
 }
 

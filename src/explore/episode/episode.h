@@ -2,6 +2,8 @@
 // Running one policy on one instance for up to T steps within the travel budget B.
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "explore/belief/evidence_grid.h"
@@ -67,6 +69,8 @@ struct EpisodeResult {
   std::vector<double> cumulative_reward;  ///< after each step 1..T (held constant once no action is feasible)
   std::vector<double> cumulative_cost;    ///< path length after each step 1..T
   std::vector<Snapshot> snapshots;
+  /// The policy's per-decision numbers (Policy::diagnostics()), e.g. the hallucinating oracle's "ess".
+  std::vector<std::pair<std::string, std::vector<double>>> diagnostics;
 };
 
 /// Runs `policy` from the start node for `config.horizon` steps or until no action is feasible. The

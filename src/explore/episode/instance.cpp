@@ -6,12 +6,21 @@
 
 namespace explore {
 
-ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
-                               const SensorConfig& sensor, std::string label) {
-  ProblemInstance inst;
-  inst.world = std::move(world);
-  inst.nodes = std::move(nodes);
-  inst.label = std::move(label);
+void index_object_nodes(ProblemInstance& inst) {
+  inst.object_node_begin.assign(inst.object_count() + 1, 0);
+  for (const auto& hits : inst.object_hits)
+    for (std::uint32_t id : hits) ++inst.object_node_begin[id + 1];
+  for (std::size_t o = 0; o < inst.object_count(); ++o) inst.object_node_begin[o + 1] += inst.object_node_begin[o];
+  inst.object_nodes.resize(inst.object_node_begin.back());
+  std::vector<std::uint32_t> next(inst.object_node_begin.begin(), inst.object_node_begin.end() - 1);
+  for (std::uint32_t n = 0; n < inst.object_hits.size(); ++n)
+    for (std::uint32_t id : inst.object_hits[n]) inst.object_nodes[next[id]++] = n;
+}
+
+namespace {
+
+/// Dense object ids of the world's occupied cells (-1 elsewhere), filling object_cells.
+std::vector<std::int32_t> number_objects(ProblemInstance& inst) {
   const auto& cells = inst.world->cells;
   std::vector<std::int32_t> dense(cells.size(), -1);
   for (std::uint32_t i = 0; i < cells.size(); ++i)
@@ -19,20 +28,57 @@ ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<P
       dense[i] = static_cast<std::int32_t>(inst.object_cells.size());
       inst.object_cells.push_back(i);
     }
-  inst.views.reserve(inst.nodes.size());
-  inst.object_hits.reserve(inst.nodes.size());
+  return dense;
+}
+
+/// Sets coverable from object_hits and indexes them; throws if no node sees an object.
+void finish_coverage(ProblemInstance& inst) {
   std::vector<std::uint8_t> seen(inst.object_cells.size(), 0);
-  for (const Pose& pose : inst.nodes) {
-    inst.views.push_back(compute_node_view(*inst.world, pose, sensor));
-    std::vector<std::uint32_t> hits;
-    for (std::uint32_t c : inst.views.back().hit_cells) hits.push_back(static_cast<std::uint32_t>(dense[c]));
+  for (const auto& hits : inst.object_hits)
     for (std::uint32_t id : hits) seen[id] = 1;
-    inst.object_hits.push_back(std::move(hits));
-  }
   inst.coverable = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
   if (inst.coverable == 0)
     throw InputError(inst.label + ": no node sees any object cell, so the reward F(V) normalisation is undefined " +
                      std::string(inst.world->geometry.volumetric() ? "(check views.* and sensor.camera.max_range)" : "(raise nodes or sensor.range)"));
+  index_object_nodes(inst);
+}
+
+}  // namespace
+
+ProblemInstance build_coverage_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
+                                        const SensorConfig& sensor, std::string label, std::vector<double> distances) {
+  ProblemInstance inst;
+  inst.world = std::move(world);
+  inst.nodes = std::move(nodes);
+  inst.label = std::move(label);
+  inst.distances = std::move(distances);
+  const std::vector<std::int32_t> dense = number_objects(inst);
+  inst.object_hits.reserve(inst.nodes.size());
+  for (const Pose& pose : inst.nodes) {
+    std::vector<std::uint32_t> hits = node_hit_cells(*inst.world, pose, sensor);
+    for (std::uint32_t& c : hits) c = static_cast<std::uint32_t>(dense[c]);
+    inst.object_hits.push_back(std::move(hits));
+  }
+  finish_coverage(inst);
+  return inst;
+}
+
+ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
+                               const SensorConfig& sensor, std::string label) {
+  ProblemInstance inst;
+  inst.world = std::move(world);
+  inst.nodes = std::move(nodes);
+  inst.label = std::move(label);
+  const std::vector<std::int32_t> dense = number_objects(inst);
+  inst.views.reserve(inst.nodes.size());
+  inst.object_hits.reserve(inst.nodes.size());
+  for (const Pose& pose : inst.nodes) {
+    inst.views.push_back(compute_node_view(*inst.world, pose, sensor));
+    std::vector<std::uint32_t> hits;
+    for (std::uint32_t c : inst.views.back().hit_cells) hits.push_back(static_cast<std::uint32_t>(dense[c]));
+    inst.object_hits.push_back(std::move(hits));
+  }
+  finish_coverage(inst);
   const auto& g = inst.world->geometry;
   inst.view_boxes.resize(inst.views.size());
   for (std::size_t n = 0; n < inst.views.size(); ++n) {

@@ -32,6 +32,10 @@ struct ProblemInstance {
   std::vector<NodeView> views;                           ///< one per node
   std::vector<std::vector<std::uint32_t>> object_hits;   ///< per node: dense ids of object cells it covers
   std::vector<std::uint32_t> object_cells;               ///< dense object id -> cell index
+  /// The inverse of object_hits (compressed rows): object o is covered by nodes
+  /// object_nodes[object_node_begin[o] .. object_node_begin[o + 1]). The oracle uses it to update only
+  /// the marginal gains an addition changed. Empty for a hand-built instance (gains are then recounted).
+  std::vector<std::uint32_t> object_node_begin, object_nodes;
   std::size_t coverable = 0;  ///< F(V) in cells: objects covered by all nodes together
   std::string label;          ///< e.g. "parallel_lines seed 5 / node set 2"
   /// Travel cost between every pair of nodes, row-major (|A|² doubles, filled by build_instance): the
@@ -51,10 +55,20 @@ struct ProblemInstance {
   }
 };
 
+/// Fills object_node_begin / object_nodes from object_hits.
+void index_object_nodes(ProblemInstance& instance);
+
 /// Precomputes every node's view. Throws InputError if no node sees any object (F(V) = 0), because
 /// the reward normalisation ΔF / F(V) is then undefined.
 ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
                                const SensorConfig& sensor, std::string label);
+
+/// The coverage part of build_instance(world, nodes, sensor, label) alone: object_hits, object_cells,
+/// coverable, the object -> nodes index and the given `distances` (those of the same nodes in another
+/// world), without views or view boxes. What a planner that hallucinates `world` needs. Throws
+/// InputError as build_instance does when no node sees an object.
+ProblemInstance build_coverage_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
+                                        const SensorConfig& sensor, std::string label, std::vector<double> distances);
 
 /// Set of covered objects during an episode (ground truth; only clairvoyant policies may read it).
 class CoverageTracker {

@@ -8,6 +8,7 @@
 #include "explore/core/error.h"
 #include "explore/core/files.h"
 #include "explore/learn/trainer.h"
+#include "explore/eval/prior_pool.h"
 #include "explore/policy/policy.h"
 
 namespace explore {
@@ -103,6 +104,11 @@ void write_episodes_jsonl(const Evaluation& eval, const ExperimentConfig& c, con
       j["coverable"] = inst.coverable;
       j["objects"] = inst.objects;
       j["final"] = cum.empty() ? 0.0 : cum.back();
+      if (!pe.diagnostics[i].empty()) {
+        nlohmann::json d = nlohmann::json::object();
+        for (const auto& [name, values] : pe.diagnostics[i]) d[name] = values;
+        j["diagnostics"] = d;  // per decision, e.g. the hallucinating oracle's effective sample size "ess"
+      }
       out << j.dump() << "\n";  // nlohmann writes doubles in the shortest form that reads back exactly
     }
   }
@@ -187,7 +193,14 @@ ReplayOutcome replay_episode(const ExperimentConfig& c, const ProblemInstance& i
       o.detail = "node " + std::to_string(n) + " differs from the recorded pose";
     }
   if (!o.nodes_match && o.detail.empty()) o.detail = "the node set has a different size";
-  auto policy = make_policy(r.policy, c.policy);
+  // The hallucinating oracle's pool is rebuilt for this world's grid: the same seeds, the same worlds.
+  auto policy = make_policy(r.policy, r.policy == "hallucinating_oracle"
+                                          ? [&] {
+                                              ExperimentConfig one = c;
+                                              one.policies = {r.policy};
+                                              return policy_settings_for(one, {instance.world});
+                                            }()
+                                          : c.policy);
   o.result = run_episode(instance, *policy, c.episode, r.seed, snapshot_steps);
   o.path_match = o.result.path == r.path;
   o.rewards_match = o.result.cumulative_reward == r.cumulative_reward && o.result.step_reward == r.step_reward;

@@ -29,7 +29,8 @@ struct EpisodeRecord {
 ///  "node_set", "dims", "nodes": [[x, y, heading] (2D) | [x, y, z, heading, pitch, roll] (3D)],
 ///  "frames" (recorded sequences: each node's frame index), "path": [node indices],
 ///  "path_poses", "step_reward", "cumulative_reward", "cumulative_cost", "coverable", "objects",
-///  "final"}. Doubles are written with 17 significant digits, so they read back bit for bit.
+///  "final", and "diagnostics" for a policy that reports per-decision numbers (the hallucinating oracle:
+///  "ess", "worlds_valued")}. Doubles are written with 17 significant digits, so they read back bit for bit.
 void write_episodes_jsonl(const Evaluation& eval, const ExperimentConfig& config, const std::string& path);
 
 /// Reads every line; throws InputError naming the file and line for anything malformed.

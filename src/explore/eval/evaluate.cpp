@@ -10,6 +10,7 @@
 #include "explore/core/parallel.h"
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
+#include "explore/eval/prior_pool.h"
 #include "explore/policy/policy.h"
 #include "explore/world/map_import.h"
 #include "explore/world/scene_import.h"
@@ -73,6 +74,11 @@ std::string encode_unit(const InstanceRecord& rec, const std::vector<EpisodeResu
       w.put_vector(s.path);
       w.put_vector(s.probability);
     }
+    w.put<std::uint64_t>(e.diagnostics.size());
+    for (const auto& [name, values] : e.diagnostics) {
+      w.put_string(name);
+      w.put_vector(values);
+    }
   }
   return w.take();
 }
@@ -97,6 +103,11 @@ void decode_unit(const std::string& bytes, InstanceRecord& rec, std::vector<Epis
       s.path = r.get_vector<int>();
       s.probability = r.get_vector<float>();
     }
+    e.diagnostics.resize(r.get<std::uint64_t>());
+    for (auto& [name, values] : e.diagnostics) {
+      name = r.get_string();
+      values = r.get_vector<double>();
+    }
   }
   if (!r.done()) throw std::logic_error("evaluation work unit: trailing bytes");
 }
@@ -105,15 +116,15 @@ void decode_unit(const std::string& bytes, InstanceRecord& rec, std::vector<Epis
 
 ProblemInstance build_eval_instance(const ExperimentConfig& c, std::shared_ptr<const World> world, std::size_t w,
                                     std::size_t k) {
-  auto nodes = sample_nodes(*world, c.nodes, derive_seed(c.seed, "nodeset", {w, k}), c.start, c.views);
+  auto nodes = sample_nodes(*world, c.nodes, stream_node_set_seed(c.seed, c.split, w, k), c.start, c.views);
   const std::string label = world->source + " / node set " + std::to_string(k);
   return build_instance(std::move(world), std::move(nodes), c.sensor, label);
 }
 
-std::uint64_t world_seed(const ExperimentConfig& c, std::size_t w) { return derive_seed(c.seed, "world", {w}); }
+std::uint64_t world_seed(const ExperimentConfig& c, std::size_t w) { return stream_world_seed(c.seed, c.split, w); }
 
 std::uint64_t episode_seed(const ExperimentConfig& c, std::size_t i, const std::string& policy) {
-  return derive_seed(derive_seed(c.seed, "episode", {i}), policy);
+  return derive_seed(stream_episode_seed(c.seed, c.split, i), policy);
 }
 
 Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::size_t, std::size_t)>& progress) {
@@ -121,6 +132,7 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
   Evaluation out;
   out.threads = resolve_threads(c.threads);
   const auto worlds = build_worlds(c);
+  const PolicySettings settings = policy_settings_for(c, worlds);  // with the prior pool, if needed
   const std::size_t n = static_cast<std::size_t>(c.instance_count());
   const std::size_t np = c.policies.size();
   require_memory_for_episodes(worlds, std::min<std::size_t>(n, static_cast<std::size_t>(out.threads)), c.snapshot_steps.size(),
@@ -141,7 +153,7 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
         const bool snap = static_cast<int>(i) == c.snapshot_instance;
         std::vector<EpisodeResult> episodes(np);
         for (std::size_t p = 0; p < np; ++p) {
-          auto policy = make_policy(c.policies[p], c.policy);
+          auto policy = make_policy(c.policies[p], settings);
           episodes[p] = run_episode(inst, *policy, c.episode, episode_seed(c, i, c.policies[p]),
                                     snap ? c.snapshot_steps : std::vector<int>{});
         }
@@ -170,6 +182,7 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
       pe.paths.push_back(results[i][p].path);
       pe.seeds.push_back(episode_seed(c, i, c.policies[p]));
       pe.final_cost.push_back(results[i][p].cumulative_cost.back());
+      pe.diagnostics.push_back(std::move(results[i][p].diagnostics));
       if (static_cast<int>(i) == c.snapshot_instance) pe.snapshots = std::move(results[i][p].snapshots);
     }
     for (int t = 0; t < c.episode.horizon; ++t) {

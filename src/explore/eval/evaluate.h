@@ -24,6 +24,8 @@ struct PolicyEvaluation {
   MeanCI final;                               ///< per_step.back()
   std::vector<double> final_cost;             ///< per instance: path length used
   std::vector<Snapshot> snapshots;            ///< of the snapshot instance
+  /// per instance: the policy's per-decision numbers (EpisodeResult::diagnostics)
+  std::vector<std::vector<std::pair<std::string, std::vector<double>>>> diagnostics;
 };
 
 /// What identifies instance i, for episodes.jsonl and explore replay.
@@ -61,10 +63,10 @@ void require_memory_for_episodes(const std::vector<std::shared_ptr<const World>>
 ProblemInstance build_eval_instance(const ExperimentConfig& config, std::shared_ptr<const World> world, std::size_t w,
                                     std::size_t k);
 
-/// The seed generated world w is drawn from.
+/// The seed generated world w of the configuration's split is drawn from.
 std::uint64_t world_seed(const ExperimentConfig& config, std::size_t w);
 
-/// The seed of policy `policy`'s episode on instance i.
+/// The seed of policy `policy`'s episode on instance i of the configuration's split.
 std::uint64_t episode_seed(const ExperimentConfig& config, std::size_t instance, const std::string& policy);
 
 /// The instance list is worlds × node sets (instance i = world i / node_sets, node set i % node_sets).

@@ -170,18 +170,18 @@ IterationCheckpoint load_iteration_checkpoint(const std::string& path) {
 
 namespace {
 
-std::vector<ProblemInstance> build_instances(const ExperimentConfig& e, const std::string& tag, int worlds,
-                                             int node_sets, int threads) {
+std::vector<ProblemInstance> build_instances(const ExperimentConfig& e, Stream stream, const std::string& tag,
+                                             int worlds, int node_sets, int threads) {
   std::vector<std::shared_ptr<const World>> world_list(worlds);
   parallel_for(world_list.size(), threads, [&](std::size_t w) {
     world_list[w] = std::make_shared<const World>(
-        generate_world(e.world.generator, derive_seed(e.seed, tag + "_world", {w})));
+        generate_world(e.world.generator, stream_world_seed(e.seed, stream, w)));
   });
   std::vector<ProblemInstance> out(static_cast<std::size_t>(worlds) * node_sets);
   require_memory_for_episodes(world_list, static_cast<std::size_t>(threads), 0, "train");
   auto build = [&](std::size_t i) {
     const std::size_t w = i / node_sets, k = i % node_sets;
-    auto nodes = sample_nodes(*world_list[w], e.nodes, derive_seed(e.seed, tag + "_nodeset", {w, k}), e.start, e.views);
+    auto nodes = sample_nodes(*world_list[w], e.nodes, stream_node_set_seed(e.seed, stream, w, k), e.start, e.views);
     out[i] = build_instance(world_list[w], std::move(nodes), e.sensor,
                             tag + " " + world_list[w]->source + " / node set " + std::to_string(k));
   };
@@ -210,25 +210,18 @@ TrainContext make_train_context(const ExperimentConfig& experiment, const TrainC
   ctx.experiment = experiment;
   ctx.train = train;
   const int threads = resolve_threads(experiment.threads);
-  ctx.train_instances = build_instances(experiment, "train", train.worlds, train.node_sets, threads);
+  ctx.train_instances = build_instances(experiment, Stream::Train, "train", train.worlds, train.node_sets, threads);
   ctx.validation_instances =
-      build_instances(experiment, "validation", train.validation_worlds, train.validation_node_sets, threads);
+      build_instances(experiment, Stream::Dev, "validation", train.validation_worlds, train.validation_node_sets, threads);
   return ctx;
 }
 
 double mixture_beta(const TrainConfig& train, int iteration) { return std::pow(1.0 - train.alpha, iteration - 1); }
 
 double oracle_q_label(const Episode& ep, int a, const OracleConfig& oracle) {
-  const ProblemInstance& inst = ep.instance;
-  std::vector<std::uint8_t> covered = ep.coverage.covered(), visited = ep.visited;
-  std::size_t gain = 0;
-  for (std::uint32_t id : inst.object_hits[a])
-    if (!covered[id]) covered[id] = 1, ++gain;
-  visited[a] = 1;
-  const double cost = ep.cost + inst.distance(ep.current(), a);
-  const int steps_left = ep.config.horizon - (ep.step + 1);
-  gain += oracle_rollout_gain(inst, std::move(covered), std::move(visited), a, ep.config.budget, cost, steps_left, oracle);
-  return static_cast<double>(gain) / static_cast<double>(inst.coverable);
+  const std::size_t gain = oracle_q_gain(ep.instance, ep.coverage.covered(), ep.visited, ep.current(), ep.config.budget,
+                                         ep.cost, ep.config.horizon - ep.step, a, oracle);
+  return static_cast<double>(gain) / static_cast<double>(ep.instance.coverable);
 }
 
 double policy_q_label(const Episode& ep, int a, Policy& policy, std::uint64_t seed) {
@@ -317,7 +310,7 @@ MeanCI validate_model(const TrainContext& ctx, const std::shared_ptr<const QMode
   const auto payloads = Cluster::map_all(ctx.validation_instances.size(), threads, [&](std::size_t i) {
     LearnedPolicy policy(model, "validation");
     const auto r = run_episode(ctx.validation_instances[i], policy, ctx.experiment.episode,
-                               derive_seed(ctx.experiment.seed, "validation_episode", {i}));
+                               stream_episode_seed(ctx.experiment.seed, Stream::Dev, i));
     ByteWriter w;
     w.put<double>(r.cumulative_reward.back());
     return w.take();

@@ -46,26 +46,85 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
 
   std::vector<std::uint8_t> covered = covered_in;
   std::vector<std::uint8_t> in_route(inst.nodes.size(), 0);
+  // With the object -> nodes index, an addition lowers the gains of exactly the candidates that cover
+  // an object it newly covered (the same integers as recounting every candidate, at a fraction of the cost).
+  const bool indexed = !inst.object_node_begin.empty();
+  std::vector<std::uint8_t> candidate;
+  if (indexed) {
+    candidate.assign(inst.nodes.size(), 0);
+    for (int v : candidates) candidate[v] = 1;
+  }
+  // Each candidate's cheapest insertion is kept between additions: inserting node b into edge (u, w)
+  // leaves every other edge's insertion cost as it was (the same floating-point expression on the same
+  // distances), so a candidate is recomputed only when its own edge was the one split, or when 2-opt
+  // reordered the route. Ties resolve as in cheapest_insertion: appending first, then the earliest edge.
+  struct Insertion {
+    double extra = 0;
+    std::size_t pos = 0;  ///< before route[pos]; route.size() = append
+  };
+  std::vector<Insertion> insertion(inst.nodes.size());
+  auto recompute = [&](int v) { insertion[v].extra = cheapest_insertion(current, plan.route, v, d, insertion[v].pos); };
+  for (int v : candidates) recompute(v);
+  std::vector<int> before_two_opt;
   while (static_cast<int>(plan.route.size()) < steps_left) {
     int best = -1;
     std::size_t best_pos = 0;
     double best_ratio = -1, best_extra = 0;
     for (int v : candidates) {
       if (in_route[v] || gain[v] == 0) continue;
-      std::size_t pos;
-      const double extra = cheapest_insertion(current, plan.route, v, d, pos);
+      const double extra = insertion[v].extra;
       if (plan.cost + extra > budget_left) continue;
       const double ratio = static_cast<double>(gain[v]) / std::max(extra, 1e-6);
-      if (ratio > best_ratio) best_ratio = ratio, best = v, best_pos = pos, best_extra = extra;
+      if (ratio > best_ratio) best_ratio = ratio, best = v, best_pos = insertion[v].pos, best_extra = extra;
     }
     if (best < 0) break;
+    const std::size_t old_size = plan.route.size();
     plan.route.insert(plan.route.begin() + static_cast<long>(best_pos), best);
     in_route[best] = 1;
     plan.cost += best_extra;
-    plan.gain += cover(inst, covered, best);
+    before_two_opt = plan.route;
     plan.cost = two_opt(current, plan.route, d);
-    for (int v : candidates)
-      if (!in_route[v] && gain[v] > 0) gain[v] = marginal(inst, covered, v);
+    const bool reordered = before_two_opt != plan.route;
+    for (int v : candidates) {
+      if (in_route[v] || gain[v] == 0) continue;
+      Insertion& ins = insertion[v];
+      const bool was_append = ins.pos == old_size;
+      if (reordered || ins.pos == best_pos) {  // its edge was split (or its append end moved), or all moved
+        recompute(v);
+        continue;
+      }
+      if (!was_append && ins.pos > best_pos) ++ins.pos;  // the same edge, one place later
+      const std::size_t append_pos = plan.route.size();
+      if (was_append) ins.pos = append_pos;  // still the append (the last node did not change)
+      // The lexicographic order (extra, append before any edge, then earlier edges first) is the one
+      // cheapest_insertion's scan produces; offer the new options under it.
+      auto offer = [&](double e, std::size_t pos) {
+        const bool kept_append = ins.pos == append_pos, offered_append = pos == append_pos;
+        if (e < ins.extra || (e == ins.extra && !kept_append && (offered_append || pos < ins.pos)))
+          ins.extra = e, ins.pos = pos;
+      };
+      const int prev = best_pos == 0 ? current : plan.route[best_pos - 1];
+      offer(d(prev, v) + d(v, best) - d(prev, best), best_pos);  // the new edge (prev, best)
+      if (best_pos + 1 < append_pos) {
+        const int next = plan.route[best_pos + 1];
+        offer(d(best, v) + d(v, next) - d(best, next), best_pos + 1);  // the new edge (best, next)
+      } else {
+        offer(d(best, v), append_pos);  // best was appended: the new end of the path
+      }
+    }
+    if (indexed) {
+      candidate[best] = 0;
+      for (std::uint32_t id : inst.object_hits[best]) {
+        if (covered[id]) continue;
+        covered[id] = 1, ++plan.gain;
+        for (std::uint32_t k = inst.object_node_begin[id]; k < inst.object_node_begin[id + 1]; ++k)
+          if (candidate[inst.object_nodes[k]]) --gain[inst.object_nodes[k]];
+      }
+    } else {
+      plan.gain += cover(inst, covered, best);
+      for (int v : candidates)
+        if (!in_route[v] && gain[v] > 0) gain[v] = marginal(inst, covered, v);
+    }
   }
   const std::size_t single_gain = marginal(inst, covered_in, best_single);
   if (single_gain > plan.gain) {
@@ -92,6 +151,16 @@ std::size_t oracle_rollout_gain(const ProblemInstance& inst, std::vector<std::ui
     --steps_left;
   }
   return total;
+}
+
+std::size_t oracle_q_gain(const ProblemInstance& inst, std::vector<std::uint8_t> covered, std::vector<std::uint8_t> visited,
+                          int current, double budget, double cost, int steps_left, int action,
+                          const OracleConfig& config) {
+  std::size_t gain = cover(inst, covered, action);
+  visited[action] = 1;
+  cost += inst.distance(current, action);
+  gain += oracle_rollout_gain(inst, std::move(covered), std::move(visited), action, budget, cost, steps_left - 1, config);
+  return gain;
 }
 
 }  // namespace explore

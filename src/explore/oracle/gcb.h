@@ -38,4 +38,13 @@ std::size_t oracle_rollout_gain(const ProblemInstance& instance, std::vector<std
                                 std::vector<std::uint8_t> visited, int current, double budget, double cost,
                                 int steps_left, const OracleConfig& config);
 
+/// Q^{π_OR}_{T−t+1}(s, φ, a) in object cells (divide by F(V) for the reward scale): what `action` newly
+/// covers from state s (the `covered` objects, `visited` nodes, at `current` after path length `cost`,
+/// with `steps_left` steps before taking the action), plus what the oracle's roll-out from s ∪ a covers
+/// in the steps after it. The training labels and the hallucinating oracle both call it, so that they
+/// value an action the same way. Cost: one roll-out (one GCB plan, or one per step when re-planning).
+std::size_t oracle_q_gain(const ProblemInstance& instance, std::vector<std::uint8_t> covered,
+                          std::vector<std::uint8_t> visited, int current, double budget, double cost, int steps_left,
+                          int action, const OracleConfig& config);
+
 }  // namespace explore

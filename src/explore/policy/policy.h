@@ -2,6 +2,7 @@
 // Policies choose the next node. New policies register a factory in policy/registry.cpp.
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "explore/core/rng.h"
@@ -16,6 +17,27 @@ class Policy {
   /// Picks one action from `feasible` (non-empty, ascending). Called once per step; may keep state
   /// across the steps of one episode (a policy object serves a single episode).
   virtual int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) = 0;
+  /// Per-decision numbers a policy reports for the episode record (name, one value per decision), e.g.
+  /// the hallucinating oracle's effective sample size. Empty for most policies.
+  virtual std::vector<std::pair<std::string, std::vector<double>>> diagnostics() const { return {}; }
+};
+
+struct HallucinationPool;
+
+/// The hallucinating oracle's options (hallucinating_oracle.* in a config; docs/CONFIG.md).
+struct HallucinationSettings {
+  /// K: prior worlds in the pool. 64 keeps a decision within a quarter second on the 2D paper preset
+  /// (docs/PERFORMANCE.md) while the posterior still has several worlds to spread over early on.
+  int pool_size = 64;
+  /// ε: probability that one cell of a recorded ray disagrees with a pool world (a free cell crossed
+  /// where the world has an object, or a hit where it has none). It keeps every weight above zero; 0.05
+  /// is a noisy-laser figure, and smaller values make the posterior collapse onto one world sooner.
+  double epsilon = 0.05;
+  /// Value only the top_k worlds by posterior weight (renormalised); 0 = every pool world.
+  int top_k = 0;
+  /// Threads inside one decision (the K × |A| roll-outs). 1 in evaluations, which already run one
+  /// instance per thread; more for a single robot.
+  int threads = 1;
 };
 
 /// Parameters shared by the built-in policies.
@@ -23,9 +45,14 @@ struct PolicySettings {
   /// λ in the heuristic score IG(v)/ΣIG − λ·d(v)/Σd (sums over the feasible nodes). λ = 0.1 (chosen by the sweep in docs/CONFIG.md) lets the gain dominate and breaks near-ties toward closer nodes; λ = 1 would weigh a
   /// candidate's share of the total gain and its share of the total travel distance equally.
   double lambda = 0.1;
+  HallucinationSettings hallucination;
+  /// The hallucinating oracle's prior worlds and the oracle its roll-outs use (built once per
+  /// evaluation by eval/prior_pool.h; null when no policy needs it).
+  std::shared_ptr<const HallucinationPool> pool;
 };
 
-/// Names of the built-in policies, in report order.
+/// Names of the built-in policies, in report order: the default `policies` list. The hallucinating
+/// oracle is built in too but left out of it (it costs K × |A| oracle roll-outs per decision).
 const std::vector<std::string>& builtin_policy_names();
 
 /// Creates a policy by name; throws InputError for an unknown name (listing the known ones).

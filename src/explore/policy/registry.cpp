@@ -3,6 +3,7 @@
 #include <map>
 
 #include "explore/core/error.h"
+#include "explore/policy/hallucinating_oracle.h"
 #include "explore/policy/heuristic.h"
 #include "explore/policy/learned_policy.h"
 #include "explore/policy/oracle_policy.h"
@@ -29,9 +30,14 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       {"greedy", [](const PolicySettings&) { return std::make_unique<GreedyPolicy>(); }},
       {"oracle", [](const PolicySettings&) { return std::make_unique<OraclePolicy>(true); }},
       {"oracle_open_loop", [](const PolicySettings&) { return std::make_unique<OraclePolicy>(false); }},
+      {"hallucinating_oracle",
+       [](const PolicySettings& s) { return std::make_unique<HallucinatingOraclePolicy>(s.pool, s.hallucination); }},
   };
   return r;
 }
+
+/// Registered, but left out of the default `policies` list: K × |A| oracle roll-outs per decision.
+bool costly(const std::string& name) { return name == "hallucinating_oracle"; }
 
 std::string known_names() {
   std::string out;
@@ -44,7 +50,8 @@ std::string known_names() {
 const std::vector<std::string>& builtin_policy_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v;
-    for (const auto& [n, f] : registry()) v.push_back(n);
+    for (const auto& [n, f] : registry())
+      if (!costly(n)) v.push_back(n);
     return v;
   }();
   return names;

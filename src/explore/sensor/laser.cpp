@@ -16,8 +16,11 @@ void validate(const LaserConfig& c, const std::string& prefix) {
   if (!(c.range > 0)) throw InputError(prefix + "range: must be positive");
 }
 
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
 NodeView compute_laser_view(const World& world, const Pose& pose, const LaserConfig& laser) {
-  constexpr double kPi = 3.14159265358979323846;
   const auto& g = world.geometry;
   NodeView v;
   v.ray_begin.reserve(laser.rays + 1);
@@ -41,6 +44,24 @@ NodeView compute_laser_view(const World& world, const Pose& pose, const LaserCon
   v.ray_begin.push_back(static_cast<std::uint32_t>(v.cells.size()));
   v.collect_measured_cells(g.size());
   return v;
+}
+
+std::vector<std::uint32_t> laser_hit_cells(const World& world, const Pose& pose, const LaserConfig& laser) {
+  const auto& g = world.geometry;
+  std::vector<std::uint32_t> hits;
+  const double fov = laser.fov_deg * kPi / 180.0;
+  for (int r = 0; r < laser.rays; ++r) {
+    const double angle = pose.heading - fov / 2 + fov * (r + 0.5) / laser.rays;  // as compute_laser_view
+    traverse_ray(g, pose.x, pose.y, std::cos(angle), std::sin(angle), laser.range, [&](int cx, int cy) {
+      const std::uint32_t idx = g.index(cx, cy);
+      const CellState s = world.cells[idx];
+      if (s == CellState::Occupied) hits.push_back(idx);
+      return s == CellState::Free;
+    });
+  }
+  std::sort(hits.begin(), hits.end());
+  hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+  return hits;
 }
 
 }  // namespace explore

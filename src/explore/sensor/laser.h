@@ -22,4 +22,8 @@ void validate(const LaserConfig& config, const std::string& prefix);
 /// occupied cell for the measurement, at the border or an Outside cell for everything).
 NodeView compute_laser_view(const World& world, const Pose& pose, const LaserConfig& laser);
 
+/// The hit cells of compute_laser_view(world, pose, laser) alone (sorted, unique), with every ray
+/// stopped at its first object: what a clairvoyant planner needs of a world, at a fraction of the cost.
+std::vector<std::uint32_t> laser_hit_cells(const World& world, const Pose& pose, const LaserConfig& laser);
+
 }  // namespace explore

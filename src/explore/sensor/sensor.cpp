@@ -23,4 +23,10 @@ NodeView compute_node_view(const World& world, const Pose& pose, const SensorCon
   return compute_laser_view(world, pose, sensor.laser);
 }
 
+std::vector<std::uint32_t> node_hit_cells(const World& world, const Pose& pose, const SensorConfig& sensor) {
+  if (sensor.kind == SensorKind::Laser && !world.geometry.volumetric() && pose.frame < 0)
+    return laser_hit_cells(world, pose, sensor.laser);
+  return compute_node_view(world, pose, sensor).hit_cells;
+}
+
 }  // namespace explore

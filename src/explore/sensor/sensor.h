@@ -28,4 +28,8 @@ const char* sensor_kind_name(SensorKind kind);
 /// not fit the world (a laser in a 3D world, a camera in a 2D one).
 NodeView compute_node_view(const World& world, const Pose& pose, const SensorConfig& sensor);
 
+/// compute_node_view(world, pose, sensor).hit_cells, computed without the rest of the view where the
+/// sensor allows it (the laser stops each ray at its first object).
+std::vector<std::uint32_t> node_hit_cells(const World& world, const Pose& pose, const SensorConfig& sensor);
+
 }  // namespace explore

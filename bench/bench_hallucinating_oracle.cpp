@@ -1,0 +1,77 @@
+// One decision of the hallucinating oracle on the 2D paper preset (configs/paper2d_periphery_blocks.yaml:
+// |A| = 300, T = 30, B = 2500) with K = 64 prior worlds on 2 threads, as docs/PERFORMANCE.md records.
+// BM_LayPool is the once-per-episode cost of laying the K pool worlds on the instance's nodes;
+// BM_Decision the cost of each decision after it (likelihoods, K x |A_feas| oracle roll-outs), at the
+// first step (30 steps left: the longest roll-outs) and after 10 oracle steps.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "explore/config/config_tree.h"
+#include "explore/config/experiment.h"
+#include "explore/eval/evaluate.h"
+#include "explore/eval/prior_pool.h"
+#include "explore/policy/hallucinating_oracle.h"
+#include "explore/policy/oracle_policy.h"
+
+#ifndef EXPLORE_SOURCE_DIR
+#define EXPLORE_SOURCE_DIR "."
+#endif
+
+namespace {
+
+using namespace explore;
+
+struct Fixture {
+  ExperimentConfig config;
+  std::shared_ptr<const HallucinationPool> pool;
+  std::unique_ptr<ProblemInstance> instance;
+};
+
+const Fixture& fixture() {
+  static std::unique_ptr<Fixture> f;
+  if (f) return *f;
+  f = std::make_unique<Fixture>();
+  ConfigTree tree = ConfigTree::from_file(EXPLORE_SOURCE_DIR "/configs/paper2d_periphery_blocks.yaml");
+  tree.apply_override("policies=[hallucinating_oracle]");
+  tree.apply_override("hallucinating_oracle.pool_size=64");
+  tree.apply_override("hallucinating_oracle.threads=2");
+  f->config = read_experiment(tree);
+  auto world = std::make_shared<const World>(build_world(f->config, 0));
+  f->pool = build_prior_pool(f->config, {world});
+  f->instance = std::make_unique<ProblemInstance>(build_eval_instance(f->config, world, 0, 0));
+  return *f;
+}
+
+void BM_LayPool(benchmark::State& state) {
+  const Fixture& f = fixture();
+  Episode ep(*f.instance, f.config.episode);
+  Rng rng(1);
+  for (auto _ : state) {
+    HallucinatingOraclePolicy policy(f.pool, f.config.policy.hallucination);
+    benchmark::DoNotOptimize(policy.select(ep, ep.feasible_actions(), rng));
+  }
+}
+BENCHMARK(BM_LayPool)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+void BM_Decision(benchmark::State& state) {
+  const Fixture& f = fixture();
+  Episode ep(*f.instance, f.config.episode);
+  Rng rng(1);
+  OraclePolicy oracle(true);
+  for (int t = 0; t < state.range(0); ++t) ep.apply(oracle.select(ep, ep.feasible_actions(), rng));
+  HallucinatingOraclePolicy policy(f.pool, f.config.policy.hallucination);
+  const auto feasible = ep.feasible_actions();
+  policy.select(ep, feasible, rng);  // lays the pool
+  for (auto _ : state) benchmark::DoNotOptimize(policy.select(ep, feasible, rng));
+  double ess = 0;
+  for (double w : policy.weights()) ess += w * w;
+  state.counters["feasible"] = static_cast<double>(feasible.size());
+  state.counters["pool"] = static_cast<double>(policy.weights().size());
+  state.counters["ess"] = ess > 0 ? 1.0 / ess : 0.0;
+}
+BENCHMARK(BM_Decision)->Arg(0)->Arg(10)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,145 @@
+#include "explore/policy/hallucinating_oracle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "explore/core/error.h"
+#include "explore/core/parallel.h"
+#include "explore/episode/episode.h"
+
+namespace explore {
+
+const std::vector<std::shared_ptr<const World>>& HallucinationPool::worlds_for(const GridGeometry& g) const {
+  for (const auto& group : groups) {
+    const GridGeometry& h = group.geometry;
+    if (h.width == g.width && h.height == g.height && h.depth == g.depth && h.resolution == g.resolution &&
+        h.origin_x == g.origin_x && h.origin_y == g.origin_y && h.origin_z == g.origin_z && h.dims == g.dims)
+      return group.worlds;
+  }
+  throw std::logic_error("hallucinating_oracle: the prior pool has no worlds for this world's grid");
+}
+
+double ray_log_likelihood(const NodeView& view, const World& world, double epsilon) {
+  const double agree = std::log1p(-epsilon), disagree = std::log(epsilon);
+  std::size_t disagreements = 0, cells = 0;
+  for (std::size_t r = 0; r < view.ray_count(); ++r) {
+    const std::uint32_t begin = view.ray_begin[r], free_end = view.free_end(r);
+    for (std::uint32_t i = begin; i < free_end; ++i) disagreements += world.cells[view.cells[i]] == CellState::Occupied;
+    cells += free_end - begin;
+    if (view.ray_has_hit(r)) {
+      disagreements += world.cells[view.cells[view.ray_hit[r]]] != CellState::Occupied;
+      ++cells;
+    }
+  }
+  return static_cast<double>(cells - disagreements) * agree + static_cast<double>(disagreements) * disagree;
+}
+
+std::vector<double> normalised_weights(const std::vector<double>& log_weights, double* ess) {
+  double top = -std::numeric_limits<double>::infinity();
+  for (double l : log_weights) top = std::max(top, l);
+  std::vector<double> w(log_weights.size(), 0.0);
+  double sum = 0;
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (std::isfinite(log_weights[k])) sum += w[k] = std::exp(log_weights[k] - top);
+  double squares = 0;
+  for (double& x : w) {
+    x /= sum;
+    squares += x * x;
+  }
+  if (ess) *ess = squares > 0 ? 1.0 / squares : 0.0;
+  return w;
+}
+
+HallucinatingOraclePolicy::HallucinatingOraclePolicy(std::shared_ptr<const HallucinationPool> pool,
+                                                     const HallucinationSettings& settings)
+    : pool_(std::move(pool)), settings_(settings) {
+  settings_.threads = resolve_threads(settings.threads);
+  if (!pool_) throw std::logic_error("hallucinating_oracle: built without a prior pool");
+}
+
+void HallucinatingOraclePolicy::lay_pool(const ProblemInstance& instance) {
+  const auto& worlds = pool_->worlds_for(instance.world->geometry);
+  worlds_.resize(worlds.size());
+  parallel_for(worlds.size(), settings_.threads, [&](std::size_t k) {
+    try {
+      // The same nodes, hence the same distances; only coverage is needed of a hallucinated world.
+      worlds_[k] = std::make_unique<ProblemInstance>(
+          build_coverage_instance(worlds[k], instance.nodes, pool_->sensor, worlds[k]->source, instance.distances));
+    } catch (const InputError&) {
+      worlds_[k] = nullptr;  // no node sees an object in this world: F(V) = 0 defines no reward
+    }
+  });
+  covered_.assign(worlds.size(), {});
+  log_weights_.assign(worlds.size(), -std::numeric_limits<double>::infinity());
+  for (std::size_t k = 0; k < worlds.size(); ++k)
+    if (worlds_[k]) {
+      covered_[k].assign(worlds_[k]->object_count(), 0);
+      log_weights_[k] = 0.0;  // the prior: every pool world equally likely
+    }
+  if (std::none_of(worlds_.begin(), worlds_.end(), [](const auto& w) { return w != nullptr; }))
+    throw InputError("hallucinating_oracle: no prior world has an object that these nodes see (" + instance.label + ")");
+}
+
+void HallucinatingOraclePolicy::absorb_measurements(const Episode& ep) {
+  const auto& worlds = pool_->worlds_for(ep.instance.world->geometry);
+  for (; absorbed_ < ep.path.size(); ++absorbed_) {
+    const int node = ep.path[absorbed_];
+    const NodeView& recorded = ep.instance.views[node];
+    std::vector<double> delta(worlds.size(), 0.0);
+    parallel_for(worlds.size(), settings_.threads, [&](std::size_t k) {
+      if (worlds_[k]) delta[k] = ray_log_likelihood(recorded, *worlds[k], settings_.epsilon);
+    });
+    for (std::size_t k = 0; k < worlds.size(); ++k) {
+      if (!worlds_[k]) continue;
+      log_weights_[k] += delta[k];
+      for (std::uint32_t id : worlds_[k]->object_hits[node]) covered_[k][id] = 1;  // what the path covers in φ_k
+    }
+  }
+}
+
+int HallucinatingOraclePolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
+  if (worlds_.empty()) lay_pool(ep.instance);
+  absorb_measurements(ep);
+  double ess = 0;
+  weights_ = normalised_weights(log_weights_, &ess);
+  // The worlds to average over: all, or the top_k by weight (ties to the lower pool index), renormalised.
+  std::vector<std::size_t> chosen;
+  for (std::size_t k = 0; k < worlds_.size(); ++k)
+    if (worlds_[k]) chosen.push_back(k);
+  if (settings_.top_k > 0 && chosen.size() > static_cast<std::size_t>(settings_.top_k)) {
+    std::stable_sort(chosen.begin(), chosen.end(), [&](std::size_t a, std::size_t b) { return weights_[a] > weights_[b]; });
+    chosen.resize(static_cast<std::size_t>(settings_.top_k));
+    std::sort(chosen.begin(), chosen.end());
+  }
+  double mass = 0;
+  for (std::size_t k : chosen) mass += weights_[k];
+  ess_.push_back(ess);
+  worlds_valued_.push_back(static_cast<double>(chosen.size()));
+
+  // Q^{π_OR}(s, φ_k, a) for every (chosen world, feasible action): independent roll-outs, each writing
+  // its own slot, summed below in a fixed order (the same value on any thread count).
+  const std::size_t na = feasible.size();
+  std::vector<double> q(chosen.size() * na);
+  const int steps_left = ep.config.horizon - ep.step;
+  parallel_for(q.size(), settings_.threads, [&](std::size_t i) {
+    const ProblemInstance& world = *worlds_[chosen[i / na]];
+    const std::size_t gain = oracle_q_gain(world, covered_[chosen[i / na]], ep.visited, ep.current(), ep.config.budget,
+                                           ep.cost, steps_left, feasible[i % na], pool_->oracle);
+    q[i] = static_cast<double>(gain) / static_cast<double>(world.coverable);
+  });
+  values_.assign(na, 0.0);
+  for (std::size_t c = 0; c < chosen.size(); ++c)
+    for (std::size_t j = 0; j < na; ++j) values_[j] += weights_[chosen[c]] / mass * q[c * na + j];
+  std::size_t best = 0;
+  for (std::size_t j = 1; j < na; ++j)
+    if (values_[j] > values_[best]) best = j;
+  return feasible[best];
+}
+
+std::vector<std::pair<std::string, std::vector<double>>> HallucinatingOraclePolicy::diagnostics() const {
+  return {{"ess", ess_}, {"worlds_valued", worlds_valued_}};
+}
+
+}  // namespace explore

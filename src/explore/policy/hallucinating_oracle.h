@@ -1,0 +1,74 @@
+#pragma once
+// The hallucinating oracle π_OR^bel of the paper's analysis (Choudhury et al. 2017, Sec. IV):
+// argmax_a E_{φ ~ P(φ | ψ)} Q^{π_OR}_{T−t+1}(s, φ, a). The posterior is approximated by a pool of K
+// prior worlds reweighted by the likelihood of every ray recorded so far (importance-sampled QMDP).
+// It never reads the true world: only the recorded measurements and the node geometry.
+#include <memory>
+#include <vector>
+
+#include "explore/oracle/gcb.h"
+#include "explore/policy/policy.h"
+#include "explore/sensor/sensor.h"
+#include "explore/world/grid.h"
+
+namespace explore {
+
+/// The prior: K worlds per world geometry of an evaluation (a generator's worlds share one geometry;
+/// each imported map has its own), drawn from the training distribution with seeds of their own.
+/// Built once per evaluation (eval/prior_pool.h) and shared read-only by every episode.
+struct HallucinationPool {
+  SensorConfig sensor;   ///< what the pool worlds are seen with at an instance's nodes (the eval's sensor)
+  OracleConfig oracle;   ///< the roll-out of Q^{π_OR}: the one the training labels use (train.oracle_replan)
+  struct Group {
+    GridGeometry geometry;
+    std::vector<std::shared_ptr<const World>> worlds;  ///< φ_1 .. φ_K, in seed order
+  };
+  std::vector<Group> groups;
+
+  /// The pool worlds laid in `geometry`'s frame; throws std::logic_error if the pool has none.
+  const std::vector<std::shared_ptr<const World>>& worlds_for(const GridGeometry& geometry) const;
+};
+
+/// Log-likelihood of the rays a view recorded, under a world: every cell crossed before the ray's end
+/// counts log(1 − ε) if the world has no object there and log ε if it has; the hit cell (when the ray
+/// ended on an object) the other way round. A ray that ran to maximum range has no hit cell. Rays are
+/// independent and cells crossed by several rays count once per ray. Cost: O(cells of the view).
+double ray_log_likelihood(const NodeView& recorded, const World& world, double epsilon);
+
+/// Normalised weights from log-weights (softmax, largest first subtracted so nothing underflows to a
+/// NaN) and their effective sample size 1 / Σ w².
+std::vector<double> normalised_weights(const std::vector<double>& log_weights, double* effective_sample_size);
+
+class HallucinatingOraclePolicy : public Policy {
+ public:
+  HallucinatingOraclePolicy(std::shared_ptr<const HallucinationPool> pool, const HallucinationSettings& settings);
+  std::string name() const override { return "hallucinating_oracle"; }
+  /// The first call lays the pool worlds on the instance's nodes (K instances' coverage, O(K · |A|)
+  /// views). Each call adds the newly recorded views' likelihoods, then values every feasible action in
+  /// every weighted world with one oracle roll-out: O(K · |A_feas|) roll-outs. Ties go to the lowest
+  /// node index.
+  int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
+  /// "ess" (effective sample size of the posterior at each decision) and "worlds_valued" (how many
+  /// pool worlds the decision's value averaged over, after top_k).
+  std::vector<std::pair<std::string, std::vector<double>>> diagnostics() const override;
+
+  /// Posterior weights of the pool worlds at the last decision (pool order; 0 for a pool world in
+  /// which no node sees any object, which cannot define a reward).
+  const std::vector<double>& weights() const { return weights_; }
+  /// The weighted mean Q of each feasible action at the last decision, in `feasible` order.
+  const std::vector<double>& values() const { return values_; }
+
+ private:
+  void lay_pool(const ProblemInstance& instance);
+  void absorb_measurements(const Episode& episode);
+
+  std::shared_ptr<const HallucinationPool> pool_;
+  HallucinationSettings settings_;
+  std::vector<std::unique_ptr<ProblemInstance>> worlds_;  ///< per pool world: its coverage at these nodes (null: unusable)
+  std::vector<std::vector<std::uint8_t>> covered_;        ///< per pool world: objects the path has covered
+  std::vector<double> log_weights_, weights_, values_;
+  std::size_t absorbed_ = 0;  ///< path nodes whose measurements are in the log-weights
+  std::vector<double> ess_, worlds_valued_;
+};
+
+}  // namespace explore
