@@ -522,3 +522,82 @@ TEST(Cli, TumSequenceRunsEndToEndAndReplays) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliProtocol, TheSplitIsChosenOnTheCommandLineOnly) {
+  TempDir dir("cli_split");
+  write_text(dir.file("c.yaml"), kBaseConfig);
+  write_text(dir.file("with_split.yaml"), std::string(kBaseConfig) + "split: test\n");
+  const std::string base = "eval --config '" + dir.file("c.yaml") + "' --set policies=[average_entropy,random] ";
+  const CliResult in_file = run_cli(dir, "eval --config '" + dir.file("with_split.yaml") + "' --out '" + dir.file("a") + "'");
+  EXPECT_EQ(in_file.status, 2);
+  EXPECT_NE(in_file.first_err_line().find("--split"), std::string::npos) << in_file.err;
+  const CliResult by_set = run_cli(dir, base + "--set split=test --out '" + dir.file("b") + "'");
+  EXPECT_EQ(by_set.status, 2) << by_set.err;
+  const CliResult bad = run_cli(dir, base + "--split train --out '" + dir.file("c") + "'");
+  EXPECT_NE(bad.status, 0);
+
+  ASSERT_EQ(run_cli(dir, base + "--out '" + dir.file("dev") + "'").status, 0);
+  ASSERT_EQ(run_cli(dir, base + "--split test --out '" + dir.file("test") + "'").status, 0);
+  const auto dev = load_results(dir.file("dev")), test = load_results(dir.file("test"));
+  EXPECT_EQ(dev["split"], "dev");
+  EXPECT_EQ(test["split"], "test");
+  EXPECT_EQ(test["config"]["split"], "test");  // replay rebuilds the test instances
+  EXPECT_EQ(test["streams"]["test"]["world"], "world");
+  EXPECT_NE(dev["policies"]["random"]["final_per_instance"], test["policies"]["random"]["final_per_instance"]);
+}
+
+TEST(CliProtocol, ResultsCarryPairedDifferencesAndGapShares) {
+  TempDir dir("cli_paired");
+  write_text(dir.file("c.yaml"), kBaseConfig);
+  const std::string train = "train --config '" + dir.file("c.yaml") +
+                            "' --set train.iterations=2 --set train.points_per_iteration=20 --set train.worlds=2 "
+                            "--set train.node_sets=2 --set train.validation_worlds=1 --set train.validation_node_sets=2 ";
+  ASSERT_EQ(run_cli(dir, train + "--out '" + dir.file("t") + "'").status, 0);
+  const std::string model = "explore:" + dir.file("t") + "/model.bin";
+  const CliResult r = run_cli(dir, "eval --config '" + dir.file("c.yaml") + "' --episodes --set eval.worlds=3 --set "
+                                   "\"policies=[average_entropy,proximity_count,hallucinating_oracle,oracle," + model +
+                                   "]\" --set hallucinating_oracle.pool_size=4 --out '" + dir.file("e") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = load_results(dir.file("e"));
+  const auto& pair = j["policies"]["hallucinating_oracle"]["paired"]["average_entropy"];
+  EXPECT_EQ(pair["unit"], "world");
+  EXPECT_EQ(pair["units"], 3);
+  const auto a = j["policies"]["hallucinating_oracle"]["final_per_instance"], b = j["policies"]["average_entropy"]["final_per_instance"];
+  double diff = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) diff += a[i].get<double>() - b[i].get<double>();
+  EXPECT_NEAR(pair["mean"].get<double>(), diff / a.size(), 1e-12);
+  EXPECT_LE(pair["ci95"][0].get<double>(), pair["mean"].get<double>());
+  const auto& share = j["gap_shares"][model];
+  EXPECT_TRUE(share["best_heuristic"] == "average_entropy" || share["best_heuristic"] == "proximity_count");
+  EXPECT_TRUE(share.contains("vs_hallucinating_oracle"));
+  EXPECT_TRUE(share.contains("vs_oracle"));
+  // Every hallucinating-oracle episode records its effective sample size per decision.
+  std::istringstream lines(read_text(dir.file("e") + "/episodes.jsonl"));
+  int seen = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const auto e = nlohmann::json::parse(line);
+    if (e["policy"] != "hallucinating_oracle") continue;
+    ++seen;
+    ASSERT_TRUE(e["diagnostics"]["ess"].is_array());
+    for (const auto& x : e["diagnostics"]["ess"]) {
+      EXPECT_GE(x.get<double>(), 1.0 - 1e-9);
+      EXPECT_LE(x.get<double>(), 4.0 + 1e-9);
+    }
+  }
+  EXPECT_EQ(seen, 6);
+  const CliResult replay = run_cli(dir, "replay --run '" + dir.file("e") + "'");
+  EXPECT_EQ(replay.status, 0) << replay.out << replay.err;
+}
+
+TEST(CliProtocol, TheHallucinatingOracleOnMapsNeedsAPrior) {
+  TempDir dir("cli_prior");
+  explore_test::write_pgm_p5(dir.file("m.pgm"), block_map());
+  write_text(dir.file("c.yaml"), map_config(dir.file("m.pgm"), "policies: [hallucinating_oracle]\n"));
+  const CliResult r = run_cli(dir, "eval --config '" + dir.file("c.yaml") + "' --out '" + dir.file("o") + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.first_err_line().find("hallucinating_oracle.prior"), std::string::npos) << r.err;
+}
+
+}  // namespace

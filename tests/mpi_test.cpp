@@ -71,7 +71,7 @@ class Mpi : public ::testing::Test {
 };
 
 TEST_F(Mpi, EvalWithTwoAndThreeRanksMatchesOneProcessBitForBit) {
-  const std::string common = " eval --config '" + dir.file("c.yaml") + "' --episodes --set policies=[average_entropy,random,greedy,oracle]";
+  const std::string common = " eval --config '" + dir.file("c.yaml") + "' --episodes --set policies=[average_entropy,random,greedy,oracle,hallucinating_oracle] --set hallucinating_oracle.pool_size=5";
   ASSERT_EQ(run(std::string("'") + EXPLORE_BINARY + "'" + common + " --threads 2 --out '" + dir.file("one") + "'", dir.file("one.log")), 0)
       << read_text(dir.file("one.log"));
   const auto one = nlohmann::json::parse(read_text(dir.file("one") + "/results.json"));

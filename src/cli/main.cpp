@@ -64,15 +64,27 @@ ConfigTree load_config(const std::string& path, const std::vector<std::string>& 
   return tree;
 }
 
+/// The split is chosen on the command line only (--split), so that a test number is never made by a
+/// config file or an override by accident.
+void refuse_split_key(const ConfigTree& tree, const std::string& command) {
+  if (tree.has("split"))
+    throw InputError(tree.where("split") + ": the split is chosen with " + command +
+                     (command == "explore eval" ? " --split dev|test" : " (training has its own train stream)") +
+                     ", not in a config or --set");
+}
+
 int run_eval(const std::string& config_path, const std::string& out_dir, const std::vector<std::string>& sets,
-             int threads, bool episodes) {
+             int threads, bool episodes, const std::string& split) {
   ConfigTree tree = load_config(config_path, sets, threads);
+  refuse_split_key(tree, "explore eval");
+  parse_eval_split(split, "--split");
+  tree.apply_override("split=" + split);
   const ExperimentConfig config = read_experiment(tree);
   read_train_config(tree);  // a config may carry the train section it was trained with
   tree.check_unknown_keys();
   if (Cluster::root()) ensure_directory(out_dir);
-  std::printf("eval: %d instances x %zu policies, T = %d, B = %g, |A| = %d\n", config.instance_count(),
-               config.policies.size(), config.episode.horizon, config.episode.budget, config.nodes);
+  std::printf("eval: %s split, %d instances x %zu policies, T = %d, B = %g, |A| = %d\n", split.c_str(),
+               config.instance_count(), config.policies.size(), config.episode.horizon, config.episode.budget, config.nodes);
   Progress progress("eval");
   const Evaluation eval = evaluate(config, std::ref(progress));
   if (!Cluster::root()) return 0;
@@ -182,6 +194,7 @@ int run_train(std::string config_path, const std::string& out_dir, const std::st
   if (!resume && std::filesystem::exists(dir + "/training.json"))
     throw InputError(dir + ": holds a training run already; continue it with --resume " + dir + " or choose another --out");
   ConfigTree tree = load_config(config_path, sets, threads);
+  if (!resume) refuse_split_key(tree, "explore train");
   const ExperimentConfig experiment = read_experiment(tree);
   const TrainConfig train = read_train_config(tree);
   tree.check_unknown_keys();
@@ -232,6 +245,10 @@ int run_command(int argc, char** argv) {
   eval->add_option("--out", out_dir, "output directory")->required();
   eval->add_option("--set", sets, "override a config key, e.g. --set budget=1000 --set policies=[random,greedy]");
   eval->add_option("--threads", threads, "worker threads (0 = all cores); same results for any count");
+  std::string split = "dev";
+  eval->add_option("--split", split,
+                   "dev (default: every choice is made here) or test (final numbers, made once); docs/CONFIG.md")
+      ->check(CLI::IsMember({"dev", "test"}));
   bool episodes = false;
   eval->add_flag("--episodes", episodes, "also write episodes.jsonl: every episode's world, nodes, path, rewards, costs");
 
@@ -271,7 +288,7 @@ int run_command(int argc, char** argv) {
     return 2;
   }
   try {
-    if (eval->parsed()) return run_eval(config_path, out_dir, sets, threads, episodes);
+    if (eval->parsed()) return run_eval(config_path, out_dir, sets, threads, episodes, split);
     if (replay->parsed()) return run_replay(run_dir, replay_episode_index, replay_out);
     if (train->parsed()) return run_train(config_path, out_dir, resume_dir, sets, threads);
     if (exportc->parsed()) return run_world_export(config_path, sets, world_index, world_out);

@@ -281,7 +281,9 @@ std::string WorldSource::name() const {
 ExperimentConfig read_experiment(ConfigTree& t) {
   ExperimentConfig c;
   c.seed = t.get_uint64("seed", c.seed);
-  c.split = parse_eval_split(t.get_string("split", stream_name(c.split)), t.where("split"));
+  // Recorded only when given (explore eval always gives it), so training configs carry no split.
+  if (t.has("split")) c.split = parse_eval_split(t.get_string("split", stream_name(c.split)), t.where("split"));
+  t.mark_used("split");
   c.episode.budget = t.get_double("budget", c.episode.budget);
   c.episode.horizon = t.get_int("horizon", c.episode.horizon);
   c.nodes = t.get_int("nodes", c.nodes);

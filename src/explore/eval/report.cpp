@@ -7,6 +7,7 @@
 #include "explore/core/files.h"
 #include "explore/eval/draw.h"
 #include "explore/eval/export3d.h"
+#include "explore/eval/paired.h"
 #include "explore/eval/render3d.h"
 
 namespace explore {
@@ -39,6 +40,33 @@ void export_snapshot_3d(const ProblemInstance& inst, const PolicyEvaluation& p, 
                   prefix + "_covered.ply");
 }
 
+nlohmann::json ci_json(double low, double high) { return nlohmann::json::array({low, high}); }
+
+/// The learned policies' shares of the gap from the best heuristic to each reference that was run.
+nlohmann::json gap_shares_json(const Evaluation& eval, const ExperimentConfig& c) {
+  nlohmann::json out = nlohmann::json::object();
+  const auto best = best_heuristic(eval);
+  if (!best) return out;
+  const auto worlds = instance_worlds(eval);
+  const auto heuristic = final_rewards(eval.policies[*best]);
+  for (const auto& learned : eval.policies) {
+    if (learned.name.rfind("explore:", 0) != 0) continue;
+    nlohmann::json j;
+    j["best_heuristic"] = eval.policies[*best].name;
+    for (const auto& reference : eval.policies) {
+      if (reference.name != "hallucinating_oracle" && reference.name != "oracle") continue;
+      const GapShare g = gap_share(final_rewards(learned), heuristic, final_rewards(reference), worlds,
+                                   derive_seed(c.seed, "gap_share_bootstrap"));
+      nlohmann::json gj = {{"defined", g.defined}, {"unit", g.unit}, {"units", g.units}};
+      if (g.defined) gj["share"] = g.share, gj["ci95"] = ci_json(g.low, g.high);
+      else gj["why"] = g.why;
+      j["vs_" + reference.name] = gj;
+    }
+    out[learned.name] = j;
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, const nlohmann::json& resolved) {
@@ -46,6 +74,13 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
   j["version"] = EXPLORE_VERSION;
   j["config"] = resolved;
   j["instances"] = c.instance_count();
+  j["split"] = stream_name(c.split);
+  nlohmann::json streams = nlohmann::json::object();  // the seed tags behind each stream (config/splits.h)
+  for (Stream st : {Stream::Train, Stream::Dev, Stream::Test, Stream::Prior}) {
+    const StreamTags tags = stream_tags(st);
+    streams[stream_name(st)] = {{"world", tags.world}, {"node_set", tags.node_set}, {"episode", tags.episode}};
+  }
+  j["streams"] = streams;
   j["threads"] = eval.threads;
   j["wall_seconds"] = eval.wall_seconds;
   j["coverable_fraction"] = {{"mean", eval.coverable_fraction.mean},
@@ -67,9 +102,18 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
     double cost = 0;
     for (double x : p.final_cost) cost += x;
     pj["mean_path_length"] = p.final_cost.empty() ? 0.0 : cost / p.final_cost.size();
+    nlohmann::json paired = nlohmann::json::object();  // this policy minus each other, on the same instances
+    for (const auto& q : eval.policies) {
+      if (&q == &p) continue;
+      const PairedDifference d = paired_difference(final_rewards(p), final_rewards(q), instance_worlds(eval));
+      paired[q.name] = {{"mean", d.difference.mean}, {"ci95", ci_json(d.difference.low, d.difference.high)},
+                        {"unit", d.unit}, {"units", d.units}};
+    }
+    pj["paired"] = paired;
     policies[p.name] = pj;
   }
   j["policies"] = policies;
+  j["gap_shares"] = gap_shares_json(eval, c);
   return j;
 }
 
@@ -99,7 +143,7 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const nlohm
     }
 
   std::ostringstream md;
-  md << "# Evaluation report\n\n" << title.str() << ". Seed " << c.seed << ", " << eval.threads << " thread(s), "
+  md << "# Evaluation report\n\n" << title.str() << ", split " << stream_name(c.split) << ". Seed " << c.seed << ", " << eval.threads << " thread(s), "
      << eval.wall_seconds << " s.\n\n";
   md << "Cumulative reward = ΔF summed over the steps, normalised by F(V) (the coverage all nodes together "
         "reach; here on average " << eval.coverable_fraction.mean * 100 << "% of all object cells).\n\n";
@@ -114,6 +158,38 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const nlohm
     std::snprintf(buf, sizeof buf, "| %s | %.4f | [%.4f, %.4f] | %.1f |\n", p->name.c_str(), p->final.mean,
                   p->final.low, p->final.high, p->final_cost.empty() ? 0.0 : cost / p->final_cost.size());
     md << buf;
+  }
+  if (const auto best = best_heuristic(eval)) {
+    const PolicyEvaluation& h = eval.policies[*best];
+    const auto worlds = instance_worlds(eval);
+    md << "\nPaired differences to the best heuristic (" << h.name << "), on the same instances; the 95% CI "
+       << "treats the " << paired_difference(final_rewards(h), final_rewards(h), worlds).unit
+       << " as the unit (Student t over world means):\n\n| policy | minus " << h.name << " | 95% CI |\n|---|---|---|\n";
+    for (const auto* p : order) {
+      if (p == &h) continue;
+      const PairedDifference d = paired_difference(final_rewards(*p), final_rewards(h), worlds);
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "| %s | %+.4f | [%+.4f, %+.4f] |\n", p->name.c_str(), d.difference.mean,
+                    d.difference.low, d.difference.high);
+      md << buf;
+    }
+    const nlohmann::json shares = gap_shares_json(eval, c);
+    for (const auto& [learned, sj] : shares.items())
+      for (const char* ref : {"vs_hallucinating_oracle", "vs_oracle"}) {
+        if (!sj.contains(ref)) continue;
+        const auto& g = sj[ref];
+        md << "\nShare of the gap from " << h.name << " to " << std::string(ref).substr(3) << " that " << learned
+           << " closes: ";
+        if (!g["defined"].get<bool>()) {
+          md << "undefined (" << g["why"].get<std::string>() << ").\n";
+          continue;
+        }
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%.3f, 95%% CI [%.3f, %.3f] (bootstrap over %d %ss).\n", g["share"].get<double>(),
+                      g["ci95"][0].get<double>(), g["ci95"][1].get<double>(), g["units"].get<int>(),
+                      g["unit"].get<std::string>().c_str());
+        md << buf;
+      }
   }
   md << "\n![cumulative reward](curves.png)\n\n";
   if (eval.snapshot_instance)

@@ -53,8 +53,11 @@ class HallucinatingOraclePolicy : public Policy {
   std::vector<std::pair<std::string, std::vector<double>>> diagnostics() const override;
 
   /// Posterior weights of the pool worlds at the last decision (pool order; 0 for a pool world in
-  /// which no node sees any object, which cannot define a reward).
+  /// which no node sees any object, which cannot define a reward). ε keeps every log-weight finite, but
+  /// a world more than about 745 nats (log-likelihood) behind the best underflows to 0 in double.
   const std::vector<double>& weights() const { return weights_; }
+  /// Unnormalised log posterior of the pool worlds (−inf only for the unusable ones above).
+  const std::vector<double>& log_weights() const { return log_weights_; }
   /// The weighted mean Q of each feasible action at the last decision, in `feasible` order.
   const std::vector<double>& values() const { return values_; }
 

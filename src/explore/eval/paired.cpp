@@ -1,0 +1,120 @@
+#include "explore/eval/paired.h"
+
+#include <algorithm>
+#include <map>
+
+#include "explore/core/rng.h"
+#include "explore/gain/info_gain.h"
+
+namespace explore {
+
+namespace {
+
+/// Per cluster (world, or instance when there is one world): the values' mean, in cluster order.
+std::vector<std::vector<std::size_t>> clusters(const std::vector<std::size_t>& world_of_instance, std::string& unit) {
+  std::map<std::size_t, std::vector<std::size_t>> by_world;
+  for (std::size_t i = 0; i < world_of_instance.size(); ++i) by_world[world_of_instance[i]].push_back(i);
+  std::vector<std::vector<std::size_t>> out;
+  if (by_world.size() >= 2) {
+    unit = "world";
+    for (auto& [w, members] : by_world) out.push_back(std::move(members));
+  } else {
+    unit = "instance";
+    for (std::size_t i = 0; i < world_of_instance.size(); ++i) out.push_back({i});
+  }
+  return out;
+}
+
+double mean_over(const std::vector<double>& x, const std::vector<std::size_t>& members) {
+  double s = 0;
+  for (std::size_t i : members) s += x[i];
+  return s / static_cast<double>(members.size());
+}
+
+}  // namespace
+
+PairedDifference paired_difference(const std::vector<double>& a, const std::vector<double>& b,
+                                   const std::vector<std::size_t>& world_of_instance) {
+  PairedDifference out;
+  std::vector<double> diff(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) diff[i] = a[i] - b[i];
+  const auto groups = clusters(world_of_instance, out.unit);
+  std::vector<double> means;
+  for (const auto& g : groups) means.push_back(mean_over(diff, g));
+  out.difference = mean_ci95(means);
+  out.difference.mean = mean_over(diff, [&] {  // the instance mean: what the results table shows
+    std::vector<std::size_t> all(diff.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    return all;
+  }());
+  out.units = static_cast<int>(groups.size());
+  return out;
+}
+
+GapShare gap_share(const std::vector<double>& learned, const std::vector<double>& heuristic,
+                   const std::vector<double>& reference, const std::vector<std::size_t>& world_of_instance,
+                   std::uint64_t seed, int resamples) {
+  GapShare out;
+  const auto groups = clusters(world_of_instance, out.unit);
+  out.units = static_cast<int>(groups.size());
+  // Cluster sums and sizes: a resample's mean is the pooled mean of the clusters it drew.
+  struct Sums {
+    double learned = 0, heuristic = 0, reference = 0, n = 0;
+  };
+  std::vector<Sums> sums(groups.size());
+  Sums total;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (std::size_t i : groups[g]) {
+      sums[g].learned += learned[i], sums[g].heuristic += heuristic[i], sums[g].reference += reference[i];
+      sums[g].n += 1;
+    }
+    total.learned += sums[g].learned, total.heuristic += sums[g].heuristic, total.reference += sums[g].reference;
+    total.n += sums[g].n;
+  }
+  auto share_of = [](const Sums& s) { return (s.learned - s.heuristic) / (s.reference - s.heuristic); };
+  if (!(total.reference > total.heuristic)) {
+    out.why = "the reference is not above the best heuristic";
+    return out;
+  }
+  out.defined = true;
+  out.share = share_of(total);
+  Rng rng(seed);
+  std::vector<double> draws;
+  for (int r = 0; r < resamples; ++r) {
+    Sums s;
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      const Sums& g = sums[rng.index(groups.size())];
+      s.learned += g.learned, s.heuristic += g.heuristic, s.reference += g.reference, s.n += g.n;
+    }
+    if (s.reference > s.heuristic) draws.push_back(share_of(s));
+    else draws.push_back(s.learned >= s.heuristic ? 1e9 : -1e9);  // no gap in this draw: an unbounded share
+  }
+  std::sort(draws.begin(), draws.end());
+  out.low = draws[static_cast<std::size_t>(0.025 * (draws.size() - 1))];
+  out.high = draws[static_cast<std::size_t>(0.975 * (draws.size() - 1))];
+  return out;
+}
+
+std::vector<double> final_rewards(const PolicyEvaluation& p) {
+  std::vector<double> out;
+  for (const auto& e : p.episodes) out.push_back(e.empty() ? 0.0 : e.back());
+  return out;
+}
+
+std::vector<std::size_t> instance_worlds(const Evaluation& eval) {
+  std::vector<std::size_t> out;
+  for (const auto& rec : eval.instances) out.push_back(rec.world);
+  return out;
+}
+
+std::optional<std::size_t> best_heuristic(const Evaluation& eval) {
+  std::optional<std::size_t> best;
+  for (std::size_t p = 0; p < eval.policies.size(); ++p) {
+    bool heuristic = false;
+    for (int m = 0; m < kMetricCount; ++m) heuristic |= eval.policies[p].name == metric_name(static_cast<Metric>(m));
+    if (heuristic && (!best || eval.policies[p].final.mean > eval.policies[*best].final.mean)) best = p;
+  }
+  return best;
+}
+
+}  // namespace explore

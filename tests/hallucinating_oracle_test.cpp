@@ -1,0 +1,232 @@
+// The hallucinating oracle (policy/hallucinating_oracle.h): its likelihoods, its weights and its
+// choices, in 2D and 3D, and its determinism on 1 and 2 threads (MPI: tests/mpi_test.cpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numeric>
+
+#include "explore/config/config_tree.h"
+#include "explore/config/experiment.h"
+#include "explore/episode/episode.h"
+#include "explore/eval/evaluate.h"
+#include "explore/eval/prior_pool.h"
+#include "explore/oracle/gcb.h"
+#include "explore/policy/hallucinating_oracle.h"
+#include "explore/world/generators.h"
+
+namespace explore {
+namespace {
+
+struct Truth {
+  std::shared_ptr<const World> truth;
+  ProblemInstance instance;
+  EpisodeConfig episode;
+};
+
+Truth setup_2d(std::uint64_t seed, int nodes = 60) {
+  GeneratorConfig g;
+  g.name = "periphery_blocks";
+  g.width = g.height = 120;
+  Truth s{std::make_shared<const World>(generate_world(g, seed)), {}, {}};
+  LaserConfig laser;
+  laser.range = 35;
+  s.instance = build_instance(s.truth, sample_nodes(*s.truth, nodes, seed + 100), laser, "truth");
+  s.episode.budget = 500;
+  s.episode.horizon = 8;
+  return s;
+}
+
+std::shared_ptr<const HallucinationPool> pool_of(const SensorConfig& sensor, std::vector<std::shared_ptr<const World>> worlds) {
+  auto pool = std::make_shared<HallucinationPool>();
+  pool->sensor = sensor;
+  pool->oracle.replan = false;  // the training labels' default
+  pool->groups.push_back({worlds.front()->geometry, std::move(worlds)});
+  return pool;
+}
+
+/// argmax over feasible actions of the clairvoyant Q^{π_OR} in the true instance (ties: lowest index).
+int clairvoyant_argmax_q(const Episode& ep, const std::vector<int>& feasible, const OracleConfig& oracle) {
+  int best = -1;
+  std::size_t best_gain = 0;
+  for (int a : feasible) {
+    const std::size_t q = oracle_q_gain(ep.instance, ep.coverage.covered(), ep.visited, ep.current(), ep.config.budget,
+                                        ep.cost, ep.config.horizon - ep.step, a, oracle);
+    if (best < 0 || q > best_gain) best = a, best_gain = q;
+  }
+  return best;
+}
+
+TEST(RayLikelihood, CountsAgreeingAndDisagreeingCells) {
+  World w;
+  w.geometry.width = 6, w.geometry.height = 1;
+  w.cells.assign(6, CellState::Free);
+  NodeView v;  // one ray crossing cells 0..3 free and hitting cell 4
+  v.cells = {0, 1, 2, 3, 4, 5};
+  v.ray_begin = {0, 6};
+  v.ray_hit = {4};
+  const double eps = 0.1;
+  // No object at 4 in w: four agreeing free cells, one disagreeing hit.
+  EXPECT_DOUBLE_EQ(ray_log_likelihood(v, w, eps), 4 * std::log1p(-eps) + std::log(eps));
+  w.cells[4] = CellState::Occupied;
+  EXPECT_DOUBLE_EQ(ray_log_likelihood(v, w, eps), 5 * std::log1p(-eps));
+  w.cells[1] = CellState::Occupied;  // an object where the ray went through
+  EXPECT_DOUBLE_EQ(ray_log_likelihood(v, w, eps), 4 * std::log1p(-eps) + std::log(eps));
+  v.ray_hit = {6};  // max range: every cell crossed, no hit cell (cell 5 and 4 now count as crossed)
+  EXPECT_DOUBLE_EQ(ray_log_likelihood(v, w, eps), 4 * std::log1p(-eps) + 2 * std::log(eps));
+}
+
+TEST(Weights, SumToOneAndNeverUnderflowToNan) {
+  double ess = 0;
+  const auto w = normalised_weights({-1e6, -1e6 - 3, -2e6}, &ess);
+  EXPECT_NEAR(std::accumulate(w.begin(), w.end(), 0.0), 1.0, 1e-12);
+  for (double x : w) EXPECT_FALSE(std::isnan(x));
+  EXPECT_GT(w[0], w[1]);
+  EXPECT_GE(ess, 1.0);
+  EXPECT_LE(ess, 3.0);
+}
+
+TEST(HallucinatingOracle, WithTheTrueWorldAsItsOnlyPriorItChoosesTheClairvoyantArgmaxQ) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    Truth s = setup_2d(seed);
+    const auto sensor_pool = pool_of(SensorConfig(LaserConfig{90, 64, 35}), {s.truth});
+    HallucinatingOraclePolicy policy(sensor_pool, HallucinationSettings{});
+    Episode ep(s.instance, s.episode);
+    Rng rng(1);
+    int steps = 0;
+    while (ep.step < s.episode.horizon) {
+      const auto feasible = ep.feasible_actions();
+      if (feasible.empty()) break;
+      const int a = policy.select(ep, feasible, rng);
+      EXPECT_EQ(a, clairvoyant_argmax_q(ep, feasible, sensor_pool->oracle)) << "seed " << seed << " step " << ep.step;
+      ASSERT_EQ(policy.weights().size(), 1u);
+      EXPECT_EQ(policy.weights()[0], 1.0);
+      ep.apply(a);
+      ++steps;
+    }
+    EXPECT_GE(steps, 3);
+  }
+}
+
+TEST(HallucinatingOracle, WorldsThatContradictTheMeasurementsLoseWeight) {
+  Truth s = setup_2d(4);
+  GeneratorConfig g;
+  g.name = "periphery_blocks";
+  g.width = g.height = 120;
+  std::vector<std::shared_ptr<const World>> worlds;
+  for (std::uint64_t k = 0; k < 5; ++k) worlds.push_back(std::make_shared<const World>(generate_world(g, 1000 + k)));
+  worlds.insert(worlds.begin() + 2, s.truth);  // the true world hides among them, at index 2
+  auto pool = pool_of(SensorConfig(LaserConfig{90, 64, 35}), worlds);
+  HallucinatingOraclePolicy policy(pool, HallucinationSettings{});
+  Episode ep(s.instance, s.episode);
+  Rng rng(1);
+  std::vector<double> wrong_mass;
+  while (ep.step < s.episode.horizon) {
+    const auto feasible = ep.feasible_actions();
+    if (feasible.empty()) break;
+    const int a = policy.select(ep, feasible, rng);
+    const auto& w = policy.weights();
+    EXPECT_NEAR(std::accumulate(w.begin(), w.end(), 0.0), 1.0, 1e-12);
+    for (double l : policy.log_weights()) EXPECT_TRUE(std::isfinite(l)) << "ε keeps every world possible";
+    wrong_mass.push_back(1.0 - w[2]);
+    ep.apply(a);
+  }
+  ASSERT_GE(wrong_mass.size(), 3u);
+  for (std::size_t t = 1; t < wrong_mass.size(); ++t)
+    EXPECT_LE(wrong_mass[t], wrong_mass[t - 1] + 1e-12) << "the true world never loses weight to worlds the rays contradict";
+  EXPECT_LT(wrong_mass.back(), 1e-6);
+  const auto d = policy.diagnostics();
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].first, "ess");
+  EXPECT_EQ(d[0].second.size(), wrong_mass.size());
+  EXPECT_NEAR(d[0].second.back(), 1.0, 1e-6);
+}
+
+TEST(HallucinatingOracle, TopKValuesOnlyTheHeaviestWorlds) {
+  Truth s = setup_2d(5);
+  GeneratorConfig g;
+  g.name = "periphery_blocks";
+  g.width = g.height = 120;
+  std::vector<std::shared_ptr<const World>> worlds;
+  for (std::uint64_t k = 0; k < 6; ++k) worlds.push_back(std::make_shared<const World>(generate_world(g, 2000 + k)));
+  auto pool = pool_of(SensorConfig(LaserConfig{90, 64, 35}), worlds);
+  HallucinationSettings top;
+  top.top_k = 2;
+  HallucinatingOraclePolicy policy(pool, top);
+  Episode ep(s.instance, s.episode);
+  Rng rng(1);
+  policy.select(ep, ep.feasible_actions(), rng);
+  EXPECT_EQ(policy.diagnostics()[1].second.back(), 2.0);
+}
+
+TEST(HallucinatingOracle, Works3DWithTheDepthCamera) {
+  GeneratorConfig g;
+  g.name = "office_desk";
+  const GridDefaults d = default_grid_3d(g.name);
+  g.width = d.width, g.height = d.height, g.depth = d.depth, g.resolution = d.resolution;
+  auto truth = std::make_shared<const World>(generate_world(g, 3));
+  CameraConfig cam;
+  cam.stride = 16;  // few rays: a fast test
+  ViewSamplingConfig views;
+  ProblemInstance inst = build_instance(truth, sample_nodes(*truth, 12, 5, std::nullopt, views), cam, "desk");
+  std::vector<std::shared_ptr<const World>> worlds = {std::make_shared<const World>(generate_world(g, 40)), truth};
+  auto pool = pool_of(SensorConfig(cam), worlds);
+  HallucinatingOraclePolicy policy(pool, HallucinationSettings{});
+  EpisodeConfig ec;
+  ec.budget = 8, ec.horizon = 4;
+  Episode ep(inst, ec);
+  Rng rng(1);
+  while (ep.step < ec.horizon) {
+    const auto feasible = ep.feasible_actions();
+    if (feasible.empty()) break;
+    const int a = policy.select(ep, feasible, rng);
+    ASSERT_TRUE(std::binary_search(feasible.begin(), feasible.end(), a));
+    ep.apply(a);
+  }
+  EXPECT_GT(policy.weights()[1], 0.99) << "the true desk explains the depth images";
+}
+
+TEST(HallucinatingOracle, EvaluationIsTheSameOnOneAndTwoThreads) {
+  auto run = [](int threads, int inner) {
+    ConfigTree t = ConfigTree::from_string(R"(seed: 5
+budget: 300
+horizon: 5
+nodes: 40
+world: {generator: block_world, width: 80, height: 80}
+sensor: {range: 25, rays: 32}
+eval: {worlds: 2, node_sets: 2}
+policies: [hallucinating_oracle]
+hallucinating_oracle: {pool_size: 6}
+)", "test");
+    t.apply_override("threads=" + std::to_string(threads));
+    t.apply_override("hallucinating_oracle.threads=" + std::to_string(inner));
+    ExperimentConfig c = read_experiment(t);
+    return evaluate(c);
+  };
+  const Evaluation a = run(1, 1), b = run(2, 2);
+  EXPECT_EQ(a.policies[0].paths, b.policies[0].paths);
+  EXPECT_EQ(a.policies[0].episodes, b.policies[0].episodes);
+  EXPECT_EQ(a.policies[0].diagnostics, b.policies[0].diagnostics);
+}
+
+TEST(PriorPool, WorldsComeFromThePriorStreamAndLieInTheEvaluatedGrid) {
+  ConfigTree t = ConfigTree::from_string(R"(world: {generator: poisson_disks, width: 90, height: 70}
+policies: [hallucinating_oracle]
+hallucinating_oracle: {pool_size: 3}
+)", "test");
+  const ExperimentConfig c = read_experiment(t);
+  auto worlds = build_worlds(c);
+  const auto pool = build_prior_pool(c, worlds);
+  ASSERT_EQ(pool->groups.size(), 1u);
+  ASSERT_EQ(pool->groups[0].worlds.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const World& w = *pool->groups[0].worlds[k];
+    EXPECT_EQ(w.geometry.width, 90);
+    EXPECT_EQ(w.geometry.height, 70);
+    EXPECT_EQ(w.cells, generate_world(c.world.generator, stream_world_seed(c.seed, Stream::Prior, k)).cells);
+    for (const auto& e : worlds) EXPECT_NE(w.cells, e->cells) << "a prior world must not be an evaluated one";
+  }
+}
+
+}  // namespace
+}  // namespace explore
