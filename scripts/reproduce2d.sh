@@ -2,7 +2,8 @@
 # The 2D reproduction study (docs/REPRODUCTION.md): for each dataset, train ExpLOre with the paper's
 # settings (configs/paper2d_*.yaml) and evaluate it against every heuristic, random, greedy and the
 # oracle on 10 unseen worlds x 10 node sets and on 1 unseen world x 100 node sets; then train on
-# synthetic block worlds at SLAM-map scale and test on the real maps. Interrupted runs resume.
+# synthetic block worlds at SLAM-map scale and test on the real maps. Every evaluation is on the test
+# split (explore eval --split test) and includes the hallucinating oracle. Interrupted runs resume.
 # Usage: scripts/reproduce2d.sh [OUT_DIR]   (default out/reproduction; about 15 minutes per dataset
 # on 2 cores at the paper's N = 100). REPRO_ITERATIONS=K trains new runs with N = K instead (a shorter
 # study; the tables then say so through training.json). Finished trainings and evaluations are kept.
@@ -25,7 +26,8 @@ evaluate() {  # config out_dir model [--set ...]: skipped when results.json is n
   local cfg=$1 dir=$2 model=$3
   shift 3
   [[ -f $dir/results.json && $dir/results.json -nt $model ]] && return 0
-  $bin eval --config "$cfg" --out "$dir" --set "policies=[$heuristics,random,greedy,oracle,explore:$model]" "$@"
+  $bin eval --config "$cfg" --split test --out "$dir" \
+    --set "policies=[$heuristics,random,greedy,hallucinating_oracle,oracle,explore:$model]" "$@"
 }
 
 for ds in periphery_blocks parallel_lines poisson_disks block_world; do
@@ -39,7 +41,7 @@ done
 dir=$out/real_maps
 train configs/real2d_train.yaml "$dir/train"
 if [[ -d ../shared/data/maps2d ]]; then
-  evaluate configs/real2d_maps.yaml "$dir/test_maps" "$dir/train/model.bin"
+  evaluate configs/real2d_maps.yaml "$dir/test_maps" "$dir/train/model.bin" --set hallucinating_oracle.prior=real2d_train.yaml
 else
   echo "reproduce2d: ../shared/data/maps2d is absent; skipping the real-map test" >&2
 fi

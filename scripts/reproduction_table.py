@@ -9,7 +9,15 @@ import sys
 
 HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
               "rear_side_entropy", "proximity_count"]
-ORDER = HEURISTICS + ["random", "greedy", "oracle", "explore"]
+ORDER = HEURISTICS + ["random", "greedy", "hallucinating_oracle", "oracle", "explore"]
+
+
+# Which committed config and command made each results.json (scripts/reproduce2d.sh, scripts/study3d.sh).
+CONFIGS = {ds: f"configs/paper2d_{ds}.yaml" for ds in ("parallel_lines", "periphery_blocks", "poisson_disks", "block_world")}
+CONFIGS["real_maps"] = "configs/real2d_train.yaml (train), configs/real2d_maps.yaml (test_maps)"
+COMMANDS = {"test_10x10": "scripts/reproduce2d.sh (explore eval --split test)",
+            "test_1x100": "scripts/reproduce2d.sh (explore eval --split test --set eval.worlds=1 --set eval.node_sets=100)",
+            "test_maps": "scripts/reproduce2d.sh (explore eval --split test, configs/real2d_maps.yaml)"}
 
 
 def load(path):
@@ -63,19 +71,41 @@ def table(results, title):
         bold = "**" if name == "explore" else ""
         lines.append(f"| {bold}{name}{bold}{mark} | {p['final']['mean']:.3f} | [{lo:.3f}, {hi:.3f}] | "
                      f"{p['mean_path_length']:.{1 if p['mean_path_length'] < 100 else 0}f} |")
-    if "explore" in pol and "oracle" in pol:
+    split = results.get("split", "(not recorded: made before the dev/test protocol)")
+    lines[0:0] = [f"Split: **{split}**. Config: `{results.get('_config_file', '?')}`; command: `{results.get('_command', '?')}`.", ""]
+    learned = [k for k in results["policies"] if k.startswith("explore:")]
+    if learned and "paired" in results["policies"][learned[0]]:
+        # World-clustered paired CIs and gap shares, as explore eval computed them (docs/CONFIG.md).
+        full = results["policies"][learned[0]]
+        d = full["paired"][[k for k in full["paired"] if short(k) == best_h][0]]
+        lines += ["", f"Paired over the same instances, ExpLOre minus {best_h}: {d['mean']:+.3f} "
+                      f"[{d['ci95'][0]:+.3f}, {d['ci95'][1]:+.3f}] (95% CI, unit: {d['unit']}, {d['units']} units)."]
+        others = [h for h in HEURISTICS if h in full["paired"]]
+        beaten = [h for h in others if full["paired"][h]["ci95"][0] > 0]
+        lines += [f"ExpLOre is above {len(beaten)} of the {len(others)} heuristics beyond the paired 95% CI."]
+        if "hallucinating_oracle" in pol:
+            hd = pol["hallucinating_oracle"]["paired"][best_h]
+            lines += [f"Hallucinating oracle minus {best_h}: {hd['mean']:+.3f} [{hd['ci95'][0]:+.3f}, {hd['ci95'][1]:+.3f}]."]
+        shares = results.get("gap_shares", {}).get(learned[0], {})
+        for ref, label in (("vs_hallucinating_oracle", "hallucinating oracle"), ("vs_oracle", "clairvoyant oracle")):
+            g = shares.get(ref)
+            if g is None:
+                continue
+            if not g["defined"]:
+                lines += [f"Share of the gap from {best_h} to the {label} that ExpLOre closes: undefined ({g['why']})."]
+            else:
+                lo, hi = (("unbounded" if abs(x) >= 1e8 else f"{x:+.3f}") for x in g["ci95"])
+                lines += [f"Share of the gap from {best_h} to the {label} that ExpLOre closes: {g['share']:+.3f} "
+                          f"[{lo}, {hi}] (bootstrap over {g['units']} {g['unit']}s)."]
+    elif "explore" in pol and "oracle" in pol:
         e, h, o = (pol[n]["final"]["mean"] for n in ("explore", best_h, "oracle"))
         gap = (e - h) / (o - h) if o > h else float("nan")
         lines += ["", f"Fraction of the gap between the best heuristic ({best_h}) and the oracle that ExpLOre "
                       f"closes: {gap:+.3f} (a negative value would mean ExpLOre is below it)."]
         if all("final_per_instance" in pol[n] for n in ("explore", best_h)):
             m, lo, hi = paired(pol["explore"]["final_per_instance"], pol[best_h]["final_per_instance"])
-            lines += ["", f"Paired over the same instances, ExpLOre minus {best_h}: {m:+.3f} [{lo:+.3f}, {hi:+.3f}] "
-                          f"(95% CI)."]
-            others = [h for h in HEURISTICS if h in pol and "final_per_instance" in pol[h]]
-            beaten = [h for h in others
-                      if paired(pol["explore"]["final_per_instance"], pol[h]["final_per_instance"])[1] > 0]
-            lines += [f"ExpLOre is above {len(beaten)} of the {len(others)} heuristics beyond the paired 95% CI."]
+            lines += ["", f"Paired over the same instances (unclustered), ExpLOre minus {best_h}: {m:+.3f} "
+                          f"[{lo:+.3f}, {hi:+.3f}] (95% CI)."]
     return "\n".join(lines) + "\n"
 
 
@@ -100,7 +130,10 @@ def main():
                            ("test_tum", "real RGB-D recording (TUM fr1/desk)")):
             rj = os.path.join(base, sub, "results.json")
             if os.path.exists(rj):
-                print(table(load(rj), title))
+                r = load(rj)
+                r["_config_file"] = CONFIGS.get(ds, "?")
+                r["_command"] = COMMANDS.get(sub, "?")
+                print(table(r, title))
 
 
 if __name__ == "__main__":

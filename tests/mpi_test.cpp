@@ -85,7 +85,7 @@ TEST_F(Mpi, EvalWithTwoAndThreeRanksMatchesOneProcessBitForBit) {
     // Only rank 0 prints: one summary line per policy.
     const std::string log = read_text(out + ".log");
     std::size_t count = 0;
-    for (std::size_t at = log.find("oracle "); at != std::string::npos; at = log.find("oracle ", at + 1)) ++count;
+    for (std::size_t at = log.find("\noracle "); at != std::string::npos; at = log.find("\noracle ", at + 1)) ++count;
     EXPECT_EQ(count, 1u) << log;
   }
 }

@@ -240,6 +240,8 @@ void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
     if (std::filesystem::path(p.file).is_relative() && !std::filesystem::exists(p.file, ec) &&
         std::filesystem::exists(base / p.file, ec))
       p.file = (base / p.file).string();
+    if (!std::filesystem::is_regular_file(p.file, ec))  // (a device or a directory would never parse)
+      throw InputError(t.where("hallucinating_oracle.prior") + " names " + p.file + ", which is not a readable config file");
     ConfigTree prior = ConfigTree::from_file(p.file);
     if (!prior.has("world.generator"))
       throw InputError(t.where("hallucinating_oracle.prior") + " names " + p.file +
