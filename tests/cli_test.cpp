@@ -601,3 +601,21 @@ TEST(CliProtocol, TheHallucinatingOracleOnMapsNeedsAPrior) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliProtocol, APriorPoolThatWouldNotFitIsRefusedUpFront) {
+  TempDir dir("cli_pool_memory");
+  write_text(dir.file("c.yaml"), kBaseConfig);
+  const std::string cmd = "eval --config '" + dir.file("c.yaml") + "' --set policies=[hallucinating_oracle] --set "
+                          "hallucinating_oracle.pool_size=400 --out '" + dir.file("o") + "'";
+  const CliResult r = run_cli(dir, cmd + " --threads 1");
+  ASSERT_EQ(r.status, 0) << r.err;  // 400 small worlds fit without a limit
+  const std::string limited = std::string("EXPLORE_MEMORY_LIMIT=1000000 '") + EXPLORE_BINARY + "' " + cmd + " 2>'" +
+                              dir.file("err.txt") + "' >/dev/null";
+  const int rc = std::system(limited.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(read_text(dir.file("err.txt")).find("hallucinating_oracle.pool_size"), std::string::npos);
+}
+
+}  // namespace

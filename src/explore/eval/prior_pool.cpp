@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "explore/core/error.h"
+#include "explore/core/memory.h"
 #include "explore/core/parallel.h"
 #include "explore/world/generators.h"
 
@@ -41,6 +42,11 @@ std::shared_ptr<const HallucinationPool> build_prior_pool(const ExperimentConfig
     if (!known) pool->groups.push_back({w->geometry, {}});
   }
   const std::size_t K = static_cast<std::size_t>(c.policy.hallucination.pool_size);
+  double cells = 0;  // one byte per cell of every pool world, plus a generator's scratch (dense ids) per thread
+  for (const auto& group : pool->groups) cells += static_cast<double>(group.geometry.size());
+  require_memory(cells * (static_cast<double>(K) + 4.0 * resolve_threads(c.threads)), "hallucinating_oracle",
+                 std::to_string(K) + " prior worlds per grid, " + std::to_string(pool->groups.size()) + " grid(s)",
+                 "use a smaller hallucinating_oracle.pool_size");
   for (auto& group : pool->groups) {
     group.worlds.resize(K);
     parallel_for(K, resolve_threads(c.threads), [&](std::size_t k) {
