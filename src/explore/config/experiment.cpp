@@ -218,7 +218,6 @@ void read_start_and_views(ConfigTree& t, ExperimentConfig& c) {
   }
 }
 
-
 /// hallucinating_oracle.* and the prior it averages over.
 void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
   auto& h = c.policy.hallucination;

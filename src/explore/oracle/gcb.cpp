@@ -85,6 +85,14 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
     before_two_opt = plan.route;
     plan.cost = two_opt(current, plan.route, d);
     const bool reordered = before_two_opt != plan.route;
+    // The new edges' end points and lengths, the same for every candidate. Distances are symmetric bit
+    // for bit (distance() depends on |dx|, |dy|, |dz| only), so d(w, v) stands for d(v, w): rows of the
+    // table, read along v, instead of its columns.
+    const std::size_t new_append = plan.route.size();
+    const int prev = best_pos == 0 ? current : plan.route[best_pos - 1];
+    const bool has_next = best_pos + 1 < new_append;
+    const int next = has_next ? plan.route[best_pos + 1] : -1;
+    const double prev_best = d(prev, best), best_next = has_next ? d(best, next) : 0.0;
     for (int v : candidates) {
       if (in_route[v] || gain[v] == 0) continue;
       Insertion& ins = insertion[v];
@@ -94,7 +102,7 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
         continue;
       }
       if (!was_append && ins.pos > best_pos) ++ins.pos;  // the same edge, one place later
-      const std::size_t append_pos = plan.route.size();
+      const std::size_t append_pos = new_append;
       if (was_append) ins.pos = append_pos;  // still the append (the last node did not change)
       // The lexicographic order (extra, append before any edge, then earlier edges first) is the one
       // cheapest_insertion's scan produces; offer the new options under it.
@@ -103,14 +111,12 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
         if (e < ins.extra || (e == ins.extra && !kept_append && (offered_append || pos < ins.pos)))
           ins.extra = e, ins.pos = pos;
       };
-      const int prev = best_pos == 0 ? current : plan.route[best_pos - 1];
-      offer(d(prev, v) + d(v, best) - d(prev, best), best_pos);  // the new edge (prev, best)
-      if (best_pos + 1 < append_pos) {
-        const int next = plan.route[best_pos + 1];
-        offer(d(best, v) + d(v, next) - d(best, next), best_pos + 1);  // the new edge (best, next)
-      } else {
-        offer(d(best, v), append_pos);  // best was appended: the new end of the path
-      }
+      const double best_v = d(best, v);
+      offer(d(prev, v) + best_v - prev_best, best_pos);  // the new edge (prev, best)
+      if (has_next)
+        offer(best_v + d(next, v) - best_next, best_pos + 1);  // the new edge (best, next)
+      else
+        offer(best_v, append_pos);  // best was appended: the new end of the path
     }
     if (indexed) {
       candidate[best] = 0;
@@ -125,6 +131,11 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
       for (int v : candidates)
         if (!in_route[v] && gain[v] > 0) gain[v] = marginal(inst, covered, v);
     }
+    // Drop the nodes that can no longer be chosen (in the route, or nothing left to gain: gains only
+    // fall), keeping the order, so that the scans above shrink as the route grows.
+    candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                    [&](int v) { return in_route[v] || gain[v] == 0; }),
+                     candidates.end());
   }
   const std::size_t single_gain = marginal(inst, covered_in, best_single);
   if (single_gain > plan.gain) {

@@ -105,9 +105,11 @@ int HallucinatingOraclePolicy::select(const Episode& ep, const std::vector<int>&
   double ess = 0;
   weights_ = normalised_weights(log_weights_, &ess);
   // The worlds to average over: all, or the top_k by weight (ties to the lower pool index), renormalised.
+  // A world whose weight is exactly 0 in double precision (about 745 nats behind the best) would add
+  // exactly 0 to every value: it is not rolled out, and the values are the same bit for bit.
   std::vector<std::size_t> chosen;
   for (std::size_t k = 0; k < worlds_.size(); ++k)
-    if (worlds_[k]) chosen.push_back(k);
+    if (worlds_[k] && weights_[k] > 0.0) chosen.push_back(k);
   if (settings_.top_k > 0 && chosen.size() > static_cast<std::size_t>(settings_.top_k)) {
     std::stable_sort(chosen.begin(), chosen.end(), [&](std::size_t a, std::size_t b) { return weights_[a] > weights_[b]; });
     chosen.resize(static_cast<std::size_t>(settings_.top_k));

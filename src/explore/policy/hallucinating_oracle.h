@@ -49,7 +49,8 @@ class HallucinatingOraclePolicy : public Policy {
   /// node index.
   int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
   /// "ess" (effective sample size of the posterior at each decision) and "worlds_valued" (how many
-  /// pool worlds the decision's value averaged over, after top_k).
+  /// pool worlds the decision's value averaged over: those with a weight above 0 in double precision,
+  /// at most top_k).
   std::vector<std::pair<std::string, std::vector<double>>> diagnostics() const override;
 
   /// Posterior weights of the pool worlds at the last decision (pool order; 0 for a pool world in

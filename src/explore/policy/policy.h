@@ -26,11 +26,11 @@ struct HallucinationPool;
 
 /// The hallucinating oracle's options (hallucinating_oracle.* in a config; docs/CONFIG.md).
 struct HallucinationSettings {
-  /// K: prior worlds in the pool. 64 keeps a decision within a quarter second on the 2D paper preset
-  /// (docs/PERFORMANCE.md) while the posterior still has several worlds to spread over early on.
+  /// K: prior worlds in the pool. With 64, a decision on the 2D paper preset takes 0.16-0.30 s on 2
+  /// threads (docs/PERFORMANCE.md) and the posterior still has several worlds to spread over early on.
   int pool_size = 64;
   /// ε: probability that one cell of a recorded ray disagrees with a pool world (a free cell crossed
-  /// where the world has an object, or a hit where it has none). It keeps every weight above zero; 0.05
+  /// where the world has an object, or a hit where it has none). It keeps every log-weight finite; 0.05
   /// is a noisy-laser figure, and smaller values make the posterior collapse onto one world sooner.
   double epsilon = 0.05;
   /// Value only the top_k worlds by posterior weight (renormalised); 0 = every pool world.
