@@ -1,6 +1,8 @@
 #pragma once
 // ExpLOre (Algorithm 1 of Choudhury et al. 2017): imitation of the clairvoyant oracle by aggregating
-// Q-value data under a mixture roll-in, training a random-forest Q̂ per iteration.
+// Q-value data under a mixture roll-in, training a regressor Q̂ per iteration. Today's defaults
+// (docs/LEARNING.md, "Choosing the defaults"): every feasible action of a sampled state labelled with
+// the open-loop oracle's Q, regressed as a per-state advantage by XGBoost boosted trees (100 rounds).
 #include <cstdint>
 #include <functional>
 #include <memory>
