@@ -53,7 +53,7 @@ for ds in parallel_lines periphery_blocks poisson_disks block_world real_maps; d
   for sub in test_10x10 test_1x100 test_maps; do
     [[ -f $out/$ds/$sub/curves.png ]] && cp "$out/$ds/$sub/curves.png" "docs/reproduction/${ds}_${sub}_curves.png"
   done
-  for p in average_entropy rear_side_voxel; do
+  for p in average_entropy rear_side_voxel hallucinating_oracle; do
     [[ -f $out/$ds/test_1x100/snapshots_$p.png ]] && cp "$out/$ds/test_1x100/snapshots_$p.png" "docs/reproduction/${ds}_snapshots_$p.png"
   done
   snap=$(ls "$out/$ds"/test_1x100/snapshots_explore_*.png 2>/dev/null | head -1 || true)

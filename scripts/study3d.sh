@@ -4,12 +4,12 @@
 # evaluate it against every heuristic, random, greedy and the oracle on unseen desks and on real
 # tabletop scans (configs/real3d_scans.yaml); with a TUM fr1/desk download in
 # data/rgbd_dataset_freiburg1_desk also on that recording. Interrupted runs resume; finished steps are
-# kept. Usage: scripts/study3d.sh [OUT_DIR] (default out/study3d; about 20 minutes on 2 cores, peak
+# kept. Every evaluation is on the test split. Usage: scripts/study3d.sh [OUT_DIR] (default out/study3d; about 20 minutes on 2 cores, peak
 # memory about 16 GB while training).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/study3d}
-bin=./build/explore
+bin=${EXPLORE_BIN:-./build/explore}  # EXPLORE_BIN: a fixed copy of the binary, for a study that runs while you build
 [[ -x $bin ]] || scripts/build.sh
 scripts/fetch-test-data.sh
 policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,greedy,oracle"
@@ -22,21 +22,24 @@ else
   $bin train --config configs/paper3d_office_desk.yaml --out "$dir/train"
 fi
 
-evaluate() {  # config out_dir [--set ...]: skipped when its report is newer than the model
-  local cfg=$1 sub=$2
-  shift 2
+evaluate() {  # config out_dir policies [--set ...]: skipped when its report is newer than the model
+  local cfg=$1 sub=$2 pols=$3
+  shift 3
   [[ -f $sub/report.md && $sub/report.md -nt $model ]] && return 0  # report.md is written last
-  $bin eval --config "$cfg" --out "$sub" --set "policies=[$policies,explore:$model]" "$@"
+  $bin eval --config "$cfg" --split test --out "$sub" --set "policies=[$pols,explore:$model]" "$@"
 }
 
-evaluate configs/paper3d_office_desk.yaml "$dir/test_desks"
+# The hallucinating oracle's prior is the training distribution: the desks generator (for the scans,
+# laid in each scan's grid). A TUM recording cannot host it (its nodes are recorded frames).
+evaluate configs/paper3d_office_desk.yaml "$dir/test_desks" "$policies,hallucinating_oracle"
 if [[ -f .cache/data/pcl/table_scene_lms400.pcd ]]; then
-  evaluate configs/real3d_scans.yaml "$dir/test_scans"
+  evaluate configs/real3d_scans.yaml "$dir/test_scans" "$policies,hallucinating_oracle" \
+    --set hallucinating_oracle.prior=paper3d_office_desk.yaml
 else
   echo "study3d: the real scans are missing (scripts/fetch-test-data.sh could not fetch them); skipping" >&2
 fi
 if [[ -d data/rgbd_dataset_freiburg1_desk ]]; then
-  evaluate configs/real3d_tum_fr1_desk.yaml "$dir/test_tum"
+  evaluate configs/real3d_tum_fr1_desk.yaml "$dir/test_tum" "$policies"
 fi
 
 python3 scripts/reproduction_table.py "$out" > "$out/results.md"

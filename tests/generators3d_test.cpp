@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "explore/config/generators3d_config.h"
 #include "explore/config/config_tree.h"
 #include "explore/core/error.h"
 #include "explore/core/rng.h"

@@ -13,6 +13,7 @@
 #include "explore/eval/prior_pool.h"
 #include "explore/oracle/gcb.h"
 #include "explore/policy/hallucinating_oracle.h"
+#include "explore/policy/oracle_policy.h"
 #include "explore/world/generators.h"
 
 namespace explore {
@@ -91,6 +92,7 @@ TEST(HallucinatingOracle, WithTheTrueWorldAsItsOnlyPriorItChoosesTheClairvoyantA
     Truth s = setup_2d(seed);
     const auto sensor_pool = pool_of(SensorConfig(LaserConfig{90, 64, 35}), {s.truth});
     HallucinatingOraclePolicy policy(sensor_pool, HallucinationSettings{});
+    OracleArgmaxQPolicy argmax_q(sensor_pool->oracle);
     Episode ep(s.instance, s.episode);
     Rng rng(1);
     int steps = 0;
@@ -99,6 +101,7 @@ TEST(HallucinatingOracle, WithTheTrueWorldAsItsOnlyPriorItChoosesTheClairvoyantA
       if (feasible.empty()) break;
       const int a = policy.select(ep, feasible, rng);
       EXPECT_EQ(a, clairvoyant_argmax_q(ep, feasible, sensor_pool->oracle)) << "seed " << seed << " step " << ep.step;
+      EXPECT_EQ(a, argmax_q.select(ep, feasible, rng)) << "oracle_argmax_q is the same decision rule";
       ASSERT_EQ(policy.weights().size(), 1u);
       EXPECT_EQ(policy.weights()[0], 1.0);
       ep.apply(a);

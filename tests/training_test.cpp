@@ -18,7 +18,7 @@
 #include "explore/core/checked_file.h"
 #include "explore/core/error.h"
 #include "explore/learn/trainer.h"
-#include "explore/policy/learned_policy.h"
+#include "explore/learn/learned_policy.h"
 #include "explore/policy/oracle_policy.h"
 #include "test_util.h"
 

@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <limits>
 
+#include "explore/config/generators3d_config.h"
 #include "explore/core/error.h"
+#include "explore/core/geometry.h"
+#include "explore/learn/learned_policy.h"
 
 namespace explore {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 /// Prefixes the config file to a message from validate() ("world.width: ..."). The tree's own messages
 /// (ConfigTree::where) already start with it and are kept as they are, so the file is named once.
@@ -232,6 +234,7 @@ void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
   if (h.threads < 0) throw InputError(t.where("hallucinating_oracle.threads") + " must be >= 0 (0 = all cores)");
   auto& p = c.prior;
   p.oracle_replan = t.get_bool("train.oracle_replan", p.oracle_replan);
+  c.policy.oracle_replan = p.oracle_replan;
   p.file = t.get_string("hallucinating_oracle.prior", "");
   if (!p.file.empty()) {
     const auto base = std::filesystem::path(t.origin()).parent_path();
@@ -280,6 +283,7 @@ std::string WorldSource::name() const {
 }
 
 ExperimentConfig read_experiment(ConfigTree& t) {
+  register_learned_policies();  // explore:MODEL names are checked below
   ExperimentConfig c;
   c.seed = t.get_uint64("seed", c.seed);
   // Recorded only when given (explore eval always gives it), so training configs carry no split.

@@ -1,10 +1,12 @@
 #include "explore/episode/episode.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "explore/core/error.h"
+#include "explore/core/memory.h"
 #include "explore/core/rng.h"
-#include "explore/policy/policy.h"
+#include "explore/episode/policy.h"
 
 namespace explore {
 
@@ -69,6 +71,21 @@ double Episode::apply(int a) {
     gain_revision_ = belief.revision();
   }
   return static_cast<double>(coverage.add(a)) / static_cast<double>(instance.coverable);
+}
+
+void require_memory_for_episodes(const std::vector<std::shared_ptr<const World>>& worlds, std::size_t concurrent,
+                                 std::size_t snapshots, const std::string& what) {
+  double held = 0, largest = 0;
+  for (const auto& w : worlds) {
+    held += static_cast<double>(w->cells.size());
+    largest = std::max(largest, static_cast<double>(w->cells.size()));
+  }
+  const double bytes = held + static_cast<double>(concurrent) * kEpisodeBytesPerCell * largest +
+                       static_cast<double>(snapshots) * 4.0 * largest;
+  char detail[160];
+  std::snprintf(detail, sizeof detail, "%zu worlds of up to %.0f cells, %zu episodes at a time at %.0f bytes per cell",
+                worlds.size(), largest, concurrent, kEpisodeBytesPerCell);
+  require_memory(bytes, what, detail, "use fewer threads, a coarser world.resolution or a smaller world");
 }
 
 EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const EpisodeConfig& config,

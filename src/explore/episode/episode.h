@@ -73,6 +73,11 @@ struct EpisodeResult {
   std::vector<std::pair<std::string, std::vector<double>>> diagnostics;
 };
 
+/// Refuses (InputError naming `what`) a run whose worlds plus `concurrent` running episodes on the
+/// largest of them (and `snapshots` stored beliefs) would not fit in memory (core/memory.h).
+void require_memory_for_episodes(const std::vector<std::shared_ptr<const World>>& worlds, std::size_t concurrent,
+                                 std::size_t snapshots, const std::string& what);
+
 /// Runs `policy` from the start node for `config.horizon` steps or until no action is feasible. The
 /// policy's random choices come from `seed`. Snapshots are taken after each step listed in
 /// `snapshot_steps` (0 = the belief after the start scan).

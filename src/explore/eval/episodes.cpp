@@ -9,6 +9,7 @@
 #include "explore/core/files.h"
 #include "explore/learn/trainer.h"
 #include "explore/eval/prior_pool.h"
+#include "explore/learn/learned_policy.h"
 #include "explore/policy/policy.h"
 
 namespace explore {
@@ -193,6 +194,7 @@ ReplayOutcome replay_episode(const ExperimentConfig& c, const ProblemInstance& i
       o.detail = "node " + std::to_string(n) + " differs from the recorded pose";
     }
   if (!o.nodes_match && o.detail.empty()) o.detail = "the node set has a different size";
+  register_learned_policies();
   // The hallucinating oracle's pool is rebuilt for this world's grid: the same seeds, the same worlds.
   auto policy = make_policy(r.policy, r.policy == "hallucinating_oracle"
                                           ? [&] {

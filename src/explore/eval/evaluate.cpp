@@ -11,6 +11,7 @@
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/eval/prior_pool.h"
+#include "explore/learn/learned_policy.h"
 #include "explore/policy/policy.h"
 #include "explore/world/map_import.h"
 #include "explore/world/scene_import.h"
@@ -28,21 +29,6 @@ World build_world(const ExperimentConfig& c, std::size_t w) {
   }
   world.validate();
   return world;
-}
-
-void require_memory_for_episodes(const std::vector<std::shared_ptr<const World>>& worlds, std::size_t concurrent,
-                                 std::size_t snapshots, const std::string& what) {
-  double held = 0, largest = 0;
-  for (const auto& w : worlds) {
-    held += static_cast<double>(w->cells.size());
-    largest = std::max(largest, static_cast<double>(w->cells.size()));
-  }
-  const double bytes = held + static_cast<double>(concurrent) * kEpisodeBytesPerCell * largest +
-                       static_cast<double>(snapshots) * 4.0 * largest;
-  char detail[160];
-  std::snprintf(detail, sizeof detail, "%zu worlds of up to %.0f cells, %zu episodes at a time at %.0f bytes per cell",
-                worlds.size(), largest, concurrent, kEpisodeBytesPerCell);
-  require_memory(bytes, what, detail, "use fewer threads, a coarser world.resolution or a smaller world");
 }
 
 std::vector<std::shared_ptr<const World>> build_worlds(const ExperimentConfig& c) {
@@ -133,6 +119,7 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
   out.threads = resolve_threads(c.threads);
   const auto worlds = build_worlds(c);
   const PolicySettings settings = policy_settings_for(c, worlds);  // with the prior pool, if needed
+  register_learned_policies();
   const std::size_t n = static_cast<std::size_t>(c.instance_count());
   const std::size_t np = c.policies.size();
   require_memory_for_episodes(worlds, std::min<std::size_t>(n, static_cast<std::size_t>(out.threads)), c.snapshot_steps.size(),

@@ -53,11 +53,6 @@ World build_world(const ExperimentConfig& config, std::size_t index);
 /// Builds all the worlds of an experiment, in parallel.
 std::vector<std::shared_ptr<const World>> build_worlds(const ExperimentConfig& config);
 
-/// Refuses (InputError naming `what`) a run whose worlds plus `concurrent` running episodes on the
-/// largest of them (and `snapshots` stored beliefs) would not fit in memory (core/memory.h).
-void require_memory_for_episodes(const std::vector<std::shared_ptr<const World>>& worlds, std::size_t concurrent,
-                                 std::size_t snapshots, const std::string& what);
-
 /// Instance (world w, node set k) of an experiment, on world w already built: the node set drawn from
 /// the seed, the views computed. What evaluate() runs and explore replay rebuilds.
 ProblemInstance build_eval_instance(const ExperimentConfig& config, std::shared_ptr<const World> world, std::size_t w,

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "explore/core/error.h"
+#include "explore/core/geometry.h"
 #include "explore/eval/cairo_util.h"
 #include "explore/sensor/traversal.h"
 
@@ -20,7 +21,6 @@ namespace {
 
 using V3 = std::array<double, 3>;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kElevation = 45.0 * kPi / 180.0;
 constexpr double kAzimuth = -120.0 * kPi / 180.0;
 constexpr double kFovY = 40.0 * kPi / 180.0;

@@ -18,9 +18,8 @@
 #include "explore/core/memory.h"
 #include "explore/core/parallel.h"
 #include "explore/core/rng.h"
-#include "explore/eval/evaluate.h"
 #include "explore/policy/heuristic.h"
-#include "explore/policy/learned_policy.h"
+#include "explore/learn/learned_policy.h"
 #include "explore/policy/oracle_policy.h"
 
 namespace explore {

@@ -22,4 +22,15 @@ int OraclePolicy::select(const Episode& ep, const std::vector<int>& feasible, Rn
   return next;
 }
 
+int OracleArgmaxQPolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
+  int best = feasible.front();
+  std::size_t best_gain = 0;
+  for (std::size_t i = 0; i < feasible.size(); ++i) {
+    const std::size_t q = oracle_q_gain(ep.instance, ep.coverage.covered(), ep.visited, ep.current(), ep.config.budget,
+                                        ep.cost, ep.config.horizon - ep.step, feasible[i], oracle_);
+    if (i == 0 || q > best_gain) best = feasible[i], best_gain = q;
+  }
+  return best;
+}
+
 }  // namespace explore

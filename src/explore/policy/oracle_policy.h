@@ -19,4 +19,18 @@ class OraclePolicy : public Policy {
   std::vector<int> plan_;
 };
 
+/// `oracle_argmax_q`: argmax over feasible a of the clairvoyant Q^{π_OR}(s, φ, a) (reward of a plus the
+/// open-loop GCB roll-out from s ∪ a in the true world; ties to the lowest index). It is the
+/// hallucinating oracle with a perfect posterior, so the two together separate what the posterior
+/// costs from what one-step Q-argmax planning costs. |A_feas| roll-outs per decision.
+class OracleArgmaxQPolicy : public Policy {
+ public:
+  explicit OracleArgmaxQPolicy(OracleConfig oracle) : oracle_(oracle) {}
+  std::string name() const override { return "oracle_argmax_q"; }
+  int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
+
+ private:
+  OracleConfig oracle_;
+};
+
 }  // namespace explore

@@ -1,5 +1,7 @@
 #pragma once
-// Policies choose the next node. New policies register a factory in policy/registry.cpp.
+// The built-in policies by name. The Policy interface itself lives beside the episode runner
+// (episode/policy.h); new policies register a factory in policy/registry.cpp.
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -7,20 +9,9 @@
 
 #include "explore/core/rng.h"
 #include "explore/episode/episode.h"
+#include "explore/episode/policy.h"
 
 namespace explore {
-
-class Policy {
- public:
-  virtual ~Policy() = default;
-  virtual std::string name() const = 0;
-  /// Picks one action from `feasible` (non-empty, ascending). Called once per step; may keep state
-  /// across the steps of one episode (a policy object serves a single episode).
-  virtual int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) = 0;
-  /// Per-decision numbers a policy reports for the episode record (name, one value per decision), e.g.
-  /// the hallucinating oracle's effective sample size. Empty for most policies.
-  virtual std::vector<std::pair<std::string, std::vector<double>>> diagnostics() const { return {}; }
-};
 
 struct HallucinationPool;
 
@@ -46,13 +37,16 @@ struct PolicySettings {
   /// candidate's share of the total gain and its share of the total travel distance equally.
   double lambda = 0.1;
   HallucinationSettings hallucination;
+  /// train.oracle_replan: the roll-out behind Q^{π_OR} for oracle_argmax_q (the labels' oracle).
+  bool oracle_replan = false;
   /// The hallucinating oracle's prior worlds and the oracle its roll-outs use (built once per
   /// evaluation by eval/prior_pool.h; null when no policy needs it).
   std::shared_ptr<const HallucinationPool> pool;
 };
 
 /// Names of the built-in policies, in report order: the default `policies` list. The hallucinating
-/// oracle is built in too but left out of it (it costs K × |A| oracle roll-outs per decision).
+/// oracle and oracle_argmax_q are built in too but left out of it (they cost K × |A| and |A| oracle
+/// roll-outs per decision).
 const std::vector<std::string>& builtin_policy_names();
 
 /// Creates a policy by name; throws InputError for an unknown name (listing the known ones).
@@ -60,5 +54,16 @@ std::unique_ptr<Policy> make_policy(const std::string& name, const PolicySetting
 
 /// Throws InputError (field "policies") if a name is unknown; cheap, for validating configs early.
 void check_policy_name(const std::string& name);
+
+/// A family of policies named PREFIX + argument, e.g. "explore:" + a model file, registered by a layer
+/// above this one (learn/learned_policy.h) so that the registry needs nothing from it. `make(argument,
+/// full name, settings)` builds one; `check(argument)` throws InputError when the argument is unusable.
+using PolicyFamilyFactory =
+    std::function<std::unique_ptr<Policy>(const std::string&, const std::string&, const PolicySettings&)>;
+using PolicyFamilyCheck = std::function<void(const std::string&)>;
+/// Registers a family once (later registrations of the same prefix do nothing); thread-safe.
+/// `description` completes the unknown-name message ("explore:" + "MODEL_FILE for a learned policy").
+void register_policy_family(const std::string& prefix, const std::string& description, PolicyFamilyFactory make,
+                            PolicyFamilyCheck check);
 
 }  // namespace explore

@@ -1,11 +1,12 @@
-// Policy registry: a name maps to a factory. Adding a policy is one class plus one line here.
+// Policy registry: a name maps to a factory. Adding a policy is one class plus one line here; a family
+// of policies named by a prefix (explore:MODEL) registers itself from its own layer.
 #include <functional>
 #include <map>
+#include <mutex>
 
 #include "explore/core/error.h"
 #include "explore/policy/hallucinating_oracle.h"
 #include "explore/policy/heuristic.h"
-#include "explore/policy/learned_policy.h"
 #include "explore/policy/oracle_policy.h"
 #include "explore/policy/policy.h"
 
@@ -30,14 +31,17 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       {"greedy", [](const PolicySettings&) { return std::make_unique<GreedyPolicy>(); }},
       {"oracle", [](const PolicySettings&) { return std::make_unique<OraclePolicy>(true); }},
       {"oracle_open_loop", [](const PolicySettings&) { return std::make_unique<OraclePolicy>(false); }},
+      {"oracle_argmax_q",
+       [](const PolicySettings& s) { return std::make_unique<OracleArgmaxQPolicy>(OracleConfig{s.oracle_replan}); }},
       {"hallucinating_oracle",
        [](const PolicySettings& s) { return std::make_unique<HallucinatingOraclePolicy>(s.pool, s.hallucination); }},
   };
   return r;
 }
 
-/// Registered, but left out of the default `policies` list: K × |A| oracle roll-outs per decision.
-bool costly(const std::string& name) { return name == "hallucinating_oracle"; }
+/// Registered, but left out of the default `policies` list: yardsticks that cost |A| (oracle_argmax_q)
+/// or K × |A| (hallucinating_oracle) oracle roll-outs per decision.
+bool costly(const std::string& name) { return name == "hallucinating_oracle" || name == "oracle_argmax_q"; }
 
 std::string known_names() {
   std::string out;
@@ -57,26 +61,59 @@ const std::vector<std::string>& builtin_policy_names() {
   return names;
 }
 
-constexpr const char* kLearnedPrefix = "explore:";
+namespace {
 
-bool is_learned(const std::string& name) { return name.rfind(kLearnedPrefix, 0) == 0; }
+struct Family {
+  std::string prefix, description;
+  PolicyFamilyFactory make;
+  PolicyFamilyCheck check;
+};
+
+std::mutex families_mutex;
+std::vector<Family>& families() {
+  static std::vector<Family> f;
+  return f;
+}
+
+/// The family whose prefix starts `name`, if any (a copy: registration may run on another thread).
+bool find_family(const std::string& name, Family& out) {
+  std::lock_guard<std::mutex> lock(families_mutex);
+  for (const Family& f : families())
+    if (name.rfind(f.prefix, 0) == 0) return out = f, true;
+  return false;
+}
+
+std::string family_names() {
+  std::lock_guard<std::mutex> lock(families_mutex);
+  std::string out;
+  for (const Family& f : families()) out += ", or " + f.prefix + f.description;
+  return out;
+}
+
+}  // namespace
+
+void register_policy_family(const std::string& prefix, const std::string& description, PolicyFamilyFactory make,
+                            PolicyFamilyCheck check) {
+  std::lock_guard<std::mutex> lock(families_mutex);
+  for (const Family& f : families())
+    if (f.prefix == prefix) return;  // registered already
+  families().push_back({prefix, description, std::move(make), std::move(check)});
+}
 
 void check_policy_name(const std::string& name) {
-  if (is_learned(name)) {
-    if (name.size() == std::string(kLearnedPrefix).size())
-      throw InputError("policies: 'explore:' must be followed by a model file path");
-    QModel::load_shared(name.substr(std::string(kLearnedPrefix).size()));  // throws InputError if unusable
+  Family family;
+  if (find_family(name, family)) {
+    family.check(name.substr(family.prefix.size()));
     return;
   }
   for (const auto& [n, f] : registry())
     if (n == name) return;
-  throw InputError("policies: unknown policy '" + name + "' (known: " + known_names() +
-                   ", or explore:MODEL_FILE for a learned policy)");
+  throw InputError("policies: unknown policy '" + name + "' (known: " + known_names() + family_names() + ")");
 }
 
 std::unique_ptr<Policy> make_policy(const std::string& name, const PolicySettings& settings) {
-  if (is_learned(name))
-    return std::make_unique<LearnedPolicy>(QModel::load_shared(name.substr(std::string(kLearnedPrefix).size())), name);
+  Family family;
+  if (find_family(name, family)) return family.make(name.substr(family.prefix.size()), name, settings);
   for (const auto& [n, f] : registry())
     if (n == name) return f(settings);
   check_policy_name(name);

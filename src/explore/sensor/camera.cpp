@@ -21,16 +21,6 @@ void validate(const CameraConfig& c, const std::string& prefix) {
     throw InputError(prefix + "stride: must be in [1, image size]");
 }
 
-std::array<double, 9> pose_rotation(const Pose& p) {
-  const double cy = std::cos(p.heading), sy = std::sin(p.heading);
-  const double cp = std::cos(p.pitch), sp = std::sin(p.pitch);
-  const double cr = std::cos(p.roll), sr = std::sin(p.roll);
-  // Rz(heading) · Ry(pitch) · Rx(roll)
-  return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
-          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
-          -sp,     cp * sr,                cp * cr};
-}
-
 namespace {
 
 /// Length of the optical-frame direction ((u − cx)/fx, (v − cy)/fy, 1): ray length per metre of z-depth.

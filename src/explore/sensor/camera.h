@@ -37,11 +37,6 @@ struct CameraConfig {
 /// Throws InputError naming the field (prefix e.g. "sensor.camera.").
 void validate(const CameraConfig& config, const std::string& prefix);
 
-using Vec3 = std::array<double, 3>;
-
-/// Rotation of the pose's body frame into the world (row-major 3 × 3).
-std::array<double, 9> pose_rotation(const Pose& pose);
-
 /// Unit direction in the world frame of the ray through pixel (u, v).
 Vec3 pixel_direction(const CameraConfig& camera, const Pose& pose, double u, double v);
 

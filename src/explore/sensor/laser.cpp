@@ -5,6 +5,7 @@
 #include <string>
 
 #include "explore/core/error.h"
+#include "explore/core/geometry.h"
 #include "explore/sensor/traversal.h"
 
 namespace explore {
@@ -16,9 +17,6 @@ void validate(const LaserConfig& c, const std::string& prefix) {
   if (!(c.range > 0)) throw InputError(prefix + "range: must be positive");
 }
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
 
 NodeView compute_laser_view(const World& world, const Pose& pose, const LaserConfig& laser) {
   const auto& g = world.geometry;

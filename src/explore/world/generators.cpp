@@ -5,12 +5,12 @@
 #include <cmath>
 
 #include "explore/core/error.h"
+#include "explore/core/geometry.h"
 #include "explore/core/rng.h"
 
 namespace explore {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Vec2 {
   double x, y;

@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "explore/core/error.h"
+#include "explore/core/geometry.h"
 
 namespace explore {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double deg(double d) { return d * kPi / 180.0; }
 
@@ -83,14 +83,16 @@ Mat3 z_along(V3 dir) {
   return from_axes(x, cross(z, x), z);
 }
 
-struct Pose {
+/// A rigid transform T_parent_local (rotation r, translation t) placing a part in its parent's frame;
+/// not a sensing pose (explore::Pose).
+struct Frame {
   Mat3 r;
   V3 t;
   V3 apply(V3 p) const { return r * p + t; }
-  Pose operator*(const Pose& local) const { return {r * local.r, r * local.t + t}; }
+  Frame operator*(const Frame& local) const { return {r * local.r, r * local.t + t}; }
 };
-Pose at(double x, double y, double z) { return {Mat3{}, {x, y, z}}; }
-Pose at(V3 t, const Mat3& r = Mat3{}) { return {r, t}; }
+Frame at(double x, double y, double z) { return {Mat3{}, {x, y, z}}; }
+Frame at(V3 t, const Mat3& r = Mat3{}) { return {r, t}; }
 
 // ---------------------------------------------------------------------------------------------------
 // Primitives and their rasterisation.
@@ -102,7 +104,7 @@ enum class Shape { Box, Cylinder, Ellipsoid };
 /// solid). Ellipsoid: radii `half`.
 struct Prim {
   Shape shape = Shape::Box;
-  Pose pose;
+  Frame pose;
   V3 half;
   double r_top = 0, inner = 0;
 };
@@ -139,17 +141,17 @@ Box3 bounds(const Prim& p) {
 struct Scene {
   std::vector<Prim> prims;
 
-  void box(const Pose& pose, double hx, double hy, double hz) { prims.push_back({Shape::Box, pose, {hx, hy, hz}}); }
+  void box(const Frame& pose, double hx, double hy, double hz) { prims.push_back({Shape::Box, pose, {hx, hy, hz}}); }
   /// Box whose bottom face centre is at `pose`'s origin (objects resting on a surface).
-  void box_on(const Pose& pose, double hx, double hy, double hz) { box(pose * at(0, 0, hz), hx, hy, hz); }
-  void cylinder(const Pose& pose, double r_bottom, double r_top, double half_len, double inner = 0) {
+  void box_on(const Frame& pose, double hx, double hy, double hz) { box(pose * at(0, 0, hz), hx, hy, hz); }
+  void cylinder(const Frame& pose, double r_bottom, double r_top, double half_len, double inner = 0) {
     Prim p{Shape::Cylinder, pose, {r_bottom, r_bottom, half_len}};
     p.r_top = r_top;
     p.inner = inner;
     prims.push_back(p);
   }
   /// Upright cylinder standing on `pose`'s origin.
-  void cylinder_on(const Pose& pose, double r, double height, double inner = 0) {
+  void cylinder_on(const Frame& pose, double r, double height, double inner = 0) {
     cylinder(pose * at(0, 0, height / 2), r, r, height / 2, inner);
   }
   /// Round rod from a to b.
@@ -162,16 +164,16 @@ struct Scene {
     x = normalized(x);
     box(at(0.5 * (a + b), from_axes(x, cross(z, x), z)), hw, hd, norm(b - a) / 2);
   }
-  void ellipsoid(const Pose& pose, double rx, double ry, double rz) {
+  void ellipsoid(const Frame& pose, double rx, double ry, double rz) {
     prims.push_back({Shape::Ellipsoid, pose, {rx, ry, rz}});
   }
-  void append(const Scene& other, const Pose& pose) {
+  void append(const Scene& other, const Frame& pose) {
     for (Prim p : other.prims) {
       p.pose = pose * p.pose;
       prims.push_back(p);
     }
   }
-  void transform(const Pose& pose) {
+  void transform(const Frame& pose) {
     for (auto& p : prims) p.pose = pose * p.pose;
   }
   Box3 bounds() const {
@@ -368,7 +370,7 @@ struct Desk {
 
 /// Monitor standing at `base` (a pose on the desk top; the screen faces −y): a stand base, a neck behind
 /// the screen and a thin screen slab tilted back about its bottom edge, maybe with a back casing.
-void build_monitor(Scene& s, const Pose& base, double mw, double mh, Rng& rng) {
+void build_monitor(Scene& s, const Frame& base, double mw, double mh, Rng& rng) {
   const double bh = rng.uniform(0.01, 0.02), bw = rng.uniform(0.09, 0.13), bd = rng.uniform(0.07, 0.10);
   if (rng.bernoulli(0.4)) s.cylinder_on(base, std::max(bw, bd), 2 * bh);
   else s.box_on(base, bw, bd, bh);
@@ -376,7 +378,7 @@ void build_monitor(Scene& s, const Pose& base, double mw, double mh, Rng& rng) {
   const double neck_y = 0.5 * bd, nd = 0.015;
   s.box_on(base * at(0, neck_y, bh), 0.025, nd, 0.5 * (bottom - bh + 0.4 * mh));
   const double st = rng.uniform(0.015, 0.03), tilt = rng.uniform(0.0, 0.2);
-  const Pose screen = base * at(0, neck_y - nd - 0.5 * st + 0.005, bottom) * at(V3{}, rot_x(-tilt));
+  const Frame screen = base * at(0, neck_y - nd - 0.5 * st + 0.005, bottom) * at(V3{}, rot_x(-tilt));
   s.box(screen * at(0, 0, 0.5 * mh), 0.5 * mw, 0.5 * st, 0.5 * mh);
   if (rng.bernoulli(0.5)) {  // back casing
     const double ct = rng.uniform(0.02, 0.05);
@@ -385,7 +387,7 @@ void build_monitor(Scene& s, const Pose& base, double mw, double mh, Rng& rng) {
 }
 
 /// Articulated lamp whose base stands at (bx, by) on the desk top (z = 0 of `top`).
-void build_lamp(Scene& s, const Pose& top, double bx, double by, double r, Rng& rng) {
+void build_lamp(Scene& s, const Frame& top, double bx, double by, double r, Rng& rng) {
   const double bh = rng.uniform(0.015, 0.035);
   s.cylinder_on(top * at(bx, by, 0), r, bh);
   const double phi1 = std::atan2(-by, -bx) + rng.uniform(-0.5, 0.5), a1 = rng.uniform(0.1, 0.6);
@@ -406,7 +408,7 @@ void build_lamp(Scene& s, const Pose& top, double bx, double by, double r, Rng& 
 }
 
 /// One small object on the desk top; false if no free spot was found.
-bool build_clutter(Scene& s, Mask2D& mask, const Desk& desk, const Pose& top, Rng& rng) {
+bool build_clutter(Scene& s, Mask2D& mask, const Desk& desk, const Frame& top, Rng& rng) {
   static const std::array<double, 10> weights = {3, 2, 1.5, 1.5, 1, 1.5, 1, 1, 1, 0.5};
   double total = 0;
   for (double wgt : weights) total += wgt;
@@ -423,7 +425,7 @@ bool build_clutter(Scene& s, Mask2D& mask, const Desk& desk, const Pose& top, Rn
     case 0: {  // mug: hollow cylinder with a bottom and a handle
       const double r = rng.uniform(0.035, 0.05), h = rng.uniform(0.08, 0.12);
       if (!spot(r + 0.03, r + 0.03, 0)) return false;
-      const Pose p = top * at(V3{x, y, 0}, rot_z(yaw));
+      const Frame p = top * at(V3{x, y, 0}, rot_z(yaw));
       s.cylinder_on(p, r, h, r - 0.006);
       s.cylinder_on(p, r, 0.01);
       s.box(p * at(r + 0.012, 0, 0.55 * h), 0.008, 0.006, 0.3 * h);
@@ -450,7 +452,7 @@ bool build_clutter(Scene& s, Mask2D& mask, const Desk& desk, const Pose& top, Rn
       const double yw = rng.uniform(-0.3, 0.3) + (rng.bernoulli(0.5) ? 0.0 : 0.5 * kPi);
       const bool ends = rng.bernoulli(0.5);
       if (!spot(0.5 * total_w + (ends ? 0.11 : 0.01), 0.5 * depth + 0.01, yw)) return false;
-      const Pose row = top * at(V3{x, y, 0}, rot_z(yw));
+      const Frame row = top * at(V3{x, y, 0}, rot_z(yw));
       double bx = -0.5 * total_w;
       for (double t : thick) {
         const double h = rng.uniform(0.17, 0.28), dd = depth * rng.uniform(0.75, 1.0);
@@ -467,7 +469,7 @@ bool build_clutter(Scene& s, Mask2D& mask, const Desk& desk, const Pose& top, Rn
     case 3: {  // bottle: body and neck
       const double r = rng.uniform(0.03, 0.045), h = rng.uniform(0.18, 0.3);
       if (!spot(r + 0.02, r + 0.02, 0)) return false;
-      const Pose p = top * at(x, y, 0);
+      const Frame p = top * at(x, y, 0);
       s.cylinder_on(p, r, 0.7 * h);
       s.cylinder(p * at(0, 0, 0.7 * h + 0.04), r, 0.4 * r, 0.04);
       s.cylinder_on(p * at(0, 0, 0.7 * h + 0.08), 0.4 * r, std::max(0.03, 0.3 * h - 0.08));
@@ -487,7 +489,7 @@ bool build_clutter(Scene& s, Mask2D& mask, const Desk& desk, const Pose& top, Rn
     case 6: {  // pen holder with pens sticking out
       const double r = rng.uniform(0.035, 0.05), h = rng.uniform(0.09, 0.12);
       if (!spot(r + 0.02, r + 0.02, 0)) return false;
-      const Pose p = top * at(x, y, 0);
+      const Frame p = top * at(x, y, 0);
       s.cylinder_on(p, r, h, r - 0.005);
       s.cylinder_on(p, r, 0.01);
       const int pens = static_cast<int>(rng.integer(1, 4));
@@ -509,7 +511,7 @@ bool build_clutter(Scene& s, Mask2D& mask, const Desk& desk, const Pose& top, Rn
       const double r = rng.uniform(0.05, 0.08), h = rng.uniform(0.08, 0.14);
       const double fr = rng.uniform(0.08, 0.14), fz = rng.uniform(0.08, 0.18);
       if (!spot(std::max(r, fr) + 0.01, std::max(r, fr) + 0.01, 0)) return false;
-      const Pose p = top * at(x, y, 0);
+      const Frame p = top * at(x, y, 0);
       s.cylinder(p * at(0, 0, 0.5 * h), r, 1.25 * r, 0.5 * h);
       s.ellipsoid(p * at(0, 0, h + 0.6 * fz), fr, fr * rng.uniform(0.8, 1.0), fz);
       return true;
@@ -518,7 +520,7 @@ bool build_clutter(Scene& s, Mask2D& mask, const Desk& desk, const Pose& top, Rn
       const double hx = rng.uniform(0.15, 0.18), hy = rng.uniform(0.1, 0.12);
       const double yw = rng.uniform(-0.4, 0.4);
       if (!spot(hx + 0.01, hy + 0.03, yw)) return false;
-      const Pose p = top * at(V3{x, y, 0}, rot_z(yw));
+      const Frame p = top * at(V3{x, y, 0}, rot_z(yw));
       s.box_on(p, hx, hy, 0.01);
       const double open = rng.uniform(1.6, 2.0);  // angle between base and lid (radians)
       s.box(p * at(0, hy, 0.02) * at(V3{}, rot_x(-(open - 0.5 * kPi))) * at(0, 0, hy), hx, 0.005, hy);
@@ -606,12 +608,12 @@ void build_chair(Scene& s, const Desk& desk, Mask2D& floor, Rng& rng) {
   double tuck = rng.uniform(-0.3, 0.12);  // how far the seat's front reaches under the desk
   if (arms || x - side < desk.knee_lo + 0.02 || x + side > desk.knee_hi - 0.02) tuck = std::min(tuck, -0.05);
   const double y = -0.5 * desk.d + tuck - front;
-  const Pose c = at(V3{x, y, 0}, rot_z(yaw));  // chair frame: +y toward the desk, back at −y
+  const Frame c = at(V3{x, y, 0}, rot_z(yaw));  // chair frame: +y toward the desk, back at −y
   s.box(c * at(0, 0, sh - 0.5 * st), 0.5 * sw, 0.5 * sd, 0.5 * st);
   const double bh = rng.uniform(0.35, 0.6), bt = rng.uniform(0.03, 0.06), bw = sw * rng.uniform(0.8, 1.0);
   const double recline = office ? rng.uniform(0.05, 0.3) : rng.uniform(0.0, 0.12);
   const double gap = rng.uniform(0.03, 0.12);
-  const Pose pivot = c * at(0, -0.5 * sd + 0.5 * bt, sh - 0.5 * st) * at(V3{}, rot_x(recline));
+  const Frame pivot = c * at(0, -0.5 * sd + 0.5 * bt, sh - 0.5 * st) * at(V3{}, rot_x(recline));
   s.box(pivot * at(0, 0, gap + 0.5 * bh), 0.5 * bw, 0.5 * bt, 0.5 * bh);
   double reach = 0;  // footprint radius of the base
   if (office) {
@@ -639,7 +641,7 @@ void build_chair(Scene& s, const Desk& desk, Mask2D& floor, Rng& rng) {
     const bool round = rng.bernoulli(0.3);
     for (double sx : {-1.0, 1.0}) {
       for (double sy : {-1.0, 1.0}) {
-        const Pose foot = c * at(sx * (0.5 * sw - lh - 0.01), sy * (0.5 * sd - lh - 0.01), 0);
+        const Frame foot = c * at(sx * (0.5 * sw - lh - 0.01), sy * (0.5 * sd - lh - 0.01), 0);
         if (round) s.cylinder_on(foot, lh, sh - 0.5 * st);
         else s.box_on(foot, lh, lh, 0.5 * (sh - 0.5 * st));
       }
@@ -669,7 +671,7 @@ bool build_floor_item(Scene& s, const Desk& desk, Mask2D& floor, Rng& rng) {
     if (below_top && 2 * hz > under) continue;
     if (!floor.fits(x, y, hx + 0.02, hy + 0.02, yaw)) continue;
     floor.mark(x, y, hx + 0.02, hy + 0.02, yaw);
-    const Pose p = at(V3{x, y, 0}, rot_z(yaw));
+    const Frame p = at(V3{x, y, 0}, rot_z(yaw));
     if (kind == 0) {
       s.cylinder(p * at(0, 0, hz), 0.85 * hx, hx, hz, hx - 0.01);
       s.cylinder_on(p, 0.85 * hx, 0.01);
@@ -694,7 +696,7 @@ Scene build_office_desk(const OfficeDeskConfig& p, Rng& rng) {
   const double w = desk.w, d = desk.d;
   Mask2D floor(-0.5 * w - 0.6, 0.5 * w + 0.6, -0.5 * d - 1.4, 0.5 * d + 0.05, 0.02);
   build_desk_body(s, desk, floor, rng);
-  const Pose top = at(0, 0, desk.h);
+  const Frame top = at(0, 0, desk.h);
   Mask2D mask(-0.5 * w, 0.5 * w, -0.5 * d, 0.5 * d, 0.02);
 
   // Monitor(s) toward the back, keyboard (and mouse) in front of them.
@@ -854,7 +856,7 @@ void build_pallets(Scene& s, const ConstructionSiteConfig& p, Rng& rng) {
   const double L = 1.2, W = rng.bernoulli(0.7) ? 0.8 : 1.0;
   double z = 0;
   for (int i = 0; i < k; ++i) {
-    const Pose base = at(V3{rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), z}, rot_z(rng.uniform(-0.08, 0.08)));
+    const Frame base = at(V3{rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), z}, rot_z(rng.uniform(-0.08, 0.08)));
     for (double y : {-0.5 * W + 0.05, 0.0, 0.5 * W - 0.05}) {
       s.box_on(base * at(0, y, 0), 0.5 * L, 0.05, 0.011);  // bottom boards
       for (double x : {-0.5 * L + 0.07, 0.0, 0.5 * L - 0.07}) s.box_on(base * at(x, y, 0.022), 0.07, 0.05, 0.039);
@@ -934,7 +936,7 @@ void build_cable_reel(Scene& s, Rng& rng) {
   const double R = rng.uniform(0.4, 0.8), half_w = 0.5 * rng.uniform(0.4, 0.9), disc = rng.uniform(0.04, 0.06);
   const double hub = R * rng.uniform(0.25, 0.4);
   const bool standing = rng.bernoulli(0.7);
-  const Pose frame = standing ? at(V3{0, 0, R}, rot_y(0.5 * kPi)) : at(0, 0, half_w + disc);
+  const Frame frame = standing ? at(V3{0, 0, R}, rot_y(0.5 * kPi)) : at(0, 0, half_w + disc);
   for (double sz : {-1.0, 1.0}) s.cylinder(frame * at(0, 0, sz * (half_w + 0.5 * disc)), R, R, 0.5 * disc);
   const double wound = rng.bernoulli(0.6) ? R * rng.uniform(0.5, 0.9) : hub;
   s.cylinder(frame, wound, wound, half_w);

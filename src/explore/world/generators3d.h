@@ -13,8 +13,6 @@
 
 namespace explore {
 
-class ConfigTree;
-
 /// A desk with a monitor, keyboard, lamp, books, mugs and other clutter, and a chair, on a floor
 /// (like the paper's Gazebo office desks). The scene's bounding box is centred on the grid.
 struct OfficeDeskConfig {
@@ -91,9 +89,5 @@ void generate_world_3d(const std::string& name, const Generator3DParams& params,
 
 /// Throws InputError naming the field, e.g. "world.office_desk.clutter_min: ...".
 void validate(const Generator3DParams& params, const std::string& prefix);
-
-/// Reads world.surface_only, world.office_desk.*, world.ladder.*, world.construction_site.* from the
-/// config tree, then validates (errors are prefixed with the config's origin).
-void read_generator_3d_params(ConfigTree& tree, Generator3DParams& params);
 
 }  // namespace explore

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "explore/core/error.h"
+#include "explore/core/geometry.h"
 #include "explore/core/rng.h"
 #include "explore/world/tum_sequence.h"
 
@@ -13,7 +14,6 @@ namespace explore {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 void check_start(const World& world, const Pose& start) {
   const auto& g = world.geometry;
@@ -111,12 +111,6 @@ void validate(const ViewSamplingConfig& c, const std::string& prefix) {
     throw InputError(prefix + "height_min/height_max: need height_min <= height_max");
   if (!(c.aim_jitter_deg >= 0 && c.aim_jitter_deg <= 180))
     throw InputError(prefix + "aim_jitter_deg: must be in [0, 180]");
-}
-
-double distance(const Pose& a, const Pose& b) {
-  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-  if (dz == 0) return std::hypot(dx, dy);  // bit-identical to the 2D distance results were recorded with
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
 std::vector<Pose> sample_nodes(const World& world, int count, std::uint64_t seed, const std::optional<Pose>& start,

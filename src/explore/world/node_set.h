@@ -6,21 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "explore/core/geometry.h"
 #include "explore/world/grid.h"
 
 namespace explore {
-
-/// A sensing pose. Body frame: x forward (the sensor's optical axis), y left, z up. Orientation is
-/// R = Rz(heading) · Ry(pitch) · Rx(roll); positive pitch tilts the sensor down. In 2D, z, pitch and
-/// roll are 0. Field order keeps the 2D form Pose{x, y, heading}.
-struct Pose {
-  double x = 0.0, y = 0.0;           ///< metres, world frame
-  double heading = 0.0;              ///< yaw, radians, counter-clockwise from +x
-  double z = 0.0;                    ///< metres, world frame (up)
-  double pitch = 0.0;                ///< radians, positive looks down
-  double roll = 0.0;                 ///< radians
-  int frame = -1;                    ///< index of the recorded frame this node is (real sequences), else -1
-};
 
 /// How 3D views are drawn around the scene. The scene centre is the centre of the bounding box of the
 /// world's object voxels; distances are horizontal, heights are above the lowest object voxel.
@@ -44,8 +33,5 @@ void validate(const ViewSamplingConfig& config, const std::string& prefix);
 std::vector<Pose> sample_nodes(const World& world, int count, std::uint64_t seed,
                                const std::optional<Pose>& start = std::nullopt,
                                const ViewSamplingConfig& views = {});
-
-/// Euclidean distance between the positions of two poses.
-double distance(const Pose& a, const Pose& b);
 
 }  // namespace explore

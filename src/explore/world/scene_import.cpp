@@ -23,6 +23,7 @@
 #include <sstream>
 
 #include "explore/core/error.h"
+#include "explore/core/geometry.h"
 #include "explore/world/octomap_messages.h"
 #include "explore/world/scene_file_checks.h"
 #include "explore/core/rng.h"
@@ -30,7 +31,6 @@
 namespace explore {
 namespace {
 
-using Vec3 = std::array<double, 3>;
 
 /// A proper rotation (det +1) from the file's frame to the world frame (z up).
 struct Rotation {

@@ -1,5 +1,6 @@
 #pragma once
-// π̂(s, ψ) = argmax over feasible actions of Q̂(features(s, ψ, a)).
+// π̂(s, ψ) = argmax over feasible actions of Q̂(features(s, ψ, a)), and the `explore:MODEL` policy
+// family that makes it available by name (policy/policy.h, register_policy_family).
 #include <memory>
 
 #include "explore/learn/q_model.h"
@@ -18,5 +19,9 @@ class LearnedPolicy : public Policy {
   std::shared_ptr<const QModel> model_;
   std::string name_;
 };
+
+/// Registers the `explore:MODEL_FILE` family with the policy registry (once; later calls do nothing).
+/// The layers that read policy names (config, eval) call it before they do.
+void register_learned_policies();
 
 }  // namespace explore

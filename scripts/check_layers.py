@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Include-graph check: every #include "explore/<layer>/..." in src/ must point to the same layer or one
+below it, in the order written here (docs/ARCHITECTURE.md). Exits 1 listing each upward include that is
+not in KNOWN_UPWARD (the arrows still to be turned; the list may only shrink). Standard library only.
+Usage: check_layers.py [REPO_ROOT]"""
+import os
+import re
+import sys
+
+# The data flow, lowest first. cli is the binary (src/cli), above everything.
+LAYERS = ["core", "world", "sensor", "belief", "gain", "episode", "oracle", "policy", "learn", "config", "eval", "cli"]
+
+# Upward includes that remain (including file -> included header), each to be removed by the
+# assembly-layer work of issue 14; a new upward include fails the check.
+KNOWN_UPWARD = {
+    ("world/tum_sequence.h", "sensor/camera.h"),   # a recording carries its camera's intrinsics
+    ("learn/trainer.h", "config/experiment.h"),   # the training context holds the experiment config
+}
+
+INCLUDE = re.compile(r'^\s*#\s*include\s+"explore/([a-z0-9_]+)/([^"]+)"')
+
+
+def layer_of(path):
+    parts = path.split("/")
+    if parts[0] == "cli":
+        return "cli"
+    return parts[1] if parts[0] == "explore" else None
+
+
+def main():
+    root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
+    src = os.path.join(root, "src")
+    rank = {name: i for i, name in enumerate(LAYERS)}
+    bad, seen_known, files = [], set(), 0
+    for dirpath, _, names in os.walk(src):
+        for name in sorted(names):
+            if not name.endswith((".h", ".cpp")):
+                continue
+            full = os.path.join(dirpath, name)
+            rel = os.path.relpath(full, src).replace(os.sep, "/")
+            here = layer_of(rel)
+            if here not in rank:
+                bad.append(f"{rel}: folder '{here}' is not in the layer order (scripts/check_layers.py LAYERS)")
+                continue
+            files += 1
+            short = rel.split("/", 1)[1] if rel.startswith("explore/") else rel
+            with open(full, encoding="utf-8") as f:
+                for lineno, line in enumerate(f, 1):
+                    m = INCLUDE.match(line)
+                    if not m:
+                        continue
+                    there = m.group(1)
+                    if there not in rank:
+                        bad.append(f"{rel}:{lineno}: includes explore/{there}/, a folder not in the layer order")
+                    elif rank[there] > rank[here]:
+                        key = (short, f"{there}/{m.group(2)}")
+                        if key in KNOWN_UPWARD:
+                            seen_known.add(key)
+                        else:
+                            bad.append(f"{rel}:{lineno}: {here} includes {there}/{m.group(2)}, a layer above it")
+    for key in sorted(KNOWN_UPWARD - seen_known):
+        bad.append(f"{key[0]} no longer includes {key[1]}: remove it from KNOWN_UPWARD in scripts/check_layers.py")
+    for b in bad:
+        print("check_layers: " + b)
+    print(f"check_layers: {files} files, {len(seen_known)} known upward includes left, {len(bad)} problems")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

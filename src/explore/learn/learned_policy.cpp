@@ -1,0 +1,29 @@
+#include "explore/learn/learned_policy.h"
+
+#include "explore/core/error.h"
+#include "explore/learn/features.h"
+
+namespace explore {
+
+int LearnedPolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
+  const std::vector<FeatureVector> features = compute_features(ep, feasible);
+  const std::vector<double> q = model_->predict(features);
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < feasible.size(); ++i)
+    if (q[i] > q[best]) best = i;
+  return feasible[best];
+}
+
+void register_learned_policies() {
+  register_policy_family(
+      "explore:", "MODEL_FILE for a learned policy",
+      [](const std::string& model, const std::string& name, const PolicySettings&) -> std::unique_ptr<Policy> {
+        return std::make_unique<LearnedPolicy>(QModel::load_shared(model), name);
+      },
+      [](const std::string& model) {
+        if (model.empty()) throw InputError("policies: 'explore:' must be followed by a model file path");
+        QModel::load_shared(model);  // throws InputError if unusable
+      });
+}
+
+}  // namespace explore
