@@ -38,7 +38,13 @@ def main():
                 continue
             label = "explore" if name.startswith("explore:") else name
             rows.append((label + (" (best heuristic)" if name == best else ""), p, None))
-        for run in sorted(os.listdir(os.path.join(out, ds))):
+        def order(run):  # K16_eps0.05 -> (16, 0.05): pool size, then error
+            try:
+                k, e = run.split("_")
+                return (int(k[1:]), float(e[3:]))
+            except ValueError:
+                return (0, 0.0)
+        for run in sorted(os.listdir(os.path.join(out, ds)), key=order):
             rj = os.path.join(out, ds, run, "results.json")
             if run == "references" or not os.path.exists(rj):
                 continue
