@@ -14,5 +14,5 @@ else
   ./build/explore train --config configs/quickstart.yaml --out $out/train
 fi
 ./build/explore eval --config configs/quickstart.yaml --out $out/eval --set \
-  "policies=[average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,greedy,oracle,explore:$out/train/model.bin]"
+  "policies=[average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,greedy,hallucinating_oracle,oracle,explore:$out/train/model.bin]"
 echo "quickstart: open $out/eval/report.md"

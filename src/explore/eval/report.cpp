@@ -1,6 +1,7 @@
 #include "explore/eval/report.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -164,7 +165,7 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const nlohm
     const auto worlds = instance_worlds(eval);
     md << "\nPaired differences to the best heuristic (" << h.name << "), on the same instances; the 95% CI "
        << "treats the " << paired_difference(final_rewards(h), final_rewards(h), worlds).unit
-       << " as the unit (Student t over world means):\n\n| policy | minus " << h.name << " | 95% CI |\n|---|---|---|\n";
+       << " as the unit (Student t over its means):\n\n| policy | minus " << h.name << " | 95% CI |\n|---|---|---|\n";
     for (const auto* p : order) {
       if (p == &h) continue;
       const PairedDifference d = paired_difference(final_rewards(*p), final_rewards(h), worlds);
@@ -184,11 +185,17 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const nlohm
           md << "undefined (" << g["why"].get<std::string>() << ").\n";
           continue;
         }
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "%.3f, 95%% CI [%.3f, %.3f] (bootstrap over %d %ss).\n", g["share"].get<double>(),
-                      g["ci95"][0].get<double>(), g["ci95"][1].get<double>(), g["units"].get<int>(),
-                      g["unit"].get<std::string>().c_str());
-        md << buf;
+        // A resample without a gap has an unbounded share (paired.cpp marks it ±1e9).
+        auto bound = [](double x) {
+          char b[32];
+          if (std::fabs(x) >= 1e8) return std::string(x > 0 ? "unbounded" : "-unbounded");
+          std::snprintf(b, sizeof b, "%.3f", x);
+          return std::string(b);
+        };
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.3f", g["share"].get<double>());
+        md << buf << ", 95% CI [" << bound(g["ci95"][0].get<double>()) << ", " << bound(g["ci95"][1].get<double>())
+           << "] (bootstrap over " << g["units"].get<int>() << " " << g["unit"].get<std::string>() << "s).\n";
       }
   }
   md << "\n![cumulative reward](curves.png)\n\n";
