@@ -25,14 +25,26 @@ struct Truth {
   EpisodeConfig episode;
 };
 
-Truth setup_2d(std::uint64_t seed, int nodes = 60) {
+/// The small 2D setting of these tests: 120 x 120 periphery_blocks worlds seen by a 35 m laser.
+GeneratorConfig small_blocks() {
   GeneratorConfig g;
   g.name = "periphery_blocks";
   g.width = g.height = 120;
-  Truth s{std::make_shared<const World>(generate_world(g, seed)), {}, {}};
-  LaserConfig laser;
-  laser.range = 35;
-  s.instance = build_instance(s.truth, sample_nodes(*s.truth, nodes, seed + 100), laser, "truth");
+  return g;
+}
+const LaserConfig kLaser{90, 64, 35};
+
+/// `count` worlds of the same distribution, from seeds first_seed, first_seed + 1, ...
+std::vector<std::shared_ptr<const World>> other_worlds(std::uint64_t first_seed, std::uint64_t count) {
+  std::vector<std::shared_ptr<const World>> worlds;
+  for (std::uint64_t k = 0; k < count; ++k)
+    worlds.push_back(std::make_shared<const World>(generate_world(small_blocks(), first_seed + k)));
+  return worlds;
+}
+
+Truth setup_2d(std::uint64_t seed, int nodes = 60) {
+  Truth s{std::make_shared<const World>(generate_world(small_blocks(), seed)), {}, {}};
+  s.instance = build_instance(s.truth, sample_nodes(*s.truth, nodes, seed + 100), kLaser, "truth");
   s.episode.budget = 500;
   s.episode.horizon = 8;
   return s;
@@ -90,7 +102,7 @@ TEST(Weights, SumToOneAndNeverUnderflowToNan) {
 TEST(HallucinatingOracle, WithTheTrueWorldAsItsOnlyPriorItChoosesTheClairvoyantArgmaxQ) {
   for (std::uint64_t seed : {1, 2, 3}) {
     Truth s = setup_2d(seed);
-    const auto sensor_pool = pool_of(SensorConfig(LaserConfig{90, 64, 35}), {s.truth});
+    const auto sensor_pool = pool_of(SensorConfig(kLaser), {s.truth});
     HallucinatingOraclePolicy policy(sensor_pool, HallucinationSettings{});
     OracleArgmaxQPolicy argmax_q(sensor_pool->oracle);
     Episode ep(s.instance, s.episode);
@@ -113,13 +125,9 @@ TEST(HallucinatingOracle, WithTheTrueWorldAsItsOnlyPriorItChoosesTheClairvoyantA
 
 TEST(HallucinatingOracle, WorldsThatContradictTheMeasurementsLoseWeight) {
   Truth s = setup_2d(4);
-  GeneratorConfig g;
-  g.name = "periphery_blocks";
-  g.width = g.height = 120;
-  std::vector<std::shared_ptr<const World>> worlds;
-  for (std::uint64_t k = 0; k < 5; ++k) worlds.push_back(std::make_shared<const World>(generate_world(g, 1000 + k)));
+  std::vector<std::shared_ptr<const World>> worlds = other_worlds(1000, 5);
   worlds.insert(worlds.begin() + 2, s.truth);  // the true world hides among them, at index 2
-  auto pool = pool_of(SensorConfig(LaserConfig{90, 64, 35}), worlds);
+  auto pool = pool_of(SensorConfig(kLaser), worlds);
   HallucinatingOraclePolicy policy(pool, HallucinationSettings{});
   Episode ep(s.instance, s.episode);
   Rng rng(1);
@@ -147,12 +155,7 @@ TEST(HallucinatingOracle, WorldsThatContradictTheMeasurementsLoseWeight) {
 
 TEST(HallucinatingOracle, TopKValuesOnlyTheHeaviestWorlds) {
   Truth s = setup_2d(5);
-  GeneratorConfig g;
-  g.name = "periphery_blocks";
-  g.width = g.height = 120;
-  std::vector<std::shared_ptr<const World>> worlds;
-  for (std::uint64_t k = 0; k < 6; ++k) worlds.push_back(std::make_shared<const World>(generate_world(g, 2000 + k)));
-  auto pool = pool_of(SensorConfig(LaserConfig{90, 64, 35}), worlds);
+  auto pool = pool_of(SensorConfig(kLaser), other_worlds(2000, 6));
   HallucinationSettings top;
   top.top_k = 2;
   HallucinatingOraclePolicy policy(pool, top);

@@ -74,6 +74,18 @@ void read_intrinsics(ConfigTree& t, const std::string& prefix, CameraConfig& cam
   cam.cy = t.get_double(prefix + "cy", cam.cy);
 }
 
+/// A relative path names a file beside the config when it does not exist from the working directory,
+/// as a user writing the config would expect. (error_code forms: a name the file system refuses, e.g.
+/// one too long, is simply not found here.)
+std::string relative_to_config(const ConfigTree& t, const std::string& path) {
+  const auto base = std::filesystem::path(t.origin()).parent_path();
+  std::error_code ec;
+  if (std::filesystem::path(path).is_relative() && !std::filesystem::exists(path, ec) &&
+      std::filesystem::exists(base / path, ec))
+    return (base / path).string();
+  return path;
+}
+
 /// Reads the world source: exactly one of world.generator (default), world.maps, world.scenes, world.tum.
 void read_world_source(ConfigTree& t, ExperimentConfig& c) {
   const char* keys[] = {"world.generator", "world.maps", "world.scenes", "world.tum"};
@@ -99,13 +111,7 @@ void read_world_source(ConfigTree& t, ExperimentConfig& c) {
   const std::string key = w.kind == WorldKind::Maps ? "world.maps" : w.kind == WorldKind::Scenes ? "world.scenes" : "world.tum";
   w.files = t.get_strings(key, {});
   if (w.files.empty()) throw InputError(t.where(key) + " must list at least one file");
-  // Relative paths are relative to the config file, as a user writing the config would expect.
-  const auto base = std::filesystem::path(t.origin()).parent_path();
-  // (error_code forms: a name the file system refuses, e.g. one too long, is simply not found here.)
-  std::error_code ec;
-  for (auto& m : w.files)
-    if (std::filesystem::path(m).is_relative() && !std::filesystem::exists(m, ec) && std::filesystem::exists(base / m, ec))
-      m = (base / m).string();
+  for (auto& m : w.files) m = relative_to_config(t, m);
   if (t.has("eval.worlds"))
     throw InputError(t.where("eval.worlds") + " applies to generated worlds; with " + key + " every entry is one world");
   t.mark_used("eval.worlds");
@@ -233,15 +239,11 @@ void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
   h.threads = t.get_int("hallucinating_oracle.threads", h.threads);
   if (h.threads < 0) throw InputError(t.where("hallucinating_oracle.threads") + " must be >= 0 (0 = all cores)");
   auto& p = c.prior;
-  p.oracle_replan = t.get_bool("train.oracle_replan", p.oracle_replan);
-  c.policy.oracle_replan = p.oracle_replan;
+  c.policy.oracle_replan = t.get_bool("train.oracle_replan", c.policy.oracle_replan);  // the labels' roll-out
   p.file = t.get_string("hallucinating_oracle.prior", "");
   if (!p.file.empty()) {
-    const auto base = std::filesystem::path(t.origin()).parent_path();
+    p.file = relative_to_config(t, p.file);
     std::error_code ec;
-    if (std::filesystem::path(p.file).is_relative() && !std::filesystem::exists(p.file, ec) &&
-        std::filesystem::exists(base / p.file, ec))
-      p.file = (base / p.file).string();
     if (!std::filesystem::is_regular_file(p.file, ec))  // (a device or a directory would never parse)
       throw InputError(t.where("hallucinating_oracle.prior") + " names " + p.file + ", which is not a readable config file");
     ConfigTree prior = ConfigTree::from_file(p.file);

@@ -48,7 +48,6 @@ struct PriorSource {
   GeneratorConfig generator;
   std::string file;              ///< hallucinating_oracle.prior, or empty (the evaluation's generator)
   bool available = false;        ///< false: file worlds and no prior file (the policy is then refused)
-  bool oracle_replan = false;    ///< train.oracle_replan: the roll-out the training labels use
 };
 
 struct ExperimentConfig {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 
 #include "explore/core/rng.h"
 #include "explore/gain/info_gain.h"
@@ -10,16 +11,16 @@ namespace explore {
 
 namespace {
 
-/// Per cluster (world, or instance when there is one world): the values' mean, in cluster order.
+/// The instances of each cluster (a world, or each instance alone when there is one world), in
+/// world order; `unit` says which.
 std::vector<std::vector<std::size_t>> clusters(const std::vector<std::size_t>& world_of_instance, std::string& unit) {
   std::map<std::size_t, std::vector<std::size_t>> by_world;
   for (std::size_t i = 0; i < world_of_instance.size(); ++i) by_world[world_of_instance[i]].push_back(i);
   std::vector<std::vector<std::size_t>> out;
-  if (by_world.size() >= 2) {
-    unit = "world";
+  unit = clustering_unit(world_of_instance);
+  if (unit == "world") {
     for (auto& [w, members] : by_world) out.push_back(std::move(members));
   } else {
-    unit = "instance";
     for (std::size_t i = 0; i < world_of_instance.size(); ++i) out.push_back({i});
   }
   return out;
@@ -33,6 +34,12 @@ double mean_over(const std::vector<double>& x, const std::vector<std::size_t>& m
 
 }  // namespace
 
+std::string clustering_unit(const std::vector<std::size_t>& world_of_instance) {
+  for (std::size_t w : world_of_instance)
+    if (w != world_of_instance.front()) return "world";
+  return "instance";
+}
+
 PairedDifference paired_difference(const std::vector<double>& a, const std::vector<double>& b,
                                    const std::vector<std::size_t>& world_of_instance) {
   PairedDifference out;
@@ -42,11 +49,9 @@ PairedDifference paired_difference(const std::vector<double>& a, const std::vect
   std::vector<double> means;
   for (const auto& g : groups) means.push_back(mean_over(diff, g));
   out.difference = mean_ci95(means);
-  out.difference.mean = mean_over(diff, [&] {  // the instance mean: what the results table shows
-    std::vector<std::size_t> all(diff.size());
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-    return all;
-  }());
+  // The instance mean, what the results table shows (the same as the mean of world means whenever
+  // every world has the same number of node sets, as in every evaluation here).
+  out.difference.mean = std::accumulate(diff.begin(), diff.end(), 0.0) / static_cast<double>(diff.size());
   out.units = static_cast<int>(groups.size());
   return out;
 }
@@ -57,19 +62,17 @@ GapShare gap_share(const std::vector<double>& learned, const std::vector<double>
   GapShare out;
   const auto groups = clusters(world_of_instance, out.unit);
   out.units = static_cast<int>(groups.size());
-  // Cluster sums and sizes: a resample's mean is the pooled mean of the clusters it drew.
+  // Cluster sums: the share of a resample is that of the sums of the clusters it drew (the counts cancel).
   struct Sums {
-    double learned = 0, heuristic = 0, reference = 0, n = 0;
+    double learned = 0, heuristic = 0, reference = 0;
   };
   std::vector<Sums> sums(groups.size());
   Sums total;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     for (std::size_t i : groups[g]) {
       sums[g].learned += learned[i], sums[g].heuristic += heuristic[i], sums[g].reference += reference[i];
-      sums[g].n += 1;
     }
     total.learned += sums[g].learned, total.heuristic += sums[g].heuristic, total.reference += sums[g].reference;
-    total.n += sums[g].n;
   }
   auto share_of = [](const Sums& s) { return (s.learned - s.heuristic) / (s.reference - s.heuristic); };
   if (!(total.reference > total.heuristic)) {
@@ -84,7 +87,7 @@ GapShare gap_share(const std::vector<double>& learned, const std::vector<double>
     Sums s;
     for (std::size_t k = 0; k < groups.size(); ++k) {
       const Sums& g = sums[rng.index(groups.size())];
-      s.learned += g.learned, s.heuristic += g.heuristic, s.reference += g.reference, s.n += g.n;
+      s.learned += g.learned, s.heuristic += g.heuristic, s.reference += g.reference;
     }
     if (s.reference > s.heuristic) draws.push_back(share_of(s));
     else draws.push_back(s.learned >= s.heuristic ? 1e9 : -1e9);  // no gap in this draw: an unbounded share

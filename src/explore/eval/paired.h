@@ -21,6 +21,9 @@ struct PairedDifference {
   int units = 0;     ///< worlds (or instances) behind the interval
 };
 
+/// "world" when the instances come from two worlds or more, else "instance": the unit of the CIs here.
+std::string clustering_unit(const std::vector<std::size_t>& world_of_instance);
+
 PairedDifference paired_difference(const std::vector<double>& a, const std::vector<double>& b,
                                    const std::vector<std::size_t>& world_of_instance);
 

@@ -31,14 +31,10 @@ std::shared_ptr<const HallucinationPool> build_prior_pool(const ExperimentConfig
                                                           const std::vector<std::shared_ptr<const World>>& worlds) {
   auto pool = std::make_shared<HallucinationPool>();
   pool->sensor = c.sensor;
-  pool->oracle.replan = c.prior.oracle_replan;
-  auto same = [](const GridGeometry& a, const GridGeometry& b) {
-    return a.width == b.width && a.height == b.height && a.depth == b.depth && a.resolution == b.resolution &&
-           a.origin_x == b.origin_x && a.origin_y == b.origin_y && a.origin_z == b.origin_z && a.dims == b.dims;
-  };
+  pool->oracle.replan = c.policy.oracle_replan;
   for (const auto& w : worlds) {
     const bool known = std::any_of(pool->groups.begin(), pool->groups.end(),
-                                   [&](const HallucinationPool::Group& g) { return same(g.geometry, w->geometry); });
+                                   [&](const HallucinationPool::Group& g) { return g.geometry.same_placement(w->geometry); });
     if (!known) pool->groups.push_back({w->geometry, {}});
   }
   const std::size_t K = static_cast<std::size_t>(c.policy.hallucination.pool_size);

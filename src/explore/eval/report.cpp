@@ -164,7 +164,7 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const nlohm
     const PolicyEvaluation& h = eval.policies[*best];
     const auto worlds = instance_worlds(eval);
     md << "\nPaired differences to the best heuristic (" << h.name << "), on the same instances; the 95% CI "
-       << "treats the " << paired_difference(final_rewards(h), final_rewards(h), worlds).unit
+       << "treats the " << clustering_unit(worlds)
        << " as the unit (Student t over its means):\n\n| policy | minus " << h.name << " | 95% CI |\n|---|---|---|\n";
     for (const auto* p : order) {
       if (p == &h) continue;

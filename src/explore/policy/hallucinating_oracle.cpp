@@ -12,12 +12,8 @@
 namespace explore {
 
 const std::vector<std::shared_ptr<const World>>& HallucinationPool::worlds_for(const GridGeometry& g) const {
-  for (const auto& group : groups) {
-    const GridGeometry& h = group.geometry;
-    if (h.width == g.width && h.height == g.height && h.depth == g.depth && h.resolution == g.resolution &&
-        h.origin_x == g.origin_x && h.origin_y == g.origin_y && h.origin_z == g.origin_z && h.dims == g.dims)
-      return group.worlds;
-  }
+  for (const auto& group : groups)
+    if (group.geometry.same_placement(g)) return group.worlds;
   throw std::logic_error("hallucinating_oracle: the prior pool has no worlds for this world's grid");
 }
 

@@ -18,14 +18,23 @@ void validate(const LaserConfig& c, const std::string& prefix) {
 }
 
 
+namespace {
+
+/// Angle of ray r: heading − fov/2 + fov·(r + ½)/rays, the one formula of both casts below.
+double ray_angle(const Pose& pose, const LaserConfig& laser, int r) {
+  const double fov = laser.fov_deg * kPi / 180.0;
+  return pose.heading - fov / 2 + fov * (r + 0.5) / laser.rays;
+}
+
+}  // namespace
+
 NodeView compute_laser_view(const World& world, const Pose& pose, const LaserConfig& laser) {
   const auto& g = world.geometry;
   NodeView v;
   v.ray_begin.reserve(laser.rays + 1);
   v.ray_hit.reserve(laser.rays);
-  const double fov = laser.fov_deg * kPi / 180.0;
   for (int r = 0; r < laser.rays; ++r) {
-    const double angle = pose.heading - fov / 2 + fov * (r + 0.5) / laser.rays;
+    const double angle = ray_angle(pose, laser, r);
     const auto begin = static_cast<std::uint32_t>(v.cells.size());
     v.ray_begin.push_back(begin);
     std::uint32_t hit = UINT32_MAX;
@@ -47,9 +56,8 @@ NodeView compute_laser_view(const World& world, const Pose& pose, const LaserCon
 std::vector<std::uint32_t> laser_hit_cells(const World& world, const Pose& pose, const LaserConfig& laser) {
   const auto& g = world.geometry;
   std::vector<std::uint32_t> hits;
-  const double fov = laser.fov_deg * kPi / 180.0;
   for (int r = 0; r < laser.rays; ++r) {
-    const double angle = pose.heading - fov / 2 + fov * (r + 0.5) / laser.rays;  // as compute_laser_view
+    const double angle = ray_angle(pose, laser, r);
     traverse_ray(g, pose.x, pose.y, std::cos(angle), std::sin(angle), laser.range, [&](int cx, int cy) {
       const std::uint32_t idx = g.index(cx, cy);
       const CellState s = world.cells[idx];

@@ -30,6 +30,11 @@ struct GridGeometry {
   int dims = 2;             ///< 2: a plane of cells seen by a laser; 3: voxels seen by a depth camera
 
   bool volumetric() const { return dims == 3; }
+  /// Same size, resolution, origin and dimension: cell i means the same place in both grids.
+  bool same_placement(const GridGeometry& o) const {
+    return width == o.width && height == o.height && depth == o.depth && resolution == o.resolution &&
+           origin_x == o.origin_x && origin_y == o.origin_y && origin_z == o.origin_z && dims == o.dims;
+  }
   std::size_t size() const {
     return static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(depth);
   }
