@@ -52,7 +52,7 @@ endif()
 
 file(GLOB_RECURSE EXPLORE_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/explore/*.cpp)
 add_library(explore_core STATIC ${EXPLORE_LIB_SOURCES})
-target_include_directories(explore_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(explore_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(explore_core PUBLIC Threads::Threads yaml-cpp nlohmann_json::nlohmann_json
                       Boost::boost PkgConfig::CAIRO dlib::dlib xgboost::xgboost Open3D::Open3D
                       ${OCTOMAP_LIBRARIES})
@@ -83,6 +83,9 @@ if(EXPLORE_BUILD_TESTS)
   add_dependencies(explore_tests explore)
   include(GoogleTest)
   gtest_discover_tests(explore_tests DISCOVERY_TIMEOUT 60)
+  # cmake --install into a temporary prefix, then examples/ built against it (docs/API.md).
+  add_test(NAME Install.ExampleBuildsAgainstTheInstalledPackage
+           COMMAND ${CMAKE_SOURCE_DIR}/scripts/test-install.sh ${CMAKE_BINARY_DIR})
 endif()
 
 if(EXPLORE_BUILD_BENCH)
@@ -130,3 +133,51 @@ if(EXPLORE_BUILD_FUZZERS)
   list(LENGTH EXPLORE_FUZZ_SOURCES fuzz_count)
   message(STATUS "explore: libFuzzer targets on (${fuzz_count} in fuzz/; scripts/fuzz.sh runs them)")
 endif()
+
+# --- The installable package (docs/API.md) ---------------------------------------------------------
+# libexplore.so (target explore::explore) holds the whole library with its dependencies linked
+# privately; the installed headers are the public ones (include/explore/*.h) and the library headers
+# they include, found by following their #include lines, none of which names a third-party library.
+set_target_properties(explore_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(explore_shared SHARED cmake/libexplore.cpp)
+set_target_properties(explore_shared PROPERTIES OUTPUT_NAME explore EXPORT_NAME explore
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_link_libraries(explore_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,explore_core>")
+target_include_directories(explore_shared INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+add_library(explore::explore ALIAS explore_shared)
+
+include(GNUInstallDirs)
+file(GLOB EXPLORE_PUBLIC_HEADERS ${CMAKE_SOURCE_DIR}/include/explore/*.h)
+set(explore_header_queue ${EXPLORE_PUBLIC_HEADERS})
+set(EXPLORE_INSTALLED_LIBRARY_HEADERS "")
+while(explore_header_queue)
+  list(POP_FRONT explore_header_queue header)
+  file(STRINGS ${header} include_lines REGEX "^#include \"explore/[a-z0-9_]+/[a-z0-9_]+\\.h\"")
+  foreach(line ${include_lines})
+    string(REGEX REPLACE "^#include \"(explore/[a-z0-9_/]+\\.h)\".*" "\\1" rel "${line}")
+    if(NOT rel IN_LIST EXPLORE_INSTALLED_LIBRARY_HEADERS)
+      list(APPEND EXPLORE_INSTALLED_LIBRARY_HEADERS ${rel})
+      list(APPEND explore_header_queue ${CMAKE_SOURCE_DIR}/src/${rel})
+    endif()
+  endforeach()
+endwhile()
+install(FILES ${EXPLORE_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/explore)
+foreach(rel ${EXPLORE_INSTALLED_LIBRARY_HEADERS})
+  get_filename_component(dir ${rel} DIRECTORY)
+  install(FILES ${CMAKE_SOURCE_DIR}/src/${rel} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir})
+endforeach()
+install(TARGETS explore_shared EXPORT exploreTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS explore RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT exploreTargets NAMESPACE explore:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/explore)
+include(CMakePackageConfigHelpers)
+file(WRITE ${CMAKE_BINARY_DIR}/exploreConfig.cmake.in
+     "@PACKAGE_INIT@\ninclude(\"\${CMAKE_CURRENT_LIST_DIR}/exploreTargets.cmake\")\ncheck_required_components(explore)\n")
+configure_package_config_file(${CMAKE_BINARY_DIR}/exploreConfig.cmake.in ${CMAKE_BINARY_DIR}/exploreConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/explore)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/exploreConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/exploreConfig.cmake ${CMAKE_BINARY_DIR}/exploreConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/explore)
+# The .pc file finds its prefix from its own place, so an install with --prefix elsewhere works too.
+file(RELATIVE_PATH EXPLORE_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+configure_file(${CMAKE_SOURCE_DIR}/cmake/explore.pc.in ${CMAKE_BINARY_DIR}/explore.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/explore.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -8,20 +8,23 @@ import re
 import sys
 
 # The data flow, lowest first. cli is the binary (src/cli), above everything.
-LAYERS = ["core", "world", "sensor", "belief", "gain", "episode", "oracle", "policy", "learn", "config", "eval", "cli"]
+LAYERS = ["core", "world", "sensor", "recording", "belief", "gain", "episode", "oracle", "policy", "learn", "config", "eval", "api", "cli"]
 
 # Upward includes that remain (including file -> included header), each to be removed by the
 # assembly-layer work of issue 14; a new upward include fails the check.
 KNOWN_UPWARD = {
-    ("world/tum_sequence.h", "sensor/camera.h"),   # a recording carries its camera's intrinsics
     ("learn/trainer.h", "config/experiment.h"),   # the training context holds the experiment config
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"explore/([a-z0-9_]+)/([^"]+)"')
+# The public headers (include/explore/NAME.h) are the api layer.
+PUBLIC_INCLUDE = re.compile(r'^\s*#\s*include\s+"explore/([a-z0-9_]+\.h)"')
 
 
 def layer_of(path):
     parts = path.split("/")
+    if parts[0] == "include":
+        return "api"
     if parts[0] == "cli":
         return "cli"
     return parts[1] if parts[0] == "explore" else None
@@ -32,12 +35,14 @@ def main():
     src = os.path.join(root, "src")
     rank = {name: i for i, name in enumerate(LAYERS)}
     bad, seen_known, files = [], set(), 0
-    for dirpath, _, names in os.walk(src):
+    walked = [(d, n, src) for d, _, n in os.walk(src)]
+    walked += [(d, n, root) for d, _, n in os.walk(os.path.join(root, "include"))]
+    for dirpath, names, base in walked:
         for name in sorted(names):
             if not name.endswith((".h", ".cpp")):
                 continue
             full = os.path.join(dirpath, name)
-            rel = os.path.relpath(full, src).replace(os.sep, "/")
+            rel = os.path.relpath(full, base).replace(os.sep, "/")
             here = layer_of(rel)
             if here not in rank:
                 bad.append(f"{rel}: folder '{here}' is not in the layer order (scripts/check_layers.py LAYERS)")
@@ -46,6 +51,11 @@ def main():
             short = rel.split("/", 1)[1] if rel.startswith("explore/") else rel
             with open(full, encoding="utf-8") as f:
                 for lineno, line in enumerate(f, 1):
+                    public = PUBLIC_INCLUDE.match(line)
+                    if public:
+                        if rank["api"] > rank[here]:
+                            bad.append(f"{rel}:{lineno}: {here} includes the public header {public.group(1)}, a layer above it")
+                        continue
                     m = INCLUDE.match(line)
                     if not m:
                         continue

@@ -13,7 +13,7 @@
 
 #include "explore/core/error.h"
 #include "explore/sensor/camera.h"
-#include "explore/world/tum_sequence.h"
+#include "explore/recording/tum_sequence.h"
 #include "test_util.h"
 
 namespace {
@@ -251,10 +251,11 @@ TEST_F(TumSequence, LoadsFramesAndPosesRoundTrip) {
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const auto& f = seq.frames[k];
     EXPECT_NEAR(f.timestamp, 1305031102.0 + k / 30.0, 1e-6);
-    EXPECT_NEAR(f.pose.x, poses[k].x, 1e-6);
-    EXPECT_NEAR(f.pose.y, poses[k].y, 1e-6);
-    EXPECT_NEAR(f.pose.z, poses[k].z, 1e-6);
-    EXPECT_LT(rot_diff(f.pose, poses[k]), 1e-6) << "frame " << k;
+    const Pose& pose = w.frame_poses[k];
+    EXPECT_NEAR(pose.x, poses[k].x, 1e-6);
+    EXPECT_NEAR(pose.y, poses[k].y, 1e-6);
+    EXPECT_NEAR(pose.z, poses[k].z, 1e-6);
+    EXPECT_LT(rot_diff(pose, poses[k]), 1e-6) << "frame " << k;
     EXPECT_EQ(f.ray_depth.size(), static_cast<std::size_t>(small_camera().ray_count()));
   }
   // The grid holds every camera position with the margin around the points.
@@ -309,7 +310,7 @@ TEST_F(TumSequence, RecordedViewsMatchRayCasts) {
   const CameraConfig cam = w.recording->camera;
   std::size_t rays = 0, agree = 0, hits = 0;
   for (std::size_t k = 0; k < poses.size(); ++k) {
-    Pose node = w.recording->frames[k].pose;
+    Pose node = w.frame_poses[k];
     node.frame = static_cast<int>(k);
     const NodeView rec = compute_recorded_view(w, node, cam, w.recording->frames[k].ray_depth);
     const NodeView cast = compute_camera_view(truth, poses[k], cam);
@@ -361,7 +362,7 @@ TEST_F(TumSequence, DropsDepthFramesWithoutGroundTruthOrRgb) {
   const int expect[] = {0, 1, 3, 5};
   for (int k = 0; k < 4; ++k) {
     EXPECT_NEAR(w.recording->frames[k].timestamp, 1305031102.0 + expect[k] / 30.0, 1e-6);
-    EXPECT_NEAR(w.recording->frames[k].pose.x, poses[expect[k]].x, 1e-6);
+    EXPECT_NEAR(w.frame_poses[k].x, poses[expect[k]].x, 1e-6);
   }
   EXPECT_NE(w.source.find("2 of 6 depth frames dropped"), std::string::npos) << w.source;
   // A tighter tolerance than the 3 ms ground-truth offset drops everything.
@@ -392,15 +393,15 @@ TEST_F(TumSequence, InterpolatesGroundTruthBetweenStamps) {
   const auto& f = w.recording->frames.at(0);
   EXPECT_TRUE(f.interpolated);
   EXPECT_EQ(w.recording->association.interpolated, 1u);
-  EXPECT_NEAR(f.pose.x, 0.3, 1e-6);
-  EXPECT_NEAR(f.pose.z, 1.1, 1e-6);
-  EXPECT_NEAR(f.pose.heading, 0.4, 1e-6);  // same pitch, no roll: slerp halves the heading change
-  EXPECT_NEAR(f.pose.pitch, 0.3, 1e-6);
+  EXPECT_NEAR(w.frame_poses.at(0).x, 0.3, 1e-6);
+  EXPECT_NEAR(w.frame_poses[0].z, 1.1, 1e-6);
+  EXPECT_NEAR(w.frame_poses[0].heading, 0.4, 1e-6);  // same pitch, no roll: slerp halves the heading change
+  EXPECT_NEAR(w.frame_poses[0].pitch, 0.3, 1e-6);
   // Without interpolation: the nearest stamp (A, on the tie the earlier one).
   cfg.interpolate = false;
   const World n = load_tum_sequence(d->path().string(), cfg);
   EXPECT_FALSE(n.recording->frames.at(0).interpolated);
-  EXPECT_NEAR(n.recording->frames.at(0).pose.x, 0.2, 1e-6);
+  EXPECT_NEAR(n.frame_poses.at(0).x, 0.2, 1e-6);
 }
 
 TEST_F(TumSequence, MalformedInputNamesFileAndLine) {
@@ -437,7 +438,7 @@ TEST_F(TumSequence, MalformedInputNamesFileAndLine) {
                   v[5] * 1.0004, v[6] * 1.0004, v[7] * 1.0004);
     edit_data_line(d->file("groundtruth.txt"), 0, buf);
     const World w = load_tum_sequence(d->path().string(), cfg);
-    EXPECT_LT(rot_diff(w.recording->frames[0].pose, ring_poses()[0]), 1e-6);
+    EXPECT_LT(rot_diff(w.frame_poses[0], ring_poses()[0]), 1e-6);
   }
   {
     auto d = copy();

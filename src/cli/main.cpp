@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "explore/config/config_tree.h"
+#include "explore/config/splits.h"
 #include "explore/config/experiment.h"
 #include "explore/core/cluster.h"
 #include "explore/core/error.h"
@@ -23,6 +24,7 @@
 #include "explore/eval/render3d.h"
 #include "explore/eval/export3d.h"
 #include "explore/eval/report.h"
+#include "explore/evaluation.h"
 #include "explore/learn/trainer.h"
 #include "explore/world/map_import.h"
 
@@ -58,40 +60,27 @@ class Progress {
 };
 
 ConfigTree load_config(const std::string& path, const std::vector<std::string>& sets, int threads) {
-  ConfigTree tree = path.empty() ? ConfigTree::from_string("{}", "(defaults)") : ConfigTree::from_file(path);
-  for (const auto& s : sets) tree.apply_override(s);
+  ConfigTree tree = ConfigTree::load(path, sets);
   if (threads >= 0) tree.apply_override("threads=" + std::to_string(threads));
   return tree;
 }
 
-/// The split is chosen on the command line only (--split), so that a test number is never made by a
-/// config file or an override by accident.
-void refuse_split_key(const ConfigTree& tree, const std::string& command) {
-  if (tree.has("split"))
-    throw InputError(tree.where("split") + ": the split is chosen with " + command +
-                     (command == "explore eval" ? " --split dev|test" : " (training has its own train stream)") +
-                     ", not in a config or --set");
-}
-
 int run_eval(const std::string& config_path, const std::string& out_dir, const std::vector<std::string>& sets,
              int threads, bool episodes, const std::string& split) {
-  ConfigTree tree = load_config(config_path, sets, threads);
-  refuse_split_key(tree, "explore eval");
-  parse_eval_split(split, "--split");
-  tree.apply_override("split=" + split);
-  const ExperimentConfig config = read_experiment(tree);
-  read_train_config(tree);  // a config may carry the train section it was trained with
-  tree.check_unknown_keys();
-  if (Cluster::root()) ensure_directory(out_dir);
-  std::printf("eval: %s split, %d instances x %zu policies, T = %d, B = %g, |A| = %d\n", split.c_str(),
-               config.instance_count(), config.policies.size(), config.episode.horizon, config.episode.budget, config.nodes);
+  EvaluationOptions options;
+  options.config_path = config_path;
+  options.overrides = sets;
+  options.threads = threads;
+  options.split = split;
+  options.out_dir = out_dir;
+  options.episodes = episodes;
+  options.on_start = [](const std::string& line) { std::printf("eval: %s\n", line.c_str()); };
   Progress progress("eval");
-  const Evaluation eval = evaluate(config, std::ref(progress));
-  if (!Cluster::root()) return 0;
-  write_report(eval, config, tree.resolved(), out_dir);
-  if (episodes) write_episodes_jsonl(eval, config, out_dir + "/episodes.jsonl");
-  for (const auto& p : eval.policies)
-    std::printf("%-18s final %.4f  [%.4f, %.4f]\n", p.name.c_str(), p.final.mean, p.final.low, p.final.high);
+  options.progress = std::ref(progress);
+  const EvaluationOutcome outcome = run_evaluation(options);
+  if (!outcome.root) return 0;
+  for (const auto& p : outcome.policies)
+    std::printf("%-18s final %.4f  [%.4f, %.4f]\n", p.name.c_str(), p.mean, p.low, p.high);
   std::printf("wrote %s/results.json, curves.png, snapshots_*.png, report.md%s\n", out_dir.c_str(),
               episodes ? ", episodes.jsonl" : "");
   return 0;

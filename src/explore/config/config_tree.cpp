@@ -61,6 +61,12 @@ bool valid_utf8(const std::string& s) {
 
 }  // namespace
 
+ConfigTree ConfigTree::load(const std::string& path, const std::vector<std::string>& overrides) {
+  ConfigTree tree = path.empty() ? from_string("{}", "(defaults)") : from_file(path);
+  for (const std::string& o : overrides) tree.apply_override(o);
+  return tree;
+}
+
 ConfigTree ConfigTree::from_file(const std::string& path) {
   ConfigTree t;
   t.origin_ = path;

@@ -18,6 +18,9 @@ class ConfigTree {
  public:
   /// Parses a YAML file; throws InputError naming the file for a missing or malformed file.
   static ConfigTree from_file(const std::string& path);
+  /// from_file(path), or every default when `path` is empty, with `overrides` ("dotted.key=value", as
+  /// --set) applied in order.
+  static ConfigTree load(const std::string& path, const std::vector<std::string>& overrides);
   /// Parses YAML text (`origin` names it in messages).
   static ConfigTree from_string(const std::string& text, const std::string& origin);
 

@@ -353,6 +353,16 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   if (c.snapshot_instance < 0 || c.snapshot_instance >= c.instance_count())
     throw InputError(t.where("eval.snapshot_instance") + " must be in [0, worlds x node_sets)");
   read_hallucination(t, c);
+  // The online planner's policy (include/explore/planner.h); recorded only when given, so that the
+  // resolved configuration of a run without it stays as it was.
+  if (t.has("planner.policy")) {
+    c.planner_policy = t.get_string("planner.policy", "");
+    try {
+      check_policy_name(c.planner_policy);
+    } catch (const InputError& e) {
+      throw InputError(t.where("planner.policy") + ": " + e.what());
+    }
+  }
   return c;
 }
 

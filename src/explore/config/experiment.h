@@ -10,10 +10,10 @@
 #include "explore/config/splits.h"
 #include "explore/episode/episode.h"
 #include "explore/policy/policy.h"
+#include "explore/recording/tum_sequence.h"
 #include "explore/sensor/sensor.h"
 #include "explore/world/generators.h"
 #include "explore/world/scene_import.h"
-#include "explore/world/tum_sequence.h"
 #include "explore/world/node_set.h"
 
 namespace explore {
@@ -69,6 +69,8 @@ struct ExperimentConfig {
   std::vector<int> snapshot_steps = {7, 15, 30};
   int snapshot_instance = 0;    ///< which instance's episodes are drawn
   int threads = 0;              ///< 0 = all cores
+  /// planner.policy: what explore::Planner::from_config_file runs; empty = the first of `policies`.
+  std::string planner_policy;
 
   int world_count() const { return world.from_files() ? static_cast<int>(world.files.size()) : worlds; }
   int instance_count() const { return world_count() * node_sets; }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
+#include <utility>
 
 #include "explore/core/error.h"
 #include "explore/core/memory.h"
@@ -30,6 +32,21 @@ Episode::Episode(const ProblemInstance& inst, const EpisodeConfig& cfg)
   belief.integrate(inst.views[0]);
   gain_revision_ = belief.revision();
   coverage.add(0);
+}
+
+Episode::Episode(const ProblemInstance& inst, const EpisodeConfig& cfg, EvidenceGrid grid, int current)
+    : instance(inst),
+      config(cfg),
+      belief(std::move(grid)),
+      coverage(inst),
+      visited(inst.nodes.size(), 0),
+      gain_(inst.nodes.size()),
+      gain_current_(inst.nodes.size(), 0) {
+  if (!belief.geometry().same_placement(inst.world->geometry))
+    throw std::logic_error("Episode: the belief's grid is not the instance's grid");
+  path.push_back(current);
+  visited.at(static_cast<std::size_t>(current)) = 1;
+  gain_revision_ = belief.revision();
 }
 
 void Episode::sync_gain_revision() const {

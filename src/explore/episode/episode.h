@@ -25,6 +25,10 @@ void validate(const EpisodeConfig& config);
 /// clairvoyant reference policies (greedy, oracle) only.
 struct Episode {
   Episode(const ProblemInstance& instance, const EpisodeConfig& config);
+  /// An episode picked up from outside (the online planner, api/planner.cpp): `belief` as it stands
+  /// (built on the instance's grid), the robot at node `current`, which counts as visited. Nothing is
+  /// sensed and nothing counts as covered.
+  Episode(const ProblemInstance& instance, const EpisodeConfig& config, EvidenceGrid belief, int current);
 
   const ProblemInstance& instance;
   const EpisodeConfig& config;

@@ -6,6 +6,29 @@
 
 namespace explore {
 
+CellBox view_box(const GridGeometry& g, const NodeView& view) {
+  CellBox box;
+  for (std::uint32_t c : view.cells) {
+    int xyz[3];
+    g.coords(c, xyz[0], xyz[1], xyz[2]);
+    for (int k = 0; k < 3; ++k) {
+      if (box.lo[k] > box.hi[k]) box.lo[k] = box.hi[k] = xyz[k];  // first cell
+      box.lo[k] = std::min(box.lo[k], xyz[k]);
+      box.hi[k] = std::max(box.hi[k], xyz[k]);
+    }
+  }
+  return box;
+}
+
+std::vector<double> distance_table(const std::vector<Pose>& nodes) {
+  const std::size_t n = nodes.size();
+  if (n > kMaxDistanceTableNodes) return {};  // 8·n² bytes would be too many: compute on the fly
+  std::vector<double> table(n * n);
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) table[a * n + b] = explore::distance(nodes[a], nodes[b]);
+  return table;
+}
+
 void index_object_nodes(ProblemInstance& inst) {
   inst.object_node_begin.assign(inst.object_count() + 1, 0);
   for (const auto& hits : inst.object_hits)
@@ -79,25 +102,9 @@ ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<P
     inst.object_hits.push_back(std::move(hits));
   }
   finish_coverage(inst);
-  const auto& g = inst.world->geometry;
-  inst.view_boxes.resize(inst.views.size());
-  for (std::size_t n = 0; n < inst.views.size(); ++n) {
-    CellBox& box = inst.view_boxes[n];
-    for (std::uint32_t c : inst.views[n].cells) {
-      int xyz[3];
-      g.coords(c, xyz[0], xyz[1], xyz[2]);
-      for (int k = 0; k < 3; ++k) {
-        if (box.lo[k] > box.hi[k]) box.lo[k] = box.hi[k] = xyz[k];  // first cell
-        box.lo[k] = std::min(box.lo[k], xyz[k]);
-        box.hi[k] = std::max(box.hi[k], xyz[k]);
-      }
-    }
-  }
-  const std::size_t n = inst.nodes.size();
-  if (n > kMaxDistanceTableNodes) return inst;  // 8·n² bytes would be too many: compute on the fly
-  inst.distances.resize(n * n);
-  for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = 0; b < n; ++b) inst.distances[a * n + b] = explore::distance(inst.nodes[a], inst.nodes[b]);
+  inst.view_boxes.reserve(inst.views.size());
+  for (const NodeView& view : inst.views) inst.view_boxes.push_back(view_box(inst.world->geometry, view));
+  inst.distances = distance_table(inst.nodes);
   return inst;
 }
 

@@ -55,6 +55,12 @@ struct ProblemInstance {
   }
 };
 
+/// The box around every cell of `view` (empty for a view without cells).
+CellBox view_box(const GridGeometry& geometry, const NodeView& view);
+
+/// The distance table of `nodes` (ProblemInstance::distances): empty above kMaxDistanceTableNodes.
+std::vector<double> distance_table(const std::vector<Pose>& nodes);
+
 /// Fills object_node_begin / object_nodes from object_hits.
 void index_object_nodes(ProblemInstance& instance);
 

@@ -20,6 +20,13 @@ class Policy {
   /// Per-decision numbers a policy reports for the episode record (name, one value per decision), e.g.
   /// the hallucinating oracle's effective sample size. Empty for most policies.
   virtual std::vector<std::pair<std::string, std::vector<double>>> diagnostics() const { return {}; }
+  /// The scores behind the last select(), one per feasible node in the same order (the chosen node
+  /// scores highest, ties to the lowest index), or empty for a policy that does not score nodes one by
+  /// one (random, the oracles' routes). What the online planner reports per candidate.
+  const std::vector<double>& last_scores() const { return last_scores_; }
+
+ protected:
+  std::vector<double> last_scores_;
 };
 
 }  // namespace explore

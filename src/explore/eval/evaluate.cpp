@@ -15,7 +15,7 @@
 #include "explore/policy/policy.h"
 #include "explore/world/map_import.h"
 #include "explore/world/scene_import.h"
-#include "explore/world/tum_sequence.h"
+#include "explore/recording/tum_sequence.h"
 
 namespace explore {
 

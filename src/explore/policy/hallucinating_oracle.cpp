@@ -133,6 +133,7 @@ int HallucinatingOraclePolicy::select(const Episode& ep, const std::vector<int>&
   std::size_t best = 0;
   for (std::size_t j = 1; j < na; ++j)
     if (values_[j] > values_[best]) best = j;
+  last_scores_ = values_;
   return feasible[best];
 }
 

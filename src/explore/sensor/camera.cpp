@@ -96,12 +96,12 @@ NodeView compute_camera_view(const World& world, const Pose& pose, const CameraC
   return view;
 }
 
-NodeView compute_recorded_view(const World& world, const Pose& pose, const CameraConfig& c,
-                               const std::vector<float>& ray_depth) {
-  check_world(world);
-  if (ray_depth.size() != static_cast<std::size_t>(c.ray_count()))
-    throw InputError(world.source + ": recorded frame has " + std::to_string(ray_depth.size()) + " rays, camera has " +
-                     std::to_string(c.ray_count()));
+namespace {
+
+/// compute_recorded_view, and with `on_object = false` the view of a depth image in a region whose
+/// objects are unknown (depth_image_view): the returned point's voxel is hit whatever the world holds.
+NodeView depth_view(const World& world, const Pose& pose, const CameraConfig& c, const std::vector<float>& ray_depth,
+                    bool on_object) {
   const auto& g = world.geometry;
   const auto R = pose_rotation(pose);
   NodeView view;
@@ -119,7 +119,7 @@ NodeView compute_recorded_view(const World& world, const Pose& pose, const Camer
       if (ray_depth[r] > 0 && length >= c.min_range && length <= c.max_range) {
         int vx, vy, vz;
         if (g.cell_of(pose.x + length * d[0], pose.y + length * d[1], pose.z + length * d[2], vx, vy, vz) &&
-            world.at(vx, vy, vz) == CellState::Occupied)
+            (!on_object || world.at(vx, vy, vz) == CellState::Occupied))
           target = g.index(vx, vy, vz);
       }
       std::uint32_t hit = UINT32_MAX;
@@ -138,6 +138,34 @@ NodeView compute_recorded_view(const World& world, const Pose& pose, const Camer
   view.ray_begin.push_back(static_cast<std::uint32_t>(view.cells.size()));
   view.collect_measured_cells(world.geometry.size());
   return view;
+}
+
+}  // namespace
+
+NodeView compute_recorded_view(const World& world, const Pose& pose, const CameraConfig& c,
+                               const std::vector<float>& ray_depth) {
+  check_world(world);
+  if (ray_depth.size() != static_cast<std::size_t>(c.ray_count()))
+    throw InputError(world.source + ": recorded frame has " + std::to_string(ray_depth.size()) + " rays, camera has " +
+                     std::to_string(c.ray_count()));
+  return depth_view(world, pose, c, ray_depth, true);
+}
+
+NodeView depth_image_view(const World& region, const Pose& pose, const CameraConfig& c, const DepthImage& image) {
+  check_world(region);
+  if (image.width != c.width || image.height != c.height ||
+      image.depth.size() != static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height))
+    throw InputError("depth: image of " + std::to_string(image.width) + " x " + std::to_string(image.height) + " with " +
+                     std::to_string(image.depth.size()) + " pixels, but sensor.camera is " + std::to_string(c.width) +
+                     " x " + std::to_string(c.height));
+  std::vector<float> ray_depth;
+  ray_depth.reserve(static_cast<std::size_t>(c.ray_count()));
+  for (int j = 0; j < c.rays_y(); ++j)
+    for (int i = 0; i < c.rays_x(); ++i) {
+      const float z = image.at(c.pixel_u(i), c.pixel_v(j));
+      ray_depth.push_back(std::isfinite(z) && z > 0 ? z : 0.0f);
+    }
+  return depth_view(region, pose, c, ray_depth, false);
 }
 
 DepthImage render_depth_image(const World& world, const Pose& pose, const CameraConfig& c) {

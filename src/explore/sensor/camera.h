@@ -64,6 +64,13 @@ struct DepthImage {
 /// cast, regardless of `stride`; what a simulated Kinect would report).
 DepthImage render_depth_image(const World& world, const Pose& pose, const CameraConfig& camera);
 
+/// The view a real depth image taken at `pose` gives (the `stride` pixels of each ray, as
+/// compute_recorded_view reads them), in a `region` whose Occupied voxels are ignored: each returned
+/// point's voxel is hit, the voxels before it are seen free, and a pixel without a return (0, NaN, or
+/// outside [min_range, max_range]) marks nothing. Throws InputError ("depth: ...") when the image is not
+/// the camera's size.
+NodeView depth_image_view(const World& region, const Pose& pose, const CameraConfig& camera, const DepthImage& image);
+
 /// Back-projects every pixel with a return into a world-frame point cloud.
 std::vector<Vec3> depth_to_points(const DepthImage& image, const Pose& pose, const CameraConfig& camera);
 

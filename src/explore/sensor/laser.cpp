@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "explore/core/error.h"
@@ -19,6 +20,16 @@ void validate(const LaserConfig& c, const std::string& prefix) {
 
 
 namespace {
+
+/// Distance (metres) from (x, y), inside the grid, along unit direction (dx, dy) to the grid's border.
+double grid_exit_distance(const GridGeometry& g, double x, double y, double dx, double dy) {
+  double out = std::numeric_limits<double>::infinity();
+  if (dx > 0) out = std::min(out, (g.origin_x + g.extent_x() - x) / dx);
+  if (dx < 0) out = std::min(out, (g.origin_x - x) / dx);
+  if (dy > 0) out = std::min(out, (g.origin_y + g.extent_y() - y) / dy);
+  if (dy < 0) out = std::min(out, (g.origin_y - y) / dy);
+  return out;
+}
 
 /// Angle of ray r: heading − fov/2 + fov·(r + ½)/rays, the one formula of both casts below.
 double ray_angle(const Pose& pose, const LaserConfig& laser, int r) {
@@ -46,6 +57,62 @@ NodeView compute_laser_view(const World& world, const Pose& pose, const LaserCon
       v.cells.push_back(idx);
       return true;
     });
+    v.ray_hit.push_back(hit == UINT32_MAX ? static_cast<std::uint32_t>(v.cells.size()) : hit);
+  }
+  v.ray_begin.push_back(static_cast<std::uint32_t>(v.cells.size()));
+  v.collect_measured_cells(g.size());
+  return v;
+}
+
+LaserScan simulate_laser_scan(const World& world, const Pose& pose, const LaserConfig& laser) {
+  const auto& g = world.geometry;
+  LaserScan scan;
+  scan.angles.reserve(laser.rays);
+  scan.ranges.reserve(laser.rays);
+  for (int r = 0; r < laser.rays; ++r) {
+    const double angle = ray_angle(pose, laser, r);
+    double range = std::numeric_limits<double>::infinity();
+    traverse_ray(g, pose.x, pose.y, std::cos(angle), std::sin(angle), laser.range, [&](int cx, int cy, double t) {
+      const CellState s = world.cells[g.index(cx, cy)];
+      if (s == CellState::Occupied) range = t;
+      return s == CellState::Free;
+    });
+    scan.angles.push_back(angle - pose.heading);
+    scan.ranges.push_back(range);
+  }
+  return scan;
+}
+
+NodeView laser_scan_view(const World& region, const Pose& pose, const LaserScan& scan, const LaserConfig& laser) {
+  if (scan.angles.size() != scan.ranges.size())
+    throw InputError("scan.ranges: " + std::to_string(scan.ranges.size()) + " ranges for " +
+                     std::to_string(scan.angles.size()) + " angles");
+  constexpr double kBeyondSurface = 1e-6;  // metres: a return on a cell face belongs to the cell behind it
+  const auto& g = region.geometry;
+  NodeView v;
+  v.ray_begin.reserve(scan.angles.size() + 1);
+  v.ray_hit.reserve(scan.angles.size());
+  for (std::size_t r = 0; r < scan.angles.size(); ++r) {
+    if (!std::isfinite(scan.angles[r])) throw InputError("scan.angles: angle " + std::to_string(r) + " is not finite");
+    const double range = scan.ranges[r];
+    const bool returned = std::isfinite(range) && range > 0 && range < laser.range;
+    const double angle = pose.heading + scan.angles[r];
+    const auto begin = static_cast<std::uint32_t>(v.cells.size());
+    v.ray_begin.push_back(begin);
+    const double dx = std::cos(angle), dy = std::sin(angle);
+    const double at = range + kBeyondSurface;  // the point whose cell is hit
+    std::uint32_t hit = UINT32_MAX;
+    double end = std::min(laser.range, grid_exit_distance(g, pose.x, pose.y, dx, dy));  // where the cells end
+    traverse_ray(g, pose.x, pose.y, dx, dy, laser.range, [&](int cx, int cy, double t) {
+      // Entering a cell beyond the point: the point lay in the cell before.
+      if (returned && hit == UINT32_MAX && t > at) hit = static_cast<std::uint32_t>(v.cells.size()) - 1;
+      const std::uint32_t idx = g.index(cx, cy);
+      if (region.cells[idx] == CellState::Outside) return end = t, false;
+      v.cells.push_back(idx);
+      return true;
+    });
+    if (returned && hit == UINT32_MAX && v.cells.size() > begin && at < end)
+      hit = static_cast<std::uint32_t>(v.cells.size()) - 1;  // the point lies in the last cell
     v.ray_hit.push_back(hit == UINT32_MAX ? static_cast<std::uint32_t>(v.cells.size()) : hit);
   }
   v.ray_begin.push_back(static_cast<std::uint32_t>(v.cells.size()));

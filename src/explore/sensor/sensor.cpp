@@ -1,7 +1,7 @@
 #include "explore/sensor/sensor.h"
 
 #include "explore/core/error.h"
-#include "explore/world/tum_sequence.h"
+#include "explore/sensor/recording.h"
 
 namespace explore {
 

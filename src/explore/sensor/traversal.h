@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "explore/world/grid.h"
 
@@ -10,7 +11,8 @@ namespace explore {
 
 /// Visits, in order, every cell of `g` that the segment from metric point (x, y) in unit direction
 /// (dx, dy) with length `length` (metres) passes through, starting with the cell containing (x, y).
-/// `visit(cx, cy)` returns false to stop. Stops at the grid border. Cost: O(cells visited).
+/// `visit(cx, cy)` returns false to stop; a `visit(cx, cy, t)` also gets the distance t (metres) at which
+/// the ray enters the cell (0 for the first). Stops at the grid border. Cost: O(cells visited).
 template <class Visit>
 void traverse_ray(const GridGeometry& g, double x, double y, double dx, double dy, double length, Visit&& visit) {
   const double gx = g.to_grid_x(x), gy = g.to_grid_y(y);
@@ -23,9 +25,13 @@ void traverse_ray(const GridGeometry& g, double x, double y, double dx, double d
   const double delta_y = dy != 0 ? std::abs(1.0 / dy) : kInf;
   double next_x = dx != 0 ? (dx > 0 ? (cx + 1 - gx) : (gx - cx)) * delta_x : kInf;
   double next_y = dy != 0 ? (dy > 0 ? (cy + 1 - gy) : (gy - cy)) * delta_y : kInf;
+  double t = 0.0;
   for (;;) {
-    if (!visit(cx, cy)) return;
-    double t;
+    if constexpr (std::is_invocable_v<Visit, int, int, double>) {
+      if (!visit(cx, cy, t * g.resolution)) return;
+    } else {
+      if (!visit(cx, cy)) return;
+    }
     if (next_x < next_y) {
       t = next_x;
       next_x += delta_x;

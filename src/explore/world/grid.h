@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "explore/core/geometry.h"
+
 namespace explore {
 
 /// What a ground-truth cell holds. `Outside` marks cells that are not part of the world (the unknown
@@ -90,9 +92,12 @@ struct World {
   GridGeometry geometry;
   std::vector<CellState> cells;  ///< x fastest, then y, then z; size geometry.size()
   std::string source;            ///< human-readable origin ("parallel_lines seed 17", a file path)
-  /// Set for worlds built from a real recording (TUM RGB-D): nodes are then recorded frames and their
-  /// measurements the recorded depth images, not ray casts (see world/tum_sequence.h).
+  /// Worlds built from a real recording (TUM RGB-D): the pose of each recorded frame. Nodes are then
+  /// recorded frames (Pose::frame = f) and their measurements the recorded depth images in
+  /// `recording` (sensor/recording.h), not ray casts. Both empty for other worlds.
+  std::vector<Pose> frame_poses;
   std::shared_ptr<const RecordedSequence> recording;
+  bool recorded() const { return recording != nullptr; }
 
   CellState at(int cx, int cy, int cz = 0) const { return cells[geometry.index(cx, cy, cz)]; }
   std::size_t count(CellState state) const;

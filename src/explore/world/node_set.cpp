@@ -8,7 +8,6 @@
 #include "explore/core/error.h"
 #include "explore/core/geometry.h"
 #include "explore/core/rng.h"
-#include "explore/world/tum_sequence.h"
 
 namespace explore {
 
@@ -87,7 +86,7 @@ void sample_views(const World& world, int count, Rng& rng, const ViewSamplingCon
 }
 
 void sample_frames(const World& world, int count, Rng& rng, std::vector<Pose>& nodes) {
-  const auto& frames = world.recording->frames;
+  const auto& frames = world.frame_poses;
   std::vector<int> order(frames.size());
   std::iota(order.begin(), order.end(), 0);
   const std::size_t want = std::min(frames.size(), static_cast<std::size_t>(count) - nodes.size());
@@ -96,7 +95,7 @@ void sample_frames(const World& world, int count, Rng& rng, std::vector<Pose>& n
   std::sort(order.begin(), order.end());
   if (nodes.empty() && !order.empty()) std::swap(order[0], order[rng.index(order.size())]);
   for (int f : order) {
-    Pose p = frames[f].pose;
+    Pose p = frames[f];
     p.frame = f;
     nodes.push_back(p);
   }
@@ -119,12 +118,12 @@ std::vector<Pose> sample_nodes(const World& world, int count, std::uint64_t seed
   std::vector<Pose> nodes;
   nodes.reserve(count);
   if (start) {
-    if (world.recording) throw InputError("start: a recorded sequence starts at one of its own frames; drop start");
+    if (world.recorded()) throw InputError("start: a recorded sequence starts at one of its own frames; drop start");
     check_start(world, *start);
     nodes.push_back(*start);
   }
   Rng rng(derive_seed(seed, "nodes"));
-  if (world.recording)
+  if (world.recorded())
     sample_frames(world, count, rng, nodes);
   else if (world.geometry.volumetric())
     sample_views(world, count, rng, views, nodes);

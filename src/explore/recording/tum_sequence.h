@@ -6,37 +6,11 @@
 #include <vector>
 
 #include "explore/sensor/camera.h"
+#include "explore/sensor/recording.h"
 #include "explore/world/grid.h"
 #include "explore/world/node_set.h"
 
 namespace explore {
-
-/// One recorded depth frame at its ground-truth pose, kept at the camera's ray subsampling.
-struct RecordedFrame {
-  double timestamp = 0.0;      ///< of the depth image (seconds)
-  Pose pose;                   ///< camera pose (body frame: x along the optical axis, z up)
-  std::vector<float> ray_depth;  ///< z-depth (metres, 0 = no return) at each subsampled ray's pixel
-  std::string depth_file;      ///< the depth image, as listed in depth.txt (relative to the sequence)
-  bool interpolated = false;   ///< pose interpolated between two ground-truth stamps (else the nearest)
-};
-
-/// How the depth frames of a sequence were matched to ground truth and rgb (see load_tum_sequence).
-struct TumAssociation {
-  std::size_t depth_frames = 0;         ///< data lines in depth.txt
-  std::size_t without_groundtruth = 0;  ///< dropped: no ground-truth stamp within max_time_difference
-  std::size_t without_rgb = 0;          ///< dropped: ground truth found, but no rgb stamp within tolerance
-  std::size_t associated = 0;           ///< depth_frames − both drops
-  std::size_t interpolated = 0;         ///< of the associated frames, poses interpolated (slerp)
-  std::size_t kept = 0;                 ///< associated frames kept at frame_step (the frames below)
-};
-
-struct RecordedSequence {
-  std::string source;          ///< the sequence directory
-  CameraConfig camera;         ///< intrinsics and range of the recording's camera, and the ray stride
-  std::vector<RecordedFrame> frames;
-  TumAssociation association;  ///< counts of the depth frames read, dropped and kept
-  std::size_t fused_points = 0;  ///< depth pixels (within the camera's range) fused into the world
-};
 
 /// The Freiburg 1 intrinsics of the TUM RGB-D benchmark, with the default camera's ranges and stride.
 CameraConfig freiburg1_camera();
@@ -77,7 +51,8 @@ TumPose tum_from_pose(const Pose& pose);
 
 /// Reads a TUM RGB-D sequence directory (rgb.txt, depth.txt, groundtruth.txt; 16-bit depth PNGs):
 /// associates depth, rgb and ground truth by timestamp, fuses all associated frames' points into the
-/// world's object voxels, and keeps each kept frame's subsampled depth in world.recording. Throws
+/// world's object voxels, and keeps each kept frame's pose in world.frame_poses and its subsampled
+/// depth in world.recording. Throws
 /// InputError naming the file and line for anything malformed or missing.
 World load_tum_sequence(const std::string& dir, const TumConfig& config);
 

@@ -1,4 +1,4 @@
-#include "explore/world/tum_sequence.h"
+#include "explore/recording/tum_sequence.h"
 
 #include <Eigen/Geometry>
 #include <open3d/geometry/Image.h>
@@ -506,10 +506,11 @@ World load_tum_sequence(const std::string& dir, const TumConfig& config) {
     }
 
   seq->frames.reserve(jobs.size());
+  world.frame_poses.reserve(jobs.size());
   for (auto& job : jobs) {
     RecordedFrame f;
     f.timestamp = job.depth->t;
-    f.pose = job.pose;
+    world.frame_poses.push_back(job.pose);
     f.ray_depth = std::move(job.ray_depth);
     f.depth_file = job.depth->file;
     f.interpolated = job.interpolated;

@@ -1,0 +1,45 @@
+#pragma once
+// explore::run_evaluation, the offline API behind `explore eval`: every policy of a configuration on
+// the same instances of one split, with the results.json document the CLI writes (docs/CONFIG.md,
+// "results.json"). The CLI is a thin shell over it. Cost: the configuration's instances × policies
+// episodes, spread over `threads`.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace explore {
+
+struct EvaluationOptions {
+  std::string config_path;             ///< a configuration file; empty = every default
+  std::vector<std::string> overrides;  ///< KEY=VALUE, as --set
+  int threads = -1;                    ///< −1: the configuration's `threads`; 0 = all cores
+  std::string split = "dev";           ///< "dev" (make choices here) or "test" (final numbers, once)
+  std::string out_dir;                 ///< where results.json, curves, snapshots and report.md go; empty: nowhere
+  bool episodes = false;               ///< also write out_dir/episodes.jsonl (explore replay reads it)
+  /// Called once before the episodes run, with a one-line summary of what runs ("dev split, 20 instances x 3
+  /// policies, T = ..."), and after each instance with (done, total).
+  std::function<void(const std::string&)> on_start;
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+/// One policy's final reward: the mean over instances of the reward after T steps, with its 95% CI.
+struct PolicyOutcome {
+  std::string name;
+  double mean = 0, low = 0, high = 0;
+  std::vector<double> final_per_instance;
+};
+
+struct EvaluationOutcome {
+  std::vector<PolicyOutcome> policies;  ///< in the configuration's order
+  std::string results_json;             ///< the results.json document (also written to out_dir)
+  /// True on the process that holds the results: always without MPI; rank 0 under mpirun, where the
+  /// other ranks return an empty outcome after doing their share.
+  bool root = true;
+};
+
+/// Reads and checks the configuration with the CLI's rules (unknown keys and a `split` key refused),
+/// runs the evaluation and writes the files. Throws InputError naming the file or field.
+EvaluationOutcome run_evaluation(const EvaluationOptions& options);
+
+}  // namespace explore

@@ -1,0 +1,127 @@
+#pragma once
+// explore::Planner, the online next-best-view API: a belief that grows from the robot's own scans (or is
+// set from a map built elsewhere), a set of candidate views, and the question "where next?", answered
+// by any policy of the registry: the six heuristics, random, or a learned model (explore:MODEL_FILE).
+//
+//   explore::Planner planner = explore::Planner::from_config_file("configs/real2d_maps.yaml");
+//   planner.sample_candidates(300, 7);
+//   planner.integrate(scan, pose);                       // every scan the robot takes
+//   explore::ViewChoice next = planner.next_view(pose, budget_left, steps_left);
+//
+// The clairvoyant policies (greedy, the oracles) need the ground truth and are refused here; evaluate
+// them offline with explore::run_evaluation (explore/evaluation.h). Cost of next_view: one fused walk of
+// the six metrics over every candidate's rays (the same walk as one step of `explore eval`), plus the
+// policy's own work (a learned policy: one prediction per feasible candidate).
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "explore/belief/evidence_grid.h"
+#include "explore/core/geometry.h"
+#include "explore/episode/episode.h"
+#include "explore/sensor/sensor.h"
+#include "explore/world/grid.h"
+
+namespace explore {
+
+/// A map built elsewhere, in ROS nav_msgs/OccupancyGrid semantics: `data` is row-major with row 0 at
+/// the smallest y (as ROS stores it), each cell −1 (unknown) or an occupancy from 0 to 100 percent.
+/// The map's origin is the lower-left corner of cell (0, 0); a rotated map origin is not supported.
+struct OccupancyGridMap {
+  int width = 0, height = 0;
+  double resolution = 0.05;             ///< metres per cell
+  double origin_x = 0.0, origin_y = 0.0;
+  std::vector<std::int8_t> data;
+};
+
+/// Everything a Planner needs, typed. from_config_file() fills it from the same YAML as the CLI.
+struct PlannerConfig {
+  /// The belief's grid: 2D (dims = 2, seen by sensor.laser) or 3D voxels (dims = 3, sensor.camera).
+  GridGeometry grid;
+  /// Empty, or one byte per grid cell, 1 where the cell is not part of the world (a SLAM map's unknown
+  /// region outside the building): rays stop there, as they do in `explore eval` on that map.
+  std::vector<std::uint8_t> outside;
+  SensorConfig sensor;  ///< the robot's sensor (laser in 2D, depth camera in 3D)
+  /// The total budget B, the horizon T and the belief's update model. The learned policy's features
+  /// are scaled by B and T, so they must be the values the model was trained for.
+  EpisodeConfig episode;
+  std::string policy = "average_entropy";  ///< a heuristic, random, or explore:MODEL_FILE
+  double lambda = 0.1;                     ///< the heuristics' distance weight λ (docs/CONFIG.md)
+  std::uint64_t seed = 1;                  ///< the random policy's draws
+};
+
+/// The answer of Planner::next_view. Per-candidate vectors have one entry per candidate, in the
+/// order they were given.
+struct ViewChoice {
+  int index = -1;     ///< the chosen candidate; −1 when none is feasible (the episode is over)
+  Pose pose;          ///< its pose
+  std::string policy;
+  std::vector<std::uint8_t> feasible;  ///< 1: not visited and reachable within the budget left
+  /// The policy's score (higher is better: the heuristics' IG share − λ · distance share, a learned
+  /// model's predicted Q); NaN for infeasible candidates and for policies that do not score (random).
+  std::vector<double> scores;
+  /// The six information-gain metrics on the current belief, in the order of explore::Metric
+  /// (average_entropy, occlusion_aware, unobserved_voxel, rear_side_voxel, rear_side_entropy,
+  /// proximity_count).
+  std::vector<std::array<double, 6>> metrics;
+};
+
+class Planner {
+ public:
+  /// Validates the configuration; throws InputError naming the field (policy names included: a model
+  /// file that cannot be read is refused here, not at the first next_view).
+  explicit Planner(PlannerConfig config);
+  /// Reads a configuration file with the CLI's rules (unknown keys refused, `overrides` as --set
+  /// KEY=VALUE). The grid and its outside cells are those of the config's first world (a map file or
+  /// a generated world; its objects are not used); sensor, belief, budget, horizon and lambda as for
+  /// `explore eval`. The policy is `planner.policy` (default: the first entry of `policies`) and the
+  /// random policy's seed is `seed`.
+  static Planner from_config_file(const std::string& path, const std::vector<std::string>& overrides = {});
+  ~Planner();
+  Planner(Planner&&) noexcept;
+  Planner& operator=(Planner&&) noexcept;
+
+  /// Integrates a 2D laser scan taken at `sensor_pose` (laser_scan_view: rays to sensor.range, the
+  /// returned point's cell hit). Cost: O(cells along the rays).
+  void integrate(const LaserScan& scan, const Pose& sensor_pose);
+  /// Integrates a depth image of the configured camera taken at `sensor_pose` (3D grids).
+  void integrate(const DepthImage& depth, const Pose& sensor_pose);
+  /// Replaces the belief by a map built elsewhere: unknown cells get the prior, the others their
+  /// occupancy (clamped to [belief.clamp_min, belief.clamp_max]). A map of another size, resolution
+  /// or origin re-bases the planner on the map's grid (candidates are kept, their views recomputed);
+  /// that is refused when the planner has outside cells, which belong to its own grid. Proximity Count
+  /// sees no surfaces in such a map (it needs the rays that observed them).
+  void set_belief(const OccupancyGridMap& map);
+
+  /// Sets the candidate views (any number ≥ 1) and forgets which were visited. Cost: one ray cast per
+  /// candidate.
+  void set_candidates(std::vector<Pose> poses);
+  /// Draws `count` candidates in the belief's known free space (2D: uniform over free cells, uniform
+  /// heading; 3D: around the occupied voxels as views.* samples them), from `seed`; returns them.
+  /// Throws InputError when the belief has no known free cell.
+  const std::vector<Pose>& sample_candidates(int count, std::uint64_t seed);
+  /// Marks a candidate visited (never chosen again), e.g. the one the robot starts at. next_view marks
+  /// the candidate it returns.
+  void mark_visited(int index);
+
+  /// Chooses the next view from `current_pose`. `budget_left` is B minus the distance travelled and
+  /// `steps_left` the sensing steps left (1 … T): the policy sees the state step T − steps_left with
+  /// B − budget_left travelled. With an unbounded budget pass budget_left = +inf and the distance
+  /// travelled as `travelled` (0 when left out); with a finite budget `travelled`, if given, must equal
+  /// B − budget_left. The chosen candidate is marked visited.
+  ViewChoice next_view(const Pose& current_pose, double budget_left, int steps_left, double travelled = -1.0);
+
+  /// The belief (read only; valid until the next call that changes the planner).
+  const EvidenceGrid& belief() const;
+  const std::vector<Pose>& candidates() const;
+  const std::vector<std::uint8_t>& visited() const;
+  const PlannerConfig& config() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace explore

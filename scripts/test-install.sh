@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Installs the build into a temporary prefix, then builds examples/ against the *installed* package
+# twice (CMake find_package(explore) and pkg-config), runs the example on a small experiment, and checks
+# that the installed headers include no third-party library. Run by the test suite
+# (Install.ExampleBuildsAgainstTheInstalledPackage). Usage: scripts/test-install.sh BUILD_DIR
+set -euo pipefail
+build=$(cd "${1:?usage: scripts/test-install.sh BUILD_DIR}" && pwd)
+root=$(cd "$(dirname "$0")/.." && pwd)
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/explore_install.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+prefix="$tmp/prefix"
+
+cmake --install "$build" --prefix "$prefix" > "$tmp/install.log"
+echo "installed $(find "$prefix" -type f | wc -l) files into a temporary prefix"
+
+# The public headers and the library headers they pull in name only the standard library.
+third_party=$(grep -rhoE '^#include <[^>]+>' "$prefix/include" | sort -u |
+  grep -vE '<(algorithm|array|cmath|cstddef|cstdint|cstdio|functional|limits|memory|optional|string|type_traits|utility|vector)>' || true)
+if [ -n "$third_party" ]; then
+  echo "installed headers include non-standard headers:"; echo "$third_party"; exit 1
+fi
+
+config="$tmp/robot.yaml"
+cat > "$config" <<'YAML'
+seed: 4
+budget: 200
+horizon: 8
+nodes: 60
+world: {generator: periphery_blocks, width: 80, height: 80, resolution: 1.0}
+sensor: {fov_deg: 120, rays: 48, range: 25}
+planner: {policy: unobserved_voxel}
+YAML
+
+cmake -S "$root/examples" -B "$tmp/examples" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release > "$tmp/configure.log"
+cmake --build "$tmp/examples" -j2 > "$tmp/build.log" || { cat "$tmp/build.log"; exit 1; }
+"$tmp/examples/planner_scan_loop" "$config" | tee "$tmp/cmake_run.txt"
+steps=$(grep -c '^step' "$tmp/cmake_run.txt")
+[ "$steps" -ge 3 ] || { echo "the example took $steps steps, expected at least 3"; exit 1; }
+
+pc=$(find "$prefix" -name explore.pc)
+export PKG_CONFIG_PATH=$(dirname "$pc")
+# shellcheck disable=SC2046  # pkg-config's flags are words
+c++ -O1 "$root/examples/planner_scan_loop.cpp" -o "$tmp/pc_example" $(pkg-config --cflags --libs explore)
+LD_LIBRARY_PATH=$(dirname "$(find "$prefix" -name 'libexplore.so')") "$tmp/pc_example" "$config" unobserved_voxel > "$tmp/pc_run.txt"
+cmp "$tmp/cmake_run.txt" "$tmp/pc_run.txt" || { echo "the pkg-config build printed something else"; exit 1; }
+echo "test-install: the example built against the installed package (CMake and pkg-config) and ran $steps steps"

@@ -1,0 +1,51 @@
+#include "explore/evaluation.h"
+
+#include <cstdio>
+
+#include "explore/config/config_tree.h"
+#include "explore/config/experiment.h"
+#include "explore/config/splits.h"
+#include "explore/core/cluster.h"
+#include "explore/core/error.h"
+#include "explore/core/files.h"
+#include "explore/eval/episodes.h"
+#include "explore/eval/evaluate.h"
+#include "explore/eval/report.h"
+#include "explore/learn/trainer.h"
+
+namespace explore {
+
+EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
+  ConfigTree tree = ConfigTree::load(o.config_path, o.overrides);
+  if (o.threads >= 0) tree.apply_override("threads=" + std::to_string(o.threads));
+  refuse_split_key(tree, "explore eval");
+  parse_eval_split(o.split, "--split");
+  tree.apply_override("split=" + o.split);
+  const ExperimentConfig config = read_experiment(tree);
+  read_train_config(tree);  // a config may carry the train section it was trained with
+  tree.check_unknown_keys();
+  if (o.episodes && o.out_dir.empty()) throw InputError("--episodes: needs an output directory");
+  if (Cluster::root() && !o.out_dir.empty()) ensure_directory(o.out_dir);
+  if (o.on_start) {
+    char line[200];
+    std::snprintf(line, sizeof line, "%s split, %d instances x %zu policies, T = %d, B = %g, |A| = %d", o.split.c_str(),
+                  config.instance_count(), config.policies.size(), config.episode.horizon, config.episode.budget,
+                  config.nodes);
+    o.on_start(line);
+  }
+  const Evaluation eval = evaluate(config, o.progress);
+  EvaluationOutcome out;
+  out.root = Cluster::root();
+  if (!out.root) return out;
+  if (!o.out_dir.empty()) write_report(eval, config, tree.resolved(), o.out_dir);
+  if (o.episodes) write_episodes_jsonl(eval, config, o.out_dir + "/episodes.jsonl");
+  out.results_json = results_json(eval, config, tree.resolved()).dump(2) + "\n";
+  for (const PolicyEvaluation& p : eval.policies) {
+    PolicyOutcome r{p.name, p.final.mean, p.final.low, p.final.high, {}};
+    for (const auto& e : p.episodes) r.final_per_instance.push_back(e.empty() ? 0.0 : e.back());
+    out.policies.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace explore

@@ -1,0 +1,237 @@
+// The online planner (include/explore/planner.h): driven by simulated scans on an imported map, it
+// chooses exactly the views `explore eval --episodes` records; its inputs are checked.
+#include "explore/planner.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "explore/config/config_tree.h"
+#include "explore/config/experiment.h"
+#include "explore/core/error.h"
+#include "explore/eval/evaluate.h"
+#include "explore/learn/learned_policy.h"
+#include "test_util.h"
+
+namespace {
+
+using explore::Planner;
+using explore::Pose;
+using explore_test::read_text;
+using explore_test::TempDir;
+using explore_test::write_text;
+
+int run_explore(const TempDir& dir, const std::string& args) {
+  const std::string cmd = std::string("'") + EXPLORE_BINARY + "' " + args + " >'" + dir.file("out.txt") + "' 2>'" +
+                          dir.file("err.txt") + "'";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+/// A 12 x 10 m floor plan at 0.2 m per pixel: outer walls, two inner walls with doors, a pillar, and an
+/// unmapped strip along the top (grey pixels: Outside cells, where rays stop).
+void write_floor_plan(const std::string& path) {
+  const int w = 60, h = 50;
+  std::vector<std::vector<int>> rows(h, std::vector<int>(w, 254));
+  for (int row = 0; row < h; ++row)
+    for (int col = 0; col < w; ++col) {
+      const int cy = h - 1 - row;
+      const bool outer = col == 0 || col == w - 1 || cy == 0 || cy == h - 8;
+      const bool wall_a = col == 22 && !(cy >= 10 && cy < 15);
+      const bool wall_b = cy == 25 && col > 22 && !(col >= 40 && col < 45);
+      const bool pillar = col >= 8 && col < 11 && cy >= 30 && cy < 33;
+      if (cy > h - 8) rows[row][col] = 128;  // unknown in the map
+      else if (outer || wall_a || wall_b || pillar) rows[row][col] = 0;
+    }
+  explore_test::write_pgm_p5(path, rows);
+}
+
+std::string map_config(const std::string& map) {
+  return "seed: 11\nbudget: 30\nhorizon: 6\nnodes: 40\nsensor:\n  range: 6\n  rays: 48\n  fov_deg: 120\n"
+         "world:\n  maps: ['" + map + "']\n  resolution: 0.2\neval:\n  node_sets: 2\n  snapshot_steps: [1]\n";
+}
+
+std::vector<nlohmann::json> read_jsonl(const std::string& path) {
+  std::vector<nlohmann::json> out;
+  std::istringstream lines(read_text(path));
+  std::string line;
+  while (std::getline(lines, line))
+    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+Pose pose_of(const nlohmann::json& v) { return Pose{v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
+
+TEST(Planner, DrivenByScansOnAMapChoosesExactlyTheViewsEvalRecords) {
+  TempDir dir("planner_eval");
+  write_floor_plan(dir.file("plan.pgm"));
+  write_text(dir.file("map.yaml"), map_config(dir.file("plan.pgm")));
+  // A small learned model, trained on generated worlds with the same budget and horizon.
+  write_text(dir.file("train.yaml"),
+             "seed: 11\nbudget: 30\nhorizon: 6\nnodes: 40\nsensor:\n  range: 6\n  rays: 48\n  fov_deg: 120\n"
+             "world:\n  generator: block_world\n  width: 60\n  height: 50\n  resolution: 0.2\n"
+             "train:\n  iterations: 2\n  points_per_iteration: 20\n  worlds: 2\n  node_sets: 2\n"
+             "  validation_worlds: 1\n  validation_node_sets: 2\n");
+  ASSERT_EQ(run_explore(dir, "train --config '" + dir.file("train.yaml") + "' --out '" + dir.file("t") + "'"), 0)
+      << read_text(dir.file("err.txt"));
+  const std::string model = "explore:" + dir.file("t") + "/model.bin";
+  const std::string run = dir.file("run");
+  ASSERT_EQ(run_explore(dir, "eval --config '" + dir.file("map.yaml") + "' --episodes --out '" + run +
+                                 "' --set \"policies=[average_entropy,unobserved_voxel,proximity_count,random," + model +
+                                 "]\""),
+            0)
+      << read_text(dir.file("err.txt"));
+
+  // The simulated robot's world: the map itself, as eval loads it.
+  explore::ConfigTree tree = explore::ConfigTree::from_file(dir.file("map.yaml"));
+  explore::register_learned_policies();
+  const explore::ExperimentConfig experiment = explore::read_experiment(tree);
+  const explore::World world = explore::build_world(experiment, 0);
+  ASSERT_GT(world.count(explore::CellState::Outside), 0u) << "the map must have outside cells";
+  const double budget = experiment.episode.budget;
+  const int horizon = experiment.episode.horizon;
+
+  const auto episodes = read_jsonl(run + "/episodes.jsonl");
+  ASSERT_EQ(episodes.size(), 2u * 5u);
+  int moves = 0;
+  for (const auto& e : episodes) {
+    const std::string policy = e["policy"].get<std::string>();
+    Planner planner = Planner::from_config_file(dir.file("map.yaml"), {"planner.policy=" + policy});
+    explore::PlannerConfig config = planner.config();
+    config.seed = e["seed"].get<std::uint64_t>();  // the episode's seed: random draws the same numbers
+    planner = Planner(config);
+    std::vector<Pose> nodes;
+    for (const auto& n : e["nodes"]) nodes.push_back(pose_of(n));
+    planner.set_candidates(nodes);
+    planner.mark_visited(0);
+    Pose at = nodes[0];
+    planner.integrate(explore::simulate_laser_scan(world, at, config.sensor.laser), at);
+    std::vector<int> path = {0};
+    double travelled = 0;
+    for (int t = 1; t <= horizon; ++t) {
+      const explore::ViewChoice choice = planner.next_view(at, budget - travelled, horizon - t + 1, travelled);
+      if (choice.index < 0) break;
+      ASSERT_EQ(choice.feasible[static_cast<std::size_t>(choice.index)], 1);
+      for (std::size_t i = 0; i < nodes.size() && policy != "random"; ++i) {  // the chosen view scores highest
+        if (choice.feasible[i]) {
+          EXPECT_LE(choice.scores[i], choice.scores[static_cast<std::size_t>(choice.index)]);
+        }
+      }
+      travelled += explore::distance(at, choice.pose);
+      at = choice.pose;
+      path.push_back(choice.index);
+      planner.integrate(explore::simulate_laser_scan(world, at, config.sensor.laser), at);
+      ++moves;
+    }
+    std::vector<int> recorded;
+    for (const auto& n : e["path"]) recorded.push_back(n.get<int>());
+    EXPECT_EQ(path, recorded) << policy << " on instance " << e["instance"];
+  }
+  EXPECT_GT(moves, 20);
+}
+
+TEST(Planner, ReportsEveryCandidatesMetricsAndScores) {
+  explore::PlannerConfig c;
+  c.grid.width = 40;
+  c.grid.height = 30;
+  c.grid.resolution = 0.25;
+  c.sensor.laser.range = 5;
+  c.episode.budget = 20;
+  c.episode.horizon = 4;
+  c.policy = "unobserved_voxel";
+  Planner planner(c);
+  const std::vector<Pose> candidates = {{2, 2, 0}, {8, 5, 1.5}, {9.5, 7, 3.0}, {3, 6, -1}};
+  planner.set_candidates(candidates);
+  explore::LaserScan scan;
+  for (int i = 0; i < 8; ++i) scan.angles.push_back(-0.7 + 0.2 * i), scan.ranges.push_back(i == 3 ? 2.0 : INFINITY);
+  planner.integrate(scan, candidates[0]);
+  planner.mark_visited(0);
+  const explore::ViewChoice a = planner.next_view(candidates[0], 20, 4);
+  ASSERT_EQ(a.metrics.size(), 4u);
+  EXPECT_EQ(a.feasible, (std::vector<std::uint8_t>{0, 1, 1, 1}));
+  EXPECT_TRUE(std::isnan(a.scores[0]));
+  for (int i = 1; i < 4; ++i) {
+    EXPECT_GT(a.metrics[i][static_cast<int>(explore::Metric::UnobservedVoxel)], 0.0);
+    EXPECT_FALSE(std::isnan(a.scores[i]));
+  }
+  // The belief is the one the scan built: the returned ray's end cell is occupied evidence.
+  const Pose& p = candidates[0];
+  const double angle = p.heading + scan.angles[3];
+  int cx, cy;
+  ASSERT_TRUE(c.grid.cell_of(p.x + 2.0001 * std::cos(angle), p.y + 2.0001 * std::sin(angle), cx, cy));
+  EXPECT_GT(planner.belief().probability(c.grid.index(cx, cy)), 0.5);
+  // The chosen view is visited; a budget that reaches nothing ends the episode.
+  const explore::ViewChoice b = planner.next_view(a.pose, 0.01, 3);
+  EXPECT_EQ(b.index, -1);
+  EXPECT_EQ(planner.visited()[static_cast<std::size_t>(a.index)], 1);
+}
+
+TEST(Planner, SetBeliefReadsRosOccupancyGrids) {
+  explore::PlannerConfig c;
+  c.grid.width = 4;
+  c.grid.height = 3;
+  Planner planner(c);
+  explore::OccupancyGridMap map;
+  map.width = 5, map.height = 2, map.resolution = 0.5, map.origin_x = -1, map.origin_y = 2;
+  map.data = {-1, 0, 100, 50, 20, 0, 0, 0, 0, 0};
+  planner.set_belief(map);  // another grid: the planner re-bases on it
+  const explore::EvidenceGrid& b = planner.belief();
+  EXPECT_EQ(b.geometry().width, 5);
+  EXPECT_DOUBLE_EQ(b.geometry().origin_x, -1.0);
+  EXPECT_NEAR(b.probability(0), c.episode.belief.prior, 1e-6);
+  EXPECT_NEAR(b.probability(1), c.episode.belief.clamp_min, 1e-6);
+  EXPECT_NEAR(b.probability(2), c.episode.belief.clamp_max, 1e-6);
+  EXPECT_NEAR(b.probability(3), 0.5, 1e-6);
+  EXPECT_EQ(b.classify(4), explore::BeliefClass::Unknown);  // 20 % is between free_below and occupied_above
+  EXPECT_EQ(b.classify(5), explore::BeliefClass::Free);
+  // Candidates are drawn in the known free cells only.
+  for (const Pose& pose : planner.sample_candidates(10, 3)) {
+    int cx, cy;
+    ASSERT_TRUE(b.geometry().cell_of(pose.x, pose.y, cx, cy));
+    EXPECT_EQ(b.classify(b.geometry().index(cx, cy)), explore::BeliefClass::Free);
+  }
+}
+
+TEST(Planner, RefusesBadInputWithTheFieldNamed) {
+  auto expect_error = [](auto&& f, const std::string& what) {
+    try {
+      f();
+      ADD_FAILURE() << "no error; expected one about " << what;
+    } catch (const explore::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  explore::PlannerConfig c;
+  c.grid.width = 10, c.grid.height = 10;
+  expect_error([&] { auto d = c; d.policy = "oracle"; Planner p(d); }, "ground truth");
+  expect_error([&] { auto d = c; d.policy = "nope"; Planner p(d); }, "unknown policy 'nope'");
+  expect_error([&] { auto d = c; d.policy = "explore:/no/such/model.bin"; Planner p(d); }, "/no/such/model.bin");
+  expect_error([&] { auto d = c; d.grid.resolution = 0; Planner p(d); }, "grid.resolution");
+  expect_error([&] { auto d = c; d.outside.assign(7, 0); Planner p(d); }, "outside");
+  expect_error([&] { auto d = c; d.sensor = explore::CameraConfig{}; Planner p(d); }, "sensor.type");
+  Planner p(c);
+  expect_error([&] { p.next_view(Pose{}, 10, 1); }, "candidates: none set");
+  p.set_candidates({{1, 1, 0}, {5, 5, 0}});
+  expect_error([&] { p.next_view(Pose{}, 10, 0); }, "steps_left");
+  expect_error([&] { p.next_view(Pose{}, -1, 1); }, "budget_left");
+  expect_error([&] { p.next_view(Pose{}, 1e9, 1); }, "budget_left");
+  expect_error([&] { p.next_view(Pose{}, 100, 1, 5); }, "travelled");
+  expect_error([&] { p.mark_visited(2); }, "no candidate 2");
+  expect_error([&] { p.set_candidates({}); }, "at least one");
+  expect_error([&] { p.set_candidates({{NAN, 0, 0}}); }, "pose 0 is not finite");
+  expect_error([&] { p.integrate(explore::LaserScan{{0.0, 0.1}, {1.0}}, Pose{}); }, "scan.ranges");
+  expect_error([&] { p.integrate(explore::DepthImage{}, Pose{}); }, "3D planner");
+  explore::OccupancyGridMap bad;
+  bad.width = 2, bad.height = 2, bad.data = {0, 0, 0};
+  expect_error([&] { p.set_belief(bad); }, "map.data");
+  bad.data = {0, 0, 0, 101};
+  expect_error([&] { p.set_belief(bad); }, "cell 3 is 101");
+  expect_error([&] { Planner::from_config_file("/no/such/config.yaml"); }, "/no/such/config.yaml");
+}
+
+}  // namespace
