@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <string>
 
-#include "explore/config/config_tree.h"
-#include "explore/config/experiment.h"
 #include "explore/core/error.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/experiment/experiment.h"
 #include "explore/learn/trainer.h"
 #include "fuzz_util.h"
 

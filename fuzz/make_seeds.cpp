@@ -20,9 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "explore/config/config_tree.h"
-#include "explore/config/experiment.h"
 #include "explore/core/checked_file.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/experiment/experiment.h"
 #include "explore/learn/q_model.h"
 #include "explore/learn/trainer.h"
 

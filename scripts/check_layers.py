@@ -1,20 +1,18 @@
 #!/usr/bin/env python3
 """Include-graph check: every #include "explore/<layer>/..." in src/ must point to the same layer or one
 below it, in the order written here (docs/ARCHITECTURE.md). Exits 1 listing each upward include that is
-not in KNOWN_UPWARD (the arrows still to be turned; the list may only shrink). Standard library only.
+not in KNOWN_UPWARD (exceptions with a reason written beside them; none today). Standard library only.
 Usage: check_layers.py [REPO_ROOT]"""
 import os
 import re
 import sys
 
 # The data flow, lowest first. cli is the binary (src/cli), above everything.
-LAYERS = ["core", "world", "sensor", "recording", "belief", "gain", "episode", "oracle", "policy", "learn", "config", "eval", "api", "cli"]
+LAYERS = ["core", "world", "sensor", "recording", "belief", "gain", "episode", "oracle", "policy", "learn", "experiment", "eval", "api", "cli"]
 
-# Upward includes that remain (including file -> included header), each to be removed by the
-# assembly-layer work of issue 14; a new upward include fails the check.
-KNOWN_UPWARD = {
-    ("learn/trainer.h", "config/experiment.h"),   # the training context holds the experiment config
-}
+# Upward includes allowed as exceptions (including file -> included header). None remain; an entry
+# here needs a reason written beside it, and a new upward include fails the check.
+KNOWN_UPWARD = set()
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"explore/([a-z0-9_]+)/([^"]+)"')
 # The public headers (include/explore/NAME.h) are the api layer.

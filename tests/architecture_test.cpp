@@ -1,5 +1,5 @@
 // The include graph follows the layers of docs/ARCHITECTURE.md: scripts/check_layers.py fails on any
-// include of a header from a layer above, except the few it lists as still to be turned.
+// include of a header from a layer above (it allows no exceptions today).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 

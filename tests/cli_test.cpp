@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "explore/policy/policy.h"
-#include "explore/world/generators.h"
 #include "explore/recording/tum_sequence.h"
+#include "explore/world/generators.h"
 #include "test_util.h"
 
 namespace {

@@ -11,11 +11,11 @@
 #include <functional>
 #include <string>
 
-#include "explore/config/config_tree.h"
-#include "explore/config/experiment.h"
 #include "explore/core/checked_file.h"
 #include "explore/core/error.h"
 #include "explore/eval/episodes.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/experiment/experiment.h"
 #include "explore/learn/q_model.h"
 #include "explore/learn/regressor.h"
 #include "explore/learn/trainer.h"

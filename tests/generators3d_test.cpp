@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "explore/config/generators3d_config.h"
-#include "explore/config/config_tree.h"
 #include "explore/core/error.h"
 #include "explore/core/rng.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/experiment/generators3d_config.h"
 #include "explore/world/generators3d.h"
 
 namespace explore {

@@ -6,11 +6,11 @@
 #include <memory>
 #include <numeric>
 
-#include "explore/config/config_tree.h"
-#include "explore/config/experiment.h"
 #include "explore/episode/episode.h"
 #include "explore/eval/evaluate.h"
 #include "explore/eval/prior_pool.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/experiment/experiment.h"
 #include "explore/oracle/gcb.h"
 #include "explore/policy/hallucinating_oracle.h"
 #include "explore/policy/oracle_policy.h"

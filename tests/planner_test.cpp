@@ -11,10 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "explore/config/config_tree.h"
-#include "explore/config/experiment.h"
 #include "explore/core/error.h"
 #include "explore/eval/evaluate.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/experiment/experiment.h"
 #include "explore/learn/learned_policy.h"
 #include "test_util.h"
 

@@ -4,10 +4,10 @@
 
 #include <set>
 
-#include "explore/config/config_tree.h"
-#include "explore/config/experiment.h"
 #include "explore/core/error.h"
 #include "explore/eval/evaluate.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/experiment/experiment.h"
 
 namespace explore {
 namespace {

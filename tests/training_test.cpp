@@ -13,12 +13,13 @@
 #include <random>
 #include <thread>
 
-#include "explore/config/config_tree.h"
-#include "explore/config/experiment.h"
 #include "explore/core/checked_file.h"
 #include "explore/core/error.h"
-#include "explore/learn/trainer.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/experiment/experiment.h"
+#include "explore/experiment/instances.h"
 #include "explore/learn/learned_policy.h"
+#include "explore/learn/trainer.h"
 #include "explore/policy/oracle_policy.h"
 #include "test_util.h"
 

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "explore/core/error.h"
-#include "explore/sensor/camera.h"
 #include "explore/recording/tum_sequence.h"
+#include "explore/sensor/camera.h"
 #include "test_util.h"
 
 namespace {

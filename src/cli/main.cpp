@@ -12,19 +12,19 @@
 #include <string>
 #include <vector>
 
-#include "explore/config/config_tree.h"
-#include "explore/config/splits.h"
-#include "explore/config/experiment.h"
 #include "explore/core/cluster.h"
 #include "explore/core/error.h"
 #include "explore/core/files.h"
+#include "explore/core/splits.h"
 #include "explore/eval/draw.h"
 #include "explore/eval/episodes.h"
 #include "explore/eval/evaluate.h"
-#include "explore/eval/render3d.h"
 #include "explore/eval/export3d.h"
+#include "explore/eval/render3d.h"
 #include "explore/eval/report.h"
 #include "explore/evaluation.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/experiment/experiment.h"
 #include "explore/learn/trainer.h"
 #include "explore/world/map_import.h"
 

@@ -2,15 +2,15 @@
 
 #include <cstdio>
 
-#include "explore/config/config_tree.h"
-#include "explore/config/experiment.h"
-#include "explore/config/splits.h"
 #include "explore/core/cluster.h"
 #include "explore/core/error.h"
 #include "explore/core/files.h"
+#include "explore/core/splits.h"
 #include "explore/eval/episodes.h"
 #include "explore/eval/evaluate.h"
 #include "explore/eval/report.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/experiment/experiment.h"
 #include "explore/learn/trainer.h"
 
 namespace explore {

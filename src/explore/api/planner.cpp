@@ -6,13 +6,13 @@
 #include <cmath>
 #include <limits>
 
-#include "explore/config/config_tree.h"
-#include "explore/config/experiment.h"
 #include "explore/core/error.h"
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/episode/policy.h"
 #include "explore/eval/evaluate.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/experiment/experiment.h"
 #include "explore/gain/info_gain.h"
 #include "explore/learn/learned_policy.h"
 #include "explore/policy/policy.h"

@@ -1,9 +1,9 @@
 #include "explore/simulation.h"
 
-#include "explore/config/config_tree.h"
-#include "explore/config/experiment.h"
 #include "explore/core/error.h"
 #include "explore/eval/evaluate.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/experiment/experiment.h"
 
 namespace explore {
 

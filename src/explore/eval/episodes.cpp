@@ -7,9 +7,9 @@
 
 #include "explore/core/error.h"
 #include "explore/core/files.h"
-#include "explore/learn/trainer.h"
 #include "explore/eval/prior_pool.h"
 #include "explore/learn/learned_policy.h"
+#include "explore/learn/trainer.h"
 #include "explore/policy/policy.h"
 
 namespace explore {

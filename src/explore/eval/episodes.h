@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "explore/config/experiment.h"
 #include "explore/eval/evaluate.h"
+#include "explore/experiment/experiment.h"
 
 namespace explore {
 

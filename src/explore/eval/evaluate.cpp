@@ -13,30 +13,11 @@
 #include "explore/eval/prior_pool.h"
 #include "explore/learn/learned_policy.h"
 #include "explore/policy/policy.h"
+#include "explore/recording/tum_sequence.h"
 #include "explore/world/map_import.h"
 #include "explore/world/scene_import.h"
-#include "explore/recording/tum_sequence.h"
 
 namespace explore {
-
-World build_world(const ExperimentConfig& c, std::size_t w) {
-  World world;
-  switch (c.world.kind) {
-    case WorldKind::Maps: world = load_map(c.world.files[w], c.world.map_resolution); break;
-    case WorldKind::Scenes: world = load_scene(c.world.files[w], c.world.scene); break;
-    case WorldKind::Tum: world = load_tum_sequence(c.world.files[w], c.world.tum); break;
-    case WorldKind::Generator: world = generate_world(c.world.generator, world_seed(c, w)); break;
-  }
-  world.validate();
-  return world;
-}
-
-std::vector<std::shared_ptr<const World>> build_worlds(const ExperimentConfig& c) {
-  std::vector<std::shared_ptr<const World>> worlds(c.world_count());
-  parallel_for(worlds.size(), resolve_threads(c.threads),
-               [&](std::size_t w) { worlds[w] = std::make_shared<const World>(build_world(c, w)); });
-  return worlds;
-}
 
 namespace {
 
@@ -99,15 +80,6 @@ void decode_unit(const std::string& bytes, InstanceRecord& rec, std::vector<Epis
 }
 
 }  // namespace
-
-ProblemInstance build_eval_instance(const ExperimentConfig& c, std::shared_ptr<const World> world, std::size_t w,
-                                    std::size_t k) {
-  auto nodes = sample_nodes(*world, c.nodes, stream_node_set_seed(c.seed, c.split, w, k), c.start, c.views);
-  const std::string label = world->source + " / node set " + std::to_string(k);
-  return build_instance(std::move(world), std::move(nodes), c.sensor, label);
-}
-
-std::uint64_t world_seed(const ExperimentConfig& c, std::size_t w) { return stream_world_seed(c.seed, c.split, w); }
 
 std::uint64_t episode_seed(const ExperimentConfig& c, std::size_t i, const std::string& policy) {
   return derive_seed(stream_episode_seed(c.seed, c.split, i), policy);

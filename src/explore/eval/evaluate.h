@@ -5,10 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "explore/config/experiment.h"
 #include "explore/core/stats.h"
 #include "explore/episode/episode.h"
 #include "explore/episode/instance.h"
+#include "explore/experiment/experiment.h"
+#include "explore/experiment/instances.h"
 #include "explore/world/grid.h"
 
 namespace explore {
@@ -45,21 +46,6 @@ struct Evaluation {
   double wall_seconds = 0.0;
   int threads = 1;
 };
-
-/// Builds world `index` of an experiment (generated from the seed and the index, or loaded from the
-/// index-th map file).
-World build_world(const ExperimentConfig& config, std::size_t index);
-
-/// Builds all the worlds of an experiment, in parallel.
-std::vector<std::shared_ptr<const World>> build_worlds(const ExperimentConfig& config);
-
-/// Instance (world w, node set k) of an experiment, on world w already built: the node set drawn from
-/// the seed, the views computed. What evaluate() runs and explore replay rebuilds.
-ProblemInstance build_eval_instance(const ExperimentConfig& config, std::shared_ptr<const World> world, std::size_t w,
-                                    std::size_t k);
-
-/// The seed generated world w of the configuration's split is drawn from.
-std::uint64_t world_seed(const ExperimentConfig& config, std::size_t w);
 
 /// The seed of policy `policy`'s episode on instance i of the configuration's split.
 std::uint64_t episode_seed(const ExperimentConfig& config, std::size_t instance, const std::string& policy);

@@ -13,8 +13,8 @@
 #include <stdexcept>
 
 #include "explore/core/error.h"
-#include "explore/world/octomap_messages.h"
 #include "explore/core/files.h"
+#include "explore/world/octomap_messages.h"
 
 namespace explore {
 namespace {

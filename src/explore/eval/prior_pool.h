@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "explore/config/experiment.h"
+#include "explore/experiment/experiment.h"
 #include "explore/policy/hallucinating_oracle.h"
 
 namespace explore {

@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "explore/config/experiment.h"
 #include "explore/eval/evaluate.h"
+#include "explore/experiment/experiment.h"
 
 namespace explore {
 

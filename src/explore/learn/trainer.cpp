@@ -18,8 +18,9 @@
 #include "explore/core/memory.h"
 #include "explore/core/parallel.h"
 #include "explore/core/rng.h"
-#include "explore/policy/heuristic.h"
+#include "explore/core/splits.h"
 #include "explore/learn/learned_policy.h"
+#include "explore/policy/heuristic.h"
 #include "explore/policy/oracle_policy.h"
 
 namespace explore {
@@ -30,67 +31,6 @@ constexpr std::uint32_t kCheckpointVersion = 1;
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
-
-TrainConfig read_train_config(ConfigTree& t) {
-  TrainConfig c;
-  c.iterations = t.get_int("train.iterations", c.iterations);
-  c.points_per_iteration = t.get_int("train.points_per_iteration", c.points_per_iteration);
-  c.alpha = t.get_double("train.alpha", c.alpha);
-  c.worlds = t.get_int("train.worlds", c.worlds);
-  c.node_sets = t.get_int("train.node_sets", c.node_sets);
-  c.validation_worlds = t.get_int("train.validation_worlds", c.validation_worlds);
-  c.validation_node_sets = t.get_int("train.validation_node_sets", c.validation_node_sets);
-  c.query_all_actions = t.get_bool("train.query_all_actions", c.query_all_actions);
-  c.online = t.get_bool("train.online", c.online);
-  c.max_train_points = t.get_int("train.max_train_points", c.max_train_points);
-  if (c.max_train_points < 0) throw InputError(t.where("train.max_train_points") + " must be >= 0 (0 = no cap)");
-  c.actions_per_state = t.get_int("train.actions_per_state", c.actions_per_state);
-  c.label = t.get_string("train.label", c.label);
-  if (c.actions_per_state < 1) throw InputError(t.where("train.actions_per_state") + " must be at least 1");
-  if (c.label != "q" && c.label != "advantage")
-    throw InputError(t.where("train.label") + " must be 'q' or 'advantage'");
-  if (c.label == "advantage" && c.actions_per_state < 2 && !c.query_all_actions)
-    throw InputError(t.where("train.label") + " 'advantage' needs train.actions_per_state >= 2 or train.query_all_actions");
-  auto& r = c.regressor;
-  r.kind = t.get_string("train.regressor", r.kind);
-  r.forest.trees = t.get_int("train.forest.trees", r.forest.trees);
-  r.forest.min_samples_per_leaf = t.get_int("train.forest.min_samples_per_leaf", r.forest.min_samples_per_leaf);
-  r.forest.feature_fraction = t.get_double("train.forest.feature_fraction", r.forest.feature_fraction);
-  r.forest.max_depth = t.get_int("train.forest.max_depth", r.forest.max_depth);
-  r.boost.rounds = t.get_int("train.boost.rounds", r.boost.rounds);
-  r.boost.learning_rate = t.get_double("train.boost.learning_rate", r.boost.learning_rate);
-  r.boost.max_depth = t.get_int("train.boost.max_depth", r.boost.max_depth);
-  r.boost.subsample = t.get_double("train.boost.subsample", r.boost.subsample);
-  c.oracle.replan = t.get_bool("train.oracle_replan", c.oracle.replan);
-  c.rollout = t.get_string("train.rollout", c.rollout);
-  if (c.rollout != "oracle" && c.rollout != "learner" && c.rollout != "mixture")
-    throw InputError(t.where("train.rollout") + " must be 'oracle', 'learner' or 'mixture'");
-  auto positive = [&](int v, const char* key) {
-    if (v < 1) throw InputError(t.where(key) + " must be at least 1");
-  };
-  positive(c.iterations, "train.iterations");
-  positive(c.points_per_iteration, "train.points_per_iteration");
-  positive(c.worlds, "train.worlds");
-  positive(c.node_sets, "train.node_sets");
-  positive(c.validation_worlds, "train.validation_worlds");
-  positive(c.validation_node_sets, "train.validation_node_sets");
-  if (c.iterations > 100000) throw InputError(t.where("train.iterations") + " must be at most 100000");
-  // Training holds every instance and every iteration's units: bound them before anything is built
-  // (2e9 worlds overflowed the instance count; the same million as eval.worlds x eval.node_sets).
-  if (static_cast<long long>(c.worlds) * c.node_sets > 1000000)
-    throw InputError(t.where("train.node_sets") + " times train.worlds must be at most 1000000 instances");
-  if (static_cast<long long>(c.validation_worlds) * c.validation_node_sets > 1000000)
-    throw InputError(t.where("train.validation_node_sets") + " times train.validation_worlds must be at most 1000000 instances");
-  if (c.points_per_iteration > 10000000)
-    throw InputError(t.where("train.points_per_iteration") + " must be at most 10000000");
-  if (!(c.alpha >= 0 && c.alpha <= 1)) throw InputError(t.where("train.alpha") + " must be in [0, 1]");
-  try {
-    validate(c.regressor, "train.");
-  } catch (const InputError& e) {
-    throw InputError(t.origin() + ": " + e.what());
-  }
-  return c;
-}
 
 void save_dataset(const std::vector<DataPoint>& data, const std::string& path) {
   // Little-endian raw records: 16 floats, q, iteration.
@@ -167,54 +107,6 @@ IterationCheckpoint load_iteration_checkpoint(const std::string& path) {
   return c;
 }
 
-namespace {
-
-std::vector<ProblemInstance> build_instances(const ExperimentConfig& e, Stream stream, const std::string& tag,
-                                             int worlds, int node_sets, int threads) {
-  std::vector<std::shared_ptr<const World>> world_list(worlds);
-  parallel_for(world_list.size(), threads, [&](std::size_t w) {
-    world_list[w] = std::make_shared<const World>(
-        generate_world(e.world.generator, stream_world_seed(e.seed, stream, w)));
-  });
-  std::vector<ProblemInstance> out(static_cast<std::size_t>(worlds) * node_sets);
-  require_memory_for_episodes(world_list, static_cast<std::size_t>(threads), 0, "train");
-  auto build = [&](std::size_t i) {
-    const std::size_t w = i / node_sets, k = i % node_sets;
-    auto nodes = sample_nodes(*world_list[w], e.nodes, stream_node_set_seed(e.seed, stream, w, k), e.start, e.views);
-    out[i] = build_instance(world_list[w], std::move(nodes), e.sensor,
-                            tag + " " + world_list[w]->source + " / node set " + std::to_string(k));
-  };
-  // Training keeps every instance, and their views can dominate memory (3D: about 110 MB per desk of
-  // 50 views): the first instance tells what all of them will need.
-  build(0);
-  double view_bytes = 0;
-  for (const auto& v : out[0].views)
-    view_bytes += 4.0 * static_cast<double>(v.cells.size() + v.ray_begin.size() + v.ray_hit.size() + v.ray_free_end.size() +
-                                            v.free_cells.size() + v.hit_cells.size());
-  char detail[128];
-  std::snprintf(detail, sizeof detail, "%zu %s instances whose views take about %.0f MB each", out.size(), tag.c_str(),
-                view_bytes / 1e6);
-  require_memory(view_bytes * static_cast<double>(out.size()), "train", detail,
-                 "use fewer train.worlds / train.node_sets, fewer nodes, or fewer camera rays (sensor.camera.stride)");
-  parallel_for(out.size() - 1, threads, [&](std::size_t i) { build(i + 1); });
-  return out;
-}
-
-}  // namespace
-
-TrainContext make_train_context(const ExperimentConfig& experiment, const TrainConfig& train) {
-  if (experiment.world.from_files())
-    throw InputError("train: training needs a world generator (world.generator); evaluate on maps with explore eval");
-  TrainContext ctx;
-  ctx.experiment = experiment;
-  ctx.train = train;
-  const int threads = resolve_threads(experiment.threads);
-  ctx.train_instances = build_instances(experiment, Stream::Train, "train", train.worlds, train.node_sets, threads);
-  ctx.validation_instances =
-      build_instances(experiment, Stream::Dev, "validation", train.validation_worlds, train.validation_node_sets, threads);
-  return ctx;
-}
-
 double mixture_beta(const TrainConfig& train, int iteration) { return std::pow(1.0 - train.alpha, iteration - 1); }
 
 double oracle_q_label(const Episode& ep, int a, const OracleConfig& oracle) {
@@ -239,7 +131,7 @@ double policy_q_label(const Episode& ep, int a, Policy& policy, std::uint64_t se
 
 std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration, int index,
                                           const std::shared_ptr<const QModel>& learner) {
-  const auto& e = ctx.experiment;
+  const TrainContext& e = ctx;
   Rng rng(derive_seed(e.seed, "datapoint", {static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(index)}));
   const int T = e.episode.horizon;
   for (int attempt = 0; attempt < 20; ++attempt) {
@@ -308,8 +200,8 @@ MeanCI validate_model(const TrainContext& ctx, const std::shared_ptr<const QMode
   // One unit per validation episode, over the MPI ranks (if any) and their threads.
   const auto payloads = Cluster::map_all(ctx.validation_instances.size(), threads, [&](std::size_t i) {
     LearnedPolicy policy(model, "validation");
-    const auto r = run_episode(ctx.validation_instances[i], policy, ctx.experiment.episode,
-                               stream_episode_seed(ctx.experiment.seed, Stream::Dev, i));
+    const auto r = run_episode(ctx.validation_instances[i], policy, ctx.episode,
+                               stream_episode_seed(ctx.seed, Stream::Dev, i));
     ByteWriter w;
     w.put<double>(r.cumulative_reward.back());
     return w.take();
@@ -360,7 +252,7 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
   // Under MPI every rank runs this loop on the same data; only rank 0 writes the run's files.
   const bool writer = Cluster::root();
   if (writer) ensure_directory(dir + "/models");
-  const int threads = resolve_threads(ctx.experiment.threads);
+  const int threads = resolve_threads(ctx.threads);
   std::vector<IterationRecord> records;
   std::vector<DataPoint> data;
   if (writer) ensure_directory(dir + "/data");
@@ -454,7 +346,7 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     for (std::size_t k = 0; k < rows.size(); ++k) rows[k] = k;
     const auto cap = static_cast<std::size_t>(ctx.train.max_train_points);
     if (cap > 0 && rows.size() > cap) {
-      Rng pick(derive_seed(ctx.experiment.seed, "subsample", {static_cast<std::uint64_t>(i)}));
+      Rng pick(derive_seed(ctx.seed, "subsample", {static_cast<std::uint64_t>(i)}));
       for (std::size_t k = 0; k < cap; ++k) std::swap(rows[k], rows[k + pick.index(rows.size() - k)]);
       rows.resize(cap);
       std::sort(rows.begin(), rows.end());
@@ -463,7 +355,7 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     std::vector<float> y;
     for (std::size_t k : rows) x.push_back(train_set[k].features), y.push_back(train_set[k].q);
     auto model = std::make_shared<const QModel>(
-        QModel::train(x, y, ctx.train.regressor, derive_seed(ctx.experiment.seed, "forest", {static_cast<std::uint64_t>(i)}), threads));
+        QModel::train(x, y, ctx.train.regressor, derive_seed(ctx.seed, "forest", {static_cast<std::uint64_t>(i)}), threads));
     rec.train_seconds = seconds_since(t1);
 
     const auto t2 = Clock::now();

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "explore/config/experiment.h"
 #include "explore/core/stats.h"
+#include "explore/episode/episode.h"
 #include "explore/episode/instance.h"
 #include "explore/learn/features.h"
 #include "explore/learn/q_model.h"
@@ -49,8 +49,6 @@ struct TrainConfig {
   std::string rollout = "oracle";
 };
 
-TrainConfig read_train_config(ConfigTree& tree);
-
 struct DataPoint {
   FeatureVector features;
   float q = 0.0f;              ///< the label: Q^{π_OR}_{T−t+1}(s_t, φ, a_t), or its per-state advantage (train.label)
@@ -63,15 +61,15 @@ std::vector<DataPoint> load_dataset(const std::string& path);
 
 /// Everything a worker needs, read-only: configuration, seed and the instances. A data point is a pure
 /// function of (context, iteration, index, roll-in learner), so units can run on any thread or machine.
+/// Built from an experiment configuration by make_train_context (experiment/instances.h).
 struct TrainContext {
-  ExperimentConfig experiment;
+  std::uint64_t seed = 1;  ///< the master seed (data points, subsamples, regressor fits, validation episodes)
+  EpisodeConfig episode;   ///< budget, horizon, belief
+  int threads = 0;         ///< 0 = all cores
   TrainConfig train;
   std::vector<ProblemInstance> train_instances;
   std::vector<ProblemInstance> validation_instances;
 };
-
-/// Builds the training and validation instances (in parallel).
-TrainContext make_train_context(const ExperimentConfig& experiment, const TrainConfig& train);
 
 /// β_i for 1-based iteration i.
 double mixture_beta(const TrainConfig& train, int iteration);

@@ -24,9 +24,9 @@
 
 #include "explore/core/error.h"
 #include "explore/core/geometry.h"
+#include "explore/core/rng.h"
 #include "explore/world/octomap_messages.h"
 #include "explore/world/scene_file_checks.h"
-#include "explore/core/rng.h"
 
 namespace explore {
 namespace {

@@ -6,15 +6,16 @@
 #include <string>
 #include <vector>
 
-#include "explore/config/config_tree.h"
-#include "explore/config/splits.h"
+#include "explore/core/splits.h"
 #include "explore/episode/episode.h"
+#include "explore/experiment/config_tree.h"
+#include "explore/learn/trainer.h"
 #include "explore/policy/policy.h"
 #include "explore/recording/tum_sequence.h"
 #include "explore/sensor/sensor.h"
 #include "explore/world/generators.h"
-#include "explore/world/scene_import.h"
 #include "explore/world/node_set.h"
+#include "explore/world/scene_import.h"
 
 namespace explore {
 
@@ -75,6 +76,14 @@ struct ExperimentConfig {
   int world_count() const { return world.from_files() ? static_cast<int>(world.files.size()) : worlds; }
   int instance_count() const { return world_count() * node_sets; }
 };
+
+/// The split is chosen on the command line only (explore eval --split), so that a test number is never
+/// made by a config file or an override by accident: throws InputError when `tree` has a `split` key.
+/// `command` ("explore eval", "explore train") completes the message.
+void refuse_split_key(const ConfigTree& tree, const std::string& command);
+
+/// Reads and validates the train.* section (docs/CONFIG.md, "Training"); InputError names the key.
+TrainConfig read_train_config(ConfigTree& tree);
 
 /// Reads and validates an experiment from a config tree (overrides already applied) and records the
 /// resolved values in the tree. The caller reads any other sections, then calls check_unknown_keys().

@@ -1,6 +1,6 @@
 #pragma once
 // Reading the 3D generators' parameters from a configuration (the world layer knows no config files).
-#include "explore/config/config_tree.h"
+#include "explore/experiment/config_tree.h"
 #include "explore/world/generators3d.h"
 
 namespace explore {

@@ -1,9 +1,9 @@
 // Reading of the 3D world generators' parameters (world.surface_only, world.office_desk.*,
 // world.ladder.*, world.construction_site.*); see docs/WORLDS3D-GENERATORS.md.
-#include "explore/config/generators3d_config.h"
+#include "explore/experiment/generators3d_config.h"
 
-#include "explore/config/config_tree.h"
 #include "explore/core/error.h"
+#include "explore/experiment/config_tree.h"
 #include "explore/world/generators3d.h"
 
 namespace explore {

@@ -1,13 +1,13 @@
-#include "explore/config/experiment.h"
+#include "explore/experiment/experiment.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 
-#include "explore/config/generators3d_config.h"
 #include "explore/core/error.h"
 #include "explore/core/geometry.h"
+#include "explore/experiment/generators3d_config.h"
 #include "explore/learn/learned_policy.h"
 
 namespace explore {
@@ -282,6 +282,13 @@ std::string WorldSource::name() const {
     case WorldKind::Tum: return "tum";
     default: return generator.name;
   }
+}
+
+void refuse_split_key(const ConfigTree& tree, const std::string& command) {
+  if (tree.has("split"))
+    throw InputError(tree.where("split") + ": the split is chosen with " + command +
+                     (command == "explore eval" ? " --split dev|test" : " (training has its own train stream)") +
+                     ", not in a config or --set");
 }
 
 ExperimentConfig read_experiment(ConfigTree& t) {

@@ -1,8 +1,7 @@
-#include "explore/config/splits.h"
+#include "explore/core/splits.h"
 
 #include <stdexcept>
 
-#include "explore/config/config_tree.h"
 #include "explore/core/error.h"
 #include "explore/core/rng.h"
 
@@ -16,13 +15,6 @@ const char* stream_name(Stream s) {
     case Stream::Prior: return "prior";
   }
   throw std::logic_error("stream_name: unknown stream");
-}
-
-void refuse_split_key(const ConfigTree& tree, const std::string& command) {
-  if (tree.has("split"))
-    throw InputError(tree.where("split") + ": the split is chosen with " + command +
-                     (command == "explore eval" ? " --split dev|test" : " (training has its own train stream)") +
-                     ", not in a config or --set");
 }
 
 Stream parse_eval_split(const std::string& name, const std::string& field) {

@@ -1,4 +1,4 @@
-#include "explore/config/config_tree.h"
+#include "explore/experiment/config_tree.h"
 
 #include <cmath>
 #include <functional>

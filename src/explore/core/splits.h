@@ -14,19 +14,12 @@
 
 namespace explore {
 
-class ConfigTree;
-
 enum class Stream { Train, Dev, Test, Prior };
 
 /// "train", "dev", "test", "prior".
 const char* stream_name(Stream stream);
 /// Parses "dev" or "test" (the evaluation splits); throws InputError naming `field` otherwise.
 Stream parse_eval_split(const std::string& name, const std::string& field);
-
-/// The split is chosen on the command line only (explore eval --split), so that a test number is never
-/// made by a config file or an override by accident: throws InputError when `tree` has a `split` key.
-/// `command` ("explore eval", "explore train") completes the message.
-void refuse_split_key(const ConfigTree& tree, const std::string& command);
 
 /// The seed world w of a stream is generated from.
 std::uint64_t stream_world_seed(std::uint64_t master, Stream stream, std::size_t w);

@@ -1,0 +1,69 @@
+// Reading the train.* section: the trainer's own parameters (learn/trainer.h), read with the same rules
+// as every other section.
+#include "explore/core/error.h"
+#include "explore/experiment/experiment.h"
+
+namespace explore {
+
+TrainConfig read_train_config(ConfigTree& t) {
+  TrainConfig c;
+  c.iterations = t.get_int("train.iterations", c.iterations);
+  c.points_per_iteration = t.get_int("train.points_per_iteration", c.points_per_iteration);
+  c.alpha = t.get_double("train.alpha", c.alpha);
+  c.worlds = t.get_int("train.worlds", c.worlds);
+  c.node_sets = t.get_int("train.node_sets", c.node_sets);
+  c.validation_worlds = t.get_int("train.validation_worlds", c.validation_worlds);
+  c.validation_node_sets = t.get_int("train.validation_node_sets", c.validation_node_sets);
+  c.query_all_actions = t.get_bool("train.query_all_actions", c.query_all_actions);
+  c.online = t.get_bool("train.online", c.online);
+  c.max_train_points = t.get_int("train.max_train_points", c.max_train_points);
+  if (c.max_train_points < 0) throw InputError(t.where("train.max_train_points") + " must be >= 0 (0 = no cap)");
+  c.actions_per_state = t.get_int("train.actions_per_state", c.actions_per_state);
+  c.label = t.get_string("train.label", c.label);
+  if (c.actions_per_state < 1) throw InputError(t.where("train.actions_per_state") + " must be at least 1");
+  if (c.label != "q" && c.label != "advantage")
+    throw InputError(t.where("train.label") + " must be 'q' or 'advantage'");
+  if (c.label == "advantage" && c.actions_per_state < 2 && !c.query_all_actions)
+    throw InputError(t.where("train.label") + " 'advantage' needs train.actions_per_state >= 2 or train.query_all_actions");
+  auto& r = c.regressor;
+  r.kind = t.get_string("train.regressor", r.kind);
+  r.forest.trees = t.get_int("train.forest.trees", r.forest.trees);
+  r.forest.min_samples_per_leaf = t.get_int("train.forest.min_samples_per_leaf", r.forest.min_samples_per_leaf);
+  r.forest.feature_fraction = t.get_double("train.forest.feature_fraction", r.forest.feature_fraction);
+  r.forest.max_depth = t.get_int("train.forest.max_depth", r.forest.max_depth);
+  r.boost.rounds = t.get_int("train.boost.rounds", r.boost.rounds);
+  r.boost.learning_rate = t.get_double("train.boost.learning_rate", r.boost.learning_rate);
+  r.boost.max_depth = t.get_int("train.boost.max_depth", r.boost.max_depth);
+  r.boost.subsample = t.get_double("train.boost.subsample", r.boost.subsample);
+  c.oracle.replan = t.get_bool("train.oracle_replan", c.oracle.replan);
+  c.rollout = t.get_string("train.rollout", c.rollout);
+  if (c.rollout != "oracle" && c.rollout != "learner" && c.rollout != "mixture")
+    throw InputError(t.where("train.rollout") + " must be 'oracle', 'learner' or 'mixture'");
+  auto positive = [&](int v, const char* key) {
+    if (v < 1) throw InputError(t.where(key) + " must be at least 1");
+  };
+  positive(c.iterations, "train.iterations");
+  positive(c.points_per_iteration, "train.points_per_iteration");
+  positive(c.worlds, "train.worlds");
+  positive(c.node_sets, "train.node_sets");
+  positive(c.validation_worlds, "train.validation_worlds");
+  positive(c.validation_node_sets, "train.validation_node_sets");
+  if (c.iterations > 100000) throw InputError(t.where("train.iterations") + " must be at most 100000");
+  // Training holds every instance and every iteration's units: bound them before anything is built
+  // (2e9 worlds overflowed the instance count; the same million as eval.worlds x eval.node_sets).
+  if (static_cast<long long>(c.worlds) * c.node_sets > 1000000)
+    throw InputError(t.where("train.node_sets") + " times train.worlds must be at most 1000000 instances");
+  if (static_cast<long long>(c.validation_worlds) * c.validation_node_sets > 1000000)
+    throw InputError(t.where("train.validation_node_sets") + " times train.validation_worlds must be at most 1000000 instances");
+  if (c.points_per_iteration > 10000000)
+    throw InputError(t.where("train.points_per_iteration") + " must be at most 10000000");
+  if (!(c.alpha >= 0 && c.alpha <= 1)) throw InputError(t.where("train.alpha") + " must be in [0, 1]");
+  try {
+    validate(c.regressor, "train.");
+  } catch (const InputError& e) {
+    throw InputError(t.origin() + ": " + e.what());
+  }
+  return c;
+}
+
+}  // namespace explore
