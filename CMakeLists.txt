@@ -152,6 +152,8 @@ set(explore_header_queue ${EXPLORE_PUBLIC_HEADERS})
 set(EXPLORE_INSTALLED_LIBRARY_HEADERS "")
 while(explore_header_queue)
   list(POP_FRONT explore_header_queue header)
+  # Re-configure when a scanned header changes: a new #include there changes what is installed.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${header})
   file(STRINGS ${header} include_lines REGEX "^#include \"explore/[a-z0-9_]+/[a-z0-9_]+\\.h\"")
   foreach(line ${include_lines})
     string(REGEX REPLACE "^#include \"(explore/[a-z0-9_/]+\\.h)\".*" "\\1" rel "${line}")

@@ -9,11 +9,13 @@
 #include "explore/belief/evidence_grid.h"
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
+#include "explore/gain/fused_walk.h"
 #include "explore/gain/info_gain.h"
 #include "explore/learn/features.h"
 #include "explore/learn/q_model.h"
 #include "explore/oracle/gcb.h"
 #include "explore/world/generators.h"
+#include "hand_fused_walk.h"
 
 namespace {
 
@@ -74,6 +76,38 @@ void BM_HeuristicDecision(benchmark::State& state, const std::string& generator)
 }
 BENCHMARK_CAPTURE(BM_HeuristicDecision, parallel_lines, std::string("parallel_lines"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_HeuristicDecision, block_world, std::string("block_world"))->Unit(benchmark::kMillisecond);
+
+/// The walk of BM_HeuristicDecision in three forms, on the same views in the same run (the A/B of the
+/// metric plug-ins, docs/PERFORMANCE.md): 0 = the hand-fused loop of the six metrics
+/// (bench/hand_fused_walk.h), 1 = the plug-in walk of the same six, 2 = the plug-in walk of the whole
+/// registry (the six plus unknown_count), which is what evaluate_gain runs.
+void BM_FusedWalk(benchmark::State& state, const std::string& generator) {
+  const Fixture& f = fixture(generator);
+  using Six = MetricList<metrics::AverageEntropy, metrics::OcclusionAware, metrics::UnobservedVoxel,
+                         metrics::RearSideVoxel, metrics::RearSideEntropy, metrics::ProximityCount>;
+  const int form = static_cast<int>(state.range(0));
+  std::size_t cells = 0;
+  for (const auto& v : f.instance.views) cells += v.cells.size();
+  for (auto _ : state) {
+    double sum = 0;
+    for (const auto& view : f.instance.views) {
+      if (form == 0) {
+        const auto g = explore_reference::hand_fused_six(*f.belief, view);
+        sum += g[0] + g[1] + g[2] + g[3] + g[4] + g[5];
+      } else if (form == 1) {
+        const auto g = fused_walk(*f.belief, view, Six{});
+        sum += g[0] + g[1] + g[2] + g[3] + g[4] + g[5];
+      } else {
+        const GainVector g = evaluate_gain(*f.belief, view);
+        for (double x : g) sum += x;
+      }
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK_CAPTURE(BM_FusedWalk, block_world, std::string("block_world"))
+    ->ArgName("form")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_BeliefIntegrate(benchmark::State& state) {
   const Fixture& f = fixture("block_world");

@@ -1,8 +1,10 @@
 // Fuzz target: model files (QModel::load; the checked container, then the dlib random-forest or
 // XGBoost payload). A fuzzer cannot fix the container's checksum, so the first byte picks a mode:
 //   0: the rest is the file as is (container header, kind, version, size and checksum checks);
-//   1: the rest is the model payload, wrapped in a valid container (kind length, kind, feature count);
-//   2: the rest is a random_forest library payload (dlib), with a valid model header and container;
+//   1: the rest is the model payload, wrapped in a valid version-3 container (kind length, kind,
+//      feature count, feature names);
+//   2: the rest is a random_forest library payload (dlib), with a valid version-2 model header (the
+//      layout without feature names, which needs no names to be right) and container;
 //   3: the rest is an xgboost_boosted library payload (UBJSON / JSON), likewise.
 // A model that loads must also predict: a few feature vectors go through it.
 #include <cmath>
@@ -36,8 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   switch (data[0] % 4) {
     case 0: fuzz::write_file(path, rest); break;
     case 1: explore::write_checked_file(path, "model", explore::QModel::kFormatVersion, rest); break;
-    case 2: explore::write_checked_file(path, "model", explore::QModel::kFormatVersion, model_payload("random_forest", rest)); break;
-    default: explore::write_checked_file(path, "model", explore::QModel::kFormatVersion, model_payload("xgboost_boosted", rest)); break;
+    case 2: explore::write_checked_file(path, "model", 2, model_payload("random_forest", rest)); break;
+    default: explore::write_checked_file(path, "model", 2, model_payload("xgboost_boosted", rest)); break;
   }
   try {
     const explore::QModel model = explore::QModel::load(path);

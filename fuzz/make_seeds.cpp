@@ -51,11 +51,19 @@ std::string payload_of(const std::string& file) {
   return file.substr(8 + 4 + kind_len + 4 + 8 + 8);
 }
 
-/// The library bytes of a model payload (skips u32 kind length, kind, u32 feature count).
+/// The library bytes of a (version 3) model payload: skips u32 kind length, kind, u32 feature count
+/// and each feature's u32 name length and name.
 std::string library_bytes_of(const std::string& payload) {
-  std::uint32_t kind_len = 0;
+  std::uint32_t kind_len = 0, features = 0, len = 0;
   std::memcpy(&kind_len, payload.data(), 4);
-  return payload.substr(4 + kind_len + 4);
+  std::size_t at = 4 + kind_len;
+  std::memcpy(&features, payload.data() + at, 4);
+  at += 4;
+  for (std::uint32_t i = 0; i < features; ++i) {
+    std::memcpy(&len, payload.data() + at, 4);
+    at += 4 + len;
+  }
+  return payload.substr(at);
 }
 
 void models(const std::string& dir) {

@@ -211,7 +211,7 @@ std::string model_payload(const std::string& kind, const std::string& library_by
 void expect_bad_model(const std::string& kind, const std::string& library_bytes, const std::string& part) {
   TempDir dir("fuzz_model");
   const std::string path = dir.file("model.bin");
-  explore::write_checked_file(path, "model", explore::QModel::kFormatVersion, model_payload(kind, library_bytes));
+  explore::write_checked_file(path, "model", 2, model_payload(kind, library_bytes));
   expect_input_error([&] { explore::QModel::load(path).predict(explore::FeatureVector{}); }, path + ": ", part);
 }
 
@@ -292,7 +292,7 @@ TEST(FuzzRegression, DlibForestsThatCannotBeWalkedAreRefused) {
   // The same forest with valid children and feature loads and predicts.
   TempDir dir("fuzz_model_ok");
   const std::string path = dir.file("model.bin");
-  explore::write_checked_file(path, "model", explore::QModel::kFormatVersion, model_payload("random_forest", forest(1, 2, 3)));
+  explore::write_checked_file(path, "model", 2, model_payload("random_forest", forest(1, 2, 3)));
   EXPECT_NO_THROW(explore::QModel::load(path).predict(explore::FeatureVector{}));
 }
 

@@ -1,4 +1,4 @@
-// The six information-gain metrics on tiny hand-built beliefs (EvidenceGrid::set_probability) and
+// The information-gain metrics on tiny hand-built beliefs (EvidenceGrid::set_probability) and
 // hand-built views. Expected values are worked out by hand in the comments; H is the binary entropy in
 // nats: H(0.5) = 0.693147, H(0.3) = 0.610864, H(0.1) = H(0.9) = 0.325083, H(0.6) = 0.673012.
 // Default classes: free p < 0.2, occupied p > 0.8, otherwise unknown.
@@ -7,8 +7,13 @@
 #include <cstring>
 #include <vector>
 
+#include "../bench/hand_fused_walk.h"
 #include "explore/belief/evidence_grid.h"
+#include "explore/core/rng.h"
+#include "explore/episode/instance.h"
 #include "explore/gain/info_gain.h"
+#include "explore/world/generators.h"
+#include "explore/world/node_set.h"
 
 namespace {
 
@@ -191,8 +196,9 @@ TEST(InfoGain, ProximityCountSumsWeightsOfUnknownCells) {
 }
 
 TEST(InfoGain, MetricNames) {
-  const char* names[] = {"average_entropy",   "occlusion_aware",   "unobserved_voxel",
-                         "rear_side_voxel",   "rear_side_entropy", "proximity_count"};
+  const char* names[] = {"average_entropy",   "occlusion_aware",   "unobserved_voxel", "rear_side_voxel",
+                         "rear_side_entropy", "proximity_count",   "unknown_count"};
+  ASSERT_EQ(explore::kMetricCount, 7);
   for (int i = 0; i < explore::kMetricCount; ++i) {
     EXPECT_STREQ(explore::metric_name(static_cast<Metric>(i)), names[i]);
     Metric m;
@@ -201,6 +207,42 @@ TEST(InfoGain, MetricNames) {
   }
   Metric m;
   EXPECT_FALSE(explore::parse_metric("occlusion", m));
+}
+
+TEST(InfoGain, UnknownCountCountsUnknownCellsBeforeTheFirstSurface) {
+  // Ray 0: free, unknown, unknown, occupied, unknown (behind the surface: not reached) -> 2.
+  // Ray 1: unknown, free, unknown -> 2. Unweighted: visibility and entropy do not matter.
+  const EvidenceGrid b = belief_of({0.1, 0.5, 0.7, 0.9, 0.5, 0.3, 0.15, 0.6});
+  const GainVector g = explore::evaluate_gain(b, view_of({{0, 1, 2, 3, 4}, {5, 6, 7}}));
+  Metric m;
+  ASSERT_TRUE(explore::parse_metric("unknown_count", m));
+  EXPECT_EQ(get(g, m), 4.0);
+  EXPECT_FALSE(explore::metric_is_feature(static_cast<int>(m)));
+  EXPECT_FALSE(explore::metric_in_default_policies(static_cast<int>(m)));
+}
+
+TEST(InfoGain, PluginWalkEqualsTheHandFusedLoopBitForBit) {
+  // Half-explored beliefs of a generated world: every view's six metrics equal, bit for bit, those of
+  // the hand-written fused loop the plug-ins replaced (bench/hand_fused_walk.h).
+  explore::GeneratorConfig gen;
+  gen.name = "block_world";
+  gen.width = gen.height = 120;
+  auto world = std::make_shared<const explore::World>(explore::generate_world(gen, 5));
+  const explore::ProblemInstance inst =
+      explore::build_instance(world, explore::sample_nodes(*world, 60, 9), explore::LaserConfig{}, "walk");
+  EvidenceGrid belief(world->geometry, BeliefConfig{});
+  explore::Rng rng(2);
+  std::size_t compared = 0;
+  for (int step = 0; step < 12; ++step) {
+    belief.integrate(inst.views[rng.index(inst.views.size())]);
+    for (const NodeView& view : inst.views) {
+      const GainVector g = explore::evaluate_gain(belief, view);
+      const auto want = explore_reference::hand_fused_six(belief, view);
+      for (int k = 0; k < 6; ++k) ASSERT_EQ(std::memcmp(&g[k], &want[k], sizeof(double)), 0) << "metric " << k;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 12u * 60u);
 }
 
 }  // namespace

@@ -230,13 +230,55 @@ TEST_F(BadModelFile, OtherVersion) {
   bad[8 + 4 + 5] = static_cast<char>(QModel::kFormatVersion + 1);
   EXPECT_NE(expect_error(bad).find("format version"), std::string::npos);
 }
+TEST_F(BadModelFile, RecordsItsFeatureNamesAndRefusesOthers) {
+  // The payload after the kind: the feature count and each name, in this build's order.
+  const std::string payload = read_checked_file(dir_.file("good.model"), "model", QModel::kFormatVersion);
+  std::uint32_t kind_len = 0, count = 0;
+  std::memcpy(&kind_len, payload.data(), 4);
+  std::size_t at = 4 + kind_len;
+  std::memcpy(&count, payload.data() + at, 4);
+  ASSERT_EQ(count, static_cast<std::uint32_t>(kFeatureCount));
+  at += 4;
+  std::vector<std::string> names;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    std::uint32_t len = 0;
+    std::memcpy(&len, payload.data() + at, 4);
+    names.push_back(payload.substr(at + 4, len));
+    at += 4 + len;
+  }
+  for (int i = 0; i < kFeatureCount; ++i) EXPECT_EQ(names[i], feature_name(i));
+  const std::string library = payload.substr(at), kind = payload.substr(4, kind_len);
+  auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  auto v3_payload = [&](const std::vector<std::string>& list) {
+    std::string p = u32(kind_len) + kind + u32(static_cast<std::uint32_t>(list.size()));
+    for (const auto& n : list) p += u32(static_cast<std::uint32_t>(n.size())) + n;
+    return p + library;
+  };
+  // Two features in another order: refused, naming the first difference.
+  std::vector<std::string> swapped = names;
+  std::swap(swapped[6], swapped[7]);
+  write_checked_file(dir_.file("bad.model"), "model", QModel::kFormatVersion, v3_payload(swapped));
+  try {
+    QModel::load(dir_.file("bad.model"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("feature 6 is 'distance_rel_budget' in the model and 'distance_rel_max' here"),
+              std::string::npos)
+        << e.what();
+  }
+  // A version-2 file (no names: the 16 features of those builds) loads and predicts the same.
+  write_checked_file(dir_.file("v2.model"), "model", 2, u32(kind_len) + kind + u32(16) + library);
+  FeatureVector f{};
+  f[0] = 12.5f;
+  EXPECT_EQ(QModel::load(dir_.file("v2.model")).predict(f), QModel::load(dir_.file("good.model")).predict(f));
+}
 TEST_F(BadModelFile, WrongFeatureCount) {
   std::string payload;
   const std::uint32_t kind_len = 13, features = kFeatureCount - 1;
   payload.append(reinterpret_cast<const char*>(&kind_len), 4);
   payload += "random_forest";
   payload.append(reinterpret_cast<const char*>(&features), 4);
-  write_checked_file(dir_.file("bad.model"), "model", QModel::kFormatVersion, payload);
+  write_checked_file(dir_.file("bad.model"), "model", 2, payload);  // the version 2 layout
   try {
     QModel::load(dir_.file("bad.model"));
     FAIL() << "no error";

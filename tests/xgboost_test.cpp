@@ -162,7 +162,7 @@ TEST(XGBoostLoad, QModelNamesTheFileForABadXGBoostPayload) {
   payload += kind;
   put_u32(static_cast<std::uint32_t>(kFeatureCount));
   payload += "{garbage";
-  explore::write_checked_file(path, "model", explore::QModel::kFormatVersion, payload);
+  explore::write_checked_file(path, "model", 2, payload);
   try {
     explore::QModel::load(path);
     ADD_FAILURE() << "loaded";

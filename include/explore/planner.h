@@ -21,6 +21,7 @@
 #include "explore/belief/evidence_grid.h"
 #include "explore/core/geometry.h"
 #include "explore/episode/episode.h"
+#include "explore/gain/info_gain.h"
 #include "explore/sensor/sensor.h"
 #include "explore/world/grid.h"
 
@@ -62,10 +63,10 @@ struct ViewChoice {
   /// The policy's score (higher is better: the heuristics' IG share − λ · distance share, a learned
   /// model's predicted Q); NaN for infeasible candidates and for policies that do not score (random).
   std::vector<double> scores;
-  /// The six information-gain metrics on the current belief, in the order of explore::Metric
-  /// (average_entropy, occlusion_aware, unobserved_voxel, rear_side_voxel, rear_side_entropy,
-  /// proximity_count).
-  std::vector<std::array<double, 6>> metrics;
+  /// Every registered information-gain metric on the current belief, in registry order
+  /// (explore::metric_name(k) names entry k): Isler et al.'s six (average_entropy, occlusion_aware,
+  /// unobserved_voxel, rear_side_voxel, rear_side_entropy, proximity_count), then unknown_count.
+  std::vector<GainVector> metrics;
 };
 
 class Planner {

@@ -42,6 +42,12 @@ void write_checked_file(const std::string& path, const std::string& kind, std::u
 }
 
 std::string read_checked_file(const std::string& path, const std::string& kind, std::uint32_t version) {
+  std::uint32_t read = 0;
+  return read_checked_file(path, kind, version, version, read);
+}
+
+std::string read_checked_file(const std::string& path, const std::string& kind, std::uint32_t min_version,
+                              std::uint32_t max_version, std::uint32_t& version) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open " + kind + " file");
   std::ostringstream ss;
@@ -58,9 +64,11 @@ std::string read_checked_file(const std::string& path, const std::string& kind, 
   if (file_kind != kind) throw InputError(path + ": is a '" + file_kind + "' file, expected a '" + kind + "' file");
   const auto file_version = static_cast<std::uint32_t>(get_le(s, at, 4));
   at += 4;
-  if (file_version != version)
+  if (file_version < min_version || file_version > max_version)
     throw InputError(path + ": " + kind + " file format version " + std::to_string(file_version) +
-                     ", this build reads version " + std::to_string(version));
+                     ", this build reads version " + std::to_string(min_version) +
+                     (max_version > min_version ? " to " + std::to_string(max_version) : std::string()));
+  version = file_version;
   const std::uint64_t size = get_le(s, at, 8), checksum = get_le(s, at + 8, 8);
   at += 16;
   if (s.size() - at != size)

@@ -17,5 +17,9 @@ void write_checked_file(const std::string& path, const std::string& kind, std::u
 /// Reads and verifies a container written by write_checked_file; throws InputError naming the file and
 /// the problem (not an explore file, wrong kind, other format version, truncated, checksum mismatch).
 std::string read_checked_file(const std::string& path, const std::string& kind, std::uint32_t version);
+/// The same for a reader of several format versions: accepts min_version … max_version and stores the
+/// file's in `version`.
+std::string read_checked_file(const std::string& path, const std::string& kind, std::uint32_t min_version,
+                              std::uint32_t max_version, std::uint32_t& version);
 
 }  // namespace explore

@@ -1,19 +1,54 @@
 #include "explore/gain/info_gain.h"
 
+#include "explore/gain/fused_walk.h"
+
 #include <algorithm>
 
 namespace explore {
-
 namespace {
-const char* const kNames[kMetricCount] = {"average_entropy",   "occlusion_aware",   "unobserved_voxel",
-                                          "rear_side_voxel",   "rear_side_entropy", "proximity_count"};
+
+template <class... M>
+constexpr std::array<const char*, sizeof...(M)> names_of(MetricList<M...>) {
+  return {M::kName...};
 }
+template <class... M>
+constexpr std::array<bool, sizeof...(M)> features_of(MetricList<M...>) {
+  return {M::kFeature...};
+}
+template <class... M>
+constexpr std::array<bool, sizeof...(M)> defaults_of(MetricList<M...>) {
+  return {M::kDefaultPolicy...};
+}
+constexpr auto kNames = names_of(RegisteredMetrics{});
+constexpr auto kFeatures = features_of(RegisteredMetrics{});
+constexpr auto kDefaults = defaults_of(RegisteredMetrics{});
+
+constexpr bool same(const char* a, const char* b) { return *a == *b && (*a == 0 || same(a + 1, b + 1)); }
+static_assert(same(kNames[static_cast<int>(Metric::AverageEntropy)], "average_entropy") &&
+                  same(kNames[static_cast<int>(Metric::OcclusionAware)], "occlusion_aware") &&
+                  same(kNames[static_cast<int>(Metric::UnobservedVoxel)], "unobserved_voxel") &&
+                  same(kNames[static_cast<int>(Metric::RearSideVoxel)], "rear_side_voxel") &&
+                  same(kNames[static_cast<int>(Metric::RearSideEntropy)], "rear_side_entropy") &&
+                  same(kNames[static_cast<int>(Metric::ProximityCount)], "proximity_count"),
+              "gain/metric_list.h must list Isler et al.'s six first, in the order of explore::Metric");
+
+
+}  // namespace
 
 const char* metric_name(Metric m) { return kNames[static_cast<int>(m)]; }
+const char* metric_name(int index) { return kNames[static_cast<std::size_t>(index)]; }
+bool metric_is_feature(int index) { return kFeatures[static_cast<std::size_t>(index)]; }
+bool metric_in_default_policies(int index) { return kDefaults[static_cast<std::size_t>(index)]; }
+
+int feature_metric_index(int k) {
+  for (int i = 0; i < kMetricCount; ++i)
+    if (kFeatures[static_cast<std::size_t>(i)] && k-- == 0) return i;
+  return -1;
+}
 
 bool parse_metric(const std::string& name, Metric& out) {
   for (int i = 0; i < kMetricCount; ++i)
-    if (name == kNames[i]) {
+    if (name == kNames[static_cast<std::size_t>(i)]) {
       out = static_cast<Metric>(i);
       return true;
     }
@@ -21,55 +56,7 @@ bool parse_metric(const std::string& name, Metric& out) {
 }
 
 GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view) {
-  const CellBelief* cells = belief.cells().data();
-  const std::uint8_t* proximity = belief.proximity().data();
-  const float free_below = belief.free_below(), occupied_above = belief.occupied_above();
-  double entropy_sum = 0, occlusion = 0, unobserved = 0, rear_entropy = 0, proximity_sum = 0;
-  long cell_count = 0, rear_rays = 0;
-  const std::size_t rays = view.ray_count();
-  const std::size_t last = view.cells.empty() ? 0 : view.cells.size() - 1;
-  for (std::size_t r = 0; r < rays; ++r) {
-    double visibility = 1.0, unknown_run = 0.0;
-    bool previous_unknown = false;
-    const std::uint32_t begin = view.ray_begin[r], end = view.ray_begin[r + 1];
-    std::uint32_t i = begin;
-    for (; i < end; ++i) {
-      const std::uint32_t c = view.cells[i];
-      // The belief record of a cell a few steps ahead: the walk jumps through the grid (a 3D ray
-      // crosses its layers), and its next addresses are known from the index list long before use.
-      __builtin_prefetch(&cells[view.cells[std::min<std::size_t>(i + 24, last)]]);
-      const float p = cells[c].p;
-      const double weighted = visibility * cells[c].entropy;
-      entropy_sum += cells[c].entropy;
-      occlusion += weighted;
-      if (p > occupied_above) {
-        if (previous_unknown) {
-          ++rear_rays;
-          rear_entropy += unknown_run + weighted;
-        }
-        ++i;  // the occupied cell counts
-        break;
-      }
-      // Unknown or free, without a branch (the class changes unpredictably along a ray). Adding +0.0
-      // leaves a sum of non-negative terms bit for bit unchanged, so the values are those of the
-      // branching form.
-      const bool unknown = p >= free_below;
-      unobserved += unknown ? weighted : 0.0;
-      unknown_run = unknown ? unknown_run + weighted : 0.0;
-      proximity_sum += unknown ? static_cast<double>(proximity[c]) : 0.0;
-      previous_unknown = unknown;
-      visibility *= 1.0 - p;
-    }
-    cell_count += i - begin;  // cells walked on this ray
-  }
-  GainVector g;
-  g[static_cast<int>(Metric::AverageEntropy)] = cell_count > 0 ? entropy_sum / cell_count : 0.0;
-  g[static_cast<int>(Metric::OcclusionAware)] = occlusion;
-  g[static_cast<int>(Metric::UnobservedVoxel)] = unobserved;
-  g[static_cast<int>(Metric::RearSideVoxel)] = static_cast<double>(rear_rays);
-  g[static_cast<int>(Metric::RearSideEntropy)] = rear_entropy;
-  g[static_cast<int>(Metric::ProximityCount)] = proximity_sum;
-  return g;
+  return fused_walk(belief, view, RegisteredMetrics{});
 }
 
 }  // namespace explore

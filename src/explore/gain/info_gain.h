@@ -1,14 +1,18 @@
 #pragma once
-// The six volumetric information-gain metrics of Isler, Sabzevari, Delmerico & Scaramuzza (ICRA 2016),
-// evaluated for a candidate view on the current belief. One walk along each ray feeds all six.
+// Information-gain metrics of a candidate view on the current belief: the six of Isler, Sabzevari,
+// Delmerico & Scaramuzza (ICRA 2016) and every other registered metric (gain/metric_list.h). One walk
+// along each ray feeds them all.
 #include <array>
 #include <string>
 
 #include "explore/belief/evidence_grid.h"
+#include "explore/gain/metric_list.h"
 #include "explore/sensor/node_view.h"
 
 namespace explore {
 
+/// The six metrics of Isler et al., the first six of the registry (other metrics have an index, not a
+/// name in code: metric_index()).
 enum class Metric : int {
   AverageEntropy = 0,
   OcclusionAware,
@@ -17,19 +21,34 @@ enum class Metric : int {
   RearSideEntropy,
   ProximityCount,
 };
-constexpr int kMetricCount = 6;
+/// Registered metrics (gain/metric_list.h): the length of a GainVector.
+constexpr int kMetricCount = RegisteredMetrics::size;
+
+/// How many registered metrics are learned-policy features (kFeature), and the GainVector index of the
+/// k-th of them.
+template <class... M>
+constexpr int feature_metric_count(MetricList<M...>) {
+  return (0 + ... + (M::kFeature ? 1 : 0));
+}
+constexpr int kFeatureMetricCount = feature_metric_count(RegisteredMetrics{});
+int feature_metric_index(int k);
 
 /// Policy-style name of a metric: "average_entropy", "occlusion_aware", ...
 const char* metric_name(Metric m);
+const char* metric_name(int index);
 /// Parses a metric name; returns false if unknown.
 bool parse_metric(const std::string& name, Metric& out);
+/// Whether metric `index` is one of the learned policy's features (kFeature).
+bool metric_is_feature(int index);
+/// Whether the heuristic of metric `index` is in the default `policies` list (kDefaultPolicy).
+bool metric_in_default_policies(int index);
 
 using GainVector = std::array<double, kMetricCount>;
 
-/// Evaluates every metric for one candidate view. Along each ray, with P_v(x) = ∏_{cells y before x}
-/// (1 − p(y)) (the paper's visibility; the reference code's product of p is a known bug), H the binary
-/// entropy and classes from the belief thresholds, a ray walks its cells until it enters an occupied
-/// cell (which is included) or ends:
+/// Evaluates every registered metric for one candidate view. Along each ray, with P_v(x) = ∏_{cells y
+/// before x} (1 − p(y)) (the paper's visibility; the reference code's product of p is a known bug), H
+/// the binary entropy and classes from the belief thresholds, a ray walks its cells until it enters an
+/// occupied cell (which is included) or ends. The six of Isler et al.:
 ///  - average_entropy:   Σ H / number of cells, over every cell of every ray;
 ///  - occlusion_aware:   Σ P_v · H over every cell;
 ///  - unobserved_voxel:  Σ P_v · H over unknown cells;
@@ -38,7 +57,8 @@ using GainVector = std::array<double, kMetricCount>;
 ///                       plus the occupied cell's own P_v · H;
 ///  - proximity_count:   Σ over unknown cells of their proximity weight (cells just behind observed
 ///                       surfaces weigh most; see EvidenceGrid::proximity).
-/// Cost: O(cells walked), no allocation.
+/// and unknown_count (gain/unknown_count.h): the unknown cells the rays reach. Cost: O(cells walked),
+/// no allocation.
 GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view);
 
 }  // namespace explore

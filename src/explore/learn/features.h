@@ -4,14 +4,17 @@
 #include <vector>
 
 #include "explore/episode/episode.h"
+#include "explore/gain/info_gain.h"
 
 namespace explore {
 
-constexpr int kFeatureCount = 16;
+/// The registered metrics with kFeature (gain/metric_list.h), then ten features of geometry and time.
+constexpr int kFeatureCount = kFeatureMetricCount + 10;
 using FeatureVector = std::array<float, kFeatureCount>;
 
-/// Feature names, in order (documented in docs/LEARNING.md):
-///  0-5  the six information-gain metrics of the candidate on the current belief, each divided by its
+/// Feature names, in order (documented in docs/LEARNING.md), with the numbers of today's registry
+/// (the six metrics of Isler et al. are the feature metrics):
+///  0-5  the feature metrics of the candidate on the current belief ("ig_" + name), each divided by its
 ///       maximum over the feasible candidates at this step (0 if that maximum is 0);
 ///  6    distance to the candidate / the largest such distance among the feasible candidates;
 ///  7    distance to the candidate / min(remaining budget, budget scale S);

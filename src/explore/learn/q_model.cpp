@@ -1,5 +1,6 @@
 #include "explore/learn/q_model.h"
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -41,6 +42,28 @@ std::unique_ptr<Regressor> load_kind(const std::string& kind, const std::string&
 
 void put_u32(std::string& s, std::uint32_t v) { s.append(reinterpret_cast<const char*>(&v), sizeof v); }
 
+/// The features of every version-2 model file, in order (the builds before feature names were recorded).
+const std::vector<std::string>& version2_features() {
+  static const std::vector<std::string> names = {
+      "ig_average_entropy", "ig_occlusion_aware", "ig_unobserved_voxel", "ig_rear_side_voxel",
+      "ig_rear_side_entropy", "ig_proximity_count", "distance_rel_max", "distance_rel_budget",
+      "bearing_cos", "bearing_sin", "heading_change_cos", "heading_change_sin",
+      "travelled", "remaining_budget", "time", "unknown_visible_abs"};
+  return names;
+}
+
+/// Throws unless `names` are this build's features, in order.
+void check_features(const std::vector<std::string>& names, const std::string& path) {
+  for (std::size_t i = 0; i < std::max<std::size_t>(names.size(), kFeatureCount); ++i) {
+    const std::string model = i < names.size() ? "'" + names[i] + "'" : "none";
+    const std::string build = i < static_cast<std::size_t>(kFeatureCount) ? std::string("'") + feature_name(static_cast<int>(i)) + "'" : "none";
+    if (model != build)
+      throw InputError(path + ": the model was trained on " + std::to_string(names.size()) + " features and this build computes " +
+                       std::to_string(kFeatureCount) + "; feature " + std::to_string(i) + " is " + model +
+                       " in the model and " + build + " here (retrain the model with this build)");
+  }
+}
+
 }  // namespace
 
 QModel QModel::train(const std::vector<FeatureVector>& x, const std::vector<float>& y, const RegressorConfig& config,
@@ -65,17 +88,24 @@ std::vector<double> QModel::predict(const std::vector<FeatureVector>& rows) cons
 }
 
 void QModel::save(const std::string& path) const {
-  // Payload: u32 kind length, kind, u32 feature count, library bytes (little-endian).
+  // Payload: u32 kind length, kind, u32 feature count, per feature u32 name length and name, library
+  // bytes (little-endian).
   std::string payload;
   put_u32(payload, static_cast<std::uint32_t>(kind_.size()));
   payload += kind_;
   put_u32(payload, static_cast<std::uint32_t>(kFeatureCount));
+  for (int i = 0; i < kFeatureCount; ++i) {
+    const std::string name = feature_name(i);
+    put_u32(payload, static_cast<std::uint32_t>(name.size()));
+    payload += name;
+  }
   payload += impl_->serialize();
   write_checked_file(path, "model", kFormatVersion, payload);
 }
 
 QModel QModel::load(const std::string& path) {
-  const std::string payload = read_checked_file(path, "model", kFormatVersion);
+  std::uint32_t version = 0;
+  const std::string payload = read_checked_file(path, "model", 2, kFormatVersion, version);
   auto u32_at = [&](std::size_t at) {
     if (payload.size() < at + 4) throw InputError(path + ": truncated model payload");
     std::uint32_t v;
@@ -87,10 +117,24 @@ QModel QModel::load(const std::string& path) {
   QModel m;
   m.kind_ = payload.substr(4, kind_len);
   const std::uint32_t features = u32_at(4 + kind_len);
-  if (features != kFeatureCount)
-    throw InputError(path + ": model expects " + std::to_string(features) + " features, this build computes " +
-                     std::to_string(kFeatureCount));
-  m.impl_ = load_kind(m.kind_, payload.substr(8 + kind_len), path);
+  std::size_t at = 8 + kind_len;
+  std::vector<std::string> names;
+  if (version == 2) {
+    if (features != version2_features().size())
+      throw InputError(path + ": model expects " + std::to_string(features) + " features, version 2 models have " +
+                       std::to_string(version2_features().size()));
+    names = version2_features();
+  } else {
+    if (features > 4096) throw InputError(path + ": malformed model payload (" + std::to_string(features) + " features)");
+    for (std::uint32_t i = 0; i < features; ++i) {
+      const std::uint32_t len = u32_at(at);
+      if (len > 256 || payload.size() < at + 4 + len) throw InputError(path + ": truncated model feature list");
+      names.push_back(payload.substr(at + 4, len));
+      at += 4 + len;
+    }
+  }
+  check_features(names, path);
+  m.impl_ = load_kind(m.kind_, payload.substr(at), path);
   return m;
 }
 

@@ -1,200 +1,29 @@
+// ExpLOre's training loop: iterations of data collection (learn/data_collection.cpp), regression,
+// validation on the dev stream, and the crash-safe files of every iteration (learn/training_files.h).
 #include "explore/learn/trainer.h"
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "explore/core/bytes.h"
-#include "explore/core/checked_file.h"
 #include "explore/core/cluster.h"
 #include "explore/core/error.h"
 #include "explore/core/files.h"
-#include "explore/core/memory.h"
 #include "explore/core/parallel.h"
 #include "explore/core/rng.h"
 #include "explore/core/splits.h"
 #include "explore/learn/learned_policy.h"
-#include "explore/policy/heuristic.h"
-#include "explore/policy/oracle_policy.h"
 
 namespace explore {
 
 namespace {
-constexpr std::uint32_t kDatasetVersion = 1;
-constexpr std::uint32_t kCheckpointVersion = 1;
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
-
-void save_dataset(const std::vector<DataPoint>& data, const std::string& path) {
-  // Little-endian raw records: 16 floats, q, iteration.
-  std::string payload;
-  const std::uint64_t n = data.size();
-  payload.append(reinterpret_cast<const char*>(&n), sizeof n);
-  for (const auto& d : data) {
-    payload.append(reinterpret_cast<const char*>(d.features.data()), sizeof(float) * kFeatureCount);
-    payload.append(reinterpret_cast<const char*>(&d.q), sizeof d.q);
-    payload.append(reinterpret_cast<const char*>(&d.iteration), sizeof d.iteration);
-  }
-  write_checked_file(path, "dataset", kDatasetVersion, payload);
-}
-
-std::vector<DataPoint> load_dataset(const std::string& path) {
-  const std::string payload = read_checked_file(path, "dataset", kDatasetVersion);
-  constexpr std::size_t kRecord = sizeof(float) * kFeatureCount + sizeof(float) + sizeof(std::uint32_t);
-  std::uint64_t n = 0;
-  if (payload.size() < sizeof n) throw InputError(path + ": truncated dataset");
-  std::memcpy(&n, payload.data(), sizeof n);
-  // Divide, not multiply: a fuzzed count times the record size can wrap around and match (fuzz_checkpoint).
-  const std::size_t body = payload.size() - sizeof n;
-  if (n > body / kRecord || body != n * kRecord) throw InputError(path + ": dataset size does not match its record count");
-  std::vector<DataPoint> data(n);
-  const char* p = payload.data() + sizeof n;
-  for (auto& d : data) {
-    std::memcpy(d.features.data(), p, sizeof(float) * kFeatureCount);
-    p += sizeof(float) * kFeatureCount;
-    std::memcpy(&d.q, p, sizeof d.q);
-    p += sizeof d.q;
-    std::memcpy(&d.iteration, p, sizeof d.iteration);
-    p += sizeof d.iteration;
-  }
-  return data;
-}
-
-void save_iteration_checkpoint(const IterationCheckpoint& c, const std::string& path) {
-  ByteWriter w;
-  const IterationRecord& r = c.record;
-  w.put<std::int32_t>(r.iteration);
-  w.put<double>(r.beta);
-  w.put<std::uint64_t>(r.data_points);
-  w.put<double>(r.validation.mean), w.put<double>(r.validation.low), w.put<double>(r.validation.high);
-  w.put<std::int32_t>(r.validation.n);
-  w.put<double>(r.collect_seconds), w.put<double>(r.train_seconds), w.put<double>(r.validate_seconds);
-  w.put<double>(r.wall_seconds);
-  w.put_vector(c.data);
-  write_checked_file(path, "checkpoint", kCheckpointVersion, w.take());
-}
-
-IterationCheckpoint load_iteration_checkpoint(const std::string& path) {
-  const std::string payload = read_checked_file(path, "checkpoint", kCheckpointVersion);
-  IterationCheckpoint c;
-  IterationRecord& r = c.record;
-  try {
-    ByteReader in(payload);
-    r.iteration = in.get<std::int32_t>();
-    r.beta = in.get<double>();
-    r.data_points = in.get<std::uint64_t>();
-    r.validation.mean = in.get<double>(), r.validation.low = in.get<double>(), r.validation.high = in.get<double>();
-    r.validation.n = in.get<std::int32_t>();
-    r.collect_seconds = in.get<double>(), r.train_seconds = in.get<double>(), r.validate_seconds = in.get<double>();
-    r.wall_seconds = in.get<double>();
-    c.data = in.get_vector<DataPoint>();
-    if (!in.done()) throw InputError(path + ": checkpoint has trailing bytes");
-  } catch (const std::logic_error&) {
-    throw InputError(path + ": truncated checkpoint");
-  }
-  if (r.iteration < 1 || r.data_points < c.data.size())
-    throw InputError(path + ": checkpoint record is inconsistent (iteration " + std::to_string(r.iteration) + ")");
-  for (const auto& d : c.data)
-    if (d.iteration != static_cast<std::uint32_t>(r.iteration))
-      throw InputError(path + ": checkpoint holds a data point of another iteration");
-  return c;
-}
-
-double mixture_beta(const TrainConfig& train, int iteration) { return std::pow(1.0 - train.alpha, iteration - 1); }
-
-double oracle_q_label(const Episode& ep, int a, const OracleConfig& oracle) {
-  const std::size_t gain = oracle_q_gain(ep.instance, ep.coverage.covered(), ep.visited, ep.current(), ep.config.budget,
-                                         ep.cost, ep.config.horizon - ep.step, a, oracle);
-  return static_cast<double>(gain) / static_cast<double>(ep.instance.coverable);
-}
-
-double policy_q_label(const Episode& ep, int a, Policy& policy, std::uint64_t seed) {
-  // Replay the state into a fresh episode (cheap next to the roll-out), then continue with the policy.
-  Episode replay(ep.instance, ep.config);
-  for (std::size_t k = 1; k < ep.path.size(); ++k) replay.apply(ep.path[k]);
-  double total = replay.apply(a);
-  Rng rng(seed);
-  while (replay.step < ep.config.horizon) {
-    const auto feasible = replay.feasible_actions();
-    if (feasible.empty()) break;
-    total += replay.apply(policy.select(replay, feasible, rng));
-  }
-  return total;
-}
-
-std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration, int index,
-                                          const std::shared_ptr<const QModel>& learner) {
-  const TrainContext& e = ctx;
-  Rng rng(derive_seed(e.seed, "datapoint", {static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(index)}));
-  const int T = e.episode.horizon;
-  for (int attempt = 0; attempt < 20; ++attempt) {
-    const ProblemInstance& inst = ctx.train_instances[rng.index(ctx.train_instances.size())];
-    const int t = static_cast<int>(rng.integer(1, T));
-    const bool oracle_rollin = rng.uniform() < mixture_beta(ctx.train, iteration);
-    std::unique_ptr<Policy> rollin;
-    if (oracle_rollin) rollin = std::make_unique<OraclePolicy>(ctx.train.oracle.replan);
-    else if (learner) rollin = std::make_unique<LearnedPolicy>(learner, "learner");
-    else rollin = std::make_unique<RandomPolicy>();
-    Episode ep(inst, e.episode);
-    bool stuck = false;
-    while (ep.step < t - 1) {
-      const auto feasible = ep.feasible_actions();
-      if (feasible.empty()) {
-        stuck = true;
-        break;
-      }
-      ep.apply(rollin->select(ep, feasible, rng));
-    }
-    const auto feasible = stuck ? std::vector<int>{} : ep.feasible_actions();
-    if (feasible.empty()) continue;  // this draw reached no decision; draw again (deterministically)
-    const std::vector<FeatureVector> features = compute_features(ep, feasible);
-    std::vector<std::size_t> chosen;
-    if (ctx.train.query_all_actions) {
-      for (std::size_t i = 0; i < feasible.size(); ++i) chosen.push_back(i);
-    } else {
-      // k distinct actions by a partial Fisher-Yates shuffle (k = 1: one uniformly random action).
-      std::vector<std::size_t> order(feasible.size());
-      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-      const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(ctx.train.actions_per_state), order.size());
-      for (std::size_t i = 0; i < k; ++i) {
-        std::swap(order[i], order[i + rng.index(order.size() - i)]);
-        chosen.push_back(order[i]);
-      }
-    }
-    const std::string& who = ctx.train.rollout;
-    const bool learner_rollout =
-        learner && (who == "learner" || (who == "mixture" && rng.uniform() >= mixture_beta(ctx.train, iteration)));
-    std::vector<DataPoint> out;
-    for (std::size_t i : chosen) {
-      const int a = feasible[i];
-      DataPoint d;
-      d.features = features[i];
-      if (learner_rollout) {
-        LearnedPolicy rollout(learner, "learner");
-        d.q = static_cast<float>(policy_q_label(ep, a, rollout, rng.next()));
-      } else {
-        d.q = static_cast<float>(oracle_q_label(ep, a, ctx.train.oracle));
-      }
-      d.iteration = static_cast<std::uint32_t>(iteration);
-      out.push_back(d);
-    }
-    if (ctx.train.label == "advantage") {
-      double mean = 0;
-      for (const auto& d : out) mean += d.q;
-      mean /= static_cast<double>(out.size());
-      for (auto& d : out) d.q = static_cast<float>(d.q - mean);
-    }
-    return out;
-  }
-  return {};
-}
 
 MeanCI validate_model(const TrainContext& ctx, const std::shared_ptr<const QModel>& model, int threads) {
   // One unit per validation episode, over the MPI ranks (if any) and their threads.

@@ -14,6 +14,7 @@
 #include "explore/episode/instance.h"
 #include "explore/learn/features.h"
 #include "explore/learn/q_model.h"
+#include "explore/learn/training_files.h"
 #include "explore/oracle/gcb.h"
 
 namespace explore {
@@ -49,16 +50,6 @@ struct TrainConfig {
   std::string rollout = "oracle";
 };
 
-struct DataPoint {
-  FeatureVector features;
-  float q = 0.0f;              ///< the label: Q^{π_OR}_{T−t+1}(s_t, φ, a_t), or its per-state advantage (train.label)
-  std::uint32_t iteration = 0; ///< 1-based iteration that collected it
-};
-
-/// Saves / loads the aggregated data set (checked container, kind "dataset").
-void save_dataset(const std::vector<DataPoint>& data, const std::string& path);
-std::vector<DataPoint> load_dataset(const std::string& path);
-
 /// Everything a worker needs, read-only: configuration, seed and the instances. A data point is a pure
 /// function of (context, iteration, index, roll-in learner), so units can run on any thread or machine.
 /// Built from an experiment configuration by make_train_context (experiment/instances.h).
@@ -90,24 +81,6 @@ std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration
 
 /// Mean final cumulative reward of the learned policy on the validation instances.
 MeanCI validate_model(const TrainContext& ctx, const std::shared_ptr<const QModel>& model, int threads);
-
-struct IterationRecord {
-  int iteration = 0;
-  double beta = 0.0;
-  std::size_t data_points = 0;  ///< aggregated data set size after this iteration
-  MeanCI validation;            ///< of π̂_{iteration+1}, trained after this iteration
-  double collect_seconds = 0.0, train_seconds = 0.0, validate_seconds = 0.0, wall_seconds = 0.0;
-};
-
-/// One iteration's checkpoint: its record and the data points it collected (checked container, kind
-/// "checkpoint"). Together with models/iter_NNN.model it is everything a resume needs of the iteration.
-struct IterationCheckpoint {
-  IterationRecord record;
-  std::vector<DataPoint> data;
-};
-void save_iteration_checkpoint(const IterationCheckpoint& checkpoint, const std::string& path);
-/// Throws InputError naming the file for a missing, truncated, corrupted or inconsistent checkpoint.
-IterationCheckpoint load_iteration_checkpoint(const std::string& path);
 
 /// Runs (or resumes) training into `dir`: after each iteration it writes models/iter_NNN.model, then
 /// data/iter_NNN.bin (the iteration's checkpoint, the commit point), then model.bin (the best model on

@@ -9,7 +9,7 @@ int HeuristicPolicy::select(const Episode& ep, const std::vector<int>& feasible,
   double gain_sum = 0, dist_sum = 0;
   const int cur = ep.current();
   for (std::size_t i = 0; i < feasible.size(); ++i) {
-    gain[i] = ep.gain(feasible[i])[static_cast<int>(metric_)];
+    gain[i] = ep.gain(feasible[i])[metric_];
     dist[i] = ep.instance.distance(cur, feasible[i]);
     gain_sum += gain[i];
     dist_sum += dist[i];

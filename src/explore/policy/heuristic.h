@@ -10,12 +10,14 @@ namespace explore {
 /// ties go to the lowest node index.
 class HeuristicPolicy : public Policy {
  public:
-  HeuristicPolicy(Metric metric, double lambda) : metric_(metric), lambda_(lambda) {}
+  /// `metric`: the GainVector index of a registered metric (gain/metric_list.h).
+  HeuristicPolicy(int metric, double lambda) : metric_(metric), lambda_(lambda) {}
+  HeuristicPolicy(Metric metric, double lambda) : HeuristicPolicy(static_cast<int>(metric), lambda) {}
   std::string name() const override { return metric_name(metric_); }
   int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
 
  private:
-  Metric metric_;
+  int metric_;
   double lambda_;
 };
 

@@ -1,5 +1,6 @@
-// Policy registry: a name maps to a factory. Adding a policy is one class plus one line here; a family
-// of policies named by a prefix (explore:MODEL) registers itself from its own layer.
+// Policy registry: a name maps to a factory. Adding a policy is one class plus one line here; each
+// registered information-gain metric brings its heuristic; a family of policies named by a prefix
+// (explore:MODEL) registers itself from its own layer.
 #include <functional>
 #include <map>
 #include <mutex>
@@ -15,33 +16,35 @@ namespace {
 
 using Factory = std::function<std::unique_ptr<Policy>(const PolicySettings&)>;
 
-std::unique_ptr<Policy> heuristic(Metric m, const PolicySettings& s) {
-  return std::make_unique<HeuristicPolicy>(m, s.lambda);
-}
-
+/// Every policy by name: one heuristic per registered metric (gain/metric_list.h), then the others.
 const std::vector<std::pair<std::string, Factory>>& registry() {
-  static const std::vector<std::pair<std::string, Factory>> r = {
-      {"average_entropy", [](const PolicySettings& s) { return heuristic(Metric::AverageEntropy, s); }},
-      {"occlusion_aware", [](const PolicySettings& s) { return heuristic(Metric::OcclusionAware, s); }},
-      {"unobserved_voxel", [](const PolicySettings& s) { return heuristic(Metric::UnobservedVoxel, s); }},
-      {"rear_side_voxel", [](const PolicySettings& s) { return heuristic(Metric::RearSideVoxel, s); }},
-      {"rear_side_entropy", [](const PolicySettings& s) { return heuristic(Metric::RearSideEntropy, s); }},
-      {"proximity_count", [](const PolicySettings& s) { return heuristic(Metric::ProximityCount, s); }},
-      {"random", [](const PolicySettings&) { return std::make_unique<RandomPolicy>(); }},
-      {"greedy", [](const PolicySettings&) { return std::make_unique<GreedyPolicy>(); }},
-      {"oracle", [](const PolicySettings&) { return std::make_unique<OraclePolicy>(true); }},
-      {"oracle_open_loop", [](const PolicySettings&) { return std::make_unique<OraclePolicy>(false); }},
-      {"oracle_argmax_q",
-       [](const PolicySettings& s) { return std::make_unique<OracleArgmaxQPolicy>(OracleConfig{s.oracle_replan}); }},
-      {"hallucinating_oracle",
-       [](const PolicySettings& s) { return std::make_unique<HallucinatingOraclePolicy>(s.pool, s.hallucination); }},
-  };
+  static const std::vector<std::pair<std::string, Factory>> r = [] {
+    std::vector<std::pair<std::string, Factory>> v;
+    for (int m = 0; m < kMetricCount; ++m)
+      v.emplace_back(metric_name(m), [m](const PolicySettings& s) { return std::make_unique<HeuristicPolicy>(m, s.lambda); });
+    v.emplace_back("random", [](const PolicySettings&) { return std::make_unique<RandomPolicy>(); });
+    v.emplace_back("greedy", [](const PolicySettings&) { return std::make_unique<GreedyPolicy>(); });
+    v.emplace_back("oracle", [](const PolicySettings&) { return std::make_unique<OraclePolicy>(true); });
+    v.emplace_back("oracle_open_loop", [](const PolicySettings&) { return std::make_unique<OraclePolicy>(false); });
+    v.emplace_back("oracle_argmax_q", [](const PolicySettings& s) {
+      return std::make_unique<OracleArgmaxQPolicy>(OracleConfig{s.oracle_replan});
+    });
+    v.emplace_back("hallucinating_oracle", [](const PolicySettings& s) {
+      return std::make_unique<HallucinatingOraclePolicy>(s.pool, s.hallucination);
+    });
+    return v;
+  }();
   return r;
 }
 
 /// Registered, but left out of the default `policies` list: yardsticks that cost |A| (oracle_argmax_q)
-/// or K × |A| (hallucinating_oracle) oracle roll-outs per decision.
-bool costly(const std::string& name) { return name == "hallucinating_oracle" || name == "oracle_argmax_q"; }
+/// or K × |A| (hallucinating_oracle) oracle roll-outs per decision, and the heuristics of metrics
+/// registered with kDefaultPolicy = false.
+bool in_default_list(const std::string& name) {
+  if (name == "hallucinating_oracle" || name == "oracle_argmax_q") return false;
+  Metric m;
+  return !parse_metric(name, m) || metric_in_default_policies(static_cast<int>(m));
+}
 
 std::string known_names() {
   std::string out;
@@ -55,7 +58,7 @@ const std::vector<std::string>& builtin_policy_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v;
     for (const auto& [n, f] : registry())
-      if (!costly(n)) v.push_back(n);
+      if (in_default_list(n)) v.push_back(n);
     return v;
   }();
   return names;
