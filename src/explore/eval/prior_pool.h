@@ -1,6 +1,6 @@
 #pragma once
 // The hallucinating oracle's prior pool for an evaluation: K worlds per distinct grid of the evaluated
-// worlds, drawn from the prior's generator with seeds of the `prior` stream (config/splits.h).
+// worlds, drawn from the prior's generator with seeds of the `prior` stream (core/splits.h).
 #include <memory>
 #include <vector>
 

@@ -76,7 +76,7 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
   j["config"] = resolved;
   j["instances"] = c.instance_count();
   j["split"] = stream_name(c.split);
-  nlohmann::json streams = nlohmann::json::object();  // the seed tags behind each stream (config/splits.h)
+  nlohmann::json streams = nlohmann::json::object();  // the seed tags behind each stream (core/splits.h)
   for (Stream st : {Stream::Train, Stream::Dev, Stream::Test, Stream::Prior}) {
     const StreamTags tags = stream_tags(st);
     streams[stream_name(st)] = {{"world", tags.world}, {"node_set", tags.node_set}, {"episode", tags.episode}};

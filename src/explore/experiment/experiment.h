@@ -53,7 +53,7 @@ struct PriorSource {
 
 struct ExperimentConfig {
   std::uint64_t seed = 1;       ///< master seed; every random choice derives from it
-  /// The stream the evaluated worlds and node sets come from (config/splits.h): dev unless the run is
+  /// The stream the evaluated worlds and node sets come from (core/splits.h): dev unless the run is
   /// `explore eval --split test`.
   Stream split = Stream::Dev;
   PriorSource prior;

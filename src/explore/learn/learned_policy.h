@@ -21,7 +21,7 @@ class LearnedPolicy : public Policy {
 };
 
 /// Registers the `explore:MODEL_FILE` family with the policy registry (once; later calls do nothing).
-/// The layers that read policy names (config, eval) call it before they do.
+/// The layers that read policy names (experiment, eval, api) call it before they do.
 void register_learned_policies();
 
 }  // namespace explore

@@ -11,8 +11,7 @@
 namespace explore {
 
 void validate(const RegressorConfig& c, const std::string& prefix) {
-  if (c.kind != "random_forest" && c.kind != "xgboost_forest" && c.kind != "xgboost_boosted")
-    throw InputError(prefix + "regressor: must be random_forest, xgboost_forest or xgboost_boosted");
+  find_regressor_kind(c.kind, prefix + "regressor");
   const auto& f = c.forest;
   if (f.trees < 1 || f.trees > 10000) throw InputError(prefix + "forest.trees: must be in [1, 10000]");
   if (f.min_samples_per_leaf < 1) throw InputError(prefix + "forest.min_samples_per_leaf: must be at least 1");
@@ -26,19 +25,6 @@ void validate(const RegressorConfig& c, const std::string& prefix) {
 }
 
 namespace {
-
-std::unique_ptr<Regressor> train_kind(const std::vector<FeatureVector>& x, const std::vector<float>& y,
-                                      const RegressorConfig& c, std::uint64_t seed, int threads) {
-  if (c.kind == "random_forest") return train_dlib_forest(x, y, c.forest, seed);
-  if (c.kind == "xgboost_forest" || c.kind == "xgboost_boosted") return train_xgboost(x, y, c, seed, threads);
-  throw InputError("regressor '" + c.kind + "' is not available in this build");
-}
-
-std::unique_ptr<Regressor> load_kind(const std::string& kind, const std::string& bytes, const std::string& origin) {
-  if (kind == "random_forest") return load_dlib_forest(bytes, origin);
-  if (kind == "xgboost_forest" || kind == "xgboost_boosted") return load_xgboost(bytes, origin);
-  throw InputError(origin + ": unknown regressor kind '" + kind + "'");
-}
 
 void put_u32(std::string& s, std::uint32_t v) { s.append(reinterpret_cast<const char*>(&v), sizeof v); }
 
@@ -71,7 +57,7 @@ QModel QModel::train(const std::vector<FeatureVector>& x, const std::vector<floa
   if (x.empty() || x.size() != y.size()) throw std::logic_error("QModel::train: empty or mismatched data");
   QModel m;
   m.kind_ = config.kind;
-  m.impl_ = train_kind(x, y, config, seed, threads);
+  m.impl_ = find_regressor_kind(config.kind, "train.regressor").train(x, y, config, seed, threads);
   return m;
 }
 
@@ -134,7 +120,7 @@ QModel QModel::load(const std::string& path) {
     }
   }
   check_features(names, path);
-  m.impl_ = load_kind(m.kind_, payload.substr(at), path);
+  m.impl_ = find_regressor_kind(m.kind_, path + ": regressor").load(payload.substr(at), path);
   return m;
 }
 

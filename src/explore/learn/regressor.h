@@ -1,6 +1,6 @@
 #pragma once
 // The regressor behind QModel. Each library-backed kind implements this interface in its own file and
-// registers a trainer and a loader in q_model.cpp.
+// registers a trainer and a loader with one line in learn/regressor_registry.cpp.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -44,6 +44,22 @@ class Regressor {
   /// Library bytes of the trained model (wrapped by QModel in a checked file).
   virtual std::string serialize() const = 0;
 };
+
+/// A regressor kind of the registry (learn/regressor_registry.cpp): `train` fits one on (x, y) with
+/// the config and seed (`threads` > 0 caps the library's training threads), `load` reads the bytes its
+/// serialize() wrote and throws InputError(`origin` + ...) for bytes it cannot read.
+struct RegressorKind {
+  std::string name;         ///< the train.regressor value
+  std::string description;  ///< for docs and error messages
+  std::unique_ptr<Regressor> (*train)(const std::vector<FeatureVector>& x, const std::vector<float>& y,
+                                      const RegressorConfig& config, std::uint64_t seed, int threads);
+  std::unique_ptr<Regressor> (*load)(const std::string& bytes, const std::string& origin);
+};
+
+/// Every registered kind, in registration order.
+const std::vector<RegressorKind>& regressor_kinds();
+/// The kind named `name`; throws InputError naming `field` and listing the known kinds otherwise.
+const RegressorKind& find_regressor_kind(const std::string& name, const std::string& field);
 
 /// dlib random forest (learn/dlib_forest.cpp).
 std::unique_ptr<Regressor> train_dlib_forest(const std::vector<FeatureVector>& x, const std::vector<float>& y,
