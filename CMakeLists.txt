@@ -83,9 +83,12 @@ if(EXPLORE_BUILD_TESTS)
   add_dependencies(explore_tests explore)
   include(GoogleTest)
   gtest_discover_tests(explore_tests DISCOVERY_TIMEOUT 60)
-  # cmake --install into a temporary prefix, then examples/ built against it (docs/API.md).
-  add_test(NAME Install.ExampleBuildsAgainstTheInstalledPackage
-           COMMAND ${CMAKE_SOURCE_DIR}/scripts/test-install.sh ${CMAKE_BINARY_DIR})
+  # cmake --install into a temporary prefix, then examples/ built against it (docs/API.md). Not in
+  # sanitizer builds: a sanitized libexplore.so cannot be loaded by the example, which is not.
+  if(NOT EXPLORE_SANITIZE AND NOT EXPLORE_BUILD_FUZZERS)
+    add_test(NAME Install.ExampleBuildsAgainstTheInstalledPackage
+             COMMAND ${CMAKE_SOURCE_DIR}/scripts/test-install.sh ${CMAKE_BINARY_DIR})
+  endif()
 endif()
 
 if(EXPLORE_BUILD_BENCH)

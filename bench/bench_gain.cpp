@@ -3,6 +3,7 @@
 // half explored, in <= 5 ms on one core. Results are recorded in docs/PERFORMANCE.md.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -15,6 +16,7 @@
 #include "explore/learn/q_model.h"
 #include "explore/oracle/gcb.h"
 #include "explore/world/generators.h"
+#include "explore/world/geodesic.h"
 #include "hand_fused_walk.h"
 
 namespace {
@@ -108,6 +110,30 @@ void BM_FusedWalk(benchmark::State& state, const std::string& generator) {
 }
 BENCHMARK_CAPTURE(BM_FusedWalk, block_world, std::string("block_world"))
     ->ArgName("form")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+/// Geodesic travel costs for every pair of 300 nodes on a 1000 x 1000 map (block_world at 0.5 m), on
+/// state.range(0) threads. Target (travel.cost: geodesic): <= 1 s on 2 threads.
+void BM_GeodesicAllPairs(benchmark::State& state) {
+  static const auto world = [] {
+    GeneratorConfig g;
+    g.name = "block_world";
+    g.width = g.height = 1000;
+    g.resolution = 0.5;
+    return std::make_shared<const World>(generate_world(g, 3));
+  }();
+  static const std::vector<Pose> nodes = sample_nodes(*world, 300, 5);
+  const int threads = static_cast<int>(state.range(0));
+  std::size_t finite = 0;
+  for (auto _ : state) {
+    const std::vector<double> table = geodesic_distance_table(*world, nodes, threads);
+    finite = 0;
+    for (double d : table) finite += std::isfinite(d);
+    benchmark::DoNotOptimize(table.data());
+  }
+  state.counters["free_cells"] = static_cast<double>(world->count(CellState::Free));
+  state.counters["finite_pairs"] = static_cast<double>(finite);
+}
+BENCHMARK(BM_GeodesicAllPairs)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_BeliefIntegrate(benchmark::State& state) {
   const Fixture& f = fixture("block_world");

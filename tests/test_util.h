@@ -11,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include "explore/core/error.h"
 #include "explore/episode/instance.h"
 #include "explore/world/generators.h"
 #include "explore/world/grid.h"
@@ -43,6 +46,17 @@ class TempDir {
  private:
   fs::path path_;
 };
+
+/// Runs f and expects an InputError whose message contains `part`.
+template <class F>
+void expect_input_error(F&& f, const std::string& part) {
+  try {
+    f();
+    ADD_FAILURE() << "no InputError; expected one containing: " << part;
+  } catch (const explore::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
 
 inline void write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);

@@ -130,6 +130,9 @@ Planner Planner::from_config_file(const std::string& path, const std::vector<std
   PlannerConfig c;
   c.policy = experiment.planner_policy.empty() ? experiment.policies.front() : experiment.planner_policy;
   tree.check_unknown_keys();
+  if (experiment.travel == TravelCost::Geodesic)
+    throw InputError(path + ": travel.cost: geodesic travel needs the ground truth's floor plan, which an online "
+                            "planner does not have; it measures travel in straight lines (travel.cost: euclidean)");
   if (experiment.world.kind == WorldKind::Tum)
     throw InputError(path + ": world.tum: a recorded sequence has no grid of its own to plan on; give the planner "
                             "a grid (PlannerConfig) or a map");

@@ -69,7 +69,7 @@ std::vector<int> Episode::feasible_actions() const {
   const double left = remaining_budget();
   const int cur = current();
   for (int a = 0; a < static_cast<int>(instance.nodes.size()); ++a)
-    if (!visited[a] && instance.distance(cur, a) <= left) out.push_back(a);
+    if (!visited[a] && instance.distance(cur, a) <= left && reachable(instance.distance(cur, a))) out.push_back(a);
   return out;
 }
 

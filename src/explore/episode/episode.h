@@ -41,7 +41,7 @@ struct Episode {
 
   int current() const { return path.back(); }
   double remaining_budget() const { return config.budget - cost; }
-  /// A_feas(s): unvisited nodes reachable within the remaining budget, ascending index.
+  /// A_feas(s): unvisited nodes reachable (a finite travel cost) within the remaining budget, ascending index.
   std::vector<int> feasible_actions() const;
   /// Moves to node `a` (must be feasible), senses there, updates belief and coverage; returns the reward
   /// ΔF(a | s) / F(V).

@@ -88,6 +88,14 @@ ProblemInstance build_coverage_instance(std::shared_ptr<const World> world, std:
 
 ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
                                const SensorConfig& sensor, std::string label) {
+  return build_instance(std::move(world), std::move(nodes), sensor, std::move(label), TravelCost::Euclidean, 1);
+}
+
+ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
+                               const SensorConfig& sensor, std::string label, TravelCost travel, int threads) {
+  if (travel == TravelCost::Geodesic && nodes.size() > kMaxDistanceTableNodes)
+    throw InputError("travel.cost: geodesic travel needs a distance table, which holds at most " +
+                     std::to_string(kMaxDistanceTableNodes) + " nodes (nodes is " + std::to_string(nodes.size()) + ")");
   ProblemInstance inst;
   inst.world = std::move(world);
   inst.nodes = std::move(nodes);
@@ -104,7 +112,8 @@ ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<P
   finish_coverage(inst);
   inst.view_boxes.reserve(inst.views.size());
   for (const NodeView& view : inst.views) inst.view_boxes.push_back(view_box(inst.world->geometry, view));
-  inst.distances = distance_table(inst.nodes);
+  inst.distances = travel == TravelCost::Geodesic ? geodesic_distance_table(*inst.world, inst.nodes, threads, inst.label)
+                                                 : distance_table(inst.nodes);
   return inst;
 }
 

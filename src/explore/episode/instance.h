@@ -2,11 +2,13 @@
 // A problem instance: one ground-truth world with one node set, and everything about it that stays
 // fixed during an episode (per-node ray geometry, true measurements, covered objects).
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "explore/sensor/sensor.h"
+#include "explore/world/geodesic.h"
 #include "explore/world/grid.h"
 #include "explore/world/node_set.h"
 
@@ -14,6 +16,10 @@ namespace explore {
 
 /// Node sets up to this size get a distance table (8 · 2048² bytes = 32 MiB at most).
 constexpr std::size_t kMaxDistanceTableNodes = 2048;
+
+/// Whether a travel cost is a way there at all: geodesic travel is +inf between nodes that cannot reach
+/// each other, which an unbounded budget (+inf) would otherwise cover.
+inline bool reachable(double travel_cost) { return travel_cost < std::numeric_limits<double>::infinity(); }
 
 /// Axis-aligned box of grid cells, inclusive bounds (cell coordinates).
 struct CellBox {
@@ -38,7 +44,8 @@ struct ProblemInstance {
   std::vector<std::uint32_t> object_node_begin, object_nodes;
   std::size_t coverable = 0;  ///< F(V) in cells: objects covered by all nodes together
   std::string label;          ///< e.g. "parallel_lines seed 5 / node set 2"
-  /// Travel cost between every pair of nodes, row-major (|A|² doubles, filled by build_instance): the
+  /// Travel cost between every pair of nodes, row-major (|A|² doubles, filled by build_instance;
+  /// Euclidean, or geodesic through the free cells with +inf between nodes that cannot reach each other): the
   /// oracle's route search and every feasibility check read it, and computing it on the fly (hypot) was
   /// a fifth of training time. Empty for a hand-built instance or above kMaxDistanceTableNodes nodes;
   /// distances are then computed when asked, with the same function (so the same values).
@@ -68,6 +75,11 @@ void index_object_nodes(ProblemInstance& instance);
 /// the reward normalisation ΔF / F(V) is then undefined.
 ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
                                const SensorConfig& sensor, std::string label);
+
+/// The same, with the travel cost between nodes measured as `travel` says (world/geodesic.h; geodesic
+/// distances are computed on `threads` threads and need at most kMaxDistanceTableNodes nodes).
+ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
+                               const SensorConfig& sensor, std::string label, TravelCost travel, int threads);
 
 /// The coverage part of build_instance(world, nodes, sensor, label) alone: object_hits, object_cells,
 /// coverable, the object -> nodes index and the given `distances` (those of the same nodes in another

@@ -303,6 +303,11 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   c.nodes = t.get_int("nodes", c.nodes);
   if (c.nodes < 2) throw InputError(t.where("nodes") + " must be at least 2 (the start and one more node)");
   if (c.nodes > 200000) throw InputError(t.where("nodes") + " must be at most 200000");
+  try {
+    c.travel = parse_travel_cost(t.get_string("travel.cost", travel_cost_name(c.travel)), "travel.cost");
+  } catch (const InputError& e) {
+    throw with_origin(t, e);
+  }
   c.threads = t.get_int("threads", c.threads);
   if (c.threads < 0) throw InputError(t.where("threads") + " must be >= 0 (0 = all cores)");
   c.policy.lambda = t.get_double("lambda", c.policy.lambda);
@@ -333,6 +338,9 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   }
 
   read_world_source(t, c);
+  if (c.travel == TravelCost::Geodesic && c.world.volumetric())
+    throw InputError(t.where("travel.cost") + " geodesic is implemented for 2D worlds only (free-voxel paths in 3D are "
+                                              "not yet); use euclidean");
   c.world.tum.threads = c.threads;  // fusing a sequence gives the same voxels on any thread count
   read_sensor(t, c);
   read_start_and_views(t, c);

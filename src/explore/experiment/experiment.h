@@ -59,6 +59,9 @@ struct ExperimentConfig {
   PriorSource prior;
   EpisodeConfig episode;        ///< budget, horizon, belief
   int nodes = 300;              ///< |A|: nodes per node set, start included
+  /// travel.cost: how far apart nodes are for the budget, feasibility, the oracle and the features
+  /// (world/geodesic.h). Euclidean by default, the paper's setting.
+  TravelCost travel = TravelCost::Euclidean;
   std::optional<Pose> start;  ///< [x, y, heading_deg] (2D) or [x, y, z, heading_deg, pitch_deg] (3D)
   SensorConfig sensor;        ///< laser in 2D worlds, depth camera in 3D worlds
   ViewSamplingConfig views;   ///< 3D node sampling (views.*)

@@ -39,7 +39,7 @@ ProblemInstance build_eval_instance(const ExperimentConfig& c, std::shared_ptr<c
                                     std::size_t k) {
   auto nodes = sample_nodes(*world, c.nodes, stream_node_set_seed(c.seed, c.split, w, k), c.start, c.views);
   const std::string label = world->source + " / node set " + std::to_string(k);
-  return build_instance(std::move(world), std::move(nodes), c.sensor, label);
+  return build_instance(std::move(world), std::move(nodes), c.sensor, label, c.travel, 1);
 }
 
 namespace {
@@ -57,7 +57,7 @@ std::vector<ProblemInstance> build_instances(const ExperimentConfig& e, Stream s
     const std::size_t w = i / node_sets, k = i % node_sets;
     auto nodes = sample_nodes(*world_list[w], e.nodes, stream_node_set_seed(e.seed, stream, w, k), e.start, e.views);
     out[i] = build_instance(world_list[w], std::move(nodes), e.sensor,
-                            tag + " " + world_list[w]->source + " / node set " + std::to_string(k));
+                            tag + " " + world_list[w]->source + " / node set " + std::to_string(k), e.travel, 1);
   };
   // Training keeps every instance, and their views can dominate memory (3D: about 110 MB per desk of
   // 50 views): the first instance tells what all of them will need.

@@ -32,7 +32,9 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
   std::vector<int> candidates;
   std::vector<std::size_t> gain(inst.nodes.size(), 0);
   for (int v = 0; v < static_cast<int>(inst.nodes.size()); ++v) {
-    if (visited[v] || d(current, v) > budget_left) continue;
+    // Every candidate is then in the current node's connected part of the world, and so are all the
+    // distances among them and the route: no insertion below can cost +inf.
+    if (visited[v] || d(current, v) > budget_left || !reachable(d(current, v))) continue;
     gain[v] = marginal(inst, covered_in, v);
     if (gain[v] > 0) candidates.push_back(v);
   }

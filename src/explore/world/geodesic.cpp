@@ -1,0 +1,128 @@
+#include "explore/world/geodesic.h"
+
+#include <cmath>
+#include <limits>
+
+#include "explore/core/error.h"
+#include "explore/core/parallel.h"
+
+namespace explore {
+
+TravelCost parse_travel_cost(const std::string& name, const std::string& field) {
+  if (name == "euclidean") return TravelCost::Euclidean;
+  if (name == "geodesic") return TravelCost::Geodesic;
+  throw InputError(field + " must be euclidean or geodesic, not '" + name + "'");
+}
+
+const char* travel_cost_name(TravelCost cost) { return cost == TravelCost::Geodesic ? "geodesic" : "euclidean"; }
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSqrt2 = 1.41421356237309504880;
+
+/// The free cells with a blocked border of one cell, so that neighbour steps need no bounds checks.
+struct PaddedGrid {
+  int width = 0, height = 0;  ///< padded size
+  std::vector<std::uint8_t> free;
+  std::size_t index(int cx, int cy) const {
+    return static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(width) + static_cast<std::size_t>(cx + 1);
+  }
+};
+
+/// Per-thread search state, reused over sources (reset by one linear fill per search, which costs far
+/// less than the search and keeps the inner loop free of per-cell stamps).
+struct Search {
+  std::vector<double> dist;
+  std::vector<std::uint8_t> settled;
+  std::vector<std::uint32_t> bucket[3];
+};
+
+/// Distances (in cells) from `source` until every cell with want[cell] set is settled.
+void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, const std::vector<std::uint8_t>& want,
+              Search& s) {
+  s.dist.assign(g.free.size(), kInf);
+  s.settled.assign(g.free.size(), 0);
+  for (auto& b : s.bucket) b.clear();
+  double* dist = s.dist.data();
+  std::uint8_t* settled = s.settled.data();
+  const std::uint8_t* free = g.free.data();
+  dist[source] = 0.0;
+  s.bucket[0].push_back(static_cast<std::uint32_t>(source));
+  const std::ptrdiff_t w = g.width;
+  const std::ptrdiff_t side[4] = {1, -1, w, -w};
+  // Diagonal steps and the two side cells each passes.
+  const std::ptrdiff_t diagonal[4][3] = {{1 + w, 1, w}, {1 - w, 1, -w}, {-1 + w, -1, w}, {-1 - w, -1, -w}};
+  std::size_t pending = 1, left = targets;
+  for (std::size_t k = 0; pending > 0 && left > 0; ++k) {
+    std::vector<std::uint32_t>& current = s.bucket[k % 3];
+    // Every entry of bucket k is final: relaxing from d >= k adds at least one cell, into a later bucket.
+    for (std::size_t e = 0; e < current.size(); ++e) {
+      const std::ptrdiff_t c = current[e];
+      --pending;
+      if (settled[c] || static_cast<std::size_t>(dist[c]) != k) continue;  // stale entry
+      settled[c] = 1;
+      if (want[static_cast<std::size_t>(c)] && --left == 0) break;
+      const double d = dist[c];
+      auto relax = [&](std::ptrdiff_t to, double nd) {
+        if (dist[to] <= nd) return;
+        dist[to] = nd;
+        s.bucket[static_cast<std::size_t>(nd) % 3].push_back(static_cast<std::uint32_t>(to));
+        ++pending;
+      };
+      for (std::ptrdiff_t o : side)
+        if (free[c + o]) relax(c + o, d + 1.0);
+      for (const auto& dg : diagonal)
+        if (free[c + dg[0]] && free[c + dg[1]] && free[c + dg[2]]) relax(c + dg[0], d + kSqrt2);
+    }
+    current.clear();
+  }
+}
+
+}  // namespace
+
+std::vector<double> geodesic_distance_table(const World& world, const std::vector<Pose>& poses, int threads,
+                                            const std::string& what) {
+  const GridGeometry& geo = world.geometry;
+  if (geo.volumetric())
+    throw InputError("travel.cost: geodesic travel is implemented for 2D worlds only (" + world.source + " is 3D)");
+  PaddedGrid g;
+  g.width = geo.width + 2;
+  g.height = geo.height + 2;
+  g.free.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), 0);
+  for (int cy = 0; cy < geo.height; ++cy)
+    for (int cx = 0; cx < geo.width; ++cx) g.free[g.index(cx, cy)] = world.at(cx, cy) == CellState::Free;
+  const std::size_t n = poses.size();
+  std::vector<std::size_t> cell(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    int cx, cy;
+    if (!geo.cell_of(poses[i].x, poses[i].y, cx, cy) || !g.free[g.index(cx, cy)])
+      throw InputError(what + ": node " + std::to_string(i) + " does not lie on a free cell of " + world.source +
+                       ", so geodesic travel has nowhere to start from");
+    cell[i] = g.index(cx, cy);
+  }
+  std::vector<double> table(n * n, 0.0);
+  // Row i holds the searches' results for j > i; the lower half mirrors it, so the table is symmetric
+  // bit for bit (a path summed from its other end could differ in the last bit).
+  parallel_for(n, threads, [&](std::size_t i) {
+    thread_local Search search;
+    thread_local std::vector<std::uint8_t> want;
+    want.assign(g.free.size(), 0);
+    std::size_t targets = 0;
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (!want[cell[j]]) want[cell[j]] = 1, ++targets;
+    dijkstra(g, cell[i], targets, want, search);
+    for (std::size_t j = i + 1; j < n; ++j) {
+      double d;
+      if (cell[j] == cell[i]) d = distance(poses[i], poses[j]);
+      else if (search.settled[cell[j]]) d = search.dist[cell[j]] * geo.resolution;
+      else d = kInf;
+      table[i * n + j] = d;
+    }
+  });
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < i; ++j) table[i * n + j] = table[j * n + i];
+  return table;
+}
+
+}  // namespace explore

@@ -1,0 +1,235 @@
+// Geodesic travel (world/geodesic.h): against a plain heap Dijkstra on random small grids, unreachable
+// nodes, the triangle inequality, symmetry, thread counts, and travel.cost in a whole evaluation.
+#include "explore/world/geodesic.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <queue>
+#include <sstream>
+
+#include "explore/core/error.h"
+#include "explore/core/rng.h"
+#include "explore/episode/episode.h"
+#include "explore/experiment/experiment.h"
+#include "explore/experiment/instances.h"
+#include "explore/world/node_set.h"
+#include "test_util.h"
+
+namespace {
+
+using explore::CellState;
+using explore::Pose;
+using explore::World;
+
+World random_grid(explore::Rng& rng, int w, int h, double blocked) {
+  World world;
+  world.geometry.width = w;
+  world.geometry.height = h;
+  world.geometry.resolution = 0.5;
+  world.geometry.origin_x = -2.0;
+  world.cells.resize(world.geometry.size());
+  for (auto& c : world.cells) c = rng.uniform() < blocked ? CellState::Occupied : CellState::Free;
+  world.source = "random grid";
+  return world;
+}
+
+/// Shortest paths from one cell by a binary-heap Dijkstra, moves written out one by one: a side step
+/// costs 1, a diagonal one √2 and needs both cells beside it free. In cells; +inf if unreachable.
+std::vector<double> heap_dijkstra(const World& world, int sx, int sy) {
+  const int w = world.geometry.width, h = world.geometry.height;
+  auto free = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && world.at(x, y) == CellState::Free; };
+  std::vector<double> dist(static_cast<std::size_t>(w * h), INFINITY);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[static_cast<std::size_t>(sy * w + sx)] = 0;
+  queue.push({0.0, sy * w + sx});
+  while (!queue.empty()) {
+    const auto [d, c] = queue.top();
+    queue.pop();
+    if (d > dist[static_cast<std::size_t>(c)]) continue;
+    const int x = c % w, y = c / w;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || !free(x + dx, y + dy)) continue;
+        if (dx != 0 && dy != 0 && !(free(x + dx, y) && free(x, y + dy))) continue;
+        const double nd = d + (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0);
+        const int to = (y + dy) * w + x + dx;
+        if (nd < dist[static_cast<std::size_t>(to)]) dist[static_cast<std::size_t>(to)] = nd, queue.push({nd, to});
+      }
+  }
+  return dist;
+}
+
+TEST(Geodesic, EqualsAHeapDijkstraOnRandomGrids) {
+  explore::Rng rng(17);
+  int unreachable = 0, compared = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const World world = random_grid(rng, 6 + static_cast<int>(rng.index(20)), 5 + static_cast<int>(rng.index(18)), 0.35);
+    if (world.count(CellState::Free) < 2) continue;
+    const std::vector<Pose> nodes = explore::sample_nodes(world, 10, static_cast<std::uint64_t>(trial));
+    const std::vector<double> table = explore::geodesic_distance_table(world, nodes, 1);
+    const auto& g = world.geometry;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      int ix, iy, jx, jy;
+      ASSERT_TRUE(g.cell_of(nodes[i].x, nodes[i].y, ix, iy));
+      const std::vector<double> want = heap_dijkstra(world, ix, iy);
+      for (std::size_t j = 0; j < nodes.size(); ++j) {
+        ASSERT_TRUE(g.cell_of(nodes[j].x, nodes[j].y, jx, jy));
+        const double got = table[i * nodes.size() + j];
+        if (ix == jx && iy == jy) {
+          EXPECT_DOUBLE_EQ(got, explore::distance(nodes[i], nodes[j]));
+          continue;
+        }
+        const double expected = want[static_cast<std::size_t>(jy * g.width + jx)] * g.resolution;
+        if (std::isinf(expected)) {
+          EXPECT_TRUE(std::isinf(got)) << "trial " << trial << " " << i << " -> " << j;
+          ++unreachable;
+        } else {
+          EXPECT_NEAR(got, expected, 1e-9 * (1 + expected)) << "trial " << trial << " " << i << " -> " << j;
+          // A grid path is never shorter than the straight line between the cells' centres.
+          EXPECT_GE(got + 1e-9, std::hypot((jx - ix) * g.resolution, (jy - iy) * g.resolution));
+        }
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 2000);
+  EXPECT_GT(unreachable, 10) << "the random grids should cut some nodes off";
+}
+
+TEST(Geodesic, SymmetricTriangleInequalityAndTheSameOnTwoThreads) {
+  explore::Rng rng(5);
+  for (int trial = 0; trial < 10; ++trial) {
+    const World world = random_grid(rng, 40, 30, 0.25);
+    const std::vector<Pose> nodes = explore::sample_nodes(world, 25, static_cast<std::uint64_t>(trial));
+    const std::vector<double> t1 = explore::geodesic_distance_table(world, nodes, 1);
+    const std::vector<double> t2 = explore::geodesic_distance_table(world, nodes, 2);
+    ASSERT_EQ(t1, t2);
+    const std::size_t n = nodes.size();
+    for (std::size_t a = 0; a < n; ++a) {
+      EXPECT_EQ(t1[a * n + a], 0.0);
+      for (std::size_t b = 0; b < n; ++b) {
+        ASSERT_EQ(t1[a * n + b], t1[b * n + a]);  // bit for bit
+        for (std::size_t c = 0; c < n; ++c) {
+          if (std::isfinite(t1[a * n + b]) && std::isfinite(t1[b * n + c])) {
+            EXPECT_LE(t1[a * n + c], t1[a * n + b] + t1[b * n + c] + 1e-9) << a << " " << b << " " << c;
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(Geodesic, AWallMakesTheOtherSideInfeasibleAndTheDoorTheWay) {
+  // 20 x 10 cells of 1 m; a wall at x = 10 with a door at y = 9 (the top row).
+  World world;
+  world.geometry.width = 20;
+  world.geometry.height = 10;
+  world.cells.assign(world.geometry.size(), CellState::Free);
+  for (int y = 0; y < 9; ++y) world.cells[world.geometry.index(10, y)] = CellState::Occupied;
+  world.source = "wall";
+  const std::vector<Pose> nodes = {{5.5, 0.5, 0}, {15.5, 0.5, 0}, {5.5, 8.5, 0}};
+  std::vector<double> t = explore::geodesic_distance_table(world, nodes, 1);
+  // Around through the door: up 9 cells and over 10, two of the moves diagonal at best.
+  EXPECT_GT(t[0 * 3 + 1], 18.0);
+  EXPECT_LT(t[0 * 3 + 1], 24.0);
+  EXPECT_DOUBLE_EQ(t[0 * 3 + 2], 8.0);
+  world.cells[world.geometry.index(10, 9)] = CellState::Occupied;  // close the door
+  t = explore::geodesic_distance_table(world, nodes, 1);
+  EXPECT_TRUE(std::isinf(t[0 * 3 + 1]));
+  // In an episode the node behind the wall is never feasible, whatever the budget.
+  world.cells[world.geometry.index(3, 3)] = CellState::Occupied;  // something to see
+  auto shared = std::make_shared<const World>(world);
+  std::vector<Pose> poses = {{5.5, 0.5, 1.5}, {15.5, 0.5, 0}, {5.5, 8.5, -1.5}};
+  const explore::ProblemInstance inst =
+      explore::build_instance(shared, poses, explore::LaserConfig{}, "wall", explore::TravelCost::Geodesic, 1);
+  explore::EpisodeConfig cfg;
+  cfg.budget = INFINITY;
+  explore::Episode ep(inst, cfg);
+  EXPECT_EQ(ep.feasible_actions(), std::vector<int>({2}));
+  // A node on an occupied cell has no free cell to start from.
+  poses[1] = {10.5, 3.5, 0};
+  explore_test::expect_input_error(
+      [&] { explore::build_instance(shared, poses, explore::LaserConfig{}, "wall", explore::TravelCost::Geodesic, 1); },
+      "node 1 does not lie on a free cell");
+}
+
+TEST(Geodesic, TravelCostInAnExperiment) {
+  auto read = [](const std::string& yaml) {
+    explore::ConfigTree t = explore::ConfigTree::from_string(yaml, "travel.yaml");
+    return explore::read_experiment(t);
+  };
+  const std::string base = "seed: 2\nbudget: 150\nhorizon: 6\nnodes: 40\nworld: {generator: block_world, width: 80, height: 80}\n";
+  EXPECT_EQ(read(base).travel, explore::TravelCost::Euclidean);  // the paper's setting by default
+  const explore::ExperimentConfig geo = read(base + "travel: {cost: geodesic}\n");
+  ASSERT_EQ(geo.travel, explore::TravelCost::Geodesic);
+  explore_test::expect_input_error([&] { read(base + "travel: {cost: manhattan}\n"); }, "travel.cost must be euclidean or geodesic");
+  explore_test::expect_input_error(
+      [&] { read("world: {generator: office_desk}\ntravel: {cost: geodesic}\n"); }, "2D worlds only");
+  // Geodesic costs are never shorter than straight lines, and some pairs are longer.
+  const auto world = std::make_shared<const World>(explore::build_world(geo, 0));
+  const explore::ProblemInstance g = explore::build_eval_instance(geo, world, 0, 0);
+  const explore::ProblemInstance e = explore::build_eval_instance(read(base), world, 0, 0);
+  ASSERT_EQ(g.nodes.size(), e.nodes.size());
+  std::size_t longer = 0;
+  for (std::size_t a = 0; a < g.nodes.size(); ++a)
+    for (std::size_t b = 0; b < g.nodes.size(); ++b) {
+      EXPECT_GE(g.distance(a, b) + 0.75 * std::sqrt(2.0), e.distance(a, b));  // within a cell of the straight line at worst
+      longer += g.distance(a, b) > e.distance(a, b) + 1.0;
+    }
+  EXPECT_GT(longer, 0u);
+}
+
+TEST(Geodesic, EvalOnAMapWithWallsRecordsGeodesicCostsAndReplaysThem) {
+  // A 30 x 20 m map (0.5 m cells) split by a wall with one door: eval with geodesic travel, then replay.
+  explore_test::TempDir dir("geodesic_eval");
+  std::vector<std::vector<int>> rows(40, std::vector<int>(60, 254));
+  for (int row = 0; row < 40; ++row) {
+    rows[row][30] = row < 4 ? 254 : 0;  // the door is at the top
+    if (row >= 25 && row < 28) rows[row][10] = rows[row][11] = 0;
+  }
+  explore_test::write_pgm_p5(dir.file("map.pgm"), rows);
+  explore_test::write_text(dir.file("c.yaml"), "seed: 4\nbudget: 60\nhorizon: 6\nnodes: 40\nsensor: {range: 10, rays: 32}\n"
+                                               "world: {maps: ['" + dir.file("map.pgm") + "'], resolution: 0.5}\n"
+                                               "eval: {node_sets: 3, snapshot_steps: [1]}\ntravel: {cost: geodesic}\n"
+                                               "policies: [unobserved_voxel, random, oracle]\n");
+  auto run = [&](const std::string& args) {
+    const std::string cmd = std::string("'") + EXPLORE_BINARY + "' " + args + " >'" + dir.file("out.txt") + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  };
+  ASSERT_EQ(run("eval --config '" + dir.file("c.yaml") + "' --episodes --out '" + dir.file("geo") + "'"), 0)
+      << explore_test::read_text(dir.file("out.txt"));
+  ASSERT_EQ(run("replay --run '" + dir.file("geo") + "'"), 0) << explore_test::read_text(dir.file("out.txt"));
+  EXPECT_NE(explore_test::read_text(dir.file("out.txt")).find("9 of 9 episodes reproduced exactly"), std::string::npos)
+      << explore_test::read_text(dir.file("out.txt"));
+  // Each step's cost is the geodesic table's entry, so the path never passes through the wall, and the
+  // budget holds.
+  explore::ConfigTree tree = explore::ConfigTree::from_file(dir.file("c.yaml"));
+  const explore::ExperimentConfig config = explore::read_experiment(tree);
+  const auto world = std::make_shared<const World>(explore::build_world(config, 0));
+  std::istringstream lines(explore_test::read_text(dir.file("geo") + "/episodes.jsonl"));
+  std::string line;
+  int checked = 0;
+  while (std::getline(lines, line)) {
+    const auto e = nlohmann::json::parse(line);
+    std::vector<Pose> nodes;
+    for (const auto& v : e["nodes"]) nodes.push_back({v[0].get<double>(), v[1].get<double>(), v[2].get<double>()});
+    const std::vector<double> table = explore::geodesic_distance_table(*world, nodes, 1);
+    double cost = 0;
+    const auto& path = e["path"];
+    for (std::size_t k = 1; k < path.size(); ++k)
+      cost += table[path[k - 1].get<std::size_t>() * nodes.size() + path[k].get<std::size_t>()];
+    EXPECT_DOUBLE_EQ(cost, e["cumulative_cost"].back().get<double>());
+    EXPECT_LE(cost, 60.0);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 9);
+}
+
+}  // namespace
