@@ -1,6 +1,7 @@
 // The online planner (include/explore/planner.h): driven by simulated scans on an imported map, it
 // chooses exactly the views `explore eval --episodes` records; its inputs are checked.
 #include "explore/planner.h"
+#include "explore/simulation.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -232,6 +233,41 @@ TEST(Planner, RefusesBadInputWithTheFieldNamed) {
   bad.data = {0, 0, 0, 101};
   expect_error([&] { p.set_belief(bad); }, "cell 3 is 101");
   expect_error([&] { Planner::from_config_file("/no/such/config.yaml"); }, "/no/such/config.yaml");
+}
+
+TEST(Planner, IntegratesDepthImagesIn3D) {
+  // A 2 x 2 x 1 m room of 5 cm voxels with a wall at x = 1.5 m; a small camera at x = 1.2 m looks at it.
+  explore::World world;
+  world.geometry.width = 40, world.geometry.height = 40, world.geometry.depth = 20, world.geometry.dims = 3;
+  world.geometry.resolution = 0.05;
+  world.cells.assign(world.geometry.size(), explore::CellState::Free);
+  for (int z = 0; z < 20; ++z)
+    for (int y = 0; y < 40; ++y) world.cells[world.geometry.index(30, y, z)] = explore::CellState::Occupied;
+  explore::CameraConfig cam;
+  cam.width = 64, cam.height = 48, cam.fx = cam.fy = 50, cam.cx = 31.5, cam.cy = 23.5, cam.stride = 4;
+  cam.min_range = 0.2, cam.max_range = 3.0;
+  explore::PlannerConfig c;
+  c.grid = world.geometry;
+  c.sensor = cam;
+  c.episode.budget = 5, c.episode.horizon = 3;
+  c.policy = "occlusion_aware";
+  Planner planner(c);
+  const Pose eye{1.2, 1.0, 0.0, 0.5};
+  planner.integrate(explore::render_depth_image(world, eye, cam), eye);
+  const auto& g = planner.belief().geometry();
+  // The wall's voxel straight ahead is occupied evidence, the air before it free evidence.
+  EXPECT_GT(planner.belief().probability(g.index(30, 20, 10)), 0.5);
+  EXPECT_LT(planner.belief().probability(g.index(26, 20, 10)), 0.5);
+  EXPECT_EQ(planner.belief().probability(g.index(10, 20, 10)), static_cast<float>(c.episode.belief.prior));  // behind the camera
+  // A view into the unseen half of the room sees cells of higher entropy on average than one facing the
+  // wall it has just seen.
+  planner.set_candidates({{1.2, 1.0, 3.14159, 0.5}, {1.25, 1.0, 0.0, 0.5}});
+  const explore::ViewChoice v = planner.next_view(eye, 5, 3);
+  ASSERT_GE(v.index, 0);
+  EXPECT_GT(v.metrics[0][static_cast<int>(explore::Metric::AverageEntropy)],
+            v.metrics[1][static_cast<int>(explore::Metric::AverageEntropy)]);
+  explore_test::expect_input_error([&] { planner.integrate(explore::DepthImage{}, eye); }, "depth: image of 0 x 0");
+  explore_test::expect_input_error([&] { planner.integrate(explore::LaserScan{}, eye); }, "2D planner");
 }
 
 }  // namespace
