@@ -29,6 +29,7 @@ nodes: 60
 world: {generator: periphery_blocks, width: 80, height: 80, resolution: 1.0}
 sensor: {fov_deg: 120, rays: 48, range: 25}
 planner: {policy: unobserved_voxel}
+train: {iterations: 2}   # a training section, as configs carry one, is accepted and ignored
 YAML
 
 cmake -S "$root/examples" -B "$tmp/examples" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release > "$tmp/configure.log"

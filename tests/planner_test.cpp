@@ -198,6 +198,22 @@ TEST(Planner, SetBeliefReadsRosOccupancyGrids) {
   }
 }
 
+TEST(Planner, ReadsTheShippedConfigurations) {
+  // A preset with a train section and every policy: the planner takes its grid, budget and horizon.
+  const Planner p = Planner::from_config_file(std::string(EXPLORE_SOURCE_DIR) + "/configs/quickstart.yaml",
+                                              {"planner.policy=proximity_count"});
+  EXPECT_EQ(p.config().grid.width, 200);
+  EXPECT_EQ(p.config().episode.horizon, 20);
+  EXPECT_EQ(p.config().policy, "proximity_count");
+  EXPECT_TRUE(p.config().outside.empty());
+  explore_test::expect_input_error(
+      [] { Planner::from_config_file(std::string(EXPLORE_SOURCE_DIR) + "/configs/quickstart.yaml", {"planner.policy=oracle"}); },
+      "ground truth");
+  explore_test::expect_input_error(
+      [] { Planner::from_config_file(std::string(EXPLORE_SOURCE_DIR) + "/configs/quickstart.yaml", {"travel.cost=geodesic"}); },
+      "travel.cost");
+}
+
 TEST(Planner, RefusesBadInputWithTheFieldNamed) {
   auto expect_error = [](auto&& f, const std::string& what) {
     try {

@@ -1,16 +1,16 @@
 #pragma once
 // explore::Planner, the online next-best-view API: a belief that grows from the robot's own scans (or is
 // set from a map built elsewhere), a set of candidate views, and the question "where next?", answered
-// by any policy of the registry: the six heuristics, random, or a learned model (explore:MODEL_FILE).
+// by any policy of the registry: the heuristics, random, or a learned model (explore:MODEL_FILE).
 //
 //   explore::Planner planner = explore::Planner::from_config_file("configs/real2d_maps.yaml");
-//   planner.sample_candidates(300, 7);
 //   planner.integrate(scan, pose);                       // every scan the robot takes
+//   planner.sample_candidates(300, 7);                   // in the space known to be free
 //   explore::ViewChoice next = planner.next_view(pose, budget_left, steps_left);
 //
 // The clairvoyant policies (greedy, the oracles) need the ground truth and are refused here; evaluate
 // them offline with explore::run_evaluation (explore/evaluation.h). Cost of next_view: one fused walk of
-// the six metrics over every candidate's rays (the same walk as one step of `explore eval`), plus the
+// the registered metrics over every candidate's rays (the same walk as one step of `explore eval`), plus the
 // policy's own work (a learned policy: one prediction per feasible candidate).
 #include <array>
 #include <cstdint>

@@ -129,6 +129,7 @@ Planner Planner::from_config_file(const std::string& path, const std::vector<std
   const ExperimentConfig experiment = read_experiment(tree);
   PlannerConfig c;
   c.policy = experiment.planner_policy.empty() ? experiment.policies.front() : experiment.planner_policy;
+  read_train_config(tree);  // a config may carry the train section it was trained with
   tree.check_unknown_keys();
   if (experiment.travel == TravelCost::Geodesic)
     throw InputError(path + ": travel.cost: geodesic travel needs the ground truth's floor plan, which an online "

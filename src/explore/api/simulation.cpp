@@ -11,6 +11,7 @@ World load_world(const std::string& config_path, std::size_t index, const std::v
   ConfigTree tree = ConfigTree::from_file(config_path);
   for (const std::string& o : overrides) tree.apply_override(o);
   const ExperimentConfig config = read_experiment(tree);
+  read_train_config(tree);  // a config may carry the train section it was trained with
   tree.check_unknown_keys();
   if (index >= static_cast<std::size_t>(config.world_count()))
     throw InputError(config_path + ": world " + std::to_string(index) + " does not exist (" +

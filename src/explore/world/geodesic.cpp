@@ -30,26 +30,25 @@ struct PaddedGrid {
   }
 };
 
-/// Per-thread search state, reused over sources (reset by one linear fill per search, which costs far
-/// less than the search and keeps the inner loop free of per-cell stamps).
+/// Per-thread search state, reused over sources. `mark` is the grid's free mask with the targets of
+/// the current search flagged; a settled cell's distance is stored negated, so that one array answers
+/// both "how far" and "final yet".
 struct Search {
   std::vector<double> dist;
-  std::vector<std::uint8_t> settled;
+  std::vector<std::uint8_t> mark;  ///< bit 0: free; bit 1: a target of this search
   std::vector<std::uint32_t> bucket[3];
 };
 
-/// Distances (in cells) from `source` until every cell with want[cell] set is settled.
-void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, const std::vector<std::uint8_t>& want,
-              Search& s) {
-  s.dist.assign(g.free.size(), kInf);
-  s.settled.assign(g.free.size(), 0);
+constexpr std::uint8_t kFree = 1, kTarget = 2;
+
+/// Distances (in cells, negated once settled) from `source` until all `targets` flagged cells are settled.
+void dijkstra(std::size_t source, std::size_t targets, std::ptrdiff_t w, Search& s) {
+  s.dist.assign(s.mark.size(), kInf);
   for (auto& b : s.bucket) b.clear();
   double* dist = s.dist.data();
-  std::uint8_t* settled = s.settled.data();
-  const std::uint8_t* free = g.free.data();
+  const std::uint8_t* mark = s.mark.data();
   dist[source] = 0.0;
   s.bucket[0].push_back(static_cast<std::uint32_t>(source));
-  const std::ptrdiff_t w = g.width;
   const std::ptrdiff_t side[4] = {1, -1, w, -w};
   // Diagonal steps and the two side cells each passes.
   const std::ptrdiff_t diagonal[4][3] = {{1 + w, 1, w}, {1 - w, 1, -w}, {-1 + w, -1, w}, {-1 - w, -1, -w}};
@@ -60,20 +59,20 @@ void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, cons
     for (std::size_t e = 0; e < current.size(); ++e) {
       const std::ptrdiff_t c = current[e];
       --pending;
-      if (settled[c] || static_cast<std::size_t>(dist[c]) != k) continue;  // stale entry
-      settled[c] = 1;
-      if (want[static_cast<std::size_t>(c)] && --left == 0) break;
       const double d = dist[c];
+      if (d < 0 || static_cast<std::size_t>(d) != k) continue;  // settled already, or a stale entry
+      dist[c] = -d;  // the source's -0.0 is never relaxed again either: nothing is nearer than 0
+      if ((mark[c] & kTarget) && --left == 0) break;
       auto relax = [&](std::ptrdiff_t to, double nd) {
-        if (dist[to] <= nd) return;
+        if (!(dist[to] > nd)) return;  // settled (negative) or at least as near
         dist[to] = nd;
         s.bucket[static_cast<std::size_t>(nd) % 3].push_back(static_cast<std::uint32_t>(to));
         ++pending;
       };
       for (std::ptrdiff_t o : side)
-        if (free[c + o]) relax(c + o, d + 1.0);
+        if (mark[c + o] & kFree) relax(c + o, d + 1.0);
       for (const auto& dg : diagonal)
-        if (free[c + dg[0]] && free[c + dg[1]] && free[c + dg[2]]) relax(c + dg[0], d + kSqrt2);
+        if (mark[c + dg[0]] & mark[c + dg[1]] & mark[c + dg[2]] & kFree) relax(c + dg[0], d + kSqrt2);
     }
     current.clear();
   }
@@ -106,16 +105,16 @@ std::vector<double> geodesic_distance_table(const World& world, const std::vecto
   // bit for bit (a path summed from its other end could differ in the last bit).
   parallel_for(n, threads, [&](std::size_t i) {
     thread_local Search search;
-    thread_local std::vector<std::uint8_t> want;
-    want.assign(g.free.size(), 0);
+    search.mark = g.free;
     std::size_t targets = 0;
     for (std::size_t j = i + 1; j < n; ++j)
-      if (!want[cell[j]]) want[cell[j]] = 1, ++targets;
-    dijkstra(g, cell[i], targets, want, search);
+      if (!(search.mark[cell[j]] & kTarget)) search.mark[cell[j]] |= kTarget, ++targets;
+    dijkstra(cell[i], targets, g.width, search);
     for (std::size_t j = i + 1; j < n; ++j) {
+      const double settled = search.dist[cell[j]];  // negated distance, or still positive / inf: not reached
       double d;
       if (cell[j] == cell[i]) d = distance(poses[i], poses[j]);
-      else if (search.settled[cell[j]]) d = search.dist[cell[j]] * geo.resolution;
+      else if (settled < 0) d = -settled * geo.resolution;
       else d = kInf;
       table[i * n + j] = d;
     }
