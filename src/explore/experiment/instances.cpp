@@ -35,11 +35,22 @@ std::vector<std::shared_ptr<const World>> build_worlds(const ExperimentConfig& c
   return worlds;
 }
 
+namespace {
+
+/// Node set k of world w of a stream, with its views and travel costs: the one way every stage builds
+/// an instance. `label_prefix` tells training and validation instances apart in messages.
+ProblemInstance node_set_instance(const ExperimentConfig& c, Stream stream, std::shared_ptr<const World> world,
+                                  std::size_t w, std::size_t k, const std::string& label_prefix) {
+  auto nodes = sample_nodes(*world, c.nodes, stream_node_set_seed(c.seed, stream, w, k), c.start, c.views);
+  std::string label = label_prefix + world->source + " / node set " + std::to_string(k);
+  return build_instance(std::move(world), std::move(nodes), c.sensor, std::move(label), c.travel, 1);
+}
+
+}  // namespace
+
 ProblemInstance build_eval_instance(const ExperimentConfig& c, std::shared_ptr<const World> world, std::size_t w,
                                     std::size_t k) {
-  auto nodes = sample_nodes(*world, c.nodes, stream_node_set_seed(c.seed, c.split, w, k), c.start, c.views);
-  const std::string label = world->source + " / node set " + std::to_string(k);
-  return build_instance(std::move(world), std::move(nodes), c.sensor, label, c.travel, 1);
+  return node_set_instance(c, c.split, std::move(world), w, k, "");
 }
 
 namespace {
@@ -55,9 +66,7 @@ std::vector<ProblemInstance> build_instances(const ExperimentConfig& e, Stream s
   require_memory_for_episodes(world_list, static_cast<std::size_t>(threads), 0, "train");
   auto build = [&](std::size_t i) {
     const std::size_t w = i / node_sets, k = i % node_sets;
-    auto nodes = sample_nodes(*world_list[w], e.nodes, stream_node_set_seed(e.seed, stream, w, k), e.start, e.views);
-    out[i] = build_instance(world_list[w], std::move(nodes), e.sensor,
-                            tag + " " + world_list[w]->source + " / node set " + std::to_string(k), e.travel, 1);
+    out[i] = node_set_instance(e, stream, world_list[w], w, k, tag + " ");
   };
   // Training keeps every instance, and their views can dominate memory (3D: about 110 MB per desk of
   // 50 views): the first instance tells what all of them will need.
