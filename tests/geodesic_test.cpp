@@ -139,7 +139,26 @@ TEST(Geodesic, AWallMakesTheOtherSideInfeasibleAndTheDoorTheWay) {
   EXPECT_GT(t[0 * 3 + 1], 18.0);
   EXPECT_LT(t[0 * 3 + 1], 24.0);
   EXPECT_DOUBLE_EQ(t[0 * 3 + 2], 8.0);
+  // The route drawn for the step goes through the door, one cell at a time, on free cells only.
+  const std::vector<Pose> route = explore::geodesic_path(world, nodes[0], nodes[1]);
+  ASSERT_GE(route.size(), 3u);
+  EXPECT_EQ(route.front().x, nodes[0].x);
+  EXPECT_EQ(route.back().x, nodes[1].x);
+  bool through_door = false;
+  for (std::size_t k = 0; k < route.size(); ++k) {
+    int cx, cy, px, py;
+    ASSERT_TRUE(world.geometry.cell_of(route[k].x, route[k].y, cx, cy));
+    EXPECT_EQ(world.at(cx, cy), CellState::Free);
+    through_door |= cx == 10 && cy == 9;
+    if (k > 0) {
+      ASSERT_TRUE(world.geometry.cell_of(route[k - 1].x, route[k - 1].y, px, py));
+      EXPECT_LE(std::abs(cx - px), 1);
+      EXPECT_LE(std::abs(cy - py), 1);
+    }
+  }
+  EXPECT_TRUE(through_door);
   world.cells[world.geometry.index(10, 9)] = CellState::Occupied;  // close the door
+  EXPECT_TRUE(explore::geodesic_path(world, nodes[0], nodes[1]).empty());
   t = explore::geodesic_distance_table(world, nodes, 1);
   EXPECT_TRUE(std::isinf(t[0 * 3 + 1]));
   // In an episode the node behind the wall is never feasible, whatever the budget.

@@ -145,7 +145,7 @@ int run_replay(const std::string& run_dir, int episode, std::string out_dir) {
       if (inst->world->geometry.volumetric())
         draw_snapshots_3d(*inst, o.result.snapshots, title, png, config.episode.belief.occupied_above);
       else
-        draw_snapshots(*inst->world, inst->nodes, o.result.snapshots, title, png);
+        draw_snapshots(*inst->world, inst->nodes, o.result.snapshots, title, png, config.travel);
       std::printf("wrote %s\n", png.c_str());
     }
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 
 #include "explore/core/error.h"
@@ -143,7 +144,14 @@ void draw_curves(const std::vector<Curve>& curves, const std::string& title, con
 }
 
 void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const std::vector<Snapshot>& snapshots,
-                    const std::string& title, const std::string& png_path) {
+                    const std::string& title, const std::string& png_path, TravelCost travel) {
+  // The route of each step, searched once per step whatever the number of panels that show it.
+  std::map<std::pair<int, int>, std::vector<Pose>> routes;
+  auto route = [&](int a, int b) -> const std::vector<Pose>& {
+    auto& r = routes[{a, b}];
+    if (r.empty()) r = travel == TravelCost::Geodesic ? geodesic_path(world, nodes[a], nodes[b]) : std::vector<Pose>{nodes[a], nodes[b]};
+    return r;
+  };
   if (snapshots.empty()) return;
   const auto& g = world.geometry;
   const double panel = 420;
@@ -197,11 +205,9 @@ void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const st
     }
     cairo_set_source_rgb(cr, 0.85, 0.05, 0.05);
     cairo_set_line_width(cr, 1.8);
-    for (std::size_t i = 0; i < snap.path.size(); ++i) {
-      const auto& n = nodes[snap.path[i]];
-      if (i == 0) cairo_move_to(cr, PX(n.x), PY(n.y));
-      else cairo_line_to(cr, PX(n.x), PY(n.y));
-    }
+    if (!snap.path.empty()) cairo_move_to(cr, PX(nodes[snap.path[0]].x), PY(nodes[snap.path[0]].y));
+    for (std::size_t i = 1; i < snap.path.size(); ++i)
+      for (const Pose& p : route(snap.path[i - 1], snap.path[i])) cairo_line_to(cr, PX(p.x), PY(p.y));
     cairo_stroke(cr);
     for (std::size_t i = 0; i < snap.path.size(); ++i) {
       const auto& n = nodes[snap.path[i]];

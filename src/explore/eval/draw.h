@@ -5,6 +5,7 @@
 
 #include "explore/core/stats.h"
 #include "explore/episode/episode.h"
+#include "explore/world/geodesic.h"
 #include "explore/world/grid.h"
 
 namespace explore {
@@ -18,9 +19,10 @@ struct Curve {
 void draw_curves(const std::vector<Curve>& curves, const std::string& title, const std::string& png_path);
 
 /// One panel per snapshot: the evidence grid (black = occupied, white = free, grey = unknown), true
-/// objects outlined in orange, candidate nodes as dots, the path so far in red (PNG).
+/// objects outlined in orange, candidate nodes as dots, the path so far in red (PNG), drawn as the robot
+/// drives it: straight segments, or with geodesic travel the cell route of each step.
 void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const std::vector<Snapshot>& snapshots,
-                    const std::string& title, const std::string& png_path);
+                    const std::string& title, const std::string& png_path, TravelCost travel = TravelCost::Euclidean);
 
 /// Stable colour of a policy in every picture.
 void policy_colour(const std::string& name, double& r, double& g, double& b);

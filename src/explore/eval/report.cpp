@@ -139,7 +139,7 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const nlohm
         draw_snapshots_3d(inst, p.snapshots, title, png, c.episode.belief.occupied_above);
         export_snapshot_3d(inst, p, c.episode.belief, dir + "/" + file_safe(p.name));
       } else {
-        draw_snapshots(*inst.world, inst.nodes, p.snapshots, title, png);
+        draw_snapshots(*inst.world, inst.nodes, p.snapshots, title, png, c.travel);
       }
     }
 

@@ -37,13 +37,17 @@ struct Search {
   std::vector<double> dist;
   std::vector<std::uint8_t> mark;  ///< bit 0: free; bit 1: a target of this search
   std::vector<std::uint32_t> bucket[3];
+  std::vector<std::uint32_t> parent;  ///< the cell each cell was last reached from (kParents searches)
 };
 
 constexpr std::uint8_t kFree = 1, kTarget = 2;
 
-/// Distances (in cells, negated once settled) from `source` until all `targets` flagged cells are settled.
+/// Distances (in cells, negated once settled) from `source` until all `targets` flagged cells are
+/// settled; with kParents also each cell's predecessor on its shortest path (for drawing routes).
+template <bool kParents>
 void dijkstra(std::size_t source, std::size_t targets, std::ptrdiff_t w, Search& s) {
   s.dist.assign(s.mark.size(), kInf);
+  if (kParents) s.parent.assign(s.mark.size(), 0);
   for (auto& b : s.bucket) b.clear();
   double* dist = s.dist.data();
   const std::uint8_t* mark = s.mark.data();
@@ -66,6 +70,7 @@ void dijkstra(std::size_t source, std::size_t targets, std::ptrdiff_t w, Search&
       auto relax = [&](std::ptrdiff_t to, double nd) {
         if (!(dist[to] > nd)) return;  // settled (negative) or at least as near
         dist[to] = nd;
+        if (kParents) s.parent[static_cast<std::size_t>(to)] = static_cast<std::uint32_t>(c);
         s.bucket[static_cast<std::size_t>(nd) % 3].push_back(static_cast<std::uint32_t>(to));
         ++pending;
       };
@@ -80,8 +85,10 @@ void dijkstra(std::size_t source, std::size_t targets, std::ptrdiff_t w, Search&
 
 }  // namespace
 
-std::vector<double> geodesic_distance_table(const World& world, const std::vector<Pose>& poses, int threads,
-                                            const std::string& what) {
+namespace {
+
+/// The world's free cells, padded; refuses a 3D world.
+PaddedGrid padded_free_cells(const World& world) {
   const GridGeometry& geo = world.geometry;
   if (geo.volumetric())
     throw InputError("travel.cost: geodesic travel is implemented for 2D worlds only (" + world.source + " is 3D)");
@@ -91,15 +98,27 @@ std::vector<double> geodesic_distance_table(const World& world, const std::vecto
   g.free.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), 0);
   for (int cy = 0; cy < geo.height; ++cy)
     for (int cx = 0; cx < geo.width; ++cx) g.free[g.index(cx, cy)] = world.at(cx, cy) == CellState::Free;
+  return g;
+}
+
+/// The padded cell of pose i, which must be free.
+std::size_t start_cell(const World& world, const PaddedGrid& g, const Pose& pose, std::size_t i, const std::string& what) {
+  int cx, cy;
+  if (!world.geometry.cell_of(pose.x, pose.y, cx, cy) || !g.free[g.index(cx, cy)])
+    throw InputError(what + ": node " + std::to_string(i) + " does not lie on a free cell of " + world.source +
+                     ", so geodesic travel has nowhere to start from");
+  return g.index(cx, cy);
+}
+
+}  // namespace
+
+std::vector<double> geodesic_distance_table(const World& world, const std::vector<Pose>& poses, int threads,
+                                            const std::string& what) {
+  const GridGeometry& geo = world.geometry;
+  const PaddedGrid g = padded_free_cells(world);
   const std::size_t n = poses.size();
   std::vector<std::size_t> cell(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    int cx, cy;
-    if (!geo.cell_of(poses[i].x, poses[i].y, cx, cy) || !g.free[g.index(cx, cy)])
-      throw InputError(what + ": node " + std::to_string(i) + " does not lie on a free cell of " + world.source +
-                       ", so geodesic travel has nowhere to start from");
-    cell[i] = g.index(cx, cy);
-  }
+  for (std::size_t i = 0; i < n; ++i) cell[i] = start_cell(world, g, poses[i], i, what);
   std::vector<double> table(n * n, 0.0);
   // Row i holds the searches' results for j > i; the lower half mirrors it, so the table is symmetric
   // bit for bit (a path summed from its other end could differ in the last bit).
@@ -109,7 +128,7 @@ std::vector<double> geodesic_distance_table(const World& world, const std::vecto
     std::size_t targets = 0;
     for (std::size_t j = i + 1; j < n; ++j)
       if (!(search.mark[cell[j]] & kTarget)) search.mark[cell[j]] |= kTarget, ++targets;
-    dijkstra(cell[i], targets, g.width, search);
+    dijkstra<false>(cell[i], targets, g.width, search);
     for (std::size_t j = i + 1; j < n; ++j) {
       const double settled = search.dist[cell[j]];  // negated distance, or still positive / inf: not reached
       double d;
@@ -122,6 +141,25 @@ std::vector<double> geodesic_distance_table(const World& world, const std::vecto
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < i; ++j) table[i * n + j] = table[j * n + i];
   return table;
+}
+
+std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b) {
+  const PaddedGrid g = padded_free_cells(world);
+  const std::size_t from = start_cell(world, g, a, 0, "path"), to = start_cell(world, g, b, 1, "path");
+  if (from == to) return {a, b};
+  Search search;
+  search.mark = g.free;
+  search.mark[to] |= kTarget;
+  dijkstra<true>(from, 1, g.width, search);
+  if (!(search.dist[to] < 0)) return {};
+  std::vector<Pose> route = {b};
+  for (std::size_t c = search.parent[to]; c != from; c = search.parent[c]) {
+    const int cx = static_cast<int>(c % static_cast<std::size_t>(g.width)) - 1;
+    const int cy = static_cast<int>(c / static_cast<std::size_t>(g.width)) - 1;
+    route.push_back(Pose{world.geometry.cell_center_x(cx), world.geometry.cell_center_y(cy), 0.0});
+  }
+  route.push_back(a);
+  return {route.rbegin(), route.rend()};
 }
 
 }  // namespace explore

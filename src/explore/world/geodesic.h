@@ -34,4 +34,9 @@ const char* travel_cost_name(TravelCost cost);
 std::vector<double> geodesic_distance_table(const World& world, const std::vector<Pose>& poses, int threads,
                                             const std::string& what = "nodes");
 
+/// The route geodesic travel takes from `a` to `b`, for drawing: a's position, the centres of the cells
+/// of one shortest path between their cells, then b's position. Empty if b cannot be reached from a.
+/// Throws InputError as geodesic_distance_table does. Cost: one search.
+std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b);
+
 }  // namespace explore
