@@ -25,37 +25,39 @@ constexpr double kSqrt2 = 1.41421356237309504880;
 struct PaddedGrid {
   int width = 0, height = 0;  ///< padded size
   std::vector<std::uint8_t> free;
+  /// Per cell, the moves allowed out of it: bit k (0-3) a side step to +x, −x, +y, −y; bit 4 + k a
+  /// diagonal step to (+x, +y), (+x, −y), (−x, +y), (−x, −y), allowed only with both side cells free.
+  std::vector<std::uint8_t> moves;
   std::size_t index(int cx, int cy) const {
     return static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(width) + static_cast<std::size_t>(cx + 1);
   }
 };
 
-/// Per-thread search state, reused over sources. `mark` is the grid's free mask with the targets of
-/// the current search flagged; a settled cell's distance is stored negated, so that one array answers
-/// both "how far" and "final yet".
+/// Per-thread search state, reused over sources. `target` flags the cells the current search waits
+/// for; a settled cell's distance is stored negated, so that one array answers both "how far" and
+/// "final yet".
 struct Search {
   std::vector<double> dist;
-  std::vector<std::uint8_t> mark;  ///< bit 0: free; bit 1: a target of this search
+  std::vector<std::uint8_t> target;
   std::vector<std::uint32_t> bucket[3];
   std::vector<std::uint32_t> parent;  ///< the cell each cell was last reached from (kParents searches)
 };
 
-constexpr std::uint8_t kFree = 1, kTarget = 2;
-
-/// Distances (in cells, negated once settled) from `source` until all `targets` flagged cells are
+/// Distances (in cells, negated once settled) from `source` until all `targets` target cells are
 /// settled; with kParents also each cell's predecessor on its shortest path (for drawing routes).
 template <bool kParents>
-void dijkstra(std::size_t source, std::size_t targets, std::ptrdiff_t w, Search& s) {
-  s.dist.assign(s.mark.size(), kInf);
-  if (kParents) s.parent.assign(s.mark.size(), 0);
+void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Search& s) {
+  const std::ptrdiff_t w = g.width;
+  s.dist.assign(g.free.size(), kInf);
+  if (kParents) s.parent.assign(g.free.size(), 0);
   for (auto& b : s.bucket) b.clear();
   double* dist = s.dist.data();
-  const std::uint8_t* mark = s.mark.data();
+  const std::uint8_t* target = s.target.data();
   dist[source] = 0.0;
   s.bucket[0].push_back(static_cast<std::uint32_t>(source));
   const std::ptrdiff_t side[4] = {1, -1, w, -w};
-  // Diagonal steps and the two side cells each passes.
-  const std::ptrdiff_t diagonal[4][3] = {{1 + w, 1, w}, {1 - w, 1, -w}, {-1 + w, -1, w}, {-1 - w, -1, -w}};
+  const std::ptrdiff_t diagonal[4] = {1 + w, 1 - w, -1 + w, -1 - w};
+  const std::uint8_t* moves = g.moves.data();
   std::size_t pending = 1, left = targets;
   for (std::size_t k = 0; pending > 0 && left > 0; ++k) {
     std::vector<std::uint32_t>& current = s.bucket[k % 3];
@@ -66,7 +68,7 @@ void dijkstra(std::size_t source, std::size_t targets, std::ptrdiff_t w, Search&
       const double d = dist[c];
       if (d < 0 || static_cast<std::size_t>(d) != k) continue;  // settled already, or a stale entry
       dist[c] = -d;  // the source's -0.0 is never relaxed again either: nothing is nearer than 0
-      if ((mark[c] & kTarget) && --left == 0) break;
+      if (target[c] && --left == 0) break;
       auto relax = [&](std::ptrdiff_t to, double nd) {
         if (!(dist[to] > nd)) return;  // settled (negative) or at least as near
         dist[to] = nd;
@@ -74,10 +76,12 @@ void dijkstra(std::size_t source, std::size_t targets, std::ptrdiff_t w, Search&
         s.bucket[static_cast<std::size_t>(nd) % 3].push_back(static_cast<std::uint32_t>(to));
         ++pending;
       };
-      for (std::ptrdiff_t o : side)
-        if (mark[c + o] & kFree) relax(c + o, d + 1.0);
-      for (const auto& dg : diagonal)
-        if (mark[c + dg[0]] & mark[c + dg[1]] & mark[c + dg[2]] & kFree) relax(c + dg[0], d + kSqrt2);
+      // The moves out of c, found once per table (PaddedGrid::moves): bits 0-3 side, 4-7 diagonal.
+      const std::uint8_t m = moves[c];
+      for (int k = 0; k < 4; ++k)
+        if (m >> k & 1) relax(c + side[k], d + 1.0);
+      for (int k = 0; k < 4; ++k)
+        if (m >> (4 + k) & 1) relax(c + diagonal[k], d + kSqrt2);
     }
     current.clear();
   }
@@ -98,6 +102,19 @@ PaddedGrid padded_free_cells(const World& world) {
   g.free.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), 0);
   for (int cy = 0; cy < geo.height; ++cy)
     for (int cx = 0; cx < geo.width; ++cx) g.free[g.index(cx, cy)] = world.at(cx, cy) == CellState::Free;
+  g.moves.assign(g.free.size(), 0);
+  const std::ptrdiff_t w = g.width;
+  const std::ptrdiff_t side[4] = {1, -1, w, -w};
+  const std::ptrdiff_t diagonal[4][3] = {{1 + w, 1, w}, {1 - w, 1, -w}, {-1 + w, -1, w}, {-1 - w, -1, -w}};
+  for (int cy = 0; cy < geo.height; ++cy)
+    for (int cx = 0; cx < geo.width; ++cx) {
+      const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(g.index(cx, cy));
+      std::uint8_t m = 0;
+      for (int k = 0; k < 4; ++k) m |= static_cast<std::uint8_t>(g.free[c + side[k]] << k);
+      for (int k = 0; k < 4; ++k)
+        m |= static_cast<std::uint8_t>((g.free[c + diagonal[k][0]] & g.free[c + diagonal[k][1]] & g.free[c + diagonal[k][2]]) << (4 + k));
+      g.moves[c] = m;
+    }
   return g;
 }
 
@@ -124,11 +141,11 @@ std::vector<double> geodesic_distance_table(const World& world, const std::vecto
   // bit for bit (a path summed from its other end could differ in the last bit).
   parallel_for(n, threads, [&](std::size_t i) {
     thread_local Search search;
-    search.mark = g.free;
+    search.target.assign(g.free.size(), 0);
     std::size_t targets = 0;
     for (std::size_t j = i + 1; j < n; ++j)
-      if (!(search.mark[cell[j]] & kTarget)) search.mark[cell[j]] |= kTarget, ++targets;
-    dijkstra<false>(cell[i], targets, g.width, search);
+      if (!search.target[cell[j]]) search.target[cell[j]] = 1, ++targets;
+    dijkstra<false>(g, cell[i], targets, search);
     for (std::size_t j = i + 1; j < n; ++j) {
       const double settled = search.dist[cell[j]];  // negated distance, or still positive / inf: not reached
       double d;
@@ -148,9 +165,9 @@ std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b
   const std::size_t from = start_cell(world, g, a, 0, "path"), to = start_cell(world, g, b, 1, "path");
   if (from == to) return {a, b};
   Search search;
-  search.mark = g.free;
-  search.mark[to] |= kTarget;
-  dijkstra<true>(from, 1, g.width, search);
+  search.target.assign(g.free.size(), 0);
+  search.target[to] = 1;
+  dijkstra<true>(g, from, 1, search);
   if (!(search.dist[to] < 0)) return {};
   std::vector<Pose> route = {b};
   for (std::size_t c = search.parent[to]; c != from; c = search.parent[c]) {
