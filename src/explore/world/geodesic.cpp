@@ -28,6 +28,8 @@ struct PaddedGrid {
   /// Per cell, the moves allowed out of it: bit k (0-3) a side step to +x, −x, +y, −y; bit 4 + k a
   /// diagonal step to (+x, +y), (+x, −y), (−x, +y), (−x, −y), allowed only with both side cells free.
   std::vector<std::uint8_t> moves;
+  std::ptrdiff_t side[4] = {};      ///< index offsets of the side steps, in bit order
+  std::ptrdiff_t diagonal[4] = {};  ///< index offsets of the diagonal steps, in bit order
   std::size_t index(int cx, int cy) const {
     return static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(width) + static_cast<std::size_t>(cx + 1);
   }
@@ -47,7 +49,6 @@ struct Search {
 /// settled; with kParents also each cell's predecessor on its shortest path (for drawing routes).
 template <bool kParents>
 void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Search& s) {
-  const std::ptrdiff_t w = g.width;
   s.dist.assign(g.free.size(), kInf);
   if (kParents) s.parent.assign(g.free.size(), 0);
   for (auto& b : s.bucket) b.clear();
@@ -55,8 +56,6 @@ void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Sear
   const std::uint8_t* target = s.target.data();
   dist[source] = 0.0;
   s.bucket[0].push_back(static_cast<std::uint32_t>(source));
-  const std::ptrdiff_t side[4] = {1, -1, w, -w};
-  const std::ptrdiff_t diagonal[4] = {1 + w, 1 - w, -1 + w, -1 - w};
   const std::uint8_t* moves = g.moves.data();
   std::size_t pending = 1, left = targets;
   for (std::size_t k = 0; pending > 0 && left > 0; ++k) {
@@ -78,20 +77,16 @@ void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Sear
       };
       // The moves out of c, found once per table (PaddedGrid::moves): bits 0-3 side, 4-7 diagonal.
       const std::uint8_t m = moves[c];
-      for (int k = 0; k < 4; ++k)
-        if (m >> k & 1) relax(c + side[k], d + 1.0);
-      for (int k = 0; k < 4; ++k)
-        if (m >> (4 + k) & 1) relax(c + diagonal[k], d + kSqrt2);
+      for (int q = 0; q < 4; ++q)
+        if (m >> q & 1) relax(c + g.side[q], d + 1.0);
+      for (int q = 0; q < 4; ++q)
+        if (m >> (4 + q) & 1) relax(c + g.diagonal[q], d + kSqrt2);
     }
     current.clear();
   }
 }
 
-}  // namespace
-
-namespace {
-
-/// The world's free cells, padded; refuses a 3D world.
+/// The world's free cells, padded, with each cell's moves; refuses a 3D world.
 PaddedGrid padded_free_cells(const World& world) {
   const GridGeometry& geo = world.geometry;
   if (geo.volumetric())
@@ -102,18 +97,21 @@ PaddedGrid padded_free_cells(const World& world) {
   g.free.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), 0);
   for (int cy = 0; cy < geo.height; ++cy)
     for (int cx = 0; cx < geo.width; ++cx) g.free[g.index(cx, cy)] = world.at(cx, cy) == CellState::Free;
-  g.moves.assign(g.free.size(), 0);
   const std::ptrdiff_t w = g.width;
-  const std::ptrdiff_t side[4] = {1, -1, w, -w};
-  const std::ptrdiff_t diagonal[4][3] = {{1 + w, 1, w}, {1 - w, 1, -w}, {-1 + w, -1, w}, {-1 - w, -1, -w}};
+  const std::ptrdiff_t side[4] = {1, -1, w, -w};  // +x, -x, +y, -y
+  // Diagonal q goes along side x_of[q] and side y_of[q] at once.
+  const int x_of[4] = {0, 0, 1, 1}, y_of[4] = {2, 3, 2, 3};
+  for (int q = 0; q < 4; ++q) g.side[q] = side[q], g.diagonal[q] = side[x_of[q]] + side[y_of[q]];
+  g.moves.assign(g.free.size(), 0);
   for (int cy = 0; cy < geo.height; ++cy)
     for (int cx = 0; cx < geo.width; ++cx) {
       const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(g.index(cx, cy));
+      const auto free = [&](std::ptrdiff_t o) { return g.free[static_cast<std::size_t>(c + o)]; };
       std::uint8_t m = 0;
-      for (int k = 0; k < 4; ++k) m |= static_cast<std::uint8_t>(g.free[c + side[k]] << k);
-      for (int k = 0; k < 4; ++k)
-        m |= static_cast<std::uint8_t>((g.free[c + diagonal[k][0]] & g.free[c + diagonal[k][1]] & g.free[c + diagonal[k][2]]) << (4 + k));
-      g.moves[c] = m;
+      for (int q = 0; q < 4; ++q) m |= static_cast<std::uint8_t>(free(side[q]) << q);
+      for (int q = 0; q < 4; ++q)
+        m |= static_cast<std::uint8_t>((free(g.diagonal[q]) & free(side[x_of[q]]) & free(side[y_of[q]])) << (4 + q));
+      g.moves[static_cast<std::size_t>(c)] = m;
     }
   return g;
 }
