@@ -102,6 +102,82 @@ TEST(Geodesic, EqualsAHeapDijkstraOnRandomGrids) {
   EXPECT_GT(unreachable, 10) << "the random grids should cut some nodes off";
 }
 
+/// The 3D counterpart: 26 steps, each needing every cell of its unit box beside the start free.
+std::vector<double> heap_dijkstra_3d(const World& world, int sx, int sy, int sz) {
+  const auto& g = world.geometry;
+  auto free = [&](int x, int y, int z) { return g.contains(x, y, z) && world.at(x, y, z) == CellState::Free; };
+  std::vector<double> dist(g.size(), INFINITY);
+  using Item = std::pair<double, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[g.index(sx, sy, sz)] = 0;
+  queue.push({0.0, g.index(sx, sy, sz)});
+  while (!queue.empty()) {
+    const auto [d, c] = queue.top();
+    queue.pop();
+    if (d > dist[c]) continue;
+    int x, y, z;
+    g.coords(c, x, y, z);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int k = (dx != 0) + (dy != 0) + (dz != 0);
+          if (k == 0) continue;
+          bool clear = true;
+          for (int ox = std::min(0, dx); ox <= std::max(0, dx); ++ox)
+            for (int oy = std::min(0, dy); oy <= std::max(0, dy); ++oy)
+              for (int oz = std::min(0, dz); oz <= std::max(0, dz); ++oz)
+                if (ox != 0 || oy != 0 || oz != 0) clear &= free(x + ox, y + oy, z + oz);
+          if (!clear) continue;
+          const double nd = d + std::sqrt(static_cast<double>(k));
+          const std::uint32_t to = g.index(x + dx, y + dy, z + dz);
+          if (nd < dist[to]) dist[to] = nd, queue.push({nd, to});
+        }
+  }
+  return dist;
+}
+
+TEST(Geodesic, EqualsAHeapDijkstraThroughFreeVoxels) {
+  explore::Rng rng(23);
+  int compared = 0, unreachable = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    World world;
+    auto& g = world.geometry;
+    g.width = 8 + static_cast<int>(rng.index(6)), g.height = 7 + static_cast<int>(rng.index(6));
+    g.depth = 5 + static_cast<int>(rng.index(4)), g.dims = 3, g.resolution = 0.1;
+    world.cells.resize(g.size());
+    for (auto& c : world.cells) c = rng.uniform() < 0.45 ? CellState::Occupied : CellState::Free;
+    world.source = "random voxels";
+    std::vector<Pose> nodes;
+    for (std::uint32_t i = 0; i < world.cells.size() && nodes.size() < 8; i += 1 + static_cast<std::uint32_t>(rng.index(40)))
+      if (world.cells[i] == CellState::Free) {
+        int x, y, z;
+        g.coords(i, x, y, z);
+        Pose p{g.cell_center_x(x), g.cell_center_y(y), 0.0, g.cell_center_z(z)};
+        nodes.push_back(p);
+      }
+    const std::vector<double> table = explore::geodesic_distance_table(world, nodes, 2);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      int ix, iy, iz, jx, jy, jz;
+      ASSERT_TRUE(g.cell_of(nodes[i].x, nodes[i].y, nodes[i].z, ix, iy, iz));
+      const std::vector<double> want = heap_dijkstra_3d(world, ix, iy, iz);
+      for (std::size_t j = 0; j < nodes.size(); ++j) {
+        if (i == j) continue;
+        ASSERT_TRUE(g.cell_of(nodes[j].x, nodes[j].y, nodes[j].z, jx, jy, jz));
+        const double expected = want[g.index(jx, jy, jz)] * g.resolution, got = table[i * nodes.size() + j];
+        if (std::isinf(expected)) {
+          EXPECT_TRUE(std::isinf(got));
+          ++unreachable;
+        } else {
+          EXPECT_NEAR(got, expected, 1e-9 * (1 + expected)) << "trial " << trial << " " << i << " -> " << j;
+        }
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 300);
+  EXPECT_GT(unreachable, 0);
+}
+
 TEST(Geodesic, SymmetricTriangleInequalityAndTheSameOnTwoThreads) {
   explore::Rng rng(5);
   for (int trial = 0; trial < 10; ++trial) {
@@ -188,8 +264,6 @@ TEST(Geodesic, TravelCostInAnExperiment) {
   const explore::ExperimentConfig geo = read(base + "travel: {cost: geodesic}\n");
   ASSERT_EQ(geo.travel, explore::TravelCost::Geodesic);
   explore_test::expect_input_error([&] { read(base + "travel: {cost: manhattan}\n"); }, "travel.cost must be euclidean or geodesic");
-  explore_test::expect_input_error(
-      [&] { read("world: {generator: office_desk}\ntravel: {cost: geodesic}\n"); }, "2D worlds only");
   // Geodesic costs are never shorter than straight lines, and some pairs are longer.
   const auto world = std::make_shared<const World>(explore::build_world(geo, 0));
   const explore::ProblemInstance g = explore::build_eval_instance(geo, world, 0, 0);

@@ -338,9 +338,6 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   }
 
   read_world_source(t, c);
-  if (c.travel == TravelCost::Geodesic && c.world.volumetric())
-    throw InputError(t.where("travel.cost") + " geodesic is implemented for 2D worlds only (free-voxel paths in 3D are "
-                                              "not yet); use euclidean");
   c.world.tum.threads = c.threads;  // fusing a sequence gives the same voxels on any thread count
   read_sensor(t, c);
   read_start_and_views(t, c);

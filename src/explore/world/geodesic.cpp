@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "explore/core/error.h"
 #include "explore/core/parallel.h"
@@ -19,19 +20,25 @@ const char* travel_cost_name(TravelCost cost) { return cost == TravelCost::Geode
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kSqrt2 = 1.41421356237309504880;
 
-/// The free cells with a blocked border of one cell, so that neighbour steps need no bounds checks.
+/// The free cells with a blocked border of one cell, so that steps need no bounds checks, and the
+/// steps a cell allows: 8 in 2D (4 side, 4 diagonal), 26 in 3D. A step of k unit components is allowed
+/// when every cell it passes, the 2^k − 1 cells of its unit box beside the start, is free, so that no
+/// step cuts an obstacle's edge or corner.
 struct PaddedGrid {
-  int width = 0, height = 0;  ///< padded size
+  int width = 0, height = 0, depth = 1;  ///< padded size (depth 1 in 2D)
   std::vector<std::uint8_t> free;
-  /// Per cell, the moves allowed out of it: bit k (0-3) a side step to +x, −x, +y, −y; bit 4 + k a
-  /// diagonal step to (+x, +y), (+x, −y), (−x, +y), (−x, −y), allowed only with both side cells free.
-  std::vector<std::uint8_t> moves;
-  std::ptrdiff_t side[4] = {};      ///< index offsets of the side steps, in bit order
-  std::ptrdiff_t diagonal[4] = {};  ///< index offsets of the diagonal steps, in bit order
-  std::size_t index(int cx, int cy) const {
-    return static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(width) + static_cast<std::size_t>(cx + 1);
+  /// Per cell, bit q set: step q is allowed. One byte per cell in 2D (the search reads it for every
+  /// cell it settles, and four bytes made the 2D search about 1.2 times slower), four in 3D.
+  std::vector<std::uint8_t> moves8;
+  std::vector<std::uint32_t> moves26;
+  int steps = 0;
+  std::ptrdiff_t offset[26] = {};    ///< index offset of step q
+  std::size_t index(int cx, int cy, int cz) const {
+    const int pz = depth == 1 ? 0 : cz + 1;
+    return (static_cast<std::size_t>(pz) * static_cast<std::size_t>(height) + static_cast<std::size_t>(cy + 1)) *
+               static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(cx + 1);
   }
 };
 
@@ -45,9 +52,18 @@ struct Search {
   std::vector<std::uint32_t> parent;  ///< the cell each cell was last reached from (kParents searches)
 };
 
+/// The length of step q: the steps come side ones first (4 in 2D, 6 in 3D), then those of two unit
+/// components (4, 12), then of three (8 in 3D). A constant once the step loop is unrolled.
+constexpr double step_length(int q, int steps) {
+  constexpr double kSqrt2 = 1.41421356237309504880, kSqrt3 = 1.73205080756887729353;
+  if (steps == 8) return q < 4 ? 1.0 : kSqrt2;
+  return q < 6 ? 1.0 : q < 18 ? kSqrt2 : kSqrt3;
+}
+
 /// Distances (in cells, negated once settled) from `source` until all `targets` target cells are
 /// settled; with kParents also each cell's predecessor on its shortest path (for drawing routes).
-template <bool kParents>
+/// kSteps = g.steps.
+template <bool kParents, int kSteps>
 void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Search& s) {
   s.dist.assign(g.free.size(), kInf);
   if (kParents) s.parent.assign(g.free.size(), 0);
@@ -56,7 +72,13 @@ void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Sear
   const std::uint8_t* target = s.target.data();
   dist[source] = 0.0;
   s.bucket[0].push_back(static_cast<std::uint32_t>(source));
-  const std::uint8_t* moves = g.moves.data();
+  using Mask = std::conditional_t<kSteps == 8, std::uint8_t, std::uint32_t>;
+  const Mask* moves;
+  if constexpr (kSteps == 8) moves = g.moves8.data();
+  else moves = g.moves26.data();
+  // A local copy: the stores into dist below could alias the grid's tables for the compiler.
+  std::ptrdiff_t offset[kSteps];
+  for (int q = 0; q < kSteps; ++q) offset[q] = g.offset[q];
   std::size_t pending = 1, left = targets;
   for (std::size_t k = 0; pending > 0 && left > 0; ++k) {
     std::vector<std::uint32_t>& current = s.bucket[k % 3];
@@ -75,54 +97,77 @@ void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Sear
         s.bucket[static_cast<std::size_t>(nd) % 3].push_back(static_cast<std::uint32_t>(to));
         ++pending;
       };
-      // The moves out of c, found once per table (PaddedGrid::moves): bits 0-3 side, 4-7 diagonal.
-      const std::uint8_t m = moves[c];
-      for (int q = 0; q < 4; ++q)
-        if (m >> q & 1) relax(c + g.side[q], d + 1.0);
-      for (int q = 0; q < 4; ++q)
-        if (m >> (4 + q) & 1) relax(c + g.diagonal[q], d + kSqrt2);
+      // The steps out of c, found once per table (PaddedGrid::moves). A loop of a fixed length (8 or
+      // 26) that the compiler unrolls: looping over the set bits instead made the 2D search 1.26
+      // times slower (BM_GeodesicAllPairs).
+      const std::uint32_t m = moves[c];
+      for (int q = 0; q < kSteps; ++q)
+        if (m >> q & 1) relax(c + offset[q], d + step_length(q, kSteps));
     }
     current.clear();
   }
 }
 
-/// The world's free cells, padded, with each cell's moves; refuses a 3D world.
+/// The world's free cells, padded, with each cell's steps.
 PaddedGrid padded_free_cells(const World& world) {
   const GridGeometry& geo = world.geometry;
-  if (geo.volumetric())
-    throw InputError("travel.cost: geodesic travel is implemented for 2D worlds only (" + world.source + " is 3D)");
+  const bool volumetric = geo.volumetric();
   PaddedGrid g;
   g.width = geo.width + 2;
   g.height = geo.height + 2;
-  g.free.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), 0);
-  for (int cy = 0; cy < geo.height; ++cy)
-    for (int cx = 0; cx < geo.width; ++cx) g.free[g.index(cx, cy)] = world.at(cx, cy) == CellState::Free;
-  const std::ptrdiff_t w = g.width;
-  const std::ptrdiff_t side[4] = {1, -1, w, -w};  // +x, -x, +y, -y
-  // Diagonal q goes along side x_of[q] and side y_of[q] at once.
-  const int x_of[4] = {0, 0, 1, 1}, y_of[4] = {2, 3, 2, 3};
-  for (int q = 0; q < 4; ++q) g.side[q] = side[q], g.diagonal[q] = side[x_of[q]] + side[y_of[q]];
-  g.moves.assign(g.free.size(), 0);
-  for (int cy = 0; cy < geo.height; ++cy)
-    for (int cx = 0; cx < geo.width; ++cx) {
-      const std::ptrdiff_t c = static_cast<std::ptrdiff_t>(g.index(cx, cy));
-      const auto free = [&](std::ptrdiff_t o) { return g.free[static_cast<std::size_t>(c + o)]; };
-      std::uint8_t m = 0;
-      for (int q = 0; q < 4; ++q) m |= static_cast<std::uint8_t>(free(side[q]) << q);
-      for (int q = 0; q < 4; ++q)
-        m |= static_cast<std::uint8_t>((free(g.diagonal[q]) & free(side[x_of[q]]) & free(side[y_of[q]])) << (4 + q));
-      g.moves[static_cast<std::size_t>(c)] = m;
-    }
+  g.depth = volumetric ? geo.depth + 2 : 1;
+  g.free.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height) * static_cast<std::size_t>(g.depth), 0);
+  for (int cz = 0; cz < geo.depth; ++cz)
+    for (int cy = 0; cy < geo.height; ++cy)
+      for (int cx = 0; cx < geo.width; ++cx) g.free[g.index(cx, cy, cz)] = world.at(cx, cy, cz) == CellState::Free;
+  // The steps, side ones first; each with the offsets of the cells its unit box adds beside the start.
+  const std::ptrdiff_t unit[3] = {1, g.width, static_cast<std::ptrdiff_t>(g.width) * g.height};
+  std::vector<std::vector<std::ptrdiff_t>> passes;
+  for (int components = 1; components <= (volumetric ? 3 : 2); ++components)
+    for (int dz = volumetric ? -1 : 0; dz <= (volumetric ? 1 : 0); ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int d[3] = {dx, dy, dz};
+          if ((dx != 0) + (dy != 0) + (dz != 0) != components) continue;
+          std::vector<std::ptrdiff_t> cells;  // every nonempty subset of the step's components
+          for (int subset = 1; subset < 8; ++subset) {
+            std::ptrdiff_t o = 0;
+            bool ok = true;
+            for (int a = 0; a < 3; ++a)
+              if (subset >> a & 1) ok &= d[a] != 0, o += d[a] * unit[a];
+            if (ok) cells.push_back(o);
+          }
+          g.offset[g.steps] = dx * unit[0] + dy * unit[1] + dz * unit[2];
+          passes.push_back(std::move(cells));
+          ++g.steps;
+        }
+  if (volumetric) g.moves26.assign(g.free.size(), 0);
+  else g.moves8.assign(g.free.size(), 0);
+  for (int cz = 0; cz < geo.depth; ++cz)
+    for (int cy = 0; cy < geo.height; ++cy)
+      for (int cx = 0; cx < geo.width; ++cx) {
+        const std::size_t c = g.index(cx, cy, cz);
+        std::uint32_t m = 0;
+        for (int q = 0; q < g.steps; ++q) {
+          bool clear = true;
+          for (std::ptrdiff_t o : passes[static_cast<std::size_t>(q)]) clear &= g.free[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + o)] != 0;
+          m |= static_cast<std::uint32_t>(clear) << q;
+        }
+        if (volumetric) g.moves26[c] = m;
+        else g.moves8[c] = static_cast<std::uint8_t>(m);
+      }
   return g;
 }
 
 /// The padded cell of pose i, which must be free.
 std::size_t start_cell(const World& world, const PaddedGrid& g, const Pose& pose, std::size_t i, const std::string& what) {
-  int cx, cy;
-  if (!world.geometry.cell_of(pose.x, pose.y, cx, cy) || !g.free[g.index(cx, cy)])
+  int cx, cy, cz = 0;
+  const bool inside = world.geometry.volumetric() ? world.geometry.cell_of(pose.x, pose.y, pose.z, cx, cy, cz)
+                                                  : world.geometry.cell_of(pose.x, pose.y, cx, cy);
+  if (!inside || !g.free[g.index(cx, cy, cz)])
     throw InputError(what + ": node " + std::to_string(i) + " does not lie on a free cell of " + world.source +
                      ", so geodesic travel has nowhere to start from");
-  return g.index(cx, cy);
+  return g.index(cx, cy, cz);
 }
 
 }  // namespace
@@ -143,7 +188,8 @@ std::vector<double> geodesic_distance_table(const World& world, const std::vecto
     std::size_t targets = 0;
     for (std::size_t j = i + 1; j < n; ++j)
       if (!search.target[cell[j]]) search.target[cell[j]] = 1, ++targets;
-    dijkstra<false>(g, cell[i], targets, search);
+    if (g.steps == 8) dijkstra<false, 8>(g, cell[i], targets, search);
+    else dijkstra<false, 26>(g, cell[i], targets, search);
     for (std::size_t j = i + 1; j < n; ++j) {
       const double settled = search.dist[cell[j]];  // negated distance, or still positive / inf: not reached
       double d;
@@ -165,13 +211,16 @@ std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b
   Search search;
   search.target.assign(g.free.size(), 0);
   search.target[to] = 1;
-  dijkstra<true>(g, from, 1, search);
+  if (g.steps == 8) dijkstra<true, 8>(g, from, 1, search);
+  else dijkstra<true, 26>(g, from, 1, search);
   if (!(search.dist[to] < 0)) return {};
   std::vector<Pose> route = {b};
+  const auto w = static_cast<std::size_t>(g.width), h = static_cast<std::size_t>(g.height);
   for (std::size_t c = search.parent[to]; c != from; c = search.parent[c]) {
-    const int cx = static_cast<int>(c % static_cast<std::size_t>(g.width)) - 1;
-    const int cy = static_cast<int>(c / static_cast<std::size_t>(g.width)) - 1;
-    route.push_back(Pose{world.geometry.cell_center_x(cx), world.geometry.cell_center_y(cy), 0.0});
+    const int cx = static_cast<int>(c % w) - 1, cy = static_cast<int>(c / w % h) - 1;
+    Pose p{world.geometry.cell_center_x(cx), world.geometry.cell_center_y(cy), 0.0};
+    if (g.depth > 1) p.z = world.geometry.cell_center_z(static_cast<int>(c / (w * h)) - 1);
+    route.push_back(p);
   }
   route.push_back(a);
   return {route.rbegin(), route.rend()};

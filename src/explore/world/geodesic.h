@@ -1,6 +1,6 @@
 #pragma once
 // Travel through the world instead of through walls: shortest paths between sensing poses over the free
-// cells of a 2D grid (travel.cost: geodesic, docs/CONFIG.md "Travel").
+// cells of a 2D grid or the free voxels of a 3D one (travel.cost: geodesic, docs/CONFIG.md "Travel").
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,14 +21,14 @@ TravelCost parse_travel_cost(const std::string& name, const std::string& field);
 const char* travel_cost_name(TravelCost cost);
 
 /// Geodesic travel costs between every pair of `poses` (row-major n × n, metres): the length of the
-/// shortest 8-connected path from the cell of one pose to the cell of the other through Free cells,
-/// with steps of one resolution (to a side neighbour) or √2 resolutions (to a diagonal one, allowed only
-/// where both side cells it passes are free too, so no path cuts an obstacle's corner). Two poses in
+/// shortest path from the cell of one pose to the cell of the other through Free cells, 8-connected in
+/// 2D and 26-connected in 3D, with steps of 1, √2 or √3 resolutions. A diagonal step is allowed only
+/// where every cell it passes is free too, so no path cuts an obstacle's corner or edge. Two poses in
 /// the same cell are their Euclidean distance apart; a pose that cannot reach another is +inf from it.
-/// Only the ground truth's floor plan counts: the path goes around walls and objects alike. The table
-/// is symmetric and obeys the triangle inequality. Every pose must lie on a Free cell of a 2D world
-/// (InputError naming `what` otherwise). Cost: one Dijkstra over the free cells per pose, with a
-/// bucket queue (buckets one cell wide, which the edge lengths of at least one cell make exact), each
+/// Only the ground truth counts: the path goes around walls and objects alike. The table is symmetric
+/// and obeys the triangle inequality. Every pose must lie on a Free cell (InputError naming `what`
+/// otherwise). Cost: one Dijkstra over the free cells per pose, with a
+/// bucket queue (buckets one cell wide, which steps of at least one cell make exact), each
 /// stopping once every other pose is settled; sources are spread over `threads` (0 = all cores), and
 /// the values do not depend on the thread count.
 std::vector<double> geodesic_distance_table(const World& world, const std::vector<Pose>& poses, int threads,
