@@ -141,6 +141,7 @@ endif()
 # libexplore.so (target explore::explore) holds the whole library with its dependencies linked
 # privately; the installed headers are the public ones (include/explore/*.h) and the library headers
 # they include, found by following their #include lines, none of which names a third-party library.
+include(GNUInstallDirs)  # before the first CMAKE_INSTALL_* below (a fresh configure has no cached ones)
 set_target_properties(explore_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(explore_shared SHARED cmake/libexplore.cpp)
 set_target_properties(explore_shared PROPERTIES OUTPUT_NAME explore EXPORT_NAME explore
@@ -149,7 +150,6 @@ target_link_libraries(explore_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,explo
 target_include_directories(explore_shared INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(explore::explore ALIAS explore_shared)
 
-include(GNUInstallDirs)
 file(GLOB EXPLORE_PUBLIC_HEADERS ${CMAKE_SOURCE_DIR}/include/explore/*.h)
 set(explore_header_queue ${EXPLORE_PUBLIC_HEADERS})
 set(EXPLORE_INSTALLED_LIBRARY_HEADERS "")
