@@ -19,6 +19,7 @@
 
 namespace {
 
+using explore_test::read_jsonl;
 using explore_test::read_text;
 using explore_test::TempDir;
 using explore_test::write_text;
@@ -397,15 +398,6 @@ TEST(Cli, Small3dRunWritesResultsRendersAndExportsAndIsThreadIndependent) {
 }
 
 // --- episodes.jsonl, explore replay and an independent coverage check -----------------------------
-
-std::vector<nlohmann::json> read_jsonl(const std::string& path) {
-  std::vector<nlohmann::json> out;
-  std::istringstream lines(read_text(path));
-  std::string line;
-  while (std::getline(lines, line))
-    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
-  return out;
-}
 
 TEST(Replay, EpisodesAreRecordedReplayedExactlyAndCheckedIndependently) {
   TempDir dir("cli_replay");

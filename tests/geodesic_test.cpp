@@ -4,13 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cmath>
-#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <queue>
-#include <sstream>
 
 #include "explore/core/error.h"
 #include "explore/core/rng.h"
@@ -291,14 +287,9 @@ TEST(Geodesic, EvalOnAMapWithWallsRecordsGeodesicCostsAndReplaysThem) {
                                                "world: {maps: ['" + dir.file("map.pgm") + "'], resolution: 0.5}\n"
                                                "eval: {node_sets: 3, snapshot_steps: [1]}\ntravel: {cost: geodesic}\n"
                                                "policies: [unobserved_voxel, random, oracle]\n");
-  auto run = [&](const std::string& args) {
-    const std::string cmd = std::string("'") + EXPLORE_BINARY + "' " + args + " >'" + dir.file("out.txt") + "' 2>&1";
-    const int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  };
-  ASSERT_EQ(run("eval --config '" + dir.file("c.yaml") + "' --episodes --out '" + dir.file("geo") + "'"), 0)
-      << explore_test::read_text(dir.file("out.txt"));
-  ASSERT_EQ(run("replay --run '" + dir.file("geo") + "'"), 0) << explore_test::read_text(dir.file("out.txt"));
+  ASSERT_EQ(explore_test::run_explore(dir, "eval --config '" + dir.file("c.yaml") + "' --episodes --out '" + dir.file("geo") + "'"), 0)
+      << explore_test::read_text(dir.file("err.txt"));
+  ASSERT_EQ(explore_test::run_explore(dir, "replay --run '" + dir.file("geo") + "'"), 0) << explore_test::read_text(dir.file("err.txt"));
   EXPECT_NE(explore_test::read_text(dir.file("out.txt")).find("9 of 9 episodes reproduced exactly"), std::string::npos)
       << explore_test::read_text(dir.file("out.txt"));
   // Each step's cost is the geodesic table's entry, so the path never passes through the wall, and the
@@ -306,11 +297,8 @@ TEST(Geodesic, EvalOnAMapWithWallsRecordsGeodesicCostsAndReplaysThem) {
   explore::ConfigTree tree = explore::ConfigTree::from_file(dir.file("c.yaml"));
   const explore::ExperimentConfig config = explore::read_experiment(tree);
   const auto world = std::make_shared<const World>(explore::build_world(config, 0));
-  std::istringstream lines(explore_test::read_text(dir.file("geo") + "/episodes.jsonl"));
-  std::string line;
   int checked = 0;
-  while (std::getline(lines, line)) {
-    const auto e = nlohmann::json::parse(line);
+  for (const auto& e : explore_test::read_jsonl(dir.file("geo") + "/episodes.jsonl")) {
     std::vector<Pose> nodes;
     for (const auto& v : e["nodes"]) nodes.push_back({v[0].get<double>(), v[1].get<double>(), v[2].get<double>()});
     const std::vector<double> table = explore::geodesic_distance_table(*world, nodes, 1);

@@ -1,38 +1,31 @@
 // The online planner (include/explore/planner.h): driven by simulated scans on an imported map, it
 // chooses exactly the views `explore eval --episodes` records; its inputs are checked.
 #include "explore/planner.h"
-#include "explore/simulation.h"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "explore/core/error.h"
 #include "explore/eval/evaluate.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
 #include "explore/learn/learned_policy.h"
+#include "explore/simulation.h"
 #include "test_util.h"
 
 namespace {
 
 using explore::Planner;
 using explore::Pose;
+using explore_test::expect_input_error;
+using explore_test::read_jsonl;
 using explore_test::read_text;
+using explore_test::run_explore;
 using explore_test::TempDir;
 using explore_test::write_text;
-
-int run_explore(const TempDir& dir, const std::string& args) {
-  const std::string cmd = std::string("'") + EXPLORE_BINARY + "' " + args + " >'" + dir.file("out.txt") + "' 2>'" +
-                          dir.file("err.txt") + "'";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
 
 /// A 12 x 10 m floor plan at 0.2 m per pixel: outer walls, two inner walls with doors, a pillar, and an
 /// unmapped strip along the top (grey pixels: Outside cells, where rays stop).
@@ -55,15 +48,6 @@ void write_floor_plan(const std::string& path) {
 std::string map_config(const std::string& map) {
   return "seed: 11\nbudget: 30\nhorizon: 6\nnodes: 40\nsensor:\n  range: 6\n  rays: 48\n  fov_deg: 120\n"
          "world:\n  maps: ['" + map + "']\n  resolution: 0.2\neval:\n  node_sets: 2\n  snapshot_steps: [1]\n";
-}
-
-std::vector<nlohmann::json> read_jsonl(const std::string& path) {
-  std::vector<nlohmann::json> out;
-  std::istringstream lines(read_text(path));
-  std::string line;
-  while (std::getline(lines, line))
-    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
-  return out;
 }
 
 Pose pose_of(const nlohmann::json& v) { return Pose{v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
@@ -206,49 +190,41 @@ TEST(Planner, ReadsTheShippedConfigurations) {
   EXPECT_EQ(p.config().episode.horizon, 20);
   EXPECT_EQ(p.config().policy, "proximity_count");
   EXPECT_TRUE(p.config().outside.empty());
-  explore_test::expect_input_error(
+  expect_input_error(
       [] { Planner::from_config_file(std::string(EXPLORE_SOURCE_DIR) + "/configs/quickstart.yaml", {"planner.policy=oracle"}); },
       "ground truth");
-  explore_test::expect_input_error(
+  expect_input_error(
       [] { Planner::from_config_file(std::string(EXPLORE_SOURCE_DIR) + "/configs/quickstart.yaml", {"travel.cost=geodesic"}); },
       "travel.cost");
 }
 
 TEST(Planner, RefusesBadInputWithTheFieldNamed) {
-  auto expect_error = [](auto&& f, const std::string& what) {
-    try {
-      f();
-      ADD_FAILURE() << "no error; expected one about " << what;
-    } catch (const explore::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-    }
-  };
   explore::PlannerConfig c;
   c.grid.width = 10, c.grid.height = 10;
-  expect_error([&] { auto d = c; d.policy = "oracle"; Planner p(d); }, "ground truth");
-  expect_error([&] { auto d = c; d.policy = "nope"; Planner p(d); }, "unknown policy 'nope'");
-  expect_error([&] { auto d = c; d.policy = "explore:/no/such/model.bin"; Planner p(d); }, "/no/such/model.bin");
-  expect_error([&] { auto d = c; d.grid.resolution = 0; Planner p(d); }, "grid.resolution");
-  expect_error([&] { auto d = c; d.outside.assign(7, 0); Planner p(d); }, "outside");
-  expect_error([&] { auto d = c; d.sensor = explore::CameraConfig{}; Planner p(d); }, "sensor.type");
+  expect_input_error([&] { auto d = c; d.policy = "oracle"; Planner p(d); }, "ground truth");
+  expect_input_error([&] { auto d = c; d.policy = "nope"; Planner p(d); }, "unknown policy 'nope'");
+  expect_input_error([&] { auto d = c; d.policy = "explore:/no/such/model.bin"; Planner p(d); }, "/no/such/model.bin");
+  expect_input_error([&] { auto d = c; d.grid.resolution = 0; Planner p(d); }, "grid.resolution");
+  expect_input_error([&] { auto d = c; d.outside.assign(7, 0); Planner p(d); }, "outside");
+  expect_input_error([&] { auto d = c; d.sensor = explore::CameraConfig{}; Planner p(d); }, "sensor.type");
   Planner p(c);
-  expect_error([&] { p.next_view(Pose{}, 10, 1); }, "candidates: none set");
+  expect_input_error([&] { p.next_view(Pose{}, 10, 1); }, "candidates: none set");
   p.set_candidates({{1, 1, 0}, {5, 5, 0}});
-  expect_error([&] { p.next_view(Pose{}, 10, 0); }, "steps_left");
-  expect_error([&] { p.next_view(Pose{}, -1, 1); }, "budget_left");
-  expect_error([&] { p.next_view(Pose{}, 1e9, 1); }, "budget_left");
-  expect_error([&] { p.next_view(Pose{}, 100, 1, 5); }, "travelled");
-  expect_error([&] { p.mark_visited(2); }, "no candidate 2");
-  expect_error([&] { p.set_candidates({}); }, "at least one");
-  expect_error([&] { p.set_candidates({{NAN, 0, 0}}); }, "pose 0 is not finite");
-  expect_error([&] { p.integrate(explore::LaserScan{{0.0, 0.1}, {1.0}}, Pose{}); }, "scan.ranges");
-  expect_error([&] { p.integrate(explore::DepthImage{}, Pose{}); }, "3D planner");
+  expect_input_error([&] { p.next_view(Pose{}, 10, 0); }, "steps_left");
+  expect_input_error([&] { p.next_view(Pose{}, -1, 1); }, "budget_left");
+  expect_input_error([&] { p.next_view(Pose{}, 1e9, 1); }, "budget_left");
+  expect_input_error([&] { p.next_view(Pose{}, 100, 1, 5); }, "travelled");
+  expect_input_error([&] { p.mark_visited(2); }, "no candidate 2");
+  expect_input_error([&] { p.set_candidates({}); }, "at least one");
+  expect_input_error([&] { p.set_candidates({{NAN, 0, 0}}); }, "pose 0 is not finite");
+  expect_input_error([&] { p.integrate(explore::LaserScan{{0.0, 0.1}, {1.0}}, Pose{}); }, "scan.ranges");
+  expect_input_error([&] { p.integrate(explore::DepthImage{}, Pose{}); }, "3D planner");
   explore::OccupancyGridMap bad;
   bad.width = 2, bad.height = 2, bad.data = {0, 0, 0};
-  expect_error([&] { p.set_belief(bad); }, "map.data");
+  expect_input_error([&] { p.set_belief(bad); }, "map.data");
   bad.data = {0, 0, 0, 101};
-  expect_error([&] { p.set_belief(bad); }, "cell 3 is 101");
-  expect_error([&] { Planner::from_config_file("/no/such/config.yaml"); }, "/no/such/config.yaml");
+  expect_input_error([&] { p.set_belief(bad); }, "cell 3 is 101");
+  expect_input_error([&] { Planner::from_config_file("/no/such/config.yaml"); }, "/no/such/config.yaml");
 }
 
 TEST(Planner, IntegratesDepthImagesIn3D) {
@@ -282,8 +258,8 @@ TEST(Planner, IntegratesDepthImagesIn3D) {
   ASSERT_GE(v.index, 0);
   EXPECT_GT(v.metrics[0][static_cast<int>(explore::Metric::AverageEntropy)],
             v.metrics[1][static_cast<int>(explore::Metric::AverageEntropy)]);
-  explore_test::expect_input_error([&] { planner.integrate(explore::DepthImage{}, eye); }, "depth: image of 0 x 0");
-  explore_test::expect_input_error([&] { planner.integrate(explore::LaserScan{}, eye); }, "2D planner");
+  expect_input_error([&] { planner.integrate(explore::DepthImage{}, eye); }, "depth: image of 0 x 0");
+  expect_input_error([&] { planner.integrate(explore::LaserScan{}, eye); }, "2D planner");
 }
 
 }  // namespace

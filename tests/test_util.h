@@ -1,9 +1,11 @@
 #pragma once
 // Small helpers shared by the test files: temporary directories, file writing, PGM images, hand-built
 // worlds. Header only (CMake globs tests/*.cpp, so this is not a translation unit of its own).
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,6 +14,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
 
 #include "explore/core/error.h"
 #include "explore/episode/instance.h"
@@ -70,6 +74,26 @@ inline std::string read_text(const std::string& path) {
   ss << in.rdbuf();
   return ss.str();
 }
+
+/// The lines of a JSON-lines file (episodes.jsonl), parsed.
+inline std::vector<nlohmann::json> read_jsonl(const std::string& path) {
+  std::vector<nlohmann::json> out;
+  std::istringstream lines(read_text(path));
+  std::string line;
+  while (std::getline(lines, line))
+    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+#ifdef EXPLORE_BINARY
+/// Runs `explore <args>` with stdout and stderr to dir/out.txt and dir/err.txt; returns the exit status.
+inline int run_explore(const TempDir& dir, const std::string& args) {
+  const std::string cmd = std::string("'") + EXPLORE_BINARY + "' " + args + " >'" + dir.file("out.txt") + "' 2>'" +
+                          dir.file("err.txt") + "'";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+#endif
 
 /// Writes an 8-bit binary PGM (P5). `rows[0]` is the top row of the image.
 inline void write_pgm_p5(const std::string& path, const std::vector<std::vector<int>>& rows, int maxval = 255) {

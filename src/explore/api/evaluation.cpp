@@ -37,9 +37,9 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   EvaluationOutcome out;
   out.root = Cluster::root();
   if (!out.root) return out;
-  if (!o.out_dir.empty()) write_report(eval, config, tree.resolved(), o.out_dir);
-  if (o.episodes) write_episodes_jsonl(eval, config, o.out_dir + "/episodes.jsonl");
   out.results_json = results_json(eval, config, tree.resolved()).dump(2) + "\n";
+  if (!o.out_dir.empty()) write_report(eval, config, out.results_json, o.out_dir);
+  if (o.episodes) write_episodes_jsonl(eval, config, o.out_dir + "/episodes.jsonl");
   for (const PolicyEvaluation& p : eval.policies) {
     PolicyOutcome r{p.name, p.final.mean, p.final.low, p.final.high, {}};
     for (const auto& e : p.episodes) r.final_per_instance.push_back(e.empty() ? 0.0 : e.back());

@@ -81,6 +81,11 @@ struct Planner::State {
         region(make_region(config.grid, config.outside)),
         belief(config.grid, config.episode.belief),
         rng(config.seed) {
+    new_policy();
+  }
+
+  /// A fresh policy object: one serves one candidate set (policies may keep state between steps).
+  void new_policy() {
     PolicySettings settings;
     settings.lambda = config.lambda;
     policy = make_policy(config.policy, settings);
@@ -212,9 +217,7 @@ void Planner::set_candidates(std::vector<Pose> poses) {
   s.candidates = std::move(poses);
   s.visited.assign(s.candidates.size(), 0);
   s.build_instance();
-  PolicySettings settings;
-  settings.lambda = s.config.lambda;
-  s.policy = make_policy(s.config.policy, settings);  // a new policy object serves the new candidate set
+  s.new_policy();
 }
 
 const std::vector<Pose>& Planner::sample_candidates(int count, std::uint64_t seed) {

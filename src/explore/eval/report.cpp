@@ -118,10 +118,10 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
   return j;
 }
 
-void write_report(const Evaluation& eval, const ExperimentConfig& c, const nlohmann::json& resolved,
+void write_report(const Evaluation& eval, const ExperimentConfig& c, const std::string& results,
                   const std::string& dir) {
   ensure_directory(dir);
-  write_file_atomic(dir + "/results.json", results_json(eval, c, resolved).dump(2) + "\n");
+  write_file_atomic(dir + "/results.json", results);
 
   const std::string source = c.world.name();
   std::ostringstream title;

@@ -17,8 +17,9 @@ namespace explore {
 /// `instances`, `coverable_fraction`, `wall_seconds`, `threads`, `version`.
 nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& config, const nlohmann::json& resolved);
 
-/// Writes results.json, curves.png, one snapshots_<policy>.png per policy and report.md into `dir`.
-void write_report(const Evaluation& eval, const ExperimentConfig& config, const nlohmann::json& resolved,
+/// Writes `results` (the results_json document, as text) to results.json, and curves.png, one
+/// snapshots_<policy>.png per policy and report.md into `dir`.
+void write_report(const Evaluation& eval, const ExperimentConfig& config, const std::string& results,
                   const std::string& dir);
 
 }  // namespace explore
