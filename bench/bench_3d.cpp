@@ -14,7 +14,7 @@
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/gain/info_gain.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 
 namespace {
 

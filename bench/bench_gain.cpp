@@ -15,7 +15,7 @@
 #include "explore/learn/features.h"
 #include "explore/learn/q_model.h"
 #include "explore/oracle/gcb.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 #include "explore/world/geodesic.h"
 #include "hand_fused_walk.h"
 

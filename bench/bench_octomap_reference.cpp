@@ -20,7 +20,7 @@
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/gain/info_gain.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 #include "explore/world/scene_import.h"
 
 namespace {

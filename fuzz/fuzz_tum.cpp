@@ -11,7 +11,7 @@
 #include <string>
 
 #include "explore/core/error.h"
-#include "explore/world/tum_sequence.h"
+#include "explore/recording/tum_sequence.h"
 #include "fuzz_util.h"
 
 namespace {

@@ -14,7 +14,7 @@
 
 #include "explore/policy/policy.h"
 #include "explore/recording/tum_sequence.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 #include "test_util.h"
 
 namespace {

@@ -12,7 +12,7 @@
 #include "explore/episode/episode.h"
 #include "explore/episode/instance.h"
 #include "explore/policy/policy.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 #include "explore/world/node_set.h"
 #include "test_util.h"
 

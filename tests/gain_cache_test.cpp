@@ -11,7 +11,7 @@
 #include "explore/episode/episode.h"
 #include "explore/gain/info_gain.h"
 #include "explore/policy/heuristic.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 #include "explore/world/node_set.h"
 #include "test_util.h"
 

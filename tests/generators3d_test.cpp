@@ -1,4 +1,4 @@
-// Seeded synthetic 3D worlds: office_desk, ladder, construction_site (src/explore/world/generators3d.h).
+// Seeded synthetic 3D worlds: office_desk, ladder, construction_site (src/explore/world/generator.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,7 +13,7 @@
 #include "explore/core/rng.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/generators3d_config.h"
-#include "explore/world/generators3d.h"
+#include "explore/world/generator.h"
 
 namespace explore {
 namespace {

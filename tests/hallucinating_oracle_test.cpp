@@ -14,7 +14,7 @@
 #include "explore/oracle/gcb.h"
 #include "explore/policy/hallucinating_oracle.h"
 #include "explore/policy/oracle_policy.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 
 namespace explore {
 namespace {

@@ -12,7 +12,7 @@
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/gain/info_gain.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 #include "explore/world/node_set.h"
 
 namespace {

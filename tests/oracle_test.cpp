@@ -11,7 +11,7 @@
 #include "explore/oracle/gcb.h"
 #include "explore/oracle/route.h"
 #include "explore/policy/oracle_policy.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 
 namespace explore {
 namespace {

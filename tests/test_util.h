@@ -19,7 +19,7 @@
 
 #include "explore/core/error.h"
 #include "explore/episode/instance.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 #include "explore/world/grid.h"
 #include "explore/world/node_set.h"
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "explore/core/error.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 #include "explore/world/node_set.h"
 #include "test_util.h"
 

@@ -77,7 +77,7 @@ void write_episodes_jsonl(const Evaluation& eval, const ExperimentConfig& c, con
     if (c.world.from_files())
       world["file"] = c.world.files[inst.world];
     else
-      world["generator"] = c.world.generator.name, world["seed"] = world_seed(c, inst.world);
+      world["generator"] = c.world.generator.name(), world["seed"] = world_seed(c, inst.world);
     world["source"] = inst.label.substr(0, inst.label.rfind(" / node set "));
     nlohmann::json nodes = nlohmann::json::array(), frames = nlohmann::json::array();
     for (const Pose& p : inst.nodes) {

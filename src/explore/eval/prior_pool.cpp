@@ -5,7 +5,7 @@
 #include "explore/core/error.h"
 #include "explore/core/memory.h"
 #include "explore/core/parallel.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 
 namespace explore {
 
@@ -20,10 +20,10 @@ World build_prior_world(const ExperimentConfig& c, const GridGeometry& g, std::s
   if (gen.volumetric()) gen.depth = g.depth;
   World w = generate_world(gen, stream_world_seed(c.seed, Stream::Prior, k));
   if (w.geometry.width != g.width || w.geometry.height != g.height || w.geometry.depth != g.depth)
-    throw InputError("hallucinating_oracle.prior: generator " + gen.name + " does not produce a " + std::to_string(g.width) +
+    throw InputError("hallucinating_oracle.prior: generator " + gen.name() + " does not produce a " + std::to_string(g.width) +
                      " x " + std::to_string(g.height) + " x " + std::to_string(g.depth) + " grid");
   w.geometry.origin_x = g.origin_x, w.geometry.origin_y = g.origin_y, w.geometry.origin_z = g.origin_z;
-  w.source = gen.name + " prior seed " + std::to_string(k);
+  w.source = gen.name() + " prior seed " + std::to_string(k);
   return w;
 }
 

@@ -7,7 +7,7 @@
 
 #include "explore/core/error.h"
 #include "explore/core/geometry.h"
-#include "explore/experiment/generators3d_config.h"
+#include "explore/experiment/generator_config.h"
 #include "explore/learn/learned_policy.h"
 
 namespace explore {
@@ -20,49 +20,6 @@ InputError with_origin(const ConfigTree& t, const InputError& e) {
   const std::string message = e.what(), prefix = t.origin() + ": ";
   return InputError(message.rfind(prefix, 0) == 0 ? message : prefix + message);
 }
-
-void read_generator(ConfigTree& t, GeneratorConfig& g) {
-  g.name = t.get_string("world.generator", g.name);
-  if (is_generator_3d(g.name)) {  // each 3D generator has its own default grid
-    const GridDefaults d = default_grid_3d(g.name);
-    g.width = d.width, g.height = d.height, g.depth = d.depth, g.resolution = d.resolution;
-    g.depth = t.get_int("world.depth", g.depth);
-  }
-  g.width = t.get_int("world.width", g.width);
-  g.height = t.get_int("world.height", g.height);
-  g.resolution = t.get_double("world.resolution", g.resolution);
-  if (g.volumetric()) {  // the 2D generators' keys do not apply (they are then unknown keys)
-    validate(g, "world.");
-    return;
-  }
-  auto& pl = g.parallel_lines;
-  pl.length_min_frac = t.get_double("world.parallel_lines.length_min_frac", pl.length_min_frac);
-  pl.length_max_frac = t.get_double("world.parallel_lines.length_max_frac", pl.length_max_frac);
-  pl.gap_min_frac = t.get_double("world.parallel_lines.gap_min_frac", pl.gap_min_frac);
-  pl.gap_max_frac = t.get_double("world.parallel_lines.gap_max_frac", pl.gap_max_frac);
-  pl.scale_min = t.get_double("world.parallel_lines.scale_min", pl.scale_min);
-  pl.scale_max = t.get_double("world.parallel_lines.scale_max", pl.scale_max);
-  pl.shear_max = t.get_double("world.parallel_lines.shear_max", pl.shear_max);
-  pl.thickness = t.get_double("world.parallel_lines.thickness", pl.thickness);
-  auto& pb = g.periphery_blocks;
-  pb.count_min = t.get_int("world.periphery_blocks.count_min", pb.count_min);
-  pb.count_max = t.get_int("world.periphery_blocks.count_max", pb.count_max);
-  pb.size_min_frac = t.get_double("world.periphery_blocks.size_min_frac", pb.size_min_frac);
-  pb.size_max_frac = t.get_double("world.periphery_blocks.size_max_frac", pb.size_max_frac);
-  pb.band_frac = t.get_double("world.periphery_blocks.band_frac", pb.band_frac);
-  auto& pd = g.poisson_disks;
-  pd.density = t.get_double("world.poisson_disks.density", pd.density);
-  pd.radius_min_frac = t.get_double("world.poisson_disks.radius_min_frac", pd.radius_min_frac);
-  pd.radius_max_frac = t.get_double("world.poisson_disks.radius_max_frac", pd.radius_max_frac);
-  auto& bw = g.block_world;
-  bw.count_min = t.get_int("world.block_world.count_min", bw.count_min);
-  bw.count_max = t.get_int("world.block_world.count_max", bw.count_max);
-  bw.size_min_frac = t.get_double("world.block_world.size_min_frac", bw.size_min_frac);
-  bw.size_max_frac = t.get_double("world.block_world.size_max_frac", bw.size_max_frac);
-  bw.rotated_fraction = t.get_double("world.block_world.rotated_fraction", bw.rotated_fraction);
-  validate(g, "world.");
-}
-
 
 /// Image size and pinhole intrinsics of a camera under `prefix` (sensor.camera. or world.camera.).
 void read_intrinsics(ConfigTree& t, const std::string& prefix, CameraConfig& cam) {
@@ -98,12 +55,7 @@ void read_world_source(ConfigTree& t, ExperimentConfig& c) {
   if (t.has("world.scenes")) w.kind = WorldKind::Scenes;
   if (t.has("world.tum")) w.kind = WorldKind::Tum;
   if (!w.from_files()) {
-    try {
-      read_generator(t, w.generator);
-    } catch (const InputError& e) {
-      throw with_origin(t, e);
-    }
-    if (w.generator.volumetric()) read_generator_3d_params(t, w.generator.params_3d);  // prefixes its own errors
+    read_generator(t, w.generator);
     c.worlds = t.get_int("eval.worlds", c.worlds);
     if (c.worlds < 1) throw InputError(t.where("eval.worlds") + " must be at least 1");
     return;
@@ -250,12 +202,7 @@ void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
     if (!prior.has("world.generator"))
       throw InputError(t.where("hallucinating_oracle.prior") + " names " + p.file +
                        ", which has no world.generator: the prior is a generator's distribution");
-    try {
-      read_generator(prior, p.generator);
-    } catch (const InputError& e) {
-      throw with_origin(prior, e);
-    }
-    if (p.generator.volumetric()) read_generator_3d_params(prior, p.generator.params_3d);
+    read_generator(prior, p.generator);
     if (p.generator.volumetric() != c.world.volumetric())
       throw InputError(t.where("hallucinating_oracle.prior") + " is a " + (p.generator.volumetric() ? "3D" : "2D") +
                        " generator for a " + (c.world.volumetric() ? "3D" : "2D") + " evaluation");
@@ -280,7 +227,7 @@ std::string WorldSource::name() const {
     case WorldKind::Maps: return "maps";
     case WorldKind::Scenes: return "scenes";
     case WorldKind::Tum: return "tum";
-    default: return generator.name;
+    default: return generator.name();
   }
 }
 

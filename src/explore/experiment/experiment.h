@@ -13,7 +13,7 @@
 #include "explore/policy/policy.h"
 #include "explore/recording/tum_sequence.h"
 #include "explore/sensor/sensor.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 #include "explore/world/node_set.h"
 #include "explore/world/scene_import.h"
 

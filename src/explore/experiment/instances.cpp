@@ -7,7 +7,7 @@
 #include "explore/core/parallel.h"
 #include "explore/core/splits.h"
 #include "explore/recording/tum_sequence.h"
-#include "explore/world/generators.h"
+#include "explore/world/generator.h"
 #include "explore/world/map_import.h"
 #include "explore/world/node_set.h"
 #include "explore/world/scene_import.h"

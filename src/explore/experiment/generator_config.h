@@ -1,0 +1,14 @@
+#pragma once
+// Reading a world generator from a configuration (the world layer knows no config files).
+#include "explore/experiment/config_tree.h"
+#include "explore/world/generator.h"
+
+namespace explore {
+
+/// Reads world.generator, the grid (world.width/height/resolution, and world.depth and
+/// world.surface_only for a 3D generator) and the generator's own parameters world.<generator>.* as its
+/// plug-in lists them, then validates. The keys of other generators are not read (so the tree reports
+/// them as unknown keys). Errors name the config file and the key.
+void read_generator(ConfigTree& tree, GeneratorConfig& generator);
+
+}  // namespace explore
