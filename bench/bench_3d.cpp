@@ -30,10 +30,7 @@ const Fixture3d& fixture() {
   static std::unique_ptr<Fixture3d> f;
   if (f) return *f;
   f = std::make_unique<Fixture3d>();
-  GeneratorConfig g;
-  g.name = "office_desk";
-  const GridDefaults d = default_grid_3d(g.name);
-  g.width = d.width, g.height = d.height, g.depth = d.depth, g.resolution = d.resolution;
+  GeneratorConfig g("office_desk");
   auto world = std::make_shared<const World>(generate_world(g, 7));
   f->instance = build_instance(world, sample_nodes(*world, 50, 11), CameraConfig{}, "bench");
   f->belief = std::make_unique<EvidenceGrid>(world->geometry, BeliefConfig{});

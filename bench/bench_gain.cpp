@@ -36,8 +36,7 @@ const Fixture& fixture(const std::string& generator) {
   auto& slot = cache[generator];
   if (slot) return *slot;
   slot = std::make_unique<Fixture>();
-  GeneratorConfig g;
-  g.name = generator;
+  GeneratorConfig g(generator);
   auto world = std::make_shared<const World>(generate_world(g, 7));
   slot->instance = build_instance(world, sample_nodes(*world, 300, 11), LaserConfig{}, "bench");
   slot->belief = std::make_unique<EvidenceGrid>(world->geometry, BeliefConfig{});
@@ -115,8 +114,7 @@ BENCHMARK_CAPTURE(BM_FusedWalk, block_world, std::string("block_world"))
 /// state.range(0) threads. Target (travel.cost: geodesic): <= 1 s on 2 threads.
 void BM_GeodesicAllPairs(benchmark::State& state) {
   static const auto world = [] {
-    GeneratorConfig g;
-    g.name = "block_world";
+    GeneratorConfig g("block_world");
     g.width = g.height = 1000;
     g.resolution = 0.5;
     return std::make_shared<const World>(generate_world(g, 3));
@@ -146,8 +144,7 @@ void BM_BeliefIntegrate(benchmark::State& state) {
 BENCHMARK(BM_BeliefIntegrate)->Unit(benchmark::kMicrosecond);
 
 void BM_BuildInstance(benchmark::State& state) {
-  GeneratorConfig g;
-  g.name = "block_world";
+  GeneratorConfig g("block_world");
   auto world = std::make_shared<const World>(generate_world(g, 7));
   const auto nodes = sample_nodes(*world, 300, 11);
   for (auto _ : state) {

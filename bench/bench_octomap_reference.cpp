@@ -194,9 +194,8 @@ int main(int argc, char** argv) {
   for (int m = 0; m < kMetricCount; ++m) std::printf("---|");
   std::printf("---|\n");
   for (double res : {0.08, 0.04, 0.02}) {
-    GeneratorConfig g;
-    g.name = "office_desk";
-    const GridDefaults d = default_grid_3d(g.name);
+    GeneratorConfig g("office_desk");
+    const GridDefaults d = g.kind().grid;
     const double scale = d.resolution / res;
     g.width = static_cast<int>(d.width * scale), g.height = static_cast<int>(d.height * scale);
     g.depth = static_cast<int>(d.depth * scale), g.resolution = res;

@@ -485,8 +485,7 @@ TEST(Cli, TumSequenceRunsEndToEndAndReplays) {
   // A recording written in TUM format (rendered from a generated desk), then evaluated through
   // world.tum: nodes are its frames, measurements its depth images. Replay must reproduce it.
   TempDir dir("cli_tum");
-  explore::GeneratorConfig g;
-  g.name = "office_desk";
+  explore::GeneratorConfig g("office_desk");
   g.width = 60, g.height = 60, g.depth = 30, g.resolution = 0.08;
   const explore::World desk = explore::generate_world(g, 4);
   explore::CameraConfig camera = explore::freiburg1_camera();

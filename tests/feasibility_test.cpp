@@ -20,8 +20,7 @@ std::vector<explore::ProblemInstance> instances() {
   std::vector<explore::ProblemInstance> out;
   int k = 0;
   for (const char* gen : {"block_world", "parallel_lines", "periphery_blocks"}) {
-    explore::GeneratorConfig g;
-    g.name = gen;
+    explore::GeneratorConfig g(gen);
     g.width = 80;
     g.height = 80;
     auto world = std::make_shared<const explore::World>(explore::generate_world(g, 30 + k));

@@ -12,7 +12,7 @@
 #include "explore/core/error.h"
 #include "explore/core/rng.h"
 #include "explore/experiment/config_tree.h"
-#include "explore/experiment/generators3d_config.h"
+#include "explore/experiment/generator_config.h"
 #include "explore/world/generator.h"
 
 namespace explore {
@@ -20,25 +20,24 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-GridGeometry grid_for(const std::string& name, double resolution_override = 0) {
-  const GridDefaults d = default_grid_3d(name);
-  GridGeometry g;
-  g.dims = 3;
-  g.resolution = resolution_override > 0 ? resolution_override : d.resolution;
-  const double scale = d.resolution / g.resolution;  // same metric extent at another resolution
-  g.width = static_cast<int>(std::lround(d.width * scale));
-  g.height = static_cast<int>(std::lround(d.height * scale));
-  g.depth = static_cast<int>(std::lround(d.depth * scale));
-  return g;
+/// The generator's config, at another resolution with the same metric extent when `resolution` > 0.
+GeneratorConfig config_for(const std::string& name, double resolution = 0) {
+  GeneratorConfig c(name);
+  if (resolution > 0) {
+    const double scale = c.resolution / resolution;
+    c.width = static_cast<int>(std::lround(c.width * scale));
+    c.height = static_cast<int>(std::lround(c.height * scale));
+    c.depth = static_cast<int>(std::lround(c.depth * scale));
+    c.resolution = resolution;
+  }
+  return c;
 }
 
-World make(const std::string& name, std::uint64_t seed, const Generator3DParams& params = {}, double res = 0) {
-  World w;
-  w.geometry = grid_for(name, res);
+World make(const GeneratorConfig& config, std::uint64_t seed) {
   Rng rng(seed);
-  generate_world_3d(name, params, w, rng);
-  return w;
+  return draw_world(config, rng);
 }
+World make(const std::string& name, std::uint64_t seed) { return make(config_for(name), seed); }
 
 std::size_t count(const World& w, CellState s) { return static_cast<std::size_t>(std::count(w.cells.begin(), w.cells.end(), s)); }
 
@@ -112,33 +111,36 @@ double free_on_ring(const World& w, double radius, double height) {
 const std::vector<std::string> kNames = {"office_desk", "ladder", "construction_site"};
 
 TEST(Generators3D, NamesAndDefaultGrids) {
-  EXPECT_EQ(generator_3d_names(), kNames);
-  for (const auto& n : kNames) EXPECT_TRUE(is_generator_3d(n));
-  EXPECT_FALSE(is_generator_3d("parallel_lines"));
-  const GridDefaults desk = default_grid_3d("office_desk");
+  std::vector<std::string> names;
+  for (const auto& k : generator_kinds())
+    if (k.dims == 3) names.push_back(k.name);
+  EXPECT_EQ(names, kNames);
+  EXPECT_FALSE(GeneratorConfig("parallel_lines").volumetric());
+  const GeneratorConfig desk("office_desk");
+  EXPECT_TRUE(desk.volumetric());
   EXPECT_EQ(desk.width, 120);
   EXPECT_EQ(desk.height, 120);
   EXPECT_EQ(desk.depth, 60);
   EXPECT_DOUBLE_EQ(desk.resolution, 0.04);
-  const GridDefaults ladder = default_grid_3d("ladder");
+  const GeneratorConfig ladder("ladder");
   EXPECT_EQ(ladder.depth, 65);
   EXPECT_DOUBLE_EQ(ladder.resolution, 0.04);
-  const GridDefaults site = default_grid_3d("construction_site");
+  const GeneratorConfig site("construction_site");
   EXPECT_NEAR(site.width * site.resolution, 12.0, 1e-9);
   EXPECT_NEAR(site.depth * site.resolution, 3.0, 1e-9);
   try {
-    default_grid_3d("office_chair");
+    GeneratorConfig chair("office_chair");
     FAIL() << "unknown generator accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("office_chair"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("office_desk"), std::string::npos) << e.what();
   }
-  World w;
-  w.geometry = grid_for("ladder");
-  Rng rng(1);
-  EXPECT_THROW(generate_world_3d("office_chair", {}, w, rng), InputError);
-  w.geometry.dims = 2;
-  EXPECT_THROW(generate_world_3d("ladder", {}, w, rng), InputError);
+  GeneratorConfig flat("ladder");
+  flat.depth = 2;
+  EXPECT_THROW(make(flat, 1), InputError);
+  flat = GeneratorConfig("ladder");
+  flat.width = 2;
+  EXPECT_THROW(make(flat, 1), InputError);
 }
 
 TEST(Generators3D, SameSeedSameWorldDifferentSeedsDiffer) {
@@ -173,9 +175,9 @@ TEST(Generators3D, FloorIsOutsideAndObjectsStandInsideTheGrid) {
 TEST(Generators3D, OfficeDeskTopIsASlabAtTheDrawnHeight) {
   for (double h : {0.70, 0.78})
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-      Generator3DParams p;
-      p.office_desk.desk_height_min = p.office_desk.desk_height_max = h;
-      const World w = make("office_desk", seed, p);
+      GeneratorConfig p("office_desk");
+      p.set("desk_height_min", h), p.set("desk_height_max", h);
+      const World w = make(p, seed);
       const auto& g = w.geometry;
       auto layer_near_centre = [&](double z_above_floor) {
         const int cz = static_cast<int>(std::floor(g.to_grid_z(g.origin_z + g.resolution + z_above_floor)));
@@ -226,7 +228,7 @@ TEST(Generators3D, ObjectCountsAndConnectivityAreSensible) {
       EXPECT_LT(n, 3000u) << seed;
       EXPECT_EQ(components(w).size(), 1u) << seed << ": rails, rungs and braces form one structure";
       const Bounds b = occupied_bounds(w);
-      EXPECT_GE((b.z1 + 1) * w.geometry.resolution, 0.9 * LadderConfig{}.height_min) << seed;
+      EXPECT_GE((b.z1 + 1) * w.geometry.resolution, 0.9 * GeneratorConfig("ladder").get("height_min")) << seed;
     }
     {
       const World w = make("construction_site", seed);
@@ -236,7 +238,7 @@ TEST(Generators3D, ObjectCountsAndConnectivityAreSensible) {
       EXPECT_LT(n, 0.03 * w.cells.size()) << seed << ": sparse";
       const auto comps = components(w);
       EXPECT_GE(comps.size(), 3u) << seed << ": several separate objects";
-      EXPECT_LE(comps.size(), 3u * ConstructionSiteConfig{}.objects_max) << seed;
+      EXPECT_LE(comps.size(), 3 * GeneratorConfig("construction_site").get("objects_max")) << seed;
       const Bounds b = occupied_bounds(w);
       EXPECT_GE(b.x1 - b.x0, 0.5 * g.width) << seed << ": spread over the area";
       EXPECT_GE(b.y1 - b.y0, 0.5 * g.height) << seed << ": spread over the area";
@@ -248,16 +250,16 @@ TEST(Generators3D, ThinPartsSurviveCoarseVoxels) {
   // Rails and rungs are a few centimetres thick; at 10 cm voxels the ladder must still be one piece
   // reaching its full height, and every desk scene must still show the monitor above the desk.
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    Generator3DParams p;
-    p.ladder.height_min = p.ladder.height_max = 2.0;
-    const World ladder = make("ladder", seed, p, 0.1);
+    GeneratorConfig p = config_for("ladder", 0.1);
+    p.set("height_min", 2.0), p.set("height_max", 2.0);
+    const World ladder = make(p, seed);
     EXPECT_EQ(components(ladder).size(), 1u) << seed;
     EXPECT_GE((occupied_bounds(ladder).z1 + 1) * 0.1, 1.9) << seed;
-    Generator3DParams d;
-    d.office_desk.desk_height_min = d.office_desk.desk_height_max = 0.72;
-    d.office_desk.lamp_probability = 0;
-    d.office_desk.clutter_min = d.office_desk.clutter_max = 0;
-    const World desk = make("office_desk", seed, d, 0.08);
+    GeneratorConfig d = config_for("office_desk", 0.08);
+    d.set("desk_height_min", 0.72), d.set("desk_height_max", 0.72);
+    d.set("lamp_probability", 0);
+    d.set("clutter_min", 0), d.set("clutter_max", 0);
+    const World desk = make(d, seed);
     // Only the monitor (its screen is at least 0.28 m tall) rises 0.3 m above the desk top.
     EXPECT_GE((occupied_bounds(desk).z1 + 1) * 0.08, 0.72 + 0.3) << seed;
   }
@@ -265,12 +267,12 @@ TEST(Generators3D, ThinPartsSurviveCoarseVoxels) {
 
 TEST(Generators3D, LadderLeanFollowsTilt) {
   auto lean = [](double tilt_deg, std::uint64_t seed) {
-    Generator3DParams p;
-    p.ladder.a_frame_probability = 0;
-    p.ladder.extension_probability = 0;
-    p.ladder.tilt_min_deg = p.ladder.tilt_max_deg = tilt_deg;
-    p.ladder.height_min = p.ladder.height_max = 2.0;
-    const World w = make("ladder", seed, p);
+    GeneratorConfig p("ladder");
+    p.set("a_frame_probability", 0);
+    p.set("extension_probability", 0);
+    p.set("tilt_min_deg", tilt_deg), p.set("tilt_max_deg", tilt_deg);
+    p.set("height_min", 2.0), p.set("height_max", 2.0);
+    const World w = make(p, seed);
     const auto& g = w.geometry;
     auto centroid = [&](int cz, double& x, double& y) {
       x = y = 0;
@@ -292,11 +294,11 @@ TEST(Generators3D, LadderLeanFollowsTilt) {
 }
 
 TEST(Generators3D, SurfaceOnlyKeepsExactlyTheVisibleShell) {
-  Generator3DParams solid_params;
+  GeneratorConfig solid_params("construction_site");
   solid_params.surface_only = false;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const World surface = make("construction_site", seed);
-    const World solid = make("construction_site", seed, solid_params);
+    const World solid = make(solid_params, seed);
     const auto& g = surface.geometry;
     EXPECT_LT(count(surface, CellState::Occupied), count(solid, CellState::Occupied)) << seed;
     for (int z = 1; z < g.depth; ++z)
@@ -315,24 +317,20 @@ TEST(Generators3D, SurfaceOnlyKeepsExactlyTheVisibleShell) {
 }
 
 TEST(Generators3D, GridTooSmallIsAnInputError) {
-  World w;
-  w.geometry = grid_for("office_desk");
-  w.geometry.width = w.geometry.height = 25;  // 1 m: the desk alone is wider
-  Rng rng(3);
+  GeneratorConfig desk("office_desk");
+  desk.width = desk.height = 25;  // 1 m: the desk alone is wider
   try {
-    generate_world_3d("office_desk", {}, w, rng);
+    make(desk, 3);
     FAIL() << "a 1 m grid accepted an office desk";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("world.width"), std::string::npos) << e.what();
   }
-  World site;
-  site.geometry = grid_for("construction_site");
-  site.geometry.depth = 12;  // 1.2 m: walls are up to 2.2 m
-  Generator3DParams p;
-  p.construction_site.wall_probability = 1;
-  p.construction_site.wall_height_min = 2.0;
+  GeneratorConfig site("construction_site");
+  site.depth = 12;  // 1.2 m: walls are up to 2.2 m
+  site.set("wall_probability", 1);
+  site.set("wall_height_min", 2.0);
   try {
-    generate_world_3d("construction_site", p, site, rng);
+    make(site, 3);
     FAIL() << "a 1.2 m tall grid accepted a 2 m wall";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("world.depth"), std::string::npos) << e.what();
@@ -340,34 +338,33 @@ TEST(Generators3D, GridTooSmallIsAnInputError) {
 }
 
 TEST(Generators3D, ValidateNamesTheBadField) {
-  EXPECT_NO_THROW(validate(Generator3DParams{}, "world."));
+  for (const auto& name : kNames) EXPECT_NO_THROW(validate(GeneratorConfig(name), "world.")) << name;
   struct Case {
-    std::function<void(Generator3DParams&)> spoil;
+    std::string generator, key;
+    double value;
     std::string message;
   };
   const std::vector<Case> cases = {
-      {[](Generator3DParams& p) { p.office_desk.clutter_min = 11; }, "world.office_desk.clutter_min: must be <= clutter_max"},
-      {[](Generator3DParams& p) { p.office_desk.clutter_min = -1; }, "world.office_desk.clutter_min: must be >= 0"},
-      {[](Generator3DParams& p) { p.office_desk.desk_width_max = -1; }, "world.office_desk.desk_width_max: must be positive"},
-      {[](Generator3DParams& p) { p.office_desk.desk_height_min = 0.9; }, "world.office_desk.desk_height_min: must be <= desk_height_max"},
-      {[](Generator3DParams& p) { p.office_desk.lamp_probability = 1.5; }, "world.office_desk.lamp_probability: must be in [0, 1]"},
-      {[](Generator3DParams& p) { p.office_desk.floor_clutter_max = 11; }, "world.office_desk.floor_clutter_max: must be <= 10"},
-      {[](Generator3DParams& p) { p.office_desk.offset_max = -0.1; }, "world.office_desk.offset_max: must be >= 0"},
-      {[](Generator3DParams& p) { p.ladder.rungs_min = 0; }, "world.ladder.rungs_min: must be >= 1"},
-      {[](Generator3DParams& p) { p.ladder.height_min = 3; }, "world.ladder.height_min: must be <= height_max"},
-      {[](Generator3DParams& p) { p.ladder.tilt_max_deg = 80; }, "world.ladder.tilt_max_deg: must be <= 45"},
-      {[](Generator3DParams& p) { p.ladder.spread_min_deg = 20; }, "world.ladder.spread_min_deg: must be <= spread_max_deg"},
-      {[](Generator3DParams& p) { p.ladder.rail_depth_min = 0; }, "world.ladder.rail_depth_min: must be positive"},
-      {[](Generator3DParams& p) { p.construction_site.objects_min = 0; }, "world.construction_site.objects_min: must be >= 1"},
-      {[](Generator3DParams& p) { p.construction_site.wall_height_min = 3; },
-       "world.construction_site.wall_height_min: must be <= wall_height_max"},
-      {[](Generator3DParams& p) { p.construction_site.spacing = -1; }, "world.construction_site.spacing: must be >= 0"},
-      {[](Generator3DParams& p) { p.construction_site.pallet_stack_max = 0; },
-       "world.construction_site.pallet_stack_max: must be in [1, 10]"},
+      {"office_desk", "clutter_min", 11, "world.office_desk.clutter_min: must be <= clutter_max"},
+      {"office_desk", "clutter_min", -1, "world.office_desk.clutter_min: must be >= 0"},
+      {"office_desk", "desk_width_max", -1, "world.office_desk.desk_width_max: must be positive"},
+      {"office_desk", "desk_height_min", 0.9, "world.office_desk.desk_height_min: must be <= desk_height_max"},
+      {"office_desk", "lamp_probability", 1.5, "world.office_desk.lamp_probability: must be in [0, 1]"},
+      {"office_desk", "floor_clutter_max", 11, "world.office_desk.floor_clutter_max: must be <= 10"},
+      {"office_desk", "offset_max", -0.1, "world.office_desk.offset_max: must be >= 0"},
+      {"ladder", "rungs_min", 0, "world.ladder.rungs_min: must be >= 1"},
+      {"ladder", "height_min", 3, "world.ladder.height_min: must be <= height_max"},
+      {"ladder", "tilt_max_deg", 80, "world.ladder.tilt_max_deg: must be <= 45"},
+      {"ladder", "spread_min_deg", 20, "world.ladder.spread_min_deg: must be <= spread_max_deg"},
+      {"ladder", "rail_depth_min", 0, "world.ladder.rail_depth_min: must be positive"},
+      {"construction_site", "objects_min", 0, "world.construction_site.objects_min: must be >= 1"},
+      {"construction_site", "wall_height_min", 3, "world.construction_site.wall_height_min: must be <= wall_height_max"},
+      {"construction_site", "spacing", -1, "world.construction_site.spacing: must be >= 0"},
+      {"construction_site", "pallet_stack_max", 0, "world.construction_site.pallet_stack_max: must be in [1, 10]"},
   };
   for (const auto& c : cases) {
-    Generator3DParams p;
-    c.spoil(p);
+    GeneratorConfig p(c.generator);
+    p.set(c.key, c.value);
     try {
       validate(p, "world.");
       ADD_FAILURE() << "accepted: " << c.message;
@@ -380,33 +377,35 @@ TEST(Generators3D, ValidateNamesTheBadField) {
 TEST(Generators3D, ReadsConfigAndPrefixesErrorsWithOrigin) {
   ConfigTree t = ConfigTree::from_string(
       "world:\n"
+      "  generator: office_desk\n"
       "  surface_only: false\n"
-      "  office_desk: {clutter_min: 5, clutter_max: 6, desk_height_min: 0.72}\n"
-      "  ladder: {rungs_max: 12, tilt_max_deg: 30}\n"
-      "  construction_site: {objects_max: 9, spacing: 0.25}\n",
+      "  office_desk: {clutter_min: 5, clutter_max: 6, desk_height_min: 0.72}\n",
       "test.yaml");
-  Generator3DParams p;
-  read_generator_3d_params(t, p);
+  GeneratorConfig p;
+  read_generator(t, p);
+  EXPECT_EQ(p.name(), "office_desk");
+  EXPECT_EQ(p.depth, 60);
   EXPECT_FALSE(p.surface_only);
-  EXPECT_EQ(p.office_desk.clutter_min, 5);
-  EXPECT_EQ(p.office_desk.clutter_max, 6);
-  EXPECT_DOUBLE_EQ(p.office_desk.desk_height_min, 0.72);
-  EXPECT_DOUBLE_EQ(p.office_desk.desk_height_max, OfficeDeskConfig{}.desk_height_max);
-  EXPECT_EQ(p.ladder.rungs_max, 12);
-  EXPECT_DOUBLE_EQ(p.ladder.tilt_max_deg, 30);
-  EXPECT_EQ(p.construction_site.objects_max, 9);
-  EXPECT_DOUBLE_EQ(p.construction_site.spacing, 0.25);
+  EXPECT_EQ(p.get("clutter_min"), 5);
+  EXPECT_EQ(p.get("clutter_max"), 6);
+  EXPECT_DOUBLE_EQ(p.get("desk_height_min"), 0.72);
+  EXPECT_DOUBLE_EQ(p.get("desk_height_max"), GeneratorConfig("office_desk").get("desk_height_max"));
   EXPECT_NO_THROW(t.check_unknown_keys());
   EXPECT_TRUE(t.resolved().dump().find("floor_clutter_max") != std::string::npos) << "defaults are recorded";
 
-  ConfigTree bad = ConfigTree::from_string("world:\n  office_desk:\n    clutter_min: 12\n", "bad.yaml");
-  Generator3DParams q;
+  ConfigTree bad = ConfigTree::from_string("world:\n  generator: office_desk\n  office_desk:\n    clutter_min: 12\n", "bad.yaml");
+  GeneratorConfig q;
   try {
-    read_generator_3d_params(bad, q);
+    read_generator(bad, q);
     FAIL() << "clutter_min > clutter_max accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), "bad.yaml: world.office_desk.clutter_min: must be <= clutter_max");
   }
+  // Another generator's parameters are not read, so the tree reports them as unknown keys.
+  ConfigTree other = ConfigTree::from_string("world:\n  generator: ladder\n  office_desk:\n    clutter_min: 2\n", "other.yaml");
+  GeneratorConfig r;
+  read_generator(other, r);
+  EXPECT_THROW(other.check_unknown_keys(), InputError);
 }
 
 }  // namespace

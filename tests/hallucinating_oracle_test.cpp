@@ -27,8 +27,7 @@ struct Truth {
 
 /// The small 2D setting of these tests: 120 x 120 periphery_blocks worlds seen by a 35 m laser.
 GeneratorConfig small_blocks() {
-  GeneratorConfig g;
-  g.name = "periphery_blocks";
+  GeneratorConfig g("periphery_blocks");
   g.width = g.height = 120;
   return g;
 }
@@ -166,10 +165,7 @@ TEST(HallucinatingOracle, TopKValuesOnlyTheHeaviestWorlds) {
 }
 
 TEST(HallucinatingOracle, Works3DWithTheDepthCamera) {
-  GeneratorConfig g;
-  g.name = "office_desk";
-  const GridDefaults d = default_grid_3d(g.name);
-  g.width = d.width, g.height = d.height, g.depth = d.depth, g.resolution = d.resolution;
+  GeneratorConfig g("office_desk");
   auto truth = std::make_shared<const World>(generate_world(g, 3));
   CameraConfig cam;
   cam.stride = 16;  // few rays: a fast test

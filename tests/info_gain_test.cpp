@@ -224,8 +224,7 @@ TEST(InfoGain, UnknownCountCountsUnknownCellsBeforeTheFirstSurface) {
 TEST(InfoGain, PluginWalkEqualsTheHandFusedLoopBitForBit) {
   // Half-explored beliefs of a generated world: every view's six metrics equal, bit for bit, those of
   // the hand-written fused loop the plug-ins replaced (bench/hand_fused_walk.h).
-  explore::GeneratorConfig gen;
-  gen.name = "block_world";
+  explore::GeneratorConfig gen("block_world");
   gen.width = gen.height = 120;
   auto world = std::make_shared<const explore::World>(explore::generate_world(gen, 5));
   const explore::ProblemInstance inst =

@@ -108,8 +108,7 @@ TEST(MapImport, BarePgmP5AndP2) {
 
 TEST(MapImport, SaveAndLoadRoundTrip) {
   TempDir dir("map_roundtrip");
-  explore::GeneratorConfig g;
-  g.name = "block_world";
+  explore::GeneratorConfig g("block_world");
   g.width = 37;
   g.height = 23;
   g.resolution = 0.5;

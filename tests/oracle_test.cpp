@@ -52,13 +52,12 @@ TEST(Route, TwoOptNeverLengthensAndFixesACrossing) {
 
 /// A tiny instance: 40 m x 40 m block world, `n` nodes, short laser.
 ProblemInstance tiny_instance(std::uint64_t seed, int n) {
-  GeneratorConfig g;
-  g.name = "block_world";
+  GeneratorConfig g("block_world");
   g.width = g.height = 40;
-  g.block_world.count_min = 3;
-  g.block_world.count_max = 5;
-  g.block_world.size_min_frac = 0.1;
-  g.block_world.size_max_frac = 0.25;
+  g.set("count_min", 3);
+  g.set("count_max", 5);
+  g.set("size_min_frac", 0.1);
+  g.set("size_max_frac", 0.25);
   auto world = std::make_shared<const World>(generate_world(g, seed));
   LaserConfig laser;
   laser.range = 15;
@@ -207,8 +206,7 @@ OraclePlan reference_gcb(const ProblemInstance& inst, const std::vector<std::uin
 TEST(Gcb, IncrementalPlannerEqualsTheRecountingOneBitForBit) {
   int plans = 0;
   for (const char* gen : {"periphery_blocks", "parallel_lines", "block_world"}) {
-    GeneratorConfig g;
-    g.name = gen;
+    GeneratorConfig g(gen);
     g.width = g.height = 150;
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       auto world = std::make_shared<const World>(generate_world(g, seed));
@@ -245,8 +243,7 @@ TEST(Gcb, IncrementalPlannerEqualsTheRecountingOneBitForBit) {
 
 TEST(CoverageInstance, HasTheSameCoverageAsTheFullInstance) {
   for (const char* gen : {"periphery_blocks", "poisson_disks"}) {
-    GeneratorConfig g;
-    g.name = gen;
+    GeneratorConfig g(gen);
     g.width = g.height = 120;
     auto world = std::make_shared<const World>(generate_world(g, 4));
     LaserConfig laser;

@@ -168,8 +168,7 @@ inline void fill_box(explore::World& w, double x0, double y0, double z0, double 
 /// `rays` rays and `range` metres: a small 2D problem instance.
 inline explore::ProblemInstance laser_instance(const std::string& generator, int size, std::uint64_t seed, int nodes,
                                                int rays, double range) {
-  explore::GeneratorConfig g;
-  g.name = generator;
+  explore::GeneratorConfig g(generator);
   g.width = size;
   g.height = size;
   auto world = std::make_shared<const explore::World>(explore::generate_world(g, seed));

@@ -26,8 +26,7 @@ using explore::World;
 constexpr double kPi = 3.14159265358979323846;
 
 GeneratorConfig small(const std::string& name) {
-  GeneratorConfig c;
-  c.name = name;
+  GeneratorConfig c(name);
   c.width = 120;
   c.height = 90;
   c.resolution = 1.0;
@@ -41,12 +40,47 @@ bool same_nodes(const std::vector<Pose>& a, const std::vector<Pose>& b) {
   return true;
 }
 
-TEST(Generators, AllFourNamesAreKnown) {
-  const std::vector<std::string> expected = {"parallel_lines", "periphery_blocks", "poisson_disks", "block_world"};
-  std::vector<std::string> all = expected;
-  all.insert(all.end(), {"office_desk", "ladder", "construction_site"});
-  EXPECT_EQ(explore::generator_names(), all);
-  EXPECT_EQ(explore::generator_3d_names(), std::vector<std::string>(all.begin() + 4, all.end()));
+TEST(Generators, TheRegistryListsEveryGeneratorWithItsDimensionAndGrid) {
+  const std::vector<std::string> expected = {"parallel_lines", "periphery_blocks", "poisson_disks", "block_world",
+                                             "office_desk", "ladder", "construction_site"};
+  EXPECT_EQ(explore::generator_names(), expected);
+  for (const auto& kind : explore::generator_kinds()) {
+    const GeneratorConfig c(kind.name);
+    EXPECT_EQ(c.name(), kind.name);
+    EXPECT_EQ(c.volumetric(), kind.dims == 3) << kind.name;
+    EXPECT_EQ(c.width, kind.grid.width) << kind.name;
+    EXPECT_EQ(c.depth, kind.dims == 3 ? kind.grid.depth : 1) << kind.name;
+    EXPECT_FALSE(c.keys().empty()) << kind.name;
+    EXPECT_FALSE(kind.description.empty()) << kind.name;
+  }
+  EXPECT_EQ(GeneratorConfig{}.name(), "parallel_lines");
+}
+
+TEST(Generators, ParametersAreSetAndReadByKeyAndCopiesAreDeep) {
+  GeneratorConfig a("block_world");
+  EXPECT_EQ(a.get("count_min"), 10);
+  a.set("count_min", 3);
+  a.set("rotated_fraction", 0.25);
+  GeneratorConfig b = a;
+  b.set("count_min", 7);
+  EXPECT_EQ(a.get("count_min"), 3);  // the copy owns its parameters
+  EXPECT_EQ(b.get("count_min"), 7);
+  EXPECT_EQ(b.get("rotated_fraction"), 0.25);
+  b = GeneratorConfig("ladder");
+  EXPECT_EQ(b.get("rungs_max"), 10);
+  auto message = [](auto&& f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message([&] { a.set("count_min", 2.5); }), "world.block_world.count_min: must be a whole number");
+  EXPECT_EQ(message([&] { a.set("gap_min_frac", 0.1); }), "world.block_world.gap_min_frac: unknown parameter of block_world");
+  EXPECT_EQ(message([&] { a.get("radius"); }), "world.block_world.radius: unknown parameter of block_world");
+  a.set("count_max", 2);
+  EXPECT_EQ(message([&] { explore::validate(a, "world."); }), "world.block_world.count_min: must be <= count_max");
 }
 
 TEST(Generators, SameSeedSameWorldDifferentSeedDifferentWorld) {
@@ -74,26 +108,28 @@ TEST(Generators, EveryWorldHasObjectAndFreeCells) {
     }
   // A sparse Poisson process often draws zero disks; the generator must redraw, never return an empty world.
   GeneratorConfig sparse = small("poisson_disks");
-  sparse.poisson_disks.density = 0.5;  // mean 0.54 disks in 120 m x 90 m: P(0 disks) ≈ 0.58
+  sparse.set("density", 0.5);  // mean 0.54 disks in 120 m x 90 m: P(0 disks) ≈ 0.58
   for (std::uint64_t seed = 0; seed < 20; ++seed)
     EXPECT_GT(explore::generate_world(sparse, seed).count(CellState::Occupied), 0u) << "seed " << seed;
 }
 
 TEST(Generators, InvalidConfigurationsThrowInputError) {
-  GeneratorConfig c = small("spiral");
-  EXPECT_THROW(explore::generate_world(c, 1), InputError);
-  c = small("block_world");
+  try {
+    GeneratorConfig spiral("spiral");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("world.generator: unknown generator 'spiral' (known: parallel_lines, ", 0), 0u)
+        << e.what();
+  }
+  GeneratorConfig c = small("block_world");
   c.width = 0;
   EXPECT_THROW(explore::generate_world(c, 1), InputError);
   c = small("parallel_lines");
   c.resolution = -1;
   EXPECT_THROW(explore::generate_world(c, 1), InputError);
-  try {
-    explore::validate(small("spiral"), "world.");
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("world.generator"), std::string::npos) << e.what();
-  }
+  c = small("poisson_disks");
+  c.depth = 3;
+  EXPECT_THROW(explore::validate(c, "world."), InputError);  // depth applies to 3D generators only
 }
 
 TEST(NodeSet, DeterministicForSeedAndDifferentAcrossSeeds) {

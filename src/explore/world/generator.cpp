@@ -179,13 +179,27 @@ void validate(const GeneratorConfig& c, const std::string& prefix) {
   c.params().validate(grid, prefix + c.name() + ".");
 }
 
+namespace {
+
+World draw_valid(const GeneratorConfig& config, Rng& rng) {
+  World w = empty_world(config);
+  config.params().draw(w, rng);
+  if (config.volumetric() && config.surface_only) scene3d::keep_surface(w);
+  return w;
+}
+
+}  // namespace
+
+World draw_world(const GeneratorConfig& config, Rng& rng) {
+  validate(config, "world.");
+  return draw_valid(config, rng);
+}
+
 World generate_world(const GeneratorConfig& config, std::uint64_t seed) {
   validate(config, "world.");
   for (int attempt = 0; attempt < 100; ++attempt) {
     Rng rng(derive_seed(seed, "world", {static_cast<std::uint64_t>(attempt)}));
-    World w = empty_world(config);
-    config.params().draw(w, rng);
-    if (config.volumetric() && config.surface_only) scene3d::keep_surface(w);
+    World w = draw_valid(config, rng);
     w.source = config.name() + " seed " + std::to_string(seed);
     const std::size_t occupied = w.count(CellState::Occupied);
     if (occupied > 0 && occupied < w.cells.size()) return w;

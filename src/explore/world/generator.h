@@ -116,6 +116,10 @@ class GeneratorConfig {
 /// draw of zero disks) the generator redraws with a derived seed.
 World generate_world(const GeneratorConfig& config, std::uint64_t seed);
 
+/// One draw from `rng`: generate_world without its seeding and without the redraw of a world with no
+/// object. Validates first.
+World draw_world(const GeneratorConfig& config, Rng& rng);
+
 /// Checks the grid and the parameters; throws InputError naming the field (prefix e.g. "world.").
 void validate(const GeneratorConfig& config, const std::string& prefix);
 

@@ -43,16 +43,15 @@ struct ConstructionSiteParams : GeneratorParamsBase<ConstructionSiteParams> {
   }
 
   void validate(const GridGeometry&, const std::string& prefix) const override {
-  require_counts(objects_min, objects_max, 1, 200, prefix, "objects");
-  require_probability(wall_probability, prefix + "wall_probability");
-  require(margin >= 0 && std::isfinite(margin), prefix + "margin", "must be >= 0");
-  require(spacing >= 0 && std::isfinite(spacing), prefix + "spacing", "must be >= 0");
-  require(pallet_stack_max >= 1 && pallet_stack_max <= 10, prefix + "pallet_stack_max", "must be in [1, 10]");
-  require_range(pipe_radius_min, pipe_radius_max, prefix, "pipe_radius");
-  require_range(pipe_length_min, pipe_length_max, prefix, "pipe_length");
-  require_range(wall_length_min, wall_length_max, prefix, "wall_length");
-  require_range(wall_height_min, wall_height_max, prefix, "wall_height");
-}
+    require_counts(objects_min, objects_max, 1, 200, prefix, "objects");
+    require_probability(wall_probability, prefix + "wall_probability");
+    require(margin >= 0 && std::isfinite(margin), prefix + "margin", "must be >= 0");
+    require(spacing >= 0 && std::isfinite(spacing), prefix + "spacing", "must be >= 0");
+    require(pallet_stack_max >= 1 && pallet_stack_max <= 10, prefix + "pallet_stack_max", "must be in [1, 10]");
+    require_range(pipe_radius_min, pipe_radius_max, prefix, "pipe_radius");
+    require_range(pipe_length_min, pipe_length_max, prefix, "pipe_length");
+    require_range(wall_length_min, wall_length_max, prefix, "wall_length");
+    require_range(wall_height_min, wall_height_max, prefix, "wall_height");
   }
 
   void draw(World& world, Rng& rng) const override;

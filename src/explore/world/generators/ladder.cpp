@@ -48,22 +48,22 @@ struct LadderParams : GeneratorParamsBase<LadderParams> {
   }
 
   void validate(const GridGeometry&, const std::string& prefix) const override {
-  require_range(height_min, height_max, prefix, "height");
-  require(height_min >= 0.5, prefix + "height_min", "must be >= 0.5");
-  require_range(width_min, width_max, prefix, "width");
-  require(taper_max >= 0 && taper_max < 0.8, prefix + "taper_max", "must be in [0, 0.8)");
-  require_counts(rungs_min, rungs_max, 1, 40, prefix, "rungs");
-  require(tilt_min_deg >= 0, prefix + "tilt_min_deg", "must be >= 0");
-  require(tilt_max_deg <= 45, prefix + "tilt_max_deg", "must be <= 45");
-  require(tilt_min_deg <= tilt_max_deg, prefix + "tilt_min_deg", "must be <= tilt_max_deg");
-  require_probability(a_frame_probability, prefix + "a_frame_probability");
-  require(spread_min_deg > 0, prefix + "spread_min_deg", "must be positive");
-  require(spread_max_deg <= 30, prefix + "spread_max_deg", "must be <= 30");
-  require(spread_min_deg <= spread_max_deg, prefix + "spread_min_deg", "must be <= spread_max_deg");
-  require_probability(extension_probability, prefix + "extension_probability");
-  require_probability(flat_step_probability, prefix + "flat_step_probability");
-  require_range(rail_depth_min, rail_depth_max, prefix, "rail_depth");
-  require(offset_max >= 0 && std::isfinite(offset_max), prefix + "offset_max", "must be >= 0");
+    require_range(height_min, height_max, prefix, "height");
+    require(height_min >= 0.5, prefix + "height_min", "must be >= 0.5");
+    require_range(width_min, width_max, prefix, "width");
+    require(taper_max >= 0 && taper_max < 0.8, prefix + "taper_max", "must be in [0, 0.8)");
+    require_counts(rungs_min, rungs_max, 1, 40, prefix, "rungs");
+    require(tilt_min_deg >= 0, prefix + "tilt_min_deg", "must be >= 0");
+    require(tilt_max_deg <= 45, prefix + "tilt_max_deg", "must be <= 45");
+    require(tilt_min_deg <= tilt_max_deg, prefix + "tilt_min_deg", "must be <= tilt_max_deg");
+    require_probability(a_frame_probability, prefix + "a_frame_probability");
+    require(spread_min_deg > 0, prefix + "spread_min_deg", "must be positive");
+    require(spread_max_deg <= 30, prefix + "spread_max_deg", "must be <= 30");
+    require(spread_min_deg <= spread_max_deg, prefix + "spread_min_deg", "must be <= spread_max_deg");
+    require_probability(extension_probability, prefix + "extension_probability");
+    require_probability(flat_step_probability, prefix + "flat_step_probability");
+    require_range(rail_depth_min, rail_depth_max, prefix, "rail_depth");
+    require(offset_max >= 0 && std::isfinite(offset_max), prefix + "offset_max", "must be >= 0");
   }
 
   void draw(World& world, Rng& rng) const override;

@@ -50,20 +50,20 @@ struct OfficeDeskParams : GeneratorParamsBase<OfficeDeskParams> {
   }
 
   void validate(const GridGeometry&, const std::string& prefix) const override {
-  require_range(desk_width_min, desk_width_max, prefix, "desk_width");
-  require(desk_width_min >= 0.6, prefix + "desk_width_min", "must be >= 0.6 (room for a monitor and a chair)");
-  require_range(desk_depth_min, desk_depth_max, prefix, "desk_depth");
-  require(desk_depth_min >= 0.4, prefix + "desk_depth_min", "must be >= 0.4");
-  require_range(desk_height_min, desk_height_max, prefix, "desk_height");
-  require(desk_height_min >= 0.6, prefix + "desk_height_min", "must be >= 0.6 (a chair fits under the desk top)");
-  require_range(monitor_width_min, monitor_width_max, prefix, "monitor_width");
-  require_range(monitor_height_min, monitor_height_max, prefix, "monitor_height");
-  require_probability(dual_monitor_probability, prefix + "dual_monitor_probability");
-  require_probability(lamp_probability, prefix + "lamp_probability");
-  require_probability(chair_probability, prefix + "chair_probability");
-  require_counts(clutter_min, clutter_max, 0, 50, prefix, "clutter");
-  require_counts(floor_clutter_min, floor_clutter_max, 0, 10, prefix, "floor_clutter");
-  require(offset_max >= 0 && std::isfinite(offset_max), prefix + "offset_max", "must be >= 0");
+    require_range(desk_width_min, desk_width_max, prefix, "desk_width");
+    require(desk_width_min >= 0.6, prefix + "desk_width_min", "must be >= 0.6 (room for a monitor and a chair)");
+    require_range(desk_depth_min, desk_depth_max, prefix, "desk_depth");
+    require(desk_depth_min >= 0.4, prefix + "desk_depth_min", "must be >= 0.4");
+    require_range(desk_height_min, desk_height_max, prefix, "desk_height");
+    require(desk_height_min >= 0.6, prefix + "desk_height_min", "must be >= 0.6 (a chair fits under the desk top)");
+    require_range(monitor_width_min, monitor_width_max, prefix, "monitor_width");
+    require_range(monitor_height_min, monitor_height_max, prefix, "monitor_height");
+    require_probability(dual_monitor_probability, prefix + "dual_monitor_probability");
+    require_probability(lamp_probability, prefix + "lamp_probability");
+    require_probability(chair_probability, prefix + "chair_probability");
+    require_counts(clutter_min, clutter_max, 0, 50, prefix, "clutter");
+    require_counts(floor_clutter_min, floor_clutter_max, 0, 10, prefix, "floor_clutter");
+    require(offset_max >= 0 && std::isfinite(offset_max), prefix + "offset_max", "must be >= 0");
   }
 
   void draw(World& world, Rng& rng) const override;
