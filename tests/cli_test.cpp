@@ -397,6 +397,21 @@ TEST(Cli, Small3dRunWritesResultsRendersAndExportsAndIsThreadIndependent) {
                      {"--out", ".ply"});
 }
 
+TEST(Cli, WorldDrawDrawsTwoDimensionalWorldsAndRefusesBadRequests) {
+  TempDir dir("cli_world_draw");
+  const CliResult ok = run_cli(dir, "world draw --set world.generator=floor_plan --set world.width=400 --set world.height=300 "
+                                    "--count 2 --out '" + dir.file("plans.png") + "'");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(is_png(dir.file("plans.png")));
+  EXPECT_NE(ok.out.find("2 worlds"), std::string::npos) << ok.out;
+  expect_input_error(run_cli(dir, "world draw --set world.generator=ladder --out '" + dir.file("l.png") + "'"), {"3D"});
+  expect_input_error(run_cli(dir, "world draw --set eval.worlds=2 --first 2 --out '" + dir.file("f.png") + "'"), {"--first"});
+  expect_input_error(run_cli(dir, "world draw --count 0 --out '" + dir.file("c.png") + "'"), {"--count"});
+  // Another generator's keys do not apply to the chosen one: an unknown key, not silently ignored.
+  expect_input_error(run_cli(dir, "world draw --set world.block_world.count_min=3 --out '" + dir.file("k.png") + "'"),
+                     {"world.block_world.count_min"});
+}
+
 // --- episodes.jsonl, explore replay and an independent coverage check -----------------------------
 
 TEST(Replay, EpisodesAreRecordedReplayedExactlyAndCheckedIndependently) {

@@ -3,7 +3,9 @@
 // option is honoured and validated.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,7 +44,7 @@ bool same_nodes(const std::vector<Pose>& a, const std::vector<Pose>& b) {
 
 TEST(Generators, TheRegistryListsEveryGeneratorWithItsDimensionAndGrid) {
   const std::vector<std::string> expected = {"parallel_lines", "periphery_blocks", "poisson_disks", "block_world",
-                                             "office_desk", "ladder", "construction_site"};
+                                             "floor_plan", "office_desk", "ladder", "construction_site"};
   EXPECT_EQ(explore::generator_names(), expected);
   for (const auto& kind : explore::generator_kinds()) {
     const GeneratorConfig c(kind.name);
@@ -194,6 +196,85 @@ TEST(NodeSet, StartIsHonouredAndValidated) {
   expect_start_error(Pose{0.0, 6.0, 0.0}, "above the map (y = 6 is the top edge)");
   expect_start_error(Pose{8.0, 2.0, 0.0}, "right of the map");
   EXPECT_THROW(explore::sample_nodes(w, 0, 7), InputError);
+}
+
+/// Sizes of the 4-connected components of Free cells, largest first.
+std::vector<std::size_t> free_components(const World& w) {
+  const auto& g = w.geometry;
+  std::vector<std::uint8_t> seen(w.cells.size(), 0);
+  std::vector<std::size_t> sizes;
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t i = 0; i < w.cells.size(); ++i) {
+    if (w.cells[i] != CellState::Free || seen[i]) continue;
+    std::size_t n = 0;
+    seen[i] = 1;
+    stack.push_back(i);
+    while (!stack.empty()) {
+      const std::uint32_t j = stack.back();
+      stack.pop_back();
+      ++n;
+      const int x = static_cast<int>(j % g.width), y = static_cast<int>(j / g.width);
+      const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
+      for (int k = 0; k < 4; ++k) {
+        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= g.width || ny[k] >= g.height) continue;
+        const std::uint32_t q = g.index(nx[k], ny[k]);
+        if (w.cells[q] == CellState::Free && !seen[q]) seen[q] = 1, stack.push_back(q);
+      }
+    }
+    sizes.push_back(n);
+  }
+  std::sort(sizes.rbegin(), sizes.rend());
+  return sizes;
+}
+
+TEST(FloorPlan, ABuildingWithConnectedFreeSpaceAndOutsideAroundIt) {
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    const World w = explore::generate_world(GeneratorConfig("floor_plan"), seed);
+    const auto& g = w.geometry;
+    ASSERT_EQ(g.width, 900);
+    EXPECT_DOUBLE_EQ(g.resolution, 0.05);
+    for (int x = 0; x < g.width; ++x) {  // the margin: at least 1 m of Outside along the border
+      EXPECT_EQ(w.at(x, 0), CellState::Outside) << seed;
+      EXPECT_EQ(w.at(x, g.height - 1), CellState::Outside) << seed;
+    }
+    const std::size_t free = w.count(CellState::Free), occupied = w.count(CellState::Occupied);
+    EXPECT_GT(free, w.cells.size() / 4) << seed;
+    EXPECT_GT(occupied, w.cells.size() / 50) << seed << ": walls and furniture";
+    EXPECT_GT(w.count(CellState::Outside), 0u) << seed;
+    // Doors and cross corridors join every room and corridor; only small pockets between furniture
+    // pieces standing in a corner may be closed off.
+    const auto parts = free_components(w);
+    EXPECT_GE(static_cast<double>(parts[0]), 0.99 * static_cast<double>(free)) << seed << ": " << parts.size() << " parts";
+  }
+}
+
+TEST(FloorPlan, LooksTheSameAtAnyResolution) {
+  // Lengths are metres and the random draws do not depend on the cell size: the same building at 5 and
+  // 10 cm cells has the same shares of free, object and outside area.
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    GeneratorConfig fine("floor_plan"), coarse("floor_plan");
+    coarse.width = coarse.height = 450;
+    coarse.resolution = 0.1;
+    const World a = explore::generate_world(fine, seed), b = explore::generate_world(coarse, seed);
+    for (CellState s : {CellState::Free, CellState::Occupied, CellState::Outside}) {
+      const double fa = static_cast<double>(a.count(s)) / a.cells.size(), fb = static_cast<double>(b.count(s)) / b.cells.size();
+      EXPECT_NEAR(fa, fb, 0.03) << seed << " state " << static_cast<int>(s);
+    }
+  }
+}
+
+TEST(FloorPlan, AGridTooSmallForABuildingIsRefusedByName) {
+  GeneratorConfig c("floor_plan");
+  c.width = c.height = 150;  // 7.5 m: no corridor with rooms on both sides fits
+  try {
+    explore::validate(c, "world.");
+    FAIL() << "a 7.5 m grid accepted a floor plan";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("world.floor_plan.building_min_frac: the grid is too small", 0), 0u) << e.what();
+  }
+  c = GeneratorConfig("floor_plan");
+  c.set("door_width_max", 3.0);
+  EXPECT_THROW(explore::validate(c, "world."), InputError);
 }
 
 }  // namespace

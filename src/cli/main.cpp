@@ -117,6 +117,36 @@ int run_world_export(const std::string& config_path, const std::vector<std::stri
   return 0;
 }
 
+/// Draws worlds [first, first + count) of a 2D configuration side by side at one scale.
+int run_world_draw(const std::string& config_path, const std::vector<std::string>& sets, int first, int count,
+                   const std::string& out_path) {
+  ConfigTree tree = load_config(config_path, sets, -1);
+  const ExperimentConfig config = read_experiment(tree);
+  read_train_config(tree);
+  tree.check_unknown_keys();
+  if (config.world.volumetric()) throw InputError("world draw: " + config.world.name() + " worlds are 3D; use world export");
+  if (first < 0 || first >= config.world_count())
+    throw InputError("--first: must be in [0, " + std::to_string(config.world_count()) + ")");
+  if (count < 1) throw InputError("--count: must be at least 1");
+  const int last = std::min(config.world_count(), first + count);
+  std::vector<World> worlds;
+  std::vector<std::string> titles;
+  for (int i = first; i < last; ++i) {
+    worlds.push_back(build_world(config, static_cast<std::size_t>(i)));
+    const auto& g = worlds.back().geometry;
+    const std::string name = config.world.from_files() ? std::filesystem::path(config.world.files[i]).stem().string()
+                                                       : config.world.name() + " #" + std::to_string(i);
+    char size[64];
+    std::snprintf(size, sizeof size, " (%.0f x %.0f m)", g.extent_x(), g.extent_y());
+    titles.push_back(name + size);
+  }
+  std::vector<const World*> pointers;
+  for (const World& w : worlds) pointers.push_back(&w);
+  draw_worlds(pointers, titles, out_path);
+  std::printf("wrote %s (%d worlds)\n", out_path.c_str(), last - first);
+  return 0;
+}
+
 /// Re-runs recorded episodes of an `explore eval --episodes` run and checks them bit for bit; with
 /// --episode N also renders that episode's snapshots.
 int run_replay(const std::string& run_dir, int episode, std::string out_dir) {
@@ -263,6 +293,13 @@ int run_command(int argc, char** argv) {
   exportc->add_option("--set", sets, "override a config key");
   exportc->add_option("--index", world_index, "which world (0-based) of the configuration");
   exportc->add_option("--out", world_out, "output path: .yaml for 2D (the .pgm is written beside it), .ply or .bt for 3D")->required();
+  int draw_count = 3;
+  auto* drawc = world->add_subcommand("draw", "draw 2D ground-truth worlds side by side at one scale (PNG)");
+  drawc->add_option("--config", config_path, "YAML configuration");
+  drawc->add_option("--set", sets, "override a config key");
+  drawc->add_option("--first", world_index, "the first world drawn (0-based; default 0)");
+  drawc->add_option("--count", draw_count, "how many worlds (default 3)");
+  drawc->add_option("--out", world_out, "output .png")->required();
 
   try {
     app.parse(argc, argv);
@@ -281,6 +318,7 @@ int run_command(int argc, char** argv) {
     if (replay->parsed()) return run_replay(run_dir, replay_episode_index, replay_out);
     if (train->parsed()) return run_train(config_path, out_dir, resume_dir, sets, threads);
     if (exportc->parsed()) return run_world_export(config_path, sets, world_index, world_out);
+    if (drawc->parsed()) return run_world_draw(config_path, sets, world_index, draw_count, world_out);
   } catch (const InputError& e) {
     // Every rank reads the same input, so rank 0's line speaks for all (mpirun then ends the job).
     if (Cluster::root()) std::fprintf(stderr, "error: %s\n", e.what());

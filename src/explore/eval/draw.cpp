@@ -228,4 +228,61 @@ void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const st
   save_png(canvas.surface.get(), png_path);
 }
 
+void draw_worlds(const std::vector<const World*>& worlds, const std::vector<std::string>& titles,
+                 const std::string& png_path, double panel) {
+  if (worlds.empty()) return;
+  double longest = 0;  // metres
+  for (const World* w : worlds) {
+    if (w->geometry.volumetric()) throw InputError(png_path + ": only 2D worlds are drawn; " + w->source + " is 3D");
+    longest = std::max({longest, w->geometry.extent_x(), w->geometry.extent_y()});
+  }
+  const double px_per_m = panel / longest, margin = 14, head = 40, foot = 30;
+  double total_w = margin, max_h = 0;
+  for (const World* w : worlds) {
+    total_w += w->geometry.extent_x() * px_per_m + margin;
+    max_h = std::max(max_h, w->geometry.extent_y() * px_per_m);
+  }
+  Canvas canvas(static_cast<int>(std::ceil(total_w)), static_cast<int>(std::ceil(head + max_h + foot)));
+  cairo_t* cr = canvas.context.get();
+  double ox = margin;
+  for (std::size_t k = 0; k < worlds.size(); ++k) {
+    const World& world = *worlds[k];
+    const auto& g = world.geometry;
+    SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_RGB24, g.width, g.height), &cairo_surface_destroy);
+    cairo_surface_flush(image.get());
+    unsigned char* data = cairo_image_surface_get_data(image.get());
+    const int stride = cairo_image_surface_get_stride(image.get());
+    for (int cy = 0; cy < g.height; ++cy) {
+      auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::size_t>(g.height - 1 - cy) * stride);
+      for (int cx = 0; cx < g.width; ++cx) {
+        const CellState c = world.cells[g.index(cx, cy)];
+        row[cx] = c == CellState::Free ? 0xFFFFFF : c == CellState::Occupied ? 0x000000 : 0xC8D2E6;
+      }
+    }
+    cairo_surface_mark_dirty(image.get());
+    const double pw = g.extent_x() * px_per_m, ph = g.extent_y() * px_per_m;
+    cairo_save(cr);
+    cairo_translate(cr, ox, head);
+    cairo_scale(cr, pw / g.width, ph / g.height);
+    cairo_set_source_surface(cr, image.get(), 0, 0);
+    // Cells far smaller than a pixel are averaged, so thin walls stay visible as grey rather than vanish.
+    cairo_pattern_set_filter(cairo_get_source(cr), pw < g.width ? CAIRO_FILTER_GOOD : CAIRO_FILTER_NEAREST);
+    cairo_paint(cr);
+    cairo_restore(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    draw_text(cr, ox + pw / 2, 24, k < titles.size() ? titles[k] : world.source, 12, 0.5);
+    ox += pw + margin;
+  }
+  // Scale bar: 10 m.
+  const double bar = 10 * px_per_m, by = head + max_h + 16;
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 3);
+  cairo_move_to(cr, margin, by);
+  cairo_line_to(cr, margin + bar, by);
+  cairo_stroke(cr);
+  draw_text(cr, margin + bar + 8, by + 4, "10 m", 11);
+  save_png(canvas.surface.get(), png_path);
+}
+
 }  // namespace explore
+

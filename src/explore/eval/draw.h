@@ -24,6 +24,11 @@ void draw_curves(const std::vector<Curve>& curves, const std::string& title, con
 void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const std::vector<Snapshot>& snapshots,
                     const std::string& title, const std::string& png_path, TravelCost travel = TravelCost::Euclidean);
 
+/// 2D ground-truth worlds side by side at one scale (metres per pixel), each titled, with a 10 m scale
+/// bar: free white, objects black, Outside pale blue (PNG). `panel` is the longest world's side in pixels.
+void draw_worlds(const std::vector<const World*>& worlds, const std::vector<std::string>& titles,
+                 const std::string& png_path, double panel = 420);
+
 /// Stable colour of a policy in every picture.
 void policy_colour(const std::string& name, double& r, double& g, double& b);
 

@@ -16,6 +16,7 @@ std::unique_ptr<GeneratorParams> make_parallel_lines_params();
 std::unique_ptr<GeneratorParams> make_periphery_blocks_params();
 std::unique_ptr<GeneratorParams> make_poisson_disks_params();
 std::unique_ptr<GeneratorParams> make_block_world_params();
+std::unique_ptr<GeneratorParams> make_floor_plan_params();
 std::unique_ptr<GeneratorParams> make_office_desk_params();
 std::unique_ptr<GeneratorParams> make_ladder_params();
 std::unique_ptr<GeneratorParams> make_construction_site_params();
@@ -30,6 +31,8 @@ const std::vector<GeneratorKind>& generator_kinds() {
       {"poisson_disks", "disks at the points of a spatial Poisson process", 2, {500, 500, 1, 1.0},
        make_poisson_disks_params},
       {"block_world", "rectangles of varied sizes, some rotated", 2, {500, 500, 1, 1.0}, make_block_world_params},
+      {"floor_plan", "a building: rooms along corridors, doors, furniture, Outside beyond the walls", 2,
+       {900, 900, 1, 0.05}, make_floor_plan_params},
       {"office_desk", "a desk with a monitor, lamp, clutter and a chair", 3, {120, 120, 60, 0.04},
        make_office_desk_params},
       {"ladder", "one ladder or step ladder of random shape", 3, {120, 120, 65, 0.04}, make_ladder_params},

@@ -63,6 +63,17 @@ void fill_disk(World& w, Vec2 c, double r) {
     }
 }
 
+void fill_box(World& w, double x0, double y0, double x1, double y1, CellState state) {
+  const auto& g = w.geometry;
+  // Cell c's centre is at (c + 0.5) · resolution from the origin: the first centre >= x0 and the last <= x1.
+  const int cx0 = std::max(0, static_cast<int>(std::ceil(g.to_grid_x(x0) - 0.5)));
+  const int cx1 = std::min(g.width - 1, static_cast<int>(std::floor(g.to_grid_x(x1) - 0.5)));
+  const int cy0 = std::max(0, static_cast<int>(std::ceil(g.to_grid_y(y0) - 0.5)));
+  const int cy1 = std::min(g.height - 1, static_cast<int>(std::floor(g.to_grid_y(y1) - 0.5)));
+  for (int cy = cy0; cy <= cy1; ++cy)
+    for (int cx = cx0; cx <= cx1; ++cx) w.cells[g.index(cx, cy)] = state;
+}
+
 std::vector<Vec2> rectangle(Vec2 centre, double sx, double sy, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
   std::vector<Vec2> out;

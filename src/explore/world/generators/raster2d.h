@@ -17,6 +17,8 @@ void fill_convex(World& w, const std::vector<Vec2>& poly);
 void draw_segment(World& w, Vec2 a, Vec2 b, double half_width);
 /// Marks every cell whose centre is within `radius` of `centre`.
 void fill_disk(World& w, Vec2 centre, double radius);
+/// Sets every cell whose centre lies in the axis-aligned box [x0, x1] × [y0, y1] (metres) to `state`.
+void fill_box(World& w, double x0, double y0, double x1, double y1, CellState state);
 /// The corners of an sx × sy rectangle around `centre`, turned by `angle` radians.
 std::vector<Vec2> rectangle(Vec2 centre, double sx, double sy, double angle);
 /// The map's shorter side in metres: the unit of the generators' "_frac" lengths.
