@@ -15,7 +15,7 @@ pids=()
 for ((k = 0; k < lanes; k++)); do
   mine=()
   for ((i = k; i < ${#targets[@]}; i += lanes)); do mine+=("${targets[i]}"); done
-  FUZZ_SKIP_DEPS=1 FUZZ_SKIP_BUILD=1 scripts/fuzz.sh "$seconds" "${mine[@]}" > ".cache/fuzz-long/lane_$k.log" 2>&1 &
+  FUZZ_SKIP_DEPS=1 FUZZ_SKIP_BUILD=1 FUZZ_PARALLEL=1 scripts/fuzz.sh "$seconds" "${mine[@]}" > ".cache/fuzz-long/lane_$k.log" 2>&1 &
   pids+=($!)
 done
 status=0
