@@ -437,6 +437,20 @@ TEST(Replay, EpisodesAreRecordedReplayedExactlyAndCheckedIndependently) {
   const CliResult all = run_cli(dir, "replay --run '" + run + "'");
   ASSERT_EQ(all.status, 0) << all.out << all.err;
   EXPECT_NE(all.out.find("10 of 10 episodes reproduced exactly"), std::string::npos) << all.out;
+  // A run of the builds before the generator registry recorded every 2D generator's parameters in its
+  // config; those keys had no effect, and the run still replays.
+  {
+    const std::string results_text = read_text(run + "/results.json");
+    nlohmann::json old = results;
+    old["config"]["world"]["parallel_lines"] = {{"gap_min_frac", 0.04}, {"thickness", 1.0}};
+    write_text(run + "/results.json", old.dump());
+    const CliResult legacy = run_cli(dir, "replay --run '" + run + "'");
+    EXPECT_EQ(legacy.status, 0) << legacy.out << legacy.err;
+    old["config"]["world"]["parallel_lines"]["spiral"] = 3;  // not a parameter of any generator
+    write_text(run + "/results.json", old.dump());
+    expect_input_error(run_cli(dir, "replay --run '" + run + "'"), {"world.parallel_lines.spiral"});
+    write_text(run + "/results.json", results_text);
+  }
   // One episode with its snapshots.
   const CliResult one = run_cli(dir, "replay --run '" + run + "' --episode 7 --out '" + dir.file("snaps") + "'");
   ASSERT_EQ(one.status, 0) << one.err;

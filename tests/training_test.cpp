@@ -231,7 +231,7 @@ TEST_F(BadModelFile, OtherVersion) {
   EXPECT_NE(expect_error(bad).find("format version"), std::string::npos);
 }
 TEST_F(BadModelFile, RecordsItsFeatureNamesAndRefusesOthers) {
-  // The payload after the kind: the feature count and each name, in this build's order.
+  // The payload after the kind: the feature count and each name with its seen flag, in this build's order.
   const std::string payload = read_checked_file(dir_.file("good.model"), "model", QModel::kFormatVersion);
   std::uint32_t kind_len = 0, count = 0;
   std::memcpy(&kind_len, payload.data(), 4);
@@ -240,24 +240,27 @@ TEST_F(BadModelFile, RecordsItsFeatureNamesAndRefusesOthers) {
   ASSERT_EQ(count, static_cast<std::uint32_t>(kFeatureCount));
   at += 4;
   std::vector<std::string> names;
+  std::string flags;
   for (std::uint32_t i = 0; i < count; ++i) {
     std::uint32_t len = 0;
     std::memcpy(&len, payload.data() + at, 4);
     names.push_back(payload.substr(at + 4, len));
-    at += 4 + len;
+    flags += payload[at + 4 + len];
+    at += 5 + len;
   }
   for (int i = 0; i < kFeatureCount; ++i) EXPECT_EQ(names[i], feature_name(i));
+  for (char f : flags) EXPECT_EQ(f, 1) << "good_ was trained on every feature";
   const std::string library = payload.substr(at), kind = payload.substr(4, kind_len);
   auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
-  auto v3_payload = [&](const std::vector<std::string>& list) {
+  auto v4_payload = [&](const std::vector<std::string>& list, char flag) {
     std::string p = u32(kind_len) + kind + u32(static_cast<std::uint32_t>(list.size()));
-    for (const auto& n : list) p += u32(static_cast<std::uint32_t>(n.size())) + n;
+    for (const auto& n : list) p += u32(static_cast<std::uint32_t>(n.size())) + n + flag;
     return p + library;
   };
   // Two features in another order: refused, naming the first difference.
   std::vector<std::string> swapped = names;
   std::swap(swapped[6], swapped[7]);
-  write_checked_file(dir_.file("bad.model"), "model", QModel::kFormatVersion, v3_payload(swapped));
+  write_checked_file(dir_.file("bad.model"), "model", QModel::kFormatVersion, v4_payload(swapped, 1));
   try {
     QModel::load(dir_.file("bad.model"));
     FAIL() << "no error";
@@ -266,11 +269,60 @@ TEST_F(BadModelFile, RecordsItsFeatureNamesAndRefusesOthers) {
               std::string::npos)
         << e.what();
   }
-  // A version-2 file (no names: the 16 features of those builds) loads and predicts the same.
-  write_checked_file(dir_.file("v2.model"), "model", 2, u32(kind_len) + kind + u32(16) + library);
-  FeatureVector f{};
-  f[0] = 12.5f;
-  EXPECT_EQ(QModel::load(dir_.file("v2.model")).predict(f), QModel::load(dir_.file("good.model")).predict(f));
+  write_checked_file(dir_.file("flag.model"), "model", QModel::kFormatVersion, v4_payload(names, 7));
+  EXPECT_NE(expect_error(read_text(dir_.file("flag.model"))).find("flag of 'ig_average_entropy'"), std::string::npos);
+  // Files of the builds with 16 features (version 2 without names, version 3 with them) are refused
+  // with the count and the first feature they lack, not misread.
+  for (std::uint32_t version : {2u, 3u}) {
+    std::string p = u32(kind_len) + kind + u32(16);
+    if (version == 3)
+      for (int i = 0; i < 16; ++i) p += u32(static_cast<std::uint32_t>(names[i].size())) + names[i];
+    write_checked_file(dir_.file("old.model"), "model", version, p + library);
+    try {
+      QModel::load(dir_.file("old.model"));
+      FAIL() << "version " << version << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("trained on 16 features"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("feature 16 is none in the model and 'unknown_visible_frac' here"),
+                std::string::npos) << e.what();
+    }
+  }
+}
+TEST(FeatureMask, ReadByNameSavedWithTheModelAndHeldAtZero) {
+  EXPECT_EQ(FeatureMask::legacy16().names().size(), 16u);
+  EXPECT_EQ(FeatureMask::all().names().size(), static_cast<std::size_t>(kFeatureCount));
+  try {
+    FeatureMask::from_names({"time", "option_value"}, "cfg.yaml: key 'train.features'");
+    FAIL() << "unknown feature accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("cfg.yaml: key 'train.features': unknown feature 'option_value' (known: ig_", 0), 0u)
+        << e.what();
+  }
+  // A model trained without feature 17 predicts the same whatever that feature's value.
+  std::vector<FeatureVector> x;
+  std::vector<float> y;
+  Rng rng(4);
+  for (int i = 0; i < 400; ++i) {
+    FeatureVector f{};
+    for (auto& v : f) v = static_cast<float>(rng.uniform());
+    x.push_back(f);
+    y.push_back(f[17] + 0.5f * f[0]);
+  }
+  FeatureMask mask = FeatureMask::all();
+  mask.on[17] = false;
+  RegressorConfig config;
+  config.boost.rounds = 20;
+  const QModel m = QModel::train(x, y, config, 3, 1, mask);
+  TempDir dir("feature_mask");
+  m.save(dir.file("m.model"));
+  const QModel back = QModel::load(dir.file("m.model"));
+  EXPECT_TRUE(back.features() == mask);
+  FeatureVector a = x[0], b = x[0];
+  a[17] = 0.0f, b[17] = 1.0f;
+  EXPECT_EQ(back.predict(a), back.predict(b));
+  a[0] = 0.0f, b[0] = 1.0f;
+  EXPECT_NE(back.predict(a), back.predict(b)) << "feature 0 is seen";
+  EXPECT_EQ(back.predict(x), m.predict(x));
 }
 TEST_F(BadModelFile, WrongFeatureCount) {
   std::string payload;

@@ -35,6 +35,12 @@ TrainConfig read_train_config(ConfigTree& t) {
   r.boost.learning_rate = t.get_double("train.boost.learning_rate", r.boost.learning_rate);
   r.boost.max_depth = t.get_int("train.boost.max_depth", r.boost.max_depth);
   r.boost.subsample = t.get_double("train.boost.subsample", r.boost.subsample);
+  if (t.has("train.features")) {
+    c.features = FeatureMask::from_names(t.get_strings("train.features", {}), t.where("train.features"));
+    if (c.features.names().empty()) throw InputError(t.where("train.features") + " must name at least one feature");
+  } else {
+    t.get_strings("train.features", c.features.names());  // records the default in the resolved config
+  }
   c.oracle.replan = t.get_bool("train.oracle_replan", c.oracle.replan);
   c.rollout = t.get_string("train.rollout", c.rollout);
   if (c.rollout != "oracle" && c.rollout != "learner" && c.rollout != "mixture")

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "explore/core/error.h"
 #include "explore/gain/info_gain.h"
 
 namespace explore {
@@ -13,11 +14,51 @@ const char* feature_name(int i) {
     std::vector<std::string> v;
     for (int k = 0; k < kFeatureMetricCount; ++k) v.push_back(std::string("ig_") + metric_name(feature_metric_index(k)));
     for (const char* n : {"distance_rel_max", "distance_rel_budget", "bearing_cos", "bearing_sin", "heading_change_cos",
-                          "heading_change_sin", "travelled", "remaining_budget", "time", "unknown_visible_abs"})
+                          "heading_change_sin", "travelled", "remaining_budget", "time", "unknown_visible_abs",
+                          "unknown_visible_frac", "nearby_gain_share", "nearby_count_share", "gain_rate_rel"})
       v.push_back(n);
     return v;
   }();
   return names[static_cast<std::size_t>(i)].c_str();
+}
+
+int feature_index(const std::string& name) {
+  for (int i = 0; i < kFeatureCount; ++i)
+    if (name == feature_name(i)) return i;
+  return -1;
+}
+
+FeatureMask FeatureMask::legacy16() {
+  FeatureMask m;
+  for (int i = 0; i < kFeatureMetricCount + 10; ++i) m.on[static_cast<std::size_t>(i)] = true;
+  return m;
+}
+
+FeatureMask FeatureMask::all() {
+  FeatureMask m;
+  m.on.fill(true);
+  return m;
+}
+
+FeatureMask FeatureMask::from_names(const std::vector<std::string>& names, const std::string& field) {
+  FeatureMask m;
+  for (const auto& n : names) {
+    const int i = feature_index(n);
+    if (i < 0) {
+      std::string known;
+      for (int k = 0; k < kFeatureCount; ++k) known += (k ? ", " : "") + std::string(feature_name(k));
+      throw InputError(field + ": unknown feature '" + n + "' (known: " + known + ")");
+    }
+    m.on[static_cast<std::size_t>(i)] = true;
+  }
+  return m;
+}
+
+std::vector<std::string> FeatureMask::names() const {
+  std::vector<std::string> out;
+  for (int i = 0; i < kFeatureCount; ++i)
+    if (on[static_cast<std::size_t>(i)]) out.emplace_back(feature_name(i));
+  return out;
 }
 
 std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector<int>& feasible) {
@@ -57,8 +98,33 @@ std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector
     f[m + 7] = static_cast<float>(remaining / scale);
     f[m + 8] = static_cast<float>(static_cast<double>(ep.step) / ep.config.horizon);
     const double rays = static_cast<double>(inst.views[feasible[i]].ray_count());
-    f[m + 9] = static_cast<float>(gains[i][static_cast<int>(Metric::UnobservedVoxel)] / (rays * std::log(2.0)));
+    const double unknown = gains[i][static_cast<int>(Metric::UnobservedVoxel)];
+    f[m + 9] = static_cast<float>(unknown / (rays * std::log(2.0)));
+    const double cells = static_cast<double>(inst.views[feasible[i]].cells.size());
+    f[m + 10] = cells > 0 ? static_cast<float>(unknown / (cells * std::log(2.0))) : 0.0f;
   }
+  // Beyond the fan: the candidates whose views could share cells with this one (overlapping boxes).
+  const auto unobserved = [&](std::size_t i) { return gains[i][static_cast<int>(Metric::UnobservedVoxel)]; };
+  double total = 0, most = 0;
+  for (std::size_t i = 0; i < feasible.size(); ++i) total += unobserved(i), most = std::max(most, unobserved(i));
+  const bool boxes = inst.view_boxes.size() == inst.nodes.size();
+  std::vector<double> rate(feasible.size());
+  double rate_max = 0;
+  for (std::size_t i = 0; i < feasible.size(); ++i) {
+    double near_gain = 0;
+    std::size_t near_count = 0;
+    for (std::size_t j = 0; j < feasible.size(); ++j)
+      if (i == j || (boxes && inst.view_boxes[feasible[i]].overlaps(inst.view_boxes[feasible[j]]))) {
+        near_gain += unobserved(j);
+        ++near_count;
+      }
+    out[i][m + 11] = total > 0 ? static_cast<float>(near_gain / total) : 0.0f;
+    out[i][m + 12] = static_cast<float>(static_cast<double>(near_count) / static_cast<double>(feasible.size()));
+    rate[i] = (most > 0 ? unobserved(i) / most : 0.0) / (out[i][m + 0] + 0.1);
+    rate_max = std::max(rate_max, rate[i]);
+  }
+  for (std::size_t i = 0; i < feasible.size(); ++i)
+    out[i][m + 13] = rate_max > 0 ? static_cast<float>(rate[i] / rate_max) : 0.0f;
   return out;
 }
 

@@ -1,6 +1,9 @@
 #pragma once
-// The 16 features ExpLOre's regressor sees for a (state, belief, candidate) triple.
+// The features ExpLOre's regressor can see for a (state, belief, candidate) triple. Every one is a ratio
+// of lengths, gains or counts, so it means the same at any resolution and map size, except
+// unknown_visible_abs (kept for the models trained on it).
 #include <array>
+#include <string>
 #include <vector>
 
 #include "explore/episode/episode.h"
@@ -8,8 +11,9 @@
 
 namespace explore {
 
-/// The registered metrics with kFeature (gain/metric_list.h), then ten features of geometry and time.
-constexpr int kFeatureCount = kFeatureMetricCount + 10;
+/// The registered metrics with kFeature (gain/metric_list.h), then ten features of geometry and time,
+/// then four that look beyond the candidate's own fan.
+constexpr int kFeatureCount = kFeatureMetricCount + 14;
 using FeatureVector = std::array<float, kFeatureCount>;
 
 /// Feature names, in order (documented in docs/LEARNING.md), with the numbers of today's registry
@@ -21,9 +25,37 @@ using FeatureVector = std::array<float, kFeatureCount>;
 ///  8-9  cos and sin of the candidate's bearing relative to the current heading (relative translation);
 ///  10-11 cos and sin of the heading change (relative rotation);
 ///  12   distance travelled / S;  13  min(remaining budget, S) / S;  14  time step t / T;
-///  15   unobserved_voxel / (rays · ln 2), the absolute amount of visible unknown space.
+///  15   unobserved_voxel / (rays · ln 2), the visible unknown space in cells per ray (depends on the
+///       resolution: a ray crosses twice the cells at half the cell size);
+///  16   unobserved_voxel / (cells of the view's rays · ln 2): the share of the fan that is unknown;
+///  17   nearby_gain_share: the unobserved_voxel gain of the feasible candidates whose view boxes overlap
+///       the candidate's (itself included) / that of all feasible candidates: how much of what is left
+///       to see lies around it (an option value);
+///  18   nearby_count_share: the share of the feasible candidates with such an overlapping view;
+///  19   gain_rate_rel: (feature 2) / (feature 6 + 0.1), divided by its maximum over the feasible
+///       candidates: gain per distance, the heuristics' trade-off, without their λ.
 /// S = min(B, T · map diagonal), so the features stay finite with B = ∞.
 const char* feature_name(int i);
+/// The index of the feature named `name`, or -1.
+int feature_index(const std::string& name);
+
+/// Which features a model sees: the others are held at 0 in training and prediction, so no tree splits
+/// on them (train.features; docs/LEARNING.md, "Features").
+struct FeatureMask {
+  std::array<bool, kFeatureCount> on{};
+  /// The features of the builds before features 16-19 existed: 0-15.
+  static FeatureMask legacy16();
+  static FeatureMask all();
+  /// Throws InputError "<field>: unknown feature 'x' (known: ...)" for a name that is not a feature.
+  static FeatureMask from_names(const std::vector<std::string>& names, const std::string& field);
+  std::vector<std::string> names() const;
+  /// Sets the features that are off to 0.
+  void apply(FeatureVector& f) const {
+    for (int i = 0; i < kFeatureCount; ++i)
+      if (!on[static_cast<std::size_t>(i)]) f[static_cast<std::size_t>(i)] = 0.0f;
+  }
+  bool operator==(const FeatureMask& o) const { return on == o.on; }
+};
 
 /// Features of every candidate in `feasible` at the episode's current state (one belief walk each).
 std::vector<FeatureVector> compute_features(const Episode& episode, const std::vector<int>& feasible);

@@ -53,29 +53,46 @@ void check_features(const std::vector<std::string>& names, const std::string& pa
 }  // namespace
 
 QModel QModel::train(const std::vector<FeatureVector>& x, const std::vector<float>& y, const RegressorConfig& config,
-                     std::uint64_t seed, int threads) {
+                     std::uint64_t seed, int threads, const FeatureMask& mask) {
   if (x.empty() || x.size() != y.size()) throw std::logic_error("QModel::train: empty or mismatched data");
   QModel m;
   m.kind_ = config.kind;
-  m.impl_ = find_regressor_kind(config.kind, "train.regressor").train(x, y, config, seed, threads);
+  m.mask_ = mask;
+  const RegressorKind& kind = find_regressor_kind(config.kind, "train.regressor");
+  if (mask == FeatureMask::all()) {
+    m.impl_ = kind.train(x, y, config, seed, threads);
+  } else {
+    std::vector<FeatureVector> masked = x;
+    for (auto& row : masked) mask.apply(row);
+    m.impl_ = kind.train(masked, y, config, seed, threads);
+  }
   return m;
 }
 
 double QModel::predict(const FeatureVector& f) const {
+  FeatureVector row = f;
+  mask_.apply(row);
   double out = 0;
-  impl_->predict(&f, 1, &out);
+  impl_->predict(&row, 1, &out);
   return out;
 }
 
 std::vector<double> QModel::predict(const std::vector<FeatureVector>& rows) const {
   std::vector<double> out(rows.size());
-  if (!rows.empty()) impl_->predict(rows.data(), rows.size(), out.data());
+  if (rows.empty()) return out;
+  if (mask_ == FeatureMask::all()) {
+    impl_->predict(rows.data(), rows.size(), out.data());
+  } else {
+    std::vector<FeatureVector> masked = rows;
+    for (auto& row : masked) mask_.apply(row);
+    impl_->predict(masked.data(), masked.size(), out.data());
+  }
   return out;
 }
 
 void QModel::save(const std::string& path) const {
-  // Payload: u32 kind length, kind, u32 feature count, per feature u32 name length and name, library
-  // bytes (little-endian).
+  // Payload: u32 kind length, kind, u32 feature count, per feature u32 name length, name and one byte
+  // (1: the model sees it, 0: held at 0), library bytes (little-endian).
   std::string payload;
   put_u32(payload, static_cast<std::uint32_t>(kind_.size()));
   payload += kind_;
@@ -84,6 +101,7 @@ void QModel::save(const std::string& path) const {
     const std::string name = feature_name(i);
     put_u32(payload, static_cast<std::uint32_t>(name.size()));
     payload += name;
+    payload += static_cast<char>(mask_.on[static_cast<std::size_t>(i)] ? 1 : 0);
   }
   payload += impl_->serialize();
   write_checked_file(path, "model", kFormatVersion, payload);
@@ -112,11 +130,22 @@ QModel QModel::load(const std::string& path) {
     names = version2_features();
   } else {
     if (features > 4096) throw InputError(path + ": malformed model payload (" + std::to_string(features) + " features)");
+    const std::size_t flag = version >= 4 ? 1 : 0;
+    std::vector<bool> seen;
     for (std::uint32_t i = 0; i < features; ++i) {
       const std::uint32_t len = u32_at(at);
-      if (len > 256 || payload.size() < at + 4 + len) throw InputError(path + ": truncated model feature list");
+      if (len > 256 || payload.size() < at + 4 + len + flag) throw InputError(path + ": truncated model feature list");
       names.push_back(payload.substr(at + 4, len));
-      at += 4 + len;
+      if (flag) {
+        const char on = payload[at + 4 + len];
+        if (on != 0 && on != 1) throw InputError(path + ": malformed model feature list (flag of '" + names.back() + "')");
+        seen.push_back(on == 1);
+      }
+      at += 4 + len + flag;
+    }
+    if (flag) {
+      check_features(names, path);
+      for (int i = 0; i < kFeatureCount; ++i) m.mask_.on[static_cast<std::size_t>(i)] = seen[static_cast<std::size_t>(i)];
     }
   }
   check_features(names, path);

@@ -12,21 +12,24 @@ namespace explore {
 
 class QModel {
  public:
-  /// Model file format version. Version 3 records the names of the features the model was trained on;
-  /// version 2 files (without them) are read as having the 16 features those builds computed. Other
-  /// versions are refused with a clear error.
-  static constexpr std::uint32_t kFormatVersion = 3;
+  /// Model file format version. Version 4 records the names of the features this build computes and,
+  /// for each, whether the model sees it (FeatureMask); version 3 recorded the names only (every one
+  /// seen), and version 2 files are read as having the 16 features those builds computed. A file whose
+  /// names differ from this build's is refused, naming the first difference. Other versions are refused.
+  static constexpr std::uint32_t kFormatVersion = 4;
 
   /// Trains on (x, y); deterministic for a seed whatever the thread count. Requires x.size() == y.size() > 0.
   /// `threads` > 0 caps XGBoost's training threads (the run's thread setting; XGBoost's default of all
   /// cores was many times slower when other processes held a core); dlib's forest uses its own pool.
+  /// The features that `mask` leaves out are held at 0, here and in every prediction.
   static QModel train(const std::vector<FeatureVector>& x, const std::vector<float>& y, const RegressorConfig& config,
-                      std::uint64_t seed, int threads = 0);
+                      std::uint64_t seed, int threads = 0, const FeatureMask& mask = FeatureMask::all());
 
   double predict(const FeatureVector& f) const;
   /// Predicts every row; thread-safe.
   std::vector<double> predict(const std::vector<FeatureVector>& rows) const;
   const std::string& kind() const { return kind_; }
+  const FeatureMask& features() const { return mask_; }
 
   /// Saves in a checked container (kind "model": format version, regressor kind, the feature names in
   /// order, library bytes, checksum), atomically.
@@ -40,6 +43,7 @@ class QModel {
 
  private:
   std::string kind_;
+  FeatureMask mask_ = FeatureMask::all();
   std::shared_ptr<const Regressor> impl_;
 };
 

@@ -184,7 +184,8 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     std::vector<float> y;
     for (std::size_t k : rows) x.push_back(train_set[k].features), y.push_back(train_set[k].q);
     auto model = std::make_shared<const QModel>(
-        QModel::train(x, y, ctx.train.regressor, derive_seed(ctx.seed, "forest", {static_cast<std::uint64_t>(i)}), threads));
+        QModel::train(x, y, ctx.train.regressor, derive_seed(ctx.seed, "forest", {static_cast<std::uint64_t>(i)}), threads,
+                      ctx.train.features));
     rec.train_seconds = seconds_since(t1);
 
     const auto t2 = Clock::now();

@@ -40,6 +40,8 @@ struct TrainConfig {
   /// many points of the aggregate (all iterations stay equally likely), bounding the fit time.
   int max_train_points = 50000;
   RegressorConfig regressor;      ///< the learner of Q̂ (train.regressor, train.forest.*, train.boost.*)
+  /// The features Q̂ sees (train.features, by name; learn/features.h). The others are held at 0.
+  FeatureMask features = FeatureMask::legacy16();
   /// How roll-outs for Q labels run: following the first GCB plan (replan = false, the default: one
   /// plan per label, and what a clairvoyant oracle that executes its plan collects) or re-planning.
   OracleConfig oracle = OracleConfig{false};

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The feature ablation of docs/LEARNING.md ("Features that transfer"): ExpLOre trained on generated
+# buildings (configs/real2d_floorplan_train.yaml) with each feature set below, then every model and every
+# heuristic evaluated together on the dev stream of floor plans (10 worlds x 4 node sets), so that all
+# differences are paired on the same instances. The real maps are never used here.
+#   scripts/ablate-features.sh [OUT_DIR=out/ablate-features]
+# Writes OUT_DIR/VARIANT/train (model, training.json), OUT_DIR/dev/results.json and
+# docs/learning/features.md (scripts/ablation_table.py). A finished training is reused; EXPLORE_BIN
+# runs a fixed copy of the binary.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/ablate-features}
+bin=${EXPLORE_BIN:-./build/explore}
+config=configs/real2d_floorplan_train.yaml
+legacy="ig_average_entropy,ig_occlusion_aware,ig_unobserved_voxel,ig_rear_side_voxel,ig_rear_side_entropy,ig_proximity_count,distance_rel_max,distance_rel_budget,bearing_cos,bearing_sin,heading_change_cos,heading_change_sin,travelled,remaining_budget,time"
+declare -A variants=(
+  [legacy16]="$legacy,unknown_visible_abs"
+  [resolution_free]="$legacy,unknown_visible_frac"
+  [nearby]="$legacy,unknown_visible_frac,nearby_gain_share,nearby_count_share"
+  [rate]="$legacy,unknown_visible_frac,gain_rate_rel"
+  [beyond_fan]="$legacy,unknown_visible_frac,nearby_gain_share,nearby_count_share,gain_rate_rel"
+)
+order=(legacy16 resolution_free nearby rate beyond_fan)
+policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random"
+for v in "${order[@]}"; do
+  if [[ ! -f $out/$v/train/model.bin ]]; then
+    rm -rf "$out/$v/train"
+    "$bin" train --config $config --out "$out/$v/train" --set "train.features=[${variants[$v]}]"
+  fi
+  policies="$policies,explore:$out/$v/train/model.bin"
+done
+"$bin" eval --config $config --out "$out/dev" --set eval.worlds=10 --set "policies=[$policies]"
+mkdir -p docs/learning
+python3 scripts/ablation_table.py "$out" "${order[@]}" > docs/learning/features.md
+echo "ablate-features: wrote docs/learning/features.md"
