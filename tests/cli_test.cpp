@@ -494,6 +494,36 @@ TEST(Replay, EpisodesAreRecordedReplayedExactlyAndCheckedIndependently) {
     EXPECT_NEAR(mean.get<double>(), results["policies"][name]["final"]["mean"].get<double>(), 1e-12) << name;
 }
 
+TEST(Replay, AMixtureOfGeneratorsAndResolutionsReplaysExactly) {
+  TempDir dir("cli_mixture");
+  write_text(dir.file("config.yaml"), R"(seed: 3
+budget: 100
+horizon: 5
+nodes: 30
+world:
+  generators: [block_world, periphery_blocks]
+  generator_weights: [1, 1]
+  resolutions: [1.0, 0.5]
+  width: 60
+  height: 60
+eval:
+  worlds: 4
+  node_sets: 1
+  snapshot_steps: [5]
+)");
+  const std::string run = dir.file("run");
+  const CliResult r = run_cli(dir, "eval --config '" + dir.file("config.yaml") + "' --episodes --out '" + run +
+                                       "' --set policies=[average_entropy,random]");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::set<std::string> generators;
+  for (const auto& e : read_jsonl(run + "/episodes.jsonl")) generators.insert(e["world"]["generator"].get<std::string>());
+  EXPECT_GE(generators.size(), 1u);
+  for (const auto& g : generators) EXPECT_TRUE(g == "block_world" || g == "periphery_blocks") << g;
+  const CliResult replay = run_cli(dir, "replay --run '" + run + "'");
+  ASSERT_EQ(replay.status, 0) << replay.out << replay.err;
+  EXPECT_NE(replay.out.find("8 of 8 episodes reproduced exactly"), std::string::npos) << replay.out;
+}
+
 TEST(Replay, A3dRunReplaysExactly) {
   TempDir dir("cli_replay3d");
   write_text(dir.file("config.yaml"), kDeskConfig);

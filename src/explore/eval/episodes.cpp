@@ -77,7 +77,7 @@ void write_episodes_jsonl(const Evaluation& eval, const ExperimentConfig& c, con
     if (c.world.from_files())
       world["file"] = c.world.files[inst.world];
     else
-      world["generator"] = c.world.generator.name(), world["seed"] = world_seed(c, inst.world);
+      world["generator"] = c.world.generator.draw(world_seed(c, inst.world)).name(), world["seed"] = world_seed(c, inst.world);
     world["source"] = inst.label.substr(0, inst.label.rfind(" / node set "));
     nlohmann::json nodes = nlohmann::json::array(), frames = nlohmann::json::array();
     for (const Pose& p : inst.nodes) {
@@ -174,8 +174,14 @@ ExperimentConfig read_results_config(const std::string& results_path) {
   read_train_config(tree);
   // Runs of the builds before the generator registry recorded every generator's parameters of the
   // run's dimension, not only the selected one's; those keys had no effect, so they are accepted here.
+  auto selected = [&](const std::string& name) {
+    if (config.world.from_files()) return false;
+    for (const auto& g : config.world.generator.generators)
+      if (g.name() == name) return true;
+    return false;
+  };
   for (const GeneratorKind& kind : generator_kinds())
-    if (config.world.from_files() || kind.name != config.world.generator.name())
+    if (!selected(kind.name))
       for (const std::string& key : GeneratorConfig(kind.name).keys()) tree.mark_used("world." + kind.name + "." + key);
   tree.check_unknown_keys();
   return config;

@@ -15,10 +15,11 @@ bool needs_prior_pool(const ExperimentConfig& c) {
 
 World build_prior_world(const ExperimentConfig& c, const GridGeometry& g, std::size_t k) {
   if (!c.prior.available) throw InputError("hallucinating_oracle.prior: no prior generator for these worlds");
-  GeneratorConfig gen = c.prior.generator;
+  const std::uint64_t seed = stream_world_seed(c.seed, Stream::Prior, k);
+  GeneratorConfig gen = c.prior.generator.draw(seed);  // a mixture's generator for this pool world
   gen.width = g.width, gen.height = g.height, gen.resolution = g.resolution;
   if (gen.volumetric()) gen.depth = g.depth;
-  World w = generate_world(gen, stream_world_seed(c.seed, Stream::Prior, k));
+  World w = generate_world(gen, seed);
   if (w.geometry.width != g.width || w.geometry.height != g.height || w.geometry.depth != g.depth)
     throw InputError("hallucinating_oracle.prior: generator " + gen.name() + " does not produce a " + std::to_string(g.width) +
                      " x " + std::to_string(g.height) + " x " + std::to_string(g.depth) + " grid");

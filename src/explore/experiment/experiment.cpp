@@ -45,8 +45,8 @@ std::string relative_to_config(const ConfigTree& t, const std::string& path) {
 
 /// Reads the world source: exactly one of world.generator (default), world.maps, world.scenes, world.tum.
 void read_world_source(ConfigTree& t, ExperimentConfig& c) {
-  const char* keys[] = {"world.generator", "world.maps", "world.scenes", "world.tum"};
-  int given = 0;
+  const char* keys[] = {"world.maps", "world.scenes", "world.tum"};
+  int given = t.has("world.generator") || t.has("world.generators");
   for (const char* k : keys) given += t.has(k);
   if (given > 1)
     throw InputError(t.origin() + ": world.generator, world.maps, world.scenes and world.tum are exclusive; give one world source");
@@ -55,7 +55,7 @@ void read_world_source(ConfigTree& t, ExperimentConfig& c) {
   if (t.has("world.scenes")) w.kind = WorldKind::Scenes;
   if (t.has("world.tum")) w.kind = WorldKind::Tum;
   if (!w.from_files()) {
-    read_generator(t, w.generator);
+    read_generators(t, w.generator);
     c.worlds = t.get_int("eval.worlds", c.worlds);
     if (c.worlds < 1) throw InputError(t.where("eval.worlds") + " must be at least 1");
     return;
@@ -199,10 +199,10 @@ void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
     if (!std::filesystem::is_regular_file(p.file, ec))  // (a device or a directory would never parse)
       throw InputError(t.where("hallucinating_oracle.prior") + " names " + p.file + ", which is not a readable config file");
     ConfigTree prior = ConfigTree::from_file(p.file);
-    if (!prior.has("world.generator"))
+    if (!prior.has("world.generator") && !prior.has("world.generators"))
       throw InputError(t.where("hallucinating_oracle.prior") + " names " + p.file +
                        ", which has no world.generator: the prior is a generator's distribution");
-    read_generator(prior, p.generator);
+    read_generators(prior, p.generator);
     if (p.generator.volumetric() != c.world.volumetric())
       throw InputError(t.where("hallucinating_oracle.prior") + " is a " + (p.generator.volumetric() ? "3D" : "2D") +
                        " generator for a " + (c.world.volumetric() ? "3D" : "2D") + " evaluation");

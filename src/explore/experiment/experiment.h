@@ -26,7 +26,7 @@ enum class WorldKind { Generator, Maps, Scenes, Tum };
 
 struct WorldSource {
   WorldKind kind = WorldKind::Generator;
-  GeneratorConfig generator;
+  GeneratorMixture generator;  ///< world.generator, or world.generators with weights, and world.resolutions
   std::vector<std::string> files;  ///< world.maps, world.scenes or world.tum entries
   double map_resolution = 0.0;     ///< metres per pixel for bare PGMs (world.resolution)
   SceneImportConfig scene;         ///< world.resolution, world.up, world.margin for world.scenes
@@ -46,7 +46,7 @@ struct PriorSource {
   /// training config), or world.generator of the config file named by hallucinating_oracle.prior (the
   /// training config of a model evaluated on imported maps). Its grid is replaced by each evaluated
   /// world's grid, so that pool worlds lie in the robot's frame.
-  GeneratorConfig generator;
+  GeneratorMixture generator;
   std::string file;              ///< hallucinating_oracle.prior, or empty (the evaluation's generator)
   bool available = false;        ///< false: file worlds and no prior file (the policy is then refused)
 };

@@ -11,4 +11,9 @@ namespace explore {
 /// them as unknown keys). Errors name the config file and the key.
 void read_generator(ConfigTree& tree, GeneratorConfig& generator);
 
+/// Reads world.generator as read_generator does, or world.generators (a list sharing the grid keys,
+/// whose defaults are the first one's; each generator's parameters under world.<generator>.*) with
+/// world.generator_weights (default: equal), and world.resolutions (optional), then validates.
+void read_generators(ConfigTree& tree, GeneratorMixture& mixture);
+
 }  // namespace explore

@@ -210,4 +210,59 @@ World generate_world(const GeneratorConfig& config, std::uint64_t seed) {
   throw InputError("world." + config.name() + ": parameters never produce a world with both objects and free space");
 }
 
+std::string GeneratorMixture::name() const {
+  std::string n;
+  for (const auto& g : generators) n += (n.empty() ? "" : "+") + g.name();
+  return n;
+}
+
+GeneratorConfig GeneratorMixture::draw(std::uint64_t seed) const {
+  if (single()) return generators.front();
+  Rng rng(derive_seed(seed, "mixture"));
+  double total = 0;
+  for (double w : weights) total += w;
+  double u = rng.uniform() * total;
+  std::size_t k = 0;
+  while (k + 1 < generators.size() && u >= weights[k]) u -= weights[k++];
+  GeneratorConfig g = generators[k];
+  if (!resolutions.empty()) {
+    const double r = resolutions[rng.index(resolutions.size())];
+    const double scale = g.resolution / r;  // the same metric extent in cells of r metres
+    g.width = std::max(1, static_cast<int>(std::lround(g.width * scale)));
+    g.height = std::max(1, static_cast<int>(std::lround(g.height * scale)));
+    if (g.volumetric()) g.depth = std::max(1, static_cast<int>(std::lround(g.depth * scale)));
+    g.resolution = r;
+  }
+  return g;
+}
+
+void validate(const GeneratorMixture& m, const std::string& prefix) {
+  require(!m.generators.empty(), prefix + "generators", "must name at least one generator");
+  require(m.weights.size() == m.generators.size(), prefix + "generator_weights",
+          "needs one weight per generator (" + std::to_string(m.generators.size()) + ")");
+  for (double w : m.weights) require(w > 0 && std::isfinite(w), prefix + "generator_weights", "must be positive");
+  for (double r : m.resolutions)
+    require(r > 0 && std::isfinite(r), prefix + "resolutions", "must be positive metres per cell");
+  for (const auto& g : m.generators) {
+    require(g.volumetric() == m.volumetric(), prefix + "generators",
+            "mixes 2D and 3D generators (" + m.first().name() + " and " + g.name() + ")");
+    validate(g, prefix);
+    // Each resolution must give a valid grid too (for example not above the cell limit).
+    for (double r : m.resolutions) {
+      GeneratorMixture one;
+      one.generators = {g};
+      one.resolutions = {r};
+      try {
+        validate(one.draw(0), prefix);
+      } catch (const InputError& e) {
+        throw InputError(prefix + "resolutions: " + std::to_string(r) + " m with " + g.name() + ": " + e.what());
+      }
+    }
+  }
+}
+
+World generate_world(const GeneratorMixture& mixture, std::uint64_t seed) {
+  return generate_world(mixture.draw(seed), seed);
+}
+
 }  // namespace explore

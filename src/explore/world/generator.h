@@ -111,6 +111,30 @@ class GeneratorConfig {
   std::unique_ptr<GeneratorParams> params_;
 };
 
+/// Several generators and cell sizes as one distribution of worlds (world.generators, world.resolutions).
+/// Each world draws its generator by weight and its resolution uniformly from `resolutions` (its grid
+/// keeps the metric size of the generator's grid), with a stream derived from the world's seed, so the
+/// draw is a function of that seed alone. One generator and no resolutions: exactly that generator.
+struct GeneratorMixture {
+  std::vector<GeneratorConfig> generators = {GeneratorConfig()};  ///< at least one, all 2D or all 3D
+  std::vector<double> weights = {1.0};                            ///< one per generator, positive
+  std::vector<double> resolutions;                                ///< metres per cell; empty: each generator's own
+
+  /// The first generator: its name and dimension stand for the mixture in messages and checks.
+  const GeneratorConfig& first() const { return generators.front(); }
+  bool volumetric() const { return first().volumetric(); }
+  bool single() const { return generators.size() == 1 && resolutions.empty(); }
+  /// "floor_plan", or "floor_plan+block_world" for a mixture of generators.
+  std::string name() const;
+  /// The generator and grid of the world drawn with `seed`.
+  GeneratorConfig draw(std::uint64_t seed) const;
+};
+
+/// Checks the mixture and each generator; throws InputError naming the field (prefix e.g. "world.").
+void validate(const GeneratorMixture& mixture, const std::string& prefix);
+/// generate_world(mixture.draw(seed), seed).
+World generate_world(const GeneratorMixture& mixture, std::uint64_t seed);
+
 /// Generates one world; the same (config, seed) always gives the same grid. Throws InputError for
 /// invalid parameters. A generated world is never empty: if a draw leaves no object cell (e.g. a Poisson
 /// draw of zero disks) the generator redraws with a derived seed.
