@@ -1,10 +1,10 @@
 // Fuzz target: model files (QModel::load; the checked container, then the dlib random-forest or
 // XGBoost payload). A fuzzer cannot fix the container's checksum, so the first byte picks a mode:
 //   0: the rest is the file as is (container header, kind, version, size and checksum checks);
-//   1: the rest is the model payload, wrapped in a valid version-3 container (kind length, kind,
-//      feature count, feature names);
-//   2: the rest is a random_forest library payload (dlib), with a valid version-2 model header (the
-//      layout without feature names, which needs no names to be right) and container;
+//   1: the rest is the model payload, wrapped in a valid container of this version (kind length, kind,
+//      feature count, feature names and flags);
+//   2: the rest is a random_forest library payload (dlib), after this build's model header
+//      (QModel::payload_header) in a valid container;
 //   3: the rest is an xgboost_boosted library payload (UBJSON / JSON), likewise.
 // A model that loads must also predict: a few feature vectors go through it.
 #include <cmath>
@@ -18,28 +18,18 @@
 #include "explore/learn/q_model.h"
 #include "fuzz_util.h"
 
-namespace {
-
-std::string model_payload(const std::string& kind, const std::string& library_bytes) {
-  std::string p;
-  const std::uint32_t len = static_cast<std::uint32_t>(kind.size()), features = explore::kFeatureCount;
-  p.append(reinterpret_cast<const char*>(&len), 4);
-  p += kind;
-  p.append(reinterpret_cast<const char*>(&features), 4);
-  return p + library_bytes;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::string rest(reinterpret_cast<const char*>(data) + 1, size - 1);
   const std::string path = fuzz::scratch_path("model.bin");
+  auto write = [&](const std::string& payload) {
+    explore::write_checked_file(path, "model", explore::QModel::kFormatVersion, payload);
+  };
   switch (data[0] % 4) {
     case 0: fuzz::write_file(path, rest); break;
-    case 1: explore::write_checked_file(path, "model", explore::QModel::kFormatVersion, rest); break;
-    case 2: explore::write_checked_file(path, "model", 2, model_payload("random_forest", rest)); break;
-    default: explore::write_checked_file(path, "model", 2, model_payload("xgboost_boosted", rest)); break;
+    case 1: write(rest); break;
+    case 2: write(explore::QModel::payload_header("random_forest") + rest); break;
+    default: write(explore::QModel::payload_header("xgboost_boosted") + rest); break;
   }
   try {
     const explore::QModel model = explore::QModel::load(path);

@@ -61,7 +61,7 @@ std::string library_bytes_of(const std::string& payload) {
   at += 4;
   for (std::uint32_t i = 0; i < features; ++i) {
     std::memcpy(&len, payload.data() + at, 4);
-    at += 4 + len;
+    at += 4 + len + 1;  // the name and its seen flag (model format 4)
   }
   return payload.substr(at);
 }

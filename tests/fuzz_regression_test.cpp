@@ -199,19 +199,11 @@ TEST(FuzzRegression, OctreeStreamsThatAreTooDeepOrTruncatedAreRefused) {
 // ---------------------------------------------------------------------------------------------------
 // Model files (fuzz_model)
 
-std::string model_payload(const std::string& kind, const std::string& library_bytes) {
-  std::string p;
-  const std::uint32_t len = static_cast<std::uint32_t>(kind.size()), features = explore::kFeatureCount;
-  p.append(reinterpret_cast<const char*>(&len), 4);
-  p += kind;
-  p.append(reinterpret_cast<const char*>(&features), 4);
-  return p + library_bytes;
-}
-
 void expect_bad_model(const std::string& kind, const std::string& library_bytes, const std::string& part) {
   TempDir dir("fuzz_model");
   const std::string path = dir.file("model.bin");
-  explore::write_checked_file(path, "model", 2, model_payload(kind, library_bytes));
+  explore::write_checked_file(path, "model", explore::QModel::kFormatVersion,
+                              explore::QModel::payload_header(kind) + library_bytes);
   expect_input_error([&] { explore::QModel::load(path).predict(explore::FeatureVector{}); }, path + ": ", part);
 }
 
@@ -259,7 +251,7 @@ std::string ubj_string(const std::string& s) { return "S" + ubj_length(s); }
 // which threw nlohmann::json::type_error 316 out of load_xgboost (std::terminate in the fuzzer).
 TEST(FuzzRegression, XGBoostBoosterNameThatIsNotUtf8IsAnInputError) {
   const std::string ubj = "{" + ubj_length("learner") + "{" + ubj_length("learner_model_param") + "{" +
-                          ubj_length("num_feature") + ubj_string("16") + "}" + ubj_length("gradient_booster") + "{" +
+                          ubj_length("num_feature") + ubj_string(std::to_string(explore::kFeatureCount)) + "}" + ubj_length("gradient_booster") + "{" +
                           ubj_length("name") + ubj_string("g\xa8") + "}}}";
   expect_bad_model("xgboost_boosted", ubj, "is not supported");
 }
@@ -270,7 +262,7 @@ std::string dlib_small(unsigned v) { return std::string("\x01", 1) + static_cast
 const std::string kDlibFloatZero("\x01\x00\x01\x00", 4);  // float_details{mantissa 0, exponent 0}
 
 std::string dlib_forest_header() {
-  return dlib_string("random_forest_regression_function") + dlib_string("dense_feature_extractor") + dlib_small(16);
+  return dlib_string("random_forest_regression_function") + dlib_string("dense_feature_extractor") + dlib_small(explore::kFeatureCount);
 }
 
 // Review: a dlib container count of 2^40 made dlib's deserialize() resize a vector to it.
@@ -292,7 +284,8 @@ TEST(FuzzRegression, DlibForestsThatCannotBeWalkedAreRefused) {
   // The same forest with valid children and feature loads and predicts.
   TempDir dir("fuzz_model_ok");
   const std::string path = dir.file("model.bin");
-  explore::write_checked_file(path, "model", 2, model_payload("random_forest", forest(1, 2, 3)));
+  explore::write_checked_file(path, "model", explore::QModel::kFormatVersion,
+                              explore::QModel::payload_header("random_forest") + forest(1, 2, 3));
   EXPECT_NO_THROW(explore::QModel::load(path).predict(explore::FeatureVector{}));
 }
 

@@ -155,19 +155,14 @@ TEST(XGBoostLoad, BadPayloadsAreInputErrors) {
 TEST(XGBoostLoad, QModelNamesTheFileForABadXGBoostPayload) {
   explore_test::TempDir dir("xgboost_bad");
   const std::string path = dir.file("model.bin");
-  std::string payload;
-  const std::string kind = "xgboost_forest";
-  auto put_u32 = [&](std::uint32_t v) { payload.append(reinterpret_cast<const char*>(&v), 4); };
-  put_u32(static_cast<std::uint32_t>(kind.size()));
-  payload += kind;
-  put_u32(static_cast<std::uint32_t>(kFeatureCount));
-  payload += "{garbage";
-  explore::write_checked_file(path, "model", 2, payload);
+  explore::write_checked_file(path, "model", explore::QModel::kFormatVersion,
+                              explore::QModel::payload_header("xgboost_forest") + "{garbage");
   try {
     explore::QModel::load(path);
     ADD_FAILURE() << "loaded";
   } catch (const explore::InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("xgboost"), std::string::npos) << e.what() << ": the payload itself is refused";
   }
 }
 

@@ -90,21 +90,24 @@ std::vector<double> QModel::predict(const std::vector<FeatureVector>& rows) cons
   return out;
 }
 
-void QModel::save(const std::string& path) const {
-  // Payload: u32 kind length, kind, u32 feature count, per feature u32 name length, name and one byte
-  // (1: the model sees it, 0: held at 0), library bytes (little-endian).
+std::string QModel::payload_header(const std::string& kind, const FeatureMask& mask) {
+  // u32 kind length, kind, u32 feature count, per feature u32 name length, name and one byte (1: the
+  // model sees it, 0: held at 0); the library bytes follow (little-endian).
   std::string payload;
-  put_u32(payload, static_cast<std::uint32_t>(kind_.size()));
-  payload += kind_;
+  put_u32(payload, static_cast<std::uint32_t>(kind.size()));
+  payload += kind;
   put_u32(payload, static_cast<std::uint32_t>(kFeatureCount));
   for (int i = 0; i < kFeatureCount; ++i) {
     const std::string name = feature_name(i);
     put_u32(payload, static_cast<std::uint32_t>(name.size()));
     payload += name;
-    payload += static_cast<char>(mask_.on[static_cast<std::size_t>(i)] ? 1 : 0);
+    payload += static_cast<char>(mask.on[static_cast<std::size_t>(i)] ? 1 : 0);
   }
-  payload += impl_->serialize();
-  write_checked_file(path, "model", kFormatVersion, payload);
+  return payload;
+}
+
+void QModel::save(const std::string& path) const {
+  write_checked_file(path, "model", kFormatVersion, payload_header(kind_, mask_) + impl_->serialize());
 }
 
 QModel QModel::load(const std::string& path) {

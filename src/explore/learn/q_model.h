@@ -38,6 +38,9 @@ class QModel {
   /// corrupted or other-version file, an unknown regressor kind, or features other than the ones this
   /// build computes (the message lists the first difference).
   static QModel load(const std::string& path);
+  /// The payload of a model file of this build before its library bytes: regressor kind, every feature
+  /// name and whether the model sees it. save() writes it; tests and fuzz targets wrap library bytes in it.
+  static std::string payload_header(const std::string& kind, const FeatureMask& mask = FeatureMask::all());
   /// Loads once per path and shares the (read-only, thread-safe) model.
   static std::shared_ptr<const QModel> load_shared(const std::string& path);
 

@@ -11,8 +11,9 @@
 namespace explore {
 
 namespace {
-constexpr std::uint32_t kDatasetVersion = 1;
-constexpr std::uint32_t kCheckpointVersion = 1;
+// Version 2: records of 20 features (version 1 had 16; such files are refused by their version).
+constexpr std::uint32_t kDatasetVersion = 2;
+constexpr std::uint32_t kCheckpointVersion = 2;
 }  // namespace
 
 void save_dataset(const std::vector<DataPoint>& data, const std::string& path) {
