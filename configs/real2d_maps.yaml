@@ -14,3 +14,7 @@ sensor:
   range: 8
 eval:
   node_sets: 10
+# travel.cost is pinned to euclidean (straight lines, the paper's setting), the travel of the numbers in
+# docs/REPRODUCTION.md; the default for imported maps is geodesic (around walls): --set travel.cost=geodesic.
+travel:
+  cost: euclidean

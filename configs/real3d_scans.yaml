@@ -37,3 +37,7 @@ views:
 eval:
   node_sets: 10
   snapshot_steps: [3, 6, 10]
+# travel.cost is pinned to euclidean (straight lines), the travel of the numbers in docs/STUDY3D.md; the
+# default for imported scenes is geodesic (through free voxels): --set travel.cost=geodesic.
+travel:
+  cost: euclidean

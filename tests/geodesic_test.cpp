@@ -256,7 +256,12 @@ TEST(Geodesic, TravelCostInAnExperiment) {
     return explore::read_experiment(t);
   };
   const std::string base = "seed: 2\nbudget: 150\nhorizon: 6\nnodes: 40\nworld: {generator: block_world, width: 80, height: 80}\n";
-  EXPECT_EQ(read(base).travel, explore::TravelCost::Euclidean);  // the paper's setting by default
+  EXPECT_EQ(read(base).travel, explore::TravelCost::Euclidean);  // the paper's setting for generated worlds
+  // Imported maps and scenes are driven around walls by default; a TUM recording keeps straight lines.
+  EXPECT_EQ(read("world: {maps: [a.pgm], resolution: 0.05}\n").travel, explore::TravelCost::Geodesic);
+  EXPECT_EQ(read("world: {scenes: [a.ply]}\nsensor: {type: depth_camera}\n").travel, explore::TravelCost::Geodesic);
+  EXPECT_EQ(read("world: {maps: [a.pgm], resolution: 0.05}\ntravel: {cost: euclidean}\n").travel,
+            explore::TravelCost::Euclidean);
   const explore::ExperimentConfig geo = read(base + "travel: {cost: geodesic}\n");
   ASSERT_EQ(geo.travel, explore::TravelCost::Geodesic);
   explore_test::expect_input_error([&] { read(base + "travel: {cost: manhattan}\n"); }, "travel.cost must be euclidean or geodesic");

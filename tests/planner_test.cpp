@@ -66,9 +66,10 @@ TEST(Planner, DrivenByScansOnAMapChoosesExactlyTheViewsEvalRecords) {
       << read_text(dir.file("err.txt"));
   const std::string model = "explore:" + dir.file("t") + "/model.bin";
   const std::string run = dir.file("run");
-  ASSERT_EQ(run_explore(dir, "eval --config '" + dir.file("map.yaml") + "' --episodes --out '" + run +
-                                 "' --set \"policies=[average_entropy,unobserved_voxel,proximity_count,random," + model +
-                                 "]\""),
+  // Straight-line travel, as the online planner measures it (an imported map's default is geodesic).
+  ASSERT_EQ(run_explore(dir, "eval --config '" + dir.file("map.yaml") + "' --episodes --set travel.cost=euclidean --out '" +
+                                 run + "' --set \"policies=[average_entropy,unobserved_voxel,proximity_count,random," +
+                                 model + "]\""),
             0)
       << read_text(dir.file("err.txt"));
 

@@ -131,7 +131,11 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 Planner Planner::from_config_file(const std::string& path, const std::vector<std::string>& overrides) {
   ConfigTree tree = ConfigTree::from_file(path);
   for (const std::string& o : overrides) tree.apply_override(o);
-  const ExperimentConfig experiment = read_experiment(tree);
+  const bool travel_given = tree.has("travel.cost");
+  ExperimentConfig experiment = read_experiment(tree);
+  // An imported map's default is geodesic travel, on a floor plan this planner does not have: online,
+  // travel is measured in straight lines unless geodesic was asked for (which is then refused).
+  if (!travel_given) experiment.travel = TravelCost::Euclidean;
   PlannerConfig c;
   c.policy = experiment.planner_policy.empty() ? experiment.policies.front() : experiment.planner_policy;
   read_train_config(tree);  // a config may carry the train section it was trained with

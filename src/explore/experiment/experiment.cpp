@@ -250,11 +250,6 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   c.nodes = t.get_int("nodes", c.nodes);
   if (c.nodes < 2) throw InputError(t.where("nodes") + " must be at least 2 (the start and one more node)");
   if (c.nodes > 200000) throw InputError(t.where("nodes") + " must be at most 200000");
-  try {
-    c.travel = parse_travel_cost(t.get_string("travel.cost", travel_cost_name(c.travel)), "travel.cost");
-  } catch (const InputError& e) {
-    throw with_origin(t, e);
-  }
   c.threads = t.get_int("threads", c.threads);
   if (c.threads < 0) throw InputError(t.where("threads") + " must be >= 0 (0 = all cores)");
   c.policy.lambda = t.get_double("lambda", c.policy.lambda);
@@ -285,6 +280,15 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   }
 
   read_world_source(t, c);
+  // A robot drives around the walls of a real map or scan: geodesic by default for imported worlds.
+  // Generated worlds keep the paper's straight lines; a TUM recording's frames are where the camera was.
+  const bool imported = c.world.kind == WorldKind::Maps || c.world.kind == WorldKind::Scenes;
+  try {
+    c.travel = parse_travel_cost(
+        t.get_string("travel.cost", travel_cost_name(imported ? TravelCost::Geodesic : TravelCost::Euclidean)), "travel.cost");
+  } catch (const InputError& e) {
+    throw with_origin(t, e);
+  }
   c.world.tum.threads = c.threads;  // fusing a sequence gives the same voxels on any thread count
   read_sensor(t, c);
   read_start_and_views(t, c);
