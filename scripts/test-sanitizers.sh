@@ -27,13 +27,30 @@ since() { echo "$((SECONDS - $1)) s"; }
 
 # The build runs the test binary (gtest_discover_tests lists the tests), so the sanitizer options
 # are set before building too.
-build() {  # build <dir> <EXPLORE_SANITIZE>
-  local t=$SECONDS
-  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
-    -DEXPLORE_SANITIZE="$2" -DEXPLORE_BUILD_TESTS=ON -DEXPLORE_BUILD_BENCH=OFF >/dev/null
-  cmake --build "$1" -j"$jobs"
-  say "$1 built in $(since "$t")"
+build() {  # build <dir> <EXPLORE_SANITIZE> [extra cmake arguments...]
+  local t=$SECONDS dir=$1 sanitize=$2
+  shift 2
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
+    -DEXPLORE_SANITIZE="$sanitize" -DEXPLORE_BUILD_TESTS=ON -DEXPLORE_BUILD_BENCH=OFF "$@" >/dev/null
+  cmake --build "$dir" -j"$jobs"
+  say "$dir built in $(since "$t")"
 }
+
+# The ASan + UBSan build is made with clang when clang and its libFuzzer runtime are installed
+# (scripts/install-deps.sh installs both), and then also builds the libFuzzer targets: explore_core is
+# compiled once for the suite and for scripts/fuzz.sh (FUZZ_BUILD_DIR=build-asan, as .ci/run does),
+# instead of once more in build-fuzz. Without clang it is a gcc build, as before, without the targets.
+asan_args=()
+if command -v clang++ >/dev/null && clang++ -print-file-name=libclang_rt.fuzzer-x86_64.a | grep -q /; then
+  asan_args=(-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DEXPLORE_BUILD_FUZZERS=ON)
+fi
+# A build folder configured with the other compiler cannot be switched in place.
+if [[ -f build-asan/CMakeCache.txt ]]; then
+  had_clang=0
+  grep -q '^CMAKE_CXX_COMPILER:.*clang' build-asan/CMakeCache.txt && had_clang=1
+  want_clang=$(( ${#asan_args[@]} > 0 ? 1 : 0 ))
+  [[ $had_clang == "$want_clang" ]] || rm -rf build-asan
+fi
 
 # Generous: the slowest test takes about 160 s under ASan on two cores (27 s in the normal build).
 ctest_args=(--output-on-failure -j"$jobs" --timeout 1800)
@@ -45,7 +62,7 @@ if [[ "$what" != tsan ]]; then
   export ASAN_OPTIONS="halt_on_error=1:exitcode=86:detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1"
   export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=86"
-  build build-asan "address,undefined"
+  build build-asan "address,undefined" "${asan_args[@]}"
   t=$SECONDS
   say "ASan+UBSan: the whole suite except Mpi.* (those follow, without leak checking)"
   ctest --test-dir build-asan "${ctest_args[@]}" -E '^Mpi\.'
