@@ -494,6 +494,50 @@ TEST(Replay, EpisodesAreRecordedReplayedExactlyAndCheckedIndependently) {
     EXPECT_NEAR(mean.get<double>(), results["policies"][name]["final"]["mean"].get<double>(), 1e-12) << name;
 }
 
+TEST(Cli, AScanInMillimetresWithWorldScaleEvaluatesAsTheSameScanInMetres) {
+  // A generated desk's object voxels as a point cloud, written once in metres and once in millimetres.
+  TempDir dir("cli_scale");
+  explore::GeneratorConfig g("office_desk");
+  g.width = g.height = 60, g.depth = 30, g.resolution = 0.08;
+  const explore::World desk = explore::generate_world(g, 5);
+  std::string metres, millimetres;
+  std::size_t points = 0;
+  char line[160];
+  for (std::uint32_t i = 0; i < desk.cells.size(); ++i) {
+    if (desk.cells[i] != explore::CellState::Occupied) continue;
+    int x, y, z;
+    desk.geometry.coords(i, x, y, z);
+    const double p[3] = {desk.geometry.cell_center_x(x), desk.geometry.cell_center_y(y), desk.geometry.cell_center_z(z)};
+    std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", p[0], p[1], p[2]);
+    metres += line;
+    std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", p[0] * 1000, p[1] * 1000, p[2] * 1000);
+    millimetres += line;
+    ++points;
+  }
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(points) +
+                             "\nproperty float64 x\nproperty float64 y\nproperty float64 z\nend_header\n";
+  write_text(dir.file("desk_m.ply"), header + metres);
+  write_text(dir.file("desk_mm.ply"), header + millimetres);
+  auto run = [&](const std::string& file, const std::string& scale) {
+    write_text(dir.file("c.yaml"), "seed: 2\nbudget: 8\nhorizon: 4\nnodes: 20\nworld:\n  scenes: ['" + dir.file(file) +
+                                       "']\n  resolution: 0.08\n  margin: 0.6\n" + scale +
+                                       "sensor:\n  camera: {stride: 16}\neval:\n  node_sets: 2\n  snapshot_steps: []\n");
+    const CliResult r = run_cli(dir, "eval --config '" + dir.file("c.yaml") + "' --out '" + dir.file("run_" + file) +
+                                         "' --set policies=[average_entropy,random,oracle]");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return load_results(dir.file("run_" + file));
+  };
+  const nlohmann::json m = run("desk_m.ply", ""), mm = run("desk_mm.ply", "  scale: mm\n");
+  for (const char* name : {"average_entropy", "random", "oracle"}) {
+    EXPECT_EQ(m["policies"][name]["final_per_instance"], mm["policies"][name]["final_per_instance"]) << name;
+    EXPECT_NEAR(m["policies"][name]["mean_path_length"].get<double>(), mm["policies"][name]["mean_path_length"].get<double>(),
+                1e-9) << name;
+  }
+  EXPECT_EQ(mm["config"]["world"]["scale"].get<std::string>(), "mm");
+  expect_input_error(run_cli(dir, "eval --config '" + dir.file("c.yaml") + "' --out '" + dir.file("bad") +
+                                      "' --set world.scale=inch"), {"world.scale", "inch"});
+}
+
 TEST(Replay, AMixtureOfGeneratorsAndResolutionsReplaysExactly) {
   TempDir dir("cli_mixture");
   write_text(dir.file("config.yaml"), R"(seed: 3

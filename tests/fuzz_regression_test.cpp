@@ -110,6 +110,34 @@ const std::string kPlyTriangleHeader =
 
 // A polygon (more than 3 corners) with an index past the vertices: Open3D's ear clipping read
 // vertices_[index] (SEGV inside libOpen3D). Now refused before Open3D sees the file.
+// Assimp's STL importer leaked its meshes on ASCII files it could not read to the end (found by
+// fuzz_stl): now refused by check_stl_file before Assimp sees them; a well-formed file still loads.
+TEST(FuzzRegression, StlThatAssimpCannotFinishIsRefusedFirst) {
+  TempDir dir("fuzz_stl");
+  auto facet = [](const std::string& second_vertex) {
+    return "  facet normal 0 0 1\n    outer loop\n      vertex 0.1 0.1 0.1\n" + second_vertex +
+           "      vertex 0.1 0.4 0.1\n    endloop\n  endfacet\n";
+  };
+  const std::string good = "solid t\n" + facet("      vertex 0.4 0.1 0.1\n") + facet("      vertex 0.4 0.2 0.3\n") +
+                           "endsolid t\n";
+  write_text(dir.file("good.stl"), good);
+  EXPECT_NO_THROW(load_scene_file(dir.file("good.stl")));
+  const std::pair<const char*, const char*> bad[] = {
+      {"      vertex \n0.4 0.1 0.1\n", "expected 3 numbers"},
+      {"      vertex 0.4 \r0.1 0.1\n", "expected 3 numbers"},
+      {"      vertex 0.4 0x4 0.1\n", "'0x4' is not a decimal number"},
+      {"      vertex 0.4 inf 0.1\n", "'inf' is not a decimal number"},
+      {"      vertex 0.4 0.1 0.1\v\n", "not printable ASCII"},
+  };
+  for (const auto& [vertex, why] : bad) {
+    const std::string path = dir.file("bad.stl");
+    write_text(path, "solid t\n" + facet(vertex) + "endsolid t\n");
+    expect_input_error([&] { load_scene_file(path); }, path + ": not a valid STL (line ", why);
+  }
+  write_text(dir.file("open.stl"), "solid t\n" + facet("      vertex 0.4 0.1 0.1\n"));
+  expect_input_error([&] { load_scene_file(dir.file("open.stl")); }, dir.file("open.stl") + ": ", "ends inside a solid");
+}
+
 TEST(FuzzRegression, PlyPolygonWithAnIndexPastTheVerticesIsRefused) {
   TempDir dir("fuzz_ply_index");
   const std::string path = dir.file("quad.ply");

@@ -23,6 +23,7 @@
 #include <limits>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "explore/core/error.h"
@@ -443,6 +444,45 @@ TEST(SceneImportMesh, BoxFromPlyObjStlIsTheExactShell) {
     else
       EXPECT_EQ(occ, first) << "all formats give the same voxels";
   }
+}
+
+TEST(SceneImportScale, AFileInMillimetresGivesTheWorldOfTheSameFileInMetres) {
+  // The box of BoxFromPlyObjStlIsTheExactShell and a cloud, written in metres and in millimetres.
+  TempDir dir("scene_scale");
+  const Vec3 lo{0.1, -0.2, 0.3}, hi{1.1, 0.4, 0.7};
+  const Mesh box = box_mesh(lo, hi);
+  Mesh box_mm = box;
+  for (auto& v : box_mm.v)
+    for (double& c : v) c *= 1000;
+  write_stl_binary(dir.file("m.stl"), box);
+  write_stl_binary(dir.file("mm.stl"), box_mm);
+  std::vector<Vec3> cloud, cloud_cm;
+  for (int i = 0; i < 40; ++i) cloud.push_back({0.013 * i, 0.31 + 0.007 * (i % 5), 0.05 * (i % 7)});
+  for (const Vec3& p : cloud) cloud_cm.push_back({p[0] * 100, p[1] * 100, p[2] * 100});
+  write_ply_points(dir.file("m.ply"), cloud);
+  write_ply_points(dir.file("cm.ply"), cloud_cm);
+  for (const auto& [metres, scaled, unit] : {std::tuple<const char*, const char*, const char*>{"m.stl", "mm.stl", "mm"},
+                                             {"m.ply", "cm.ply", "cm"}}) {
+    SCOPED_TRACE(scaled);
+    SceneImportConfig cfg = config(0.1, 0.5);
+    const World a = explore::load_scene(dir.file(metres), cfg);
+    cfg.scale = explore::parse_scene_scale(unit, "world.scale");
+    const World b = explore::load_scene(dir.file(scaled), cfg);
+    EXPECT_EQ(a.cells, b.cells);
+    EXPECT_EQ(a.geometry.width, b.geometry.width);
+    EXPECT_EQ(a.geometry.height, b.geometry.height);
+    EXPECT_EQ(a.geometry.depth, b.geometry.depth);
+    // Binary STL stores float32: 0.1 in metres is 0.1 + 1.5e-9, while 100 mm is exact.
+    EXPECT_NEAR(a.geometry.origin_x, b.geometry.origin_x, 1e-6);
+    EXPECT_NEAR(a.geometry.origin_z, b.geometry.origin_z, 1e-6);
+  }
+  // Without the scale, the millimetre box is a grid of about 10^10 voxels: refused, not allocated.
+  EXPECT_NE(input_error([&] { explore::load_scene(dir.file("mm.stl"), config(0.1, 0.5)); }).find("voxels"), std::string::npos);
+  EXPECT_EQ(explore::parse_scene_scale("m", "f"), 1.0);
+  EXPECT_EQ(explore::parse_scene_scale("0.0254", "f"), 0.0254);  // inches
+  for (const char* bad : {"km", "0", "-1", "1e400", "2 m", ""})
+    EXPECT_EQ(input_error([&] { explore::parse_scene_scale(bad, "world.scale"); }).rfind("world.scale must be mm, cm, m", 0), 0u)
+        << bad;
 }
 
 TEST(SceneImportMesh, UpAxisRotatesTheFileUpToPlusZ) {

@@ -469,6 +469,16 @@ TEST_F(TumSequence, MalformedInputNamesFileAndLine) {
     EXPECT_NE(e.find("depth.txt line 4"), std::string::npos) << e;
     EXPECT_NE(e.find("160 x 120"), std::string::npos) << e;
   }
+  {  // a camera of 10000 x 10000 pixels: refused from the first image's PNG header, before 3.2 GB of
+     // per-pixel rays would be built (the check after decoding words its message differently)
+    TumConfig huge = cfg;
+    huge.camera.width = huge.camera.height = 10000;
+    huge.camera.cx = huge.camera.cy = 5000;
+    const std::string e = error_of(dir(), huge);
+    EXPECT_NE(e.find("depth.txt line 4): the first depth image is 160 x 120 pixels but world.camera.width / height say "
+                     "10000 x 10000"),
+              std::string::npos) << e;
+  }
   {
     const std::string e = error_of(dir_->file("no_such_dir"), cfg);
     EXPECT_NE(e.find("no_such_dir"), std::string::npos) << e;

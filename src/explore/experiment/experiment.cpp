@@ -74,6 +74,7 @@ void read_world_source(ConfigTree& t, ExperimentConfig& c) {
       w.scene.resolution = t.get_double("world.resolution", w.scene.resolution);
       w.scene.up = t.get_string("world.up", w.scene.up);
       w.scene.margin = t.get_double("world.margin", w.scene.margin);
+      w.scene.scale = parse_scene_scale(t.get_string("world.scale", "m"), t.where("world.scale"));
       w.scene.max_voxels = static_cast<std::size_t>(t.get_uint64("world.max_voxels", w.scene.max_voxels));
       validate(w.scene, "world.");
     } else {

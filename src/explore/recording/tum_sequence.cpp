@@ -321,6 +321,23 @@ struct FrameJob {
   std::string error;
 };
 
+/// Width and height from a PNG's IHDR chunk (bytes 16-23, big-endian), without decoding the image;
+/// false if the file is not a PNG with that header.
+bool png_size(const std::string& file, int& width, int& height) {
+  std::ifstream in(file, std::ios::binary);
+  unsigned char h[24];
+  if (!in.read(reinterpret_cast<char*>(h), sizeof h)) return false;
+  static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (std::memcmp(h, signature, 8) != 0 || std::memcmp(h + 12, "IHDR", 4) != 0) return false;
+  auto be32 = [&](int at) {
+    return (std::uint32_t{h[at]} << 24) | (std::uint32_t{h[at + 1]} << 16) | (std::uint32_t{h[at + 2]} << 8) | h[at + 3];
+  };
+  const std::uint32_t w = be32(16), hh = be32(20);
+  if (w > 1000000 || hh > 1000000) return false;
+  width = static_cast<int>(w), height = static_cast<int>(hh);
+  return true;
+}
+
 void fuse_frame(const std::string& dir, const TumConfig& cfg, const PixelRays& rays, FrameJob& job) {
   const CameraConfig& c = cfg.camera;
   const std::string file = (fs::path(dir) / job.depth->file).string();
@@ -437,6 +454,16 @@ World load_tum_sequence(const std::string& dir, const TumConfig& config) {
     jobs.push_back(std::move(associated[k]));
   assoc.kept = jobs.size();
 
+  // The first frame's size against world.camera before the per-pixel rays (32 bytes a pixel) are built:
+  // a camera of up to 10000 x 10000 pixels would otherwise allocate gigabytes for images it cannot fit.
+  {
+    const std::string file = (fs::path(dir) / jobs.front().depth->file).string();
+    int w = 0, h = 0;
+    if (png_size(file, w, h) && (w != config.camera.width || h != config.camera.height))
+      throw InputError(file + " (depth.txt line " + std::to_string(jobs.front().depth->line) + "): the first depth image is " +
+                       std::to_string(w) + " x " + std::to_string(h) + " pixels but world.camera.width / height say " +
+                       std::to_string(config.camera.width) + " x " + std::to_string(config.camera.height));
+  }
   // Decode and fuse every kept frame (in parallel; each job owns its results).
   const PixelRays rays(config.camera);
   parallel_for(jobs.size(), resolve_threads(config.threads), [&](std::size_t k) {

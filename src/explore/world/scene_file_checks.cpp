@@ -526,4 +526,96 @@ void check_octree_file(const std::string& path, bool binary) {
                      std::to_string(nodes));
 }
 
+namespace {
+
+/// [+-] digits [. digits] [(e|E) [+-] digits], or [+-] . digits [...]: what Assimp's fast_atof reads
+/// whole (no hexadecimal, inf or nan, which strtod would also take), at most 64 characters.
+bool plain_decimal(const std::string& w) {
+  if (w.empty() || w.size() > 64) return false;
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t start = i;
+    while (i < w.size() && w[i] >= '0' && w[i] <= '9') ++i;
+    return i - start;
+  };
+  if (w[i] == '+' || w[i] == '-') ++i;
+  std::size_t n = digits();
+  if (i < w.size() && w[i] == '.') ++i, n += digits();
+  if (n == 0) return false;
+  if (i < w.size() && (w[i] == 'e' || w[i] == 'E')) {
+    ++i;
+    if (i < w.size() && (w[i] == '+' || w[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == w.size();
+}
+
+}  // namespace
+
+void check_stl_file(const std::string& path) {
+  const std::string data = read_file(path);
+  if (data.size() >= 84) {
+    std::uint32_t count = 0;
+    std::memcpy(&count, data.data() + 80, 4);  // little-endian, as the format says
+    if (84 + 50 * static_cast<std::uint64_t>(count) == data.size()) {
+      if (count == 0) throw InputError(path + ": binary STL without triangles");
+      return;
+    }
+  }
+  // ASCII, one statement per line as Assimp reads it: a line ends at '\n' or '\r', words are separated
+  // by spaces and tabs, and no other control byte may appear (Assimp's number and space rules).
+  std::size_t line_no = 0;
+  auto fail = [&](const std::string& what) {
+    throw InputError(path + ": not a valid STL (line " + std::to_string(line_no) + ": " + what + ")");
+  };
+  auto words_of = [&](const std::string& l) {
+    std::vector<std::string> w;
+    std::string x;
+    for (char c : l) {
+      if (c == ' ' || c == '\t') {
+        if (!x.empty()) w.push_back(x), x.clear();
+      } else if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) {
+        fail("a byte that is not printable ASCII");
+      } else {
+        x += c;
+      }
+    }
+    if (!x.empty()) w.push_back(x);
+    return w;
+  };
+  auto numbers = [&](const std::vector<std::string>& w, std::size_t from) {
+    if (w.size() != from + 3) fail("expected 3 numbers after '" + w[0] + "'");
+    for (std::size_t k = from; k < w.size(); ++k)
+      if (!plain_decimal(w[k])) fail("'" + w[k].substr(0, 40) + "' is not a decimal number");
+  };
+  // States: 0 outside a solid, 1 in a solid, 2 after "facet normal", 3 after "outer loop" (with the
+  // vertices seen so far), 4 after "endloop".
+  int state = 0, vertices = 0;
+  std::size_t facets = 0, solids = 0;
+  std::vector<std::string> lines(1);
+  for (char c : data) {
+    if (c == '\n' || c == '\r') lines.emplace_back();
+    else lines.back() += c;
+  }
+  for (const std::string& l : lines) {
+    ++line_no;
+    const std::vector<std::string> w = words_of(l);
+    if (w.empty()) continue;
+    const std::string& k = w[0];
+    if (state == 0 && k == "solid") state = 1, ++solids;
+    else if (state == 1 && k == "facet" && w.size() > 1 && w[1] == "normal") numbers(w, 2), state = 2;
+    else if (state == 1 && k == "endsolid") state = 0;
+    else if (state == 2 && k == "outer" && w.size() == 2 && w[1] == "loop") state = 3, vertices = 0;
+    else if (state == 3 && k == "vertex" && vertices < 3) numbers(w, 1), ++vertices;
+    else if (state == 3 && k == "endloop" && w.size() == 1 && vertices == 3) state = 4;
+    else if (state == 4 && k == "endfacet" && w.size() == 1) state = 1, ++facets;
+    else fail(solids == 0 && line_no == 1 ? "neither binary (84 + 50 bytes per triangle) nor starting with 'solid'"
+                                          : "unexpected '" + l.substr(0, 60) + "'");
+  }
+  if (state != 0) fail("the file ends inside a solid");
+  if (solids == 0) fail("empty");
+  if (facets == 0) throw InputError(path + ": ASCII STL without facets");
+}
+
 }  // namespace explore
+

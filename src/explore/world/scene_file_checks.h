@@ -23,6 +23,13 @@ void check_obj_file(const std::string& path);
 /// or binary_compressed) and the data size it implies.
 void check_pcd_file(const std::string& path);
 
+/// STL, as Assimp tells the two forms apart: binary when the size is exactly 84 + 50 · (the triangle
+/// count at byte 80); otherwise ASCII, which must follow the grammar strictly: one or more
+/// "solid [name] (facet normal n n n outer loop vertex x y z (×3) endloop endfacet)* endsolid [name]"
+/// with numbers that parse whole. (Assimp leaked its meshes on ASCII files it could not finish,
+/// found by fuzz/fuzz_stl.cpp; a file that passes is one it reads to the end.)
+void check_stl_file(const std::string& path);
+
 /// OctoMap .bt (binary = true) or .ot: the header and the node stream (at most 16 levels; an .ot tree
 /// of type OcTree, ColorOcTree or OcTreeStamped), which must fit in the file.
 void check_octree_file(const std::string& path, bool binary);

@@ -539,6 +539,24 @@ void validate(const SceneImportConfig& c, const std::string& prefix) {
   if (!(c.margin >= 0 && std::isfinite(c.margin)))
     throw InputError(prefix + "margin: must be a non-negative number of metres, got " + format_number(c.margin));
   if (c.max_voxels == 0) throw InputError(prefix + "max_voxels: must be positive");
+  if (!(c.scale > 0 && std::isfinite(c.scale)))
+    throw InputError(prefix + "scale: must be a positive number of metres per file unit, got " + format_number(c.scale));
+}
+
+double parse_scene_scale(const std::string& text, const std::string& field) {
+  if (text == "m") return 1.0;
+  if (text == "cm") return 0.01;
+  if (text == "mm") return 0.001;
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !(v > 0) || !std::isfinite(v))
+    throw InputError(field + " must be mm, cm, m or a positive number of metres per file unit, got '" + text + "'");
+  return v;
 }
 
 std::array<double, 3> rotate_up(const std::string& up, const std::array<double, 3>& p) {
@@ -592,7 +610,7 @@ World load_scene(const std::string& path, const SceneImportConfig& config, Scene
   else if (ext == ".obj")
     check_obj_file(path), kind = Kind::Mesh;
   else if (ext == ".stl")
-    kind = Kind::Mesh;
+    check_stl_file(path), kind = Kind::Mesh;
   else if (ext == ".pcd")
     check_pcd_file(path), kind = Kind::Points;
   else if (ext == ".bt" || ext == ".ot")
@@ -613,6 +631,15 @@ World load_scene(const std::string& path, const SceneImportConfig& config, Scene
     leaves = read_octree(path, ext);
     points.reserve(leaves.size());
     for (const Leaf& l : leaves) points.push_back(l.centre);
+  }
+  if (config.scale != 1.0) {  // to metres, before anything measures in metres
+    for (Vec3& p : points) {
+      const bool was_finite = finite(p);
+      for (double& v : p) v *= config.scale;
+      if (was_finite && !finite(p))
+        throw InputError(path + ": a coordinate times world.scale " + format_number(config.scale) + " is too large to use");
+    }
+    for (Leaf& l : leaves) l.size *= config.scale;
   }
   if (up.automatic) {
     std::vector<Vec3> fit;

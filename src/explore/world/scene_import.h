@@ -16,10 +16,16 @@ struct SceneImportConfig {
   /// (e.g. a table normal); or "auto": the normal of the dominant plane (table, floor) of the data.
   std::string up = "+z";
   double margin = 2.0;                  ///< free space added around the objects' bounding box, metres (world.margin)
+  /// Metres per unit of the file (world.scale: a factor, or mm, cm, m; parse_scene_scale). Applied to
+  /// every coordinate (and an octree's leaf sizes) as the file is read, before levelling and voxelisation.
+  double scale = 1.0;
   std::size_t max_voxels = 60'000'000;  ///< larger grids are refused (InputError), not allocated
 };
 
 void validate(const SceneImportConfig& config, const std::string& prefix);
+
+/// "m" → 1, "cm" → 0.01, "mm" → 0.001, or a positive finite number; throws InputError naming `field`.
+double parse_scene_scale(const std::string& text, const std::string& field);
 
 /// What load_scene found in a file (for logs and tests).
 struct SceneInfo {
