@@ -58,7 +58,7 @@ std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration
     }
     const auto feasible = stuck ? std::vector<int>{} : ep.feasible_actions();
     if (feasible.empty()) continue;  // this draw reached no decision; draw again (deterministically)
-    const std::vector<FeatureVector> features = compute_features(ep, feasible);
+    const std::vector<FeatureVector> features = compute_features(ep, feasible, ctx.train.features);
     std::vector<std::size_t> chosen;
     if (ctx.train.query_all_actions) {
       for (std::size_t i = 0; i < feasible.size(); ++i) chosen.push_back(i);

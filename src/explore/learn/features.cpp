@@ -61,7 +61,7 @@ std::vector<std::string> FeatureMask::names() const {
   return out;
 }
 
-std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector<int>& feasible) {
+std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector<int>& feasible, const FeatureMask& needed) {
   const auto& inst = ep.instance;
   const auto& g = inst.world->geometry;
   const double diag = g.diagonal();
@@ -104,6 +104,8 @@ std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector
     f[m + 10] = cells > 0 ? static_cast<float>(unknown / (cells * std::log(2.0))) : 0.0f;
   }
   // Beyond the fan: the candidates whose views could share cells with this one (overlapping boxes).
+  // Quadratic in the candidates, so only when the model sees one of these.
+  if (!needed.on[m + 11] && !needed.on[m + 12] && !needed.on[m + 13]) return out;
   const auto unobserved = [&](std::size_t i) { return gains[i][static_cast<int>(Metric::UnobservedVoxel)]; };
   double total = 0, most = 0;
   for (std::size_t i = 0; i < feasible.size(); ++i) total += unobserved(i), most = std::max(most, unobserved(i));

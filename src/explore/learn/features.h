@@ -58,6 +58,10 @@ struct FeatureMask {
 };
 
 /// Features of every candidate in `feasible` at the episode's current state (one belief walk each).
-std::vector<FeatureVector> compute_features(const Episode& episode, const std::vector<int>& feasible);
+/// Features 17-19 compare every pair of candidates; they are left at 0 unless `needed` asks for one.
+std::vector<FeatureVector> compute_features(const Episode& episode, const std::vector<int>& feasible,
+                                            const FeatureMask& needed = FeatureMask::all());
+
+
 
 }  // namespace explore

@@ -6,7 +6,7 @@
 namespace explore {
 
 int LearnedPolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
-  const std::vector<FeatureVector> features = compute_features(ep, feasible);
+  const std::vector<FeatureVector> features = compute_features(ep, feasible, model_->features());
   last_scores_ = model_->predict(features);
   std::size_t best = 0;
   for (std::size_t i = 1; i < feasible.size(); ++i)

@@ -16,8 +16,8 @@
 namespace explore {
 
 /// Walks a generator's parameters, each once with its config key under world.<generator>. (Config
-/// reading, GeneratorConfig::set/get and the docs' lists are written against this, so a generator
-/// lists its parameters in one place.)
+/// reading, the resolved config in results.json and GeneratorConfig::set/get are written against
+/// this, so a generator lists its parameters in one place.)
 class ParamVisitor {
  public:
   virtual ~ParamVisitor() = default;
@@ -34,8 +34,9 @@ class GeneratorParams {
   virtual void visit(ParamVisitor& visitor) = 0;
   /// Throws InputError naming the field (prefix e.g. "world.block_world."); `grid` is the world to draw.
   virtual void validate(const GridGeometry& grid, const std::string& prefix) const = 0;
-  /// Draws the objects into `world`, whose cells are all Free (3D: the floor layer Outside). Every random
-  /// choice comes from `rng`. May throw InputError when the scene cannot fit the grid.
+  /// Draws the objects into `world`, whose cells are all Free (3D: the floor layer Outside); it may also
+  /// mark cells Outside (floor_plan: beyond the building). Every random choice comes from `rng`. May
+  /// throw InputError when the scene cannot fit the grid.
   virtual void draw(World& world, Rng& rng) const = 0;
 };
 
