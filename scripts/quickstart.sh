@@ -2,16 +2,24 @@
 # The README's main job: install what is missing, build, train ExpLOre on a small default
 # (configs/quickstart.yaml) and compare it with the six heuristics, random, greedy and the oracle.
 # Writes out/quickstart/train (model, data set, training.json) and out/quickstart/eval (results.json,
-# curves.png, snapshots, report.md). A second run resumes or reuses the finished training.
+# curves.png, snapshots, report.md). A second run resumes or reuses the finished training; a run this
+# build cannot continue (an older build's) is moved aside to out/quickstart/train.previous.DATE.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
 out=out/quickstart
+train_fresh() { ./build/explore train --config configs/quickstart.yaml --out $out/train; }
 if [[ -f $out/train/config.json ]]; then
-  ./build/explore train --resume $out/train
+  if ! ./build/explore train --resume $out/train; then
+    # A run this build cannot continue (made by an older build, see the error above): kept aside.
+    old=$out/train.previous.$(date +%Y%m%d-%H%M%S)
+    echo "quickstart: moving $out/train to $old and training afresh"
+    mv $out/train "$old"
+    train_fresh
+  fi
 else
-  ./build/explore train --config configs/quickstart.yaml --out $out/train
+  train_fresh
 fi
 ./build/explore eval --config configs/quickstart.yaml --out $out/eval --set \
   "policies=[average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,greedy,hallucinating_oracle,oracle,explore:$out/train/model.bin]"

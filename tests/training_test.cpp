@@ -496,5 +496,26 @@ TEST(TrainingCli, KillNineAndResumeFinishesWithTheSameModel) {
   EXPECT_EQ(j["iterations_done"], 6);
 }
 
+/// Through the CLI: resuming a finished run reuses it, unless its model is one this build cannot load
+/// (a run of an older build), which is said in one line instead of being kept as if it were usable.
+TEST(TrainingCli, ResumingAFinishedRunChecksItsModel) {
+  TempDir dir("resume_finished");
+  write_text(dir.file("train.yaml"), std::string(kTrainConfig) + "\n");
+  const std::string bin = EXPLORE_BINARY, run = dir.file("run");
+  const std::string out = " >'" + dir.file("out.txt") + "' 2>'" + dir.file("err.txt") + "'";
+  ASSERT_EQ(std::system(("'" + bin + "' train --config '" + dir.file("train.yaml") + "' --out '" + run +
+                         "' --set train.iterations=2" + out).c_str()),
+            0);
+  ASSERT_EQ(std::system(("'" + bin + "' train --resume '" + run + "'" + out).c_str()), 0);
+  EXPECT_NE(read_text(dir.file("out.txt")).find("nothing to resume"), std::string::npos);
+  // The model as a build before model format 4 wrote it: refused, naming the file and what to do.
+  write_checked_file(run + "/model.bin", "model", 3, std::string("\x0d\0\0\0random_forest\x00\0\0\0", 21));
+  const int rc = std::system(("'" + bin + "' train --resume '" + run + "'" + out).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  const std::string err = read_text(dir.file("err.txt"));
+  EXPECT_NE(err.find(run + "/model.bin: "), std::string::npos) << err;
+  EXPECT_NE(err.find("train afresh with --out"), std::string::npos) << err;
+}
+
 }  // namespace
 }  // namespace explore

@@ -25,6 +25,7 @@
 #include "explore/evaluation.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
+#include "explore/learn/q_model.h"
 #include "explore/learn/trainer.h"
 #include "explore/world/map_import.h"
 
@@ -216,9 +217,15 @@ int run_train(std::string config_path, const std::string& out_dir, const std::st
   if (!resume) refuse_split_key(tree, "explore train");
   const ExperimentConfig experiment = read_experiment(tree);
   const TrainConfig train = read_train_config(tree);
+  if (resume) accept_legacy_generator_keys(tree, experiment);  // a run of an older build
   tree.check_unknown_keys();
   if (Cluster::root()) ensure_directory(dir);
   if (resume && finished_run(dir, train.iterations)) {  // no need to rebuild the instances
+    try {
+      QModel::load(dir + "/model.bin");
+    } catch (const InputError& e) {
+      throw InputError(std::string(e.what()) + "; this run cannot be used by this build: train afresh with --out");
+    }
     std::printf("train: %s has finished all %d iterations; nothing to resume (model.bin, dataset.bin are kept)\n",
                 dir.c_str(), train.iterations);
     return 0;

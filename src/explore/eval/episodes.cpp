@@ -172,17 +172,7 @@ ExperimentConfig read_results_config(const std::string& results_path) {
   ConfigTree tree = ConfigTree::from_string(results["config"].dump(), results_path);
   ExperimentConfig config = read_experiment(tree);
   read_train_config(tree);
-  // Runs of the builds before the generator registry recorded every generator's parameters of the
-  // run's dimension, not only the selected one's; those keys had no effect, so they are accepted here.
-  auto selected = [&](const std::string& name) {
-    if (config.world.from_files()) return false;
-    for (const auto& g : config.world.generator.generators)
-      if (g.name() == name) return true;
-    return false;
-  };
-  for (const GeneratorKind& kind : generator_kinds())
-    if (!selected(kind.name))
-      for (const std::string& key : GeneratorConfig(kind.name).keys()) tree.mark_used("world." + kind.name + "." + key);
+  accept_legacy_generator_keys(tree, config);  // runs of older builds
   tree.check_unknown_keys();
   return config;
 }

@@ -232,6 +232,18 @@ std::string WorldSource::name() const {
   }
 }
 
+void accept_legacy_generator_keys(ConfigTree& tree, const ExperimentConfig& config) {
+  auto selected = [&](const std::string& name) {
+    if (config.world.from_files()) return false;
+    for (const auto& g : config.world.generator.generators)
+      if (g.name() == name) return true;
+    return false;
+  };
+  for (const GeneratorKind& kind : generator_kinds())
+    if (!selected(kind.name))
+      for (const std::string& key : GeneratorConfig(kind.name).keys()) tree.mark_used("world." + kind.name + "." + key);
+}
+
 void refuse_split_key(const ConfigTree& tree, const std::string& command) {
   if (tree.has("split"))
     throw InputError(tree.where("split") + ": the split is chosen with " + command +

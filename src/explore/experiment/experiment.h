@@ -80,6 +80,11 @@ struct ExperimentConfig {
   int instance_count() const { return world_count() * node_sets; }
 };
 
+/// Marks as read the parameters of every generator the configuration does not use. The builds before
+/// the generator registry recorded all of a run's dimension in results.json and config.json; they had
+/// no effect, so replay and train --resume of such runs accept them.
+void accept_legacy_generator_keys(ConfigTree& tree, const ExperimentConfig& config);
+
 /// The split is chosen on the command line only (explore eval --split), so that a test number is never
 /// made by a config file or an override by accident: throws InputError when `tree` has a `split` key.
 /// `command` ("explore eval", "explore train") completes the message.
