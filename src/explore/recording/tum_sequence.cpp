@@ -54,8 +54,12 @@ void validate(const TumConfig& c, const std::string& prefix) {
 
 namespace {
 
-/// R_optical_body: body axes (x forward, y left, z up) expressed in the optical frame (z forward,
-/// x right, y down): body x = optical z, body y = −optical x, body z = −optical y.
+/// Frames: W the world (TUM's ground-truth frame), B the camera body (x forward, y left, z up;
+/// explore::Pose), C the optical frame (z forward, x right, y down; TUM's camera frame). R_A_B takes
+/// directions in frame B to frame A.
+///
+/// R_C_B: body axes expressed in the optical frame: body x = optical z, body y = −optical x, body z =
+/// −optical y.
 Eigen::Matrix3d optical_from_body() {
   Eigen::Matrix3d m;
   m << 0, -1, 0,  //
@@ -70,15 +74,15 @@ Eigen::Matrix3d to_matrix(const std::array<double, 9>& r) {
   return m;
 }
 
-/// ZYX Euler angles of R = Rz(heading) · Ry(pitch) · Rx(roll) into `pose`.
-void set_euler(const Eigen::Matrix3d& R, Pose& pose) {
-  const double sp = std::clamp(-R(2, 0), -1.0, 1.0);
+/// ZYX Euler angles of R_W_B = Rz(heading) · Ry(pitch) · Rx(roll) into `pose`.
+void set_euler(const Eigen::Matrix3d& R_W_B, Pose& pose) {
+  const double sp = std::clamp(-R_W_B(2, 0), -1.0, 1.0);
   pose.pitch = std::asin(sp);
-  if (std::hypot(R(0, 0), R(1, 0)) > 1e-9) {
-    pose.heading = std::atan2(R(1, 0), R(0, 0));
-    pose.roll = std::atan2(R(2, 1), R(2, 2));
+  if (std::hypot(R_W_B(0, 0), R_W_B(1, 0)) > 1e-9) {
+    pose.heading = std::atan2(R_W_B(1, 0), R_W_B(0, 0));
+    pose.roll = std::atan2(R_W_B(2, 1), R_W_B(2, 2));
   } else {  // looking straight up or down: only heading ± roll is defined; put it all in heading
-    pose.heading = std::atan2(-R(0, 1), R(1, 1));
+    pose.heading = std::atan2(-R_W_B(0, 1), R_W_B(1, 1));
     pose.roll = 0.0;
   }
 }
@@ -88,18 +92,18 @@ void set_euler(const Eigen::Matrix3d& R, Pose& pose) {
 Pose pose_from_tum(const TumPose& t) {
   Eigen::Quaterniond q(t.qw, t.qx, t.qy, t.qz);
   q.normalize();
-  const Eigen::Matrix3d R = q.toRotationMatrix() * optical_from_body();
+  const Eigen::Matrix3d R_W_B = q.toRotationMatrix() * optical_from_body();  // R_W_C · R_C_B
   Pose p;
   p.x = t.tx;
   p.y = t.ty;
   p.z = t.tz;
-  set_euler(R, p);
+  set_euler(R_W_B, p);
   return p;
 }
 
 TumPose tum_from_pose(const Pose& p) {
-  const Eigen::Matrix3d R = to_matrix(pose_rotation(p)) * optical_from_body().transpose();
-  Eigen::Quaterniond q(R);
+  const Eigen::Matrix3d R_W_C = to_matrix(pose_rotation(p)) * optical_from_body().transpose();  // R_W_B · R_B_C
+  Eigen::Quaterniond q(R_W_C);
   q.normalize();
   if (q.w() < 0) q.coeffs() = -q.coeffs();
   TumPose t;
@@ -366,7 +370,7 @@ void fuse_frame(const std::string& dir, const TumConfig& cfg, const PixelRays& r
       job.ray_depth[r] =
           static_cast<float>(raw[static_cast<std::size_t>(c.pixel_v(j)) * c.width + c.pixel_u(i)] * inv_scale);
 
-  const auto R = pose_rotation(job.pose);
+  const auto R_W_B = pose_rotation(job.pose);
   const double inv_res = 1.0 / cfg.resolution;
   // A small direct-mapped cache of recent voxel keys drops most repeats before the sort.
   constexpr std::size_t kCache = 4096;
@@ -380,8 +384,8 @@ void fuse_frame(const std::string& dir, const TumConfig& cfg, const PixelRays& r
     const double length = z * rays.length_per_depth[p];
     if (length < c.min_range || length > c.max_range) continue;
     const double* ob = &rays.body[3 * p];  // body-frame unit ray of the pixel
-    const double d[3] = {R[0] * ob[0] + R[1] * ob[1] + R[2] * ob[2], R[3] * ob[0] + R[4] * ob[1] + R[5] * ob[2],
-                         R[6] * ob[0] + R[7] * ob[1] + R[8] * ob[2]};
+    const double d[3] = {R_W_B[0] * ob[0] + R_W_B[1] * ob[1] + R_W_B[2] * ob[2], R_W_B[3] * ob[0] + R_W_B[4] * ob[1] + R_W_B[5] * ob[2],
+                         R_W_B[6] * ob[0] + R_W_B[7] * ob[1] + R_W_B[8] * ob[2]};
     std::int64_t k[3];
     if (!voxel_key(job.pose.x + length * d[0], job.pose.y + length * d[1], job.pose.z + length * d[2], inv_res, k))
       throw InputError(at + ": a depth point lies implausibly far from the origin (check groundtruth.txt)");

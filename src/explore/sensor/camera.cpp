@@ -29,14 +29,17 @@ double length_per_depth(const CameraConfig& c, double u, double v) {
   return std::sqrt(a * a + b * b + 1.0);
 }
 
-Vec3 rotate(const std::array<double, 9>& R, const Vec3& d) {
-  return {R[0] * d[0] + R[1] * d[1] + R[2] * d[2], R[3] * d[0] + R[4] * d[1] + R[5] * d[2],
-          R[6] * d[0] + R[7] * d[1] + R[8] * d[2]};
+/// M d for a row-major 3 x 3 matrix M.
+Vec3 rotate(const std::array<double, 9>& M, const Vec3& d) {
+  return {M[0] * d[0] + M[1] * d[1] + M[2] * d[2], M[3] * d[0] + M[4] * d[1] + M[5] * d[2],
+          M[6] * d[0] + M[7] * d[1] + M[8] * d[2]};
 }
 
-Vec3 direction(const CameraConfig& c, const std::array<double, 9>& R, double u, double v) {
+/// Frames: W the world, B the camera body (x forward, y left, z up; explore::Pose), C the optical frame
+/// (z forward, x right, y down). R_W_B takes body-frame directions to the world frame.
+Vec3 direction(const CameraConfig& c, const std::array<double, 9>& R_W_B, double u, double v) {
   const double a = (u - c.cx) / c.fx, b = (v - c.cy) / c.fy, n = std::sqrt(a * a + b * b + 1.0);
-  return rotate(R, {1.0 / n, -a / n, -b / n});  // optical (a, b, 1) in the body frame (x fwd, y left, z up)
+  return rotate(R_W_B, {1.0 / n, -a / n, -b / n});  // optical (a, b, 1) in the body frame B
 }
 
 void check_world(const World& world) {
@@ -62,14 +65,14 @@ Vec3 pixel_direction(const CameraConfig& c, const Pose& p, double u, double v) {
 
 NodeView compute_camera_view(const World& world, const Pose& pose, const CameraConfig& c) {
   check_world(world);
-  const auto R = pose_rotation(pose);
+  const auto R_W_B = pose_rotation(pose);
   NodeView view;
   view.ray_begin.reserve(c.ray_count() + 1);
   view.ray_hit.reserve(c.ray_count());
   view.ray_free_end.reserve(c.ray_count());
   for (int j = 0; j < c.rays_y(); ++j)
     for (int i = 0; i < c.rays_x(); ++i) {
-      const Vec3 d = direction(c, R, c.pixel_u(i), c.pixel_v(j));
+      const Vec3 d = direction(c, R_W_B, c.pixel_u(i), c.pixel_v(j));
       const auto begin = static_cast<std::uint32_t>(view.cells.size());
       view.ray_begin.push_back(begin);
       std::uint32_t hit = UINT32_MAX;
@@ -103,14 +106,14 @@ namespace {
 NodeView depth_view(const World& world, const Pose& pose, const CameraConfig& c, const std::vector<float>& ray_depth,
                     bool on_object) {
   const auto& g = world.geometry;
-  const auto R = pose_rotation(pose);
+  const auto R_W_B = pose_rotation(pose);
   NodeView view;
   view.ray_begin.reserve(c.ray_count() + 1);
   std::size_t r = 0;
   for (int j = 0; j < c.rays_y(); ++j)
     for (int i = 0; i < c.rays_x(); ++i, ++r) {
       const double u = c.pixel_u(i), v = c.pixel_v(j);
-      const Vec3 d = direction(c, R, u, v);
+      const Vec3 d = direction(c, R_W_B, u, v);
       const auto begin = static_cast<std::uint32_t>(view.cells.size());
       view.ray_begin.push_back(begin);
       const double length = ray_depth[r] * length_per_depth(c, u, v);
@@ -170,14 +173,14 @@ NodeView depth_image_view(const World& region, const Pose& pose, const CameraCon
 
 DepthImage render_depth_image(const World& world, const Pose& pose, const CameraConfig& c) {
   check_world(world);
-  const auto R = pose_rotation(pose);
+  const auto R_W_B = pose_rotation(pose);
   DepthImage img;
   img.width = c.width;
   img.height = c.height;
   img.depth.assign(static_cast<std::size_t>(c.width) * c.height, 0.0f);
   for (int v = 0; v < c.height; ++v)
     for (int u = 0; u < c.width; ++u) {
-      const Vec3 d = direction(c, R, u, v);
+      const Vec3 d = direction(c, R_W_B, u, v);
       double hit_t = -1.0;
       walk(world, pose, d, c.max_range, [&](std::uint32_t idx, double t) {
         if (world.cells[idx] != CellState::Occupied) return true;
@@ -191,14 +194,14 @@ DepthImage render_depth_image(const World& world, const Pose& pose, const Camera
 }
 
 std::vector<Vec3> depth_to_points(const DepthImage& img, const Pose& pose, const CameraConfig& c) {
-  const auto R = pose_rotation(pose);
+  const auto R_W_B = pose_rotation(pose);
   std::vector<Vec3> points;
   for (int v = 0; v < img.height; ++v)
     for (int u = 0; u < img.width; ++u) {
       const float z = img.at(u, v);
       if (!(z > 0)) continue;
       const double a = (u - c.cx) / c.fx, b = (v - c.cy) / c.fy;
-      const Vec3 w = rotate(R, {z, -a * z, -b * z});
+      const Vec3 w = rotate(R_W_B, {z, -a * z, -b * z});
       points.push_back({pose.x + w[0], pose.y + w[1], pose.z + w[2]});
     }
   return points;
