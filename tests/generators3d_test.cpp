@@ -14,6 +14,7 @@
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/generator_config.h"
 #include "explore/world/generator.h"
+#include "test_util.h"
 
 namespace explore {
 namespace {
@@ -60,33 +61,7 @@ Bounds occupied_bounds(const World& w) {
 
 /// Sizes of the 26-connected components of Occupied voxels, largest first.
 std::vector<std::size_t> components(const World& w) {
-  const auto& g = w.geometry;
-  std::vector<std::uint8_t> seen(w.cells.size(), 0);
-  std::vector<std::size_t> sizes;
-  std::vector<std::uint32_t> stack;
-  for (std::uint32_t i = 0; i < w.cells.size(); ++i) {
-    if (w.cells[i] != CellState::Occupied || seen[i]) continue;
-    std::size_t n = 0;
-    seen[i] = 1;
-    stack.push_back(i);
-    while (!stack.empty()) {
-      const std::uint32_t j = stack.back();
-      stack.pop_back();
-      ++n;
-      int x, y, z;
-      g.coords(j, x, y, z);
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            if (!g.contains(x + dx, y + dy, z + dz)) continue;
-            const std::uint32_t k = g.index(x + dx, y + dy, z + dz);
-            if (w.cells[k] == CellState::Occupied && !seen[k]) seen[k] = 1, stack.push_back(k);
-          }
-    }
-    sizes.push_back(n);
-  }
-  std::sort(sizes.rbegin(), sizes.rend());
-  return sizes;
+  return explore_test::component_sizes(w, CellState::Occupied, true);
 }
 
 /// Fraction of points on a horizontal circle (around the objects' bounding-box centre, `height` above

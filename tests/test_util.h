@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -125,6 +126,39 @@ inline void write_pgm_p2(const std::string& path, const std::vector<std::vector<
 }
 
 /// An all-free world of w x h cells at `resolution`, origin (0, 0).
+/// Sizes of the connected components of cells in `state`, largest first: face neighbours (4 in 2D, 6
+/// in 3D), or with `diagonal` every neighbour around (8 in 2D, 26 in 3D).
+inline std::vector<std::size_t> component_sizes(const explore::World& w, explore::CellState state, bool diagonal) {
+  const auto& g = w.geometry;
+  std::vector<std::uint8_t> seen(w.cells.size(), 0);
+  std::vector<std::size_t> sizes;
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t i = 0; i < w.cells.size(); ++i) {
+    if (w.cells[i] != state || seen[i]) continue;
+    std::size_t n = 0;
+    seen[i] = 1;
+    stack.push_back(i);
+    while (!stack.empty()) {
+      const std::uint32_t j = stack.back();
+      stack.pop_back();
+      ++n;
+      int x, y, z;
+      g.coords(j, x, y, z);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            if ((dx != 0) + (dy != 0) + (dz != 0) != 1 && !diagonal) continue;
+            if (!g.contains(x + dx, y + dy, z + dz)) continue;
+            const std::uint32_t k = g.index(x + dx, y + dy, z + dz);
+            if (w.cells[k] == state && !seen[k]) seen[k] = 1, stack.push_back(k);
+          }
+    }
+    sizes.push_back(n);
+  }
+  std::sort(sizes.rbegin(), sizes.rend());
+  return sizes;
+}
+
 inline explore::World free_world(int w, int h, double resolution = 1.0) {
   explore::World world;
   world.geometry.width = w;

@@ -198,35 +198,6 @@ TEST(NodeSet, StartIsHonouredAndValidated) {
   EXPECT_THROW(explore::sample_nodes(w, 0, 7), InputError);
 }
 
-/// Sizes of the 4-connected components of Free cells, largest first.
-std::vector<std::size_t> free_components(const World& w) {
-  const auto& g = w.geometry;
-  std::vector<std::uint8_t> seen(w.cells.size(), 0);
-  std::vector<std::size_t> sizes;
-  std::vector<std::uint32_t> stack;
-  for (std::uint32_t i = 0; i < w.cells.size(); ++i) {
-    if (w.cells[i] != CellState::Free || seen[i]) continue;
-    std::size_t n = 0;
-    seen[i] = 1;
-    stack.push_back(i);
-    while (!stack.empty()) {
-      const std::uint32_t j = stack.back();
-      stack.pop_back();
-      ++n;
-      const int x = static_cast<int>(j % g.width), y = static_cast<int>(j / g.width);
-      const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
-      for (int k = 0; k < 4; ++k) {
-        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= g.width || ny[k] >= g.height) continue;
-        const std::uint32_t q = g.index(nx[k], ny[k]);
-        if (w.cells[q] == CellState::Free && !seen[q]) seen[q] = 1, stack.push_back(q);
-      }
-    }
-    sizes.push_back(n);
-  }
-  std::sort(sizes.rbegin(), sizes.rend());
-  return sizes;
-}
-
 TEST(FloorPlan, ABuildingWithConnectedFreeSpaceAndOutsideAroundIt) {
   for (std::uint64_t seed = 0; seed < 6; ++seed) {
     const World w = explore::generate_world(GeneratorConfig("floor_plan"), seed);
@@ -243,7 +214,7 @@ TEST(FloorPlan, ABuildingWithConnectedFreeSpaceAndOutsideAroundIt) {
     EXPECT_GT(w.count(CellState::Outside), 0u) << seed;
     // Doors and cross corridors join every room and corridor; only small pockets between furniture
     // pieces standing in a corner may be closed off.
-    const auto parts = free_components(w);
+    const auto parts = explore_test::component_sizes(w, CellState::Free, false);  // 4-connected
     EXPECT_GE(static_cast<double>(parts[0]), 0.99 * static_cast<double>(free)) << seed << ": " << parts.size() << " parts";
   }
 }

@@ -28,6 +28,19 @@ struct Canvas {
   }
 };
 
+/// One pixel per cell of a 2D grid, y up: rgb(index) gives each cell's 0xRRGGBB.
+template <class Rgb>
+void paint_grid(cairo_surface_t* image, const GridGeometry& g, Rgb&& rgb) {
+  cairo_surface_flush(image);
+  unsigned char* data = cairo_image_surface_get_data(image);
+  const int stride = cairo_image_surface_get_stride(image);
+  for (int cy = 0; cy < g.height; ++cy) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::size_t>(g.height - 1 - cy) * stride);
+    for (int cx = 0; cx < g.width; ++cx) row[cx] = rgb(g.index(cx, cy));
+  }
+  cairo_surface_mark_dirty(image);
+}
+
 }  // namespace
 
 void policy_colour(const std::string& name, double& r, double& g, double& b) {
@@ -169,25 +182,12 @@ void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const st
   SurfacePtr grid(cairo_image_surface_create(CAIRO_FORMAT_RGB24, g.width, g.height), &cairo_surface_destroy);
   for (std::size_t s = 0; s < snapshots.size(); ++s) {
     const Snapshot& snap = snapshots[s];
-    cairo_surface_flush(grid.get());
-    unsigned char* data = cairo_image_surface_get_data(grid.get());
-    const int stride = cairo_image_surface_get_stride(grid.get());
-    for (int cy = 0; cy < g.height; ++cy) {
-      auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::size_t>(g.height - 1 - cy) * stride);
-      for (int cx = 0; cx < g.width; ++cx) {
-        const std::uint32_t idx = g.index(cx, cy);
-        std::uint32_t rgb;
-        if (world.cells[idx] == CellState::Outside) {
-          rgb = 0xC8D2E6;  // not part of the world: pale blue
-        } else {
-          const auto v = static_cast<std::uint32_t>(std::lround(255.0 * (1.0 - snap.probability[idx])));
-          rgb = (v << 16) | (v << 8) | v;
-          if (world.cells[idx] == CellState::Occupied && snap.probability[idx] <= 0.5f) rgb = 0xF5B041;  // unseen object
-        }
-        row[cx] = rgb;
-      }
-    }
-    cairo_surface_mark_dirty(grid.get());
+    paint_grid(grid.get(), g, [&](std::uint32_t idx) -> std::uint32_t {
+      if (world.cells[idx] == CellState::Outside) return 0xC8D2E6;  // not part of the world: pale blue
+      if (world.cells[idx] == CellState::Occupied && snap.probability[idx] <= 0.5f) return 0xF5B041;  // unseen object
+      const auto v = static_cast<std::uint32_t>(std::lround(255.0 * (1.0 - snap.probability[idx])));
+      return (v << 16) | (v << 8) | v;
+    });
     const double ox = margin + s * (pw + margin), oy = head;
     cairo_save(cr);
     cairo_translate(cr, ox, oy);
@@ -249,17 +249,10 @@ void draw_worlds(const std::vector<const World*>& worlds, const std::vector<std:
     const World& world = *worlds[k];
     const auto& g = world.geometry;
     SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_RGB24, g.width, g.height), &cairo_surface_destroy);
-    cairo_surface_flush(image.get());
-    unsigned char* data = cairo_image_surface_get_data(image.get());
-    const int stride = cairo_image_surface_get_stride(image.get());
-    for (int cy = 0; cy < g.height; ++cy) {
-      auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::size_t>(g.height - 1 - cy) * stride);
-      for (int cx = 0; cx < g.width; ++cx) {
-        const CellState c = world.cells[g.index(cx, cy)];
-        row[cx] = c == CellState::Free ? 0xFFFFFF : c == CellState::Occupied ? 0x000000 : 0xC8D2E6;
-      }
-    }
-    cairo_surface_mark_dirty(image.get());
+    paint_grid(image.get(), g, [&](std::uint32_t idx) -> std::uint32_t {
+      const CellState c = world.cells[idx];
+      return c == CellState::Free ? 0xFFFFFF : c == CellState::Occupied ? 0x000000 : 0xC8D2E6;
+    });
     const double pw = g.extent_x() * px_per_m, ph = g.extent_y() * px_per_m;
     cairo_save(cr);
     cairo_translate(cr, ox, head);

@@ -296,4 +296,9 @@ void ConfigTree::check_unknown_keys() const {
   walk(root_, "");
 }
 
+InputError with_origin(const ConfigTree& t, const InputError& e) {
+  const std::string message = e.what(), prefix = t.origin() + ": ";
+  return InputError(message.rfind(prefix, 0) == 0 ? message : prefix + message);
+}
+
 }  // namespace explore

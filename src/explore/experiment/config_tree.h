@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "explore/core/error.h"
+
 namespace explore {
 
 class ConfigTree {
@@ -60,5 +62,9 @@ class ConfigTree {
   std::set<std::string> used_;
   nlohmann::json resolved_ = nlohmann::json::object();
 };
+
+/// Prefixes the config file to a message from a validate() ("world.width: ..."). The tree's own
+/// messages (ConfigTree::where) already start with it and are kept as they are, so the file is named once.
+InputError with_origin(const ConfigTree& tree, const InputError& error);
 
 }  // namespace explore

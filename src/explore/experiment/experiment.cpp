@@ -14,13 +14,6 @@ namespace explore {
 namespace {
 
 
-/// Prefixes the config file to a message from validate() ("world.width: ..."). The tree's own messages
-/// (ConfigTree::where) already start with it and are kept as they are, so the file is named once.
-InputError with_origin(const ConfigTree& t, const InputError& e) {
-  const std::string message = e.what(), prefix = t.origin() + ": ";
-  return InputError(message.rfind(prefix, 0) == 0 ? message : prefix + message);
-}
-
 /// Image size and pinhole intrinsics of a camera under `prefix` (sensor.camera. or world.camera.).
 void read_intrinsics(ConfigTree& t, const std::string& prefix, CameraConfig& cam) {
   cam.width = t.get_int(prefix + "width", cam.width);

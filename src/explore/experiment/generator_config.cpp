@@ -33,12 +33,6 @@ void read_params(ConfigTree& t, GeneratorConfig& g) {
   g.params().visit(reader);
 }
 
-/// validate()'s messages name the key but not the file.
-InputError with_origin(const ConfigTree& t, const InputError& e) {
-  const std::string message = e.what(), prefix = t.origin() + ": ";
-  return InputError(message.rfind(prefix, 0) == 0 ? message : prefix + message);
-}
-
 }  // namespace
 
 void read_generator(ConfigTree& t, GeneratorConfig& g) {
