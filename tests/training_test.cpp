@@ -459,35 +459,47 @@ TEST(TrainingCli, KillNineAndResumeFinishesWithTheSameModel) {
     if (!in) return 0;
     return nlohmann::json::parse(in).value("iterations_done", 0);
   };
+  // Kill at random points (seeded, so a failure can be rerun): once the run has committed at least
+  // `stage` iterations (polling training.json, so every kill makes progress), after a random delay of
+  // up to one iteration's time, which lands anywhere inside an iteration or its commit. The iteration
+  // time is estimated from the uninterrupted run, but the machine's load can change by 30x between that
+  // run and these (CI runs tests side by side): when a run finishes before its kill lands, it is thrown
+  // away and started again with delays a quarter as long, so that the test always interrupts.
   int interrupted = 0;
   std::mt19937 kill_points(20261213);
-  for (int attempt = 0; attempt < 4; ++attempt) {
+  long max_delay_ms = std::max<long>(1, full_ms / 6);
+  int stage = 0;
+  for (int attempt = 0; attempt < 16 && interrupted < 3; ++attempt) {
     const pid_t pid = fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
       const int devnull = ::open("/dev/null", O_WRONLY);
       dup2(devnull, 1), dup2(devnull, 2);
-      if (attempt == 0)
+      if (stage == 0)
         execl(bin.c_str(), bin.c_str(), "train", "--config", dir.file("train.yaml").c_str(), "--out", run.c_str(),
               "--set", "train.iterations=6", "--set", "train.points_per_iteration=150", static_cast<char*>(nullptr));
       else
         execl(bin.c_str(), bin.c_str(), "train", "--resume", run.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
-    // Kill at random points (seeded, so a failure can be rerun): once the run has committed at least
-    // `attempt` iterations (polling training.json, so every attempt makes progress), after a random
-    // delay of up to one iteration's time, which lands anywhere inside an iteration or its commit.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(full_ms * 20 + 60000);
-    while ((iterations_done() < attempt || !std::filesystem::exists(run + "/config.json")) &&
+    while ((iterations_done() < stage || !std::filesystem::exists(run + "/config.json")) &&
            std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<long>(0, full_ms / 6)(kill_points)));
+    std::this_thread::sleep_for(
+        std::chrono::milliseconds(std::uniform_int_distribution<long>(0, max_delay_ms)(kill_points)));
     kill(pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);
-    if (WIFSIGNALED(status) && iterations_done() < 6) ++interrupted;
+    if (WIFSIGNALED(status) && iterations_done() < 6) {
+      ++interrupted, ++stage;
+    } else if (interrupted < 3) {
+      std::filesystem::remove_all(run);
+      stage = 0, interrupted = 0;
+      max_delay_ms = std::max<long>(1, max_delay_ms / 4);
+    }
   }
-  EXPECT_GE(interrupted, 1) << "no kill landed before the run finished (uninterrupted run: " << full_ms << " ms)";
+  EXPECT_GE(interrupted, 3) << "kills did not land before the run finished (uninterrupted run: " << full_ms << " ms)";
   ASSERT_TRUE(std::filesystem::exists(run + "/config.json")) << "the first run was killed before it wrote anything";
   ASSERT_EQ(std::system(("'" + bin + "' train --resume '" + run + "' >/dev/null 2>&1").c_str()), 0);
   EXPECT_EQ(read_text(ref + "/model.bin"), read_text(run + "/model.bin"));
