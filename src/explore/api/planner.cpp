@@ -143,8 +143,9 @@ Planner Planner::from_config_file(const std::string& path, const std::vector<std
   if (experiment.travel == TravelCost::Geodesic)
     throw InputError(path + ": travel.cost: geodesic travel needs the ground truth's floor plan, which an online "
                             "planner does not have; it measures travel in straight lines (travel.cost: euclidean)");
-  if (experiment.world.kind == WorldKind::Tum)
-    throw InputError(path + ": world.tum: a recorded sequence has no grid of its own to plan on; give the planner "
+  if (experiment.world.nodes_are_frames())
+    throw InputError(path + ": world." + experiment.world.name() +
+                     ": a recorded sequence has no grid of its own to plan on; give the planner "
                             "a grid (PlannerConfig) or a map");
   const World world = build_world(experiment, 0);
   c.grid = world.geometry;

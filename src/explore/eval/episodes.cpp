@@ -16,15 +16,6 @@ namespace explore {
 
 namespace {
 
-const char* kind_name(WorldKind k) {
-  switch (k) {
-    case WorldKind::Maps: return "maps";
-    case WorldKind::Scenes: return "scenes";
-    case WorldKind::Tum: return "tum";
-    default: return "generator";
-  }
-}
-
 nlohmann::json pose_json(const Pose& p, bool volumetric) {
   if (!volumetric) return {p.x, p.y, p.heading};
   return {p.x, p.y, p.z, p.heading, p.pitch, p.roll};
@@ -73,7 +64,7 @@ void write_episodes_jsonl(const Evaluation& eval, const ExperimentConfig& c, con
   std::ostringstream out;
   for (std::size_t i = 0; i < eval.instances.size(); ++i) {
     const InstanceRecord& inst = eval.instances[i];
-    nlohmann::json world = {{"index", inst.world}, {"kind", kind_name(c.world.kind)}};
+    nlohmann::json world = {{"index", inst.world}, {"kind", c.world.kind_name()}};
     if (c.world.from_files())
       world["file"] = c.world.files[inst.world];
     else
@@ -93,7 +84,7 @@ void write_episodes_jsonl(const Evaluation& eval, const ExperimentConfig& c, con
       j["node_set"] = inst.node_set;
       j["dims"] = volumetric ? 3 : 2;
       j["nodes"] = nodes;
-      if (c.world.kind == WorldKind::Tum) j["frames"] = frames;
+      if (c.world.nodes_are_frames()) j["frames"] = frames;
       j["path"] = pe.paths[i];
       nlohmann::json poses = nlohmann::json::array();
       for (int n : pe.paths[i]) poses.push_back(pose_json(inst.nodes[n], volumetric));

@@ -13,7 +13,6 @@
 #include "explore/eval/prior_pool.h"
 #include "explore/learn/learned_policy.h"
 #include "explore/policy/policy.h"
-#include "explore/recording/tum_sequence.h"
 #include "explore/world/map_import.h"
 #include "explore/world/scene_import.h"
 

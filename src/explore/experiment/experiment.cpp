@@ -14,16 +14,6 @@ namespace explore {
 namespace {
 
 
-/// Image size and pinhole intrinsics of a camera under `prefix` (sensor.camera. or world.camera.).
-void read_intrinsics(ConfigTree& t, const std::string& prefix, CameraConfig& cam) {
-  cam.width = t.get_int(prefix + "width", cam.width);
-  cam.height = t.get_int(prefix + "height", cam.height);
-  cam.fx = t.get_double(prefix + "fx", cam.fx);
-  cam.fy = t.get_double(prefix + "fy", cam.fy);
-  cam.cx = t.get_double(prefix + "cx", cam.cx);
-  cam.cy = t.get_double(prefix + "cy", cam.cy);
-}
-
 /// A relative path names a file beside the config when it does not exist from the working directory,
 /// as a user writing the config would expect. (error_code forms: a name the file system refuses, e.g.
 /// one too long, is simply not found here.)
@@ -36,24 +26,23 @@ std::string relative_to_config(const ConfigTree& t, const std::string& path) {
   return path;
 }
 
-/// Reads the world source: exactly one of world.generator (default), world.maps, world.scenes, world.tum.
+/// Reads the world source: exactly one of world.generator (default) and the file sources' world.NAME.
 void read_world_source(ConfigTree& t, ExperimentConfig& c) {
-  const char* keys[] = {"world.maps", "world.scenes", "world.tum"};
-  int given = t.has("world.generator") || t.has("world.generators");
-  for (const char* k : keys) given += t.has(k);
-  if (given > 1)
-    throw InputError(t.origin() + ": world.generator, world.maps, world.scenes and world.tum are exclusive; give one world source");
   auto& w = c.world;
-  if (t.has("world.maps")) w.kind = WorldKind::Maps;
-  if (t.has("world.scenes")) w.kind = WorldKind::Scenes;
-  if (t.has("world.tum")) w.kind = WorldKind::Tum;
+  std::string exclusive = "world.generator";
+  int given = t.has("world.generator") || t.has("world.generators");
+  for (const WorldSourceKind& kind : world_source_kinds()) {
+    exclusive += ", world." + kind.name;
+    if (t.has("world." + kind.name)) ++given, w.files_kind = &kind;
+  }
+  if (given > 1) throw InputError(t.origin() + ": " + exclusive + " are exclusive; give one world source");
   if (!w.from_files()) {
     read_generators(t, w.generator);
     c.worlds = t.get_int("eval.worlds", c.worlds);
     if (c.worlds < 1) throw InputError(t.where("eval.worlds") + " must be at least 1");
     return;
   }
-  const std::string key = w.kind == WorldKind::Maps ? "world.maps" : w.kind == WorldKind::Scenes ? "world.scenes" : "world.tum";
+  const std::string key = "world." + w.files_kind->name;
   w.files = t.get_strings(key, {});
   if (w.files.empty()) throw InputError(t.where(key) + " must list at least one file");
   for (auto& m : w.files) m = relative_to_config(t, m);
@@ -61,27 +50,7 @@ void read_world_source(ConfigTree& t, ExperimentConfig& c) {
     throw InputError(t.where("eval.worlds") + " applies to generated worlds; with " + key + " every entry is one world");
   t.mark_used("eval.worlds");
   try {
-    if (w.kind == WorldKind::Maps) {
-      w.map_resolution = t.get_double("world.resolution", 0.0);
-    } else if (w.kind == WorldKind::Scenes) {
-      w.scene.resolution = t.get_double("world.resolution", w.scene.resolution);
-      w.scene.up = t.get_string("world.up", w.scene.up);
-      w.scene.margin = t.get_double("world.margin", w.scene.margin);
-      w.scene.scale = parse_scene_scale(t.get_string("world.scale", "m"), t.where("world.scale"));
-      w.scene.max_voxels = static_cast<std::size_t>(t.get_uint64("world.max_voxels", w.scene.max_voxels));
-      validate(w.scene, "world.");
-    } else {
-      auto& tc = w.tum;
-      tc.resolution = t.get_double("world.resolution", tc.resolution);
-      tc.margin = t.get_double("world.margin", tc.margin);
-      tc.frame_step = t.get_int("world.frame_step", tc.frame_step);
-      tc.depth_scale = t.get_double("world.depth_scale", tc.depth_scale);
-      tc.max_time_difference = t.get_double("world.max_time_difference", tc.max_time_difference);
-      tc.max_voxels = static_cast<std::size_t>(t.get_uint64("world.max_voxels", tc.max_voxels));
-      tc.interpolate = t.get_bool("world.interpolate", tc.interpolate);
-      read_intrinsics(t, "world.camera.", tc.camera);
-      validate(tc, "world.");  // stride and ranges are the defaults here; sensor.camera.* replaces them
-    }
+    w.params = w.files_kind->read(t);
   } catch (const InputError& e) {
     throw with_origin(t, e);
   }
@@ -107,24 +76,20 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
       return;
     }
     c.sensor.kind = SensorKind::DepthCamera;
-    if (c.world.kind == WorldKind::Tum)  // a recording has its own intrinsics
+    const bool recorded = c.world.nodes_are_frames();  // a recording has its own intrinsics
+    if (recorded)
       for (const char* k : {"sensor.camera.width", "sensor.camera.height", "sensor.camera.fx", "sensor.camera.fy",
                             "sensor.camera.cx", "sensor.camera.cy"})
         if (t.has(k))
-          throw InputError(t.where(k) + " does not apply to world.tum: the recording's intrinsics are world.camera.*");
+          throw InputError(t.where(k) + " does not apply to world." + c.world.name() +
+                           ": the recording's intrinsics are world.camera.*");
     auto& cam = c.sensor.camera;
-    if (c.world.kind != WorldKind::Tum) read_intrinsics(t, "sensor.camera.", cam);  // else world.camera.*
+    if (!recorded) read_camera_intrinsics(t, "sensor.camera.", cam);  // else world.camera.*
     cam.min_range = t.get_double("sensor.camera.min_range", cam.min_range);
     cam.max_range = t.get_double("sensor.camera.max_range", cam.max_range);
     cam.stride = t.get_int("sensor.camera.stride", cam.stride);
     validate(cam, "sensor.camera.");
-    // A recording keeps its own intrinsics (world.camera.*) and takes the rays and ranges from here.
-    auto& rec = c.world.tum.camera;
-    rec.min_range = cam.min_range, rec.max_range = cam.max_range, rec.stride = cam.stride;
-    if (c.world.kind == WorldKind::Tum) {  // the intrinsics were checked with the world source
-      if (rec.stride > std::max(rec.width, rec.height))
-        throw InputError("sensor.camera.stride: must be at most the recording's image size (world.camera.width/height)");
-    }
+    if (c.world.from_files() && c.world.files_kind->check_sensor) c.world.files_kind->check_sensor(*c.world.params, c.sensor);
   } catch (const InputError& e) {
     throw with_origin(t, e);
   }
@@ -138,9 +103,10 @@ void refuse_view_keys(ConfigTree& t, const std::string& why) {
 
 void read_start_and_views(ConfigTree& t, ExperimentConfig& c) {
   const bool volumetric = c.world.volumetric();
-  if (c.world.kind == WorldKind::Tum) {  // nodes are the recorded frames
-    if (t.has("start")) throw InputError(t.where("start") + " does not apply to world.tum (nodes are recorded frames)");
-    refuse_view_keys(t, "does not apply to world.tum (nodes are recorded frames)");
+  if (c.world.nodes_are_frames()) {
+    const std::string why = "does not apply to world." + c.world.name() + " (nodes are recorded frames)";
+    if (t.has("start")) throw InputError(t.where("start") + " " + why);
+    refuse_view_keys(t, why);
     return;
   }
   if (t.has("start")) {
@@ -209,21 +175,13 @@ void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
   if (wanted && !p.available)
     throw InputError(t.where("hallucinating_oracle.prior") + " is needed with " + c.world.name() +
                      " worlds: name the training config whose world.generator is the prior (e.g. configs/real2d_train.yaml)");
-  if (wanted && c.world.kind == WorldKind::Tum)
-    throw InputError(t.origin() + ": hallucinating_oracle does not apply to world.tum (its nodes are recorded frames, "
+  if (wanted && c.world.nodes_are_frames())
+    throw InputError(t.origin() + ": hallucinating_oracle does not apply to world." + c.world.name() +
+                     " (its nodes are recorded frames, "
                      "which a prior world cannot replay)");
 }
 
 }  // namespace
-
-std::string WorldSource::name() const {
-  switch (kind) {
-    case WorldKind::Maps: return "maps";
-    case WorldKind::Scenes: return "scenes";
-    case WorldKind::Tum: return "tum";
-    default: return generator.name();
-  }
-}
 
 void accept_legacy_generator_keys(ConfigTree& tree, const ExperimentConfig& config) {
   auto selected = [&](const std::string& name) {
@@ -287,15 +245,14 @@ ExperimentConfig read_experiment(ConfigTree& t) {
 
   read_world_source(t, c);
   // A robot drives around the walls of a real map or scan: geodesic by default for imported worlds.
-  // Generated worlds keep the paper's straight lines; a TUM recording's frames are where the camera was.
-  const bool imported = c.world.kind == WorldKind::Maps || c.world.kind == WorldKind::Scenes;
+  // Generated worlds keep the paper's straight lines (WorldSourceKind::imported).
+  const bool imported = c.world.imported();
   try {
     c.travel = parse_travel_cost(
         t.get_string("travel.cost", travel_cost_name(imported ? TravelCost::Geodesic : TravelCost::Euclidean)), "travel.cost");
   } catch (const InputError& e) {
     throw with_origin(t, e);
   }
-  c.world.tum.threads = c.threads;  // fusing a sequence gives the same voxels on any thread count
   read_sensor(t, c);
   read_start_and_views(t, c);
   c.node_sets = t.get_int("eval.node_sets", c.node_sets);

@@ -9,36 +9,13 @@
 #include "explore/core/splits.h"
 #include "explore/episode/episode.h"
 #include "explore/experiment/config_tree.h"
+#include "explore/experiment/world_source.h"
 #include "explore/learn/trainer.h"
 #include "explore/policy/policy.h"
-#include "explore/recording/tum_sequence.h"
 #include "explore/sensor/sensor.h"
-#include "explore/world/generator.h"
 #include "explore/world/node_set.h"
-#include "explore/world/scene_import.h"
 
 namespace explore {
-
-/// Where the ground-truth worlds come from: a generator (eval.worlds seeded draws), 2D map files, 3D
-/// scene files (meshes, point clouds, OctoMaps) or real RGB-D sequences (TUM format). Each file or
-/// sequence is one world.
-enum class WorldKind { Generator, Maps, Scenes, Tum };
-
-struct WorldSource {
-  WorldKind kind = WorldKind::Generator;
-  GeneratorMixture generator;  ///< world.generator, or world.generators with weights, and world.resolutions
-  std::vector<std::string> files;  ///< world.maps, world.scenes or world.tum entries
-  double map_resolution = 0.0;     ///< metres per pixel for bare PGMs (world.resolution)
-  SceneImportConfig scene;         ///< world.resolution, world.up, world.margin for world.scenes
-  TumConfig tum;                   ///< world.resolution, world.margin, world.frame_step, ... for world.tum
-
-  bool from_files() const { return kind != WorldKind::Generator; }
-  bool volumetric() const {
-    return kind == WorldKind::Scenes || kind == WorldKind::Tum || (kind == WorldKind::Generator && generator.volumetric());
-  }
-  /// "maps", "scenes", "tum" or the generator's name.
-  std::string name() const;
-};
 
 /// Where the hallucinating oracle's prior worlds come from (hallucinating_oracle.prior).
 struct PriorSource {
@@ -67,7 +44,7 @@ struct ExperimentConfig {
   ViewSamplingConfig views;   ///< 3D node sampling (views.*)
   PolicySettings policy;        ///< lambda
   std::vector<std::string> policies;
-  WorldSource world;
+  WorldSource world;           ///< world.generator (default), or world.maps, world.scenes, world.tum
   int worlds = 10;              ///< eval.worlds: generated worlds (generator source only)
   int node_sets = 10;           ///< eval.node_sets: random node sets per world
   std::vector<int> snapshot_steps = {7, 15, 30};

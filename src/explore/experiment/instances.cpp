@@ -6,24 +6,16 @@
 #include "explore/core/memory.h"
 #include "explore/core/parallel.h"
 #include "explore/core/splits.h"
-#include "explore/recording/tum_sequence.h"
 #include "explore/world/generator.h"
-#include "explore/world/map_import.h"
 #include "explore/world/node_set.h"
-#include "explore/world/scene_import.h"
 
 namespace explore {
 
 std::uint64_t world_seed(const ExperimentConfig& c, std::size_t w) { return stream_world_seed(c.seed, c.split, w); }
 
 World build_world(const ExperimentConfig& c, std::size_t w) {
-  World world;
-  switch (c.world.kind) {
-    case WorldKind::Maps: world = load_map(c.world.files[w], c.world.map_resolution); break;
-    case WorldKind::Scenes: world = load_scene(c.world.files[w], c.world.scene); break;
-    case WorldKind::Tum: world = load_tum_sequence(c.world.files[w], c.world.tum); break;
-    case WorldKind::Generator: world = generate_world(c.world.generator, world_seed(c, w)); break;
-  }
+  World world = c.world.from_files() ? c.world.load(w, WorldLoadContext{c.sensor, c.threads})
+                                     : generate_world(c.world.generator, world_seed(c, w));
   world.validate();
   return world;
 }
