@@ -260,7 +260,57 @@ TEST(Planner, IntegratesDepthImagesIn3D) {
   EXPECT_GT(v.metrics[0][static_cast<int>(explore::Metric::AverageEntropy)],
             v.metrics[1][static_cast<int>(explore::Metric::AverageEntropy)]);
   expect_input_error([&] { planner.integrate(explore::DepthImage{}, eye); }, "depth: image of 0 x 0");
+  explore::PlannerConfig flat;
+  flat.grid.width = flat.grid.height = 10;
+  expect_input_error([&] { Planner(flat).integrate(explore::PointCloud{}, eye); }, "cloud: a point cloud needs a 3D planner");
   expect_input_error([&] { planner.integrate(explore::LaserScan{}, eye); }, "2D planner");
+}
+
+TEST(Planner, IntegratesPointCloudsLikeTheDepthImageTheyCameFrom) {
+  // The room of IntegratesDepthImagesIn3D; the same image integrated as a depth image (every pixel a
+  // ray: stride 1) and as its point cloud in the body frame mark the same voxels.
+  explore::World world;
+  world.geometry.width = 40, world.geometry.height = 40, world.geometry.depth = 20, world.geometry.dims = 3;
+  world.geometry.resolution = 0.05;
+  world.cells.assign(world.geometry.size(), explore::CellState::Free);
+  for (int z = 0; z < 20; ++z)
+    for (int y = 0; y < 40; ++y) world.cells[world.geometry.index(30, y, z)] = explore::CellState::Occupied;
+  explore::CameraConfig cam;
+  cam.width = 32, cam.height = 24, cam.fx = cam.fy = 25, cam.cx = 15.5, cam.cy = 11.5, cam.stride = 1;
+  cam.min_range = 0.2, cam.max_range = 3.0;
+  explore::PlannerConfig c;
+  c.grid = world.geometry;
+  c.sensor = cam;
+  c.episode.budget = 5, c.episode.horizon = 3;
+  Planner from_image(c), from_cloud(c);
+  const Pose eye{1.2, 1.0, 0.1, 0.5, 0.2};
+  const explore::DepthImage image = explore::render_depth_image(world, eye, cam);
+  from_image.integrate(image, eye);
+  explore::PointCloud cloud;
+  for (int v = 0; v < cam.height; ++v)
+    for (int u = 0; u < cam.width; ++u) {
+      const double z = image.at(u, v);
+      if (z > 0) cloud.points.push_back({z, -(u - cam.cx) / cam.fx * z, -(v - cam.cy) / cam.fy * z});
+    }
+  ASSERT_GT(cloud.points.size(), 500u);
+  cloud.points.push_back({std::nan(""), 0, 0});  // skipped
+  cloud.points.push_back({0.05, 0, 0});          // nearer than min_range: skipped
+  from_cloud.integrate(cloud, eye);
+  std::size_t differ = 0, hits = 0;
+  for (std::uint32_t i = 0; i < world.geometry.size(); ++i) {
+    const bool a = from_image.belief().probability(i) > 0.5, b = from_cloud.belief().probability(i) > 0.5;
+    hits += a;
+    differ += a != b || (from_image.belief().probability(i) < 0.5) != (from_cloud.belief().probability(i) < 0.5);
+  }
+  EXPECT_GT(hits, 50u);
+  EXPECT_LE(differ, hits / 100) << "of " << hits << " hit voxels";  // (0 here; rounding at voxel boundaries could differ)
+  // A point beyond max_range clears its ray to max_range and hits nothing.
+  c.grid.width = 100;
+  Planner far(c);
+  far.integrate(explore::PointCloud{{{4.0, 0.0, 0.0}}}, Pose{0.1, 1.0, 0.0, 0.5});
+  const auto& g = far.belief().geometry();
+  EXPECT_LT(far.belief().probability(g.index(50, 20, 10)), 0.5);  // 2.5 m ahead: seen free
+  EXPECT_EQ(far.belief().probability(g.index(70, 20, 10)), static_cast<float>(c.episode.belief.prior));  // 3.5 m: unseen
 }
 
 }  // namespace

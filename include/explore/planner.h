@@ -89,6 +89,10 @@ class Planner {
   void integrate(const LaserScan& scan, const Pose& sensor_pose);
   /// Integrates a depth image of the configured camera taken at `sensor_pose` (3D grids).
   void integrate(const DepthImage& depth, const Pose& sensor_pose);
+  /// Integrates a point cloud in the sensor's body frame taken at `sensor_pose` (3D grids;
+  /// point_cloud_view: free to each point, its voxel hit, sensor.camera's min_range and max_range).
+  /// Cost: O(voxels along the points' rays).
+  void integrate(const PointCloud& cloud, const Pose& sensor_pose);
   /// Replaces the belief by a map built elsewhere: unknown cells get the prior, the others their
   /// occupancy (clamped to [belief.clamp_min, belief.clamp_max]). A map of another size, resolution
   /// or origin re-bases the planner on the map's grid (candidates are kept, their views recomputed);

@@ -176,6 +176,12 @@ void Planner::integrate(const DepthImage& depth, const Pose& sensor_pose) {
   state_->belief.integrate(depth_image_view(*state_->region, sensor_pose, state_->config.sensor.camera, depth));
 }
 
+void Planner::integrate(const PointCloud& cloud, const Pose& sensor_pose) {
+  if (state_->config.sensor.kind != SensorKind::DepthCamera)
+    throw InputError("cloud: a point cloud needs a 3D planner (sensor.type: depth_camera)");
+  state_->belief.integrate(point_cloud_view(*state_->region, sensor_pose, state_->config.sensor.camera, cloud));
+}
+
 void Planner::set_belief(const OccupancyGridMap& map) {
   State& s = *state_;
   if (s.config.grid.volumetric()) throw InputError("map: an occupancy grid map needs a 2D planner");

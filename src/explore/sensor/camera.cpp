@@ -171,6 +171,50 @@ NodeView depth_image_view(const World& region, const Pose& pose, const CameraCon
   return depth_view(region, pose, c, ray_depth, false);
 }
 
+NodeView point_cloud_view(const World& region, const Pose& pose, const CameraConfig& c, const PointCloud& cloud) {
+  check_world(region);
+  const auto& g = region.geometry;
+  const auto R_W_B = pose_rotation(pose);
+  NodeView view;
+  for (const Vec3& p_B : cloud.points) {
+    if (!std::isfinite(p_B[0]) || !std::isfinite(p_B[1]) || !std::isfinite(p_B[2])) continue;
+    const double length = std::sqrt(p_B[0] * p_B[0] + p_B[1] * p_B[1] + p_B[2] * p_B[2]);
+    if (!(length >= c.min_range) || length == 0) continue;
+    const Vec3 d = rotate(R_W_B, {p_B[0] / length, p_B[1] / length, p_B[2] / length});
+    const bool returned = length <= c.max_range;
+    std::int64_t target = -1;
+    int vx, vy, vz;
+    if (returned && g.cell_of(pose.x + length * d[0], pose.y + length * d[1], pose.z + length * d[2], vx, vy, vz))
+      target = g.index(vx, vy, vz);
+    const auto begin = static_cast<std::uint32_t>(view.cells.size());
+    view.ray_begin.push_back(begin);
+    std::uint32_t hit = UINT32_MAX;
+    double reached = 0.0;  // entry distance of the last voxel walked
+    walk(region, pose, d, returned ? length : c.max_range, [&](std::uint32_t idx, double t) {
+      reached = t;
+      if (static_cast<std::int64_t>(idx) == target) {
+        hit = static_cast<std::uint32_t>(view.cells.size());
+        view.cells.push_back(idx);
+        return false;  // nothing behind the point was seen
+      }
+      view.cells.push_back(idx);
+      return true;
+    });
+    // Rounding can end the traversal a hair before the point's voxel: the point is still the hit.
+    if (hit == UINT32_MAX && target >= 0 && reached + 2 * g.resolution >= length &&
+        region.cells[static_cast<std::size_t>(target)] != CellState::Outside) {
+      hit = static_cast<std::uint32_t>(view.cells.size());
+      view.cells.push_back(static_cast<std::uint32_t>(target));
+    }
+    const auto end = static_cast<std::uint32_t>(view.cells.size());
+    view.ray_hit.push_back(hit == UINT32_MAX ? end : hit);
+    view.ray_free_end.push_back(hit == UINT32_MAX ? end : hit);
+  }
+  view.ray_begin.push_back(static_cast<std::uint32_t>(view.cells.size()));
+  view.collect_measured_cells(g.size());
+  return view;
+}
+
 DepthImage render_depth_image(const World& world, const Pose& pose, const CameraConfig& c) {
   check_world(world);
   const auto R_W_B = pose_rotation(pose);

@@ -71,6 +71,19 @@ DepthImage render_depth_image(const World& world, const Pose& pose, const Camera
 /// the camera's size.
 NodeView depth_image_view(const World& region, const Pose& pose, const CameraConfig& camera, const DepthImage& image);
 
+/// A point cloud from a depth sensor, in the sensor's body frame B (x forward, y left, z up, as Pose):
+/// for a ROS sensor_msgs/PointCloud2, transform the points into that frame first (an optical-frame
+/// cloud: body = (z, −x, −y) of the optical point).
+struct PointCloud {
+  std::vector<Vec3> points;
+};
+
+/// The view a point cloud taken at `pose` gives, in a `region` whose Occupied voxels are ignored: each
+/// point's ray is seen free up to the point, whose voxel is hit. A point beyond camera.max_range clears
+/// its ray to max_range and hits nothing (the space there was seen empty); a point nearer than
+/// camera.min_range, or with a non-finite coordinate, is skipped. One ray per point: no stride.
+NodeView point_cloud_view(const World& region, const Pose& pose, const CameraConfig& camera, const PointCloud& cloud);
+
 /// Back-projects every pixel with a return into a world-frame point cloud.
 std::vector<Vec3> depth_to_points(const DepthImage& image, const Pose& pose, const CameraConfig& camera);
 
