@@ -186,3 +186,42 @@ install(FILES ${CMAKE_BINARY_DIR}/exploreConfig.cmake ${CMAKE_BINARY_DIR}/explor
 file(RELATIVE_PATH EXPLORE_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
 configure_file(${CMAKE_SOURCE_DIR}/cmake/explore.pc.in ${CMAKE_BINARY_DIR}/explore.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/explore.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# --- The Python module (docs/PYTHON.md) ------------------------------------------------------------
+# explore._explore, built against Debian's Python 3.11 (/usr/bin/python3; the first python3 on PATH may
+# be another build) with pybind11, on by default where both are found. The package is assembled in
+# build/python/explore: put build/python on PYTHONPATH.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)  # FindPython with Python_EXECUTABLE, not the first python3 on PATH
+find_package(pybind11 CONFIG QUIET)
+# Off in sanitizer builds: the interpreter would have to preload the sanitizer runtime.
+set(explore_python_default OFF)
+if(pybind11_FOUND AND NOT EXPLORE_SANITIZE)
+  set(explore_python_default ON)
+endif()
+option(EXPLORE_PYTHON "build the Python module (pybind11, /usr/bin/python3)" ${explore_python_default})
+if(EXPLORE_PYTHON)
+  find_package(pybind11 CONFIG REQUIRED)
+  set(EXPLORE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/explore)
+  pybind11_add_module(explore_python MODULE NO_EXTRAS python/explore_module.cpp)  # NO_EXTRAS: no LTO (link time on 2 cores)
+  set_target_properties(explore_python PROPERTIES OUTPUT_NAME _explore LIBRARY_OUTPUT_DIRECTORY ${EXPLORE_PYTHON_DIR})
+  target_link_libraries(explore_python PRIVATE explore_core)
+  file(GLOB EXPLORE_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/explore/*.py)
+  foreach(src ${EXPLORE_PYTHON_SOURCES})
+    get_filename_component(name ${src} NAME)
+    configure_file(${src} ${EXPLORE_PYTHON_DIR}/${name} COPYONLY)
+  endforeach()
+  message(STATUS "explore: Python module on (${Python_EXECUTABLE}); PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  install(TARGETS explore_python LIBRARY DESTINATION lib/python3/dist-packages/explore)
+  install(FILES ${EXPLORE_PYTHON_SOURCES} DESTINATION lib/python3/dist-packages/explore)
+  if(EXPLORE_BUILD_TESTS)
+    add_test(NAME Python.pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
+    set_tests_properties(Python.pytest PROPERTIES ENVIRONMENT
+                         "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EXPLORE_SOURCE_DIR=${CMAKE_SOURCE_DIR};EXPLORE_BINARY=$<TARGET_FILE:explore>"
+                         TIMEOUT 600)
+  endif()
+else()
+  message(STATUS "explore: Python module off (needs pybind11-dev and /usr/bin/python3)")
+endif()

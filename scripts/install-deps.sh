@@ -10,6 +10,7 @@ packages=(
   openmpi-bin libopenmpi-dev    # optional at build time; installed so the MPI tests run
   libxgboost-dev xgboost  # xgboost (the CLI): Debian's XGBoostTargets.cmake insists that /usr/bin/xgboost exists
   libgtest-dev libgmock-dev libbenchmark-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib  # the Python module, its tests and examples
   clang libclang-rt-14-dev  # scripts/fuzz.sh: clang 14 and its libFuzzer / sanitizer runtimes (libclang_rt.fuzzer)
 )
 missing=()

@@ -42,4 +42,8 @@ struct EvaluationOutcome {
 /// runs the evaluation and writes the files. Throws InputError naming the file or field.
 EvaluationOutcome run_evaluation(const EvaluationOptions& options);
 
+/// Reads and checks a configuration with explore eval's rules (the same errors) and returns it
+/// resolved, every default filled in, as a JSON document (results.json's "config").
+std::string resolve_configuration(const std::string& config_path, const std::vector<std::string>& overrides = {});
+
 }  // namespace explore

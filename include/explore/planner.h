@@ -118,8 +118,12 @@ class Planner {
   /// B − budget_left. The chosen candidate is marked visited.
   ViewChoice next_view(const Pose& current_pose, double budget_left, int steps_left, double travelled = -1.0);
 
-  /// The belief (read only; valid until the next call that changes the planner).
+  /// The belief (read only). Its cells stay in place while it is updated (integrate, next_view, a
+  /// set_belief of the same grid); a set_belief that re-bases the planner makes a new grid.
   const EvidenceGrid& belief() const;
+  /// Keeps the current grid's memory alive while held, also past a re-basing set_belief: what a
+  /// zero-copy view of belief().cells() holds on to (the Python module's Planner.belief()).
+  std::shared_ptr<const void> belief_handle() const;
   const std::vector<Pose>& candidates() const;
   const std::vector<std::uint8_t>& visited() const;
   const PlannerConfig& config() const;

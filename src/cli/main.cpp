@@ -23,6 +23,7 @@
 #include "explore/eval/render3d.h"
 #include "explore/eval/report.h"
 #include "explore/evaluation.h"
+#include "explore/training.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
 #include "explore/learn/q_model.h"
@@ -186,72 +187,19 @@ int run_replay(const std::string& run_dir, int episode, std::string out_dir) {
   return 0;
 }
 
-/// Whether `dir` holds a run whose training.json records all `iterations` and whose final files exist.
-bool finished_run(const std::string& dir, int iterations) {
-  if (!std::filesystem::exists(dir + "/model.bin") || !std::filesystem::exists(dir + "/dataset.bin")) return false;
-  std::ifstream in(dir + "/training.json");
-  nlohmann::json j;
-  try {
-    in >> j;
-    return j.at("iterations_done").get<int>() >= iterations;
-  } catch (const std::exception&) {
-    return false;  // unreadable: the full resume path reports it
-  }
-}
-
-int run_train(std::string config_path, const std::string& out_dir, const std::string& resume_dir,
+int run_train(const std::string& config_path, const std::string& out_dir, const std::string& resume_dir,
               const std::vector<std::string>& sets, int threads) {
-  const bool resume = !resume_dir.empty();
-  const std::string dir = resume ? resume_dir : out_dir;
-  if (dir.empty()) throw InputError("train: give --out DIR (new run) or --resume DIR (continue a run)");
-  if (resume) {
-    if (!config_path.empty() || !sets.empty())
-      throw InputError("train --resume: the run's own configuration (DIR/config.json) is used; drop --config/--set");
-    config_path = dir + "/config.json";
-    if (!std::filesystem::exists(config_path))
-      throw InputError(config_path + ": not found; nothing to resume (start a run with explore train --config --out)");
-  }
-  if (!resume && std::filesystem::exists(dir + "/training.json"))
-    throw InputError(dir + ": holds a training run already; continue it with --resume " + dir + " or choose another --out");
-  ConfigTree tree = load_config(config_path, sets, threads);
-  if (!resume) refuse_split_key(tree, "explore train");
-  const ExperimentConfig experiment = read_experiment(tree);
-  const TrainConfig train = read_train_config(tree);
-  if (resume) accept_legacy_generator_keys(tree, experiment);  // a run of an older build
-  tree.check_unknown_keys();
-  if (Cluster::root()) ensure_directory(dir);
-  if (resume && finished_run(dir, train.iterations)) {  // no need to rebuild the instances
-    try {
-      QModel::load(dir + "/model.bin");
-    } catch (const InputError& e) {
-      throw InputError(std::string(e.what()) + "; this run cannot be used by this build: train afresh with --out");
-    }
-    std::printf("train: %s has finished all %d iterations; nothing to resume (model.bin, dataset.bin are kept)\n",
-                dir.c_str(), train.iterations);
-    return 0;
-  }
-  std::printf("train: N = %d iterations x m = %d points, %d x %d training instances, T = %d, B = %g, |A| = %d\n",
-               train.iterations, train.points_per_iteration, train.worlds, train.node_sets, experiment.episode.horizon,
-               experiment.episode.budget, experiment.nodes);
-  const auto t0 = std::chrono::steady_clock::now();
-  const TrainContext ctx = make_train_context(experiment, train);
-  std::printf("train: built %zu training and %zu validation instances in %.1f s\n", ctx.train_instances.size(),
-               ctx.validation_instances.size(),
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  nlohmann::json resolved = tree.resolved();
-  resolved.erase("threads");  // the thread count never changes results, so a resume may use another
-  const auto records = run_training(ctx, dir, resolved.dump(2) + "\n", resume, [&](const IterationRecord& r) {
-    if (!Cluster::root()) return;
-    std::fprintf(stderr, "train: iteration %d/%d  beta %.3f  data %zu  validation %.4f [%.4f, %.4f]  %.1f s\n",
-                 r.iteration, train.iterations, r.beta, r.data_points, r.validation.mean, r.validation.low,
-                 r.validation.high, r.wall_seconds);
-  });
-  std::size_t best = 0;
-  for (std::size_t k = 0; k < records.size(); ++k)
-    if (records[k].validation.mean > records[best].validation.mean) best = k;
-  std::printf("best iteration %d (validation %.4f); wrote %s/model.bin, dataset.bin, training.json (%.1f s)\n",
-              records[best].iteration, records[best].validation.mean, dir.c_str(),
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  TrainingOptions options;
+  options.config_path = config_path;
+  options.overrides = sets;
+  options.out_dir = resume_dir.empty() ? out_dir : "";
+  options.resume_dir = resume_dir;
+  options.threads = threads;
+  options.on_message = [](const std::string& line) {
+    // Iterations are progress (stderr); what was set up and written is the result (stdout).
+    std::fprintf(line.rfind("train: iteration ", 0) == 0 ? stderr : stdout, "%s\n", line.c_str());
+  };
+  train_model(options);
   return 0;
 }
 

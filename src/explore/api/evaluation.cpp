@@ -48,4 +48,13 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   return out;
 }
 
+std::string resolve_configuration(const std::string& config_path, const std::vector<std::string>& overrides) {
+  ConfigTree tree = ConfigTree::load(config_path, overrides);
+  refuse_split_key(tree, "explore eval");
+  read_experiment(tree);
+  read_train_config(tree);
+  tree.check_unknown_keys();
+  return tree.resolved().dump(2);
+}
+
 }  // namespace explore

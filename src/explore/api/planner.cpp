@@ -68,7 +68,9 @@ void validate(const PlannerConfig& c) {
 struct Planner::State {
   PlannerConfig config;
   std::shared_ptr<const World> region;
-  EvidenceGrid belief;
+  /// Shared, so that a read-only view handed out (belief_handle) keeps a grid that a re-basing
+  /// set_belief replaced alive; its memory never moves otherwise.
+  std::shared_ptr<EvidenceGrid> belief;
   std::vector<Pose> candidates;
   std::vector<std::uint8_t> visited;
   /// Candidates plus one last node for the robot's current pose: the policies' episode state.
@@ -79,7 +81,7 @@ struct Planner::State {
   explicit State(PlannerConfig c)
       : config(std::move(c)),
         region(make_region(config.grid, config.outside)),
-        belief(config.grid, config.episode.belief),
+        belief(std::make_shared<EvidenceGrid>(config.grid, config.episode.belief)),
         rng(config.seed) {
     new_policy();
   }
@@ -167,19 +169,19 @@ Planner Planner::from_config_file(const std::string& path, const std::vector<std
 void Planner::integrate(const LaserScan& scan, const Pose& sensor_pose) {
   if (state_->config.sensor.kind != SensorKind::Laser)
     throw InputError("scan: a laser scan needs a 2D planner (sensor.type: laser)");
-  state_->belief.integrate(laser_scan_view(*state_->region, sensor_pose, scan, state_->config.sensor.laser));
+  state_->belief->integrate(laser_scan_view(*state_->region, sensor_pose, scan, state_->config.sensor.laser));
 }
 
 void Planner::integrate(const DepthImage& depth, const Pose& sensor_pose) {
   if (state_->config.sensor.kind != SensorKind::DepthCamera)
     throw InputError("depth: a depth image needs a 3D planner (sensor.type: depth_camera)");
-  state_->belief.integrate(depth_image_view(*state_->region, sensor_pose, state_->config.sensor.camera, depth));
+  state_->belief->integrate(depth_image_view(*state_->region, sensor_pose, state_->config.sensor.camera, depth));
 }
 
 void Planner::integrate(const PointCloud& cloud, const Pose& sensor_pose) {
   if (state_->config.sensor.kind != SensorKind::DepthCamera)
     throw InputError("cloud: a point cloud needs a 3D planner (sensor.type: depth_camera)");
-  state_->belief.integrate(point_cloud_view(*state_->region, sensor_pose, state_->config.sensor.camera, cloud));
+  state_->belief->integrate(point_cloud_view(*state_->region, sensor_pose, state_->config.sensor.camera, cloud));
 }
 
 void Planner::set_belief(const OccupancyGridMap& map) {
@@ -196,7 +198,8 @@ void Planner::set_belief(const OccupancyGridMap& map) {
   grid.resolution = map.resolution;
   grid.origin_x = map.origin_x;
   grid.origin_y = map.origin_y;
-  if (!grid.same_placement(s.config.grid)) {
+  const bool rebased = !grid.same_placement(s.config.grid);
+  if (rebased) {
     if (!s.config.outside.empty())
       throw InputError("map: its grid differs from the planner's, which has outside cells of its own");
     s.config.grid = grid;
@@ -211,7 +214,8 @@ void Planner::set_belief(const OccupancyGridMap& map) {
     if (v < 0 || v > 100) throw InputError("map.data: cell " + std::to_string(i) + " is " + std::to_string(v) + ", not -1 or 0-100");
     belief.set_probability(static_cast<std::uint32_t>(i), std::clamp(v / 100.0, b.clamp_min, b.clamp_max));
   }
-  s.belief = std::move(belief);
+  if (rebased) s.belief = std::make_shared<EvidenceGrid>(std::move(belief));
+  else s.belief->assign_contents(belief);
 }
 
 void Planner::set_candidates(std::vector<Pose> poses) {
@@ -241,7 +245,7 @@ const std::vector<Pose>& Planner::sample_candidates(int count, std::uint64_t see
   known.cells.resize(known.geometry.size());
   std::size_t free = 0;
   for (std::uint32_t i = 0; i < known.cells.size(); ++i) {
-    const BeliefClass c = s.belief.classify(i);
+    const BeliefClass c = s.belief->classify(i);
     known.cells[i] = c == BeliefClass::Free ? CellState::Free : c == BeliefClass::Occupied ? CellState::Occupied : CellState::Outside;
     free += c == BeliefClass::Free;
   }
@@ -283,7 +287,7 @@ ViewChoice Planner::next_view(const Pose& current_pose, double budget_left, int 
 
   s.place_current(current_pose);
   const int current = static_cast<int>(s.candidates.size());
-  Episode episode(s.instance, ec, std::move(s.belief), current);
+  Episode episode(s.instance, ec, std::move(*s.belief), current);  // the cells keep their memory
   for (std::size_t i = 0; i < s.visited.size(); ++i) episode.visited[i] = s.visited[i];
   episode.cost = cost;
   episode.step = ec.horizon - steps_left;
@@ -306,10 +310,10 @@ ViewChoice Planner::next_view(const Pose& current_pose, double budget_left, int 
       }
     }
   } catch (...) {
-    s.belief = std::move(episode.belief);
+    *s.belief = std::move(episode.belief);
     throw;
   }
-  s.belief = std::move(episode.belief);
+  *s.belief = std::move(episode.belief);
   if (out.index >= 0) {
     out.pose = s.candidates[static_cast<std::size_t>(out.index)];
     s.visited[static_cast<std::size_t>(out.index)] = 1;
@@ -317,7 +321,8 @@ ViewChoice Planner::next_view(const Pose& current_pose, double budget_left, int 
   return out;
 }
 
-const EvidenceGrid& Planner::belief() const { return state_->belief; }
+const EvidenceGrid& Planner::belief() const { return *state_->belief; }
+std::shared_ptr<const void> Planner::belief_handle() const { return state_->belief; }
 const std::vector<Pose>& Planner::candidates() const { return state_->candidates; }
 const std::vector<std::uint8_t>& Planner::visited() const { return state_->visited; }
 const PlannerConfig& Planner::config() const { return state_->config; }

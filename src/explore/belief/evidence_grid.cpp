@@ -1,5 +1,7 @@
 #include "explore/belief/evidence_grid.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 
 #include "explore/core/error.h"
@@ -50,6 +52,14 @@ void EvidenceGrid::set_probability(std::uint32_t cell, double p) {
   ++revision_;
   log_odds_[cell] = static_cast<float>(logit(p));
   cache_[cell] = CellBelief{static_cast<float>(p), static_cast<float>(binary_entropy(p))};
+}
+
+void EvidenceGrid::assign_contents(const EvidenceGrid& other) {
+  if (other.cache_.size() != cache_.size()) throw std::logic_error("EvidenceGrid::assign_contents: another grid size");
+  ++revision_;
+  std::copy(other.log_odds_.begin(), other.log_odds_.end(), log_odds_.begin());
+  std::copy(other.cache_.begin(), other.cache_.end(), cache_.begin());
+  std::copy(other.proximity_.begin(), other.proximity_.end(), proximity_.begin());
 }
 
 void EvidenceGrid::integrate(const NodeView& view) {

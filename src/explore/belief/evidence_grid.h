@@ -69,7 +69,11 @@ class EvidenceGrid {
   /// Sets one cell's log-odds directly (for tests and hand-built beliefs).
   void set_probability(std::uint32_t cell, double p);
 
-  /// Counts changes (integrate, set_probability), so a cache of values read from the belief can tell
+  /// Takes `other`'s contents (same grid and model) into this grid's own memory, without reallocating:
+  /// read-only views of cells() handed out earlier stay valid and see the new values.
+  void assign_contents(const EvidenceGrid& other);
+
+  /// Counts changes (integrate, set_probability, assign_contents), so a cache of values read from the belief can tell
   /// whether it is still current.
   std::uint64_t revision() const { return revision_; }
 

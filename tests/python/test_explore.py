@@ -1,0 +1,236 @@
+"""The Python module (docs/PYTHON.md): Env reproduces explore eval bit for bit, callables are evaluated
+as built-in policies are, the belief view is zero-copy, train releases the GIL, and bad input raises
+an exception naming the field. Run by ctest (Python.pytest) with build/python on PYTHONPATH."""
+import os
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import explore
+
+SOURCE = os.environ.get("EXPLORE_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+QUICKSTART = os.path.join(SOURCE, "configs", "quickstart.yaml")
+# Small and quick: 2 worlds x 2 node sets of the quickstart preset (2D, 200 x 200, |A| = 150, T = 20).
+SMALL = {"eval.worlds": 2, "eval.node_sets": 2, "threads": 2}
+HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel", "rear_side_entropy",
+              "proximity_count"]
+
+TRAIN_YAML = """seed: 5
+budget: 150
+horizon: 8
+nodes: 40
+world: {generator: block_world, width: 60, height: 60}
+sensor: {range: 20, rays: 32}
+train:
+  iterations: 3
+  points_per_iteration: 40
+  worlds: 2
+  node_sets: 3
+  validation_worlds: 1
+  validation_node_sets: 2
+  forest: {trees: 8}
+"""
+
+
+def rollout(env, instance, choose):
+    obs, info = env.reset(options={"instance": instance})
+    while True:
+        obs, reward, terminated, truncated, info = env.step(choose(obs, info))
+        if terminated or truncated:
+            return env.total_reward
+
+
+def test_env_rollouts_reproduce_explore_eval_bit_for_bit():
+    cfg = explore.load_config(QUICKSTART, overrides=SMALL)
+    policies = HEURISTICS + ["random", "oracle"]
+    results = explore.evaluate(cfg, policies)
+    env = explore.Env(cfg, features=False)
+    assert env.instance_count == 4
+    for name in policies:
+        expected = results["policies"][name]["final_per_instance"]
+        got = [rollout(env, i, lambda obs, info: env.expert_action(name)) for i in range(env.instance_count)]
+        assert got == expected, name  # exact: the same states, seeds and additions
+
+
+def test_a_python_callable_gives_the_same_numbers_through_evaluate_and_env():
+    cfg = explore.load_config(QUICKSTART, overrides=SMALL)
+    seen = []
+
+    def greedy_on_features(obs, info):
+        # The largest unobserved_voxel feature (column 2) per metre of travel, among the feasible nodes.
+        f = obs["features"]
+        score = np.where(info["action_mask"] == 1, f[:, 2] - 0.5 * f[:, 6], -np.inf)
+        seen.append(obs["belief"].shape)
+        return int(np.argmax(score))
+
+    results = explore.evaluate(cfg, ["average_entropy", greedy_on_features])
+    assert "callback:greedy_on_features" in results["policies"]
+    expected = results["policies"]["callback:greedy_on_features"]["final_per_instance"]
+    env = explore.Env(cfg)
+    got = [rollout(env, i, greedy_on_features) for i in range(env.instance_count)]
+    assert got == expected
+    assert seen and all(s == (200, 200) for s in seen)
+    # The paired comparison against the built-in heuristic is part of the results, as for any policy.
+    assert results["policies"]["callback:greedy_on_features"]["final"]["mean"] > 0
+
+
+def test_a_failing_or_wrong_callable_raises_naming_the_policy():
+    cfg = explore.load_config(QUICKSTART, overrides=SMALL)
+
+    def broken(obs, info):
+        raise KeyError("no such thing")
+
+    with pytest.raises(RuntimeError, match="callback:broken"):
+        explore.evaluate(cfg, [broken])
+
+    def visited(obs, info):
+        return 0  # the start node is always visited
+
+    with pytest.raises(ValueError, match="callback:visited: chose node 0, which is not feasible"):
+        explore.evaluate(cfg, [visited])
+
+
+def test_the_belief_view_is_zero_copy_and_follows_the_episode():
+    env = explore.Env(explore.load_config(QUICKSTART, overrides=SMALL))
+    obs, info = env.reset(options={"instance": 1})
+    belief = obs["belief"]
+    assert belief.dtype == np.float32 and not belief.flags.writeable and not belief.flags.owndata
+    with pytest.raises(ValueError):
+        belief[0, 0] = 0.5
+    before = belief.copy()
+    env.step(int(np.flatnonzero(info["action_mask"])[-1]))
+    assert not np.array_equal(before, belief), "the same array sees the step's update"
+    # A view of an earlier episode stays readable after a reset (it holds that episode).
+    kept = belief.copy()
+    env.reset(options={"instance": 0})
+    assert np.array_equal(kept, belief)
+    # Features: one row per node, zero for infeasible ones, in [0, 1] for the normalised gains.
+    obs, info = env.reset(options={"instance": 0})
+    f = obs["features"]
+    assert f.shape == (len(obs["candidates"]), len(explore.feature_names))
+    assert np.all(f[info["action_mask"] == 0] == 0)
+    assert np.all((f[:, :6] >= 0) & (f[:, :6] <= 1))
+
+
+def test_oracle_labels_and_marginal_coverage_are_consistent():
+    env = explore.Env(explore.load_config(QUICKSTART, overrides=SMALL), oracle_q=True)
+    obs, info = env.reset(options={"instance": 2})
+    q, gain, mask = info["oracle_q"], info["marginal_coverage"], info["action_mask"]
+    assert np.all(np.isnan(q[mask == 0])) and not np.any(np.isnan(q[mask == 1]))
+    # Q counts the action's own coverage and then the oracle's roll-out: never less than the action alone.
+    assert np.all(q[mask == 1] >= gain[mask == 1] - 1e-12)
+    a = int(np.argmax(np.where(mask == 1, gain, -1)))
+    _, reward, _, _, _ = env.step(a)
+    assert reward == gain[a]
+
+
+def test_a_model_predicts_what_the_learned_policy_chooses_and_train_releases_the_gil(tmp_path):
+    config = tmp_path / "train.yaml"
+    config.write_text(TRAIN_YAML)
+    ticks = [0]
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks[0] += 1
+            time.sleep(0.001)
+
+    counter = threading.Thread(target=count)
+    counter.start()
+    t0 = time.time()
+    try:
+        out = explore.train(str(config), out_dir=str(tmp_path / "run"))
+    finally:
+        done.set()
+        counter.join()
+    wall = time.time() - t0
+    assert os.path.exists(out["model"]) and len(out["iterations"]) == 3
+    # A thread that needs the GIL every millisecond kept running while train ran.
+    assert ticks[0] > 0.2 * wall * 1000, (ticks[0], wall)
+    model = explore.load_model(out["model"])
+    assert model.kind == explore.load_config(str(config)).resolved["train"]["regressor"]
+    env = explore.Env(str(config))
+    obs, info = env.reset(options={"instance": 0})
+    for _ in range(3):
+        q = model.predict(obs["features"])
+        mine = int(np.argmax(np.where(info["action_mask"] == 1, q, -np.inf)))  # ties: the lowest index, as in C++
+        assert mine == env.expert_action("explore:" + out["model"])
+        obs, _, terminated, truncated, info = env.step(mine)
+        if terminated or truncated:
+            break
+    # Resuming the finished run trains nothing.
+    assert explore.train(None, resume=str(tmp_path / "run"))["already_finished"]
+
+
+def test_the_planner_takes_numpy_maps_and_scans():
+    # A 2D planner on the quickstart grid (200 x 200 cells of 1 m).
+    planner = explore.Planner(explore.load_config(QUICKSTART))
+    belief = planner.belief()
+    assert belief.shape == (200, 200) and not belief.flags.owndata
+    before = belief.copy()
+    angles = np.linspace(-np.pi / 2, np.pi / 2, 91)
+    planner.integrate_scan(angles, np.full(91, 15.0), (100.0, 100.0, 0.0))
+    assert not np.array_equal(before, belief), "the view follows the planner's belief"
+    cands = planner.sample_candidates(30, seed=3)
+    assert cands.shape == (30, 3)
+    v = planner.next_view((100.0, 100.0, 0.0), budget_left=500.0, steps_left=10)
+    assert 0 <= v["index"] < 30 and v["feasible"][v["index"]] == 1
+    assert v["metrics"].shape[0] == 30 and v["scores"].shape == (30,)
+    # An occupancy grid in ROS semantics, of another size: the planner re-bases, the old view stays valid.
+    grid = np.full((50, 80), -1, dtype=np.int8)
+    grid[20:30, 10:70] = 0
+    planner.set_belief(grid, resolution=0.5)
+    assert planner.belief().shape == (50, 80)
+    assert np.array_equal(before.shape, belief.shape)
+    with pytest.raises(ValueError, match="map.data: must be an int8 array"):
+        planner.set_belief(grid.astype(np.float64), resolution=0.5)
+
+
+def test_bad_input_raises_exceptions_naming_the_field(tmp_path):
+    with pytest.raises(ValueError, match="/no/such/config.yaml"):
+        explore.load_config("/no/such/config.yaml")
+    with pytest.raises(ValueError, match="nodes"):
+        explore.load_config(QUICKSTART, overrides={"nodes": 1})
+    with pytest.raises(ValueError, match="unknown policy 'nope'"):
+        explore.evaluate(explore.load_config(QUICKSTART, overrides=SMALL), ["nope"])
+    with pytest.raises(TypeError, match="policies"):
+        explore.evaluate(explore.load_config(QUICKSTART, overrides=SMALL), [42])
+    env = explore.Env(explore.load_config(QUICKSTART, overrides=SMALL))
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step(1)
+    obs, info = env.reset(options={"instance": 0})
+    with pytest.raises(ValueError, match="action: node 0 is not feasible"):
+        env.step(0)
+    with pytest.raises(ValueError, match="action: node 100000 is not feasible"):
+        env.step(100000)
+    with pytest.raises(TypeError, match="action"):
+        env.step("three")
+    with pytest.raises(ValueError, match="instance"):
+        env.reset(options={"instance": 99})
+    with pytest.raises(ValueError, match="unknown keys"):
+        env.reset(options={"instanse": 1})
+    with pytest.raises(ValueError, match="unknown policy"):
+        env.expert_action("nope")
+    planner = explore.Planner(explore.load_config(QUICKSTART))
+    with pytest.raises(ValueError, match="scan: angles and ranges"):
+        planner.integrate_scan(np.zeros(3), np.zeros(4), (1.0, 1.0, 0.0))
+    with pytest.raises(ValueError, match="pose: must have 3 numbers"):
+        planner.integrate_scan(np.zeros(3), np.zeros(3), (1.0, 1.0))
+    with pytest.raises(ValueError, match="candidates: must be an array of shape"):
+        planner.set_candidates(np.zeros((4, 2)))
+    with pytest.raises(ValueError, match="depth: a depth image needs a 3D planner|depth: must be"):
+        planner.integrate_depth(np.zeros((4, 4), dtype=np.float32), (1.0, 1.0, 0.0))
+    config = tmp_path / "train.yaml"
+    config.write_text(TRAIN_YAML)
+    out = explore.train(str(config), out_dir=str(tmp_path / "run"), threads=2)
+    model = explore.load_model(out["model"])
+    with pytest.raises(ValueError, match=r"features: must be a float32 array of shape \(n, 20\)"):
+        model.predict(np.zeros((3, 20)))
+    with pytest.raises(ValueError, match="features"):
+        model.predict(np.zeros((3, 7), dtype=np.float32))
+    with pytest.raises(ValueError, match="holds a training run already"):
+        explore.train(str(config), out_dir=str(tmp_path / "run"))
+    with pytest.raises(ValueError, match="model.bin"):
+        explore.load_model(str(tmp_path / "model.bin"))
