@@ -234,3 +234,60 @@ def test_bad_input_raises_exceptions_naming_the_field(tmp_path):
         explore.train(str(config), out_dir=str(tmp_path / "run"))
     with pytest.raises(ValueError, match="model.bin"):
         explore.load_model(str(tmp_path / "model.bin"))
+
+
+def test_the_examples_run(tmp_path):
+    import subprocess
+    import sys
+
+    env = dict(os.environ)
+    examples = os.path.join(SOURCE, "examples", "python")
+    run = lambda *args: subprocess.run([sys.executable, *args], env=env, cwd=tmp_path, capture_output=True, text=True,
+                                       timeout=300)
+    r = run(os.path.join(examples, "random_policy.py"), QUICKSTART, "2")
+    assert r.returncode == 0 and "mean reward" in r.stdout, r.stderr
+    r = run(os.path.join(examples, "behaviour_cloning.py"), QUICKSTART, "2")
+    assert r.returncode == 0 and "callback:linear_bc" in r.stdout, r.stderr
+    r = run(os.path.join(examples, "plot_curves.py"), QUICKSTART, str(tmp_path / "curves.png"))
+    try:
+        import matplotlib  # noqa: F401
+        assert r.returncode == 0 and (tmp_path / "curves.png").stat().st_size > 1000, r.stderr
+    except ImportError:
+        assert "matplotlib is not installed" in r.stderr
+
+
+def test_to_gymnasium_wraps_the_env_with_gymnasium_spaces(monkeypatch):
+    # gymnasium is not installable here: a stand-in with the parts of its API that to_gymnasium uses
+    # (gymnasium.Env with reset(seed=...), spaces.Discrete, Box, Dict) checks the wrapper itself.
+    import sys
+    import types
+
+    gym = types.ModuleType("gymnasium")
+    spaces = types.ModuleType("gymnasium.spaces")
+
+    class Env:
+        def reset(self, *, seed=None, options=None):
+            self.np_random = np.random.default_rng(seed)
+
+    class Discrete:
+        def __init__(self, n):
+            self.n = n
+
+    class Box:
+        def __init__(self, low, high, shape, dtype):
+            self.shape, self.dtype = tuple(shape), dtype
+
+    class Dict(dict):
+        pass
+
+    gym.Env, gym.spaces = Env, spaces
+    spaces.Discrete, spaces.Box, spaces.Dict = Discrete, Box, Dict
+    monkeypatch.setitem(sys.modules, "gymnasium", gym)
+    monkeypatch.setitem(sys.modules, "gymnasium.spaces", spaces)
+    g = explore.to_gymnasium(explore.Env(explore.load_config(QUICKSTART, overrides=SMALL)))
+    assert isinstance(g, Env) and g.action_space.n == 150
+    assert g.observation_space["belief"].shape == (200, 200)
+    assert g.observation_space["features"].shape == (150, len(explore.feature_names))
+    obs, info = g.reset(seed=3, options={"instance": 1})
+    obs, reward, terminated, truncated, info = g.step(int(np.flatnonzero(info["action_mask"])[0]))
+    assert reward >= 0 and not truncated
