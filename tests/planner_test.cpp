@@ -228,21 +228,30 @@ TEST(Planner, RefusesBadInputWithTheFieldNamed) {
   expect_input_error([&] { Planner::from_config_file("/no/such/config.yaml"); }, "/no/such/config.yaml");
 }
 
-TEST(Planner, IntegratesDepthImagesIn3D) {
-  // A 2 x 2 x 1 m room of 5 cm voxels with a wall at x = 1.5 m; a small camera at x = 1.2 m looks at it.
-  explore::World world;
-  world.geometry.width = 40, world.geometry.height = 40, world.geometry.depth = 20, world.geometry.dims = 3;
-  world.geometry.resolution = 0.05;
-  world.cells.assign(world.geometry.size(), explore::CellState::Free);
+/// A 2 x 2 x 1 m room of 5 cm voxels with a wall at x = 1.5 m.
+explore::World wall_room() {
+  explore::World world = explore_test::free_world_3d(40, 40, 20, 0.05);
   for (int z = 0; z < 20; ++z)
     for (int y = 0; y < 40; ++y) world.cells[world.geometry.index(30, y, z)] = explore::CellState::Occupied;
-  explore::CameraConfig cam;
-  cam.width = 64, cam.height = 48, cam.fx = cam.fy = 50, cam.cx = 31.5, cam.cy = 23.5, cam.stride = 4;
-  cam.min_range = 0.2, cam.max_range = 3.0;
+  return world;
+}
+
+/// A 3D planner for `world`'s grid with a small camera, B = 5 m, T = 3.
+explore::PlannerConfig camera_planner(const explore::World& world, const explore::CameraConfig& cam) {
   explore::PlannerConfig c;
   c.grid = world.geometry;
   c.sensor = cam;
   c.episode.budget = 5, c.episode.horizon = 3;
+  return c;
+}
+
+TEST(Planner, IntegratesDepthImagesIn3D) {
+  // A small camera at x = 1.2 m looks at the wall.
+  const explore::World world = wall_room();
+  explore::CameraConfig cam;
+  cam.width = 64, cam.height = 48, cam.fx = cam.fy = 50, cam.cx = 31.5, cam.cy = 23.5, cam.stride = 4;
+  cam.min_range = 0.2, cam.max_range = 3.0;
+  explore::PlannerConfig c = camera_planner(world, cam);
   c.policy = "occlusion_aware";
   Planner planner(c);
   const Pose eye{1.2, 1.0, 0.0, 0.5};
@@ -269,19 +278,11 @@ TEST(Planner, IntegratesDepthImagesIn3D) {
 TEST(Planner, IntegratesPointCloudsLikeTheDepthImageTheyCameFrom) {
   // The room of IntegratesDepthImagesIn3D; the same image integrated as a depth image (every pixel a
   // ray: stride 1) and as its point cloud in the body frame mark the same voxels.
-  explore::World world;
-  world.geometry.width = 40, world.geometry.height = 40, world.geometry.depth = 20, world.geometry.dims = 3;
-  world.geometry.resolution = 0.05;
-  world.cells.assign(world.geometry.size(), explore::CellState::Free);
-  for (int z = 0; z < 20; ++z)
-    for (int y = 0; y < 40; ++y) world.cells[world.geometry.index(30, y, z)] = explore::CellState::Occupied;
+  const explore::World world = wall_room();
   explore::CameraConfig cam;
   cam.width = 32, cam.height = 24, cam.fx = cam.fy = 25, cam.cx = 15.5, cam.cy = 11.5, cam.stride = 1;
   cam.min_range = 0.2, cam.max_range = 3.0;
-  explore::PlannerConfig c;
-  c.grid = world.geometry;
-  c.sensor = cam;
-  c.episode.budget = 5, c.episode.horizon = 3;
+  explore::PlannerConfig c = camera_planner(world, cam);
   Planner from_image(c), from_cloud(c);
   const Pose eye{1.2, 1.0, 0.1, 0.5, 0.2};
   const explore::DepthImage image = explore::render_depth_image(world, eye, cam);
