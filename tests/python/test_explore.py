@@ -291,3 +291,24 @@ def test_to_gymnasium_wraps_the_env_with_gymnasium_spaces(monkeypatch):
     obs, info = g.reset(seed=3, options={"instance": 1})
     obs, reward, terminated, truncated, info = g.step(int(np.flatnonzero(info["action_mask"])[0]))
     assert reward >= 0 and not truncated
+
+
+@pytest.mark.parametrize("config, overrides", [
+    ("paper3d_office_desk.yaml", {"eval.worlds": 1, "eval.node_sets": 2, "nodes": 20, "sensor.camera.stride": 16}),
+    ("real2d_maps.yaml", {"eval.node_sets": 1, "nodes": 60, "horizon": 6}),
+])
+def test_3d_worlds_and_imported_maps_reproduce_explore_eval(config, overrides, monkeypatch):
+    monkeypatch.chdir(SOURCE)  # the shipped configs name ../shared/data from the repository root
+    path = os.path.join(SOURCE, "configs", config)
+    if config.startswith("real2d") and not os.path.exists(os.path.join(SOURCE, "..", "shared", "data", "maps2d", "intel.pgm")):
+        pytest.skip("../shared/data/maps2d is absent (the real SLAM maps): " + config + " not checked")
+    cfg = explore.load_config(path, overrides=overrides)
+    policies = ["unobserved_voxel", "random"]
+    results = explore.evaluate(cfg, policies)
+    env = explore.Env(cfg)
+    for name in policies:
+        got = [rollout(env, i, lambda obs, info: env.expert_action(name)) for i in range(env.instance_count)]
+        assert got == results["policies"][name]["final_per_instance"], name
+    obs, _ = env.reset(options={"instance": 0})
+    assert obs["belief"].ndim == (3 if env.dims == 3 else 2)
+    assert obs["candidates"].shape[1] == (6 if env.dims == 3 else 3)
