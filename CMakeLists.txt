@@ -225,3 +225,54 @@ if(EXPLORE_PYTHON)
 else()
   message(STATUS "explore: Python module off (needs pybind11-dev and /usr/bin/python3)")
 endif()
+
+# --- ROS 1 nodes (docs/ROS.md) ---------------------------------------------------------------------
+# explore_ros (the next-best-view node) and explore_ros_sim (a simulated robot), on by default where
+# Debian's roscpp is found. Without ROS the build is exactly as before.
+find_package(roscpp CONFIG QUIET)
+set(explore_ros_default OFF)
+if(roscpp_FOUND AND NOT EXPLORE_SANITIZE)
+  set(explore_ros_default ON)
+endif()
+option(EXPLORE_ROS "build the ROS 1 nodes (roscpp, tf2_ros and the message packages)" ${explore_ros_default})
+if(EXPLORE_ROS)
+  find_package(roscpp CONFIG REQUIRED)
+  # tf2_ros's package config needs catkin (through its message packages), which Debian ships apart: the
+  # two libraries are found directly, the headers are in /usr/include with the messages'.
+  find_library(EXPLORE_TF2_ROS_LIB tf2_ros REQUIRED)
+  find_library(EXPLORE_TF2_LIB tf2 REQUIRED)
+  set(EXPLORE_ROS_LIBS ${roscpp_LIBRARIES} ${EXPLORE_TF2_ROS_LIB} ${EXPLORE_TF2_LIB})
+  set(EXPLORE_ROS_INCLUDES ${roscpp_INCLUDE_DIRS})
+  # The ROS package as roslaunch finds it: build/ros/explore holds package.xml, the nodes, the launch
+  # files and the RViz config (ROS_PACKAGE_PATH=build/ros).
+  set(EXPLORE_ROS_PACKAGE ${CMAKE_BINARY_DIR}/ros/explore)
+  foreach(node explore_ros explore_ros_sim)
+    add_executable(${node} ${CMAKE_SOURCE_DIR}/ros/src/${node}.cpp)
+    set_target_properties(${node} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${EXPLORE_ROS_PACKAGE})
+    target_include_directories(${node} SYSTEM PRIVATE ${EXPLORE_ROS_INCLUDES})
+    target_link_libraries(${node} PRIVATE explore_core ${EXPLORE_ROS_LIBS})
+    install(TARGETS ${node} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endforeach()
+  file(GLOB EXPLORE_ROS_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/ros/package.xml ${CMAKE_SOURCE_DIR}/ros/launch/*.launch
+       ${CMAKE_SOURCE_DIR}/ros/rviz/*.rviz)
+  foreach(f ${EXPLORE_ROS_FILES})
+    get_filename_component(name ${f} NAME)
+    configure_file(${f} ${EXPLORE_ROS_PACKAGE}/${name} COPYONLY)
+  endforeach()
+  install(FILES ${EXPLORE_ROS_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/explore/ros)
+  if(EXPLORE_BUILD_TESTS)
+    # Its own roscore on 127.0.0.1 and a free port; the nodes as child processes (tests/ros/ros_test.cpp).
+    add_executable(explore_ros_tests ${CMAKE_SOURCE_DIR}/tests/ros/ros_test.cpp)
+    target_include_directories(explore_ros_tests SYSTEM PRIVATE ${EXPLORE_ROS_INCLUDES})
+    target_include_directories(explore_ros_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+    target_link_libraries(explore_ros_tests PRIVATE explore_core GTest::gtest ${EXPLORE_ROS_LIBS})
+    target_compile_definitions(explore_ros_tests PRIVATE EXPLORE_BINARY="$<TARGET_FILE:explore>"
+                               EXPLORE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" EXPLORE_ROS_BIN_DIR="${EXPLORE_ROS_PACKAGE}")
+    add_dependencies(explore_ros_tests explore explore_ros explore_ros_sim)
+    add_test(NAME Ros.NodesEndToEnd COMMAND explore_ros_tests)
+    set_tests_properties(Ros.NodesEndToEnd PROPERTIES TIMEOUT 600)
+  endif()
+  message(STATUS "explore: ROS 1 nodes on (roscpp ${roscpp_VERSION})")
+else()
+  message(STATUS "explore: ROS 1 nodes off (needs Debian's libroscpp-dev, libtf2-ros-dev and the message packages)")
+endif()

@@ -397,7 +397,7 @@ PYBIND11_MODULE(_explore, m) {
       .def("candidates", [](const explore::Planner& p) {
         return poses_array(p.candidates(), p.config().grid.volumetric() ? 3 : 2);
       })
-      .def("mark_visited", &explore::Planner::mark_visited, py::arg("index"))
+      .def("mark_visited", &explore::Planner::mark_visited, py::arg("index"), py::arg("visited") = true)
       .def("next_view", [](explore::Planner& p, const py::object& pose, double budget_left, int steps_left) {
         const explore::ViewChoice v = p.next_view(pose_from(pose, "current_pose"), budget_left, steps_left);
         py::dict d;

@@ -20,6 +20,7 @@
 
 #include "explore/belief/evidence_grid.h"
 #include "explore/core/geometry.h"
+#include "explore/sensor/sensor.h"
 #include "explore/world/grid.h"
 
 namespace explore {
@@ -96,6 +97,10 @@ class Environment {
   const std::vector<Pose>& nodes() const;
   const std::vector<int>& path() const;  ///< visited nodes, start first
   const GridGeometry& grid() const;
+  /// The current instance's ground-truth world (for a simulator: the scans a robot there would take).
+  const World& world() const;
+  /// The configured sensor (sensor.*).
+  const SensorConfig& sensor() const;
   /// The belief (read only). It lives as long as the episode: keep episode_handle() to hold it past
   /// the next reset.
   const EvidenceGrid& belief() const;

@@ -107,9 +107,10 @@ class Planner {
   /// heading; 3D: around the occupied voxels as views.* samples them), from `seed`; returns them.
   /// Throws InputError when the belief has no known free cell.
   const std::vector<Pose>& sample_candidates(int count, std::uint64_t seed);
-  /// Marks a candidate visited (never chosen again), e.g. the one the robot starts at. next_view marks
-  /// the candidate it returns.
-  void mark_visited(int index);
+  /// Marks a candidate visited (never chosen again), e.g. the one the robot starts at, or, with
+  /// `visited` false, not visited again (a choice that was only asked for). next_view marks the
+  /// candidate it returns.
+  void mark_visited(int index, bool visited = true);
 
   /// Chooses the next view from `current_pose`. `budget_left` is B minus the distance travelled and
   /// `steps_left` the sensing steps left (1 … T): the policy sees the state step T − steps_left with

@@ -251,6 +251,8 @@ const std::vector<Pose>& Environment::nodes() const { return state_->episode().i
 const std::vector<int>& Environment::path() const { return state_->episode().path; }
 const GridGeometry& Environment::grid() const { return state_->episode().instance.world->geometry; }
 const EvidenceGrid& Environment::belief() const { return state_->episode().belief; }
+const World& Environment::world() const { return *state_->episode().instance.world; }
+const SensorConfig& Environment::sensor() const { return state_->config.sensor; }
 
 std::shared_ptr<const void> Environment::episode_handle() const {
   state_->episode();

@@ -254,10 +254,10 @@ const std::vector<Pose>& Planner::sample_candidates(int count, std::uint64_t see
   return s.candidates;
 }
 
-void Planner::mark_visited(int index) {
+void Planner::mark_visited(int index, bool visited) {
   if (index < 0 || static_cast<std::size_t>(index) >= state_->candidates.size())
     throw InputError("candidates: no candidate " + std::to_string(index));
-  state_->visited[static_cast<std::size_t>(index)] = 1;
+  state_->visited[static_cast<std::size_t>(index)] = visited ? 1 : 0;
 }
 
 ViewChoice Planner::next_view(const Pose& current_pose, double budget_left, int steps_left, double travelled) {

@@ -64,6 +64,13 @@ NodeView compute_laser_view(const World& world, const Pose& pose, const LaserCon
   return v;
 }
 
+std::vector<double> laser_ray_offsets(const Pose& pose, const LaserConfig& laser) {
+  std::vector<double> out;
+  out.reserve(static_cast<std::size_t>(laser.rays));
+  for (int r = 0; r < laser.rays; ++r) out.push_back(ray_angle(pose, laser, r) - pose.heading);
+  return out;
+}
+
 LaserScan simulate_laser_scan(const World& world, const Pose& pose, const LaserConfig& laser) {
   const auto& g = world.geometry;
   LaserScan scan;

@@ -40,6 +40,10 @@ std::vector<std::uint32_t> laser_hit_cells(const World& world, const Pose& pose,
 /// reaches the maximum range, the border or an Outside cell first.
 LaserScan simulate_laser_scan(const World& world, const Pose& pose, const LaserConfig& laser);
 
+/// The ray angles simulate_laser_scan reports from `pose` (relative to its heading), bit for bit: what a
+/// scan of this laser whose angles arrive rounded (sensor_msgs/LaserScan's float32) is integrated with.
+std::vector<double> laser_ray_offsets(const Pose& pose, const LaserConfig& laser);
+
 /// The view a real scan taken at `pose` gives, in the cells of `region` (a world whose Occupied cells
 /// are ignored: only its geometry and Outside cells count). Each ray's cells run to laser.range, the
 /// border or the first Outside cell, as in compute_laser_view; its hit is the cell containing the point
