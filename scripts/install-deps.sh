@@ -12,7 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib  # the Python module, its tests and examples
   libroscpp-dev ros-core libtf2-ros-dev libnav-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev  # the ROS 1 nodes
-  libvisualization-msgs-dev libstd-srvs-dev libmap-msgs-dev librosgraph-msgs-dev                 # and their tests
+  libvisualization-msgs-dev libstd-srvs-dev libmap-msgs-dev libros-rosgraph-msgs-dev             # and their tests
   clang libclang-rt-14-dev  # scripts/fuzz.sh: clang 14 and its libFuzzer / sanitizer runtimes (libclang_rt.fuzzer)
 )
 missing=()
