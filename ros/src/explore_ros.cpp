@@ -290,8 +290,8 @@ class ExploreNode {
   bool decide(const Pose& at, bool publish, std::string* summary = nullptr) {
     const double left = std::max(0.0, budget_ - travelled_);
     const explore::ViewChoice v = planner_->next_view(at, left, steps_ - step_, travelled_);
-    publish_markers(v);
     if (v.index < 0) {
+      publish_markers(v);
       if (publish) ROS_INFO("explore_ros: no candidate is reachable within the %g m left; done", left);
       if (publish) step_ = steps_;
       return false;
@@ -304,6 +304,7 @@ class ExploreNode {
     }
     if (!publish) {
       planner_->mark_visited(v.index, false);  // asked once, without driving: the choice is not taken
+      publish_markers(v);
       return true;
     }
     ++step_;
@@ -312,10 +313,11 @@ class ExploreNode {
     g.header.frame_id = global_frame_;
     g.header.stamp = ros::Time::now();
     g.pose = message_of(v.pose);
-    goal_pub_.publish(g);
+    goal_pub_.publish(g);  // first: the markers and the path are for people, the goal for the robot
     views_.header = g.header;
     views_.poses.push_back(g);
     path_pub_.publish(views_);
+    publish_markers(v);
     return true;
   }
 

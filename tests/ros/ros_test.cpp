@@ -23,7 +23,9 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fcntl.h>
 #include <cstdlib>
@@ -36,6 +38,7 @@
 #include <vector>
 
 #include "explore/planner.h"
+#include "explore/simulation.h"
 #include "test_util.h"
 
 namespace {
@@ -104,13 +107,13 @@ std::unique_ptr<Process> node(const std::string& name, const std::vector<std::st
   return std::make_unique<Process>(argv, g_tmp + "/" + log + ".log");
 }
 
-/// Waits up to `seconds` for `done`, spinning the test's callbacks.
-bool wait_for(const std::function<bool()>& done, double seconds) {
+/// Waits up to `seconds` for `done`, spinning the test's callbacks every `poll_ms`.
+bool wait_for(const std::function<bool()>& done, double seconds, int poll_ms = 10) {
   const auto end = Clock::now() + std::chrono::duration<double>(seconds);
   while (Clock::now() < end) {
     ros::spinOnce();
     if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(poll_ms));
   }
   ros::spinOnce();
   return done();
@@ -322,6 +325,55 @@ TEST(Ros, StartStopAndRemappedTopics) {
   EXPECT_TRUE(planner->alive() && sim->alive());
 }
 
+/// The benchmark of docs/PERFORMANCE.md, "ROS: map to goal" (scripts/bench-ros.sh runs it; disabled in
+/// the suite): on the 2D paper preset (a 500 x 500 map, 300 candidates sampled in its known free space,
+/// average_entropy), the time from publishing a new map to receiving the goal it leads to. Each round
+/// the robot stands at the last goal and a larger part of the true world is known.
+TEST(Ros, DISABLED_BenchmarkMapToGoal) {
+  const std::string config = std::string(EXPLORE_SOURCE_DIR) + "/configs/paper2d_block_world.yaml";
+  const explore::World truth = explore::load_world(config, 0);
+  ros::NodeHandle nh;
+  tf2_ros::StaticTransformBroadcaster tf;
+  ros::Publisher map_pub = nh.advertise<nav_msgs::OccupancyGrid>("/map", 1, true);
+  std::mutex m;
+  std::vector<geometry_msgs::PoseStamped> goals;
+  ros::Subscriber goal_sub = nh.subscribe<geometry_msgs::PoseStamped>("/move_base_simple/goal", 10,
+      [&](const geometry_msgs::PoseStamped::ConstPtr& g) { std::lock_guard<std::mutex> l(m); goals.push_back(*g); });
+  auto planner = node("explore_ros", {"_config:=" + config, "_policy:=average_entropy", "_candidates:=300"}, "bench_planner");
+  Pose at{250.0, 250.0, 0.0};
+  const int rounds = 20;
+  std::vector<double> ms;
+  for (int r = 0; r < rounds; ++r) {
+    publish_robot(tf, at);
+    // Known: the true world within a radius that grows with the round; unknown beyond.
+    const double radius = 60.0 + 8.0 * r;
+    nav_msgs::OccupancyGrid map;
+    map.header.frame_id = "map";
+    map.info.width = truth.geometry.width, map.info.height = truth.geometry.height;
+    map.info.resolution = static_cast<float>(truth.geometry.resolution);
+    map.info.origin.orientation.w = 1.0;
+    map.data.resize(truth.cells.size());
+    for (int y = 0; y < truth.geometry.height; ++y)
+      for (int x = 0; x < truth.geometry.width; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * truth.geometry.width + x;
+        const bool known = std::hypot(x + 0.5 - 250.0, y + 0.5 - 250.0) < radius;
+        map.data[i] = !known ? -1 : truth.cells[i] == explore::CellState::Occupied ? 100 : 0;
+      }
+    if (r == 0) ros::Duration(1.0).sleep();  // the node's tf listener has the robot
+    const std::size_t before = goals.size();
+    const auto t0 = Clock::now();
+    map_pub.publish(map);
+    ASSERT_TRUE(wait_for([&] { std::lock_guard<std::mutex> l(m); return goals.size() > before; }, 30, 0)) << "round " << r;
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    std::lock_guard<std::mutex> l(m);
+    at.x = goals.back().pose.position.x, at.y = goals.back().pose.position.y;
+  }
+  std::vector<double> sorted = ms;
+  std::sort(sorted.begin(), sorted.end());
+  std::printf("{\"rounds\": %d, \"candidates\": 300, \"map\": \"500 x 500\", \"median_ms\": %.2f, \"max_ms\": %.2f, \"first_ms\": %.2f}\n",
+              rounds, sorted[sorted.size() / 2], sorted.back(), ms.front());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -346,6 +398,6 @@ int main(int argc, char** argv) {
     rc = RUN_ALL_TESTS();
     ros::shutdown();
   }  // roscore stops here
-  if (rc == 0) std::system(("rm -rf '" + g_tmp + "'").c_str());
+  if (rc == 0 && !std::getenv("EXPLORE_ROS_TEST_KEEP")) std::system(("rm -rf '" + g_tmp + "'").c_str());  // logs kept on failure
   return rc;
 }
