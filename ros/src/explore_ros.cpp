@@ -330,6 +330,9 @@ class ExploreNode {
     for (double s : v.scores)
       if (std::isfinite(s)) lo = std::min(lo, s), hi = std::max(hi, s);
     const auto& cands = planner_->candidates();
+    // Arrows a fortieth of the map across, at least half a metre, so that they read at any map size.
+    const auto& grid = planner_->config().grid;
+    const double length = std::max(0.5, 0.025 * std::hypot(grid.width, grid.height) * grid.resolution);
     for (std::size_t i = 0; i < cands.size(); ++i) {
       visualization_msgs::Marker m;
       m.header.frame_id = global_frame_;
@@ -339,7 +342,7 @@ class ExploreNode {
       m.type = visualization_msgs::Marker::ARROW;
       m.pose = message_of(cands[i]);
       const bool chosen = static_cast<int>(i) == v.index;
-      m.scale.x = chosen ? 1.0 : 0.5, m.scale.y = m.scale.z = chosen ? 0.2 : 0.08;
+      m.scale.x = (chosen ? 2.0 : 1.0) * length, m.scale.y = m.scale.z = (chosen ? 0.4 : 0.16) * length;
       const double s = v.scores[i];
       const double t = std::isfinite(s) && hi > lo ? (s - lo) / (hi - lo) : 0.0;
       m.color.a = v.feasible[i] ? 0.9 : 0.25;

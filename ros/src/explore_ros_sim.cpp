@@ -14,6 +14,7 @@
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/Marker.h>
 
 #include <cmath>
 #include <cstdio>
@@ -58,6 +59,7 @@ class SimNode {
     coverage_pub_ = nh_.advertise<std_msgs::Float64>("coverage", 10, true);
     node_pub_ = pnh_.advertise<std_msgs::Int32>("node", 10, true);
     truth_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("map_truth", 1, true);
+    obstacles_pub_ = pnh_.advertise<visualization_msgs::Marker>("obstacles", 1, true);
     goal_sub_ = nh_.subscribe("move_base_simple/goal", 10, &SimNode::on_goal, this);
     geometry_msgs::TransformStamped mount;  // the laser at the robot's origin
     mount.header.stamp = ros::Time::now();
@@ -163,13 +165,30 @@ class SimNode {
     for (explore::CellState s : w.cells)
       m.data.push_back(s == explore::CellState::Occupied ? 100 : s == explore::CellState::Free ? 0 : -1);
     truth_pub_.publish(m);
+    // The same walls as one marker of cubes, for viewers without RViz's map shaders.
+    visualization_msgs::Marker cubes;
+    cubes.header = m.header;
+    cubes.ns = "obstacles";
+    cubes.type = visualization_msgs::Marker::CUBE_LIST;
+    cubes.pose.orientation.w = 1.0;
+    cubes.scale.x = cubes.scale.y = w.geometry.resolution, cubes.scale.z = 0.1;
+    cubes.color.r = cubes.color.g = cubes.color.b = 0.85f, cubes.color.a = 1.0f;
+    for (int y = 0; y < w.geometry.height; ++y)
+      for (int x = 0; x < w.geometry.width; ++x)
+        if (w.cells[w.geometry.index(x, y)] == explore::CellState::Occupied) {
+          geometry_msgs::Point p;
+          p.x = w.geometry.origin_x + (x + 0.5) * w.geometry.resolution;
+          p.y = w.geometry.origin_y + (y + 0.5) * w.geometry.resolution;
+          cubes.points.push_back(p);
+        }
+    obstacles_pub_.publish(cubes);
   }
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<explore::Environment> env_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
-  ros::Publisher scan_pub_, candidates_pub_, coverage_pub_, node_pub_, truth_pub_;
+  ros::Publisher scan_pub_, candidates_pub_, coverage_pub_, node_pub_, truth_pub_, obstacles_pub_;
   ros::Subscriber goal_sub_;
   ros::Timer tf_timer_;
   std::mutex mutex_;
