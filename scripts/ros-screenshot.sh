@@ -3,7 +3,7 @@
 # world, drawn by RViz headless under Xvfb, saved as docs/ros/rviz_closed_loop.png. Needs xvfb, rviz and
 # imagemagick (apt install xvfb rviz imagemagick) and the ROS build. Usage: scripts/ros-screenshot.sh
 set -euo pipefail
-rviz= launch= core= xvfb=
+launch= core= xvfb=
 cd "$(dirname "$0")/.."
 tmp=$(mktemp -d)
 port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
@@ -14,13 +14,10 @@ Xvfb :97 -screen 0 1000x760x24 >"$tmp/xvfb.log" 2>&1 &
 xvfb=$!
 roscore -p "$port" >"$tmp/roscore.log" 2>&1 &
 core=$!
-trap 'kill $rviz $launch $core $xvfb 2>/dev/null || true; wait 2>/dev/null || true; [[ -n ${KEEP:-} ]] || rm -rf "$tmp"' EXIT
+trap 'kill $launch $core $xvfb 2>/dev/null || true; wait 2>/dev/null || true; [[ -n ${KEEP:-} ]] || rm -rf "$tmp"' EXIT
 sleep 4
-roslaunch explore sim_closed_loop.launch config:="$PWD/configs/quickstart.yaml" instance:=0 >"$tmp/launch.log" 2>&1 &
+roslaunch explore sim_closed_loop.launch config:="$PWD/configs/quickstart.yaml" instance:=0 rviz:=true >"$tmp/launch.log" 2>&1 &
 launch=$!
-# RViz by itself, with the default package path: its display plugins are found through it.
-env -u ROS_PACKAGE_PATH rviz -d build/ros/explore/explore.rviz >"$tmp/rviz.log" 2>&1 &
-rviz=$!
 sleep 25  # RViz starts, the loop runs its 20 views
 mkdir -p docs/ros
 import -window root -display :97 "$tmp/shot.png"

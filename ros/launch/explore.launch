@@ -1,5 +1,5 @@
 <!-- explore_ros on a robot: the next-best-view node, its belief from the map topic (or from scans).
-       ROS_PACKAGE_PATH=build/ros:$ROS_PACKAGE_PATH roslaunch explore explore.launch config:=$PWD/configs/real2d_maps.yaml
+       ROS_PACKAGE_PATH=$PWD/build/ros:/usr/share roslaunch explore explore.launch config:=$PWD/configs/real2d_maps.yaml
      Topics, parameters and frames: docs/ROS.md. Remap map, scan or move_base_simple/goal to your robot's names. -->
 <launch>
   <arg name="config" />

@@ -1,6 +1,6 @@
 <!-- A closed loop on one machine: explore_ros_sim (a robot that teleports to each goal, in one instance
      of an explore configuration) and explore_ros choosing its views from the simulated scans.
-       ROS_PACKAGE_PATH=build/ros:$ROS_PACKAGE_PATH roslaunch explore sim_closed_loop.launch config:=$PWD/configs/quickstart.yaml
+       ROS_PACKAGE_PATH=$PWD/build/ros:/usr/share roslaunch explore sim_closed_loop.launch config:=$PWD/configs/quickstart.yaml
      The goals and the coverage equal explore eval's episode of the same policy, seed and instance. -->
 <launch>
   <arg name="config" />
