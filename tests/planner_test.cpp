@@ -27,23 +27,6 @@ using explore_test::run_explore;
 using explore_test::TempDir;
 using explore_test::write_text;
 
-/// A 12 x 10 m floor plan at 0.2 m per pixel: outer walls, two inner walls with doors, a pillar, and an
-/// unmapped strip along the top (grey pixels: Outside cells, where rays stop).
-void write_floor_plan(const std::string& path) {
-  const int w = 60, h = 50;
-  std::vector<std::vector<int>> rows(h, std::vector<int>(w, 254));
-  for (int row = 0; row < h; ++row)
-    for (int col = 0; col < w; ++col) {
-      const int cy = h - 1 - row;
-      const bool outer = col == 0 || col == w - 1 || cy == 0 || cy == h - 8;
-      const bool wall_a = col == 22 && !(cy >= 10 && cy < 15);
-      const bool wall_b = cy == 25 && col > 22 && !(col >= 40 && col < 45);
-      const bool pillar = col >= 8 && col < 11 && cy >= 30 && cy < 33;
-      if (cy > h - 8) rows[row][col] = 128;  // unknown in the map
-      else if (outer || wall_a || wall_b || pillar) rows[row][col] = 0;
-    }
-  explore_test::write_pgm_p5(path, rows);
-}
 
 std::string map_config(const std::string& map) {
   return "seed: 11\nbudget: 30\nhorizon: 6\nnodes: 40\nsensor:\n  range: 6\n  rays: 48\n  fov_deg: 120\n"
@@ -54,7 +37,7 @@ Pose pose_of(const nlohmann::json& v) { return Pose{v[0].get<double>(), v[1].get
 
 TEST(Planner, DrivenByScansOnAMapChoosesExactlyTheViewsEvalRecords) {
   TempDir dir("planner_eval");
-  write_floor_plan(dir.file("plan.pgm"));
+  explore_test::write_floor_plan(dir.file("plan.pgm"));
   write_text(dir.file("map.yaml"), map_config(dir.file("plan.pgm")));
   // A small learned model, trained on generated worlds with the same budget and horizon.
   write_text(dir.file("train.yaml"),

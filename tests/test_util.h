@@ -113,6 +113,25 @@ inline void write_pgm_p5(const std::string& path, const std::vector<std::vector<
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
+/// A 12 x 10 m floor plan at 0.2 m per pixel (60 x 50 pixels): outer walls, two inner walls with doors,
+/// a pillar, and an unmapped strip along the top (grey pixels: Outside cells, where rays stop). The
+/// imported map of the planner's and the ROS nodes' end-to-end tests.
+inline void write_floor_plan(const std::string& path) {
+  const int w = 60, h = 50;
+  std::vector<std::vector<int>> rows(h, std::vector<int>(w, 254));
+  for (int row = 0; row < h; ++row)
+    for (int col = 0; col < w; ++col) {
+      const int cy = h - 1 - row;
+      const bool outer = col == 0 || col == w - 1 || cy == 0 || cy == h - 8;
+      const bool wall_a = col == 22 && !(cy >= 10 && cy < 15);
+      const bool wall_b = cy == 25 && col > 22 && !(col >= 40 && col < 45);
+      const bool pillar = col >= 8 && col < 11 && cy >= 30 && cy < 33;
+      if (cy > h - 8) rows[row][col] = 128;  // unknown in the map
+      else if (outer || wall_a || wall_b || pillar) rows[row][col] = 0;
+    }
+  write_pgm_p5(path, rows);
+}
+
 /// Writes an ASCII PGM (P2). `rows[0]` is the top row of the image.
 inline void write_pgm_p2(const std::string& path, const std::vector<std::vector<int>>& rows, int maxval = 255) {
   const int h = static_cast<int>(rows.size()), w = static_cast<int>(rows.at(0).size());

@@ -209,9 +209,7 @@ class ExploreNode {
     }
     try {
       planner_->integrate(scan, pose);
-      sensed_ = true;
-      if (!given_candidates_ && planner_->candidates().empty()) sample();
-      maybe_decide();
+      measured();
     } catch (const std::exception& e) {
       ROS_ERROR("explore_ros: scan rejected: %s", e.what());
     }
@@ -236,9 +234,7 @@ class ExploreNode {
         cloud.points.push_back({p_B.x(), p_B.y(), p_B.z()});
       }
       planner_->integrate(cloud, pose);
-      sensed_ = true;
-      if (!given_candidates_ && planner_->candidates().empty()) sample();
-      maybe_decide();
+      measured();
     } catch (const std::exception& e) {
       ROS_ERROR("explore_ros: point cloud rejected: %s", e.what());
     }
@@ -264,6 +260,13 @@ class ExploreNode {
   }
 
   // --- decisions ------------------------------------------------------------------------------------
+
+  /// After a scan or a cloud: the belief is usable; candidates if there are none yet; maybe a decision.
+  void measured() {
+    sensed_ = true;
+    if (!given_candidates_ && planner_->candidates().empty()) sample();
+    maybe_decide();
+  }
 
   void sample() {
     if (!sample_candidates_ || (planner_->config().grid.volumetric() && !sensed_)) return;

@@ -119,27 +119,10 @@ bool wait_for(const std::function<bool()>& done, double seconds, int poll_ms = 1
   return done();
 }
 
-/// The 12 x 10 m floor plan of planner_test.cpp at 0.2 m per pixel (walls, doors, a pillar, an
-/// unmapped strip): the imported map of the closed loop.
-void write_floor_plan(const std::string& path) {
-  const int w = 60, h = 50;
-  std::vector<std::vector<int>> rows(h, std::vector<int>(w, 254));
-  for (int row = 0; row < h; ++row)
-    for (int col = 0; col < w; ++col) {
-      const int cy = h - 1 - row;
-      const bool outer = col == 0 || col == w - 1 || cy == 0 || cy == h - 8;
-      const bool wall_a = col == 22 && !(cy >= 10 && cy < 15);
-      const bool wall_b = cy == 25 && col > 22 && !(col >= 40 && col < 45);
-      const bool pillar = col >= 8 && col < 11 && cy >= 30 && cy < 33;
-      if (cy > h - 8) rows[row][col] = 128;
-      else if (outer || wall_a || wall_b || pillar) rows[row][col] = 0;
-    }
-  explore_test::write_pgm_p5(path, rows);
-}
 
 std::string map_config() {
   static const std::string path = [] {
-    write_floor_plan(g_tmp + "/plan.pgm");
+    explore_test::write_floor_plan(g_tmp + "/plan.pgm");
     const std::string p = g_tmp + "/map.yaml";
     explore_test::write_text(p, "seed: 11\nbudget: 30\nhorizon: 6\nnodes: 40\nsensor:\n  range: 6\n  rays: 48\n  fov_deg: 120\n"
                                 "world:\n  maps: ['" + g_tmp + "/plan.pgm']\n  resolution: 0.2\n"
