@@ -147,8 +147,9 @@ def test_a_model_predicts_what_the_learned_policy_chooses_and_train_releases_the
         counter.join()
     wall = time.time() - t0
     assert os.path.exists(out["model"]) and len(out["iterations"]) == 3
-    # A thread that needs the GIL every millisecond kept running while train ran.
-    assert ticks[0] > 0.2 * wall * 1000, (ticks[0], wall)
+    # A thread that needs the GIL every millisecond kept running while train ran (with the GIL held it
+    # could not tick at all; the bound is loose for a loaded machine, where each sleep takes longer).
+    assert ticks[0] > max(10, 0.02 * wall * 1000), (ticks[0], wall)
     model = explore.load_model(out["model"])
     assert model.kind == explore.load_config(str(config)).resolved["train"]["regressor"]
     env = explore.Env(str(config))

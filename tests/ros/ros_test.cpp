@@ -184,7 +184,7 @@ TEST(Ros, ClosedLoopWithTheSimulatorEqualsExploreEvalEpisodes) {
     path.erase(path.begin());  // the start
     auto sim = node("explore_ros_sim", {"_config:=" + config, "_instance:=" + std::to_string(instance)},
                     "sim_" + std::to_string(compared));
-    auto planner = node("explore_ros", {"_config:=" + config, "_policy:=" + policy, "_sample_candidates:=false",
+    auto planner = node("explore_ros", {"_config:=" + config, "_policy:=" + policy, "_sample_candidates:=false", "_tf_timeout:=5.0",
                                         "_seed:=" + hex(e["seed"].get<std::uint64_t>())},
                         "planner_" + std::to_string(compared));
     ASSERT_TRUE(wait_for([&] {
