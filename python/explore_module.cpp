@@ -53,12 +53,8 @@ py::array_t<double> poses_array(const std::vector<Pose>& poses, int dims) {
   auto m = a.mutable_unchecked<2>();
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const Pose& p = poses[i];
-    const double v[6] = {p.x, p.y, dims == 2 ? p.heading : p.z, p.heading, p.pitch, p.roll};
-    if (dims == 2) {
-      m(i, 0) = p.x, m(i, 1) = p.y, m(i, 2) = p.heading;
-    } else {
-      for (int k = 0; k < 6; ++k) m(i, k) = k == 2 ? p.z : v[k];
-    }
+    const double v2[3] = {p.x, p.y, p.heading}, v3[6] = {p.x, p.y, p.z, p.heading, p.pitch, p.roll};
+    for (py::ssize_t k = 0; k < cols; ++k) m(i, k) = dims == 2 ? v2[k] : v3[k];
   }
   return a;
 }

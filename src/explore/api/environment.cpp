@@ -9,8 +9,6 @@
 #include <mutex>
 
 #include "explore/core/error.h"
-#include "explore/core/parallel.h"
-#include "explore/core/splits.h"
 #include "explore/episode/episode.h"
 #include "explore/episode/policy.h"
 #include "explore/eval/evaluate.h"
@@ -20,7 +18,7 @@
 #include "explore/experiment/instances.h"
 #include "explore/learn/features.h"
 #include "explore/learn/learned_policy.h"
-#include "explore/oracle/gcb.h"
+#include "explore/learn/trainer.h"
 #include "explore/policy/policy.h"
 
 namespace explore {
@@ -72,11 +70,7 @@ StepTruth truth_of(const Episode& ep, const std::vector<int>& feasible, bool wit
     t.oracle_q.assign(n, std::numeric_limits<double>::quiet_NaN());
     OracleConfig oracle;
     oracle.replan = oracle_replan;
-    for (int a : feasible)
-      t.oracle_q[static_cast<std::size_t>(a)] =
-          static_cast<double>(oracle_q_gain(ep.instance, ep.coverage.covered(), ep.visited, ep.current(), ep.config.budget,
-                                            ep.cost, ep.config.horizon - ep.step, a, oracle)) /
-          coverable;
+    for (int a : feasible) t.oracle_q[static_cast<std::size_t>(a)] = oracle_q_label(ep, a, oracle);  // the training labels
   }
   return t;
 }
