@@ -247,13 +247,7 @@ class ExploreNode {
     try {
       planner_->set_candidates(poses);
       given_candidates_ = true;
-      // The candidate the robot stands on is where it has already been.
-      Pose at;
-      if (robot_pose(at)) {
-        const int k = candidate_at(at);
-        if (k >= 0) planner_->mark_visited(k);
-      }
-      maybe_decide();
+      maybe_decide();  // which marks the candidate the robot stands on visited
     } catch (const std::exception& e) {
       ROS_ERROR("explore_ros: candidates rejected: %s", e.what());
     }

@@ -26,8 +26,6 @@
 #include "explore/training.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
-#include "explore/learn/q_model.h"
-#include "explore/learn/trainer.h"
 #include "explore/world/map_import.h"
 
 namespace {
