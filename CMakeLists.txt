@@ -26,6 +26,7 @@ option(EXPLORE_WITH_MPI "Build with MPI support when an MPI library is found" ON
 if(EXPLORE_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
+find_package(ZLIB REQUIRED)                # gzip of the HTML report's data files
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -55,7 +56,7 @@ add_library(explore_core STATIC ${EXPLORE_LIB_SOURCES})
 target_include_directories(explore_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(explore_core PUBLIC Threads::Threads yaml-cpp nlohmann_json::nlohmann_json
                       Boost::boost PkgConfig::CAIRO dlib::dlib xgboost::xgboost Open3D::Open3D
-                      ${OCTOMAP_LIBRARIES})
+                      ZLIB::ZLIB ${OCTOMAP_LIBRARIES})
 target_include_directories(explore_core SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(explore_core PUBLIC EXPLORE_VERSION="${PROJECT_VERSION}")
 if(MPI_CXX_FOUND)
@@ -65,6 +66,42 @@ if(MPI_CXX_FOUND)
 else()
   message(STATUS "explore: MPI not found; building without it (one process)")
 endif()
+
+# --- The HTML report's page (web/, docs/REPORT.md) --------------------------------------------------
+# web/build.mjs bundles the page with esbuild (from `npm ci` in web/, which scripts/install-deps.sh
+# runs) into one template that the library embeds. Without node or web/node_modules the library embeds
+# no page and explore eval writes the PNG report only, saying so in one line.
+option(EXPLORE_WEB "Build the HTML report's page (needs node and npm ci in web/)" ON)
+set(explore_page_cpp ${CMAKE_BINARY_DIR}/web/report_page.cpp)
+find_program(EXPLORE_NODE node)
+if(EXPLORE_WEB AND EXPLORE_NODE AND EXISTS ${CMAKE_SOURCE_DIR}/web/node_modules/esbuild)
+  file(GLOB explore_web_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/src/*)
+  add_custom_command(
+    OUTPUT ${explore_page_cpp}
+    COMMAND ${EXPLORE_NODE} ${CMAKE_SOURCE_DIR}/web/build.mjs --outdir ${CMAKE_BINARY_DIR}/web
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_BINARY_DIR}/web/report.template.html -DOUT=${explore_page_cpp}
+            -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${explore_web_sources} ${CMAKE_SOURCE_DIR}/web/build.mjs ${CMAKE_SOURCE_DIR}/web/package-lock.json
+            ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+    COMMENT "Bundling the HTML report's page (web/)")
+  message(STATUS "explore: HTML report page on (node ${EXPLORE_NODE})")
+else()
+  if(NOT EXPLORE_WEB)
+    set(explore_page_reason "the build was configured with EXPLORE_WEB=OFF")
+  elseif(NOT EXPLORE_NODE)
+    set(explore_page_reason "node was not found when explore was built")
+  else()
+    set(explore_page_reason "web/node_modules is missing (run npm ci in web/, as scripts/install-deps.sh does)")
+  endif()
+  set(explore_page_cpp ${CMAKE_BINARY_DIR}/web/report_page_none.cpp)  # another name: never mistaken for a built page
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/web)
+  execute_process(COMMAND ${CMAKE_COMMAND} -DOUT=${explore_page_cpp} "-DREASON=${explore_page_reason}"
+                  -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake)
+  message(STATUS "explore: HTML report page off: ${explore_page_reason}")
+endif()
+# The page is one long string literal: longer than the 65,536 characters ISO C++ promises, fine for GCC and clang.
+set_source_files_properties(${explore_page_cpp} PROPERTIES COMPILE_OPTIONS "-Wno-overlength-strings")
+target_sources(explore_core PRIVATE ${explore_page_cpp})
 
 add_executable(explore src/cli/main.cpp)
 target_link_libraries(explore PRIVATE explore_core CLI11::CLI11)

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libboost-math-dev
-  libcairo2-dev libdlib-dev
+  libcairo2-dev libdlib-dev zlib1g-dev
   libopen3d-dev liboctomap-dev  # 3D worlds: mesh / point-cloud / PNG I/O, OctoMap files
   openmpi-bin libopenmpi-dev    # optional at build time; installed so the MPI tests run
   libxgboost-dev xgboost  # xgboost (the CLI): Debian's XGBoostTargets.cmake insists that /usr/bin/xgboost exists
@@ -14,6 +14,7 @@ packages=(
   libroscpp-dev ros-core libtf2-ros-dev libnav-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev  # the ROS 1 nodes
   libvisualization-msgs-dev libstd-srvs-dev libmap-msgs-dev libros-rosgraph-msgs-dev             # and their tests
   clang libclang-rt-14-dev  # scripts/fuzz.sh: clang 14 and its libFuzzer / sanitizer runtimes (libclang_rt.fuzzer)
+  chromium                  # the HTML report's browser test (web/test/e2e.mjs drives it headless)
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -21,11 +22,28 @@ for p in "${packages[@]}"; do
 done
 if ((${#missing[@]} == 0)); then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  echo "install-deps: installing ${missing[*]}"
+  SUDO=""
+  if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-echo "install-deps: installing ${missing[*]}"
-SUDO=""
-if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+
+# The HTML report's page (web/): its npm packages, exactly as web/package-lock.json pins them, once per
+# lock file. Without node and npm the C++ project still builds, and explore eval skips report.html.
+web="$(dirname "$0")/../web"
+if [[ ! -f $web/package-lock.json ]]; then
+  :  # a checkout without the page
+elif command -v npm >/dev/null && command -v node >/dev/null; then
+  stamp="$web/node_modules/.explore-lock.sha256"
+  want="$(sha256sum "$web/package-lock.json" | cut -d' ' -f1)"
+  if [[ ! -f $stamp || $(cat "$stamp") != "$want" ]]; then
+    echo "install-deps: npm ci in web/"
+    (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+    echo "$want" >"$stamp"
+  fi
+else
+  echo "install-deps: node/npm not found: the HTML report (report.html) will be skipped"
+fi

@@ -17,10 +17,15 @@ struct EvaluationOptions {
   std::string split = "dev";           ///< "dev" (make choices here) or "test" (final numbers, once)
   std::string out_dir;                 ///< where results.json, curves, snapshots and report.md go; empty: nowhere
   bool episodes = false;               ///< also write out_dir/episodes.jsonl (explore replay reads it)
+  /// Also write out_dir/report.html (docs/REPORT.md): the table and curves, and with `episodes` a viewer
+  /// of every episode, which re-runs each one to trace it (about the time of the evaluation again).
+  bool html = true;
   /// Called once before the episodes run, with a one-line summary of what runs ("dev split, 20 instances x 3
   /// policies, T = ..."), and after each instance with (done, total).
   std::function<void(const std::string&)> on_start;
   std::function<void(std::size_t, std::size_t)> progress;
+  /// After each instance whose episodes report.html has traced, with (done, total).
+  std::function<void(std::size_t, std::size_t)> html_progress;
 };
 
 /// One policy's final reward: the mean over instances of the reward after T steps, with its 95% CI.
@@ -33,6 +38,9 @@ struct PolicyOutcome {
 struct EvaluationOutcome {
   std::vector<PolicyOutcome> policies;  ///< in the configuration's order
   std::string results_json;             ///< the results.json document (also written to out_dir)
+  bool html_written = false;            ///< out_dir/report.html was written
+  std::string html_skipped;             ///< why not, when `html` asked for it (a build without the page)
+  std::size_t html_largest_episode_bytes = 0;  ///< the biggest episode data file beside report.html
   /// True on the process that holds the results: always without MPI; rank 0 under mpirun, where the
   /// other ranks return an empty outcome after doing their share.
   bool root = true;

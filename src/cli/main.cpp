@@ -18,6 +18,7 @@
 #include "explore/core/splits.h"
 #include "explore/eval/draw.h"
 #include "explore/eval/episodes.h"
+#include "explore/eval/html_report.h"
 #include "explore/eval/evaluate.h"
 #include "explore/eval/export3d.h"
 #include "explore/eval/render3d.h"
@@ -66,7 +67,7 @@ ConfigTree load_config(const std::string& path, const std::vector<std::string>& 
 }
 
 int run_eval(const std::string& config_path, const std::string& out_dir, const std::vector<std::string>& sets,
-             int threads, bool episodes, const std::string& split) {
+             int threads, bool episodes, bool html, const std::string& split) {
   EvaluationOptions options;
   options.config_path = config_path;
   options.overrides = sets;
@@ -74,15 +75,21 @@ int run_eval(const std::string& config_path, const std::string& out_dir, const s
   options.split = split;
   options.out_dir = out_dir;
   options.episodes = episodes;
+  options.html = html;
   options.on_start = [](const std::string& line) { std::printf("eval: %s\n", line.c_str()); };
   Progress progress("eval");
   options.progress = std::ref(progress);
+  Progress html_progress("report.html");
+  options.html_progress = std::ref(html_progress);
   const EvaluationOutcome outcome = run_evaluation(options);
   if (!outcome.root) return 0;
   for (const auto& p : outcome.policies)
     std::printf("%-18s final %.4f  [%.4f, %.4f]\n", p.name.c_str(), p.mean, p.low, p.high);
-  std::printf("wrote %s/results.json, curves.png, snapshots_*.png, report.md%s\n", out_dir.c_str(),
-              episodes ? ", episodes.jsonl" : "");
+  std::printf("wrote %s/results.json, curves.png, snapshots_*.png, report.md%s%s\n", out_dir.c_str(),
+              episodes ? ", episodes.jsonl" : "", outcome.html_written ? ", report.html" : "");
+  if (outcome.html_written && episodes)
+    std::printf("report.html: largest episode file %.0f KB (report/episodes/)\n", outcome.html_largest_episode_bytes / 1024.0);
+  if (html && !outcome.html_written) std::printf("report.html skipped: %s\n", outcome.html_skipped.c_str());
   return 0;
 }
 
@@ -149,7 +156,16 @@ int run_world_draw(const std::string& config_path, const std::vector<std::string
 
 /// Re-runs recorded episodes of an `explore eval --episodes` run and checks them bit for bit; with
 /// --episode N also renders that episode's snapshots.
-int run_replay(const std::string& run_dir, int episode, std::string out_dir) {
+int run_replay(const std::string& run_dir, int episode, std::string out_dir, bool html, int threads) {
+  if (html) {
+    if (episode >= 0) throw InputError("--html: writes the report of every episode; leave out --episode");
+    Progress progress("report");
+    const HtmlReportOutcome o = write_html_report(run_dir, threads < 0 ? 0 : threads, std::ref(progress));
+    if (!o.written) throw InputError("--html: report.html cannot be written: " + o.skipped);
+    std::printf("replay: %zu episodes reproduced exactly; wrote %s/report.html (%zu worlds, largest episode file %.0f KB)\n",
+                o.episodes, run_dir.c_str(), o.worlds, o.largest_episode_bytes / 1024.0);
+    return 0;
+  }
   const ExperimentConfig config = read_results_config(run_dir + "/results.json");
   const auto records = read_episodes_jsonl(run_dir + "/episodes.jsonl");
   if (episode >= static_cast<int>(records.size()))
@@ -222,7 +238,10 @@ int run_command(int argc, char** argv) {
                    "dev (default: every choice is made here) or test (final numbers, made once); docs/CONFIG.md")
       ->check(CLI::IsMember({"dev", "test"}));
   bool episodes = false;
-  eval->add_flag("--episodes", episodes, "also write episodes.jsonl: every episode's world, nodes, path, rewards, costs");
+  eval->add_flag("--episodes", episodes,
+                 "also write episodes.jsonl (every episode's world, nodes, path, rewards, costs) and the episode viewer of report.html");
+  bool no_html = false;
+  eval->add_flag("--no-html", no_html, "do not write report.html (docs/REPORT.md)");
 
   std::string run_dir, replay_out;
   int replay_episode_index = -1;
@@ -230,6 +249,9 @@ int run_command(int argc, char** argv) {
   replay->add_option("--run", run_dir, "the eval output directory (results.json, episodes.jsonl)")->required();
   replay->add_option("--episode", replay_episode_index, "only this episode (0-based line of episodes.jsonl); also renders its snapshots");
   replay->add_option("--out", replay_out, "where the snapshots go (default RUN/replay)");
+  bool replay_html = false;
+  replay->add_flag("--html", replay_html, "(re)write RUN/report.html with the viewer of every episode (docs/REPORT.md)");
+  replay->add_option("--threads", threads, "worker threads for --html (0 = all cores); the same files for any count");
 
   std::string resume_dir;
   auto* train = app.add_subcommand("train", "train ExpLOre by imitating the clairvoyant oracle; writes model.bin, dataset.bin, training.json");
@@ -267,8 +289,8 @@ int run_command(int argc, char** argv) {
     return 2;
   }
   try {
-    if (eval->parsed()) return run_eval(config_path, out_dir, sets, threads, episodes, split);
-    if (replay->parsed()) return run_replay(run_dir, replay_episode_index, replay_out);
+    if (eval->parsed()) return run_eval(config_path, out_dir, sets, threads, episodes, !no_html, split);
+    if (replay->parsed()) return run_replay(run_dir, replay_episode_index, replay_out, replay_html, threads);
     if (train->parsed()) return run_train(config_path, out_dir, resume_dir, sets, threads);
     if (exportc->parsed()) return run_world_export(config_path, sets, world_index, world_out);
     if (drawc->parsed()) return run_world_draw(config_path, sets, world_index, draw_count, world_out);

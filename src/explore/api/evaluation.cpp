@@ -8,6 +8,7 @@
 #include "explore/core/splits.h"
 #include "explore/eval/episodes.h"
 #include "explore/eval/evaluate.h"
+#include "explore/eval/html_report.h"
 #include "explore/eval/report.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
@@ -40,6 +41,12 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   out.results_json = results_json(eval, config, tree.resolved()).dump(2) + "\n";
   if (!o.out_dir.empty()) write_report(eval, config, out.results_json, o.out_dir);
   if (o.episodes) write_episodes_jsonl(eval, config, o.out_dir + "/episodes.jsonl");
+  if (o.html && !o.out_dir.empty()) {
+    const HtmlReportOutcome html = write_html_report(o.out_dir, config.threads, o.episodes ? o.html_progress : nullptr);
+    out.html_written = html.written;
+    out.html_skipped = html.skipped;
+    out.html_largest_episode_bytes = html.largest_episode_bytes;
+  }
   for (const PolicyEvaluation& p : eval.policies) {
     PolicyOutcome r{p.name, p.final.mean, p.final.low, p.final.high, {}};
     for (const auto& e : p.episodes) r.final_per_instance.push_back(e.empty() ? 0.0 : e.back());

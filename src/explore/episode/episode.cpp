@@ -106,7 +106,7 @@ void require_memory_for_episodes(const std::vector<std::shared_ptr<const World>>
 }
 
 EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const EpisodeConfig& config,
-                          std::uint64_t seed, const std::vector<int>& snapshot_steps) {
+                          std::uint64_t seed, const std::vector<int>& snapshot_steps, EpisodeObserver* observer) {
   Episode ep(instance, config);
   Rng rng(seed);
   EpisodeResult result;
@@ -120,6 +120,7 @@ EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const
     result.snapshots.push_back(std::move(s));
   };
   maybe_snapshot();
+  if (observer) observer->on_state(ep);
   double total = 0.0;
   bool stuck = false;
   for (int t = 1; t <= config.horizon; ++t) {
@@ -132,8 +133,10 @@ EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const
         const int a = policy.select(ep, feasible, rng);
         if (!std::binary_search(feasible.begin(), feasible.end(), a))
           throw std::logic_error("policy " + policy.name() + " chose an infeasible action");
+        if (observer) observer->on_decision(ep, feasible, policy, a);
         reward = ep.apply(a);
         total += reward;
+        if (observer) observer->on_state(ep);
       }
     }
     if (stuck) ++ep.step;  // time passes; nothing is sensed

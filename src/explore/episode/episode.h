@@ -82,10 +82,24 @@ struct EpisodeResult {
 void require_memory_for_episodes(const std::vector<std::shared_ptr<const World>>& worlds, std::size_t concurrent,
                                  std::size_t snapshots, const std::string& what);
 
+/// Watches an episode as run_episode plays it (the HTML report's trace, eval/episode_trace.h): it sees
+/// each decision before its action is applied and each state after a scan. It must not change the
+/// episode, so a watched episode plays exactly as an unwatched one.
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  /// After the start scan, then after each action's scan (steps where nothing was feasible are not states).
+  virtual void on_state(const Episode& episode) = 0;
+  /// `policy` chose `chosen` from `feasible` in the current state; its last_scores() are the scores behind it.
+  virtual void on_decision(const Episode& episode, const std::vector<int>& feasible, const Policy& policy,
+                           int chosen) = 0;
+};
+
 /// Runs `policy` from the start node for `config.horizon` steps or until no action is feasible. The
 /// policy's random choices come from `seed`. Snapshots are taken after each step listed in
-/// `snapshot_steps` (0 = the belief after the start scan).
+/// `snapshot_steps` (0 = the belief after the start scan). `observer`, if any, watches every step.
 EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const EpisodeConfig& config,
-                          std::uint64_t seed, const std::vector<int>& snapshot_steps = {});
+                          std::uint64_t seed, const std::vector<int>& snapshot_steps = {},
+                          EpisodeObserver* observer = nullptr);
 
 }  // namespace explore

@@ -177,7 +177,7 @@ std::shared_ptr<const ProblemInstance> rebuild_instance(const ExperimentConfig& 
 }
 
 ReplayOutcome replay_episode(const ExperimentConfig& c, const ProblemInstance& instance, const EpisodeRecord& r,
-                             const std::vector<int>& snapshot_steps) {
+                             const std::vector<int>& snapshot_steps, EpisodeObserver* observer) {
   ReplayOutcome o;
   o.nodes_match = instance.nodes.size() == r.nodes.size();
   for (std::size_t n = 0; o.nodes_match && n < r.nodes.size(); ++n)
@@ -195,7 +195,7 @@ ReplayOutcome replay_episode(const ExperimentConfig& c, const ProblemInstance& i
                                               return policy_settings_for(one, {instance.world});
                                             }()
                                           : c.policy);
-  o.result = run_episode(instance, *policy, c.episode, r.seed, snapshot_steps);
+  o.result = run_episode(instance, *policy, c.episode, r.seed, snapshot_steps, observer);
   o.path_match = o.result.path == r.path;
   o.rewards_match = o.result.cumulative_reward == r.cumulative_reward && o.result.step_reward == r.step_reward;
   o.costs_match = o.result.cumulative_cost == r.cumulative_cost;
