@@ -120,6 +120,17 @@ if(EXPLORE_BUILD_TESTS)
   add_dependencies(explore_tests explore)
   include(GoogleTest)
   gtest_discover_tests(explore_tests DISCOVERY_TIMEOUT 60)
+  # The HTML report's page: its loader and decoders under node's test runner, and the page of a real
+  # 2D and 3D run in headless Chromium (docs/REPORT.md). Reported as skipped where the page is not built.
+  if(explore_page_cpp MATCHES "report_page.cpp$")
+    file(GLOB explore_web_unit_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/test/*.test.mjs)
+    add_test(NAME Web.DecodersUnderNode COMMAND ${EXPLORE_NODE} --test ${explore_web_unit_tests})
+    add_test(NAME Web.ReportInChromium COMMAND ${CMAKE_SOURCE_DIR}/tests/web/report_in_chromium.sh $<TARGET_FILE:explore>)
+    set_tests_properties(Web.ReportInChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  else()
+    add_test(NAME Web.PageNotBuilt COMMAND sh -c "echo 'SKIPPED: the HTML report page is not built: ${explore_page_reason}'; exit 77")
+    set_tests_properties(Web.PageNotBuilt PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
   # cmake --install into a temporary prefix, then examples/ built against it (docs/API.md). Not in
   # sanitizer builds: a sanitized libexplore.so cannot be loaded by the example, which is not.
   if(NOT EXPLORE_SANITIZE AND NOT EXPLORE_BUILD_FUZZERS)

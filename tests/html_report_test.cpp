@@ -220,8 +220,8 @@ TEST(HtmlReport, EvalWritesThePageAndOneDataFilePerEpisodeAndWorld) {
 
   // An episodes.jsonl that the run does not reproduce is refused, naming the file and the episode.
   std::string jsonl = read_text(dir.file("run/episodes.jsonl"));
-  const std::size_t seed = jsonl.find("\"seed\":");
-  jsonl.insert(seed + 7, "1");
+  const std::size_t rewards = jsonl.find("\"step_reward\":[");
+  jsonl.insert(rewards + 15, "1");  // the first step's reward, 0.x, becomes 10.x
   write_text(dir.file("run/episodes.jsonl"), jsonl);
   explore_test::expect_input_error([&] { write_html_report(dir.file("run"), 1); },
                                    "episodes.jsonl: episode 0 (average_entropy, instance 0) does not reproduce");

@@ -111,9 +111,9 @@ void EpisodeTrace::on_state(const Episode& episode) {
 
 void EpisodeTrace::on_decision(const Episode& episode, const std::vector<int>& feasible, const Policy& policy,
                                int chosen) {
-  if (score_name_.empty()) score_name_ = score_name_of(policy.name());
   const std::vector<double>& scores = policy.last_scores();
   const bool scored = scores.size() == feasible.size();
+  if (scored && score_name_.empty()) score_name_ = score_name_of(policy.name());
   nlohmann::json d = {{"feasible", delta_coded(feasible)}, {"chosen", chosen}};
   d["scores"] = nullptr;
   if (scored) {

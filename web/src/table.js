@@ -1,0 +1,164 @@
+// The results table: one row per policy, sortable by any column, with the paired difference against a
+// reference policy chosen in a select box.
+
+import { h } from './dom.js';
+import { fmt, fmtSigned, fmtCI } from './format.js';
+
+export const HEURISTICS = ['average_entropy', 'occlusion_aware', 'unobserved_voxel', 'rear_side_voxel', 'rear_side_entropy', 'proximity_count'];
+const ORACLES = ['oracle', 'oracle_open_loop', 'hallucinating_oracle', 'oracle_argmax_q', 'greedy'];
+
+export function policyKind(name) {
+  if (HEURISTICS.includes(name)) return 'heuristic';
+  if (ORACLES.includes(name)) return name === 'hallucinating_oracle' ? 'oracle (belief)' : 'clairvoyant';
+  if (name.startsWith('explore:')) return 'learned';
+  if (name === 'random') return 'baseline';
+  return '';
+}
+
+// Policies in config order where the config lists them, then any others in results order.
+export function policyOrder(results) {
+  const names = Object.keys(results.policies || {});
+  const cfg = results.config && Array.isArray(results.config.policies) ? results.config.policies.filter((p) => names.includes(p)) : [];
+  return [...cfg, ...names.filter((n) => !cfg.includes(n))];
+}
+
+export function defaultReference(results, order) {
+  const P = results.policies || {};
+  let best = null;
+  for (const n of HEURISTICS) {
+    const m = P[n] && P[n].final && P[n].final.mean;
+    if (Number.isFinite(m) && (best === null || m > P[best].final.mean)) best = n;
+  }
+  return best ?? order[0] ?? null;
+}
+
+const num = (v) => (Number.isFinite(v) ? v : null);
+
+export function renderTable(container, results) {
+  const P = results.policies || {};
+  const order = policyOrder(results);
+  if (!order.length) {
+    container.appendChild(h('p', { class: 'muted', text: 'results.json lists no policies.' }));
+    return;
+  }
+  const gaps = results.gap_shares || {};
+  const hasGaps = order.some((n) => gaps[n]);
+  let ref = defaultReference(results, order);
+  let sortKey = 'order', sortDir = 1;
+
+  const select = h('select', { id: 'reference-select', 'aria-label': 'reference policy' },
+    order.map((n) => h('option', { value: n, text: n, selected: n === ref })));
+  select.addEventListener('change', () => { ref = select.value; draw(); });
+  const controls = h('div', { class: 'table-controls' },
+    h('label', { for: 'reference-select', text: 'Paired difference against ' }), select,
+    h('span', { class: 'muted hint', text: 'Click a column header to sort.' }));
+
+  const bestFinal = Math.max(...order.map((n) => num(P[n]?.final?.mean) ?? -Infinity));
+  const cols = [
+    { key: 'order', label: '#', title: 'order in the configuration', cls: 'num narrow' },
+    { key: 'policy', label: 'Policy', cls: 'policy' },
+    { key: 'final', label: 'Final reward', title: 'mean final reward (fraction of the coverable objects seen)', cls: 'num' },
+    { key: 'ci', label: '95% CI', cls: 'num ci', sortable: false },
+    { key: 'n', label: 'n', title: 'instances', cls: 'num narrow' },
+    { key: 'path', label: 'Path (m)', title: 'mean path length (metres)', cls: 'num' },
+    { key: 'diff', label: 'Δ vs reference', title: 'paired difference policy − reference over the same instances, with its 95% CI', cls: 'num' },
+  ];
+  if (hasGaps) {
+    cols.push({ key: 'gapOracle', label: 'Gap share: oracle', title: 'learned policies: share of the gap between the best heuristic and the clairvoyant oracle that is closed, with its 95% CI', cls: 'num' });
+    cols.push({ key: 'gapHallu', label: 'halluc. oracle', title: 'learned policies: share of the gap between the best heuristic and the hallucinating oracle that is closed, with its 95% CI', cls: 'num' });
+  }
+
+  const table = h('table', { class: 'results-table', id: 'results-table' });
+  const thead = h('thead');
+  const headRow = h('tr');
+  const ths = cols.map((c) => {
+    const th = h('th', { class: c.cls + (c.sortable === false ? '' : ' sortable'), title: c.title, scope: 'col', 'data-key': c.key }, c.label);
+    if (c.sortable !== false) {
+      th.tabIndex = 0;
+      const go = () => {
+        if (sortKey === c.key) sortDir = -sortDir;
+        else { sortKey = c.key; sortDir = c.key === 'policy' || c.key === 'order' ? 1 : -1; }
+        draw();
+      };
+      th.addEventListener('click', go);
+      th.addEventListener('keydown', (e) => { if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); go(); } });
+    }
+    headRow.appendChild(th);
+    return th;
+  });
+  thead.appendChild(headRow);
+  const tbody = h('tbody');
+  table.append(thead, tbody);
+  container.append(controls, h('div', { class: 'table-scroll' }, table));
+
+  function gapCell(g) {
+    if (!g) return { text: '—', value: null };
+    if (g.defined === false) return { text: 'undefined', value: null, title: 'the gap is not defined (the oracle does not beat the best heuristic)' };
+    return { text: fmt(g.share, 2), ci: fmtCI(g.ci95, 2), value: num(g.share) };
+  }
+
+  function rowData(n, i) {
+    const p = P[n] || {};
+    const pr = ref && n !== ref ? p.paired && p.paired[ref] : null;
+    const g = gaps[n];
+    return {
+      name: n, order: i + 1, final: num(p.final?.mean), ci: p.final?.ci95, n: p.final?.n, path: num(p.mean_path_length),
+      diff: pr ? num(pr.mean) : null, diffci: pr ? pr.ci95 : null, pr, isRef: n === ref,
+      gapOracle: gapCell(g?.vs_oracle), gapHallu: gapCell(g?.vs_hallucinating_oracle), gap: g,
+    };
+  }
+
+  function draw() {
+    const rows = order.map(rowData);
+    const key = (r) => {
+      switch (sortKey) {
+        case 'policy': return r.name;
+        case 'gapOracle': return r.gapOracle.value;
+        case 'gapHallu': return r.gapHallu.value;
+        default: return r[sortKey];
+      }
+    };
+    rows.sort((a, b) => {
+      const ka = key(a), kb = key(b);
+      if (ka == null && kb == null) return a.order - b.order;
+      if (ka == null) return 1;
+      if (kb == null) return -1;
+      if (typeof ka === 'string') return sortDir * ka.localeCompare(kb) || a.order - b.order;
+      return sortDir * (ka - kb) || a.order - b.order;
+    });
+    ths.forEach((th) => {
+      const k = th.dataset.key;
+      th.setAttribute('aria-sort', k === sortKey ? (sortDir > 0 ? 'ascending' : 'descending') : 'none');
+    });
+    tbody.replaceChildren(...rows.map((r) => {
+      const tr = h('tr', { 'data-policy': r.name, class: r.isRef ? 'is-ref' : '' });
+      const kind = policyKind(r.name);
+      tr.appendChild(h('td', { class: 'num narrow muted', text: r.order }));
+      tr.appendChild(h('td', { class: 'policy', title: r.name },
+        h('span', { class: 'policy-name', text: r.name }),
+        kind ? h('span', { class: `badge badge-${kind.split(' ')[0]}`, text: kind }) : null,
+        r.isRef ? h('span', { class: 'badge badge-ref', text: 'reference' }) : null));
+      const fin = h('td', { class: 'num final' + (r.final === bestFinal ? ' best' : ''), text: fmt(r.final) });
+      if (r.final != null) fin.dataset.value = String(r.final);
+      tr.appendChild(fin);
+      tr.appendChild(h('td', { class: 'num ci', text: fmtCI(r.ci) }));
+      tr.appendChild(h('td', { class: 'num narrow muted', text: r.n ?? '—' }));
+      tr.appendChild(h('td', { class: 'num', text: fmt(r.path, 1) }));
+      let sig = '';
+      if (r.diffci && r.diffci.length === 2) sig = r.diffci[0] > 0 ? ' better' : r.diffci[1] < 0 ? ' worse' : '';
+      const unit = r.pr && r.pr.unit ? `CI clustered by ${r.pr.unit}${r.pr.units ? ` (${r.pr.units} units)` : ''}` : null;
+      tr.appendChild(h('td', { class: 'num diff' + sig, title: unit },
+        h('span', { class: 'v', text: r.isRef ? '—' : fmtSigned(r.diff) }),
+        r.isRef || !r.diffci ? null : h('span', { class: 'sub-ci', text: fmtCI(r.diffci, 3, true) })));
+      if (hasGaps) {
+        const bh = r.gap && r.gap.best_heuristic ? `best heuristic: ${r.gap.best_heuristic}` : null;
+        for (const g of [r.gapOracle, r.gapHallu]) {
+          tr.appendChild(h('td', { class: 'num gap', title: g.title || bh },
+            h('span', { class: 'v', text: g.text }), g.ci ? h('span', { class: 'sub-ci', text: g.ci }) : null));
+        }
+      }
+      return tr;
+    }));
+  }
+  draw();
+}
