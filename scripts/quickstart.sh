@@ -2,7 +2,7 @@
 # The README's main job: install what is missing, build, train ExpLOre on a small default
 # (configs/quickstart.yaml) and compare it with the six heuristics, random, greedy and the oracle.
 # Writes out/quickstart/train (model, data set, training.json) and out/quickstart/eval (results.json,
-# curves.png, snapshots, report.md). A second run resumes or reuses the finished training; a run this
+# curves.png, snapshots, report.md, report.html with every episode). A second run resumes or reuses the finished training; a run this
 # build cannot continue (an older build's) is moved aside to out/quickstart/train.previous.DATE.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,6 +21,6 @@ if [[ -f $out/train/config.json ]]; then
 else
   train_fresh
 fi
-./build/explore eval --config configs/quickstart.yaml --out $out/eval --set \
+./build/explore eval --config configs/quickstart.yaml --out $out/eval --episodes --set \
   "policies=[average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,greedy,hallucinating_oracle,oracle,explore:$out/train/model.bin]"
-echo "quickstart: open $out/eval/report.md"
+echo "quickstart: open $out/eval/report.html in a browser (or read $out/eval/report.md)"
