@@ -1,4 +1,5 @@
-// Seeded synthetic 3D worlds: office_desk, ladder, construction_site (src/explore/world/generator.h).
+// Seeded synthetic 3D worlds: office_desk, ladder, construction_site (src/explore/world/generator.h);
+// office_room has its own tests (tests/office_room_test.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -89,7 +90,9 @@ TEST(Generators3D, NamesAndDefaultGrids) {
   std::vector<std::string> names;
   for (const auto& k : generator_kinds())
     if (k.dims == 3) names.push_back(k.name);
-  EXPECT_EQ(names, kNames);
+  std::vector<std::string> expected = kNames;
+  expected.push_back("office_room");  // a room rather than a scene on a floor: tests/office_room_test.cpp
+  EXPECT_EQ(names, expected);
   EXPECT_FALSE(GeneratorConfig("parallel_lines").volumetric());
   const GeneratorConfig desk("office_desk");
   EXPECT_TRUE(desk.volumetric());

@@ -97,7 +97,8 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
 
 /// Throws if any views.* key is given: `why` says why they do not apply.
 void refuse_view_keys(ConfigTree& t, const std::string& why) {
-  for (const char* k : {"views.radius_min", "views.radius_max", "views.height_min", "views.height_max", "views.aim_jitter_deg"})
+  for (const char* k : {"views.placement", "views.radius_min", "views.radius_max", "views.height_min", "views.height_max",
+                        "views.aim_jitter_deg", "views.clearance", "views.pitch_min_deg", "views.pitch_max_deg"})
     if (t.has(k)) throw InputError(t.where(k) + " " + why);
 }
 
@@ -126,11 +127,26 @@ void read_start_and_views(ConfigTree& t, ExperimentConfig& c) {
     return;
   }
   auto& v = c.views;
-  v.radius_min = t.get_double("views.radius_min", v.radius_min);
-  v.radius_max = t.get_double("views.radius_max", v.radius_max);
+  const std::string placement = t.get_string("views.placement", view_placement_name(v.placement));
+  if (placement == "ring") v.placement = ViewPlacement::Ring;
+  else if (placement == "free_space") v.placement = ViewPlacement::FreeSpace;
+  else throw InputError(t.where("views.placement") + " must be ring or free_space, got '" + placement + "'");
+  // The other placement's keys would be ignored: refused instead.
+  const bool ring = v.placement == ViewPlacement::Ring;
+  for (const char* k : ring ? std::vector<const char*>{"views.clearance", "views.pitch_min_deg", "views.pitch_max_deg"}
+                            : std::vector<const char*>{"views.radius_min", "views.radius_max", "views.aim_jitter_deg"})
+    if (t.has(k)) throw InputError(t.where(k) + " does not apply to views.placement: " + placement);
+  if (ring) {
+    v.radius_min = t.get_double("views.radius_min", v.radius_min);
+    v.radius_max = t.get_double("views.radius_max", v.radius_max);
+    v.aim_jitter_deg = t.get_double("views.aim_jitter_deg", v.aim_jitter_deg);
+  } else {
+    v.clearance = t.get_double("views.clearance", v.clearance);
+    v.pitch_min_deg = t.get_double("views.pitch_min_deg", v.pitch_min_deg);
+    v.pitch_max_deg = t.get_double("views.pitch_max_deg", v.pitch_max_deg);
+  }
   v.height_min = t.get_double("views.height_min", v.height_min);
   v.height_max = t.get_double("views.height_max", v.height_max);
-  v.aim_jitter_deg = t.get_double("views.aim_jitter_deg", v.aim_jitter_deg);
   try {
     validate(v, "views.");
   } catch (const InputError& e) {

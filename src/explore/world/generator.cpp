@@ -20,6 +20,7 @@ std::unique_ptr<GeneratorParams> make_floor_plan_params();
 std::unique_ptr<GeneratorParams> make_office_desk_params();
 std::unique_ptr<GeneratorParams> make_ladder_params();
 std::unique_ptr<GeneratorParams> make_construction_site_params();
+std::unique_ptr<GeneratorParams> make_office_room_params();
 
 const std::vector<GeneratorKind>& generator_kinds() {
   // 3D grids: large enough that views on a ring of radius up to 2 m around the scene stay inside.
@@ -38,6 +39,8 @@ const std::vector<GeneratorKind>& generator_kinds() {
       {"ladder", "one ladder or step ladder of random shape", 3, {120, 120, 65, 0.04}, make_ladder_params},
       {"construction_site", "sparse pallets, pipes, barrels, piles and a wall over a wide area", 3,
        {120, 120, 30, 0.1}, make_construction_site_params},
+      {"office_room", "a furnished office: workstations, bookshelves, partitions, cartons hiding each other", 3,
+       {180, 150, 50, 0.05}, make_office_room_params},
   };
   return kinds;
 }

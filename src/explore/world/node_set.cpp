@@ -47,7 +47,7 @@ void sample_planar(const World& world, int count, Rng& rng, std::vector<Pose>& n
 
 void sample_views(const World& world, int count, Rng& rng, const ViewSamplingConfig& vc, std::vector<Pose>& nodes) {
   const auto& g = world.geometry;
-  // Bounding box of the object voxels: its centre is what the views look at.
+  // Bounding box of the object voxels: its centre is what ring views look at.
   int lo[3] = {g.width, g.height, g.depth}, hi[3] = {-1, -1, -1};
   for (std::uint32_t i = 0; i < world.cells.size(); ++i)
     if (world.cells[i] == CellState::Occupied) {
@@ -61,6 +61,15 @@ void sample_views(const World& world, int count, Rng& rng, const ViewSamplingCon
   const double cz = g.origin_z + 0.5 * (lo[2] + hi[2] + 1) * g.resolution;
   const double floor_z = g.origin_z + lo[2] * g.resolution;
   const double jitter = vc.aim_jitter_deg * kPi / 180.0;
+  const int reach = static_cast<int>(std::ceil(vc.clearance / g.resolution - 1e-9));
+  // Free space with clearance: every voxel of the cube around (vx, vy, vz) within `reach` is Free.
+  auto clear = [&](int vx, int vy, int vz) {
+    for (int z = vz - reach; z <= vz + reach; ++z)
+      for (int y = vy - reach; y <= vy + reach; ++y)
+        for (int x = vx - reach; x <= vx + reach; ++x)
+          if (!g.contains(x, y, z) || world.at(x, y, z) != CellState::Free) return false;
+    return true;
+  };
   // Rejection sampling: a draw is kept if its voxel is free. Bounded, so a band that lies entirely in
   // obstacles or outside the grid is an input error rather than a hang.
   const long max_attempts = 1000L * count + 100000L;
@@ -68,19 +77,32 @@ void sample_views(const World& world, int count, Rng& rng, const ViewSamplingCon
   while (static_cast<int>(nodes.size()) < count) {
     if (++attempts > max_attempts)
       throw InputError(world.source + ": could not place " + std::to_string(count) +
-                       " views in free space within views.radius_min..radius_max and views.height_min..height_max");
-    // Uniform in the annulus: radius with density ∝ r.
-    const double r = std::sqrt(rng.uniform(vc.radius_min * vc.radius_min, vc.radius_max * vc.radius_max));
-    const double a = rng.uniform(-kPi, kPi);
+                       (vc.placement == ViewPlacement::Ring
+                            ? " views in free space within views.radius_min..radius_max and views.height_min..height_max"
+                            : " views in free space with views.clearance within views.height_min..height_max"));
     Pose p;
-    p.x = cx + r * std::cos(a);
-    p.y = cy + r * std::sin(a);
+    if (vc.placement == ViewPlacement::Ring) {
+      // Uniform in the annulus: radius with density ∝ r.
+      const double r = std::sqrt(rng.uniform(vc.radius_min * vc.radius_min, vc.radius_max * vc.radius_max));
+      const double a = rng.uniform(-kPi, kPi);
+      p.x = cx + r * std::cos(a);
+      p.y = cy + r * std::sin(a);
+    } else {
+      p.x = g.origin_x + rng.uniform(0.0, g.extent_x());
+      p.y = g.origin_y + rng.uniform(0.0, g.extent_y());
+    }
     p.z = floor_z + rng.uniform(vc.height_min, vc.height_max);
     int vx, vy, vz;
     if (!g.cell_of(p.x, p.y, p.z, vx, vy, vz) || world.at(vx, vy, vz) != CellState::Free) continue;
-    const double dx = cx - p.x, dy = cy - p.y, dz = cz - p.z;
-    p.heading = std::atan2(dy, dx) + rng.uniform(-jitter, jitter);
-    p.pitch = std::atan2(-dz, std::hypot(dx, dy)) + rng.uniform(-jitter, jitter);
+    if (vc.placement == ViewPlacement::FreeSpace) {
+      if (!clear(vx, vy, vz)) continue;
+      p.heading = rng.uniform(-kPi, kPi);
+      p.pitch = rng.uniform(vc.pitch_min_deg, vc.pitch_max_deg) * kPi / 180.0;
+    } else {
+      const double dx = cx - p.x, dy = cy - p.y, dz = cz - p.z;
+      p.heading = std::atan2(dy, dx) + rng.uniform(-jitter, jitter);
+      p.pitch = std::atan2(-dz, std::hypot(dx, dy)) + rng.uniform(-jitter, jitter);
+    }
     nodes.push_back(p);
   }
 }
@@ -103,7 +125,14 @@ void sample_frames(const World& world, int count, Rng& rng, std::vector<Pose>& n
 
 }  // namespace
 
+const char* view_placement_name(ViewPlacement placement) {
+  return placement == ViewPlacement::Ring ? "ring" : "free_space";
+}
+
 void validate(const ViewSamplingConfig& c, const std::string& prefix) {
+  if (!(c.clearance >= 0 && c.clearance <= 2.0)) throw InputError(prefix + "clearance: must be in [0, 2] metres");
+  if (!(c.pitch_min_deg <= c.pitch_max_deg && c.pitch_min_deg >= -90 && c.pitch_max_deg <= 90))
+    throw InputError(prefix + "pitch_min_deg/pitch_max_deg: need -90 <= pitch_min_deg <= pitch_max_deg <= 90");
   if (!(c.radius_min >= 0 && c.radius_min <= c.radius_max && std::isfinite(c.radius_max)))
     throw InputError(prefix + "radius_min/radius_max: need 0 <= radius_min <= radius_max");
   if (!(c.height_min <= c.height_max && std::isfinite(c.height_min) && std::isfinite(c.height_max)))

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "explore/world/generator.h"
+#include "explore/world/generators/office_desk.h"
 #include "explore/world/generators/param_checks.h"
 #include "explore/world/generators/scene3d.h"
 
@@ -469,5 +470,9 @@ void OfficeDeskParams::draw(World& world, Rng& rng) const {
 }  // namespace
 
 std::unique_ptr<GeneratorParams> make_office_desk_params() { return std::make_unique<OfficeDeskParams>(); }
+
+namespace scene3d {
+Scene office_desk_workstation(Rng& rng) { return build_office_desk(OfficeDeskParams{}, rng); }
+}  // namespace scene3d
 
 }  // namespace explore
