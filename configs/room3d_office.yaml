@@ -10,8 +10,8 @@
 #   (60 x 47 degrees), 0.3-3.0 m, every 8th pixel (40 x 30 = 1,200 rays);
 # - T = 30 views within B = 24 m of travel: with this camera the clairvoyant oracle needs about 30 views
 #   to see 80% of what all 100 views see, and 24 m leave under a metre per view, so a route that
-#   wanders runs out (random reaches about twice as much with B = inf). Chosen on the dev split
-#   (docs/STUDY3D.md has the sweep). Travel is straight-line (Euclidean), as in the paper's 3D setting.
+#   wanders runs out (random reaches about 2.5 times as much with B = inf). Chosen on the dev split
+#   (scripts/presets3d_sweep.sh, docs/study3d/presets_sweep.md). Travel is straight-line (Euclidean), as in the paper's 3D setting.
 seed: 1
 budget: 24
 horizon: 30
