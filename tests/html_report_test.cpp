@@ -213,7 +213,7 @@ TEST(HtmlReport, EvalWritesThePageAndOneDataFilePerEpisodeAndWorld) {
 
   // The same files for any thread count; `explore replay --html` writes them again from the run.
   const std::string one = read_text(dir.file("run/report/episodes/000003.js"));
-  const HtmlReportOutcome again = write_html_report(dir.file("run"), 2);
+  const HtmlReportOutcome again = write_html_report(dir.file("run"), true, 2);
   EXPECT_EQ(again.episodes, 4u);
   EXPECT_EQ(read_text(dir.file("run/report/episodes/000003.js")), one);
   EXPECT_EQ(read_text(dir.file("run/report.html")), html);
@@ -223,9 +223,16 @@ TEST(HtmlReport, EvalWritesThePageAndOneDataFilePerEpisodeAndWorld) {
   const std::size_t rewards = jsonl.find("\"step_reward\":[");
   jsonl.insert(rewards + 15, "1");  // the first step's reward, 0.x, becomes 10.x
   write_text(dir.file("run/episodes.jsonl"), jsonl);
-  explore_test::expect_input_error([&] { write_html_report(dir.file("run"), 1); },
+  explore_test::expect_input_error([&] { write_html_report(dir.file("run"), true, 1); },
                                    "episodes.jsonl: episode 0 (average_entropy, instance 0) does not reproduce");
-  explore_test::expect_input_error([&] { write_html_report(dir.file("nowhere"), 1); }, "results.json");
+  explore_test::expect_input_error([&] { write_html_report(dir.file("nowhere"), true, 1); }, "results.json");
+
+  // An eval without --episodes into the same folder writes the table and curves only: the doctored
+  // episodes.jsonl of the earlier run beside it is not read.
+  options.episodes = false;
+  const EvaluationOutcome plain = run_evaluation(options);
+  EXPECT_TRUE(plain.html_written);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("run/report/episodes/000000.js")));
 }
 
 }  // namespace

@@ -160,7 +160,7 @@ int run_replay(const std::string& run_dir, int episode, std::string out_dir, boo
   if (html) {
     if (episode >= 0) throw InputError("--html: writes the report of every episode; leave out --episode");
     Progress progress("report");
-    const HtmlReportOutcome o = write_html_report(run_dir, threads < 0 ? 0 : threads, std::ref(progress));
+    const HtmlReportOutcome o = write_html_report(run_dir, true, threads < 0 ? 0 : threads, std::ref(progress));
     if (!o.written) throw InputError("--html: report.html cannot be written: " + o.skipped);
     std::printf("replay: %zu episodes reproduced exactly; wrote %s/report.html (%zu worlds, largest episode file %.0f KB)\n",
                 o.episodes, run_dir.c_str(), o.worlds, o.largest_episode_bytes / 1024.0);

@@ -42,7 +42,7 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   if (!o.out_dir.empty()) write_report(eval, config, out.results_json, o.out_dir);
   if (o.episodes) write_episodes_jsonl(eval, config, o.out_dir + "/episodes.jsonl");
   if (o.html && !o.out_dir.empty()) {
-    const HtmlReportOutcome html = write_html_report(o.out_dir, config.threads, o.episodes ? o.html_progress : nullptr);
+    const HtmlReportOutcome html = write_html_report(o.out_dir, o.episodes, config.threads, o.episodes ? o.html_progress : nullptr);
     out.html_written = html.written;
     out.html_skipped = html.skipped;
     out.html_largest_episode_bytes = html.largest_episode_bytes;

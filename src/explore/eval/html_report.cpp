@@ -57,7 +57,7 @@ nlohmann::json read_json_file(const std::string& path) {
 
 }  // namespace
 
-HtmlReportOutcome write_html_report(const std::string& run_dir, int threads,
+HtmlReportOutcome write_html_report(const std::string& run_dir, bool with_episodes, int threads,
                                     const std::function<void(std::size_t, std::size_t)>& progress) {
   HtmlReportOutcome out;
   const std::string_view page = report_page_template();
@@ -70,7 +70,7 @@ HtmlReportOutcome write_html_report(const std::string& run_dir, int threads,
   const nlohmann::json results = read_json_file(results_path);
   const std::string episodes_path = run_dir + "/episodes.jsonl";
   std::vector<EpisodeRecord> records;
-  if (std::filesystem::exists(episodes_path)) records = read_episodes_jsonl(episodes_path);
+  if (with_episodes) records = read_episodes_jsonl(episodes_path);  // not an older run's file left beside it
 
   // Episodes of one instance run together on one rebuilt instance; each world's file is written by
   // the first instance on it.

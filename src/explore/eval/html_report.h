@@ -18,11 +18,13 @@ struct HtmlReportOutcome {
   std::size_t page_bytes = 0;             ///< report.html
 };
 
-/// Writes run_dir/report.html and run_dir/report/ for the explore eval run in `run_dir`. Episodes run
-/// on `threads` threads (0 = all cores); the files do not depend on the thread count. `progress(done,
-/// total)` follows the episodes. Throws InputError naming the file for a missing or malformed
-/// results.json or episodes.jsonl, and for an episode that does not reproduce its record.
-HtmlReportOutcome write_html_report(const std::string& run_dir, int threads,
+/// Writes run_dir/report.html and run_dir/report/ for the explore eval run in `run_dir`: with
+/// `episodes`, the viewer of every episode of run_dir/episodes.jsonl (which must exist), else the table
+/// and the curves only. Episodes run on `threads` threads (0 = all cores); the files do not depend on
+/// the thread count. `progress(done, total)` follows the instances. Throws InputError naming the file
+/// for a missing or malformed results.json or episodes.jsonl, and for an episode that does not
+/// reproduce its record.
+HtmlReportOutcome write_html_report(const std::string& run_dir, bool episodes, int threads,
                                     const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 }  // namespace explore
