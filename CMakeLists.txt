@@ -122,7 +122,9 @@ if(EXPLORE_BUILD_TESTS)
   gtest_discover_tests(explore_tests DISCOVERY_TIMEOUT 60)
   # The HTML report's page: its loader and decoders under node's test runner, and the page of a real
   # 2D and 3D run in headless Chromium (docs/REPORT.md). Reported as skipped where the page is not built.
-  if(explore_page_cpp MATCHES "report_page.cpp$")
+  # Not in sanitizer builds: the browser is not instrumented, and HtmlReport.* runs the C++ side there.
+  if(EXPLORE_SANITIZE OR EXPLORE_BUILD_FUZZERS)
+  elseif(explore_page_cpp MATCHES "report_page.cpp$")
     file(GLOB explore_web_unit_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/test/*.test.mjs)
     add_test(NAME Web.DecodersUnderNode COMMAND ${EXPLORE_NODE} --test ${explore_web_unit_tests})
     add_test(NAME Web.ReportInChromium COMMAND ${CMAKE_SOURCE_DIR}/tests/web/report_in_chromium.sh $<TARGET_FILE:explore>)

@@ -44,7 +44,7 @@ bool same_nodes(const std::vector<Pose>& a, const std::vector<Pose>& b) {
 
 TEST(Generators, TheRegistryListsEveryGeneratorWithItsDimensionAndGrid) {
   const std::vector<std::string> expected = {"parallel_lines", "periphery_blocks", "poisson_disks", "block_world",
-                                             "floor_plan", "office_desk", "ladder", "construction_site"};
+                                             "floor_plan", "office_desk", "ladder", "construction_site", "office_room"};
   EXPECT_EQ(explore::generator_names(), expected);
   for (const auto& kind : explore::generator_kinds()) {
     const GeneratorConfig c(kind.name);
