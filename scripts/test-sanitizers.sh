@@ -87,10 +87,11 @@ if [[ "$what" != asan ]]; then
   #                               threads, 2D, 3D and TUM worlds
   #   TumSequence.*               parallel decoding and fusion of depth images
   #   Geodesic.*                  geodesic travel tables, one search per node, 1 vs 2 threads
+  #   HtmlReport.*                report.html's episode traces, one instance per unit, 1 vs 2 threads
   # The other tests run on one thread (nothing for TSan to check). Mpi.* is left out: its ranks run
   # with --threads 1, so TSan would only look at Open MPI's own progress threads and shared-memory
   # transport, which synchronise in uninstrumented code.
-  TSAN_TESTS='^(Training\.|TrainingCli\.|Kinds/XGBoostKinds\.|Cli\.|Replay\.|TumSequence\.|Geodesic\.)'
+  TSAN_TESTS='^(Training\.|TrainingCli\.|Kinds/XGBoostKinds\.|Cli\.|Replay\.|TumSequence\.|Geodesic\.|HtmlReport\.)'
   export TSAN_OPTIONS="halt_on_error=0:exitcode=66:second_deadlock_stack=1"
   # XGBoost (and Open3D) parallelise with OpenMP, i.e. libgomp, which is not built with TSan: its
   # barriers are invisible to TSan, so every OpenMP team reports false races inside libxgboost
