@@ -56,7 +56,7 @@ void BM_CameraView(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const auto v = compute_camera_view(*f.instance.world, f.instance.nodes[i++ % 50], CameraConfig{});
-    benchmark::DoNotOptimize(v.cells.data());
+    benchmark::DoNotOptimize(v);
   }
   state.counters["rays"] = CameraConfig{}.ray_count();
 }
@@ -101,7 +101,7 @@ void BM_BeliefIntegrate3dOctoMap(benchmark::State& state) {
       for (int i = 0; i < cam.rays_x(); ++i, ++r) {
         if (view.ray_has_hit(r)) {
           int cx, cy, cz;
-          g.coords(view.cells[view.ray_hit[r]], cx, cy, cz);
+          g.coords(view.cells.at(view.ray_hit[r]), cx, cy, cz);
           clouds[n].push_back(static_cast<float>(g.cell_center_x(cx)), static_cast<float>(g.cell_center_y(cy)),
                               static_cast<float>(g.cell_center_z(cz)));
         } else {

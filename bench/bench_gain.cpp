@@ -43,7 +43,7 @@ const Fixture& fixture(const std::string& generator) {
   // Cells any node can see: the reachable part of the map.
   std::vector<std::uint8_t> visible(world->cells.size(), 0);
   for (const auto& v : slot->instance.views)
-    for (std::uint32_t c : v.cells) visible[c] = 1;
+    for (std::uint32_t c : v.cells.decoded()) visible[c] = 1;
   std::size_t visible_count = 0;
   for (auto x : visible) visible_count += x;
   Rng rng(3);

@@ -1,7 +1,8 @@
 #pragma once
 // Isler et al.'s six metrics in one hand-written fused loop: the form evaluate_gain had before the
-// metrics became plug-ins (gain/metric_list.h). Kept as the reference that the plug-in walk must equal
-// bit for bit (tests/info_gain_test.cpp) and match in speed (bench/bench_gain.cpp, BM_FusedWalk*).
+// metrics became plug-ins (gain/metric_list.h), reading the rays as the plug-in walk does. Kept as the
+// reference that the plug-in walk must equal bit for bit (tests/info_gain_test.cpp) and match in speed
+// (bench/bench_gain.cpp, BM_FusedWalk*).
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -14,25 +15,31 @@ namespace explore_reference {
 using explore::CellBelief;
 using explore::EvidenceGrid;
 using explore::NodeView;
+using explore::RayCells;
 
-inline std::array<double, 6> hand_fused_six(const EvidenceGrid& belief, const NodeView& view) {
+template <class Rays>
+std::array<double, 6> hand_fused_six(const EvidenceGrid& belief, const NodeView& view, const Rays rays) {
   const CellBelief* cells = belief.cells().data();
   const std::uint8_t* proximity = belief.proximity().data();
   const float free_below = belief.free_below(), occupied_above = belief.occupied_above();
   double entropy_sum = 0, occlusion = 0, unobserved = 0, rear_entropy = 0, proximity_sum = 0;
   long cell_count = 0, rear_rays = 0;
-  const std::size_t rays = view.ray_count();
-  const std::size_t last = view.cells.empty() ? 0 : view.cells.size() - 1;
-  for (std::size_t r = 0; r < rays; ++r) {
+  const std::size_t ray_count = view.ray_count();
+  for (std::size_t r = 0; r < ray_count; ++r) {
     double visibility = 1.0, unknown_run = 0.0;
     bool previous_unknown = false;
-    const std::uint32_t begin = view.ray_begin[r], end = view.ray_begin[r + 1];
+    const std::uint32_t begin = view.ray_begin(r), end = view.ray_end(r);
+    // The belief record of a cell a few steps ahead: the walk jumps through the grid (a 3D ray
+    // crosses its layers), and its next cells are known from the ray long before use.
+    std::uint32_t next = rays.first(r), lead = rays.lead(r);
     std::uint32_t i = begin;
     for (; i < end; ++i) {
-      const std::uint32_t c = view.cells[i];
-      // The belief record of a cell a few steps ahead: the walk jumps through the grid (a 3D ray
-      // crosses its layers), and its next addresses are known from the index list long before use.
-      __builtin_prefetch(&cells[view.cells[std::min<std::size_t>(i + 24, last)]]);
+      const std::uint32_t c = next;
+      next = rays.next(c, i + 1);
+      if (i + RayCells::kLead + 1 < end) {  // the lead cell is i + kLead: step it on
+        lead = rays.next(lead, i + RayCells::kLead + 1);
+        __builtin_prefetch(&cells[lead]);
+      }
       const float p = cells[c].p;
       const double weighted = visibility * cells[c].entropy;
       entropy_sum += cells[c].entropy;
@@ -65,6 +72,10 @@ inline std::array<double, 6> hand_fused_six(const EvidenceGrid& belief, const No
   g[4] = rear_entropy;
   g[5] = proximity_sum;
   return g;
+}
+
+inline std::array<double, 6> hand_fused_six(const EvidenceGrid& belief, const NodeView& view) {
+  return view.cells.visit([&](const auto& rays) { return hand_fused_six(belief, view, rays); });
 }
 
 }  // namespace explore_reference

@@ -29,11 +29,11 @@ GridGeometry strip(int n) {
 /// position in the ray), or without a hit if hit_at < 0.
 NodeView line_view(std::uint32_t first, std::uint32_t count, int hit_at) {
   NodeView v;
-  for (std::uint32_t i = 0; i < count; ++i) v.cells.push_back(first + i);
-  v.ray_begin = {0, count};
+  std::vector<std::uint32_t> cells;
+  for (std::uint32_t i = 0; i < count; ++i) cells.push_back(first + i);
+  v.cells = explore::RayCells(cells, {0, count});
   const std::uint32_t hit = hit_at < 0 ? count : static_cast<std::uint32_t>(hit_at);
   v.ray_hit = {hit};
-  for (std::uint32_t i = 0; i < hit; ++i) v.free_cells.push_back(first + i);
   if (hit < count) v.hit_cells.push_back(first + hit);
   return v;
 }
@@ -133,8 +133,8 @@ void expect_fan_premise(const explore::World& w, const NodeView& v, int rays) {
   const std::uint32_t pose_cell = w.geometry.index(10, 10), wall_cell = w.geometry.index(15, 10);
   int pose_count = 0, wall_hits = 0;
   for (std::size_t r = 0; r < v.ray_count(); ++r) {
-    pose_count += v.cells[v.ray_begin[r]] == pose_cell;
-    wall_hits += v.ray_has_hit(r) && v.cells[v.ray_hit[r]] == wall_cell;
+    pose_count += v.cells.at(v.ray_begin(r)) == pose_cell;
+    wall_hits += v.ray_has_hit(r) && v.cells.at(v.ray_hit[r]) == wall_cell;
   }
   ASSERT_EQ(pose_count, rays);  // the premise: the cell is on every ray
   ASSERT_EQ(wall_hits, rays);

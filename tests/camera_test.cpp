@@ -128,23 +128,28 @@ TEST(Camera, NodeViewMeasuresFreeSpaceUpToTheBoxAndWalksBeyond) {
   int hits = 0;
   for (std::size_t r = 0; r < view.ray_count(); ++r) {
     if (!view.ray_has_hit(r)) {
-      EXPECT_EQ(view.free_end(r), view.ray_begin[r + 1]);  // the ray ran to max range or the border
+      EXPECT_EQ(view.free_end(r), view.ray_end(r));  // the ray ran to max range or the border
       continue;
     }
     ++hits;
     int cx, cy, cz;
-    g.coords(view.cells[view.ray_hit[r]], cx, cy, cz);
+    g.coords(view.cells.at(view.ray_hit[r]), cx, cy, cz);
     EXPECT_EQ(cx, 30) << "the hit voxel is on the face x = 1.5";
-    for (std::uint32_t i = view.ray_begin[r]; i < view.ray_hit[r]; ++i)
-      EXPECT_EQ(world.cells[view.cells[i]], explore::CellState::Free);
-    EXPECT_GT(view.ray_begin[r + 1], view.ray_hit[r] + 1) << "cells beyond the hit stay in the view for the metrics";
+    std::uint32_t i = view.ray_begin(r);
+    view.cells.for_each_cell(r, [&](std::uint32_t cell) {
+      if (i++ < view.ray_hit[r]) {
+        EXPECT_EQ(world.cells[cell], explore::CellState::Free);
+      }
+    });
+    EXPECT_GT(view.ray_end(r), view.ray_hit[r] + 1) << "cells beyond the hit stay in the view for the metrics";
   }
   // Rays hitting the face: pixel blocks within ± 105 px of the centre, 8 px apart: about 26 x 26.
   EXPECT_GT(hits, 24 * 24);
   EXPECT_LT(hits, 28 * 28);
   // Hit cells are exactly the face voxels that rays reach; free cells never include a hit cell.
-  for (std::uint32_t h : view.hit_cells)
-    EXPECT_FALSE(std::binary_search(view.free_cells.begin(), view.free_cells.end(), h));
+  const auto measured = view.measured_cells(g.size());
+  EXPECT_EQ(measured.hit, view.hit_cells);
+  for (std::uint32_t h : view.hit_cells) EXPECT_FALSE(std::binary_search(measured.free.begin(), measured.free.end(), h));
 }
 
 TEST(Camera, TooNearSurfaceMarksNothing) {
@@ -152,7 +157,7 @@ TEST(Camera, TooNearSurfaceMarksNothing) {
   const auto view = explore::compute_camera_view(world, Pose{1.2, 1.0, 0.0, 1.0}, CameraConfig{});
   std::size_t center = 30 * 80 + 40;  // ray (40, 30): the image centre
   ASSERT_FALSE(view.ray_has_hit(center));
-  EXPECT_EQ(view.free_end(center), view.ray_begin[center]);
+  EXPECT_EQ(view.free_end(center), view.ray_begin(center));
   EXPECT_TRUE(view.hit_cells.empty());
 }
 

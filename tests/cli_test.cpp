@@ -210,7 +210,7 @@ TEST_F(CliErrors, RunsThatWouldNotFitInMemoryAreRefusedUpFront) {
   unsetenv("EXPLORE_MEMORY_LIMIT");
   expect_input_error(e, {"eval needs about", "GB", "2 episodes at a time", "available", "fewer threads"});
   expect_input_error(t, {"train needs about", "available"});
-  expect_input_error(views, {"train needs about", "instances whose views take about", "fewer nodes"});
+  expect_input_error(views, {"train needs about", "instances of about", "mostly their views", "fewer nodes"});
   expect_input_error(bad, {"EXPLORE_MEMORY_LIMIT"});
   EXPECT_EQ(eval(config(kBaseConfig)).status, 0) << "without the cap the small run fits";
 }

@@ -39,8 +39,8 @@ TEST(Gain3d, OneRayThroughAHandSetVoxelColumn) {
   p.pitch = 3.14159265358979323846 / 2;  // straight down
   const auto view = explore::compute_camera_view(world, p, pinhole_ray(10));
   ASSERT_EQ(view.ray_count(), 1u);
-  ASSERT_EQ(view.ray_begin[1], 6u) << "the ray walks all six voxels to the bottom of the grid";
-  for (int i = 0; i < 6; ++i) EXPECT_EQ(view.cells[i], world.geometry.index(0, 0, 5 - i));
+  ASSERT_EQ(view.ray_end(0), 6u) << "the ray walks all six voxels to the bottom of the grid";
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(view.cells.at(i), world.geometry.index(0, 0, 5 - i));
   const auto g = explore::evaluate_gain(belief, view);
   // The walk visits z = 5 (0.5), 4 (0.1), 3 (0.5), 2 (0.5), 1 (0.95, occupied: included, then stop).
   // Visibility P_v: 1, 0.5, 0.45, 0.225, 0.1125.
@@ -95,7 +95,7 @@ TEST(Gain3d, BeliefUpdateFromACameraViewMarksFreeSpaceAndTheSurface) {
     EXPECT_EQ(world.cells[h], explore::CellState::Occupied);
     EXPECT_GT(belief.probability(h), 0.5);
   }
-  for (auto f : view.free_cells) {
+  for (auto f : view.measured_cells(world.geometry.size()).free) {
     EXPECT_EQ(world.cells[f], explore::CellState::Free);
     EXPECT_LT(belief.probability(f), 0.5);
   }

@@ -63,7 +63,7 @@ TEST(GainCache, EpisodeGainsMatchAFreshEvaluationAtEveryStep) {
   const explore::NodeView& v = inst.views[1];
   ASSERT_FALSE(v.cells.empty());
   const GainVector old = ep.gain(1);
-  for (std::uint32_t c : v.cells) ep.belief.set_probability(c, 0.5);
+  for (std::uint32_t c : v.cells.decoded()) ep.belief.set_probability(c, 0.5);
   EXPECT_TRUE(same_bits(ep.gain(1), explore::evaluate_gain(ep.belief, v)));
   EXPECT_FALSE(same_bits(ep.gain(1), old));
 }

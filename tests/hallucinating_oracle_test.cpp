@@ -74,8 +74,7 @@ TEST(RayLikelihood, CountsAgreeingAndDisagreeingCells) {
   w.geometry.width = 6, w.geometry.height = 1;
   w.cells.assign(6, CellState::Free);
   NodeView v;  // one ray crossing cells 0..3 free and hitting cell 4
-  v.cells = {0, 1, 2, 3, 4, 5};
-  v.ray_begin = {0, 6};
+  v.cells = explore::RayCells({0, 1, 2, 3, 4, 5}, {0, 6});
   v.ray_hit = {4};
   const double eps = 0.1;
   // No object at 4 in w: four agreeing free cells, one disagreeing hit.

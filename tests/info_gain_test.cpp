@@ -34,16 +34,17 @@ GridGeometry strip(int n) {
   return g;
 }
 
-/// A view whose rays list the given cells (the metrics read only cells and ray_begin).
+/// A view whose rays list the given cells (the metrics read only the cells).
 NodeView view_of(const std::vector<std::vector<std::uint32_t>>& rays) {
   NodeView v;
+  std::vector<std::uint32_t> cells, ray_begin;
   for (const auto& ray : rays) {
-    v.ray_begin.push_back(static_cast<std::uint32_t>(v.cells.size()));
-    v.cells.insert(v.cells.end(), ray.begin(), ray.end());
-    v.ray_hit.push_back(0);
+    ray_begin.push_back(static_cast<std::uint32_t>(cells.size()));
+    cells.insert(cells.end(), ray.begin(), ray.end());
   }
-  v.ray_begin.push_back(static_cast<std::uint32_t>(v.cells.size()));
-  for (std::size_t r = 0; r < rays.size(); ++r) v.ray_hit[r] = v.ray_begin[r + 1];
+  ray_begin.push_back(static_cast<std::uint32_t>(cells.size()));
+  v.cells = explore::RayCells(cells, ray_begin);
+  for (std::size_t r = 0; r < rays.size(); ++r) v.ray_hit.push_back(v.ray_end(r));
   return v;
 }
 
@@ -173,7 +174,6 @@ TEST(InfoGain, ProximityCountSumsWeightsOfUnknownCells) {
   // A scan along cells 0..9 that hits cell 2 gives cells 3..8 proximity weights 6, 5, 4, 3, 2, 1.
   NodeView scan = view_of({{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}});
   scan.ray_hit = {2};
-  scan.free_cells = {0, 1};
   scan.hit_cells = {2};
   b.integrate(scan);
   ASSERT_EQ(b.proximity()[3], 6);
@@ -242,6 +242,46 @@ TEST(InfoGain, PluginWalkEqualsTheHandFusedLoopBitForBit) {
     }
   }
   EXPECT_EQ(compared, 12u * 60u);
+}
+
+/// A view's rays read from plain lists (its decoded cells): the input of the reference walk below.
+struct ListRays {
+  const std::vector<std::uint32_t>& cells;
+  const NodeView& view;
+  std::uint32_t at(std::size_t i) const { return i < cells.size() ? cells[i] : 0; }
+  std::uint32_t first(std::size_t r) const { return at(view.ray_begin(r)); }
+  std::uint32_t lead(std::size_t r) const { return at(view.cells.lead_position(r)); }
+  std::uint32_t next(std::uint32_t, std::uint32_t i) const { return at(i); }
+};
+
+void expect_walk_of_lists(const EvidenceGrid& belief, const NodeView& view) {
+  const std::vector<std::uint32_t> cells = view.cells.decoded();
+  const GainVector g = explore::evaluate_gain(belief, view);
+  const auto want = explore_reference::hand_fused_six(belief, view, ListRays{cells, view});
+  for (int k = 0; k < 6; ++k) ASSERT_EQ(std::memcmp(&g[k], &want[k], sizeof(double)), 0) << "metric " << k;
+}
+
+TEST(InfoGain, BothRayFormsWalkAsThePlainListsBitForBit) {
+  // Coded views (a laser's, one byte per cell) and a plain one (rays of unrelated cells: too many
+  // distinct steps for the codes) give the metrics of the same walk over their cells as plain lists.
+  explore::GeneratorConfig gen("block_world");
+  gen.width = gen.height = 120;
+  auto world = std::make_shared<const explore::World>(explore::generate_world(gen, 5));
+  const explore::ProblemInstance inst =
+      explore::build_instance(world, explore::sample_nodes(*world, 20, 9), explore::LaserConfig{}, "walk");
+  EvidenceGrid belief(world->geometry, BeliefConfig{});
+  for (int n = 0; n < 5; ++n) belief.integrate(inst.views[n]);
+  for (const NodeView& view : inst.views) {
+    ASSERT_TRUE(view.cells.coded());
+    expect_walk_of_lists(belief, view);
+  }
+  explore::Rng rng(4);
+  std::vector<std::vector<std::uint32_t>> rays(300);
+  for (auto& ray : rays)
+    for (std::size_t k = rng.index(40); k > 0; --k) ray.push_back(static_cast<std::uint32_t>(rng.index(world->cells.size())));
+  const NodeView plain = view_of(rays);
+  ASSERT_FALSE(plain.cells.coded());
+  expect_walk_of_lists(belief, plain);
 }
 
 }  // namespace

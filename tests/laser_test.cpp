@@ -30,6 +30,8 @@ LaserConfig single_ray(double range) {
   return c;
 }
 
+std::vector<std::uint32_t> free_cells(const NodeView& v, const World& w) { return v.measured_cells(w.geometry.size()).free; }
+
 std::vector<std::uint32_t> row_cells(const World& w, int from, int to, int cy) {
   std::vector<std::uint32_t> out;
   for (int cx = from; from <= to ? cx <= to : cx >= to; cx += from <= to ? 1 : -1) out.push_back(w.geometry.index(cx, cy));
@@ -42,27 +44,27 @@ TEST(Laser, RayStopsMeasuringAtFirstOccupiedCellButCellsContinue) {
   set_cell(w, 6, 5, CellState::Occupied);  // second obstacle on the same ray: not a hit of this ray
   const NodeView v = explore::compute_laser_view(w, Pose{0.5, 5.5, 0.0}, single_ray(100.0));
   ASSERT_EQ(v.ray_count(), 1u);
-  ASSERT_EQ(v.ray_begin.size(), 2u);
+  ASSERT_EQ(v.cells.ray_count(), 1u);
   // The cell list ignores obstacles and runs to the map border: cells (0..9, 5).
-  EXPECT_EQ(v.cells, row_cells(w, 0, 9, 5));
-  EXPECT_EQ(v.ray_begin[0], 0u);
-  EXPECT_EQ(v.ray_begin[1], 10u);
+  EXPECT_EQ(v.cells.decoded(), row_cells(w, 0, 9, 5));
+  EXPECT_EQ(v.ray_begin(0), 0u);
+  EXPECT_EQ(v.ray_end(0), 10u);
   // The measurement ends at position 4, the first occupied cell.
   EXPECT_EQ(v.ray_hit[0], 4u);
   EXPECT_TRUE(v.ray_has_hit(0));
   EXPECT_EQ(v.hit_cells, std::vector<std::uint32_t>{w.geometry.index(4, 5)});
-  EXPECT_EQ(v.free_cells, row_cells(w, 0, 3, 5));  // ascending indices, same as the row order here
+  EXPECT_EQ(free_cells(v, w), row_cells(w, 0, 3, 5));  // ascending indices, same as the row order here
 }
 
 TEST(Laser, RayTowardsNegativeX) {
   World w = free_world(10, 4);
   set_cell(w, 3, 2, CellState::Occupied);
   const NodeView v = explore::compute_laser_view(w, Pose{8.5, 2.5, kPi}, single_ray(100.0));
-  EXPECT_EQ(v.cells, row_cells(w, 8, 0, 2));
+  EXPECT_EQ(v.cells.decoded(), row_cells(w, 8, 0, 2));
   EXPECT_EQ(v.ray_hit[0], 5u);  // cells 8, 7, 6, 5, 4 before the hit at 3
   EXPECT_EQ(v.hit_cells, std::vector<std::uint32_t>{w.geometry.index(3, 2)});
   auto expected_free = row_cells(w, 4, 8, 2);
-  EXPECT_EQ(v.free_cells, expected_free);
+  EXPECT_EQ(free_cells(v, w), expected_free);
 }
 
 TEST(Laser, OutsideCellEndsRayWithoutHit) {
@@ -70,11 +72,11 @@ TEST(Laser, OutsideCellEndsRayWithoutHit) {
   set_cell(w, 3, 5, CellState::Outside);
   set_cell(w, 6, 5, CellState::Occupied);  // beyond the Outside cell: never reached
   const NodeView v = explore::compute_laser_view(w, Pose{0.5, 5.5, 0.0}, single_ray(100.0));
-  EXPECT_EQ(v.cells, row_cells(w, 0, 2, 5));
+  EXPECT_EQ(v.cells.decoded(), row_cells(w, 0, 2, 5));
   EXPECT_FALSE(v.ray_has_hit(0));
-  EXPECT_EQ(v.ray_hit[0], v.ray_begin[1]);
+  EXPECT_EQ(v.ray_hit[0], v.ray_end(0));
   EXPECT_TRUE(v.hit_cells.empty());
-  EXPECT_EQ(v.free_cells, row_cells(w, 0, 2, 5));
+  EXPECT_EQ(free_cells(v, w), row_cells(w, 0, 2, 5));
 }
 
 TEST(Laser, MaximumRangeEndsRayWithoutHit) {
@@ -82,7 +84,7 @@ TEST(Laser, MaximumRangeEndsRayWithoutHit) {
   set_cell(w, 6, 5, CellState::Occupied);
   // From x = 0.5 a 3.2 m ray ends at x = 3.7, in cell 3: cells 0..3, the obstacle at 6 is out of range.
   const NodeView v = explore::compute_laser_view(w, Pose{0.5, 5.5, 0.0}, single_ray(3.2));
-  EXPECT_EQ(v.cells, row_cells(w, 0, 3, 5));
+  EXPECT_EQ(v.cells.decoded(), row_cells(w, 0, 3, 5));
   EXPECT_FALSE(v.ray_has_hit(0));
   EXPECT_TRUE(v.hit_cells.empty());
   // Obstacle at exactly the last cell in range: hit.
@@ -104,14 +106,14 @@ TEST(Laser, SharedCellsAreListedOnceInFreeAndHitSets) {
   ASSERT_EQ(v.ray_count(), 2u);
   for (std::size_t r = 0; r < 2; ++r) {
     ASSERT_TRUE(v.ray_has_hit(r));
-    EXPECT_EQ(v.cells[v.ray_hit[r]], w.geometry.index(5, 5));
-    EXPECT_EQ(v.ray_hit[r] - v.ray_begin[r], 3u);  // cells 2, 3, 4 before the wall
+    EXPECT_EQ(v.cells.at(v.ray_hit[r]), w.geometry.index(5, 5));
+    EXPECT_EQ(v.ray_hit[r] - v.ray_begin(r), 3u);  // cells 2, 3, 4 before the wall
   }
   EXPECT_EQ(v.hit_cells, std::vector<std::uint32_t>{w.geometry.index(5, 5)});
-  EXPECT_EQ(v.free_cells, row_cells(w, 2, 4, 5));
+  EXPECT_EQ(free_cells(v, w), row_cells(w, 2, 4, 5));
   // Both rays still list the cells behind the wall (to the border): 8 cells each.
-  EXPECT_EQ(v.ray_begin[1] - v.ray_begin[0], 8u);
-  EXPECT_EQ(v.ray_begin[2] - v.ray_begin[1], 8u);
+  EXPECT_EQ(v.ray_end(0) - v.ray_begin(0), 8u);
+  EXPECT_EQ(v.ray_end(1) - v.ray_begin(1), 8u);
 }
 
 TEST(Laser, RayCountAndAngularLayout) {
@@ -128,12 +130,12 @@ TEST(Laser, RayCountAndAngularLayout) {
     c.range = 40.0;
     const NodeView v = explore::compute_laser_view(w, pose, c);
     ASSERT_EQ(v.ray_count(), static_cast<std::size_t>(k.rays));
-    ASSERT_EQ(v.ray_begin.size(), static_cast<std::size_t>(k.rays) + 1);
-    EXPECT_EQ(v.ray_begin.back(), v.cells.size());
+    ASSERT_EQ(v.cells.ray_count(), static_cast<std::size_t>(k.rays));
+    EXPECT_EQ(v.ray_end(k.rays - 1), v.cells.size());
     EXPECT_TRUE(v.hit_cells.empty());  // nothing to hit in an empty world
     const double fov = k.fov_deg * kPi / 180.0;
     for (int r = 0; r < k.rays; ++r) {
-      const std::uint32_t first = v.cells[v.ray_begin[r]], last = v.cells[v.ray_begin[r + 1] - 1];
+      const std::uint32_t first = v.cells.at(v.ray_begin(r)), last = v.cells.at(v.ray_end(r) - 1);
       EXPECT_EQ(first, w.geometry.index(50, 49)) << "ray " << r << " must start in the pose's cell";
       // The last cell's centre lies within half a cell diagonal of the ray's end point (40 m away), so its
       // bearing from the pose is within atan(0.71 / 39.3) ≈ 1.04° of the ray's angle.

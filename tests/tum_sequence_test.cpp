@@ -324,8 +324,8 @@ TEST_F(TumSequence, RecordedViewsMatchRayCasts) {
       }
       ++hits;
       int ax, ay, az, bx, by, bz;
-      w.geometry.coords(rec.cells[rec.ray_hit[r]], ax, ay, az);
-      truth.geometry.coords(cast.cells[cast.ray_hit[r]], bx, by, bz);
+      w.geometry.coords(rec.cells.at(rec.ray_hit[r]), ax, ay, az);
+      truth.geometry.coords(cast.cells.at(cast.ray_hit[r]), bx, by, bz);
       const double d = std::max({std::abs(w.geometry.cell_center_x(ax) - truth.geometry.cell_center_x(bx)),
                                  std::abs(w.geometry.cell_center_y(ay) - truth.geometry.cell_center_y(by)),
                                  std::abs(w.geometry.cell_center_z(az) - truth.geometry.cell_center_z(bz))});

@@ -103,7 +103,6 @@ struct Planner::State {
     instance.label = "planner candidates";
     for (const Pose& pose : candidates) instance.views.push_back(compute_node_view(*region, pose, config.sensor));
     instance.views.emplace_back();
-    instance.views.back().ray_begin.push_back(0);
     for (const NodeView& view : instance.views) instance.view_boxes.push_back(view_box(region->geometry, view));
     instance.object_hits.assign(instance.nodes.size(), {});
     instance.distances = distance_table(instance.nodes);

@@ -64,25 +64,30 @@ void EvidenceGrid::assign_contents(const EvidenceGrid& other) {
 
 void EvidenceGrid::integrate(const NodeView& view) {
   ++revision_;
-  if (config_.per_ray_updates) {
-    for (std::size_t r = 0; r < view.ray_count(); ++r) {
-      for (std::uint32_t i = view.ray_begin[r]; i < view.free_end(r); ++i) update(view.cells[i], l_miss_);
-      if (view.ray_has_hit(r)) update(view.cells[view.ray_hit[r]], l_hit_);
-    }
-  } else {
-    for (std::uint32_t c : view.free_cells) update(c, l_miss_);
-    for (std::uint32_t c : view.hit_cells) update(c, l_hit_);
+  const bool per_ray = config_.per_ray_updates;
+  if (!per_ray) {
+    const NodeView::MeasuredCells measured = view.measured_cells(cache_.size());
+    for (std::uint32_t c : measured.free) update(c, l_miss_);
+    for (std::uint32_t c : measured.hit) update(c, l_hit_);
   }
+  // One pass along each ray: its updates (per ray), then the proximity weights of the cells behind its
+  // hit. A weight is a maximum over rays and an update does not read it, so interleaving the two
+  // leaves every value as two separate passes would.
   const int depth = config_.proximity_depth;
-  if (depth == 0) return;
-  for (std::size_t r = 0; r < view.ray_count(); ++r) {
-    if (!view.ray_has_hit(r)) continue;
-    const std::uint32_t end = view.ray_begin[r + 1];
-    for (int k = 1; k <= depth && view.ray_hit[r] + k < end; ++k) {
-      const std::uint32_t cell = view.cells[view.ray_hit[r] + k];
-      proximity_[cell] = std::max<std::uint8_t>(proximity_[cell], static_cast<std::uint8_t>(depth + 1 - k));
+  view.cells.visit([&](const auto& rays) {
+    for (std::size_t r = 0; r < view.ray_count(); ++r) {
+      std::uint32_t c = rays.first(r), i = view.ray_begin(r);
+      if (per_ray)
+        for (; i < view.free_end(r); c = rays.next(c, ++i)) update(c, l_miss_);
+      if (!view.ray_has_hit(r) || (!per_ray && depth == 0)) continue;
+      while (i < view.ray_hit[r]) c = rays.next(c, ++i);
+      if (per_ray) update(c, l_hit_);
+      for (int k = 1; k <= depth && i + 1 < view.ray_end(r); ++k) {
+        c = rays.next(c, ++i);
+        proximity_[c] = std::max<std::uint8_t>(proximity_[c], static_cast<std::uint8_t>(depth + 1 - k));
+      }
     }
-  }
+  });
 }
 
 }  // namespace explore

@@ -90,15 +90,28 @@ double Episode::apply(int a) {
   return static_cast<double>(coverage.add(a)) / static_cast<double>(instance.coverable);
 }
 
+namespace {
+
+double largest_world(const std::vector<std::shared_ptr<const World>>& worlds) {
+  double largest = 0;
+  for (const auto& w : worlds) largest = std::max(largest, static_cast<double>(w->cells.size()));
+  return largest;
+}
+
+}  // namespace
+
+double episode_memory_bytes(const std::vector<std::shared_ptr<const World>>& worlds, std::size_t concurrent,
+                            std::size_t snapshots) {
+  double held = 0;
+  for (const auto& w : worlds) held += static_cast<double>(w->cells.size());
+  const double largest = largest_world(worlds);
+  return held + static_cast<double>(concurrent) * kEpisodeBytesPerCell * largest +
+         static_cast<double>(snapshots) * 4.0 * largest;
+}
+
 void require_memory_for_episodes(const std::vector<std::shared_ptr<const World>>& worlds, std::size_t concurrent,
                                  std::size_t snapshots, const std::string& what) {
-  double held = 0, largest = 0;
-  for (const auto& w : worlds) {
-    held += static_cast<double>(w->cells.size());
-    largest = std::max(largest, static_cast<double>(w->cells.size()));
-  }
-  const double bytes = held + static_cast<double>(concurrent) * kEpisodeBytesPerCell * largest +
-                       static_cast<double>(snapshots) * 4.0 * largest;
+  const double bytes = episode_memory_bytes(worlds, concurrent, snapshots), largest = largest_world(worlds);
   char detail[160];
   std::snprintf(detail, sizeof detail, "%zu worlds of up to %.0f cells, %zu episodes at a time at %.0f bytes per cell",
                 worlds.size(), largest, concurrent, kEpisodeBytesPerCell);

@@ -77,8 +77,13 @@ struct EpisodeResult {
   std::vector<std::pair<std::string, std::vector<double>>> diagnostics;
 };
 
-/// Refuses (InputError naming `what`) a run whose worlds plus `concurrent` running episodes on the
-/// largest of them (and `snapshots` stored beliefs) would not fit in memory (core/memory.h).
+/// Bytes of the worlds plus `concurrent` running episodes on the largest of them (and `snapshots` stored
+/// beliefs).
+double episode_memory_bytes(const std::vector<std::shared_ptr<const World>>& worlds, std::size_t concurrent,
+                            std::size_t snapshots);
+
+/// Refuses (InputError naming `what`) a run whose episode_memory_bytes would not fit in memory
+/// (core/memory.h).
 void require_memory_for_episodes(const std::vector<std::shared_ptr<const World>>& worlds, std::size_t concurrent,
                                  std::size_t snapshots, const std::string& what);
 

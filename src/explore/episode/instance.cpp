@@ -8,16 +8,27 @@ namespace explore {
 
 CellBox view_box(const GridGeometry& g, const NodeView& view) {
   CellBox box;
-  for (std::uint32_t c : view.cells) {
-    int xyz[3];
-    g.coords(c, xyz[0], xyz[1], xyz[2]);
-    for (int k = 0; k < 3; ++k) {
-      if (box.lo[k] > box.hi[k]) box.lo[k] = box.hi[k] = xyz[k];  // first cell
-      box.lo[k] = std::min(box.lo[k], xyz[k]);
-      box.hi[k] = std::max(box.hi[k], xyz[k]);
-    }
-  }
+  for (std::size_t r = 0; r < view.ray_count(); ++r)
+    view.cells.for_each_cell(r, [&](std::uint32_t c) {
+      int xyz[3];
+      g.coords(c, xyz[0], xyz[1], xyz[2]);
+      for (int k = 0; k < 3; ++k) {
+        if (box.lo[k] > box.hi[k]) box.lo[k] = box.hi[k] = xyz[k];  // first cell
+        box.lo[k] = std::min(box.lo[k], xyz[k]);
+        box.hi[k] = std::max(box.hi[k], xyz[k]);
+      }
+    });
   return box;
+}
+
+std::size_t ProblemInstance::heap_bytes() const {
+  std::size_t bytes = nodes.capacity() * sizeof(Pose) + views.capacity() * sizeof(NodeView) +
+                      object_hits.capacity() * sizeof(object_hits[0]) +
+                      (object_cells.capacity() + object_node_begin.capacity() + object_nodes.capacity()) * sizeof(std::uint32_t) +
+                      label.capacity() + distances.capacity() * sizeof(double) + view_boxes.capacity() * sizeof(CellBox);
+  for (const NodeView& v : views) bytes += v.heap_bytes();
+  for (const auto& hits : object_hits) bytes += hits.capacity() * sizeof(std::uint32_t);
+  return bytes;
 }
 
 std::vector<double> distance_table(const std::vector<Pose>& nodes) {

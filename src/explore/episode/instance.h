@@ -56,6 +56,9 @@ struct ProblemInstance {
   std::vector<CellBox> view_boxes;
 
   std::size_t object_count() const { return object_cells.size(); }
+  /// Bytes this instance holds on the heap, its world apart (shared, and counted with the episodes):
+  /// mostly its views.
+  std::size_t heap_bytes() const;
   double distance(int a, int b) const {
     if (distances.empty()) return explore::distance(nodes[a], nodes[b]);
     return distances[static_cast<std::size_t>(a) * nodes.size() + static_cast<std::size_t>(b)];

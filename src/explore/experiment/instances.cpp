@@ -47,33 +47,27 @@ ProblemInstance build_eval_instance(const ExperimentConfig& c, std::shared_ptr<c
 
 namespace {
 
-std::vector<ProblemInstance> build_instances(const ExperimentConfig& e, Stream stream, const std::string& tag,
-                                             int worlds, int node_sets, int threads) {
-  std::vector<std::shared_ptr<const World>> world_list(worlds);
-  parallel_for(world_list.size(), threads, [&](std::size_t w) {
-    world_list[w] = std::make_shared<const World>(
-        generate_world(e.world.generator, stream_world_seed(e.seed, stream, w)));
+/// The worlds of one stream, generated in parallel.
+std::vector<std::shared_ptr<const World>> stream_worlds(const ExperimentConfig& e, Stream stream, int worlds,
+                                                        int threads) {
+  std::vector<std::shared_ptr<const World>> out(static_cast<std::size_t>(worlds));
+  parallel_for(out.size(), threads, [&](std::size_t w) {
+    out[w] = std::make_shared<const World>(generate_world(e.world.generator, stream_world_seed(e.seed, stream, w)));
   });
-  std::vector<ProblemInstance> out(static_cast<std::size_t>(worlds) * node_sets);
-  require_memory_for_episodes(world_list, static_cast<std::size_t>(threads), 0, "train");
-  auto build = [&](std::size_t i) {
-    const std::size_t w = i / node_sets, k = i % node_sets;
-    out[i] = node_set_instance(e, stream, world_list[w], w, k, tag + " ");
-  };
-  // Training keeps every instance, and their views can dominate memory (3D: about 110 MB per desk of
-  // 50 views): the first instance tells what all of them will need.
-  build(0);
-  double view_bytes = 0;
-  for (const auto& v : out[0].views)
-    view_bytes += 4.0 * static_cast<double>(v.cells.size() + v.ray_begin.size() + v.ray_hit.size() + v.ray_free_end.size() +
-                                            v.free_cells.size() + v.hit_cells.size());
-  char detail[128];
-  std::snprintf(detail, sizeof detail, "%zu %s instances whose views take about %.0f MB each", out.size(), tag.c_str(),
-                view_bytes / 1e6);
-  require_memory(view_bytes * static_cast<double>(out.size()), "train", detail,
-                 "use fewer train.worlds / train.node_sets, fewer nodes, or fewer camera rays (sensor.camera.stride)");
-  parallel_for(out.size() - 1, threads, [&](std::size_t i) { build(i + 1); });
   return out;
+}
+
+/// Builds the instances of one stream after those already in `out`: instance i is node set i % node_sets
+/// of world i / node_sets.
+void build_stream(const ExperimentConfig& e, Stream stream, const std::string& tag,
+                  const std::vector<std::shared_ptr<const World>>& worlds, int node_sets, int threads,
+                  std::vector<ProblemInstance>& out) {
+  const std::size_t built = out.size();
+  out.resize(worlds.size() * static_cast<std::size_t>(node_sets));
+  parallel_for(out.size() - built, threads, [&](std::size_t j) {
+    const std::size_t i = built + j, w = i / node_sets, k = i % node_sets;
+    out[i] = node_set_instance(e, stream, worlds[w], w, k, tag + " ");
+  });
 }
 
 }  // namespace
@@ -87,9 +81,26 @@ TrainContext make_train_context(const ExperimentConfig& experiment, const TrainC
   ctx.threads = experiment.threads;
   ctx.train = train;
   const int threads = resolve_threads(experiment.threads);
-  ctx.train_instances = build_instances(experiment, Stream::Train, "train", train.worlds, train.node_sets, threads);
-  ctx.validation_instances =
-      build_instances(experiment, Stream::Dev, "validation", train.validation_worlds, train.validation_node_sets, threads);
+  const auto train_worlds = stream_worlds(experiment, Stream::Train, train.worlds, threads);
+  const auto validation_worlds = stream_worlds(experiment, Stream::Dev, train.validation_worlds, threads);
+  std::vector<std::shared_ptr<const World>> worlds = train_worlds;
+  worlds.insert(worlds.end(), validation_worlds.begin(), validation_worlds.end());
+  require_memory_for_episodes(worlds, static_cast<std::size_t>(threads), 0, "train");
+  // Training keeps every instance, and their views dominate its memory (3D: about 34 MB per desk of 50
+  // views, docs/PERFORMANCE.md): the first instance tells what all of them will need.
+  ctx.train_instances.push_back(node_set_instance(experiment, Stream::Train, train_worlds[0], 0, 0, "train "));
+  const std::size_t count = train_worlds.size() * static_cast<std::size_t>(train.node_sets) +
+                            validation_worlds.size() * static_cast<std::size_t>(train.validation_node_sets);
+  const double instance_bytes = static_cast<double>(ctx.train_instances[0].heap_bytes());
+  char detail[160];
+  std::snprintf(detail, sizeof detail, "%zu train and validation instances of about %.0f MB each, mostly their views",
+                count, instance_bytes / 1e6);
+  require_memory(episode_memory_bytes(worlds, static_cast<std::size_t>(threads), 0) + instance_bytes * static_cast<double>(count),
+                 "train", detail,
+                 "use fewer train.worlds / train.node_sets, fewer nodes, or fewer camera rays (sensor.camera.stride)");
+  build_stream(experiment, Stream::Train, "train", train_worlds, train.node_sets, threads, ctx.train_instances);
+  build_stream(experiment, Stream::Dev, "validation", validation_worlds, train.validation_node_sets, threads,
+               ctx.validation_instances);
   return ctx;
 }
 

@@ -16,27 +16,34 @@ namespace explore {
 /// registry; bench/bench_gain.cpp measures it against a hand-fused loop of the same six metrics.
 namespace detail {
 
-/// The walk itself. Each metric is a parameter of its own (not a member of one tuple), so that the
-/// compiler keeps every accumulator in a register: with one std::tuple of them, GCC 12 left them in
-/// memory and the 3D walk ran 1.6 times slower (BM_Gain3d50).
-template <class... M>
-std::array<double, sizeof...(M)> walk(const EvidenceGrid& belief, const NodeView& view, M... m) {
+/// The walk itself, over the rays in one of their forms (RayCells::visit). Each metric is a parameter
+/// of its own (not a member of one tuple), so that the compiler keeps every accumulator in a register:
+/// with one std::tuple of them, GCC 12 left them in memory and the 3D walk ran 1.6 times slower
+/// (BM_Gain3d50).
+template <class Rays, class... M>
+std::array<double, sizeof...(M)> walk(const EvidenceGrid& belief, const NodeView& view, const Rays rays, M... m) {
   const CellBelief* cells = belief.cells().data();
   const std::uint8_t* proximity = belief.proximity().data();
   const float free_below = belief.free_below(), occupied_above = belief.occupied_above();
   long walked = 0;
-  const std::size_t rays = view.ray_count();
-  const std::size_t last = view.cells.empty() ? 0 : view.cells.size() - 1;
-  for (std::size_t r = 0; r < rays; ++r) {
+  const std::size_t ray_count = view.ray_count();
+  for (std::size_t r = 0; r < ray_count; ++r) {
     (m.begin_ray(), ...);
     double visibility = 1.0;
-    const std::uint32_t begin = view.ray_begin[r], end = view.ray_begin[r + 1];
+    const std::uint32_t begin = view.ray_begin(r), end = view.ray_end(r);
+    // The belief record of a cell a few steps ahead: the walk jumps through the grid (a 3D ray crosses
+    // its layers), and its next cells are known from the ray long before use. A lead cursor runs
+    // RayCells::kLead cells ahead, up to the ray's last cell. It starts on the cell the rays store for
+    // it: stepping it there from the ray's first cell made the 3D walk about 15% slower.
+    std::uint32_t next = rays.first(r), lead = rays.lead(r);
     std::uint32_t i = begin;
     for (; i < end; ++i) {
-      const std::uint32_t c = view.cells[i];
-      // The belief record of a cell a few steps ahead: the walk jumps through the grid (a 3D ray
-      // crosses its layers), and its next addresses are known from the index list long before use.
-      __builtin_prefetch(&cells[view.cells[std::min<std::size_t>(i + 24, last)]]);
+      const std::uint32_t c = next;
+      next = rays.next(c, i + 1);
+      if (i + RayCells::kLead + 1 < end) {  // the lead cell is i + kLead: step it on
+        lead = rays.next(lead, i + RayCells::kLead + 1);
+        __builtin_prefetch(&cells[lead]);
+      }
       const float p = cells[c].p;
       RayCell cell{p, cells[c].entropy, visibility * cells[c].entropy, false, proximity[c]};
       (m.any(cell), ...);
@@ -58,7 +65,7 @@ std::array<double, sizeof...(M)> walk(const EvidenceGrid& belief, const NodeView
 
 template <class... M>
 std::array<double, sizeof...(M)> fused_walk(const EvidenceGrid& belief, const NodeView& view, MetricList<M...>) {
-  return detail::walk(belief, view, M{}...);
+  return view.cells.visit([&](const auto& rays) { return detail::walk(belief, view, rays, M{}...); });
 }
 
 }  // namespace explore

@@ -67,25 +67,24 @@ NodeView compute_camera_view(const World& world, const Pose& pose, const CameraC
   check_world(world);
   const auto R_W_B = pose_rotation(pose);
   NodeView view;
-  view.ray_begin.reserve(c.ray_count() + 1);
+  RayCells::Builder rays;
   view.ray_hit.reserve(c.ray_count());
   view.ray_free_end.reserve(c.ray_count());
   for (int j = 0; j < c.rays_y(); ++j)
     for (int i = 0; i < c.rays_x(); ++i) {
       const Vec3 d = direction(c, R_W_B, c.pixel_u(i), c.pixel_v(j));
-      const auto begin = static_cast<std::uint32_t>(view.cells.size());
-      view.ray_begin.push_back(begin);
+      const std::uint32_t begin = rays.begin_ray();
       std::uint32_t hit = UINT32_MAX;
       double hit_t = 0.0;
       walk(world, pose, d, c.max_range, [&](std::uint32_t idx, double t) {
         if (hit == UINT32_MAX && world.cells[idx] == CellState::Occupied) {
-          hit = static_cast<std::uint32_t>(view.cells.size());
+          hit = rays.size();
           hit_t = t;
         }
-        view.cells.push_back(idx);
+        rays.push(idx);
         return true;
       });
-      const auto end = static_cast<std::uint32_t>(view.cells.size());
+      const auto end = rays.size();
       if (hit != UINT32_MAX && hit_t < c.min_range) {  // too near: the camera reports nothing
         view.ray_hit.push_back(end);
         view.ray_free_end.push_back(begin);
@@ -94,8 +93,8 @@ NodeView compute_camera_view(const World& world, const Pose& pose, const CameraC
         view.ray_free_end.push_back(hit == UINT32_MAX ? end : hit);
       }
     }
-  view.ray_begin.push_back(static_cast<std::uint32_t>(view.cells.size()));
-  view.collect_measured_cells(world.geometry.size());
+  view.cells = rays.finish();
+  view.collect_hit_cells();
   return view;
 }
 
@@ -108,14 +107,13 @@ NodeView depth_view(const World& world, const Pose& pose, const CameraConfig& c,
   const auto& g = world.geometry;
   const auto R_W_B = pose_rotation(pose);
   NodeView view;
-  view.ray_begin.reserve(c.ray_count() + 1);
+  RayCells::Builder rays;
   std::size_t r = 0;
   for (int j = 0; j < c.rays_y(); ++j)
     for (int i = 0; i < c.rays_x(); ++i, ++r) {
       const double u = c.pixel_u(i), v = c.pixel_v(j);
       const Vec3 d = direction(c, R_W_B, u, v);
-      const auto begin = static_cast<std::uint32_t>(view.cells.size());
-      view.ray_begin.push_back(begin);
+      const std::uint32_t begin = rays.begin_ray();
       const double length = ray_depth[r] * length_per_depth(c, u, v);
       // The returned point's voxel; the ray's cells up to it were seen free.
       std::int64_t target = -1;
@@ -130,16 +128,16 @@ NodeView depth_view(const World& world, const Pose& pose, const CameraConfig& c,
         // Rounding can put the traversal's voxel sequence a hair off the point: accept its voxel within
         // one voxel of the returned distance.
         if (hit == UINT32_MAX && static_cast<std::int64_t>(idx) == target && t <= length + g.resolution)
-          hit = static_cast<std::uint32_t>(view.cells.size());
-        view.cells.push_back(idx);
+          hit = rays.size();
+        rays.push(idx);
         return true;
       });
-      const auto end = static_cast<std::uint32_t>(view.cells.size());
+      const auto end = rays.size();
       view.ray_hit.push_back(hit == UINT32_MAX ? end : hit);
       view.ray_free_end.push_back(hit == UINT32_MAX ? begin : hit);  // no return: nothing seen
     }
-  view.ray_begin.push_back(static_cast<std::uint32_t>(view.cells.size()));
-  view.collect_measured_cells(world.geometry.size());
+  view.cells = rays.finish();
+  view.collect_hit_cells();
   return view;
 }
 
@@ -176,6 +174,7 @@ NodeView point_cloud_view(const World& region, const Pose& pose, const CameraCon
   const auto& g = region.geometry;
   const auto R_W_B = pose_rotation(pose);
   NodeView view;
+  RayCells::Builder rays;
   for (const Vec3& p_B : cloud.points) {
     if (!std::isfinite(p_B[0]) || !std::isfinite(p_B[1]) || !std::isfinite(p_B[2])) continue;
     const double length = std::sqrt(p_B[0] * p_B[0] + p_B[1] * p_B[1] + p_B[2] * p_B[2]);
@@ -186,32 +185,31 @@ NodeView point_cloud_view(const World& region, const Pose& pose, const CameraCon
     int vx, vy, vz;
     if (returned && g.cell_of(pose.x + length * d[0], pose.y + length * d[1], pose.z + length * d[2], vx, vy, vz))
       target = g.index(vx, vy, vz);
-    const auto begin = static_cast<std::uint32_t>(view.cells.size());
-    view.ray_begin.push_back(begin);
+    rays.begin_ray();
     std::uint32_t hit = UINT32_MAX;
     double reached = 0.0;  // entry distance of the last voxel walked
     walk(region, pose, d, returned ? length : c.max_range, [&](std::uint32_t idx, double t) {
       reached = t;
       if (static_cast<std::int64_t>(idx) == target) {
-        hit = static_cast<std::uint32_t>(view.cells.size());
-        view.cells.push_back(idx);
+        hit = rays.size();
+        rays.push(idx);
         return false;  // nothing behind the point was seen
       }
-      view.cells.push_back(idx);
+      rays.push(idx);
       return true;
     });
     // Rounding can end the traversal a hair before the point's voxel: the point is still the hit.
     if (hit == UINT32_MAX && target >= 0 && reached + 2 * g.resolution >= length &&
         region.cells[static_cast<std::size_t>(target)] != CellState::Outside) {
-      hit = static_cast<std::uint32_t>(view.cells.size());
-      view.cells.push_back(static_cast<std::uint32_t>(target));
+      hit = rays.size();
+      rays.push(static_cast<std::uint32_t>(target));
     }
-    const auto end = static_cast<std::uint32_t>(view.cells.size());
+    const auto end = rays.size();
     view.ray_hit.push_back(hit == UINT32_MAX ? end : hit);
     view.ray_free_end.push_back(hit == UINT32_MAX ? end : hit);
   }
-  view.ray_begin.push_back(static_cast<std::uint32_t>(view.cells.size()));
-  view.collect_measured_cells(g.size());
+  view.cells = rays.finish();
+  view.collect_hit_cells();
   return view;
 }
 

@@ -42,25 +42,24 @@ double ray_angle(const Pose& pose, const LaserConfig& laser, int r) {
 NodeView compute_laser_view(const World& world, const Pose& pose, const LaserConfig& laser) {
   const auto& g = world.geometry;
   NodeView v;
-  v.ray_begin.reserve(laser.rays + 1);
+  RayCells::Builder rays;
   v.ray_hit.reserve(laser.rays);
   for (int r = 0; r < laser.rays; ++r) {
     const double angle = ray_angle(pose, laser, r);
-    const auto begin = static_cast<std::uint32_t>(v.cells.size());
-    v.ray_begin.push_back(begin);
+    rays.begin_ray();
     std::uint32_t hit = UINT32_MAX;
     traverse_ray(g, pose.x, pose.y, std::cos(angle), std::sin(angle), laser.range, [&](int cx, int cy) {
       const std::uint32_t idx = g.index(cx, cy);
       const CellState s = world.cells[idx];
       if (s == CellState::Outside) return false;
-      if (s == CellState::Occupied && hit == UINT32_MAX) hit = static_cast<std::uint32_t>(v.cells.size());
-      v.cells.push_back(idx);
+      if (s == CellState::Occupied && hit == UINT32_MAX) hit = rays.size();
+      rays.push(idx);
       return true;
     });
-    v.ray_hit.push_back(hit == UINT32_MAX ? static_cast<std::uint32_t>(v.cells.size()) : hit);
+    v.ray_hit.push_back(hit == UINT32_MAX ? rays.size() : hit);
   }
-  v.ray_begin.push_back(static_cast<std::uint32_t>(v.cells.size()));
-  v.collect_measured_cells(g.size());
+  v.cells = rays.finish();
+  v.collect_hit_cells();
   return v;
 }
 
@@ -97,33 +96,32 @@ NodeView laser_scan_view(const World& region, const Pose& pose, const LaserScan&
   constexpr double kBeyondSurface = 1e-6;  // metres: a return on a cell face belongs to the cell behind it
   const auto& g = region.geometry;
   NodeView v;
-  v.ray_begin.reserve(scan.angles.size() + 1);
+  RayCells::Builder rays;
   v.ray_hit.reserve(scan.angles.size());
   for (std::size_t r = 0; r < scan.angles.size(); ++r) {
     if (!std::isfinite(scan.angles[r])) throw InputError("scan.angles: angle " + std::to_string(r) + " is not finite");
     const double range = scan.ranges[r];
     const bool returned = std::isfinite(range) && range > 0 && range < laser.range;
     const double angle = pose.heading + scan.angles[r];
-    const auto begin = static_cast<std::uint32_t>(v.cells.size());
-    v.ray_begin.push_back(begin);
+    const std::uint32_t begin = rays.begin_ray();
     const double dx = std::cos(angle), dy = std::sin(angle);
     const double at = range + kBeyondSurface;  // the point whose cell is hit
     std::uint32_t hit = UINT32_MAX;
     double end = std::min(laser.range, grid_exit_distance(g, pose.x, pose.y, dx, dy));  // where the cells end
     traverse_ray(g, pose.x, pose.y, dx, dy, laser.range, [&](int cx, int cy, double t) {
       // Entering a cell beyond the point: the point lay in the cell before.
-      if (returned && hit == UINT32_MAX && t > at) hit = static_cast<std::uint32_t>(v.cells.size()) - 1;
+      if (returned && hit == UINT32_MAX && t > at) hit = rays.size() - 1;
       const std::uint32_t idx = g.index(cx, cy);
       if (region.cells[idx] == CellState::Outside) return end = t, false;
-      v.cells.push_back(idx);
+      rays.push(idx);
       return true;
     });
-    if (returned && hit == UINT32_MAX && v.cells.size() > begin && at < end)
-      hit = static_cast<std::uint32_t>(v.cells.size()) - 1;  // the point lies in the last cell
-    v.ray_hit.push_back(hit == UINT32_MAX ? static_cast<std::uint32_t>(v.cells.size()) : hit);
+    if (returned && hit == UINT32_MAX && rays.size() > begin && at < end)
+      hit = rays.size() - 1;  // the point lies in the last cell
+    v.ray_hit.push_back(hit == UINT32_MAX ? rays.size() : hit);
   }
-  v.ray_begin.push_back(static_cast<std::uint32_t>(v.cells.size()));
-  v.collect_measured_cells(g.size());
+  v.cells = rays.finish();
+  v.collect_hit_cells();
   return v;
 }
 

@@ -1,0 +1,123 @@
+#pragma once
+// The cells each ray of a view passes through, in a compact form. A ray's cells come from a grid
+// traversal, which steps to a face neighbour each time, so a view takes only a few distinct index
+// steps (3D: six, ±1, ±width, ±width·height; 2D: four). After its first cell, each cell of a ray is
+// stored as one byte naming its step from the cell before: 1 byte per cell instead of a 4-byte index.
+// 3D training keeps 5,400 views of about 555,000 cells each, and their indices were four fifths of its
+// memory (docs/PERFORMANCE.md, "3D training at the paper's scale").
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace explore {
+
+class RayCells {
+ public:
+  class Builder;
+
+  /// How far into its ray the lead cell lies (lead_position): the information-gain walk prefetches the
+  /// belief this many cells ahead.
+  static constexpr std::uint32_t kLead = 24;
+
+  /// The rays of a view in the compact form. A ray is read from first(r), each next cell from the one
+  /// before: cell at position i = next(cell at i − 1, i). next may also be asked for the position just
+  /// past a ray (its value is then meaningless), so loops need no check.
+  class CodedRays {
+   public:
+    explicit CodedRays(const RayCells& rays)
+        : first_(rays.first_.data()), lead_(rays.lead_.data()), codes_(rays.codes_.data()), steps_(rays.steps_.data()) {}
+    std::uint32_t first(std::size_t r) const { return first_[r]; }
+    /// The cell at lead_position(r).
+    std::uint32_t lead(std::size_t r) const { return lead_[r]; }
+    std::uint32_t next(std::uint32_t previous, std::uint32_t position) const { return previous + steps_[codes_[position]]; }
+
+   private:
+    const std::uint32_t* first_;
+    const std::uint32_t* lead_;
+    const std::uint8_t* codes_;
+    const std::uint32_t* steps_;
+  };
+  /// The same over plain indices, for a view whose steps do not fit the codes.
+  class PlainRays {
+   public:
+    explicit PlainRays(const RayCells& rays) : rays_(&rays), cells_(rays.plain_.data()) {}
+    std::uint32_t first(std::size_t r) const { return cells_[rays_->begin(r)]; }
+    std::uint32_t lead(std::size_t r) const { return cells_[rays_->lead_position(r)]; }
+    std::uint32_t next(std::uint32_t, std::uint32_t position) const { return cells_[position]; }
+
+   private:
+    const RayCells* rays_;
+    const std::uint32_t* cells_;
+  };
+
+  RayCells() = default;
+  /// Rays given as plain lists: ray r is cells[ray_begin[r], ray_begin[r + 1]) (what tests build by hand).
+  RayCells(const std::vector<std::uint32_t>& cells, const std::vector<std::uint32_t>& ray_begin);
+
+  /// Cells of all rays together; ray r holds the positions [begin(r), end(r)).
+  std::size_t size() const { return ray_begin_.empty() ? 0 : ray_begin_.back(); }
+  bool empty() const { return size() == 0; }
+  std::size_t ray_count() const { return ray_begin_.empty() ? 0 : ray_begin_.size() - 1; }
+  std::uint32_t begin(std::size_t r) const { return ray_begin_[r]; }
+  std::uint32_t end(std::size_t r) const { return ray_begin_[r + 1]; }
+  /// kLead cells into ray r, or its last cell when it is shorter (its begin when it is empty).
+  std::uint32_t lead_position(std::size_t r) const {
+    const std::uint32_t b = begin(r), e = end(r);
+    return e - b > kLead ? b + kLead : e > b ? e - 1 : b;
+  }
+
+  /// Calls f(rays) with CodedRays or PlainRays, whichever form this view has, and returns its result:
+  /// f is compiled for both, so a walk over the cells branches once per view, not once per cell.
+  template <class F>
+  decltype(auto) visit(F&& f) const {
+    return coded_ ? f(CodedRays(*this)) : f(PlainRays(*this));
+  }
+  /// Calls f(cell) for every cell of ray r, in order.
+  template <class F>
+  void for_each_cell(std::size_t r, F&& f) const {
+    visit([&](const auto& rays) {
+      std::uint32_t c = rays.first(r);
+      for (std::uint32_t i = begin(r), n = end(r); i < n; c = rays.next(c, ++i)) f(c);
+    });
+  }
+  /// The cell at `position` (decoded from its ray's start: for tests and tools, not for walks).
+  std::uint32_t at(std::size_t position) const;
+  /// Every cell, decoded, in order.
+  std::vector<std::uint32_t> decoded() const;
+
+  /// Bytes held on the heap (what a view's rays cost in memory).
+  std::size_t heap_bytes() const;
+  /// Whether the compact form is used (false when the view takes more distinct steps than a byte names).
+  bool coded() const { return coded_; }
+
+ private:
+  std::vector<std::uint32_t> ray_begin_;  ///< ray r has positions [ray_begin_[r], ray_begin_[r + 1])
+  std::vector<std::uint32_t> first_;      ///< per ray: its first cell (0 for an empty ray)
+  std::vector<std::uint32_t> lead_;       ///< per ray: its cell at lead_position (0 for an empty ray)
+  std::vector<std::uint32_t> steps_;      ///< the view's distinct steps (index differences, modulo 2^32)
+  /// Per position: the index into steps_ of the step from the cell before (0 at a ray's first cell),
+  /// and one spare position at the end, for next() just past the last ray.
+  std::vector<std::uint8_t> codes_;
+  std::vector<std::uint32_t> plain_;  ///< the plain form: every cell, and the spare position
+  bool coded_ = true;
+};
+
+/// Builds a RayCells ray by ray.
+class RayCells::Builder {
+ public:
+  /// Starts the next ray and returns the position of its first cell.
+  std::uint32_t begin_ray();
+  void push(std::uint32_t cell);
+  /// Cells so far: the position of the next one pushed.
+  std::uint32_t size() const { return static_cast<std::uint32_t>(out_.coded_ ? out_.codes_.size() : out_.plain_.size()); }
+  RayCells finish();
+
+ private:
+  void switch_to_plain();
+
+  RayCells out_;
+  bool ray_empty_ = true;
+  std::uint32_t last_ = 0;  ///< the current ray's last cell
+};
+
+}  // namespace explore

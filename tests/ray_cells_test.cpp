@@ -1,0 +1,116 @@
+// RayCells, the compact cell lists of a view's rays: both forms (one byte per cell naming its step, and
+// plain indices when a view takes more distinct steps than a byte names) read back exactly the lists
+// they were built from, through every way of reading them.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "explore/core/rng.h"
+#include "explore/sensor/camera.h"
+#include "explore/sensor/ray_cells.h"
+#include "explore/world/generator.h"
+#include "explore/world/node_set.h"
+
+namespace {
+
+using explore::RayCells;
+
+struct Lists {
+  std::vector<std::uint32_t> cells, ray_begin;
+};
+
+/// Rays of a 3D traversal on a 40 × 30 × 20 grid: each step goes to a face neighbour (one sign per axis
+/// and ray), lengths 0 to 60, so empty and one-cell rays occur.
+Lists traversal_rays(int rays, std::uint64_t seed) {
+  explore::Rng rng(seed);
+  const std::int64_t stride[3] = {1, 40, 40 * 30};
+  Lists l;
+  for (int r = 0; r < rays; ++r) {
+    l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
+    int c[3] = {static_cast<int>(rng.index(40)), static_cast<int>(rng.index(30)), static_cast<int>(rng.index(20))};
+    const int size[3] = {40, 30, 20}, sign[3] = {rng.index(2) ? 1 : -1, rng.index(2) ? 1 : -1, rng.index(2) ? 1 : -1};
+    const std::size_t length = rng.index(61);
+    for (std::size_t k = 0; k < length; ++k) {
+      l.cells.push_back(static_cast<std::uint32_t>(c[0] * stride[0] + c[1] * stride[1] + c[2] * stride[2]));
+      const std::size_t axis = rng.index(3);
+      if (c[axis] + sign[axis] < 0 || c[axis] + sign[axis] >= size[axis]) break;
+      c[axis] += sign[axis];
+    }
+  }
+  l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
+  return l;
+}
+
+/// Every way of reading `rays` gives back `want`.
+void expect_reads(const RayCells& rays, const Lists& want) {
+  ASSERT_EQ(rays.ray_count() + 1, want.ray_begin.size());
+  ASSERT_EQ(rays.size(), want.cells.size());
+  EXPECT_EQ(rays.decoded(), want.cells);
+  for (std::size_t p = 0; p < want.cells.size(); p += 7) EXPECT_EQ(rays.at(p), want.cells[p]) << "position " << p;
+  rays.visit([&](const auto& form) {
+    for (std::size_t r = 0; r < rays.ray_count(); ++r) {
+      const std::uint32_t b = want.ray_begin[r], e = want.ray_begin[r + 1];
+      ASSERT_EQ(rays.begin(r), b);
+      ASSERT_EQ(rays.end(r), e);
+      if (b == e) continue;
+      const std::uint32_t lead = rays.lead_position(r);
+      EXPECT_EQ(lead, e - b > RayCells::kLead ? b + RayCells::kLead : e - 1);
+      EXPECT_EQ(form.lead(r), want.cells[lead]);
+      std::uint32_t c = form.first(r);
+      for (std::uint32_t i = b; i < e; c = form.next(c, ++i)) ASSERT_EQ(c, want.cells[i]) << "ray " << r << " position " << i;
+      std::uint32_t from_lead = form.lead(r);
+      for (std::uint32_t i = lead; i < e; from_lead = form.next(from_lead, ++i)) ASSERT_EQ(from_lead, want.cells[i]);
+    }
+  });
+  std::vector<std::uint32_t> each;
+  for (std::size_t r = 0; r < rays.ray_count(); ++r) rays.for_each_cell(r, [&](std::uint32_t c) { each.push_back(c); });
+  EXPECT_EQ(each, want.cells);
+}
+
+TEST(RayCells, TraversalRaysTakeOneBytePerCellAndReadBackExactly) {
+  const Lists l = traversal_rays(500, 3);
+  const RayCells rays(l.cells, l.ray_begin);
+  EXPECT_TRUE(rays.coded());
+  expect_reads(rays, l);
+  // A byte per cell, and per ray its begin, first and lead cells (4 bytes each).
+  EXPECT_LE(rays.heap_bytes(), l.cells.size() + 12 * l.ray_begin.size() + 64);
+}
+
+TEST(RayCells, ManyDistinctStepsKeepTheViewPlain) {
+  // 50 traversal rays, then rays of unrelated cells: more distinct steps than a byte names, so the
+  // whole view switches to plain indices part way through building, and still reads back exactly.
+  Lists l = traversal_rays(50, 4);
+  l.ray_begin.pop_back();
+  explore::Rng rng(5);
+  for (int r = 0; r < 40; ++r) {
+    l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
+    for (std::size_t k = rng.index(20); k > 0; --k) l.cells.push_back(static_cast<std::uint32_t>(rng.index(1u << 30)));
+  }
+  l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
+  const RayCells rays(l.cells, l.ray_begin);
+  EXPECT_FALSE(rays.coded());
+  expect_reads(rays, l);
+}
+
+TEST(RayCells, NoRaysAndEmptyRays) {
+  const RayCells none;
+  EXPECT_EQ(none.ray_count(), 0u);
+  EXPECT_TRUE(none.empty());
+  const RayCells empty({}, {0, 0, 0});
+  EXPECT_EQ(empty.ray_count(), 2u);
+  EXPECT_TRUE(empty.decoded().empty());
+  expect_reads(RayCells({7}, {0, 0, 1, 1}), Lists{{7}, {0, 0, 1, 1}});
+}
+
+TEST(RayCells, CameraViewsAreCoded) {
+  // The depth camera's views on a desk (the 3D training views) take six steps and are coded.
+  const auto world = explore::generate_world(explore::GeneratorConfig("office_desk"), 7);
+  for (const explore::Pose& pose : explore::sample_nodes(world, 3, 11)) {
+    const explore::NodeView view = explore::compute_camera_view(world, pose, explore::CameraConfig{});
+    EXPECT_TRUE(view.cells.coded());
+    EXPECT_LT(view.heap_bytes(), 2 * view.cells.size());
+  }
+}
+
+}  // namespace
