@@ -59,6 +59,19 @@ void BM_CameraView(benchmark::State& state) {
     benchmark::DoNotOptimize(v);
   }
   state.counters["rays"] = CameraConfig{}.ray_count();
+  // What a view holds (docs/PERFORMANCE.md, "3D training at the paper's scale"), averaged over the 50:
+  // its cells, the unique cells it measures free and occupied, and its heap bytes.
+  double cells = 0, free_cells = 0, hit_cells = 0, bytes = 0;
+  for (const auto& v : f.instance.views) {
+    cells += static_cast<double>(v.cells.size());
+    free_cells += static_cast<double>(v.measured_cells(f.instance.world->geometry.size()).free.size());
+    hit_cells += static_cast<double>(v.hit_cells.size());
+    bytes += static_cast<double>(v.heap_bytes());
+  }
+  state.counters["cells"] = cells / 50;
+  state.counters["free_cells"] = free_cells / 50;
+  state.counters["hit_cells"] = hit_cells / 50;
+  state.counters["bytes"] = bytes / 50;
 }
 BENCHMARK(BM_CameraView)->Unit(benchmark::kMillisecond);
 

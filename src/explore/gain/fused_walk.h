@@ -33,8 +33,9 @@ std::array<double, sizeof...(M)> walk(const EvidenceGrid& belief, const NodeView
     const std::uint32_t begin = view.ray_begin(r), end = view.ray_end(r);
     // The belief record of a cell a few steps ahead: the walk jumps through the grid (a 3D ray crosses
     // its layers), and its next cells are known from the ray long before use. A lead cursor runs
-    // RayCells::kLead cells ahead, up to the ray's last cell. It starts on the cell the rays store for
-    // it: stepping it there from the ray's first cell made the 3D walk about 15% slower.
+    // RayCells::kLead cells ahead, up to the ray's last cell; it starts on the cell the rays store for
+    // it, so it is not stepped there from the ray's first cell. Its position is the walk's plus kLead,
+    // not a variable of its own: with one, GCC spilled the code pointer and the 3D walk ran slower.
     std::uint32_t next = rays.first(r), lead = rays.lead(r);
     std::uint32_t i = begin;
     for (; i < end; ++i) {
