@@ -1,6 +1,6 @@
 # Train on generated buildings (world.generator: floor_plan, docs/CONFIG.md) at the scale of the real
 # SLAM maps in ../shared/data/maps2d (0.05 m per cell): a 45 m x 45 m plan, an 8 m, 90-degree laser,
-# T = 30, B = 150 m, |A| = 300, as configs/real2d_train.yaml (which trains on block worlds). Evaluate
+# T = 30, B = 150 m, |A| = 300, as configs/real2d_blocks_train.yaml (which trains on block worlds). Evaluate
 # the model on the real maps with configs/real2d_maps.yaml; model selection uses the dev stream of
 # floor plans below (eval.*), never the maps.
 seed: 1

@@ -1,29 +1,40 @@
-# Train on synthetic block worlds at the scale of the real SLAM maps in ../shared/data/maps2d
-# (0.05 m per cell, buildings of 45-80 m): a 45 m x 45 m block world, an 8 m, 90-degree laser,
-# T = 30, B = 150 m, |A| = 300. Evaluate the model on the real maps with configs/real2d_maps.yaml.
+# The real-map preset: train ExpLOre for real building maps (SLAM occupancy grids at 0.05-0.1 m per
+# cell, such as ../shared/data/maps2d or a ROS map_server map) on generated buildings only, and test it
+# on the real maps with configs/real2d_maps.yaml (or any world.maps). Every choice below was made on the
+# dev stream of generated buildings (docs/LEARNING.md, docs/learning/learner.md), never on a real map.
+#  - worlds: world.generator floor_plan (rooms, corridors, doors, furniture, Outside beyond the envelope)
+#    on a 45 m x 45 m grid whose cell size is drawn per world from 0.05, 0.075 and 0.1 m, so that the
+#    model sees the resolutions real maps come in;
+#  - travel: geodesic (around walls, through doors), the default for imported maps, so that training
+#    sees the travel costs the robot has on a real map;
+#  - problem: an 8 m, 90-degree laser with 64 rays, T = 30 views, B = 150 m, |A| = 300 candidate nodes;
+#  - features: the 15 of the paper's set plus unknown_visible_frac (the unknown share of the fan), all
+#    ratios that mean the same at any resolution (docs/LEARNING.md, "Features").
 seed: 1
 budget: 150
 horizon: 30
 nodes: 300
 world:
-  generator: block_world
+  generator: floor_plan
   width: 900
   height: 900
   resolution: 0.05
-  block_world:
-    count_min: 15
-    count_max: 35
-    size_min_frac: 0.02
-    size_max_frac: 0.08
+  resolutions: [0.05, 0.075, 0.1]
+travel:
+  cost: geodesic
 sensor:
   fov_deg: 90
   rays: 64
   range: 8
 eval:
-  worlds: 5
+  worlds: 10
   node_sets: 4
 train:
-  iterations: 30      # not the paper's 100: at 0.05 m cells each decision walks 3x more cells
+  iterations: 30
   points_per_iteration: 100
   worlds: 10
   node_sets: 10
+  features: [ig_average_entropy, ig_occlusion_aware, ig_unobserved_voxel, ig_rear_side_voxel,
+             ig_rear_side_entropy, ig_proximity_count, distance_rel_max, distance_rel_budget, bearing_cos,
+             bearing_sin, heading_change_cos, heading_change_sin, travelled, remaining_budget, time,
+             unknown_visible_frac]

@@ -39,13 +39,13 @@ for ds in periphery_blocks parallel_lines poisson_disks block_world; do
 done
 
 dir=$out/real_maps
-train configs/real2d_train.yaml "$dir/train"
+train configs/real2d_blocks_train.yaml "$dir/train"
 if [[ -d ../shared/data/maps2d ]]; then
-  evaluate configs/real2d_maps.yaml "$dir/test_maps" "$dir/train/model.bin" --set hallucinating_oracle.prior=real2d_train.yaml
+  evaluate configs/real2d_maps.yaml "$dir/test_maps" "$dir/train/model.bin" --set hallucinating_oracle.prior=real2d_blocks_train.yaml
 else
   echo "reproduce2d: ../shared/data/maps2d is absent; skipping the real-map test" >&2
 fi
-evaluate configs/real2d_train.yaml "$dir/test_10x10" "$dir/train/model.bin" --set eval.worlds=10 --set eval.node_sets=10
+evaluate configs/real2d_blocks_train.yaml "$dir/test_10x10" "$dir/train/model.bin" --set eval.worlds=10 --set eval.node_sets=10
 
 python3 scripts/reproduction_table.py "$out" > "$out/results.md"
 mkdir -p docs/reproduction

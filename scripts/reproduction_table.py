@@ -14,7 +14,7 @@ ORDER = HEURISTICS + ["random", "greedy", "hallucinating_oracle", "oracle", "exp
 
 # Which committed config and command made each results.json (scripts/reproduce2d.sh, scripts/study3d.sh).
 CONFIGS = {ds: f"configs/paper2d_{ds}.yaml" for ds in ("parallel_lines", "periphery_blocks", "poisson_disks", "block_world")}
-CONFIGS["real_maps"] = "configs/real2d_train.yaml (train), configs/real2d_maps.yaml (test_maps)"
+CONFIGS["real_maps"] = "configs/real2d_blocks_train.yaml (train), configs/real2d_maps.yaml (test_maps)"
 CONFIGS["office_desk"] = "configs/paper3d_office_desk.yaml (train, test_desks), configs/real3d_scans.yaml (test_scans)"
 CONFIGS["room3d_office"] = "configs/room3d_office.yaml (train, test_rooms)"
 CONFIGS["room3d_construction_site"] = "configs/room3d_construction_site.yaml (train, test_rooms)"

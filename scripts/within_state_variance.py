@@ -1,8 +1,7 @@
 #!/usr/bin/env python3
 """The within-state variance analysis of docs/LEARNING.md ("Choosing the defaults"), from a training
-run's dataset.bin (standard library only). A state is recognised by its state-only features (distance
-travelled, remaining budget, time step: features 12-14) within one iteration; every action labelled at
-it shares them. Prints: states and actions, the share of the total variance of Q that lies within
+run's dataset.bin (standard library only). A state is the (iteration, state) pair that every action
+labelled at it records (dataset format version 3). Prints: states and actions, the share of the total variance of Q that lies within
 states, the correlation of the action-dependent part (Q minus its state's mean) with each feature, and
 the R^2 of a linear fit of that part on the features within states.
 Usage: within_state_variance.py DATASET_BIN   (see scripts/within_state_variance.sh for the run it reads)"""
@@ -11,10 +10,12 @@ import struct
 import sys
 
 MAGIC = b"EXPLORE\x1a"
-FEATURES = 16
+FEATURES = 20  # kFeatureCount in src/explore/learn/features.h
+VERSION = 3  # kDatasetVersion in src/explore/learn/training_files.cpp
 NAMES = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel", "rear_side_entropy",
          "proximity_count", "distance / max distance", "distance / budget", "cos bearing", "sin bearing",
-         "cos heading change", "sin heading change", "travelled", "budget left", "time", "unknown amount"]
+         "cos heading change", "sin heading change", "travelled", "budget left", "time", "unknown amount",
+         "unknown share", "nearby gain share", "nearby count share", "gain rate"]
 
 
 def read_dataset(path):
@@ -29,11 +30,13 @@ def read_dataset(path):
     at += kind_len
     if kind != "dataset":
         sys.exit(f"{path}: is a '{kind}' file, expected a 'dataset' file")
-    _version, size, _checksum = struct.unpack_from("<IQQ", blob, at)
+    version, size, _checksum = struct.unpack_from("<IQQ", blob, at)
+    if version != VERSION:
+        sys.exit(f"{path}: dataset format version {version}, this script reads version {VERSION}")
     at += 20
     payload = blob[at:at + size]
     (n,) = struct.unpack_from("<Q", payload, 0)
-    record = struct.Struct(f"<{FEATURES}ffI")
+    record = struct.Struct(f"<{FEATURES}fII")  # features, q, iteration, state
     return [record.unpack_from(payload, 8 + i * record.size) for i in range(n)]
 
 
@@ -57,7 +60,7 @@ def main():
     rows = read_dataset(sys.argv[1])
     states = {}
     for r in rows:
-        states.setdefault((r[FEATURES + 1], r[12], r[13], r[14]), []).append(r)
+        states.setdefault((r[FEATURES + 1], r[FEATURES + 2]), []).append(r)
     groups = [g for g in states.values() if len(g) >= 2]
     qs = [r[FEATURES] for g in groups for r in g]
     mean = sum(qs) / len(qs)

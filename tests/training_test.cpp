@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <fstream>
@@ -439,6 +440,103 @@ TEST(Training, TrainingSetCapSubsamplesDeterministically) {
   TempDir c("cap_c");
   run_training(make_train_context(uncapped.experiment, uncapped.train), c.path().string(), uncapped.resolved, false, {});
   EXPECT_NE(read_text(a.file("model.bin")), read_text(c.file("model.bin"))) << "the cap must change what is fitted";
+}
+
+/// Data of `states` states with 1..7 actions each, over two iterations.
+std::vector<DataPoint> grouped_data(int states) {
+  std::vector<DataPoint> data;
+  for (int s = 0; s < states; ++s)
+    for (int a = 0; a < 1 + s % 7; ++a) {
+      DataPoint d;
+      d.iteration = s < states / 2 ? 1 : 2;
+      d.state = static_cast<std::uint32_t>(s % (states / 2));
+      d.q = static_cast<float>(a);
+      data.push_back(d);
+    }
+  return data;
+}
+
+TEST(Training, StateSubsampleKeepsWholeStatesAndRowSubsampleExactlyTheCap) {
+  const std::vector<DataPoint> data = grouped_data(40);
+  TrainConfig train;
+  train.max_train_points = 50;
+  const auto rows = training_rows(data, train, 3);
+  EXPECT_EQ(rows.size(), 50u);
+  EXPECT_TRUE(std::is_sorted(rows.begin(), rows.end()));
+  train.subsample = "states";
+  const auto kept = training_rows(data, train, 3);
+  ASSERT_TRUE(std::is_sorted(kept.begin(), kept.end()));
+  EXPECT_GE(kept.size(), 50u);
+  EXPECT_LT(kept.size(), 50u + 7u);  // stops at the first state that reaches the cap
+  // Every kept state keeps all its rows: the groups match the full data's sizes of those states.
+  const StateGroups all = state_groups(data, training_rows(data, TrainConfig{}, 3));
+  ASSERT_EQ(all.size(), 40u);
+  std::size_t covered = 0;
+  for (std::uint32_t g : state_groups(data, kept)) covered += g;
+  EXPECT_EQ(covered, kept.size());
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const DataPoint& d = data[kept[k]];
+    for (std::size_t j = 0; j < data.size(); ++j) {
+      if (data[j].iteration == d.iteration && data[j].state == d.state) {
+        EXPECT_TRUE(std::binary_search(kept.begin(), kept.end(), j)) << "row " << j << " of a kept state was dropped";
+      }
+    }
+  }
+  // Deterministic for a seed, different for another.
+  EXPECT_EQ(training_rows(data, train, 3), kept);
+  EXPECT_NE(training_rows(data, train, 4), kept);
+}
+
+TEST(Training, SelectionWindowAveragesTheIterationsBeforeIt) {
+  std::vector<IterationRecord> records;
+  for (double v : {0.10, 0.30, 0.10, 0.20, 0.21, 0.22}) {
+    IterationRecord r;
+    r.iteration = static_cast<int>(records.size()) + 1;
+    r.validation.mean = v;
+    records.push_back(r);
+  }
+  EXPECT_EQ(select_iteration(records, 1), 1u);  // the lucky spike
+  EXPECT_EQ(select_iteration(records, 3), 5u);  // the last of the steady ones
+  EXPECT_NEAR(selection_score(records, 5, 3), 0.21, 1e-12);
+  EXPECT_NEAR(selection_score(records, 0, 3), 0.10, 1e-12);  // fewer iterations at the start
+}
+
+TEST(Training, PairwiseObjectiveWithStateSubsampleTrainsAndResumesIdentically) {
+  const TrainSetup s = make_setup({"train.query_all_actions=true", "train.label=advantage", "train.iterations=2",
+                                   "train.points_per_iteration=4", "train.oracle_replan=false",
+                                   "train.regressor=xgboost_boosted", "train.boost.objective=pairwise",
+                                   "train.subsample=states", "train.max_train_points=60", "train.selection_window=2"});
+  TempDir a("pairwise_a"), b("pairwise_b");
+  run_training(make_train_context(s.experiment, s.train), a.path().string(), s.resolved, false, {});
+  // b: the first iteration, then a resume.
+  TrainSetup first = s;
+  first.train.iterations = 1;
+  run_training(make_train_context(first.experiment, first.train), b.path().string(), first.resolved, false, {});
+  run_training(make_train_context(s.experiment, s.train), b.path().string(), s.resolved, true, {});
+  EXPECT_EQ(read_text(a.file("model.bin")), read_text(b.file("model.bin")));
+  EXPECT_EQ(read_text(a.file("dataset.bin")), read_text(b.file("dataset.bin")));
+  const auto data = load_dataset(a.file("dataset.bin"));
+  ASSERT_FALSE(data.empty());
+  for (const auto& d : data) EXPECT_LT(d.state, 4u) << "a state index names the data point unit of its iteration";
+  EXPECT_EQ(nlohmann::json::parse(read_text(a.file("training.json")))["selection_window"], 2);
+}
+
+TEST(Training, LearnerKeysAreChecked) {
+  auto error_of = [](const std::vector<std::string>& sets) {
+    try {
+      make_setup(sets);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of({"train.subsample=actions"}).find("train.subsample"), std::string::npos);
+  EXPECT_NE(error_of({"train.selection_window=0"}).find("train.selection_window"), std::string::npos);
+  EXPECT_NE(error_of({"train.boost.objective=pairwise"}).find("train.boost.objective"), std::string::npos)
+      << "one action per state has nothing to compare";
+  EXPECT_NE(error_of({"train.query_all_actions=true", "train.regressor=random_forest", "train.boost.objective=pairwise"})
+                .find("xgboost_boosted"),
+            std::string::npos);
 }
 
 /// End to end through the CLI: kill -9 a training run at random points, resume, and compare with an

@@ -128,6 +128,97 @@ TEST_P(XGBoostKinds, ConcurrentPredictionMatchesSerial) {
 
 INSTANTIATE_TEST_SUITE_P(Kinds, XGBoostKinds, ::testing::Values("xgboost_forest", "xgboost_boosted"));
 
+// Ranking data like ExpLOre's: per state, a large state-only offset (what Q mostly tracks) plus a small
+// action-dependent part of a few features. Labels sit on a grid of 1/64 and offsets are whole numbers,
+// so every label difference is exact in float.
+struct Ranked {
+  std::vector<FeatureVector> x;
+  std::vector<float> y;
+  explore::StateGroups groups;
+};
+
+Ranked make_ranked(int states, int actions, std::uint64_t seed, bool shift) {
+  explore::Rng rng(seed);
+  Ranked d;
+  for (int s = 0; s < states; ++s) {
+    const double drawn = static_cast<double>(rng.integer(-8, 8));  // drawn either way: the same features
+    const double offset = shift ? drawn : 0.0;
+    for (int a = 0; a < actions; ++a) {
+      FeatureVector f;
+      for (int j = 0; j < kFeatureCount; ++j) f[j] = static_cast<float>(rng.uniform());
+      const double part = 0.5 * f[0] + 0.25 * (f[1] > 0.5 ? f[2] : 0.0);
+      d.x.push_back(f);
+      d.y.push_back(static_cast<float>(offset + std::round(part * 64.0) / 64.0));
+    }
+    d.groups.push_back(static_cast<std::uint32_t>(actions));
+  }
+  return d;
+}
+
+explore::RegressorConfig pairwise_config() {
+  explore::RegressorConfig c = config("xgboost_boosted");
+  c.boost.objective = "pairwise";
+  return c;
+}
+
+/// The share of ordered pairs within a state that the scores order as the labels do.
+double pair_accuracy(const std::vector<double>& score, const Ranked& d) {
+  std::size_t right = 0, all = 0, begin = 0;
+  for (const std::uint32_t size : d.groups) {
+    for (std::size_t i = begin; i < begin + size; ++i)
+      for (std::size_t j = begin; j < begin + size; ++j)
+        if (d.y[i] > d.y[j]) ++all, right += score[i] > score[j];
+    begin += size;
+  }
+  return static_cast<double>(right) / static_cast<double>(all);
+}
+
+TEST(XGBoostPairwise, OrdersTheActionsOfUnseenStates) {
+  const Ranked train = make_ranked(300, 20, 1, true), test = make_ranked(100, 20, 2, true);
+  const auto model = explore::train_xgboost(train.x, train.y, pairwise_config(), 5, 1, train.groups);
+  EXPECT_GT(pair_accuracy(predict_all(*model, test.x), test), 0.9);
+}
+
+TEST(XGBoostPairwise, FitsOnlyTheOrderWithinEachState) {
+  // Shifting every state's labels by a whole number changes no comparison: the same model, byte for byte.
+  const Ranked plain = make_ranked(200, 15, 3, false), shifted = make_ranked(200, 15, 3, true);
+  ASSERT_EQ(plain.x, shifted.x);
+  const auto a = explore::train_xgboost(plain.x, plain.y, pairwise_config(), 7, 1, plain.groups);
+  const auto b = explore::train_xgboost(shifted.x, shifted.y, pairwise_config(), 7, 1, shifted.groups);
+  EXPECT_TRUE(a->serialize() == b->serialize());
+  // A squared-error fit of the same rows does see the shift.
+  const auto c = explore::train_xgboost(plain.x, plain.y, config("xgboost_boosted"), 7, 1);
+  const auto d = explore::train_xgboost(shifted.x, shifted.y, config("xgboost_boosted"), 7, 1);
+  EXPECT_FALSE(c->serialize() == d->serialize());
+}
+
+TEST(XGBoostPairwise, SameModelWithOneOrTwoThreadsAndNeedsTheStates) {
+  const Ranked train = make_ranked(150, 20, 4, true);
+  const auto one = explore::train_xgboost(train.x, train.y, pairwise_config(), 9, 1, train.groups);
+  const auto two = explore::train_xgboost(train.x, train.y, pairwise_config(), 9, 2, train.groups);
+  EXPECT_TRUE(one->serialize() == two->serialize());
+  EXPECT_THROW(explore::train_xgboost(train.x, train.y, pairwise_config(), 9, 1), std::logic_error);
+  explore::StateGroups short_groups(train.groups.begin(), train.groups.end() - 1);
+  EXPECT_THROW(explore::train_xgboost(train.x, train.y, pairwise_config(), 9, 1, short_groups), std::logic_error);
+}
+
+TEST(XGBoostPairwise, ConfigurationErrorsNameTheKey) {
+  explore::RegressorConfig c = pairwise_config();
+  c.kind = "xgboost_forest";
+  EXPECT_THROW(explore::validate(c, "train."), explore::InputError);
+  c = pairwise_config();
+  c.boost.objective = "listwise";
+  try {
+    explore::validate(c, "train.");
+    ADD_FAILURE() << "unknown objective accepted";
+  } catch (const explore::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("train.boost.objective"), std::string::npos) << e.what();
+  }
+  c = pairwise_config();
+  c.boost.pairs_per_row = 0;
+  EXPECT_THROW(explore::validate(c, "train."), explore::InputError);
+}
+
 void expect_input_error(const std::string& bytes, const std::string& what) {
   try {
     explore::load_xgboost(bytes, "model.bin");

@@ -18,6 +18,10 @@ TrainConfig read_train_config(ConfigTree& t) {
   c.online = t.get_bool("train.online", c.online);
   c.max_train_points = t.get_int("train.max_train_points", c.max_train_points);
   if (c.max_train_points < 0) throw InputError(t.where("train.max_train_points") + " must be >= 0 (0 = no cap)");
+  c.subsample = t.get_string("train.subsample", c.subsample);
+  if (c.subsample != "rows" && c.subsample != "states")
+    throw InputError(t.where("train.subsample") + " must be 'rows' or 'states'");
+  c.selection_window = t.get_int("train.selection_window", c.selection_window);
   c.actions_per_state = t.get_int("train.actions_per_state", c.actions_per_state);
   c.label = t.get_string("train.label", c.label);
   if (c.actions_per_state < 1) throw InputError(t.where("train.actions_per_state") + " must be at least 1");
@@ -35,6 +39,8 @@ TrainConfig read_train_config(ConfigTree& t) {
   r.boost.learning_rate = t.get_double("train.boost.learning_rate", r.boost.learning_rate);
   r.boost.max_depth = t.get_int("train.boost.max_depth", r.boost.max_depth);
   r.boost.subsample = t.get_double("train.boost.subsample", r.boost.subsample);
+  r.boost.objective = t.get_string("train.boost.objective", r.boost.objective);
+  r.boost.pairs_per_row = t.get_int("train.boost.pairs_per_row", r.boost.pairs_per_row);
   if (t.has("train.features")) {
     c.features = FeatureMask::from_names(t.get_strings("train.features", {}), t.where("train.features"));
     if (c.features.names().empty()) throw InputError(t.where("train.features") + " must name at least one feature");
@@ -49,6 +55,7 @@ TrainConfig read_train_config(ConfigTree& t) {
     if (v < 1) throw InputError(t.where(key) + " must be at least 1");
   };
   positive(c.iterations, "train.iterations");
+  positive(c.selection_window, "train.selection_window");
   positive(c.points_per_iteration, "train.points_per_iteration");
   positive(c.worlds, "train.worlds");
   positive(c.node_sets, "train.node_sets");
@@ -64,6 +71,8 @@ TrainConfig read_train_config(ConfigTree& t) {
   if (c.points_per_iteration > 10000000)
     throw InputError(t.where("train.points_per_iteration") + " must be at most 10000000");
   if (!(c.alpha >= 0 && c.alpha <= 1)) throw InputError(t.where("train.alpha") + " must be in [0, 1]");
+  if (r.boost.objective == "pairwise" && c.actions_per_state < 2 && !c.query_all_actions)
+    throw InputError(t.where("train.boost.objective") + " 'pairwise' compares actions of one state: it needs train.actions_per_state >= 2 or train.query_all_actions");
   try {
     validate(c.regressor, "train.");
   } catch (const InputError& e) {

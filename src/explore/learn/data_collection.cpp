@@ -87,6 +87,7 @@ std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration
         d.q = static_cast<float>(oracle_q_label(ep, a, ctx.train.oracle));
       }
       d.iteration = static_cast<std::uint32_t>(iteration);
+      d.state = static_cast<std::uint32_t>(index);
       out.push_back(d);
     }
     if (ctx.train.label == "advantage") {

@@ -22,6 +22,11 @@ void validate(const RegressorConfig& c, const std::string& prefix) {
   if (!(b.learning_rate > 0 && b.learning_rate <= 1)) throw InputError(prefix + "boost.learning_rate: must be in (0, 1]");
   if (b.max_depth < 1 || b.max_depth > 64) throw InputError(prefix + "boost.max_depth: must be in [1, 64]");
   if (!(b.subsample > 0 && b.subsample <= 1)) throw InputError(prefix + "boost.subsample: must be in (0, 1]");
+  if (b.objective != "squared_error" && b.objective != "pairwise")
+    throw InputError(prefix + "boost.objective: must be 'squared_error' or 'pairwise'");
+  if (b.objective == "pairwise" && c.kind != "xgboost_boosted")
+    throw InputError(prefix + "boost.objective: 'pairwise' needs " + prefix + "regressor: xgboost_boosted, not '" + c.kind + "'");
+  if (b.pairs_per_row < 1 || b.pairs_per_row > 1000) throw InputError(prefix + "boost.pairs_per_row: must be in [1, 1000]");
 }
 
 namespace {
@@ -53,18 +58,18 @@ void check_features(const std::vector<std::string>& names, const std::string& pa
 }  // namespace
 
 QModel QModel::train(const std::vector<FeatureVector>& x, const std::vector<float>& y, const RegressorConfig& config,
-                     std::uint64_t seed, int threads, const FeatureMask& mask) {
+                     std::uint64_t seed, int threads, const FeatureMask& mask, const StateGroups& groups) {
   if (x.empty() || x.size() != y.size()) throw std::logic_error("QModel::train: empty or mismatched data");
   QModel m;
   m.kind_ = config.kind;
   m.mask_ = mask;
   const RegressorKind& kind = find_regressor_kind(config.kind, "train.regressor");
   if (mask == FeatureMask::all()) {
-    m.impl_ = kind.train(x, y, config, seed, threads);
+    m.impl_ = kind.train(x, y, groups, config, seed, threads);
   } else {
     std::vector<FeatureVector> masked = x;
     for (auto& row : masked) mask.apply(row);
-    m.impl_ = kind.train(masked, y, config, seed, threads);
+    m.impl_ = kind.train(masked, y, groups, config, seed, threads);
   }
   return m;
 }

@@ -21,9 +21,11 @@ class QModel {
   /// Trains on (x, y); deterministic for a seed whatever the thread count. Requires x.size() == y.size() > 0.
   /// `threads` > 0 caps XGBoost's training threads (the run's thread setting; XGBoost's default of all
   /// cores was many times slower when other processes held a core); dlib's forest uses its own pool.
-  /// The features that `mask` leaves out are held at 0, here and in every prediction.
+  /// The features that `mask` leaves out are held at 0, here and in every prediction. `groups`: the
+  /// rows' states (regressor.h), needed by the "pairwise" objective.
   static QModel train(const std::vector<FeatureVector>& x, const std::vector<float>& y, const RegressorConfig& config,
-                      std::uint64_t seed, int threads = 0, const FeatureMask& mask = FeatureMask::all());
+                      std::uint64_t seed, int threads = 0, const FeatureMask& mask = FeatureMask::all(),
+                      const StateGroups& groups = {});
 
   double predict(const FeatureVector& f) const;
   /// Predicts every row; thread-safe.

@@ -23,6 +23,12 @@ struct BoostConfig {
   double learning_rate = 0.1;   ///< shrinkage
   int max_depth = 6;
   double subsample = 0.8;       ///< row subsampling per round
+  /// What the trees fit. "squared_error": the label itself (Q or its per-state advantage). "pairwise":
+  /// only the order of the actions within each state (RankNet's logistic loss on pairs of rows of the
+  /// same state, each pair weighted by its label difference over the state's label spread), since the
+  /// policy only takes the argmax within a state. Needs the rows' state groups (xgboost_boosted only).
+  std::string objective = "squared_error";
+  int pairs_per_row = 8;        ///< pairwise: partners drawn per row and round, from the row's state
 };
 
 struct RegressorConfig {
@@ -45,6 +51,11 @@ class Regressor {
   virtual std::string serialize() const = 0;
 };
 
+/// The rows of one state (a decision) are contiguous: `groups` holds the number of rows of each state in
+/// row order (they sum to the row count), or is empty when the states are not known. Only ranking
+/// objectives use it.
+using StateGroups = std::vector<std::uint32_t>;
+
 /// A regressor kind of the registry (learn/regressor_registry.cpp): `train` fits one on (x, y) with
 /// the config and seed (`threads` > 0 caps the library's training threads), `load` reads the bytes its
 /// serialize() wrote and throws InputError(`origin` + ...) for bytes it cannot read.
@@ -52,7 +63,8 @@ struct RegressorKind {
   std::string name;         ///< the train.regressor value
   std::string description;  ///< for docs and error messages
   std::unique_ptr<Regressor> (*train)(const std::vector<FeatureVector>& x, const std::vector<float>& y,
-                                      const RegressorConfig& config, std::uint64_t seed, int threads);
+                                      const StateGroups& groups, const RegressorConfig& config, std::uint64_t seed,
+                                      int threads);
   std::unique_ptr<Regressor> (*load)(const std::string& bytes, const std::string& origin);
 };
 
@@ -69,9 +81,10 @@ std::unique_ptr<Regressor> load_dlib_forest(const std::string& bytes, const std:
 
 /// XGBoost, config.kind "xgboost_forest" or "xgboost_boosted" (learn/xgboost_regressor.cpp). Deterministic
 /// for a seed whatever the thread count; `threads` > 0 sets XGBoost's nthread for training (tests compare
-/// 1 with 2), 0 leaves XGBoost's default (all cores).
+/// 1 with 2), 0 leaves XGBoost's default (all cores). The "pairwise" objective needs `groups`.
 std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, const std::vector<float>& y,
-                                         const RegressorConfig& config, std::uint64_t seed, int threads = 0);
+                                         const RegressorConfig& config, std::uint64_t seed, int threads = 0,
+                                         const StateGroups& groups = {});
 /// Either xgboost kind (the model bytes say which). Throws InputError(`origin` + ...) for bytes it cannot read.
 std::unique_ptr<Regressor> load_xgboost(const std::string& bytes, const std::string& origin);
 

@@ -48,14 +48,6 @@ std::string model_path(const std::string& dir, int iteration) {
   return dir + "/models/" + buf;
 }
 
-/// The iteration with the best validation mean (the first of equals).
-std::size_t best_record(const std::vector<IterationRecord>& records) {
-  std::size_t best = 0;
-  for (std::size_t k = 0; k < records.size(); ++k)
-    if (records[k].validation.mean > records[best].validation.mean) best = k;
-  return best;
-}
-
 std::string data_part_path(const std::string& dir, int iteration) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "iter_%03d.bin", iteration);
@@ -76,6 +68,62 @@ nlohmann::json to_json(const IterationRecord& r) {
 
 }  // namespace
 
+double selection_score(const std::vector<IterationRecord>& records, std::size_t k, int window) {
+  const std::size_t first = k + 1 >= static_cast<std::size_t>(window) ? k + 1 - static_cast<std::size_t>(window) : 0;
+  double sum = 0;
+  for (std::size_t j = first; j <= k; ++j) sum += records[j].validation.mean;
+  return sum / static_cast<double>(k - first + 1);
+}
+
+std::size_t select_iteration(const std::vector<IterationRecord>& records, int window) {
+  std::size_t best = 0;
+  for (std::size_t k = 0; k < records.size(); ++k)
+    if (selection_score(records, k, window) > selection_score(records, best, window)) best = k;
+  return best;
+}
+
+std::vector<std::size_t> training_rows(const std::vector<DataPoint>& data, const TrainConfig& train, std::uint64_t seed) {
+  std::vector<std::size_t> rows(data.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) rows[k] = k;
+  const auto cap = static_cast<std::size_t>(train.max_train_points);
+  if (cap == 0 || rows.size() <= cap) return rows;
+  Rng pick(seed);
+  if (train.subsample == "rows") {
+    for (std::size_t k = 0; k < cap; ++k) std::swap(rows[k], rows[k + pick.index(rows.size() - k)]);
+    rows.resize(cap);
+    std::sort(rows.begin(), rows.end());
+    return rows;
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> states;  // [begin, end) of each state's rows
+  for (std::size_t k = 0; k < data.size(); ++k)
+    if (k == 0 || data[k].iteration != data[k - 1].iteration || data[k].state != data[k - 1].state)
+      states.push_back({k, k + 1});
+    else
+      states.back().second = k + 1;
+  std::vector<std::pair<std::size_t, std::size_t>> kept;
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < states.size() && total < cap; ++k) {
+    std::swap(states[k], states[k + pick.index(states.size() - k)]);
+    kept.push_back(states[k]);
+    total += states[k].second - states[k].first;
+  }
+  std::sort(kept.begin(), kept.end());
+  rows.clear();
+  for (const auto& [b, e] : kept)
+    for (std::size_t k = b; k < e; ++k) rows.push_back(k);
+  return rows;
+}
+
+StateGroups state_groups(const std::vector<DataPoint>& data, const std::vector<std::size_t>& rows) {
+  StateGroups groups;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const DataPoint& d = data[rows[k]];
+    if (k == 0 || d.iteration != data[rows[k - 1]].iteration || d.state != data[rows[k - 1]].state) groups.push_back(0);
+    ++groups.back();
+  }
+  return groups;
+}
+
 std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::string& dir, const std::string& config_json,
                                           bool resume, const std::function<void(const IterationRecord&)>& on_iteration) {
   // Under MPI every rank runs this loop on the same data; only rank 0 writes the run's files.
@@ -87,13 +135,15 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
   if (writer) ensure_directory(dir + "/data");
   const std::string json_path = dir + "/training.json";
   auto write_summary = [&](const std::vector<IterationRecord>& done) {
-    const std::size_t best = best_record(done);
+    const std::size_t best = select_iteration(done, ctx.train.selection_window);
     nlohmann::json j;
     j["version"] = EXPLORE_VERSION;
     j["iterations_planned"] = ctx.train.iterations;
     j["iterations_done"] = done.back().iteration;
     j["best_iteration"] = done[best].iteration;
     j["best_validation"] = done[best].validation.mean;
+    j["selection_window"] = ctx.train.selection_window;
+    j["best_selection_score"] = selection_score(done, best, ctx.train.selection_window);
     j["best_model"] = model_path(dir, done[best].iteration);
     j["iterations"] = nlohmann::json::array();
     for (const auto& r : done) j["iterations"].push_back(to_json(r));
@@ -138,7 +188,7 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     // A kill between the checkpoint and model.bin, or a dropped iteration that was the best, leaves
     // model.bin stale: restore it (byte for byte) from the best kept iteration, and the summary.
     if (writer) {
-      const std::string best_path = model_path(dir, records[best_record(records)].iteration);
+      const std::string best_path = model_path(dir, records[select_iteration(records, ctx.train.selection_window)].iteration);
       std::ifstream in(best_path, std::ios::binary);
       const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       if (!in.good() && !in.eof()) throw InputError(best_path + ": cannot read");
@@ -171,21 +221,14 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     const auto t1 = Clock::now();
     const std::vector<DataPoint>& train_set = ctx.train.online ? newest : data;
     if (train_set.empty()) throw InputError("train: iteration " + std::to_string(i) + " collected no data point");
-    std::vector<std::size_t> rows(train_set.size());
-    for (std::size_t k = 0; k < rows.size(); ++k) rows[k] = k;
-    const auto cap = static_cast<std::size_t>(ctx.train.max_train_points);
-    if (cap > 0 && rows.size() > cap) {
-      Rng pick(derive_seed(ctx.seed, "subsample", {static_cast<std::uint64_t>(i)}));
-      for (std::size_t k = 0; k < cap; ++k) std::swap(rows[k], rows[k + pick.index(rows.size() - k)]);
-      rows.resize(cap);
-      std::sort(rows.begin(), rows.end());
-    }
+    const std::vector<std::size_t> rows =
+        training_rows(train_set, ctx.train, derive_seed(ctx.seed, "subsample", {static_cast<std::uint64_t>(i)}));
     std::vector<FeatureVector> x;
     std::vector<float> y;
     for (std::size_t k : rows) x.push_back(train_set[k].features), y.push_back(train_set[k].q);
     auto model = std::make_shared<const QModel>(
         QModel::train(x, y, ctx.train.regressor, derive_seed(ctx.seed, "forest", {static_cast<std::uint64_t>(i)}), threads,
-                      ctx.train.features));
+                      ctx.train.features, state_groups(train_set, rows)));
     rec.train_seconds = seconds_since(t1);
 
     const auto t2 = Clock::now();
@@ -201,7 +244,7 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
       model->save(model_path(dir, i));
       save_iteration_checkpoint({rec, newest}, data_part_path(dir, i));
     }
-    const std::size_t best = best_record(records);
+    const std::size_t best = select_iteration(records, ctx.train.selection_window);
     if (writer && best + 1 == records.size()) model->save(dir + "/model.bin");
     if (writer) write_summary(records);
     learner = model;

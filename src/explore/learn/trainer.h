@@ -39,6 +39,14 @@ struct TrainConfig {
   /// If > 0 and the training set is larger, each iteration fits Q̂ on a seeded uniform subsample of this
   /// many points of the aggregate (all iterations stay equally likely), bounding the fit time.
   int max_train_points = 50000;
+  /// What max_train_points subsamples: "rows" (a seeded uniform subsample of the rows) or "states"
+  /// (whole states in a seeded random order until the cap is reached, each with all its labelled
+  /// actions: a state then keeps every comparison that a ranking objective learns from).
+  std::string subsample = "rows";
+  /// The returned model (model.bin) is the iteration whose validation mean, averaged with the
+  /// selection_window − 1 iterations before it, is the highest: 1 takes the single best validation mean,
+  /// larger windows trade a little recency for less of the selection noise of one validation set.
+  int selection_window = 1;
   RegressorConfig regressor;      ///< the learner of Q̂ (train.regressor, train.forest.*, train.boost.*)
   /// The features Q̂ sees (train.features, by name; learn/features.h). The others are held at 0.
   FeatureMask features = FeatureMask::legacy16();
@@ -83,6 +91,21 @@ std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration
 
 /// Mean final cumulative reward of the learned policy on the validation instances.
 MeanCI validate_model(const TrainContext& ctx, const std::shared_ptr<const QModel>& model, int threads);
+
+/// The mean validation of records[k] and the window − 1 records before it (fewer at the start).
+double selection_score(const std::vector<IterationRecord>& records, std::size_t k, int window);
+/// The index of the record with the best selection score (the first of equals): model.bin's iteration
+/// (train.selection_window). A score depends only on its iteration and earlier ones, so the best
+/// changes only to the newest iteration.
+std::size_t select_iteration(const std::vector<IterationRecord>& records, int window);
+
+/// The rows of `data` that fit Q̂ this iteration: all of them, or max_train_points of them as a
+/// seeded subsample of rows or of whole states (train.subsample). In data order, so that the rows of
+/// each state stay contiguous.
+std::vector<std::size_t> training_rows(const std::vector<DataPoint>& data, const TrainConfig& train, std::uint64_t seed);
+/// The row count of each run of consecutive chosen rows from one state (iteration, state): the groups
+/// of a ranking objective (regressor.h).
+StateGroups state_groups(const std::vector<DataPoint>& data, const std::vector<std::size_t>& rows);
 
 /// Runs (or resumes) training into `dir`: after each iteration it writes models/iter_NNN.model, then
 /// data/iter_NNN.bin (the iteration's checkpoint, the commit point), then model.bin (the best model on

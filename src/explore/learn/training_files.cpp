@@ -11,13 +11,14 @@
 namespace explore {
 
 namespace {
-// Version 2: records of 20 features (version 1 had 16; such files are refused by their version).
-constexpr std::uint32_t kDatasetVersion = 2;
-constexpr std::uint32_t kCheckpointVersion = 2;
+// Version 3: records of 20 features, q, iteration and state (version 2 had no state, version 1 16
+// features; such files are refused by their version).
+constexpr std::uint32_t kDatasetVersion = 3;
+constexpr std::uint32_t kCheckpointVersion = 3;
 }  // namespace
 
 void save_dataset(const std::vector<DataPoint>& data, const std::string& path) {
-  // Little-endian raw records: 16 floats, q, iteration.
+  // Little-endian raw records: kFeatureCount floats, q, iteration, state.
   std::string payload;
   const std::uint64_t n = data.size();
   payload.append(reinterpret_cast<const char*>(&n), sizeof n);
@@ -25,13 +26,14 @@ void save_dataset(const std::vector<DataPoint>& data, const std::string& path) {
     payload.append(reinterpret_cast<const char*>(d.features.data()), sizeof(float) * kFeatureCount);
     payload.append(reinterpret_cast<const char*>(&d.q), sizeof d.q);
     payload.append(reinterpret_cast<const char*>(&d.iteration), sizeof d.iteration);
+    payload.append(reinterpret_cast<const char*>(&d.state), sizeof d.state);
   }
   write_checked_file(path, "dataset", kDatasetVersion, payload);
 }
 
 std::vector<DataPoint> load_dataset(const std::string& path) {
   const std::string payload = read_checked_file(path, "dataset", kDatasetVersion);
-  constexpr std::size_t kRecord = sizeof(float) * kFeatureCount + sizeof(float) + sizeof(std::uint32_t);
+  constexpr std::size_t kRecord = sizeof(float) * kFeatureCount + sizeof(float) + 2 * sizeof(std::uint32_t);
   std::uint64_t n = 0;
   if (payload.size() < sizeof n) throw InputError(path + ": truncated dataset");
   std::memcpy(&n, payload.data(), sizeof n);
@@ -47,6 +49,8 @@ std::vector<DataPoint> load_dataset(const std::string& path) {
     p += sizeof d.q;
     std::memcpy(&d.iteration, p, sizeof d.iteration);
     p += sizeof d.iteration;
+    std::memcpy(&d.state, p, sizeof d.state);
+    p += sizeof d.state;
   }
   return data;
 }

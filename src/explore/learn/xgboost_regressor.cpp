@@ -1,6 +1,7 @@
 // XGBoost regressors through its C API (libxgboost 1.7): "xgboost_forest" (random-forest mode: one
 // boosting round of forest.trees parallel trees on bootstrap-like row samples) and "xgboost_boosted"
-// (gradient-boosted trees). Both use reg:squarederror and tree_method=hist.
+// (gradient-boosted trees). Both fit reg:squarederror's gradients with tree_method=hist; boosted trees
+// can instead fit a pairwise ranking loss within each state (train.boost.objective: pairwise).
 //
 // Determinism. XGBoost's hist (and exact) builders sum gradients per node and per histogram bin in
 // per-thread buffers that are then reduced, so with arbitrary float gradients the sums -- and hence the
@@ -8,7 +9,8 @@
 // call single-node training reproducible "given the same ... threads"). We therefore compute the
 // squared-error gradients ourselves (grad = margin - y, hess = 1, exactly reg:squarederror's) and round
 // each gradient onto a fixed-point grid m · 2^-k with |m| <= 2^23 (k chosen from the largest |residual|
-// of the round, so the rounding error is below 2^-24 of it). Every such value is an exact float, and every
+// of the round, so the rounding error is below 2^-24 of it; the pairwise objective's gradients and
+// hessians are rounded the same way). Every such value is an exact float, and every
 // sum of up to 2^29 of them is exact in double, the precision of XGBoost's histograms and node
 // statistics: the reduction order no longer matters and the model is bit-identical for any nthread.
 // (With XGBoost's own gradients the models were also identical for nthread 1 and 2 on every data set we
@@ -38,6 +40,7 @@
 #include <vector>
 
 #include "explore/core/error.h"
+#include "explore/core/rng.h"
 #include "explore/learn/regressor.h"
 
 namespace explore {
@@ -132,19 +135,60 @@ class XGBoostRegressor : public Regressor {
 };
 
 /// Gradients of ½(margin − y)² rounded onto a grid that makes XGBoost's sums exact (see the header).
-void quantized_gradients(const float* margin, const std::vector<float>& y, std::vector<float>& grad) {
+/// Rounds each value onto the grid m · 2^-k, |m| <= 2^23, with k from the largest |value| (see above).
+void quantize(const std::vector<double>& v, std::vector<float>& out) {
   double max_abs = 0;
-  for (std::size_t i = 0; i < y.size(); ++i)
-    max_abs = std::max(max_abs, std::fabs(static_cast<double>(margin[i]) - static_cast<double>(y[i])));
-  grad.assign(y.size(), 0.0f);
+  for (double x : v) max_abs = std::max(max_abs, std::fabs(x));
+  out.assign(v.size(), 0.0f);
   if (!(max_abs > 0) || !std::isfinite(max_abs)) return;
   int e = 0;
   std::frexp(max_abs, &e);  // max_abs < 2^e
   const double scale = std::ldexp(1.0, 23 - e), inv = std::ldexp(1.0, e - 23);
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    const double r = static_cast<double>(margin[i]) - static_cast<double>(y[i]);
-    grad[i] = static_cast<float>(std::round(r * scale) * inv);  // |m| <= 2^23: exact in float
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = static_cast<float>(std::round(v[i] * scale) * inv);  // exact in float
+}
+
+/// reg:squarederror's gradients (hess = 1 is exact already).
+void squared_error_gradients(const float* margin, const std::vector<float>& y, std::vector<float>& grad) {
+  std::vector<double> r(y.size());
+  for (std::size_t i = 0; i < y.size(); ++i) r[i] = static_cast<double>(margin[i]) - static_cast<double>(y[i]);
+  quantize(r, grad);
+}
+
+/// The "pairwise" objective's gradients: per row, `pairs` partners drawn uniformly from the other rows
+/// of its state; for each pair with y_hi > y_lo the logistic loss w · log(1 + exp(-(s_hi - s_lo))), w =
+/// |y_hi - y_lo| / (the state's mean absolute deviation of y), so that pairs whose Q differs more count
+/// more and every state weighs alike whatever the scale of its labels. States whose labels are all equal
+/// carry no pair.
+void pairwise_gradients(const float* margin, const std::vector<float>& y, const StateGroups& groups, int pairs,
+                        std::uint64_t seed, std::vector<float>& grad, std::vector<float>& hess) {
+  std::vector<double> g(y.size(), 0.0), h(y.size(), 0.0);
+  Rng rng(seed);
+  std::size_t begin = 0;
+  for (const std::uint32_t size : groups) {
+    const std::size_t end = begin + size;
+    double mean = 0, spread = 0;
+    for (std::size_t i = begin; i < end; ++i) mean += y[i];
+    mean /= std::max<double>(1, size);
+    for (std::size_t i = begin; i < end; ++i) spread += std::fabs(y[i] - mean);
+    spread /= std::max<double>(1, size);
+    if (size >= 2 && spread > 0) {
+      for (std::size_t i = begin; i < end; ++i) {
+        for (int k = 0; k < pairs; ++k) {
+          std::size_t j = begin + rng.index(size - 1);
+          if (j >= i) ++j;
+          if (y[i] == y[j]) continue;
+          const std::size_t hi = y[i] > y[j] ? i : j, lo = hi == i ? j : i;
+          const double w = (static_cast<double>(y[hi]) - y[lo]) / spread;
+          const double p = 1.0 / (1.0 + std::exp(static_cast<double>(margin[hi]) - margin[lo]));  // sigmoid(-(s_hi - s_lo))
+          g[hi] -= w * p, g[lo] += w * p;
+          h[hi] += w * p * (1 - p), h[lo] += w * p * (1 - p);
+        }
+      }
+    }
+    begin = end;
   }
+  quantize(g, grad);
+  quantize(h, hess);
 }
 
 std::uint64_t xgboost_seed(std::uint64_t seed) {
@@ -387,13 +431,20 @@ void check_xgboost_model(const nlohmann::json& doc, const std::string& origin) {
 }  // namespace
 
 std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, const std::vector<float>& y,
-                                         const RegressorConfig& config, std::uint64_t seed, int threads) {
+                                         const RegressorConfig& config, std::uint64_t seed, int threads,
+                                         const StateGroups& groups) {
   const bool forest = config.kind == "xgboost_forest";
+  const bool pairwise = !forest && config.boost.objective == "pairwise";
   if (!forest && config.kind != "xgboost_boosted") throw std::logic_error("train_xgboost: kind " + config.kind);
   if (x.empty() || x.size() != y.size()) throw std::logic_error("train_xgboost: empty or mismatched data");
   if (x.size() >= (std::size_t{1} << 29)) throw InputError("xgboost: more than 2^29 training rows");
   for (float v : y)
     if (!std::isfinite(v)) throw InputError("xgboost: non-finite training label");
+  if (pairwise) {
+    std::size_t rows = 0;
+    for (std::uint32_t g : groups) rows += g;
+    if (rows != x.size()) throw std::logic_error("train_xgboost: the pairwise objective needs state groups covering every row");
+  }
   const bst_ulong n = static_cast<bst_ulong>(x.size());
 
   DMatrixHandle dm = nullptr;
@@ -404,10 +455,11 @@ std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, co
 
   BoosterPtr booster = new_booster(&dm, 1);
   BoosterHandle h = booster.get();
-  // The mean label as the starting margin (XGBoost 1.7 would start at 0.5), summed in a fixed order.
+  // The mean label as the starting margin (XGBoost 1.7 would start at 0.5), summed in a fixed order;
+  // a ranking only orders the scores within a state, so it starts at 0.
   double mean = 0;
   for (float v : y) mean += v;
-  mean /= static_cast<double>(y.size());
+  mean = pairwise ? 0.0 : mean / static_cast<double>(y.size());
   set(h, "objective", "reg:squarederror");
   set(h, "base_score", num(static_cast<float>(mean)));
   set(h, "tree_method", "hist");
@@ -439,7 +491,11 @@ std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, co
     const float* margin = nullptr;
     check(XGBoosterPredict(h, dm, /*option_mask=output margin*/ 1, 0, /*training=*/1, &len, &margin), "margins");
     if (len != n) throw std::runtime_error("xgboost: unexpected margin count");
-    quantized_gradients(margin, y, grad);
+    if (pairwise)
+      pairwise_gradients(margin, y, groups, config.boost.pairs_per_row,
+                         derive_seed(seed, "pairs", {static_cast<std::uint64_t>(round)}), grad, hess);
+    else
+      squared_error_gradients(margin, y, grad);
     check(XGBoosterBoostOneIter(h, dm, grad.data(), hess.data(), n), "boost");
   }
   return std::make_unique<XGBoostRegressor>(std::move(booster));

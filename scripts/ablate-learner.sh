@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The learner ablation of docs/LEARNING.md ("What is fitted: objective, subsampling, selection"):
+# ExpLOre trained on generated buildings (configs/real2d_floorplan_train.yaml, with geodesic travel as
+# on the real maps) with each variant below, then every model and every heuristic evaluated together
+# on the dev stream of floor plans (10 worlds x 4 node sets), so that all differences are paired on the
+# same instances. The real maps are never used here.
+#   scripts/ablate-learner.sh [OUT_DIR=out/ablate-learner]
+# Writes OUT_DIR/VARIANT/train (model, training.json), OUT_DIR/dev/results.json and
+# docs/learning/learner.md (scripts/ablation_table.py). A finished training is reused; EXPLORE_BIN
+# runs a fixed copy of the binary; THREADS (default: all cores) is passed to train and eval.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/ablate-learner}
+bin=${EXPLORE_BIN:-./build/explore}
+threads=${THREADS:-0}
+config=configs/real2d_floorplan_train.yaml
+common=(--set travel.cost=geodesic --threads "$threads")
+declare -A variants=(
+  [advantage]=""
+  [pairwise]="train.boost.objective=pairwise"
+  [advantage_states]="train.subsample=states"
+  [pairwise_states]="train.boost.objective=pairwise train.subsample=states"
+  [advantage_60]="train.iterations=60"
+  [pairwise_60]="train.boost.objective=pairwise train.iterations=60"
+)
+order=(advantage pairwise advantage_states pairwise_states advantage_60 pairwise_60)
+policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random"
+for v in "${order[@]}"; do
+  if [[ ! -f $out/$v/train/training.json ]] || ! python3 - "$out/$v/train/training.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+sys.exit(0 if j["iterations_done"] == j["iterations_planned"] else 1)
+PY
+  then
+    sets=()
+    for kv in ${variants[$v]}; do sets+=(--set "$kv"); done
+    echo "ablate-learner: training $v ${variants[$v]}"
+    if [[ -f $out/$v/train/training.json ]]; then  # an interrupted run continues where it stopped
+      "$bin" train --resume "$out/$v/train" --threads "$threads"
+    else
+      "$bin" train --config $config --out "$out/$v/train" "${common[@]}" "${sets[@]}"
+    fi
+  fi
+  policies="$policies,explore:$out/$v/train/model.bin"
+done
+# The models that a 3-iteration selection window would return (train.selection_window: 3), chosen from
+# each run's own validation record: the same runs, another choice among their iterations.
+for v in advantage pairwise; do
+  k=$(python3 - "$out/$v/train/training.json" <<'PY'
+import json, sys
+it = [r["validation"]["mean"] for r in json.load(open(sys.argv[1]))["iterations"]]
+score = [sum(it[max(0, k - 2):k + 1]) / len(it[max(0, k - 2):k + 1]) for k in range(len(it))]
+print(f"{max(range(len(it)), key=lambda k: (score[k], -k)) + 1:03d}")
+PY
+)
+  mkdir -p "$out/${v}_window3/train"
+  cp "$out/$v/train/models/iter_$k.model" "$out/${v}_window3/train/model.bin"
+  policies="$policies,explore:$out/${v}_window3/train/model.bin"
+done
+"$bin" eval --config $config --out "$out/dev" "${common[@]}" --set eval.worlds=10 --set "policies=[$policies]"
+mkdir -p docs/learning
+python3 scripts/ablation_table.py --kind learner "$out" "${order[@]}" advantage_window3 pairwise_window3 > docs/learning/learner.md
+echo "ablate-learner: wrote docs/learning/learner.md"

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Leave-one-map-out on the three real SLAM maps of ../shared/data/maps2d (docs/LEARNING.md, "Real maps
+# it has never seen"): ExpLOre is trained once, on generated buildings only (configs/real2d_train.yaml;
+# no real map is in its training set, so every fold holds out its map, and the other two maps as well),
+# then each map is one fold: the model and every heuristic on that map's **test** node sets
+# (eval.node_sets per map, geodesic travel, the problem of configs/real2d_maps.yaml), paired per instance.
+#   scripts/leave-one-map-out.sh [OUT_DIR=out/leave-one-map-out]
+# Writes OUT_DIR/train (unless MODEL names a model to use instead), OUT_DIR/FOLD/results.json and
+# docs/learning/leave_one_map_out.md (scripts/lomo_table.py). Finished steps are kept. EXPLORE_BIN runs a
+# fixed copy of the binary; NODE_SETS (default 30) sets the node sets per map; THREADS (default: all
+# cores) is passed to train and eval.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/leave-one-map-out}
+bin=${EXPLORE_BIN:-./build/explore}
+threads=${THREADS:-0}
+node_sets=${NODE_SETS:-30}
+maps=../shared/data/maps2d
+[[ -f $maps/intel.pgm ]] || { echo "leave-one-map-out: $maps is absent (the shared real maps); nothing to do" >&2; exit 1; }
+[[ -x $bin ]] || scripts/build.sh
+model=${MODEL:-}
+if [[ -z $model ]]; then
+  model=$out/train/model.bin
+  if [[ -f $out/train/training.json && ! -f $out/train/dataset.bin ]]; then
+    "$bin" train --resume "$out/train" --threads "$threads"
+  elif [[ ! -f $out/train/dataset.bin ]]; then
+    "$bin" train --config configs/real2d_train.yaml --out "$out/train" --threads "$threads"
+  fi
+fi
+policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,explore:$model"
+folds=()
+for map in intel aces csail; do
+  folds+=("$map")
+  [[ -f $out/$map/results.json ]] && continue
+  "$bin" eval --split test --config configs/real2d_maps.yaml --out "$out/$map" --threads "$threads" --no-html \
+    --set "world.maps=[$maps/$map.pgm]" --set travel.cost=geodesic --set eval.node_sets="$node_sets" \
+    --set "policies=[$policies]"
+done
+mkdir -p docs/learning
+python3 scripts/lomo_table.py "$out" "$model" "${folds[@]}" > docs/learning/leave_one_map_out.md
+echo "leave-one-map-out: wrote docs/learning/leave_one_map_out.md"

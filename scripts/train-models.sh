@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Trains the pretrained models shipped in models/ from their committed presets, evaluates each once on
+# its preset's **test** split (the model, every heuristic and random), and writes models/README.md
+# (scripts/models_table.py) with each model's config, command, commit and test score.
+#   scripts/train-models.sh [NAME...]   (default: every model below; OUT=out/models holds the runs)
+# Finished trainings and evaluations are kept (delete OUT/NAME to redo one); an interrupted training
+# resumes. The commit recorded is the HEAD the training ran at, marked "+changes" when the working tree
+# differed from it. EXPLORE_BIN runs a fixed copy of the binary; THREADS (default: all cores).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${OUT:-out/models}
+bin=${EXPLORE_BIN:-./build/explore}
+threads=${THREADS:-0}
+[[ -x $bin ]] || scripts/build.sh
+# name -> "training config | test config | extra eval --set arguments"
+declare -A presets=(
+  [paper2d_parallel_lines]="configs/paper2d_parallel_lines.yaml|configs/paper2d_parallel_lines.yaml|"
+  [paper2d_periphery_blocks]="configs/paper2d_periphery_blocks.yaml|configs/paper2d_periphery_blocks.yaml|"
+  [paper2d_poisson_disks]="configs/paper2d_poisson_disks.yaml|configs/paper2d_poisson_disks.yaml|"
+  [paper2d_block_world]="configs/paper2d_block_world.yaml|configs/paper2d_block_world.yaml|"
+  [real2d]="configs/real2d_train.yaml|configs/real2d_maps.yaml|travel.cost=geodesic"
+  [paper3d_office_desk]="configs/paper3d_office_desk.yaml|configs/paper3d_office_desk.yaml|"
+)
+order=(paper2d_parallel_lines paper2d_periphery_blocks paper2d_poisson_disks paper2d_block_world real2d paper3d_office_desk)
+names=("$@")
+[[ ${#names[@]} -gt 0 ]] || names=("${order[@]}")
+heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+commit() {
+  local c
+  c=$(git rev-parse --short=12 HEAD)
+  git diff --quiet HEAD -- src configs || c="$c+changes"
+  echo "$c"
+}
+mkdir -p models
+for name in "${names[@]}"; do
+  [[ -n ${presets[$name]:-} ]] || { echo "train-models: unknown model '$name' (known: ${order[*]})" >&2; exit 2; }
+  IFS='|' read -r train_config test_config eval_set <<< "${presets[$name]}"
+  dir=$out/$name
+  if [[ ! -f $dir/train/dataset.bin ]]; then
+    if [[ -f $dir/train/training.json ]]; then
+      "$bin" train --resume "$dir/train" --threads "$threads"
+    else
+      mkdir -p "$dir"
+      commit > "$dir/commit"
+      echo "train-models: $name from $train_config"
+      /usr/bin/time -v -o "$dir/time.txt" "$bin" train --config "$train_config" --out "$dir/train" --threads "$threads"
+    fi
+  fi
+  cp "$dir/train/model.bin" "models/$name.bin"
+  if [[ ! -f $dir/test/results.json ]]; then
+    sets=(--set "policies=[$heuristics,random,explore:models/$name.bin]")
+    [[ -n $eval_set ]] && sets+=(--set "$eval_set")
+    "$bin" eval --split test --config "$test_config" --out "$dir/test" --threads "$threads" --no-html "${sets[@]}"
+  fi
+done
+python3 scripts/models_table.py "$out" "${order[@]}" > models/README.md
+echo "train-models: wrote models/README.md"
