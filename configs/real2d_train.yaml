@@ -9,7 +9,12 @@
 #    sees the travel costs the robot has on a real map;
 #  - problem: an 8 m, 90-degree laser with 64 rays, T = 30 views, B = 150 m, |A| = 300 candidate nodes;
 #  - features: the 15 of the paper's set plus unknown_visible_frac (the unknown share of the fan), all
-#    ratios that mean the same at any resolution (docs/LEARNING.md, "Features").
+#    ratios that mean the same at any resolution (docs/LEARNING.md, "Features");
+#  - labels: 8 random feasible actions per sampled state, each valued by rolling out the current learner
+#    after it (train.rollout: learner), fitted as their order within the state (train.boost.objective:
+#    pairwise). With the clairvoyant oracle's roll-outs the learner spent its whole budget by about
+#    step 20 and ended below average_entropy; with its own roll-outs it paces the budget and ends above
+#    it (docs/learning/learner.md). About 9 minutes on 2 cores.
 seed: 1
 budget: 150
 horizon: 30
@@ -34,6 +39,11 @@ train:
   points_per_iteration: 100
   worlds: 10
   node_sets: 10
+  query_all_actions: false
+  actions_per_state: 8
+  rollout: learner
+  boost:
+    objective: pairwise
   features: [ig_average_entropy, ig_occlusion_aware, ig_unobserved_voxel, ig_rear_side_voxel,
              ig_rear_side_entropy, ig_proximity_count, distance_rel_max, distance_rel_budget, bearing_cos,
              bearing_sin, heading_change_cos, heading_change_sin, travelled, remaining_budget, time,

@@ -5,6 +5,7 @@
 # then each map is one fold: the model and every heuristic on that map's **test** node sets
 # (eval.node_sets per map, geodesic travel, the problem of configs/real2d_maps.yaml), paired per instance.
 #   scripts/leave-one-map-out.sh [OUT_DIR=out/leave-one-map-out]
+# Also the dev split of configs/real2d_train.yaml itself (generated buildings), OUT_DIR/dev_buildings.
 # Writes OUT_DIR/train (unless MODEL names a model to use instead), OUT_DIR/FOLD/results.json and
 # docs/learning/leave_one_map_out.md (scripts/lomo_table.py). Finished steps are kept. EXPLORE_BIN runs a
 # fixed copy of the binary; NODE_SETS (default 30) sets the node sets per map; THREADS (default: all
@@ -36,6 +37,22 @@ for map in intel aces csail; do
     --set "world.maps=[$maps/$map.pgm]" --set travel.cost=geodesic --set eval.node_sets="$node_sets" \
     --set "policies=[$policies]"
 done
+# The same model and heuristics on the dev stream of its own training distribution (generated
+# buildings at 0.05-0.1 m): where the preset's choices were checked, for comparison with the maps.
+if [[ ! -f $out/dev_buildings/results.json ]]; then
+  "$bin" eval --config configs/real2d_train.yaml --out "$out/dev_buildings" --threads "$threads" --no-html \
+    --set "policies=[$policies]"
+fi
 mkdir -p docs/learning
+# Pictures: the first test instance of the first fold, ExpLOre and that fold's best heuristic, with the
+# paths as the robot drives them (geodesic routes through corridors and doors).
+best=$(python3 - "$out/${folds[0]}/results.json" <<'PY'
+import json, sys
+pol = json.load(open(sys.argv[1]))["policies"]
+print(max((p for p in pol if not p.startswith("explore:") and p != "random"), key=lambda p: pol[p]["final"]["mean"]))
+PY
+)
+cp "$out/${folds[0]}"/snapshots_explore_*.png "docs/learning/lomo_${folds[0]}_explore.png"
+cp "$out/${folds[0]}/snapshots_$best.png" "docs/learning/lomo_${folds[0]}_best_heuristic.png"
 python3 scripts/lomo_table.py "$out" "$model" "${folds[@]}" > docs/learning/leave_one_map_out.md
 echo "leave-one-map-out: wrote docs/learning/leave_one_map_out.md"

@@ -45,6 +45,17 @@ def main():
             pol = json.load(f)["policies"]
         lines.append(f"| {fold} | " + " | ".join(f"{pol[p]['final']['mean']:.4f}" for p in HEURISTICS + ["random"]) + " |")
     lines += ["", f"ExpLOre is above every heuristic with a paired CI above 0 on {sum(above_all)} of {len(folds)} folds."]
+    dev = os.path.join(out, "dev_buildings", "results.json")
+    if os.path.exists(dev):
+        with open(dev) as f:
+            r = json.load(f)
+        pol = r["policies"]
+        best = max(HEURISTICS, key=lambda h: pol[h]["final"]["mean"])
+        d = pol[explore]["paired"][best]
+        lines += ["", f"On the **dev** split of its own distribution (configs/real2d_train.yaml: generated buildings "
+                  f"at 0.05-0.1 m, {r['instances']} instances), ExpLOre scored {pol[explore]['final']['mean']:.4f} and "
+                  f"the best heuristic, {best}, {pol[best]['final']['mean']:.4f}: {d['mean']:+.4f} "
+                  f"[{d['ci95'][0]:+.4f}, {d['ci95'][1]:+.4f}] (paired over {d['units']} {d['unit']}s)."]
     print("\n".join(lines))
 
 

@@ -92,6 +92,11 @@ if [[ "$what" != asan ]]; then
   # with --threads 1, so TSan would only look at Open MPI's own progress threads and shared-memory
   # transport, which synchronise in uninstrumented code.
   TSAN_TESTS='^(Training\.|TrainingCli\.|Kinds/XGBoostKinds\.|Cli\.|Replay\.|TumSequence\.|Geodesic\.|HtmlReport\.)'
+  # The files that define those suites: the TSan build compiles only them (EXPLORE_TEST_FILES), not the
+  # whole suite, which it would never run. Found by their TEST lines, so a new file of these suites joins.
+  TSAN_SUITES='Training|TrainingCli|XGBoostKinds|Cli|Replay|TumSequence|Geodesic|HtmlReport'
+  TSAN_TEST_FILES=$(grep -lE "^TEST(_F|_P)?\((${TSAN_SUITES}), " tests/*.cpp | xargs -n1 basename | sed 's/\.cpp$//' | paste -sd';')
+  say "TSan build: tests/{${TSAN_TEST_FILES//;/,}}.cpp"
   export TSAN_OPTIONS="halt_on_error=0:exitcode=66:second_deadlock_stack=1"
   # XGBoost (and Open3D) parallelise with OpenMP, i.e. libgomp, which is not built with TSan: its
   # barriers are invisible to TSan, so every OpenMP team reports false races inside libxgboost
@@ -99,7 +104,7 @@ if [[ "$what" != asan ]]; then
   # thread-limit ICV caps every team at one thread. That hides nothing TSan could see (libxgboost is
   # not instrumented either), and our std::thread pool is not affected by it.
   export OMP_THREAD_LIMIT=1
-  build build-tsan thread
+  build build-tsan thread -DEXPLORE_TEST_FILES="$TSAN_TEST_FILES"
   t=$SECONDS
   say "TSan: $TSAN_TESTS (OMP_THREAD_LIMIT=1; Mpi.* not run under TSan, see above)"
   ctest --test-dir build-tsan "${ctest_args[@]}" -R "$TSAN_TESTS"

@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Tables of docs/PERFORMANCE.md from benchmark records (scripts/bench-record.sh), standard library only.
+
+A table is a marked region of a Markdown file:
+    <!-- bench-table record="bench/records/FILE.json" filter="REGEX" -->
+    ...generated, do not edit...
+    <!-- /bench-table -->
+`bench_table.py --update FILE.md` rewrites every marked region from its record (filter: a regular
+expression on benchmark names, default all); `bench_table.py RECORD [FILTER]` prints one table. Each
+table lists, per benchmark, the real and CPU time (the median where the record has repetitions) and its
+counters, followed by the machine, build and commit the record names."""
+import json
+import re
+import statistics
+import sys
+
+MARK = re.compile(r'<!-- bench-table record="([^"]+)"(?: filter="([^"]*)")? -->\n.*?<!-- /bench-table -->', re.S)
+
+
+def fmt_time(value, unit):
+    return f"{value:.3g} {unit.replace('us', 'µs')}"
+
+
+def fmt_counter(value):
+    if abs(value) >= 1e9:
+        return f"{value / 1e9:.3g} G"
+    if abs(value) >= 1e6:
+        return f"{value / 1e6:.3g} M"
+    if abs(value) >= 1e3:
+        return f"{value / 1e3:.3g} k"
+    return f"{value:.3g}"
+
+
+def table(path, pattern=""):
+    with open(path) as f:
+        record = json.load(f)
+    want = re.compile(pattern or ".")
+    runs = {}
+    for b in record["benchmarks"]:
+        if b.get("run_type") == "aggregate" or b.get("error_occurred"):
+            continue
+        name = b.get("run_name", b["name"])
+        if want.search(name):
+            runs.setdefault(name, []).append(b)
+    skip = {"name", "run_name", "run_type", "repetitions", "repetition_index", "threads", "iterations",
+            "real_time", "cpu_time", "time_unit", "family_index", "per_family_instance_index", "aggregate_name",
+            "aggregate_unit", "label"}
+    lines = ["| benchmark | real time | CPU time | repetitions | counters |", "|---|---|---|---|---|"]
+    for name, bs in runs.items():
+        unit = bs[0]["time_unit"]
+        real = statistics.median(b["real_time"] for b in bs)
+        cpu = statistics.median(b["cpu_time"] for b in bs)
+        counters = ", ".join(f"{k} {fmt_counter(statistics.median(b[k] for b in bs))}"
+                             for k in bs[0] if k not in skip and isinstance(bs[0][k], (int, float)))
+        lines.append(f"| `{name}` | {fmt_time(real, unit)} | {fmt_time(cpu, unit)} | {len(bs)} | {counters} |")
+    m, c = record.get("explore_machine", {}), record.get("context", {})
+    lines += ["", f"Record `{path}`: {m.get('cpu_model', '?')}, {m.get('cores', '?')} cores, "
+              f"{m.get('memory_kb', 0) / 2 ** 20:.0f} GiB, {m.get('compiler', '?')} {m.get('build_type', '')} "
+              f"`{m.get('flags', '')}`, commit {m.get('commit', '?')}, {c.get('date', '?')}, load "
+              f"{' '.join(f'{x:.2f}' for x in c.get('load_avg', []))}; command `{m.get('command', '?')}`."]
+    return "\n".join(lines)
+
+
+def update(md_path):
+    with open(md_path) as f:
+        text = f.read()
+
+    def render(m):
+        head = m.group(0).split("\n", 1)[0]
+        return f"{head}\n{table(m.group(1), m.group(2) or '')}\n<!-- /bench-table -->"
+
+    new, n = MARK.subn(render, text)
+    with open(md_path, "w") as f:
+        f.write(new)
+    print(f"bench_table: {md_path}: {n} table(s) regenerated")
+
+
+def main():
+    args = sys.argv[1:]
+    if not args:
+        sys.exit(__doc__)
+    if args[0] == "--update":
+        for p in args[1:]:
+            update(p)
+    else:
+        print(table(args[0], args[1] if len(args) > 1 else ""))
+
+
+if __name__ == "__main__":
+    main()
