@@ -5,7 +5,8 @@
 # then each map is one fold: the model and every heuristic on that map's **test** node sets
 # (eval.node_sets per map, geodesic travel, the problem of configs/real2d_maps.yaml), paired per instance.
 #   scripts/leave-one-map-out.sh [OUT_DIR=out/leave-one-map-out]
-# Also the dev split of configs/real2d_train.yaml itself (generated buildings), OUT_DIR/dev_buildings.
+# Then the same three folds at 0.1 m per cell as map_server maps (OUT_DIR/MAP_0.1m), and the dev split
+# of configs/real2d_train.yaml itself (generated buildings), OUT_DIR/dev_buildings.
 # Writes OUT_DIR/train (unless MODEL names a model to use instead), OUT_DIR/FOLD/results.json and
 # docs/learning/leave_one_map_out.md (scripts/lomo_table.py). Finished steps are kept. EXPLORE_BIN runs a
 # fixed copy of the binary; NODE_SETS (default 30) sets the node sets per map; THREADS (default: all
@@ -35,6 +36,18 @@ for map in intel aces csail; do
   [[ -f $out/$map/results.json ]] && continue
   "$bin" eval --split test --config configs/real2d_maps.yaml --out "$out/$map" --threads "$threads" --no-html \
     --set "world.maps=[$maps/$map.pgm]" --set travel.cost=geodesic --set eval.node_sets="$node_sets" \
+    --set "policies=[$policies]"
+done
+# The same folds at 0.1 m per cell, as ROS map_server maps (YAML + PGM, unknown areas marked): each map
+# coarsened 2 x 2 by scripts/coarsen_map.py (a cell is occupied if any of its four is), a resolution the
+# real maps here do not have.
+mkdir -p "$out/maps_0.1"
+for map in intel aces csail; do
+  folds+=("${map}_0.1m")
+  [[ -f $out/${map}_0.1m/results.json ]] && continue
+  python3 scripts/coarsen_map.py "$maps/$map.pgm" 0.05 2 "$out/maps_0.1/$map.yaml"
+  "$bin" eval --split test --config configs/real2d_maps.yaml --out "$out/${map}_0.1m" --threads "$threads" --no-html \
+    --set "world.maps=[$out/maps_0.1/$map.yaml]" --set travel.cost=geodesic --set eval.node_sets="$node_sets" \
     --set "policies=[$policies]"
 done
 # The same model and heuristics on the dev stream of its own training distribution (generated

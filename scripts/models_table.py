@@ -58,8 +58,10 @@ def main():
             f"| {commit} | {seconds:.0f} s | {peak} | {size / 1e3:.0f} KB | {TEST.get(name, train_config)}, {r['instances']} instances "
             f"| {pol[explore]['final']['mean']:.4f} | {pol['random']['final']['mean']:.4f} | {best} {pol[best]['final']['mean']:.4f} | {cell} |")
     lines += ["", "Training time is the wall time of the whole run (instances, data collection, fits, "
-              "validation) on the 2-core machine of docs/PERFORMANCE.md, with 2 threads; peak memory is "
-              "`/usr/bin/time -v`'s maximum resident set."]
+              "validation) on the 2-core machine of docs/PERFORMANCE.md, with 2 threads, one run each (this VM's "
+              "timings vary by up to 1.5x with other load); peak memory is `/usr/bin/time -v`'s maximum resident "
+              "set. The models are XGBoost boosted trees (100 rounds of depth 6) in the project's checked model "
+              "file; fewer or shallower trees would shrink them, untried since they fit in the repository as they are."]
     print("\n".join(lines))
 
 

@@ -17,10 +17,10 @@ run() {  # preset out_dir policies [--set ...]: skipped when finished (results.j
   [[ -f $dir/results.json ]] && return 0
   $bin eval --config "configs/$cfg.yaml" --out "$dir" --no-html --set "policies=[$pols]" "$@"
 }
-for preset in room3d_office room3d_construction_site paper3d_office_desk; do
+for preset in room3d_office room3d_construction_site object3d_ladder paper3d_office_desk; do
   run $preset "$out/$preset/budget" "random,$heuristics,greedy,oracle"
   run $preset "$out/$preset/unbounded" "random,$heuristics,oracle" --set budget=inf
 done
 mkdir -p docs/study3d
-python3 scripts/presets3d_table.py "$out" room3d_office room3d_construction_site paper3d_office_desk > docs/study3d/presets.md
+python3 scripts/presets3d_table.py "$out" room3d_office room3d_construction_site object3d_ladder paper3d_office_desk > docs/study3d/presets.md
 echo "presets3d: wrote docs/study3d/presets.md"

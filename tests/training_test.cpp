@@ -521,6 +521,24 @@ TEST(Training, PairwiseObjectiveWithStateSubsampleTrainsAndResumesIdentically) {
   EXPECT_EQ(nlohmann::json::parse(read_text(a.file("training.json")))["selection_window"], 2);
 }
 
+TEST(Training, LearnerRolloutsRankedPairwiseAreThreadIndependent) {
+  // The real-map preset's learner (configs/real2d_train.yaml): a few actions per state valued by the
+  // current learner's roll-outs, ordered pairwise.
+  const std::vector<std::string> sets = {"train.actions_per_state=4", "train.rollout=learner", "train.iterations=2",
+                                         "train.points_per_iteration=6", "train.boost.objective=pairwise"};
+  std::vector<std::string> one = sets, two = sets;
+  one.push_back("threads=1"), two.push_back("threads=2");
+  const TrainSetup a = make_setup(one), b = make_setup(two);
+  TempDir da("rollout_1"), db("rollout_2");
+  const auto records = run_training(make_train_context(a.experiment, a.train), da.path().string(), a.resolved, false, {});
+  run_training(make_train_context(b.experiment, b.train), db.path().string(), b.resolved, false, {});
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_LE(records[0].data_points, 6u * 4u) << "at most 4 labelled actions for each of the 6 states";
+  EXPECT_GT(records[0].data_points, 6u) << "several actions per state";
+  EXPECT_EQ(read_text(da.file("dataset.bin")), read_text(db.file("dataset.bin")));
+  EXPECT_EQ(read_text(da.file("model.bin")), read_text(db.file("model.bin")));
+}
+
 TEST(Training, LearnerKeysAreChecked) {
   auto error_of = [](const std::vector<std::string>& sets) {
     try {
