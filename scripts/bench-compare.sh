@@ -33,7 +33,7 @@ build_commit() {  # prints the build folder of commit $1 (building it if needed)
     git worktree add --detach "$dir/src" "$sha" >&2
     echo "bench-compare: building $rev ($sha) in $dir/build" >&2
     cmake -S "$dir/src" -B "$dir/build" -DCMAKE_BUILD_TYPE=Release -DEXPLORE_BUILD_TESTS=OFF \
-      -DEXPLORE_BUILD_BENCH=ON -DEXPLORE_PYTHON=OFF -DEXPLORE_ROS=OFF -DEXPLORE_WEB=OFF >/dev/null >&2
+      -DEXPLORE_BUILD_BENCH=ON -DEXPLORE_PYTHON=OFF -DEXPLORE_ROS=OFF -DEXPLORE_WEB=OFF >/dev/null
     # Only the benchmark binaries asked for (and what they link).
     for bin in $binaries; do cmake --build "$dir/build" -j"$(nproc)" --target "$bin" >&2; done
     touch "$dir/built"

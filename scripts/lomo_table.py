@@ -46,6 +46,12 @@ def main():
         with open(os.path.join(out, fold, "results.json")) as f:
             pol = json.load(f)["policies"]
         lines.append(f"| {fold} | " + " | ".join(f"{pol[p]['final']['mean']:.4f}" for p in HEURISTICS + ["random"]) + " |")
+    lines += ["", "Mean distance driven per episode, metres (budget B = 150):", "",
+              "| fold | ExpLOre | " + " | ".join(HEURISTICS + ["random"]) + " |", "|" + "---|" * (2 + len(HEURISTICS) + 1)]
+    for fold in folds:
+        with open(os.path.join(out, fold, "results.json")) as f:
+            pol = json.load(f)["policies"]
+        lines.append(f"| {fold} | " + " | ".join(f"{pol[p]['mean_path_length']:.1f}" for p in [explore] + HEURISTICS + ["random"]) + " |")
     lines += ["", f"ExpLOre is above every heuristic with a paired CI above 0 on {sum(above_all)} of {len(folds)} folds."]
     dev = os.path.join(out, "dev_buildings", "results.json")
     if os.path.exists(dev):

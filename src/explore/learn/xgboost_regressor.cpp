@@ -134,8 +134,8 @@ class XGBoostRegressor : public Regressor {
   BoosterPtr booster_;
 };
 
-/// Gradients of ½(margin − y)² rounded onto a grid that makes XGBoost's sums exact (see the header).
-/// Rounds each value onto the grid m · 2^-k, |m| <= 2^23, with k from the largest |value| (see above).
+/// Rounds each value onto the grid m · 2^-k, |m| <= 2^23, with k from the largest |value|: XGBoost's sums
+/// of them are then exact (see the header).
 void quantize(const std::vector<double>& v, std::vector<float>& out) {
   double max_abs = 0;
   for (double x : v) max_abs = std::max(max_abs, std::fabs(x));
@@ -147,7 +147,7 @@ void quantize(const std::vector<double>& v, std::vector<float>& out) {
   for (std::size_t i = 0; i < v.size(); ++i) out[i] = static_cast<float>(std::round(v[i] * scale) * inv);  // exact in float
 }
 
-/// reg:squarederror's gradients (hess = 1 is exact already).
+/// Gradients of ½(margin − y)², reg:squarederror's (hess = 1 is exact already).
 void squared_error_gradients(const float* margin, const std::vector<float>& y, std::vector<float>& grad) {
   std::vector<double> r(y.size());
   for (std::size_t i = 0; i < y.size(); ++i) r[i] = static_cast<double>(margin[i]) - static_cast<double>(y[i]);
