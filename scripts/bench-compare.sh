@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A/B of two commits in one run, the way every speed claim is measured (the machine drifts by up to
 # 1.5x between runs): builds each commit's benchmarks in its own worktree (Release, the project's
-# flags; kept in .cache/bench-compare/SHA, so a commit is built once), then alternates the two builds
+# flags; kept in .cache/bench-compare/SHA, so a commit is configured once), then alternates the two builds
 # for ROUNDS rounds per binary (scripts/bench-ab.sh) and prints the median real time of each side and
 # the ratio B / A per benchmark.
 #   scripts/bench-compare.sh A B [FILTER=.] [ROUNDS=6] [BINARIES="explore_bench explore_bench_3d"]
@@ -28,16 +28,18 @@ build_commit() {  # prints the build folder of commit $1 (building it if needed)
   fi
   sha=$(git rev-parse --verify "$rev^{commit}") || { echo "bench-compare: '$rev' is not a commit" >&2; exit 2; }
   dir=$cache/$sha
-  if [[ ! -f $dir/built ]]; then
+  if [[ ! -f $dir/configured ]]; then
     rm -rf "$dir"
+    git worktree prune  # a half-made worktree of an interrupted call
     git worktree add --detach "$dir/src" "$sha" >&2
     echo "bench-compare: building $rev ($sha) in $dir/build" >&2
     cmake -S "$dir/src" -B "$dir/build" -DCMAKE_BUILD_TYPE=Release -DEXPLORE_BUILD_TESTS=OFF \
       -DEXPLORE_BUILD_BENCH=ON -DEXPLORE_PYTHON=OFF -DEXPLORE_ROS=OFF -DEXPLORE_WEB=OFF >/dev/null
-    # Only the benchmark binaries asked for (and what they link).
-    for bin in $binaries; do cmake --build "$dir/build" -j"$(nproc)" --target "$bin" >&2; done
-    touch "$dir/built"
+    touch "$dir/configured"
   fi
+  # Only the benchmark binaries asked for (and what they link); up to date ones cost nothing, so a
+  # later call asking for another binary of a cached commit builds it.
+  for bin in $binaries; do cmake --build "$dir/build" -j"$(nproc)" --target "$bin" >&2; done
   echo "$dir/build"
 }
 

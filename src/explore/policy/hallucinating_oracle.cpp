@@ -20,19 +20,9 @@ const std::vector<std::shared_ptr<const World>>& HallucinationPool::worlds_for(c
 double ray_log_likelihood(const NodeView& view, const World& world, double epsilon) {
   const double agree = std::log1p(-epsilon), disagree = std::log(epsilon);
   std::size_t disagreements = 0, cells = 0;
-  view.cells.visit([&](const auto& rays) {
-    for (std::size_t r = 0; r < view.ray_count(); ++r) {
-      const std::uint32_t begin = view.ray_begin(r), free_end = view.free_end(r);
-      std::uint32_t c = rays.first(r), i = begin;
-      for (; i < free_end; c = rays.next(c, ++i)) disagreements += world.cells[c] == CellState::Occupied;
-      cells += free_end - begin;
-      if (view.ray_has_hit(r)) {
-        while (i < view.ray_hit[r]) c = rays.next(c, ++i);
-        disagreements += world.cells[c] != CellState::Occupied;
-        ++cells;
-      }
-    }
-  });
+  view.for_each_measured(
+      [&](std::uint32_t c) { disagreements += world.cells[c] == CellState::Occupied, ++cells; },
+      [&](std::uint32_t c) { disagreements += world.cells[c] != CellState::Occupied, ++cells; });
   return static_cast<double>(cells - disagreements) * agree + static_cast<double>(disagreements) * disagree;
 }
 

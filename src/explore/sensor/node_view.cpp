@@ -6,14 +6,7 @@ namespace explore {
 
 void NodeView::collect_hit_cells() {
   hit_cells.clear();
-  cells.visit([&](const auto& rays) {
-    for (std::size_t r = 0; r < ray_count(); ++r) {
-      if (!ray_has_hit(r)) continue;
-      std::uint32_t c = rays.first(r);
-      for (std::uint32_t i = ray_begin(r); i < ray_hit[r];) c = rays.next(c, ++i);
-      hit_cells.push_back(c);
-    }
-  });
+  for_each_measured([](std::uint32_t) {}, [&](std::uint32_t c) { hit_cells.push_back(c); });
   std::sort(hit_cells.begin(), hit_cells.end());
   hit_cells.erase(std::unique(hit_cells.begin(), hit_cells.end()), hit_cells.end());
   hit_cells.shrink_to_fit();
@@ -28,19 +21,12 @@ NodeView::MeasuredCells NodeView::measured_cells(std::size_t cell_count) const {
   // reloaded from thread-local storage each time (__tls_get_addr in PIC code).
   std::uint8_t* const m = mark.data();
   std::uint32_t lo = UINT32_MAX, hi = 0;
-  cells.visit([&](const auto& rays) {
-    for (std::size_t r = 0; r < ray_count(); ++r) {
-      std::uint32_t c = rays.first(r), i = ray_begin(r);
-      for (; i < free_end(r); c = rays.next(c, ++i)) {
-        m[c] |= 1;
-        lo = std::min(lo, c), hi = std::max(hi, c);
-      }
-      if (!ray_has_hit(r)) continue;
-      while (i < ray_hit[r]) c = rays.next(c, ++i);
-      m[c] |= 2;  // occupied wins, as in OctoMap's insertPointCloud
-      lo = std::min(lo, c), hi = std::max(hi, c);
-    }
-  });
+  auto mark_cell = [&](std::uint32_t c, std::uint8_t bit) {
+    m[c] |= bit;
+    lo = std::min(lo, c), hi = std::max(hi, c);
+  };
+  // Occupied wins, as in OctoMap's insertPointCloud.
+  for_each_measured([&](std::uint32_t c) { mark_cell(c, 1); }, [&](std::uint32_t c) { mark_cell(c, 2); });
   if (lo > hi) return out;
   for (std::uint32_t c = lo; c <= hi; ++c) {
     if (!m[c]) continue;

@@ -29,6 +29,20 @@ struct NodeView {
   bool ray_has_hit(std::size_t r) const { return ray_hit[r] < ray_end(r); }
   std::uint32_t free_end(std::size_t r) const { return ray_free_end.empty() ? ray_hit[r] : ray_free_end[r]; }
 
+  /// Ray by ray: on_free(cell) for each cell the ray saw free, then on_hit(cell) for its hit cell, if any.
+  template <class Free, class Hit>
+  void for_each_measured(Free&& on_free, Hit&& on_hit) const {
+    cells.visit([&](const auto& rays) {
+      for (std::size_t r = 0; r < ray_count(); ++r) {
+        std::uint32_t c = rays.first(r), i = ray_begin(r);
+        for (; i < free_end(r); c = rays.next(c, ++i)) on_free(c);
+        if (!ray_has_hit(r)) continue;
+        while (i < ray_hit[r]) c = rays.next(c, ++i);
+        on_hit(c);
+      }
+    });
+  }
+
   /// Fills hit_cells from the rays.
   void collect_hit_cells();
 
