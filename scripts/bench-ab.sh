@@ -24,7 +24,11 @@ tmp, rounds, a, b = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
 times = {"a": {}, "b": {}}
 for side in "ab":
     for r in range(1, rounds + 1):
-        for bm in json.load(open(f"{tmp}/{side}.{r}.json"))["benchmarks"]:
+        try:
+            run = json.load(open(f"{tmp}/{side}.{r}.json"))
+        except (OSError, ValueError):
+            sys.exit(f"bench-ab: {a if side == 'a' else b} wrote no results: does the filter match a benchmark?")
+        for bm in run["benchmarks"]:
             times[side].setdefault(bm["name"], []).append(bm["real_time"])
 print(f"A = {a}\nB = {b}\n{rounds} alternating rounds; median real time per benchmark\n")
 print(f"| benchmark | A | B | B / A |\n|---|---|---|---|")
