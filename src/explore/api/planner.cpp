@@ -144,6 +144,9 @@ Planner Planner::from_config_file(const std::string& path, const std::vector<std
   if (experiment.travel == TravelCost::Geodesic)
     throw InputError(path + ": travel.cost: geodesic travel needs the ground truth's floor plan, which an online "
                             "planner does not have; it measures travel in straight lines (travel.cost: euclidean)");
+  if (experiment.episode.travel_known == TravelKnown::Belief)
+    throw InputError(path + ": travel.known: belief is not supported by the online planner, which measures travel in "
+                            "straight lines; the robot's own navigation stack drives between the views it gives");
   if (experiment.world.nodes_are_frames())
     throw InputError(path + ": world." + experiment.world.name() +
                      ": a recorded sequence has no grid of its own to plan on; give the planner "

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -64,17 +65,130 @@ const GainVector& Episode::gain(int n) const {
   return gain_[n];
 }
 
+std::uint32_t Episode::node_cell(int n) const {
+  const GridGeometry& g = instance.world->geometry;
+  const Pose& p = instance.nodes[static_cast<std::size_t>(n)];
+  int cx, cy, cz = 0;
+  const bool inside = g.volumetric() ? g.cell_of(p.x, p.y, p.z, cx, cy, cz) : g.cell_of(p.x, p.y, cx, cy);
+  if (!inside) throw std::logic_error("Episode: node outside the grid");
+  return g.index(cx, cy, cz);
+}
+
+std::vector<std::uint8_t> Episode::traversable() const {
+  const std::size_t cells = instance.world->geometry.size();
+  std::vector<std::uint8_t> open(cells);
+  for (std::size_t c = 0; c < cells; ++c)
+    open[c] = belief.classify(static_cast<std::uint32_t>(c)) != BeliefClass::Occupied && (blocked_.empty() || !blocked_[c]);
+  return open;
+}
+
+double Episode::travel_cost(int a) const {
+  const int cur = current();
+  if (config.travel_known == TravelKnown::Truth) return instance.distance(cur, a);
+  if (stranded) return std::numeric_limits<double>::infinity();
+  const std::pair<int, std::uint64_t> key{static_cast<int>(path.size()), belief.revision()};
+  if (belief_costs_key_ != key) {
+    // One search per state, to every unvisited node the ground truth connects, within the budget left.
+    std::vector<int> wanted;
+    std::vector<std::uint32_t> cells;
+    for (int n = 0; n < static_cast<int>(instance.nodes.size()); ++n)
+      if (!visited[n] && reachable(instance.distance(cur, n))) wanted.push_back(n), cells.push_back(node_cell(n));
+    const std::uint32_t from = node_cell(cur);
+    const std::vector<double> costs =
+        geodesic_cell_costs(instance.world->geometry, traversable(), from, cells, stranded ? 0.0 : remaining_budget());
+    belief_costs_.assign(instance.nodes.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t k = 0; k < wanted.size(); ++k)
+      belief_costs_[static_cast<std::size_t>(wanted[k])] =
+          cells[k] == from ? explore::distance(instance.nodes[cur], instance.nodes[wanted[k]]) : costs[k];
+    belief_costs_key_ = key;
+  }
+  return belief_costs_[static_cast<std::size_t>(a)];
+}
+
 std::vector<int> Episode::feasible_actions() const {
   std::vector<int> out;
+  if (stranded) return out;
   const double left = remaining_budget();
-  const int cur = current();
-  for (int a = 0; a < static_cast<int>(instance.nodes.size()); ++a)
-    if (!visited[a] && instance.distance(cur, a) <= left && reachable(instance.distance(cur, a))) out.push_back(a);
+  for (int a = 0; a < static_cast<int>(instance.nodes.size()); ++a) {
+    if (visited[a]) continue;
+    const double d = travel_cost(a);
+    if (d <= left && reachable(d)) out.push_back(a);
+  }
   return out;
 }
 
+double Episode::drive_to(int a) {
+  const GridGeometry& g = instance.world->geometry;
+  const World& truth = *instance.world;
+  const Pose& start = instance.nodes[static_cast<std::size_t>(current())];
+  const std::uint32_t goal = node_cell(a);
+  std::uint32_t at = node_cell(current());
+  std::vector<Pose> route = {start};
+  auto centre = [&](std::uint32_t c) {
+    int cx, cy, cz;
+    g.coords(c, cx, cy, cz);
+    return Pose{g.cell_center_x(cx), g.cell_center_y(cy), g.volumetric() ? g.cell_center_z(cz) : 0.0};
+  };
+  const double left = remaining_budget();
+  double driven = 0.0;  // cells, summed in driving order as the search sums them
+  bool arrived = at == goal;
+  std::vector<std::uint32_t> passed, around;
+  while (!arrived) {
+    // The slack lets the search reach a goal the feasibility check, in metres, just admitted.
+    const std::vector<std::uint32_t> cells =
+        geodesic_cell_route(g, traversable(), at, goal, left - driven * g.resolution + g.resolution);
+    if (cells.empty()) break;  // no way left on the belief within the budget
+    bool bumped = false;
+    for (std::size_t k = 1; k < cells.size() && !bumped; ++k) {
+      const double length = step_cells(g, at, cells[k], passed);
+      bool clear = true;
+      for (std::uint32_t c : passed) clear &= truth.cells[c] == CellState::Free;
+      if (clear) {
+        if ((driven + length) * g.resolution > left) break;  // the budget ends before the next cell
+        driven += length;
+        at = cells[k];
+        route.push_back(centre(at));
+        continue;
+      }
+      // Contact: the robot learns every blocked cell next to it, then replans from where it is.
+      if (blocked_.empty()) blocked_.assign(g.size(), 0);
+      int cx, cy, cz;
+      g.coords(at, cx, cy, cz);
+      for (int dz = g.volumetric() ? -1 : 0; dz <= (g.volumetric() ? 1 : 0); ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            if (g.contains(cx + dx, cy + dy, cz + dz)) {
+              const std::uint32_t c = g.index(cx + dx, cy + dy, cz + dz);
+              if (truth.cells[c] != CellState::Free) blocked_[c] = 1;
+            }
+      bumped = true;
+    }
+    if (!bumped) {
+      arrived = at == goal;
+      break;
+    }
+  }
+  if (arrived) {
+    route.back() = instance.nodes[static_cast<std::size_t>(a)];
+    if (route.size() == 1) route.push_back(instance.nodes[static_cast<std::size_t>(a)]);
+  }
+  routes.push_back(std::move(route));
+  if (!arrived) stranded = true;
+  // A node in the robot's own cell is its Euclidean distance away, as in the distance table.
+  if (arrived && driven == 0.0) return explore::distance(start, instance.nodes[static_cast<std::size_t>(a)]);
+  return driven * g.resolution;
+}
+
 double Episode::apply(int a) {
-  cost += instance.distance(current(), a);
+  if (config.travel_known == TravelKnown::Belief) {
+    cost += drive_to(a);
+    if (stranded) {
+      ++step;
+      return 0.0;
+    }
+  } else {
+    cost += instance.distance(current(), a);
+  }
   path.push_back(a);
   visited[a] = 1;
   ++step;
@@ -128,6 +242,7 @@ EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const
     Snapshot s;
     s.step = ep.step;
     s.path = ep.path;
+    s.routes = ep.routes;
     s.probability.reserve(ep.belief.cells().size());
     for (const auto& c : ep.belief.cells()) s.probability.push_back(c.p);
     result.snapshots.push_back(std::move(s));
@@ -159,6 +274,7 @@ EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const
     maybe_snapshot();
   }
   result.path = ep.path;
+  result.routes = ep.routes;
   result.diagnostics = policy.diagnostics();
   return result;
 }

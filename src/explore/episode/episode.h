@@ -13,16 +13,20 @@
 namespace explore {
 
 struct EpisodeConfig {
-  double budget = 2500.0;  ///< B: maximum Euclidean path length (metres)
+  double budget = 2500.0;  ///< B: maximum path length (metres), measured as the instance's travel cost says
   int horizon = 30;        ///< T: maximum number of sensing steps after the start
   BeliefConfig belief;
+  /// travel.known: what geodesic travel is planned on. Truth: the instance's distance table. Belief: the
+  /// robot's belief (Episode::travel_cost), driven and replanned by Episode::apply; needs an instance
+  /// with geodesic distances (they say which nodes can be reached at all).
+  TravelKnown travel_known = TravelKnown::Truth;
 };
 
 void validate(const EpisodeConfig& config);
 
 /// The state a policy decides on. Non-clairvoyant policies must read only `belief`, `path`, `cost`,
-/// `step` and the instance's node poses and views (geometry); `coverage` is the ground truth, for the
-/// clairvoyant reference policies (greedy, oracle) only.
+/// `step`, travel_cost() and the instance's node poses and views (geometry); `coverage` is the ground
+/// truth, for the clairvoyant reference policies (greedy, oracle) only.
 struct Episode {
   Episode(const ProblemInstance& instance, const EpisodeConfig& config);
   /// An episode picked up from outside (the online planner, api/planner.cpp): `belief` as it stands
@@ -38,13 +42,26 @@ struct Episode {
   std::vector<std::uint8_t> visited; ///< per node
   double cost = 0.0;                 ///< path length so far
   int step = 0;                      ///< actions taken so far
+  /// travel.known: belief only: the route driven in each step (node pose, cell centres, node pose), and
+  /// whether the robot stopped on its way, out of budget or with no way left on its belief; a stranded
+  /// robot has no feasible action, and its last route ends where it stopped.
+  std::vector<std::vector<Pose>> routes;
+  bool stranded = false;
 
   int current() const { return path.back(); }
   double remaining_budget() const { return config.budget - cost; }
+  /// What the robot expects travel from the current node to node `a` to cost: the instance's distance
+  /// with travel.known: truth; with travel.known: belief the geodesic cost through the cells its belief
+  /// does not hold occupied and it has not bumped into (+inf beyond the remaining budget, or for a node
+  /// the ground truth does not connect: the node set is known to lie in the robot's free space).
+  double travel_cost(int a) const;
   /// A_feas(s): unvisited nodes reachable (a finite travel cost) within the remaining budget, ascending index.
   std::vector<int> feasible_actions() const;
   /// Moves to node `a` (must be feasible), senses there, updates belief and coverage; returns the reward
-  /// ΔF(a | s) / F(V).
+  /// ΔF(a | s) / F(V). With travel.known: belief the robot drives the route planned on its belief, cell by
+  /// cell; where the ground truth blocks the next step it learns which cells around it are blocked (a
+  /// bumper or short-range sensor, not the mapping sensor) and replans. The cost is what it drove. If the
+  /// budget runs out on the way, or no way is left, it stops there: `stranded`, reward 0, nothing sensed.
   double apply(int a);
 
   /// evaluate_gain(belief, view of node n), kept between steps while no belief update could have
@@ -53,6 +70,14 @@ struct Episode {
 
  private:
   void sync_gain_revision() const;
+  /// travel.known: belief: the cell of node n, the cells the robot may plan through, and the drive of apply.
+  std::uint32_t node_cell(int n) const;
+  std::vector<std::uint8_t> traversable() const;
+  double drive_to(int a);
+
+  std::vector<std::uint8_t> blocked_;           ///< per cell, belief travel: bumped into (empty until the first contact)
+  mutable std::vector<double> belief_costs_;    ///< travel_cost per node for belief_costs_key_
+  mutable std::pair<int, std::uint64_t> belief_costs_key_{-1, 0};  ///< (path length, belief revision) they are for
 
   mutable std::vector<GainVector> gain_;
   mutable std::vector<std::uint8_t> gain_current_;  ///< per node: gain_[n] is up to date
@@ -65,6 +90,7 @@ struct Snapshot {
   int step = 0;
   std::vector<float> probability;  ///< belief occupancy per cell after `step` actions
   std::vector<int> path;           ///< path after `step` actions
+  std::vector<std::vector<Pose>> routes;  ///< Episode::routes after `step` actions (travel.known: belief)
 };
 
 struct EpisodeResult {
@@ -72,6 +98,7 @@ struct EpisodeResult {
   std::vector<double> step_reward;        ///< ΔF / F(V) of each step 1..T (0 once no action is feasible)
   std::vector<double> cumulative_reward;  ///< after each step 1..T (held constant once no action is feasible)
   std::vector<double> cumulative_cost;    ///< path length after each step 1..T
+  std::vector<std::vector<Pose>> routes;  ///< Episode::routes at the end (travel.known: belief; else empty)
   std::vector<Snapshot> snapshots;
   /// The policy's per-decision numbers (Policy::diagnostics()), e.g. the hallucinating oracle's "ess".
   std::vector<std::pair<std::string, std::vector<double>>> diagnostics;

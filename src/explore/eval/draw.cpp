@@ -206,8 +206,13 @@ void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const st
     cairo_set_source_rgb(cr, 0.85, 0.05, 0.05);
     cairo_set_line_width(cr, 1.8);
     if (!snap.path.empty()) cairo_move_to(cr, PX(nodes[snap.path[0]].x), PY(nodes[snap.path[0]].y));
-    for (std::size_t i = 1; i < snap.path.size(); ++i)
-      for (const Pose& p : route(snap.path[i - 1], snap.path[i])) cairo_line_to(cr, PX(p.x), PY(p.y));
+    if (!snap.routes.empty()) {  // travel.known: belief: the routes as driven, replanning included
+      for (const auto& driven : snap.routes)
+        for (const Pose& p : driven) cairo_line_to(cr, PX(p.x), PY(p.y));
+    } else {
+      for (std::size_t i = 1; i < snap.path.size(); ++i)
+        for (const Pose& p : route(snap.path[i - 1], snap.path[i])) cairo_line_to(cr, PX(p.x), PY(p.y));
+    }
     cairo_stroke(cr);
     for (std::size_t i = 0; i < snap.path.size(); ++i) {
       const auto& n = nodes[snap.path[i]];

@@ -20,7 +20,8 @@ void draw_curves(const std::vector<Curve>& curves, const std::string& title, con
 
 /// One panel per snapshot: the evidence grid (black = occupied, white = free, grey = unknown), true
 /// objects outlined in orange, candidate nodes as dots, the path so far in red (PNG), drawn as the robot
-/// drives it: straight segments, or with geodesic travel the cell route of each step.
+/// drives it: straight segments, with geodesic travel the cell route of each step, and with travel.known:
+/// belief the routes the snapshot holds (Snapshot::routes).
 void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const std::vector<Snapshot>& snapshots,
                     const std::string& title, const std::string& png_path, TravelCost travel = TravelCost::Euclidean);
 

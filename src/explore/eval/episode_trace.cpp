@@ -183,14 +183,19 @@ nlohmann::json EpisodeTrace::to_json(const EpisodeRecord& record, const EpisodeR
   j["nodes"] = std::move(nodes);
   j["path"] = result.path;
   nlohmann::json routes = nlohmann::json::array(), frusta = nlohmann::json::array();
-  for (std::size_t k = 0; k + 1 < result.path.size(); ++k) {
-    const Pose& a = instance_.nodes[static_cast<std::size_t>(result.path[k])];
-    const Pose& b = instance_.nodes[static_cast<std::size_t>(result.path[k + 1])];
-    const std::vector<Pose> route =
-        config_.travel == TravelCost::Geodesic ? geodesic_path(world, a, b) : std::vector<Pose>{a, b};
+  auto add_route = [&](const std::vector<Pose>& route) {
     nlohmann::json line = nlohmann::json::array();
     for (const Pose& p : route) line.push_back(point_json(p, volumetric));
     routes.push_back(std::move(line));
+  };
+  if (!result.routes.empty()) {  // travel.known: belief: as driven, replanning included
+    for (const auto& route : result.routes) add_route(route);
+  } else {
+    for (std::size_t k = 0; k + 1 < result.path.size(); ++k) {
+      const Pose& a = instance_.nodes[static_cast<std::size_t>(result.path[k])];
+      const Pose& b = instance_.nodes[static_cast<std::size_t>(result.path[k + 1])];
+      add_route(config_.travel == TravelCost::Geodesic ? geodesic_path(world, a, b) : std::vector<Pose>{a, b});
+    }
   }
   j["routes"] = std::move(routes);
   if (volumetric && config_.sensor.kind == SensorKind::DepthCamera) {

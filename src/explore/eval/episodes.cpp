@@ -89,6 +89,15 @@ void write_episodes_jsonl(const Evaluation& eval, const ExperimentConfig& c, con
       nlohmann::json poses = nlohmann::json::array();
       for (int n : pe.paths[i]) poses.push_back(pose_json(inst.nodes[n], volumetric));
       j["path_poses"] = poses;
+      if (!pe.routes[i].empty()) {  // travel.known: belief: each step's route as driven, replanning included
+        nlohmann::json routes = nlohmann::json::array();
+        for (const auto& route : pe.routes[i]) {
+          nlohmann::json line = nlohmann::json::array();
+          for (const Pose& p : route) line.push_back(pose_json(p, volumetric));
+          routes.push_back(std::move(line));
+        }
+        j["routes"] = std::move(routes);
+      }
       const auto& cum = pe.episodes[i];
       j["step_reward"] = pe.steps[i];
       j["cumulative_reward"] = cum;

@@ -20,6 +20,17 @@ namespace explore {
 
 namespace {
 
+void put_routes(ByteWriter& w, const std::vector<std::vector<Pose>>& routes) {
+  w.put<std::uint64_t>(routes.size());
+  for (const auto& route : routes) w.put_vector(route);
+}
+
+std::vector<std::vector<Pose>> get_routes(ByteReader& r) {
+  std::vector<std::vector<Pose>> routes(r.get<std::uint64_t>());
+  for (auto& route : routes) route = r.get_vector<Pose>();
+  return routes;
+}
+
 std::string encode_unit(const InstanceRecord& rec, const std::vector<EpisodeResult>& episodes) {
   ByteWriter w;
   w.put<std::uint64_t>(rec.world);
@@ -39,7 +50,9 @@ std::string encode_unit(const InstanceRecord& rec, const std::vector<EpisodeResu
       w.put<std::int32_t>(s.step);
       w.put_vector(s.path);
       w.put_vector(s.probability);
+      put_routes(w, s.routes);
     }
+    put_routes(w, e.routes);
     w.put<std::uint64_t>(e.diagnostics.size());
     for (const auto& [name, values] : e.diagnostics) {
       w.put_string(name);
@@ -68,7 +81,9 @@ void decode_unit(const std::string& bytes, InstanceRecord& rec, std::vector<Epis
       s.step = r.get<std::int32_t>();
       s.path = r.get_vector<int>();
       s.probability = r.get_vector<float>();
+      s.routes = get_routes(r);
     }
+    e.routes = get_routes(r);
     e.diagnostics.resize(r.get<std::uint64_t>());
     for (auto& [name, values] : e.diagnostics) {
       name = r.get_string();
@@ -138,6 +153,7 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
       pe.steps.push_back(results[i][p].step_reward);
       pe.costs.push_back(results[i][p].cumulative_cost);
       pe.paths.push_back(results[i][p].path);
+      pe.routes.push_back(std::move(results[i][p].routes));
       pe.seeds.push_back(episode_seed(c, i, c.policies[p]));
       pe.final_cost.push_back(results[i][p].cumulative_cost.back());
       pe.diagnostics.push_back(std::move(results[i][p].diagnostics));

@@ -20,6 +20,8 @@ struct PolicyEvaluation {
   std::vector<std::vector<double>> steps;     ///< per instance: reward of each step 1..T
   std::vector<std::vector<double>> costs;     ///< per instance: path length after steps 1..T
   std::vector<std::vector<int>> paths;        ///< per instance: visited nodes, start first
+  /// per instance: the routes driven (EpisodeResult::routes; travel.known: belief, else empty)
+  std::vector<std::vector<std::vector<Pose>>> routes;
   std::vector<std::uint64_t> seeds;           ///< per instance: the episode's seed (episode_seed)
   std::vector<MeanCI> per_step;               ///< mean and 95% CI of cumulative reward after each step
   MeanCI final;                               ///< per_step.back()

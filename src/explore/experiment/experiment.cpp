@@ -266,9 +266,19 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   try {
     c.travel = parse_travel_cost(
         t.get_string("travel.cost", travel_cost_name(imported ? TravelCost::Geodesic : TravelCost::Euclidean)), "travel.cost");
+    c.episode.travel_known = parse_travel_known(t.get_string("travel.known", "truth"), "travel.known");
   } catch (const InputError& e) {
     throw with_origin(t, e);
   }
+  if (c.episode.travel_known == TravelKnown::Belief && c.travel != TravelCost::Geodesic)
+    throw InputError(t.where("travel.known") + ": belief plans geodesic routes on the robot's belief; it needs "
+                     "travel.cost: geodesic, not " + travel_cost_name(c.travel));
+  // Its hallucinated worlds keep the instance's node-to-node table, the true floor plan's: planning on
+  // it while the robot drives on its belief would leak the floor plan into a non-clairvoyant yardstick.
+  if (c.episode.travel_known == TravelKnown::Belief &&
+      std::find(c.policies.begin(), c.policies.end(), "hallucinating_oracle") != c.policies.end())
+    throw InputError(t.where("travel.known") + ": belief is not supported with hallucinating_oracle, which plans its "
+                     "routes on the true floor plan; drop it from policies or use travel.known: truth");
   read_sensor(t, c);
   read_start_and_views(t, c);
   c.node_sets = t.get_int("eval.node_sets", c.node_sets);

@@ -76,7 +76,7 @@ std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector
   for (std::size_t i = 0; i < feasible.size(); ++i) {
     gains[i] = ep.gain(feasible[i]);
     for (int k = 0; k < kFeatureMetricCount; ++k) gmax[k] = std::max(gmax[k], gains[i][metric[k]]);
-    dmax = std::max(dmax, inst.distance(ep.current(), feasible[i]));
+    dmax = std::max(dmax, ep.travel_cost(feasible[i]));
   }
   constexpr int m = kFeatureMetricCount;  // the geometric features follow the metric ones
   std::vector<FeatureVector> out(feasible.size());
@@ -85,7 +85,7 @@ std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector
     for (int k = 0; k < kFeatureMetricCount; ++k)
       f[k] = gmax[k] > 0 ? static_cast<float>(gains[i][metric[k]] / gmax[k]) : 0.0f;
     const Pose& v = inst.nodes[feasible[i]];
-    const double d = inst.distance(ep.current(), feasible[i]);
+    const double d = ep.travel_cost(feasible[i]);
     const double bearing = std::atan2(v.y - cur.y, v.x - cur.x) - cur.heading;
     const double turn = v.heading - cur.heading;
     f[m + 0] = dmax > 0 ? static_cast<float>(d / dmax) : 0.0f;

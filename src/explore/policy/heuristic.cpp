@@ -7,10 +7,9 @@ namespace explore {
 int HeuristicPolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
   std::vector<double> gain(feasible.size()), dist(feasible.size());
   double gain_sum = 0, dist_sum = 0;
-  const int cur = ep.current();
   for (std::size_t i = 0; i < feasible.size(); ++i) {
     gain[i] = ep.gain(feasible[i])[metric_];
-    dist[i] = ep.instance.distance(cur, feasible[i]);
+    dist[i] = ep.travel_cost(feasible[i]);
     gain_sum += gain[i];
     dist_sum += dist[i];
   }
@@ -35,7 +34,7 @@ int GreedyPolicy::select(const Episode& ep, const std::vector<int>& feasible, Rn
   double best_dist = 1e300;
   for (int a : feasible) {
     const std::size_t g = ep.coverage.marginal(a);
-    const double d = ep.instance.distance(ep.current(), a);
+    const double d = ep.travel_cost(a);
     if (g > best_gain || (g == best_gain && d < best_dist)) best = a, best_gain = g, best_dist = d;
   }
   return best;

@@ -14,7 +14,7 @@ int OraclePolicy::select(const Episode& ep, const std::vector<int>& feasible, Rn
   if (plan_.empty()) {
     int nearest = feasible.front();
     for (int a : feasible)
-      if (ep.instance.distance(ep.current(), a) < ep.instance.distance(ep.current(), nearest)) nearest = a;
+      if (ep.travel_cost(a) < ep.travel_cost(nearest)) nearest = a;
     return nearest;
   }
   const int next = plan_.front();

@@ -2,12 +2,21 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <type_traits>
 
 #include "explore/core/error.h"
 #include "explore/core/parallel.h"
 
 namespace explore {
+
+TravelKnown parse_travel_known(const std::string& name, const std::string& field) {
+  if (name == "truth") return TravelKnown::Truth;
+  if (name == "belief") return TravelKnown::Belief;
+  throw InputError(field + " must be truth or belief, not '" + name + "'");
+}
+
+const char* travel_known_name(TravelKnown known) { return known == TravelKnown::Belief ? "belief" : "truth"; }
 
 TravelCost parse_travel_cost(const std::string& name, const std::string& field) {
   if (name == "euclidean") return TravelCost::Euclidean;
@@ -61,10 +70,10 @@ constexpr double step_length(int q, int steps) {
 }
 
 /// Distances (in cells, negated once settled) from `source` until all `targets` target cells are
-/// settled; with kParents also each cell's predecessor on its shortest path (for drawing routes).
-/// kSteps = g.steps.
+/// settled or every cell within `limit` cells is; with kParents also each cell's predecessor on its
+/// shortest path (for drawing and driving routes). kSteps = g.steps.
 template <bool kParents, int kSteps>
-void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Search& s) {
+void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Search& s, double limit = kInf) {
   s.dist.assign(g.free.size(), kInf);
   if (kParents) s.parent.assign(g.free.size(), 0);
   for (auto& b : s.bucket) b.clear();
@@ -80,7 +89,7 @@ void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Sear
   std::ptrdiff_t offset[kSteps];
   for (int q = 0; q < kSteps; ++q) offset[q] = g.offset[q];
   std::size_t pending = 1, left = targets;
-  for (std::size_t k = 0; pending > 0 && left > 0; ++k) {
+  for (std::size_t k = 0; pending > 0 && left > 0 && static_cast<double>(k) <= limit; ++k) {
     std::vector<std::uint32_t>& current = s.bucket[k % 3];
     // Every entry of bucket k is final: relaxing from d >= k adds at least one cell, into a later bucket.
     for (std::size_t e = 0; e < current.size(); ++e) {
@@ -108,9 +117,9 @@ void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Sear
   }
 }
 
-/// The world's free cells, padded, with each cell's steps.
-PaddedGrid padded_free_cells(const World& world) {
-  const GridGeometry& geo = world.geometry;
+/// The cells `open(cx, cy, cz)` lets a robot through, padded, with each cell's steps.
+template <typename Open>
+PaddedGrid padded_cells(const GridGeometry& geo, Open open) {
   const bool volumetric = geo.volumetric();
   PaddedGrid g;
   g.width = geo.width + 2;
@@ -119,7 +128,7 @@ PaddedGrid padded_free_cells(const World& world) {
   g.free.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height) * static_cast<std::size_t>(g.depth), 0);
   for (int cz = 0; cz < geo.depth; ++cz)
     for (int cy = 0; cy < geo.height; ++cy)
-      for (int cx = 0; cx < geo.width; ++cx) g.free[g.index(cx, cy, cz)] = world.at(cx, cy, cz) == CellState::Free;
+      for (int cx = 0; cx < geo.width; ++cx) g.free[g.index(cx, cy, cz)] = open(cx, cy, cz);
   // The steps, side ones first; each with the offsets of the cells its unit box adds beside the start.
   const std::ptrdiff_t unit[3] = {1, g.width, static_cast<std::ptrdiff_t>(g.width) * g.height};
   std::vector<std::vector<std::ptrdiff_t>> passes;
@@ -157,6 +166,11 @@ PaddedGrid padded_free_cells(const World& world) {
         else g.moves8[c] = static_cast<std::uint8_t>(m);
       }
   return g;
+}
+
+/// The world's free cells, padded, with each cell's steps.
+PaddedGrid padded_free_cells(const World& world) {
+  return padded_cells(world.geometry, [&world](int cx, int cy, int cz) { return world.at(cx, cy, cz) == CellState::Free; });
 }
 
 /// The padded cell of pose i, which must be free.
@@ -224,6 +238,99 @@ std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b
   }
   route.push_back(a);
   return {route.rbegin(), route.rend()};
+}
+
+namespace {
+
+/// The padded grid of `traversable` (one byte per cell of `geo`), with `also` open whatever it holds.
+PaddedGrid padded_traversable(const GridGeometry& geo, const std::vector<std::uint8_t>& traversable, std::uint32_t also) {
+  if (traversable.size() != geo.size()) throw std::logic_error("traversable: one byte per cell expected");
+  return padded_cells(geo, [&](int cx, int cy, int cz) {
+    const std::uint32_t c = geo.index(cx, cy, cz);
+    return c == also || traversable[c] != 0;
+  });
+}
+
+std::size_t padded_index(const GridGeometry& geo, const PaddedGrid& g, std::uint32_t cell) {
+  int cx, cy, cz;
+  geo.coords(cell, cx, cy, cz);
+  return g.index(cx, cy, cz);
+}
+
+std::uint32_t grid_index(const GridGeometry& geo, const PaddedGrid& g, std::size_t padded) {
+  const auto w = static_cast<std::size_t>(g.width), h = static_cast<std::size_t>(g.height);
+  const int cx = static_cast<int>(padded % w) - 1, cy = static_cast<int>(padded / w % h) - 1;
+  const int cz = g.depth > 1 ? static_cast<int>(padded / (w * h)) - 1 : 0;
+  return geo.index(cx, cy, cz);
+}
+
+template <bool kParents>
+void search_from(const PaddedGrid& g, std::size_t source, std::size_t targets, Search& s, double limit) {
+  if (g.steps == 8) dijkstra<kParents, 8>(g, source, targets, s, limit);
+  else dijkstra<kParents, 26>(g, source, targets, s, limit);
+}
+
+}  // namespace
+
+std::vector<double> geodesic_cell_costs(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable,
+                                        std::uint32_t from, const std::vector<std::uint32_t>& to, double limit) {
+  const PaddedGrid g = padded_traversable(geometry, traversable, from);
+  Search search;
+  search.target.assign(g.free.size(), 0);
+  std::size_t targets = 0;
+  std::vector<std::size_t> padded(to.size());
+  for (std::size_t j = 0; j < to.size(); ++j) {
+    padded[j] = padded_index(geometry, g, to[j]);
+    if (!search.target[padded[j]]) search.target[padded[j]] = 1, ++targets;
+  }
+  const double limit_cells = limit / geometry.resolution;
+  search_from<false>(g, padded_index(geometry, g, from), targets, search, limit_cells);
+  std::vector<double> costs(to.size(), kInf);
+  for (std::size_t j = 0; j < to.size(); ++j) {
+    const double settled = search.dist[padded[j]];
+    if (to[j] == from) costs[j] = 0.0;
+    else if (settled < 0 && -settled <= limit_cells) costs[j] = -settled * geometry.resolution;
+  }
+  return costs;
+}
+
+std::vector<std::uint32_t> geodesic_cell_route(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable,
+                                               std::uint32_t from, std::uint32_t to, double limit) {
+  if (from == to) return {from};
+  const PaddedGrid g = padded_traversable(geometry, traversable, from);
+  const std::size_t source = padded_index(geometry, g, from), target = padded_index(geometry, g, to);
+  Search search;
+  search.target.assign(g.free.size(), 0);
+  search.target[target] = 1;
+  const double limit_cells = limit / geometry.resolution;
+  search_from<true>(g, source, 1, search, limit_cells);
+  if (!(search.dist[target] < 0) || -search.dist[target] > limit_cells) return {};
+  std::vector<std::uint32_t> route = {to};
+  for (std::size_t c = search.parent[target]; c != source; c = search.parent[c]) route.push_back(grid_index(geometry, g, c));
+  route.push_back(from);
+  return {route.rbegin(), route.rend()};
+}
+
+double step_cells(const GridGeometry& geometry, std::uint32_t from, std::uint32_t to, std::vector<std::uint32_t>& passed) {
+  int a[3], b[3];
+  geometry.coords(from, a[0], a[1], a[2]);
+  geometry.coords(to, b[0], b[1], b[2]);
+  int d[3], components = 0;
+  for (int k = 0; k < 3; ++k) {
+    d[k] = b[k] - a[k];
+    if (d[k] < -1 || d[k] > 1) throw std::logic_error("step_cells: not a step between neighbouring cells");
+    components += d[k] != 0;
+  }
+  passed.clear();
+  for (int subset = 1; subset < 8; ++subset) {
+    int c[3] = {a[0], a[1], a[2]};
+    bool ok = true;
+    for (int k = 0; k < 3; ++k)
+      if (subset >> k & 1) ok &= d[k] != 0, c[k] += d[k];
+    if (ok) passed.push_back(geometry.index(c[0], c[1], c[2]));
+  }
+  return step_length(components == 1 ? 0 : components == 2 ? (geometry.volumetric() ? 6 : 4) : 18,
+                     geometry.volumetric() ? 26 : 8);
 }
 
 }  // namespace explore

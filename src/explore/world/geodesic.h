@@ -16,6 +16,16 @@ enum class TravelCost {
   Geodesic,   ///< shortest path through the world's free cells (travel_distance_table)
 };
 
+/// What geodesic travel is planned on (travel.known, docs/CONFIG.md "Travel").
+enum class TravelKnown {
+  Truth,   ///< the ground truth's free cells: the robot is told the floor plan (and the objects)
+  Belief,  ///< the robot's own belief, free or unknown, replanned at each step and on each contact
+};
+
+/// "truth" or "belief"; throws InputError naming `field` otherwise.
+TravelKnown parse_travel_known(const std::string& name, const std::string& field);
+const char* travel_known_name(TravelKnown known);
+
 /// "euclidean" or "geodesic"; throws InputError naming `field` otherwise.
 TravelCost parse_travel_cost(const std::string& name, const std::string& field);
 const char* travel_cost_name(TravelCost cost);
@@ -38,5 +48,25 @@ std::vector<double> geodesic_distance_table(const World& world, const std::vecto
 /// of one shortest path between their cells, then b's position. Empty if b cannot be reached from a.
 /// Throws InputError as geodesic_distance_table does. Cost: one search.
 std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b);
+
+/// Travel planned on cells other than the ground truth's (travel.known: belief). `traversable` holds one
+/// byte per cell of `geometry` in index order, nonzero where the robot may drive; the cell `from` counts
+/// as traversable whatever it holds (the robot is there). Steps and their rules are those of
+/// geodesic_distance_table.
+///
+/// Costs in metres from cell `from` to each cell of `to`: +inf where unreachable or farther than `limit`
+/// metres, 0 for `from` itself. Cost: one search, stopped once every target is settled or the limit passed.
+std::vector<double> geodesic_cell_costs(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable,
+                                        std::uint32_t from, const std::vector<std::uint32_t>& to, double limit);
+
+/// The cells of one shortest route from `from` to `to` (both included, in driving order); empty if there is
+/// none within `limit` metres. Summing step_cells' lengths along it, in order, gives exactly the cost
+/// geodesic_cell_costs reports, in cells.
+std::vector<std::uint32_t> geodesic_cell_route(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable,
+                                               std::uint32_t from, std::uint32_t to, double limit);
+
+/// The cells a step between neighbouring cells passes (its unit box beside `from`, `to` included) into
+/// `passed`; returns the step's length in cells (1, √2 or √3).
+double step_cells(const GridGeometry& geometry, std::uint32_t from, std::uint32_t to, std::vector<std::uint32_t>& passed);
 
 }  // namespace explore

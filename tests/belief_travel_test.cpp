@@ -1,0 +1,286 @@
+// Travel planned on the robot's belief (travel.known: belief, world/geodesic.h, Episode::apply): the
+// search over any traversable mask against a heap Dijkstra, the drive that bumps and replans, running out
+// of budget on the way, and the config keys in a whole evaluation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <queue>
+
+#include "explore/core/error.h"
+#include "explore/core/rng.h"
+#include "explore/episode/episode.h"
+#include "explore/experiment/experiment.h"
+#include "explore/experiment/instances.h"
+#include "explore/world/geodesic.h"
+#include "test_util.h"
+
+namespace {
+
+using explore::CellState;
+using explore::Pose;
+using explore::World;
+
+/// Costs in cells from `source` over the cells `open` holds, by a binary-heap Dijkstra with the moves
+/// written out: a side step 1, a diagonal √2 that needs both cells beside it open; +inf if unreachable.
+std::vector<double> heap_dijkstra(const explore::GridGeometry& g, const std::vector<std::uint8_t>& open, int source) {
+  const int w = g.width, h = g.height;
+  auto free = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && (open[y * w + x] || y * w + x == source); };
+  std::vector<double> dist(static_cast<std::size_t>(w * h), INFINITY);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[static_cast<std::size_t>(source)] = 0;
+  queue.push({0.0, source});
+  while (!queue.empty()) {
+    const auto [d, c] = queue.top();
+    queue.pop();
+    if (d > dist[static_cast<std::size_t>(c)]) continue;
+    const int x = c % w, y = c / w;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || !free(x + dx, y + dy)) continue;
+        if (dx != 0 && dy != 0 && !(free(x + dx, y) && free(x, y + dy))) continue;
+        const double nd = d + (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0);
+        const int to = (y + dy) * w + x + dx;
+        if (nd < dist[static_cast<std::size_t>(to)]) dist[static_cast<std::size_t>(to)] = nd, queue.push({nd, to});
+      }
+  }
+  return dist;
+}
+
+TEST(BeliefTravel, CellCostsAndRoutesEqualAHeapDijkstraOnRandomMasks) {
+  explore::Rng rng(11);
+  explore::GridGeometry g;
+  g.width = 23;
+  g.height = 17;
+  g.resolution = 0.25;
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<std::uint8_t> open(g.size());
+    for (auto& c : open) c = rng.uniform() < 0.3 ? 0 : 1;
+    const auto from = static_cast<std::uint32_t>(rng.index(g.size()));
+    std::vector<std::uint32_t> to;
+    for (int k = 0; k < 12; ++k) to.push_back(static_cast<std::uint32_t>(rng.index(g.size())));
+    const double limit = trial % 3 == 0 ? INFINITY : 2.0 + 0.1 * trial;
+    const std::vector<double> costs = explore::geodesic_cell_costs(g, open, from, to, limit);
+    const std::vector<double> expected = heap_dijkstra(g, open, static_cast<int>(from));
+    for (std::size_t k = 0; k < to.size(); ++k) {
+      const double want = expected[to[k]] * g.resolution;
+      if (to[k] != from && (!open[to[k]] || std::isinf(want) || !(want <= limit))) {
+        EXPECT_TRUE(std::isinf(costs[k])) << "trial " << trial << " target " << k;
+        continue;
+      }
+      EXPECT_NEAR(costs[k], want, 1e-9) << "trial " << trial << " target " << k;
+      // The route is made of steps between neighbouring open cells whose lengths add up to the cost exactly.
+      const std::vector<std::uint32_t> route = explore::geodesic_cell_route(g, open, from, to[k], limit);
+      ASSERT_FALSE(route.empty());
+      EXPECT_EQ(route.front(), from);
+      EXPECT_EQ(route.back(), to[k]);
+      double length = 0;
+      std::vector<std::uint32_t> passed;
+      for (std::size_t s = 1; s < route.size(); ++s) {
+        length += explore::step_cells(g, route[s - 1], route[s], passed);
+        for (std::uint32_t c : passed) EXPECT_TRUE(open[c] || c == from);
+      }
+      EXPECT_EQ(length * g.resolution, costs[k]);
+    }
+  }
+}
+
+/// 20 x 10 cells of 1 m, a wall at x = 10 with a door in the top row, an object to see near the start.
+std::shared_ptr<const World> walled_world() {
+  World world;
+  world.geometry.width = 20;
+  world.geometry.height = 10;
+  world.cells.assign(world.geometry.size(), CellState::Free);
+  for (int y = 0; y < 9; ++y) world.cells[world.geometry.index(10, y)] = CellState::Occupied;
+  world.cells[world.geometry.index(6, 2)] = CellState::Occupied;  // seen from the start
+  world.source = "wall";
+  return std::make_shared<const World>(world);
+}
+
+/// A laser too short to see the wall from the start: the belief thinks the way straight across is open.
+explore::ProblemInstance walled_instance() {
+  explore::LaserConfig laser;
+  laser.range = 3.0;
+  laser.rays = 32;
+  laser.fov_deg = 360;
+  const std::vector<Pose> nodes = {{5.5, 0.5, 0}, {15.5, 0.5, 0}, {5.5, 8.5, 0}};
+  return explore::build_instance(walled_world(), nodes, laser, "wall", explore::TravelCost::Geodesic, 1);
+}
+
+TEST(BeliefTravel, TheRobotBumpsIntoTheUnseenWallAndDrivesThroughTheDoor) {
+  const explore::ProblemInstance inst = walled_instance();
+  explore::EpisodeConfig cfg;
+  cfg.budget = INFINITY;
+  cfg.travel_known = explore::TravelKnown::Belief;
+  explore::Episode ep(inst, cfg);
+  const double planned = ep.travel_cost(1), truth = inst.distance(0, 1);
+  EXPECT_DOUBLE_EQ(planned, 10.0);  // straight across, through the wall it has not seen
+  EXPECT_GT(truth, 18.0);
+  ASSERT_EQ(ep.feasible_actions(), std::vector<int>({1, 2}));
+  ep.apply(1);
+  EXPECT_FALSE(ep.stranded);
+  EXPECT_EQ(ep.current(), 1);
+  // It drove further than the true shortest way (it learned of the wall only on contact), on free cells.
+  EXPECT_GE(ep.cost, truth);
+  ASSERT_EQ(ep.routes.size(), 1u);
+  const std::vector<Pose>& route = ep.routes[0];
+  EXPECT_EQ(route.front().x, inst.nodes[0].x);
+  EXPECT_EQ(route.back().x, inst.nodes[1].x);
+  double length = 0;
+  bool through_door = false;
+  for (std::size_t k = 1; k < route.size(); ++k) {
+    int cx, cy, px, py;
+    ASSERT_TRUE(inst.world->geometry.cell_of(route[k].x, route[k].y, cx, cy));
+    ASSERT_TRUE(inst.world->geometry.cell_of(route[k - 1].x, route[k - 1].y, px, py));
+    EXPECT_EQ(inst.world->at(cx, cy), CellState::Free);
+    EXPECT_LE(std::abs(cx - px), 1);
+    EXPECT_LE(std::abs(cy - py), 1);
+    length += std::hypot(cx - px, cy - py);
+    through_door |= cx == 10 && cy == 9;
+  }
+  EXPECT_TRUE(through_door);
+  EXPECT_NEAR(length, ep.cost, 1e-9);  // the cost is what it drove (cell centres; the nodes are at centres)
+  // Back to node 2 the robot now plans around what it bumped into and what it saw at node 1.
+  EXPECT_GE(ep.travel_cost(2), inst.distance(1, 2));
+}
+
+TEST(BeliefTravel, OutOfBudgetOnTheWayTheRobotIsStranded) {
+  const explore::ProblemInstance inst = walled_instance();
+  explore::EpisodeConfig cfg;
+  cfg.budget = 14.0;  // enough for the 10 m it plans, not for the 18+ m around the wall
+  cfg.travel_known = explore::TravelKnown::Belief;
+  explore::Episode ep(inst, cfg);
+  ASSERT_EQ(ep.feasible_actions(), std::vector<int>({1, 2}));
+  EXPECT_EQ(ep.apply(1), 0.0);
+  EXPECT_TRUE(ep.stranded);
+  EXPECT_EQ(ep.path, std::vector<int>({0}));
+  EXPECT_EQ(ep.step, 1);
+  EXPECT_LE(ep.cost, cfg.budget);
+  EXPECT_GT(ep.cost, 0.0);
+  EXPECT_TRUE(ep.feasible_actions().empty());
+  ASSERT_EQ(ep.routes.size(), 1u);  // drawn up to where it stopped
+  EXPECT_GT(ep.routes[0].size(), 1u);
+  // With the truth's floor plan the same budget does not even admit node 1.
+  cfg.travel_known = explore::TravelKnown::Truth;
+  explore::Episode told(inst, cfg);
+  EXPECT_EQ(told.feasible_actions(), std::vector<int>({2}));
+}
+
+TEST(BeliefTravel, WhereNothingBlocksTheWayBeliefAndTruthCostTheSame) {
+  // An open room with one object that the start scan sees: every node's belief cost equals the true
+  // geodesic one (the unknown cells are all free), and so does the charged cost, step by step.
+  World world;
+  world.geometry.width = 30;
+  world.geometry.height = 30;
+  world.geometry.resolution = 0.5;
+  world.cells.assign(world.geometry.size(), CellState::Free);
+  world.cells[world.geometry.index(8, 6)] = CellState::Occupied;  // straight ahead of the start: seen at once
+  world.source = "room";
+  auto shared = std::make_shared<const World>(world);
+  explore::Rng rng(3);
+  std::vector<Pose> nodes = {{3.25, 3.25, 0.0}};
+  while (nodes.size() < 25) {
+    const Pose p{rng.uniform() * 15, rng.uniform() * 15, rng.uniform() * 6.28};
+    int cx, cy;
+    if (world.geometry.cell_of(p.x, p.y, cx, cy) && world.at(cx, cy) == CellState::Free) nodes.push_back(p);
+  }
+  explore::LaserConfig laser;
+  laser.range = 4.0;
+  const explore::ProblemInstance inst = explore::build_instance(shared, nodes, laser, "room", explore::TravelCost::Geodesic, 1);
+  explore::EpisodeConfig cfg;
+  cfg.budget = 60;
+  cfg.travel_known = explore::TravelKnown::Belief;
+  explore::Episode ep(inst, cfg);
+  explore::EpisodeConfig told_cfg = cfg;
+  told_cfg.travel_known = explore::TravelKnown::Truth;
+  explore::Episode told(inst, told_cfg);
+  for (int step = 0; step < 6; ++step) {
+    const std::vector<int> feasible = ep.feasible_actions();
+    ASSERT_EQ(feasible, told.feasible_actions());
+    if (feasible.empty()) break;
+    for (int a : feasible) EXPECT_EQ(ep.travel_cost(a), inst.distance(ep.current(), a)) << "node " << a;
+    const int a = feasible[static_cast<std::size_t>(step) % feasible.size()];
+    EXPECT_EQ(ep.apply(a), told.apply(a));
+    EXPECT_EQ(ep.cost, told.cost);
+  }
+}
+
+explore::ExperimentConfig read(const std::string& yaml) {
+  explore::ConfigTree t = explore::ConfigTree::from_string(yaml, "travel.yaml");
+  return explore::read_experiment(t);
+}
+
+TEST(BeliefTravel, ConfigKeys) {
+  const std::string map = "world: {maps: [a.pgm], resolution: 0.05}\n";
+  EXPECT_EQ(read(map).episode.travel_known, explore::TravelKnown::Truth);
+  EXPECT_EQ(read(map + "travel: {known: belief}\n").episode.travel_known, explore::TravelKnown::Belief);
+  explore_test::expect_input_error([&] { read(map + "travel: {known: map}\n"); }, "travel.known must be truth or belief");
+  explore_test::expect_input_error([&] { read(map + "travel: {known: belief, cost: euclidean}\n"); },
+                                   "it needs travel.cost: geodesic, not euclidean");
+  explore_test::expect_input_error([&] { read("world: {generator: block_world}\ntravel: {known: belief}\n"); },
+                                   "it needs travel.cost: geodesic");
+  explore_test::expect_input_error(
+      [&] { read(map + "travel: {known: belief}\npolicies: [random, hallucinating_oracle]\n"
+                       "hallucinating_oracle: {prior: configs/real2d_train.yaml}\n"); },
+      "belief is not supported with hallucinating_oracle");
+}
+
+TEST(BeliefTravel, EvalOnAMapWithWallsDrivesOnFreeCellsWithinBudgetAndReplays) {
+  // The map of Geodesic.EvalOnAMapWithWalls..., with a short laser so that walls are met unseen.
+  explore_test::TempDir dir("belief_travel_eval");
+  std::vector<std::vector<int>> rows(40, std::vector<int>(60, 254));
+  for (int row = 0; row < 40; ++row) {
+    rows[row][30] = row < 4 ? 254 : 0;  // the door is at the top
+    if (row >= 25 && row < 28) rows[row][10] = rows[row][11] = 0;
+  }
+  explore_test::write_pgm_p5(dir.file("map.pgm"), rows);
+  const std::string config = "seed: 4\nbudget: 60\nhorizon: 6\nnodes: 40\nsensor: {range: 6, rays: 32}\n"
+                             "world: {maps: ['" + dir.file("map.pgm") + "'], resolution: 0.5}\n"
+                             "eval: {node_sets: 3, snapshot_steps: [3]}\ntravel: {cost: geodesic, known: belief}\n"
+                             "policies: [unobserved_voxel, random, oracle]\n";
+  explore_test::write_text(dir.file("c.yaml"), config);
+  ASSERT_EQ(explore_test::run_explore(dir, "eval --config '" + dir.file("c.yaml") + "' --episodes --threads 2 --out '" +
+                                               dir.file("belief") + "'"), 0)
+      << explore_test::read_text(dir.file("err.txt"));
+  ASSERT_EQ(explore_test::run_explore(dir, "replay --run '" + dir.file("belief") + "'"), 0)
+      << explore_test::read_text(dir.file("err.txt"));
+  EXPECT_NE(explore_test::read_text(dir.file("out.txt")).find("9 of 9 episodes reproduced exactly"), std::string::npos)
+      << explore_test::read_text(dir.file("out.txt"));
+  explore::ConfigTree tree = explore::ConfigTree::from_file(dir.file("c.yaml"));
+  const explore::ExperimentConfig c = explore::read_experiment(tree);
+  const auto world = std::make_shared<const World>(explore::build_world(c, 0));
+  int checked = 0, longer = 0;
+  for (const auto& e : explore_test::read_jsonl(dir.file("belief") + "/episodes.jsonl")) {
+    std::vector<Pose> nodes;
+    for (const auto& v : e["nodes"]) nodes.push_back({v[0].get<double>(), v[1].get<double>(), v[2].get<double>()});
+    const std::vector<double> table = explore::geodesic_distance_table(*world, nodes, 1);
+    const auto& path = e["path"];
+    double shortest = 0;
+    for (std::size_t k = 1; k < path.size(); ++k)
+      shortest += table[path[k - 1].get<std::size_t>() * nodes.size() + path[k].get<std::size_t>()];
+    const double cost = e["cumulative_cost"].back().get<double>();
+    EXPECT_LE(cost, 60.0);
+    EXPECT_GE(cost, shortest - 1e-9);  // never shorter than the true shortest ways
+    longer += cost > shortest + 1e-6;
+    // Every route point lies on a free cell: the robot never drives through a wall.
+    ASSERT_GE(e["routes"].size(), path.size() - 1);
+    for (const auto& route : e["routes"])
+      for (const auto& p : route) {
+        int cx, cy;
+        ASSERT_TRUE(world->geometry.cell_of(p[0].get<double>(), p[1].get<double>(), cx, cy));
+        EXPECT_EQ(world->at(cx, cy), CellState::Free);
+      }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 9);
+  EXPECT_GT(longer, 0);  // some robot met a wall it had not seen
+  // The same numbers on one thread.
+  ASSERT_EQ(explore_test::run_explore(dir, "eval --config '" + dir.file("c.yaml") + "' --threads 1 --out '" + dir.file("one") + "'"), 0)
+      << explore_test::read_text(dir.file("err.txt"));
+  const auto two = nlohmann::json::parse(explore_test::read_text(dir.file("belief") + "/results.json"));
+  const auto one = nlohmann::json::parse(explore_test::read_text(dir.file("one") + "/results.json"));
+  EXPECT_EQ(two["policies"], one["policies"]);
+}
+
+}  // namespace
