@@ -21,11 +21,12 @@ using explore::CellState;
 using explore::Pose;
 using explore::World;
 
-/// Costs in cells from `source` over the cells `open` holds, by a binary-heap Dijkstra with the moves
-/// written out: a side step 1, a diagonal √2 that needs both cells beside it open; +inf if unreachable.
+/// Costs in cells from `source` over the cells `open` holds (the source need not be open), by a
+/// binary-heap Dijkstra with the moves written out: a side step 1, a diagonal √2 that needs both cells
+/// beside it open; +inf if unreachable.
 std::vector<double> heap_dijkstra(const explore::GridGeometry& g, const std::vector<std::uint8_t>& open, int source) {
   const int w = g.width, h = g.height;
-  auto free = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && (open[y * w + x] || y * w + x == source); };
+  auto free = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && open[y * w + x]; };
   std::vector<double> dist(static_cast<std::size_t>(w * h), INFINITY);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
@@ -61,7 +62,8 @@ TEST(BeliefTravel, CellCostsAndRoutesEqualAHeapDijkstraOnRandomMasks) {
     std::vector<std::uint32_t> to;
     for (int k = 0; k < 12; ++k) to.push_back(static_cast<std::uint32_t>(rng.index(g.size())));
     const double limit = trial % 3 == 0 ? INFINITY : 2.0 + 0.1 * trial;
-    const std::vector<double> costs = explore::geodesic_cell_costs(g, open, from, to, limit);
+    explore::TravelGrid grid(g, open);
+    const std::vector<double> costs = grid.costs(from, to, limit);
     const std::vector<double> expected = heap_dijkstra(g, open, static_cast<int>(from));
     for (std::size_t k = 0; k < to.size(); ++k) {
       const double want = expected[to[k]] * g.resolution;
@@ -71,7 +73,7 @@ TEST(BeliefTravel, CellCostsAndRoutesEqualAHeapDijkstraOnRandomMasks) {
       }
       EXPECT_NEAR(costs[k], want, 1e-9) << "trial " << trial << " target " << k;
       // The route is made of steps between neighbouring open cells whose lengths add up to the cost exactly.
-      const std::vector<std::uint32_t> route = explore::geodesic_cell_route(g, open, from, to[k], limit);
+      const std::vector<std::uint32_t> route = grid.route(from, to[k], limit);
       ASSERT_FALSE(route.empty());
       EXPECT_EQ(route.front(), from);
       EXPECT_EQ(route.back(), to[k]);
@@ -79,9 +81,36 @@ TEST(BeliefTravel, CellCostsAndRoutesEqualAHeapDijkstraOnRandomMasks) {
       std::vector<std::uint32_t> passed;
       for (std::size_t s = 1; s < route.size(); ++s) {
         length += explore::step_cells(g, route[s - 1], route[s], passed);
-        for (std::uint32_t c : passed) EXPECT_TRUE(open[c] || c == from);
+        for (std::uint32_t c : passed) EXPECT_TRUE(open[c]);
       }
       EXPECT_EQ(length * g.resolution, costs[k]);
+    }
+  }
+}
+
+TEST(BeliefTravel, ChangingCellsOneByOneEqualsBuildingTheGridAfresh) {
+  // Cells opened and closed one at a time give the same costs as a grid built from the final mask, on
+  // a plane and in voxels, searched again after each change (each search resets the last one's cells).
+  explore::Rng rng(5);
+  for (int dims : {2, 3}) {
+    explore::GridGeometry g;
+    g.width = 14;
+    g.height = 11;
+    g.depth = dims == 3 ? 6 : 1;
+    g.dims = dims;
+    g.resolution = 0.1;
+    std::vector<std::uint8_t> open(g.size(), 1);
+    explore::TravelGrid grid(g, open);
+    std::vector<std::uint32_t> to(g.size());
+    for (std::uint32_t c = 0; c < g.size(); ++c) to[c] = c;
+    for (int change = 0; change < 60; ++change) {
+      const auto c = static_cast<std::uint32_t>(rng.index(g.size()));
+      open[c] = rng.uniform() < 0.6 ? 0 : 1;
+      grid.set_open(c, open[c] != 0);
+      EXPECT_EQ(grid.open(c), open[c] != 0);
+      const auto from = static_cast<std::uint32_t>(rng.index(g.size()));
+      explore::TravelGrid fresh(g, open);
+      ASSERT_EQ(grid.costs(from, to, INFINITY), fresh.costs(from, to, INFINITY)) << dims << "D, change " << change;
     }
   }
 }

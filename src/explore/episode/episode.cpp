@@ -74,12 +74,21 @@ std::uint32_t Episode::node_cell(int n) const {
   return g.index(cx, cy, cz);
 }
 
-std::vector<std::uint8_t> Episode::traversable() const {
+TravelGrid& Episode::travel_grid() const {
   const std::size_t cells = instance.world->geometry.size();
-  std::vector<std::uint8_t> open(cells);
-  for (std::size_t c = 0; c < cells; ++c)
-    open[c] = belief.classify(static_cast<std::uint32_t>(c)) != BeliefClass::Occupied && (blocked_.empty() || !blocked_[c]);
-  return open;
+  auto open = [&](std::size_t c) {
+    return belief.classify(static_cast<std::uint32_t>(c)) != BeliefClass::Occupied && (blocked_.empty() || !blocked_[c]);
+  };
+  if (!travel_grid_) {
+    std::vector<std::uint8_t> mask(cells);
+    for (std::size_t c = 0; c < cells; ++c) mask[c] = open(c);
+    travel_grid_.emplace(instance.world->geometry, mask);
+  } else if (travel_grid_revision_ != belief.revision()) {
+    // A scan changes few cells' classes; set_open does nothing for a cell whose state stays.
+    for (std::size_t c = 0; c < cells; ++c) travel_grid_->set_open(static_cast<std::uint32_t>(c), open(c));
+  }
+  travel_grid_revision_ = belief.revision();
+  return *travel_grid_;
 }
 
 double Episode::travel_cost(int a) const {
@@ -94,8 +103,7 @@ double Episode::travel_cost(int a) const {
     for (int n = 0; n < static_cast<int>(instance.nodes.size()); ++n)
       if (!visited[n] && reachable(instance.distance(cur, n))) wanted.push_back(n), cells.push_back(node_cell(n));
     const std::uint32_t from = node_cell(cur);
-    const std::vector<double> costs =
-        geodesic_cell_costs(instance.world->geometry, traversable(), from, cells, stranded ? 0.0 : remaining_budget());
+    const std::vector<double> costs = travel_grid().costs(from, cells, remaining_budget());
     belief_costs_.assign(instance.nodes.size(), std::numeric_limits<double>::infinity());
     for (std::size_t k = 0; k < wanted.size(); ++k)
       belief_costs_[static_cast<std::size_t>(wanted[k])] =
@@ -135,8 +143,7 @@ double Episode::drive_to(int a) {
   std::vector<std::uint32_t> passed, around;
   while (!arrived) {
     // The slack lets the search reach a goal the feasibility check, in metres, just admitted.
-    const std::vector<std::uint32_t> cells =
-        geodesic_cell_route(g, traversable(), at, goal, left - driven * g.resolution + g.resolution);
+    const std::vector<std::uint32_t> cells = travel_grid().route(at, goal, left - driven * g.resolution + g.resolution);
     if (cells.empty()) break;  // no way left on the belief within the budget
     bool bumped = false;
     for (std::size_t k = 1; k < cells.size() && !bumped; ++k) {
@@ -159,7 +166,7 @@ double Episode::drive_to(int a) {
           for (int dx = -1; dx <= 1; ++dx)
             if (g.contains(cx + dx, cy + dy, cz + dz)) {
               const std::uint32_t c = g.index(cx + dx, cy + dy, cz + dz);
-              if (truth.cells[c] != CellState::Free) blocked_[c] = 1;
+              if (truth.cells[c] != CellState::Free) blocked_[c] = 1, travel_grid_->set_open(c, false);
             }
       bumped = true;
     }

@@ -2,6 +2,7 @@
 // Running one policy on one instance for up to T steps within the travel budget B.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -72,10 +73,13 @@ struct Episode {
   void sync_gain_revision() const;
   /// travel.known: belief: the cell of node n, the cells the robot may plan through, and the drive of apply.
   std::uint32_t node_cell(int n) const;
-  std::vector<std::uint8_t> traversable() const;
+  /// The cells the robot may plan through: not occupied on its belief, not bumped into.
+  TravelGrid& travel_grid() const;
   double drive_to(int a);
 
   std::vector<std::uint8_t> blocked_;           ///< per cell, belief travel: bumped into (empty until the first contact)
+  mutable std::optional<TravelGrid> travel_grid_;  ///< built on first use, then kept in step with the belief
+  mutable std::uint64_t travel_grid_revision_ = 0;  ///< the belief revision travel_grid_ reflects
   mutable std::vector<double> belief_costs_;    ///< travel_cost per node for belief_costs_key_
   mutable std::pair<int, std::uint64_t> belief_costs_key_{-1, 0};  ///< (path length, belief revision) they are for
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <type_traits>
 
@@ -43,6 +44,8 @@ struct PaddedGrid {
   std::vector<std::uint32_t> moves26;
   int steps = 0;
   std::ptrdiff_t offset[26] = {};    ///< index offset of step q
+  /// Per step, the offsets of the cells its unit box adds beside the start: the cells it passes.
+  std::vector<std::vector<std::ptrdiff_t>> passes;
   std::size_t index(int cx, int cy, int cz) const {
     const int pz = depth == 1 ? 0 : cz + 1;
     return (static_cast<std::size_t>(pz) * static_cast<std::size_t>(height) + static_cast<std::size_t>(cy + 1)) *
@@ -59,6 +62,9 @@ struct Search {
   std::vector<std::uint8_t> target;
   std::vector<std::uint32_t> bucket[3];
   std::vector<std::uint32_t> parent;  ///< the cell each cell was last reached from (kParents searches)
+  /// kSparse searches: the cells whose dist the last search wrote, reset by the next one instead of the
+  /// whole array (a belief-travel search often settles a small part of a large map).
+  std::vector<std::uint32_t> touched;
 };
 
 /// The length of step q: the steps come side ones first (4 in 2D, 6 in 3D), then those of two unit
@@ -72,10 +78,19 @@ constexpr double step_length(int q, int steps) {
 /// Distances (in cells, negated once settled) from `source` until all `targets` target cells are
 /// settled or every cell within `limit` cells is; with kParents also each cell's predecessor on its
 /// shortest path (for drawing and driving routes). kSteps = g.steps.
-template <bool kParents, int kSteps>
+template <bool kParents, int kSteps, bool kSparse = false>
 void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Search& s, double limit = kInf) {
-  s.dist.assign(g.free.size(), kInf);
-  if (kParents) s.parent.assign(g.free.size(), 0);
+  if constexpr (kSparse) {
+    if (s.dist.size() != g.free.size()) s.dist.assign(g.free.size(), kInf), s.touched.clear();
+    for (std::uint32_t c : s.touched) s.dist[c] = kInf;
+    s.touched.clear();
+    s.touched.push_back(static_cast<std::uint32_t>(source));
+    // parent is read only along a route this search settled, so stale entries elsewhere never matter.
+    if (kParents && s.parent.size() != g.free.size()) s.parent.assign(g.free.size(), 0);
+  } else {
+    s.dist.assign(g.free.size(), kInf);
+    if (kParents) s.parent.assign(g.free.size(), 0);
+  }
   for (auto& b : s.bucket) b.clear();
   double* dist = s.dist.data();
   const std::uint8_t* target = s.target.data();
@@ -101,6 +116,8 @@ void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Sear
       if (target[c] && --left == 0) break;
       auto relax = [&](std::ptrdiff_t to, double nd) {
         if (!(dist[to] > nd)) return;  // settled (negative) or at least as near
+        if constexpr (kSparse)
+          if (dist[to] == kInf) s.touched.push_back(static_cast<std::uint32_t>(to));
         dist[to] = nd;
         if (kParents) s.parent[static_cast<std::size_t>(to)] = static_cast<std::uint32_t>(c);
         s.bucket[static_cast<std::size_t>(nd) % 3].push_back(static_cast<std::uint32_t>(to));
@@ -117,6 +134,19 @@ void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Sear
   }
 }
 
+/// Finds the steps out of padded cell c (those whose cells are all free); the cell itself need not be.
+void update_moves(PaddedGrid& g, std::size_t c) {
+  std::uint32_t m = 0;
+  for (int q = 0; q < g.steps; ++q) {
+    bool clear = true;
+    for (std::ptrdiff_t o : g.passes[static_cast<std::size_t>(q)])
+      clear &= g.free[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + o)] != 0;
+    m |= static_cast<std::uint32_t>(clear) << q;
+  }
+  if (g.steps == 26) g.moves26[c] = m;
+  else g.moves8[c] = static_cast<std::uint8_t>(m);
+}
+
 /// The cells `open(cx, cy, cz)` lets a robot through, padded, with each cell's steps.
 template <typename Open>
 PaddedGrid padded_cells(const GridGeometry& geo, Open open) {
@@ -131,7 +161,7 @@ PaddedGrid padded_cells(const GridGeometry& geo, Open open) {
       for (int cx = 0; cx < geo.width; ++cx) g.free[g.index(cx, cy, cz)] = open(cx, cy, cz);
   // The steps, side ones first; each with the offsets of the cells its unit box adds beside the start.
   const std::ptrdiff_t unit[3] = {1, g.width, static_cast<std::ptrdiff_t>(g.width) * g.height};
-  std::vector<std::vector<std::ptrdiff_t>> passes;
+  std::vector<std::vector<std::ptrdiff_t>>& passes = g.passes;
   for (int components = 1; components <= (volumetric ? 3 : 2); ++components)
     for (int dz = volumetric ? -1 : 0; dz <= (volumetric ? 1 : 0); ++dz)
       for (int dy = -1; dy <= 1; ++dy)
@@ -154,17 +184,7 @@ PaddedGrid padded_cells(const GridGeometry& geo, Open open) {
   else g.moves8.assign(g.free.size(), 0);
   for (int cz = 0; cz < geo.depth; ++cz)
     for (int cy = 0; cy < geo.height; ++cy)
-      for (int cx = 0; cx < geo.width; ++cx) {
-        const std::size_t c = g.index(cx, cy, cz);
-        std::uint32_t m = 0;
-        for (int q = 0; q < g.steps; ++q) {
-          bool clear = true;
-          for (std::ptrdiff_t o : passes[static_cast<std::size_t>(q)]) clear &= g.free[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + o)] != 0;
-          m |= static_cast<std::uint32_t>(clear) << q;
-        }
-        if (volumetric) g.moves26[c] = m;
-        else g.moves8[c] = static_cast<std::uint8_t>(m);
-      }
+      for (int cx = 0; cx < geo.width; ++cx) update_moves(g, g.index(cx, cy, cz));
   return g;
 }
 
@@ -240,75 +260,104 @@ std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b
   return {route.rbegin(), route.rend()};
 }
 
-namespace {
-
-/// The padded grid of `traversable` (one byte per cell of `geo`), with `also` open whatever it holds.
-PaddedGrid padded_traversable(const GridGeometry& geo, const std::vector<std::uint8_t>& traversable, std::uint32_t also) {
-  if (traversable.size() != geo.size()) throw std::logic_error("traversable: one byte per cell expected");
-  return padded_cells(geo, [&](int cx, int cy, int cz) {
-    const std::uint32_t c = geo.index(cx, cy, cz);
-    return c == also || traversable[c] != 0;
-  });
-}
-
-std::size_t padded_index(const GridGeometry& geo, const PaddedGrid& g, std::uint32_t cell) {
-  int cx, cy, cz;
-  geo.coords(cell, cx, cy, cz);
-  return g.index(cx, cy, cz);
-}
-
-std::uint32_t grid_index(const GridGeometry& geo, const PaddedGrid& g, std::size_t padded) {
-  const auto w = static_cast<std::size_t>(g.width), h = static_cast<std::size_t>(g.height);
-  const int cx = static_cast<int>(padded % w) - 1, cy = static_cast<int>(padded / w % h) - 1;
-  const int cz = g.depth > 1 ? static_cast<int>(padded / (w * h)) - 1 : 0;
-  return geo.index(cx, cy, cz);
-}
-
-template <bool kParents>
-void search_from(const PaddedGrid& g, std::size_t source, std::size_t targets, Search& s, double limit) {
-  if (g.steps == 8) dijkstra<kParents, 8>(g, source, targets, s, limit);
-  else dijkstra<kParents, 26>(g, source, targets, s, limit);
-}
-
-}  // namespace
-
-std::vector<double> geodesic_cell_costs(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable,
-                                        std::uint32_t from, const std::vector<std::uint32_t>& to, double limit) {
-  const PaddedGrid g = padded_traversable(geometry, traversable, from);
+struct TravelGrid::Impl {
+  GridGeometry geometry;
+  PaddedGrid grid;
   Search search;
-  search.target.assign(g.free.size(), 0);
-  std::size_t targets = 0;
+
+  std::size_t padded(std::uint32_t cell) const {
+    int cx, cy, cz;
+    geometry.coords(cell, cx, cy, cz);
+    return grid.index(cx, cy, cz);
+  }
+  std::uint32_t unpadded(std::size_t c) const {
+    const auto w = static_cast<std::size_t>(grid.width), h = static_cast<std::size_t>(grid.height);
+    const int cx = static_cast<int>(c % w) - 1, cy = static_cast<int>(c / w % h) - 1;
+    const int cz = grid.depth > 1 ? static_cast<int>(c / (w * h)) - 1 : 0;
+    return geometry.index(cx, cy, cz);
+  }
+  template <bool kParents>
+  void run(std::size_t source, std::size_t targets, double limit_cells) {
+    if (grid.steps == 8) dijkstra<kParents, 8, true>(grid, source, targets, search, limit_cells);
+    else dijkstra<kParents, 26, true>(grid, source, targets, search, limit_cells);
+  }
+};
+
+TravelGrid::TravelGrid(const GridGeometry& geometry) : impl_(std::make_unique<Impl>()) {
+  impl_->geometry = geometry;
+  impl_->grid = padded_cells(geometry, [](int, int, int) { return false; });
+  impl_->search.target.assign(impl_->grid.free.size(), 0);
+}
+
+TravelGrid::TravelGrid(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable) : TravelGrid(geometry) {
+  if (traversable.size() != geometry.size()) throw std::logic_error("TravelGrid: one byte per cell expected");
+  impl_->grid = padded_cells(geometry, [&](int cx, int cy, int cz) { return traversable[geometry.index(cx, cy, cz)] != 0; });
+}
+
+TravelGrid::TravelGrid(const TravelGrid& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
+TravelGrid& TravelGrid::operator=(const TravelGrid& o) {
+  if (this != &o) impl_ = std::make_unique<Impl>(*o.impl_);
+  return *this;
+}
+TravelGrid::TravelGrid(TravelGrid&&) noexcept = default;
+TravelGrid& TravelGrid::operator=(TravelGrid&&) noexcept = default;
+TravelGrid::~TravelGrid() = default;
+
+const GridGeometry& TravelGrid::geometry() const { return impl_->geometry; }
+
+bool TravelGrid::open(std::uint32_t cell) const { return impl_->grid.free[impl_->padded(cell)] != 0; }
+
+void TravelGrid::set_open(std::uint32_t cell, bool open) {
+  PaddedGrid& g = impl_->grid;
+  const std::size_t c = impl_->padded(cell);
+  if ((g.free[c] != 0) == open) return;
+  g.free[c] = open;
+  // The steps of the cell and its neighbours may pass it: the unit box of a step from n holds only
+  // neighbours of n. The border's padding cells have no steps to update (nothing starts there).
+  update_moves(g, c);
+  for (int q = 0; q < g.steps; ++q) {
+    const auto n = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) - g.offset[q]);
+    int cx, cy, cz;
+    const std::size_t w = static_cast<std::size_t>(g.width), h = static_cast<std::size_t>(g.height);
+    cx = static_cast<int>(n % w) - 1, cy = static_cast<int>(n / w % h) - 1;
+    cz = g.depth > 1 ? static_cast<int>(n / (w * h)) - 1 : 0;
+    if (impl_->geometry.contains(cx, cy, cz)) update_moves(g, n);
+  }
+}
+
+std::vector<double> TravelGrid::costs(std::uint32_t from, const std::vector<std::uint32_t>& to, double limit) {
+  Impl& m = *impl_;
   std::vector<std::size_t> padded(to.size());
+  std::size_t targets = 0;
   for (std::size_t j = 0; j < to.size(); ++j) {
-    padded[j] = padded_index(geometry, g, to[j]);
-    if (!search.target[padded[j]]) search.target[padded[j]] = 1, ++targets;
+    padded[j] = m.padded(to[j]);
+    if (!m.search.target[padded[j]]) m.search.target[padded[j]] = 1, ++targets;
   }
-  const double limit_cells = limit / geometry.resolution;
-  search_from<false>(g, padded_index(geometry, g, from), targets, search, limit_cells);
-  std::vector<double> costs(to.size(), kInf);
+  const double limit_cells = limit / m.geometry.resolution;
+  m.run<false>(m.padded(from), targets, limit_cells);
+  std::vector<double> out(to.size(), kInf);
   for (std::size_t j = 0; j < to.size(); ++j) {
-    const double settled = search.dist[padded[j]];
-    if (to[j] == from) costs[j] = 0.0;
-    else if (settled < 0 && -settled <= limit_cells) costs[j] = -settled * geometry.resolution;
+    m.search.target[padded[j]] = 0;
+    const double settled = m.search.dist[padded[j]];
+    if (to[j] == from) out[j] = 0.0;
+    else if (settled < 0 && -settled <= limit_cells) out[j] = -settled * m.geometry.resolution;
   }
-  return costs;
+  return out;
 }
 
-std::vector<std::uint32_t> geodesic_cell_route(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable,
-                                               std::uint32_t from, std::uint32_t to, double limit) {
+std::vector<std::uint32_t> TravelGrid::route(std::uint32_t from, std::uint32_t to, double limit) {
   if (from == to) return {from};
-  const PaddedGrid g = padded_traversable(geometry, traversable, from);
-  const std::size_t source = padded_index(geometry, g, from), target = padded_index(geometry, g, to);
-  Search search;
-  search.target.assign(g.free.size(), 0);
-  search.target[target] = 1;
-  const double limit_cells = limit / geometry.resolution;
-  search_from<true>(g, source, 1, search, limit_cells);
-  if (!(search.dist[target] < 0) || -search.dist[target] > limit_cells) return {};
-  std::vector<std::uint32_t> route = {to};
-  for (std::size_t c = search.parent[target]; c != source; c = search.parent[c]) route.push_back(grid_index(geometry, g, c));
-  route.push_back(from);
-  return {route.rbegin(), route.rend()};
+  Impl& m = *impl_;
+  const std::size_t source = m.padded(from), target = m.padded(to);
+  m.search.target[target] = 1;
+  const double limit_cells = limit / m.geometry.resolution;
+  m.run<true>(source, 1, limit_cells);
+  m.search.target[target] = 0;
+  if (!(m.search.dist[target] < 0) || -m.search.dist[target] > limit_cells) return {};
+  std::vector<std::uint32_t> cells = {to};
+  for (std::size_t c = m.search.parent[target]; c != source; c = m.search.parent[c]) cells.push_back(m.unpadded(c));
+  cells.push_back(from);
+  return {cells.rbegin(), cells.rend()};
 }
 
 double step_cells(const GridGeometry& geometry, std::uint32_t from, std::uint32_t to, std::vector<std::uint32_t>& passed) {

@@ -2,6 +2,7 @@
 // Travel through the world instead of through walls: shortest paths between sensing poses over the free
 // cells of a 2D grid or the free voxels of a 3D one (travel.cost: geodesic, docs/CONFIG.md "Travel").
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,21 +50,39 @@ std::vector<double> geodesic_distance_table(const World& world, const std::vecto
 /// Throws InputError as geodesic_distance_table does. Cost: one search.
 std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b);
 
-/// Travel planned on cells other than the ground truth's (travel.known: belief). `traversable` holds one
-/// byte per cell of `geometry` in index order, nonzero where the robot may drive; the cell `from` counts
-/// as traversable whatever it holds (the robot is there). Steps and their rules are those of
-/// geodesic_distance_table.
-///
-/// Costs in metres from cell `from` to each cell of `to`: +inf where unreachable or farther than `limit`
-/// metres, 0 for `from` itself. Cost: one search, stopped once every target is settled or the limit passed.
-std::vector<double> geodesic_cell_costs(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable,
-                                        std::uint32_t from, const std::vector<std::uint32_t>& to, double limit);
+/// Travel planned on cells other than the ground truth's (travel.known: belief): the cells of `geometry` a
+/// robot may drive through, kept between searches and changed cell by cell, with the steps and rules of
+/// geodesic_distance_table. The cell a search starts from need not be open (the robot is there). Cells
+/// are `geometry` indices. Each search resets only what the last one touched, so a search that settles
+/// little of a large map costs little; the grid itself takes about 2 bytes per cell in 2D, 5 in 3D.
+class TravelGrid {
+ public:
+  /// Every cell closed.
+  explicit TravelGrid(const GridGeometry& geometry);
+  /// Cell c open where traversable[c] is nonzero (one byte per cell).
+  TravelGrid(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable);
+  TravelGrid(const TravelGrid& other);
+  TravelGrid& operator=(const TravelGrid& other);
+  TravelGrid(TravelGrid&&) noexcept;
+  TravelGrid& operator=(TravelGrid&&) noexcept;
+  ~TravelGrid();
 
-/// The cells of one shortest route from `from` to `to` (both included, in driving order); empty if there is
-/// none within `limit` metres. Summing step_cells' lengths along it, in order, gives exactly the cost
-/// geodesic_cell_costs reports, in cells.
-std::vector<std::uint32_t> geodesic_cell_route(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable,
-                                               std::uint32_t from, std::uint32_t to, double limit);
+  const GridGeometry& geometry() const;
+  bool open(std::uint32_t cell) const;
+  /// Opens or closes one cell; the steps of its neighbours follow. Cost: 9 or 27 cells' steps.
+  void set_open(std::uint32_t cell, bool open);
+  /// Costs in metres from `from` to each cell of `to`: +inf where unreachable or farther than `limit`
+  /// metres, 0 for `from` itself. Cost: one search, stopped once every target is settled or the limit passed.
+  std::vector<double> costs(std::uint32_t from, const std::vector<std::uint32_t>& to, double limit);
+  /// The cells of one shortest route from `from` to `to` (both included, in driving order); empty if there
+  /// is none within `limit` metres. Summing step_cells' lengths along it, in order, gives exactly the cost
+  /// costs() reports, in cells.
+  std::vector<std::uint32_t> route(std::uint32_t from, std::uint32_t to, double limit);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// The cells a step between neighbouring cells passes (its unit box beside `from`, `to` included) into
 /// `passed`; returns the step's length in cells (1, √2 or √3).

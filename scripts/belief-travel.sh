@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Travel planned on the robot's belief against travel planned on the true floor plan, on the three real
+# SLAM maps of ../shared/data/maps2d (docs/LEARNING.md, "Travel on the belief"): the shipped real-map
+# model and every heuristic, dev node sets, the problem of configs/real2d_maps.yaml with geodesic travel,
+# once with travel.known: truth and once with travel.known: belief (docs/CONFIG.md, "Travel").
+#   scripts/belief-travel.sh [OUT_DIR=out/belief-travel]
+# Writes OUT_DIR/MAP_KNOWN/results.json, docs/learning/belief_travel.md (scripts/belief_travel_table.py)
+# and docs/learning/belief_travel_intel_explore.png. Finished runs are kept. MODEL (default
+# models/real2d.bin), NODE_SETS (default 10) per map, THREADS (default: all cores), EXPLORE_BIN.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/belief-travel}
+bin=${EXPLORE_BIN:-./build/explore}
+threads=${THREADS:-0}
+node_sets=${NODE_SETS:-10}
+model=${MODEL:-models/real2d.bin}
+maps=../shared/data/maps2d
+[[ -f $maps/intel.pgm ]] || { echo "belief-travel: $maps is absent (the shared real maps); nothing to do" >&2; exit 1; }
+[[ -x $bin ]] || scripts/build.sh
+policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,explore:$model"
+runs=()
+for map in intel aces csail; do
+  for known in truth belief; do
+    runs+=("${map}_$known")
+    [[ -f $out/${map}_$known/results.json ]] && continue
+    "$bin" eval --config configs/real2d_maps.yaml --out "$out/${map}_$known" --threads "$threads" --no-html \
+      --set "world.maps=[$maps/$map.pgm]" --set travel.cost=geodesic --set travel.known="$known" \
+      --set eval.node_sets="$node_sets" --set "policies=[$policies]"
+  done
+done
+mkdir -p docs/learning
+cp "$out"/intel_belief/snapshots_explore_*.png docs/learning/belief_travel_intel_explore.png
+python3 scripts/belief_travel_table.py "$out" "$model" "${runs[@]}" > docs/learning/belief_travel.md
+echo "belief-travel: wrote docs/learning/belief_travel.md"
