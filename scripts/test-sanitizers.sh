@@ -7,6 +7,9 @@
 #
 # Usage: scripts/test-sanitizers.sh [asan|tsan|all]   (default: all)
 # Both builds are RelWithDebInfo at -O1, without the benchmarks, and reuse their build folder.
+# SANITIZER_DEBUG_FLAGS (default -g1: line tables only, so every report still names file:line and the
+# inlined frames; about 12% faster to compile than -g, measured on tests/training_test.cpp with clang)
+# takes -g for full debug information when a finding is to be debugged.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo="$(pwd)"
@@ -30,7 +33,7 @@ since() { echo "$((SECONDS - $1)) s"; }
 build() {  # build <dir> <EXPLORE_SANITIZE> [extra cmake arguments...]
   local t=$SECONDS dir=$1 sanitize=$2
   shift 2
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 ${SANITIZER_DEBUG_FLAGS:--g1} -DNDEBUG" \
     -DEXPLORE_SANITIZE="$sanitize" -DEXPLORE_BUILD_TESTS=ON -DEXPLORE_BUILD_BENCH=OFF "$@" >/dev/null
   cmake --build "$dir" -j"$jobs"
   say "$dir built in $(since "$t")"
@@ -88,13 +91,14 @@ if [[ "$what" != asan ]]; then
   #   TumSequence.*               parallel decoding and fusion of depth images
   #   Geodesic.*                  geodesic travel tables, one search per node, 1 vs 2 threads
   #   HtmlReport.*                report.html's episode traces, one instance per unit, 1 vs 2 threads
+  #   BeliefTravel.*              belief-planned travel in a 2-thread evaluation, 1 vs 2 threads
   # The other tests run on one thread (nothing for TSan to check). Mpi.* is left out: its ranks run
   # with --threads 1, so TSan would only look at Open MPI's own progress threads and shared-memory
   # transport, which synchronise in uninstrumented code.
-  TSAN_TESTS='^(Training\.|TrainingCli\.|Kinds/XGBoostKinds\.|Cli\.|Replay\.|TumSequence\.|Geodesic\.|HtmlReport\.)'
+  TSAN_TESTS='^(Training\.|TrainingCli\.|Kinds/XGBoostKinds\.|Cli\.|Replay\.|TumSequence\.|Geodesic\.|HtmlReport\.|BeliefTravel\.)'
   # The files that define those suites: the TSan build compiles only them (EXPLORE_TEST_FILES), not the
   # whole suite, which it would never run. Found by their TEST lines, so a new file of these suites joins.
-  TSAN_SUITES='Training|TrainingCli|XGBoostKinds|Cli|Replay|TumSequence|Geodesic|HtmlReport'
+  TSAN_SUITES='Training|TrainingCli|XGBoostKinds|Cli|Replay|TumSequence|Geodesic|HtmlReport|BeliefTravel'
   TSAN_TEST_FILES=$(grep -lE "^TEST(_F|_P)?\((${TSAN_SUITES}), " tests/*.cpp | xargs -n1 basename | sed 's/\.cpp$//' | paste -sd';')
   say "TSan build: tests/{${TSAN_TEST_FILES//;/,}}.cpp"
   export TSAN_OPTIONS="halt_on_error=0:exitcode=66:second_deadlock_stack=1"

@@ -199,7 +199,7 @@ TEST_F(CliErrors, HugeInputsAreRefusedWithTheirLimit) {
 /// (EXPLORE_MEMORY_LIMIT stands in for a small machine), for eval and train alike.
 TEST_F(CliErrors, RunsThatWouldNotFitInMemoryAreRefusedUpFront) {
   setenv("EXPLORE_MEMORY_LIMIT", "20000000", 1);  // 20 MB
-  const std::string big = "--set world.width=2000 --set world.height=2000 --threads 2";
+  const std::string big = "--set world.width=1000 --set world.height=1000 --threads 2";
   const CliResult e = eval(config(kBaseConfig), big);
   const CliResult t = run_cli(dir, "train --config '" + config(kBaseConfig) + "' --out '" + dir.file("train") + "' " + big);
   // Training keeps every instance: their views are estimated from the first one.

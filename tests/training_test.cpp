@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -376,7 +377,10 @@ TEST(Training, DamagedCheckpointsAreDetectedAndTheRunResumesFromTheLastGoodOne) 
                          Damage{"models/iter_003.model", false}, Damage{"training.json", true}}) {
     SCOPED_TRACE(std::string(d.file) + (d.truncate ? " truncated" : " with a flipped byte"));
     TempDir run("damaged_run");
-    run_training(make_train_context(s.experiment, s.train), run.path().string(), s.resolved, false, {});
+    // A copy of the finished reference run: training is deterministic, so it is the run this
+    // directory would hold after training it again (four trainings fewer: the slowest test under ASan).
+    std::filesystem::copy(ref.path(), run.path(),
+                          std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
     std::string bytes = read_text(run.file(d.file));
     if (d.truncate) {
       bytes.resize(bytes.size() / 2);
