@@ -9,6 +9,9 @@
 
 #include "explore/core/error.h"
 #include "explore/core/rng.h"
+#include "explore/episode/policy.h"
+#include "explore/eval/episode_trace.h"
+#include "explore/eval/episodes.h"
 #include "explore/episode/episode.h"
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/instances.h"
@@ -194,6 +197,40 @@ TEST(BeliefTravel, OutOfBudgetOnTheWayTheRobotIsStranded) {
   cfg.travel_known = explore::TravelKnown::Truth;
   explore::Episode told(inst, cfg);
   EXPECT_EQ(told.feasible_actions(), std::vector<int>({2}));
+}
+
+TEST(BeliefTravel, AStrandedEpisodeRunsToItsHorizonAndItsTraceEndsAtItsLastScan) {
+  // The robot heads for node 1 behind the wall with too little budget: it is stranded on its way, the
+  // episode goes on to its horizon sensing nothing, and the HTML trace shows the episode up to its last
+  // scan (one route and one decision per step of the path), as the page's reader requires.
+  const explore::ProblemInstance inst = walled_instance();
+  explore::ExperimentConfig config;
+  config.episode.budget = 14.0;
+  config.episode.horizon = 4;
+  config.episode.travel_known = explore::TravelKnown::Belief;
+  config.travel = explore::TravelCost::Geodesic;
+  config.sensor.laser.range = 3.0;
+  config.sensor.laser.rays = 32;
+  config.sensor.laser.fov_deg = 360;
+  struct LowestIndex : explore::Policy {  // drives for node 1, the lowest feasible index
+    std::string name() const override { return "lowest_index"; }
+    int select(const explore::Episode&, const std::vector<int>& feasible, explore::Rng&) override { return feasible.front(); }
+  } policy;
+  explore::EpisodeTrace trace(inst, config);
+  const explore::EpisodeResult result = explore::run_episode(inst, policy, config.episode, 1, {}, &trace);
+  EXPECT_EQ(result.path, std::vector<int>({0}));
+  ASSERT_EQ(result.cumulative_cost.size(), 4u);
+  EXPECT_GT(result.cumulative_cost[0], 0.0);
+  EXPECT_LE(result.cumulative_cost[0], 14.0);
+  EXPECT_EQ(result.cumulative_cost[3], result.cumulative_cost[0]);
+  EXPECT_EQ(result.cumulative_reward[3], 0.0);
+  ASSERT_EQ(result.routes.size(), 1u);  // the episode's own record keeps the stopped route
+  explore::EpisodeRecord record;
+  record.policy = "lowest_index";
+  const nlohmann::json j = trace.to_json(record, result, 0, 0);
+  EXPECT_EQ(j.at("routes").size(), 0u);
+  EXPECT_EQ(j.at("decisions").size(), 0u);
+  EXPECT_EQ(j.at("states").size(), 1u);
 }
 
 TEST(BeliefTravel, WhereNothingBlocksTheWayBeliefAndTruthCostTheSame) {

@@ -28,8 +28,10 @@ const std::vector<ShippedModel>& shipped_models() {
       {"paper2d_periphery_blocks", "configs/paper2d_periphery_blocks.yaml", {"eval.worlds=2", "eval.node_sets=2"}},
       {"paper2d_poisson_disks", "configs/paper2d_poisson_disks.yaml", {"eval.worlds=2", "eval.node_sets=2"}},
       {"paper2d_block_world", "configs/paper2d_block_world.yaml", {"eval.worlds=2", "eval.node_sets=2"}},
-      {"real2d", "configs/real2d_train.yaml", {"eval.worlds=2", "eval.node_sets=2"}},
-      {"paper3d_office_desk", "configs/paper3d_office_desk.yaml", {"eval.worlds=2", "eval.node_sets=1"}},
+      // Fewer nodes and steps: the geodesic tables of 300 nodes on 0.05 m floor plans, and the desk's
+      // camera views, made these the slowest tests under ASan (86 s and 27 s of the suite).
+      {"real2d", "configs/real2d_train.yaml", {"eval.worlds=2", "eval.node_sets=2", "nodes=100", "horizon=15"}},
+      {"paper3d_office_desk", "configs/paper3d_office_desk.yaml", {"eval.worlds=2", "eval.node_sets=1", "nodes=30"}},
   };
   return models;
 }

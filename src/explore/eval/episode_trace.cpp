@@ -189,7 +189,9 @@ nlohmann::json EpisodeTrace::to_json(const EpisodeRecord& record, const EpisodeR
     routes.push_back(std::move(line));
   };
   if (!result.routes.empty()) {  // travel.known: belief: as driven, replanning included
-    for (const auto& route : result.routes) add_route(route);
+    // A robot stranded on its way (Episode::stranded) made a last decision without a scan: the trace
+    // shows the episode up to its last scan, one route per step of the path.
+    for (std::size_t k = 0; k + 1 < result.path.size(); ++k) add_route(result.routes[k]);
   } else {
     for (std::size_t k = 0; k + 1 < result.path.size(); ++k) {
       const Pose& a = instance_.nodes[static_cast<std::size_t>(result.path[k])];
@@ -211,7 +213,7 @@ nlohmann::json EpisodeTrace::to_json(const EpisodeRecord& record, const EpisodeR
 
   // States: one per scan; the rewards and costs are the replay's, step k of the result being action k.
   nlohmann::json states = nlohmann::json::array();
-  for (std::size_t k = 0; k < states_.size(); ++k) {
+  for (std::size_t k = 0; k < std::min(states_.size(), result.path.size()); ++k) {
     nlohmann::json s = states_[k];
     s["reward"] = k == 0 ? 0.0 : round_sig(result.step_reward[k - 1], 6);
     s["cumulative"] = k == 0 ? 0.0 : round_sig(result.cumulative_reward[k - 1], 6);
@@ -219,7 +221,9 @@ nlohmann::json EpisodeTrace::to_json(const EpisodeRecord& record, const EpisodeR
     states.push_back(std::move(s));
   }
   j["states"] = std::move(states);
-  j["decisions"] = decisions_;
+  nlohmann::json decisions = decisions_;
+  while (decisions.size() + 1 > result.path.size() && !decisions.empty()) decisions.erase(decisions.size() - 1);
+  j["decisions"] = std::move(decisions);
   return j;
 }
 
