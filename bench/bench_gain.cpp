@@ -184,7 +184,11 @@ void BM_LearnedDecision(benchmark::State& state) {
     x.push_back(v);
     y.push_back(v[0] + v[5] - v[7] + static_cast<float>(rng.uniform(0, 0.3)));
   }
-  const QModel model = QModel::train(x, y, RegressorConfig{}, 1);
+  // The features of train.features' default (the 16 of the paper's set), computed as LearnedPolicy
+  // computes them: only those the model reads. With every feature asked for, the pairwise ones
+  // (features 17-19, quadratic in the candidates) made this 1.4 times slower than what a default
+  // model's decision costs (docs/PERFORMANCE.md, the bisect of BM_LearnedDecision).
+  const QModel model = QModel::train(x, y, RegressorConfig{}, 1, 0, FeatureMask::legacy16());
   EpisodeConfig cfg;
   Episode ep(f.instance, cfg);
   ep.belief = *f.belief;
@@ -196,7 +200,7 @@ void BM_LearnedDecision(benchmark::State& state) {
     // views are walked, as at an episode's first decision. Cached: the gains are kept (what a decision
     // costs when no belief update reached any candidate; in an episode it is in between).
     if (!cached) ep.belief.set_probability(0, p0);
-    const auto features = compute_features(ep, feasible);
+    const auto features = compute_features(ep, feasible, model.features());
     const auto q = model.predict(features);
     benchmark::DoNotOptimize(q.data());
   }

@@ -140,7 +140,7 @@ double Episode::drive_to(int a) {
   const double left = remaining_budget();
   double driven = 0.0;  // cells, summed in driving order as the search sums them
   bool arrived = at == goal;
-  std::vector<std::uint32_t> passed, around;
+  std::vector<std::uint32_t> passed;
   while (!arrived) {
     // The slack lets the search reach a goal the feasibility check, in metres, just admitted.
     const std::vector<std::uint32_t> cells = travel_grid().route(at, goal, left - driven * g.resolution + g.resolution);

@@ -17,8 +17,6 @@ TravelKnown parse_travel_known(const std::string& name, const std::string& field
   throw InputError(field + " must be truth or belief, not '" + name + "'");
 }
 
-const char* travel_known_name(TravelKnown known) { return known == TravelKnown::Belief ? "belief" : "truth"; }
-
 TravelCost parse_travel_cost(const std::string& name, const std::string& field) {
   if (name == "euclidean") return TravelCost::Euclidean;
   if (name == "geodesic") return TravelCost::Geodesic;

@@ -25,7 +25,6 @@ enum class TravelKnown {
 
 /// "truth" or "belief"; throws InputError naming `field` otherwise.
 TravelKnown parse_travel_known(const std::string& name, const std::string& field);
-const char* travel_known_name(TravelKnown known);
 
 /// "euclidean" or "geodesic"; throws InputError naming `field` otherwise.
 TravelCost parse_travel_cost(const std::string& name, const std::string& field);
