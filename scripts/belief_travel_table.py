@@ -7,8 +7,7 @@ import json
 import os
 import sys
 
-HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
-              "rear_side_entropy", "proximity_count"]
+from lomo_table import HEURISTICS  # the same six heuristics, in the same order
 
 
 def main():

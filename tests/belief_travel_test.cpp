@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <queue>
 
 #include "explore/core/error.h"
 #include "explore/core/rng.h"
@@ -24,34 +23,6 @@ using explore::CellState;
 using explore::Pose;
 using explore::World;
 
-/// Costs in cells from `source` over the cells `open` holds (the source need not be open), by a
-/// binary-heap Dijkstra with the moves written out: a side step 1, a diagonal √2 that needs both cells
-/// beside it open; +inf if unreachable.
-std::vector<double> heap_dijkstra(const explore::GridGeometry& g, const std::vector<std::uint8_t>& open, int source) {
-  const int w = g.width, h = g.height;
-  auto free = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && open[y * w + x]; };
-  std::vector<double> dist(static_cast<std::size_t>(w * h), INFINITY);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[static_cast<std::size_t>(source)] = 0;
-  queue.push({0.0, source});
-  while (!queue.empty()) {
-    const auto [d, c] = queue.top();
-    queue.pop();
-    if (d > dist[static_cast<std::size_t>(c)]) continue;
-    const int x = c % w, y = c / w;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if ((dx == 0 && dy == 0) || !free(x + dx, y + dy)) continue;
-        if (dx != 0 && dy != 0 && !(free(x + dx, y) && free(x, y + dy))) continue;
-        const double nd = d + (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0);
-        const int to = (y + dy) * w + x + dx;
-        if (nd < dist[static_cast<std::size_t>(to)]) dist[static_cast<std::size_t>(to)] = nd, queue.push({nd, to});
-      }
-  }
-  return dist;
-}
-
 TEST(BeliefTravel, CellCostsAndRoutesEqualAHeapDijkstraOnRandomMasks) {
   explore::Rng rng(11);
   explore::GridGeometry g;
@@ -67,7 +38,9 @@ TEST(BeliefTravel, CellCostsAndRoutesEqualAHeapDijkstraOnRandomMasks) {
     const double limit = trial % 3 == 0 ? INFINITY : 2.0 + 0.1 * trial;
     explore::TravelGrid grid(g, open);
     const std::vector<double> costs = grid.costs(from, to, limit);
-    const std::vector<double> expected = heap_dijkstra(g, open, static_cast<int>(from));
+    const std::vector<double> expected = explore_test::heap_dijkstra_2d(
+        g.width, g.height, [&](int x, int y) { return open[static_cast<std::size_t>(y * g.width + x)] != 0; },
+        static_cast<int>(from));
     for (std::size_t k = 0; k < to.size(); ++k) {
       const double want = expected[to[k]] * g.resolution;
       if (to[k] != from && (!open[to[k]] || std::isinf(want) || !(want <= limit))) {
@@ -295,12 +268,7 @@ TEST(BeliefTravel, ConfigKeys) {
 TEST(BeliefTravel, EvalOnAMapWithWallsDrivesOnFreeCellsWithinBudgetAndReplays) {
   // The map of Geodesic.EvalOnAMapWithWalls..., with a short laser so that walls are met unseen.
   explore_test::TempDir dir("belief_travel_eval");
-  std::vector<std::vector<int>> rows(40, std::vector<int>(60, 254));
-  for (int row = 0; row < 40; ++row) {
-    rows[row][30] = row < 4 ? 254 : 0;  // the door is at the top
-    if (row >= 25 && row < 28) rows[row][10] = rows[row][11] = 0;
-  }
-  explore_test::write_pgm_p5(dir.file("map.pgm"), rows);
+  explore_test::write_pgm_p5(dir.file("map.pgm"), explore_test::walled_map_rows());
   const std::string config = "seed: 4\nbudget: 60\nhorizon: 6\nnodes: 40\nsensor: {range: 6, rays: 32}\n"
                              "world: {maps: ['" + dir.file("map.pgm") + "'], resolution: 0.5}\n"
                              "eval: {node_sets: 3, snapshot_steps: [3]}\ntravel: {cost: geodesic, known: belief}\n"

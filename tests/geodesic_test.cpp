@@ -34,31 +34,11 @@ World random_grid(explore::Rng& rng, int w, int h, double blocked) {
   return world;
 }
 
-/// Shortest paths from one cell by a binary-heap Dijkstra, moves written out one by one: a side step
-/// costs 1, a diagonal one √2 and needs both cells beside it free. In cells; +inf if unreachable.
+/// Shortest paths from cell (sx, sy) through the world's free cells, in cells (test_util.h).
 std::vector<double> heap_dijkstra(const World& world, int sx, int sy) {
-  const int w = world.geometry.width, h = world.geometry.height;
-  auto free = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && world.at(x, y) == CellState::Free; };
-  std::vector<double> dist(static_cast<std::size_t>(w * h), INFINITY);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[static_cast<std::size_t>(sy * w + sx)] = 0;
-  queue.push({0.0, sy * w + sx});
-  while (!queue.empty()) {
-    const auto [d, c] = queue.top();
-    queue.pop();
-    if (d > dist[static_cast<std::size_t>(c)]) continue;
-    const int x = c % w, y = c / w;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if ((dx == 0 && dy == 0) || !free(x + dx, y + dy)) continue;
-        if (dx != 0 && dy != 0 && !(free(x + dx, y) && free(x, y + dy))) continue;
-        const double nd = d + (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0);
-        const int to = (y + dy) * w + x + dx;
-        if (nd < dist[static_cast<std::size_t>(to)]) dist[static_cast<std::size_t>(to)] = nd, queue.push({nd, to});
-      }
-  }
-  return dist;
+  const int w = world.geometry.width;
+  return explore_test::heap_dijkstra_2d(
+      w, world.geometry.height, [&](int x, int y) { return world.at(x, y) == CellState::Free; }, sy * w + sx);
 }
 
 TEST(Geodesic, EqualsAHeapDijkstraOnRandomGrids) {
@@ -282,12 +262,7 @@ TEST(Geodesic, TravelCostInAnExperiment) {
 TEST(Geodesic, EvalOnAMapWithWallsRecordsGeodesicCostsAndReplaysThem) {
   // A 30 x 20 m map (0.5 m cells) split by a wall with one door: eval with geodesic travel, then replay.
   explore_test::TempDir dir("geodesic_eval");
-  std::vector<std::vector<int>> rows(40, std::vector<int>(60, 254));
-  for (int row = 0; row < 40; ++row) {
-    rows[row][30] = row < 4 ? 254 : 0;  // the door is at the top
-    if (row >= 25 && row < 28) rows[row][10] = rows[row][11] = 0;
-  }
-  explore_test::write_pgm_p5(dir.file("map.pgm"), rows);
+  explore_test::write_pgm_p5(dir.file("map.pgm"), explore_test::walled_map_rows());
   explore_test::write_text(dir.file("c.yaml"), "seed: 4\nbudget: 60\nhorizon: 6\nnodes: 40\nsensor: {range: 10, rays: 32}\n"
                                                "world: {maps: ['" + dir.file("map.pgm") + "'], resolution: 0.5}\n"
                                                "eval: {node_sets: 3, snapshot_steps: [1]}\ntravel: {cost: geodesic}\n"

@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <queue>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -130,6 +132,46 @@ inline void write_floor_plan(const std::string& path) {
       else if (outer || wall_a || wall_b || pillar) rows[row][col] = 0;
     }
   write_pgm_p5(path, rows);
+}
+
+/// A 30 x 20 m map at 0.5 m per cell (60 x 40 PGM rows, 254 free, 0 occupied) split by a wall at
+/// column 30 with one door in its top 4 rows, and a small block to see: the walled map of the
+/// geodesic and belief-travel evaluations.
+inline std::vector<std::vector<int>> walled_map_rows() {
+  std::vector<std::vector<int>> rows(40, std::vector<int>(60, 254));
+  for (int row = 0; row < 40; ++row) {
+    rows[row][30] = row < 4 ? 254 : 0;  // the door is at the top
+    if (row >= 25 && row < 28) rows[row][10] = rows[row][11] = 0;
+  }
+  return rows;
+}
+
+/// Shortest paths in cells from cell `source` (index y·w + x) of a w × h grid by a binary-heap
+/// Dijkstra, moves written out one by one: a side step costs 1, a diagonal one √2 and needs both cells
+/// beside it open. `open(x, y)` says which cells of the grid may be entered; +inf if unreachable.
+template <class Open>
+std::vector<double> heap_dijkstra_2d(int w, int h, Open open, int source) {
+  auto free = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && open(x, y); };
+  std::vector<double> dist(static_cast<std::size_t>(w * h), INFINITY);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[static_cast<std::size_t>(source)] = 0;
+  queue.push({0.0, source});
+  while (!queue.empty()) {
+    const auto [d, c] = queue.top();
+    queue.pop();
+    if (d > dist[static_cast<std::size_t>(c)]) continue;
+    const int x = c % w, y = c / w;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || !free(x + dx, y + dy)) continue;
+        if (dx != 0 && dy != 0 && !(free(x + dx, y) && free(x, y + dy))) continue;
+        const double nd = d + (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0);
+        const int to = (y + dy) * w + x + dx;
+        if (nd < dist[static_cast<std::size_t>(to)]) dist[static_cast<std::size_t>(to)] = nd, queue.push({nd, to});
+      }
+  }
+  return dist;
 }
 
 /// Writes an ASCII PGM (P2). `rows[0]` is the top row of the image.

@@ -221,8 +221,8 @@ nlohmann::json EpisodeTrace::to_json(const EpisodeRecord& record, const EpisodeR
     states.push_back(std::move(s));
   }
   j["states"] = std::move(states);
-  nlohmann::json decisions = decisions_;
-  while (decisions.size() + 1 > result.path.size() && !decisions.empty()) decisions.erase(decisions.size() - 1);
+  nlohmann::json decisions = nlohmann::json::array();  // one per action of the path (see routes above)
+  for (std::size_t k = 0; k < decisions_.size() && k + 1 < result.path.size(); ++k) decisions.push_back(decisions_[k]);
   j["decisions"] = std::move(decisions);
   return j;
 }

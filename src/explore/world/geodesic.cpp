@@ -44,6 +44,13 @@ struct PaddedGrid {
   std::ptrdiff_t offset[26] = {};    ///< index offset of step q
   /// Per step, the offsets of the cells its unit box adds beside the start: the cells it passes.
   std::vector<std::vector<std::ptrdiff_t>> passes;
+  /// Inverse of index(): the grid cell of padded cell c (-1 or the size on the padding).
+  void coords(std::size_t c, int& cx, int& cy, int& cz) const {
+    const auto w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
+    cx = static_cast<int>(c % w) - 1;
+    cy = static_cast<int>(c / w % h) - 1;
+    cz = depth > 1 ? static_cast<int>(c / (w * h)) - 1 : 0;
+  }
   std::size_t index(int cx, int cy, int cz) const {
     const int pz = depth == 1 ? 0 : cz + 1;
     return (static_cast<std::size_t>(pz) * static_cast<std::size_t>(height) + static_cast<std::size_t>(cy + 1)) *
@@ -65,12 +72,16 @@ struct Search {
   std::vector<std::uint32_t> touched;
 };
 
+/// The length of a step of `components` unit components: 1, √2 or √3 cells.
+constexpr double unit_step_length(int components) {
+  return components == 1 ? 1.0 : components == 2 ? 1.41421356237309504880 : 1.73205080756887729353;
+}
+
 /// The length of step q: the steps come side ones first (4 in 2D, 6 in 3D), then those of two unit
 /// components (4, 12), then of three (8 in 3D). A constant once the step loop is unrolled.
 constexpr double step_length(int q, int steps) {
-  constexpr double kSqrt2 = 1.41421356237309504880, kSqrt3 = 1.73205080756887729353;
-  if (steps == 8) return q < 4 ? 1.0 : kSqrt2;
-  return q < 6 ? 1.0 : q < 18 ? kSqrt2 : kSqrt3;
+  if (steps == 8) return unit_step_length(q < 4 ? 1 : 2);
+  return unit_step_length(q < 6 ? 1 : q < 18 ? 2 : 3);
 }
 
 /// Distances (in cells, negated once settled) from `source` until all `targets` target cells are
@@ -247,11 +258,11 @@ std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b
   else dijkstra<true, 26>(g, from, 1, search);
   if (!(search.dist[to] < 0)) return {};
   std::vector<Pose> route = {b};
-  const auto w = static_cast<std::size_t>(g.width), h = static_cast<std::size_t>(g.height);
   for (std::size_t c = search.parent[to]; c != from; c = search.parent[c]) {
-    const int cx = static_cast<int>(c % w) - 1, cy = static_cast<int>(c / w % h) - 1;
+    int cx, cy, cz;
+    g.coords(c, cx, cy, cz);
     Pose p{world.geometry.cell_center_x(cx), world.geometry.cell_center_y(cy), 0.0};
-    if (g.depth > 1) p.z = world.geometry.cell_center_z(static_cast<int>(c / (w * h)) - 1);
+    if (g.depth > 1) p.z = world.geometry.cell_center_z(cz);
     route.push_back(p);
   }
   route.push_back(a);
@@ -269,9 +280,8 @@ struct TravelGrid::Impl {
     return grid.index(cx, cy, cz);
   }
   std::uint32_t unpadded(std::size_t c) const {
-    const auto w = static_cast<std::size_t>(grid.width), h = static_cast<std::size_t>(grid.height);
-    const int cx = static_cast<int>(c % w) - 1, cy = static_cast<int>(c / w % h) - 1;
-    const int cz = grid.depth > 1 ? static_cast<int>(c / (w * h)) - 1 : 0;
+    int cx, cy, cz;
+    grid.coords(c, cx, cy, cz);
     return geometry.index(cx, cy, cz);
   }
   template <bool kParents>
@@ -301,8 +311,6 @@ TravelGrid::TravelGrid(TravelGrid&&) noexcept = default;
 TravelGrid& TravelGrid::operator=(TravelGrid&&) noexcept = default;
 TravelGrid::~TravelGrid() = default;
 
-const GridGeometry& TravelGrid::geometry() const { return impl_->geometry; }
-
 bool TravelGrid::open(std::uint32_t cell) const { return impl_->grid.free[impl_->padded(cell)] != 0; }
 
 void TravelGrid::set_open(std::uint32_t cell, bool open) {
@@ -316,9 +324,7 @@ void TravelGrid::set_open(std::uint32_t cell, bool open) {
   for (int q = 0; q < g.steps; ++q) {
     const auto n = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) - g.offset[q]);
     int cx, cy, cz;
-    const std::size_t w = static_cast<std::size_t>(g.width), h = static_cast<std::size_t>(g.height);
-    cx = static_cast<int>(n % w) - 1, cy = static_cast<int>(n / w % h) - 1;
-    cz = g.depth > 1 ? static_cast<int>(n / (w * h)) - 1 : 0;
+    g.coords(n, cx, cy, cz);
     if (impl_->geometry.contains(cx, cy, cz)) update_moves(g, n);
   }
 }
@@ -376,8 +382,7 @@ double step_cells(const GridGeometry& geometry, std::uint32_t from, std::uint32_
       if (subset >> k & 1) ok &= d[k] != 0, c[k] += d[k];
     if (ok) passed.push_back(geometry.index(c[0], c[1], c[2]));
   }
-  return step_length(components == 1 ? 0 : components == 2 ? (geometry.volumetric() ? 6 : 4) : 18,
-                     geometry.volumetric() ? 26 : 8);
+  return unit_step_length(components);
 }
 
 }  // namespace explore

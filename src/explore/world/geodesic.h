@@ -66,7 +66,6 @@ class TravelGrid {
   TravelGrid& operator=(TravelGrid&&) noexcept;
   ~TravelGrid();
 
-  const GridGeometry& geometry() const;
   bool open(std::uint32_t cell) const;
   /// Opens or closes one cell; the steps of its neighbours follow. Cost: 9 or 27 cells' steps.
   void set_open(std::uint32_t cell, bool open);
