@@ -182,15 +182,25 @@ TEST(Ros, ClosedLoopWithTheSimulatorEqualsExploreEvalEpisodes) {
     const int instance = e["instance"].get<int>();
     std::vector<int> path = e["path"].get<std::vector<int>>();
     path.erase(path.begin());  // the start
-    auto sim = node("explore_ros_sim", {"_config:=" + config, "_instance:=" + std::to_string(instance)},
-                    "sim_" + std::to_string(compared));
+    const std::string sim_log = "sim_" + std::to_string(compared), planner_log = "planner_" + std::to_string(compared);
+    auto sim = node("explore_ros_sim", {"_config:=" + config, "_instance:=" + std::to_string(instance)}, sim_log);
+    // The planner waits for ~start until this test hears the sim's node topic: it is latched, so a
+    // subscription that connects late (a loaded machine) would hear only the last node of the loop.
     auto planner = node("explore_ros", {"_config:=" + config, "_policy:=" + policy, "_sample_candidates:=false", "_tf_timeout:=5.0",
-                                        "_seed:=" + hex(e["seed"].get<std::uint64_t>())},
-                        "planner_" + std::to_string(compared));
+                                        "_autostart:=false", "_seed:=" + hex(e["seed"].get<std::uint64_t>())},
+                        planner_log);
+    const auto logs = [&] {
+      return "\n--- sim log:\n" + explore_test::read_text(g_tmp + "/" + sim_log + ".log") + "\n--- planner log:\n" +
+             explore_test::read_text(g_tmp + "/" + planner_log + ".log");
+    };
+    ASSERT_TRUE(wait_for([&] { return rec.a.getNumPublishers() > 0; }, 30)) << "the sim's node topic" << logs();
+    ASSERT_TRUE(ros::service::waitForService("/explore_ros/start", ros::Duration(30))) << logs();
+    std_srvs::Trigger start;
+    ASSERT_TRUE(ros::service::call("/explore_ros/start", start)) << logs();
     ASSERT_TRUE(wait_for([&] {
       std::lock_guard<std::mutex> l(rec.m);
       return rec.nodes.size() >= path.size();
-    }, 60)) << policy << " on instance " << instance << ": " << rec.nodes.size() << " of " << path.size() << " goals";
+    }, 60)) << policy << " on instance " << instance << ": " << rec.nodes.size() << " of " << path.size() << " goals" << logs();
     wait_for([] { return false; }, 0.3);  // nothing more may come
     std::lock_guard<std::mutex> l(rec.m);
     EXPECT_EQ(rec.nodes, path) << policy << " on instance " << instance;
