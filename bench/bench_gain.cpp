@@ -78,6 +78,26 @@ void BM_HeuristicDecision(benchmark::State& state, const std::string& generator)
 BENCHMARK_CAPTURE(BM_HeuristicDecision, parallel_lines, std::string("parallel_lines"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_HeuristicDecision, block_world, std::string("block_world"))->Unit(benchmark::kMillisecond);
 
+/// One heuristic's decision as its policy makes it: only its own metric for the 300 candidates
+/// (evaluate_metric, the walk of that metric alone), cold. state.range(0) is the GainVector index.
+void BM_OneHeuristicDecision(benchmark::State& state, const std::string& generator) {
+  const Fixture& f = fixture(generator);
+  const int metric = static_cast<int>(state.range(0));
+  std::size_t cells = 0;
+  for (const auto& v : f.instance.views) cells += v.cells.size();
+  for (auto _ : state) {
+    double sum = 0;
+    for (const auto& view : f.instance.views) sum += evaluate_metric(*f.belief, view, metric);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetLabel(metric_name(metric));
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK_CAPTURE(BM_OneHeuristicDecision, parallel_lines, std::string("parallel_lines"))
+    ->ArgName("metric")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OneHeuristicDecision, block_world, std::string("block_world"))
+    ->ArgName("metric")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+
 /// The walk of BM_HeuristicDecision in three forms, on the same views in the same run (the A/B of the
 /// metric plug-ins, docs/PERFORMANCE.md): 0 = the hand-fused loop of the six metrics
 /// (bench/hand_fused_walk.h), 1 = the plug-in walk of the same six, 2 = the plug-in walk of the whole

@@ -10,6 +10,11 @@
 # SANITIZER_DEBUG_FLAGS (default -g1: line tables only, so every report still names file:line and the
 # inlined frames; about 12% faster to compile than -g, measured on tests/training_test.cpp with clang)
 # takes -g for full debug information when a finding is to be debugged.
+# Both are unity builds (SANITIZER_UNITY, default 1; 0 compiles file by file): CMake compiles the
+# sources in batches of SANITIZER_UNITY_BATCH (default 8) files, so the shared headers (Eigen, Open3D,
+# nlohmann::json, gtest) are parsed once per batch. The ASan build took 194 s against 350 s file by
+# file (docs/ROBUSTNESS.md, "CI time"). What it costs: ASan's initialization-order check cannot see an
+# order dependency between two files of one batch (their globals are initialised in one unit, in order).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo="$(pwd)"
@@ -34,7 +39,9 @@ build() {  # build <dir> <EXPLORE_SANITIZE> [extra cmake arguments...]
   local t=$SECONDS dir=$1 sanitize=$2
   shift 2
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 ${SANITIZER_DEBUG_FLAGS:--g1} -DNDEBUG" \
-    -DEXPLORE_SANITIZE="$sanitize" -DEXPLORE_BUILD_TESTS=ON -DEXPLORE_BUILD_BENCH=OFF "$@" >/dev/null
+    -DEXPLORE_SANITIZE="$sanitize" -DEXPLORE_BUILD_TESTS=ON -DEXPLORE_BUILD_BENCH=OFF \
+    -DCMAKE_UNITY_BUILD="$( [[ ${SANITIZER_UNITY:-1} != 0 ]] && echo ON || echo OFF)" \
+    -DCMAKE_UNITY_BUILD_BATCH_SIZE="${SANITIZER_UNITY_BATCH:-8}" "$@" >/dev/null
   cmake --build "$dir" -j"$jobs"
   say "$dir built in $(since "$t")"
 }

@@ -58,11 +58,22 @@ void Episode::sync_gain_revision() const {
 
 const GainVector& Episode::gain(int n) const {
   sync_gain_revision();
-  if (!gain_current_[n]) {
+  if (gain_current_[n] != kAllGains) {
     gain_[n] = evaluate_gain(belief, instance.views[n]);
-    gain_current_[n] = 1;
+    gain_current_[n] = kAllGains;
   }
   return gain_[n];
+}
+
+double Episode::gain(int n, int metric) const {
+  if (metric < 0 || metric >= kMetricCount) throw std::out_of_range("Episode::gain: no metric " + std::to_string(metric));
+  sync_gain_revision();
+  const auto bit = static_cast<std::uint8_t>(1u << metric);
+  if (!(gain_current_[n] & bit)) {
+    gain_[n][metric] = evaluate_metric(belief, instance.views[n], metric);
+    gain_current_[n] |= bit;
+  }
+  return gain_[n][metric];
 }
 
 std::uint32_t Episode::node_cell(int n) const {

@@ -68,6 +68,8 @@ struct Episode {
   /// evaluate_gain(belief, view of node n), kept between steps while no belief update could have
   /// changed it (the views' cell boxes do not overlap): the same values, computed once per change.
   const GainVector& gain(int n) const;
+  /// gain(n)[metric], computing only that metric when the node's gains are stale (a heuristic's walk).
+  double gain(int n, int metric) const;
 
  private:
   void sync_gain_revision() const;
@@ -84,7 +86,10 @@ struct Episode {
   mutable std::pair<int, std::uint64_t> belief_costs_key_{-1, 0};  ///< (path length, belief revision) they are for
 
   mutable std::vector<GainVector> gain_;
-  mutable std::vector<std::uint8_t> gain_current_;  ///< per node: gain_[n] is up to date
+  /// per node: bit k set when gain_[n][k] is up to date (kAllGains: the whole vector)
+  mutable std::vector<std::uint8_t> gain_current_;
+  static_assert(kMetricCount <= 8, "gain_current_ holds one bit per metric");
+  static constexpr std::uint8_t kAllGains = static_cast<std::uint8_t>((1u << kMetricCount) - 1);
   mutable std::uint64_t gain_revision_ = 0;         ///< the belief revision gain_current_ refers to
 };
 

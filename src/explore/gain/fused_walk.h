@@ -20,7 +20,7 @@ namespace detail {
 /// of its own (not a member of one tuple), so that the compiler keeps every accumulator in a register:
 /// with one std::tuple of them, GCC 12 left them in memory and the 3D walk ran 1.6 times slower
 /// (BM_Gain3d50).
-template <class Rays, class... M>
+template <bool kPrefetch, class Rays, class... M>
 std::array<double, sizeof...(M)> walk(const EvidenceGrid& belief, const NodeView& view, const Rays rays, M... m) {
   const CellBelief* cells = belief.cells().data();
   const std::uint8_t* proximity = belief.proximity().data();
@@ -41,7 +41,7 @@ std::array<double, sizeof...(M)> walk(const EvidenceGrid& belief, const NodeView
     for (; i < end; ++i) {
       const std::uint32_t c = next;
       next = rays.next(c, i + 1);
-      if (i + RayCells::kLead + 1 < end) {  // the lead cell is i + kLead: step it on
+      if (kPrefetch && i + RayCells::kLead + 1 < end) {  // the lead cell is i + kLead: step it on
         lead = rays.next(lead, i + RayCells::kLead + 1);
         __builtin_prefetch(&cells[lead]);
       }
@@ -66,7 +66,10 @@ std::array<double, sizeof...(M)> walk(const EvidenceGrid& belief, const NodeView
 
 template <class... M>
 std::array<double, sizeof...(M)> fused_walk(const EvidenceGrid& belief, const NodeView& view, MetricList<M...>) {
-  return view.cells.visit([&](const auto& rays) { return detail::walk(belief, view, rays, M{}...); });
+  return view.cells.visit([&](const auto& rays) {
+    return belief.geometry().volumetric() ? detail::walk<true>(belief, view, rays, M{}...)
+                                          : detail::walk<false>(belief, view, rays, M{}...);
+  });
 }
 
 }  // namespace explore

@@ -3,6 +3,8 @@
 #include "explore/gain/fused_walk.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace explore {
 namespace {
@@ -19,9 +21,16 @@ template <class... M>
 constexpr std::array<bool, sizeof...(M)> defaults_of(MetricList<M...>) {
   return {M::kDefaultPolicy...};
 }
+/// One walk per metric, of that metric alone (fused_walk over a list of one).
+using SingleWalk = double (*)(const EvidenceGrid&, const NodeView&);
+template <class... M>
+constexpr std::array<SingleWalk, sizeof...(M)> single_walks_of(MetricList<M...>) {
+  return {[](const EvidenceGrid& belief, const NodeView& view) { return fused_walk(belief, view, MetricList<M>{})[0]; }...};
+}
 constexpr auto kNames = names_of(RegisteredMetrics{});
 constexpr auto kFeatures = features_of(RegisteredMetrics{});
 constexpr auto kDefaults = defaults_of(RegisteredMetrics{});
+constexpr auto kSingleWalks = single_walks_of(RegisteredMetrics{});
 
 constexpr bool same(const char* a, const char* b) { return *a == *b && (*a == 0 || same(a + 1, b + 1)); }
 static_assert(same(kNames[static_cast<int>(Metric::AverageEntropy)], "average_entropy") &&
@@ -57,6 +66,11 @@ bool parse_metric(const std::string& name, Metric& out) {
 
 GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view) {
   return fused_walk(belief, view, RegisteredMetrics{});
+}
+
+double evaluate_metric(const EvidenceGrid& belief, const NodeView& view, int metric) {
+  if (metric < 0 || metric >= kMetricCount) throw std::out_of_range("evaluate_metric: no metric " + std::to_string(metric));
+  return kSingleWalks[static_cast<std::size_t>(metric)](belief, view);
 }
 
 }  // namespace explore

@@ -61,4 +61,8 @@ using GainVector = std::array<double, kMetricCount>;
 /// no allocation.
 GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view);
 
+/// evaluate_gain(belief, view)[metric], bit for bit, from a walk that computes that metric only (a
+/// heuristic's decision needs one): average_entropy, for one, needs no visibility product.
+double evaluate_metric(const EvidenceGrid& belief, const NodeView& view, int metric);
+
 }  // namespace explore

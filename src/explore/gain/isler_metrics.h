@@ -29,15 +29,17 @@ struct OcclusionAware {
   double value(long) const { return sum; }
 };
 
-/// Σ P_v · H over unknown cells. Adding +0.0 for the others keeps the sum bit for bit that of the
-/// branching form while letting the walk stay branch-free (the class changes unpredictably).
+/// Σ P_v · H over unknown cells. A free cell adds nothing (not +0.0): GCC branches on the class
+/// either way, and an addition of zero would only lengthen the sum's chain of dependent additions.
 struct UnobservedVoxel {
   static constexpr const char* kName = "unobserved_voxel";
   static constexpr bool kFeature = true, kDefaultPolicy = true;
   double sum = 0;
   void begin_ray() {}
   void any(const RayCell&) {}
-  void open(const RayCell& c) { sum += c.unknown ? c.weighted : 0.0; }
+  void open(const RayCell& c) {
+    if (c.unknown) sum += c.weighted;
+  }
   void occupied(const RayCell&) {}
   double value(long) const { return sum; }
 };
@@ -80,10 +82,10 @@ struct RearSideEntropy {
 struct ProximityCount {
   static constexpr const char* kName = "proximity_count";
   static constexpr bool kFeature = true, kDefaultPolicy = true;
-  double sum = 0;
+  long sum = 0;  // integers: exactly the double sum of the weights, with no conversion per cell
   void begin_ray() {}
   void any(const RayCell&) {}
-  void open(const RayCell& c) { sum += c.unknown ? static_cast<double>(c.proximity) : 0.0; }
+  void open(const RayCell& c) { sum += c.unknown ? c.proximity : 0; }
   void occupied(const RayCell&) {}
   double value(long) const { return sum; }
 };

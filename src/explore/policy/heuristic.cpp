@@ -8,7 +8,7 @@ int HeuristicPolicy::select(const Episode& ep, const std::vector<int>& feasible,
   std::vector<double> gain(feasible.size()), dist(feasible.size());
   double gain_sum = 0, dist_sum = 0;
   for (std::size_t i = 0; i < feasible.size(); ++i) {
-    gain[i] = ep.gain(feasible[i])[metric_];
+    gain[i] = ep.gain(feasible[i], metric_);
     dist[i] = ep.travel_cost(feasible[i]);
     gain_sum += gain[i];
     dist_sum += dist[i];
