@@ -1,9 +1,11 @@
 // The depth camera: pixel rays against a hand-computed pinhole projection, the depth image of a known
-// box scene, the node view's measurement semantics, and the 3D voxel traversal against brute force.
+// box scene, the node view's measurement semantics, and the 3D voxel traversal against brute force;
+// the indexed traversal and the camera view built from it against the cell-by-cell forms, bit for bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <tuple>
 #include <vector>
 
@@ -240,6 +242,130 @@ TEST(Traversal3d, MatchesBruteForceOnRandomRays) {
     checked += static_cast<int>(want.size());
   }
   EXPECT_GT(checked, 1000);  // voxels compared over all trials
+}
+
+/// A random grid and ray for the traversal tests; every fourth ray starts on a voxel corner and runs
+/// along a diagonal, so that the axes tie.
+struct RandomRay {
+  explore::GridGeometry g;
+  double o[3], d[3], length;
+};
+RandomRay random_ray(explore::Rng& rng, int trial) {
+  RandomRay r;
+  explore::GridGeometry& g = r.g;
+  g.width = static_cast<int>(rng.integer(2, 20));
+  g.height = static_cast<int>(rng.integer(2, 20));
+  g.depth = static_cast<int>(rng.integer(2, 20));
+  g.dims = 3;
+  g.resolution = trial % 4 == 0 ? 0.25 : rng.uniform(0.05, 1.0);
+  g.origin_x = rng.uniform(-3, 3), g.origin_y = rng.uniform(-3, 3), g.origin_z = rng.uniform(-3, 3);
+  const double f[3] = {rng.uniform(0.01, 0.99), rng.uniform(0.01, 0.99), rng.uniform(0.01, 0.99)};
+  r.o[0] = g.origin_x + f[0] * g.extent_x(), r.o[1] = g.origin_y + f[1] * g.extent_y(), r.o[2] = g.origin_z + f[2] * g.extent_z();
+  for (double& x : r.d) x = rng.uniform(-1, 1);
+  if (trial % 4 == 0) {  // a corner, and equal components: the traversal's choice of axis ties
+    r.o[0] = g.origin_x + 2 * g.resolution, r.o[1] = g.origin_y + 2 * g.resolution, r.o[2] = g.origin_z + g.resolution;
+    r.d[0] = 1, r.d[1] = trial % 8 == 0 ? 1 : -1, r.d[2] = trial % 16 == 0 ? 0 : 1;
+  }
+  if (trial % 10 == 1) r.d[trial % 3] = 0;  // axis-parallel components
+  const double n = std::sqrt(r.d[0] * r.d[0] + r.d[1] * r.d[1] + r.d[2] * r.d[2]);
+  for (double& x : r.d) x /= n;
+  r.length = rng.uniform(0.1, 2.0) * g.diagonal();
+  return r;
+}
+
+TEST(Traversal3d, IndexedFormGivesTheSameVoxelsEntriesAndFaces) {
+  explore::Rng rng(78);
+  std::size_t voxels = 0, ties = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const RandomRay r = random_ray(rng, trial);
+    std::vector<std::uint32_t> want;
+    std::vector<double> want_t;
+    explore::traverse_ray_3d(r.g, r.o[0], r.o[1], r.o[2], r.d[0], r.d[1], r.d[2], r.length, [&](int x, int y, int z, double t) {
+      want.push_back(r.g.index(x, y, z));
+      want_t.push_back(t);
+      return true;
+    });
+    std::vector<std::uint32_t> got;
+    std::vector<double> got_t;
+    std::vector<int> faces;
+    explore::traverse_ray_3d_indexed(r.g, r.o[0], r.o[1], r.o[2], r.d[0], r.d[1], r.d[2], r.length,
+                                     [&](std::uint32_t index, double t, int face) {
+                                       got.push_back(index);
+                                       got_t.push_back(t);
+                                       faces.push_back(face);
+                                       return true;
+                                     });
+    ASSERT_EQ(got, want) << "trial " << trial;
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      ASSERT_EQ(std::memcmp(&got_t[i], &want_t[i], sizeof(double)), 0) << "entry distance " << i << ", trial " << trial;
+      if (i == 0) {
+        ASSERT_EQ(faces[i], -1);
+        continue;
+      }
+      // The face names the step from the voxel before: axis k, down when odd.
+      const std::uint32_t stride[3] = {1u, static_cast<std::uint32_t>(r.g.width), static_cast<std::uint32_t>(r.g.width * r.g.height)};
+      const int k = faces[i] / 2;
+      ASSERT_TRUE(faces[i] >= 0 && faces[i] < 6) << "trial " << trial;
+      ASSERT_EQ(got[i] - got[i - 1], faces[i] % 2 ? 0u - stride[k] : stride[k]) << "voxel " << i << ", trial " << trial;
+      ties += got_t[i] == got_t[i - 1];
+    }
+    // A visitor that stops: the same prefix.
+    std::size_t seen = 0;
+    explore::traverse_ray_3d_indexed(r.g, r.o[0], r.o[1], r.o[2], r.d[0], r.d[1], r.d[2], r.length,
+                                     [&](std::uint32_t, double) { return ++seen < 3; });
+    ASSERT_EQ(seen, std::min<std::size_t>(3, want.size()));
+    voxels += want.size();
+  }
+  EXPECT_GT(voxels, 10000u);
+  EXPECT_GT(ties, 100u) << "rays whose axes tie must be among the trials";
+}
+
+TEST(Camera, ViewFromTheIndexedTraversalEqualsTheCellByCellView) {
+  // compute_camera_view against the view built the plain way: traverse_ray_3d and one push per voxel.
+  explore::World world = explore_test::free_world_3d(50, 40, 25, 0.08);
+  explore_test::fill_box(world, 1.5, 1.0, 0.0, 2.5, 2.0, 0.7);
+  explore_test::fill_box(world, 3.6, 0.0, 0.0, 3.8, 3.2, 2.0);
+  explore_test::fill_box(world, 0.0, 0.0, 0.0, 4.0, 0.5, 2.0, explore::CellState::Outside);
+  CameraConfig c;
+  c.stride = 12;
+  c.min_range = 0.3;
+  const std::vector<Pose> poses = {{0.6, 1.5, 0.2, 1.0}, {3.0, 2.8, -2.6, 1.3, 0.4}, {1.9, 1.5, 1.0, 1.0, 1.2}};  // x, y, heading, z, pitch
+  for (const Pose& pose : poses) {
+    const explore::NodeView got = explore::compute_camera_view(world, pose, c);
+    explore::NodeView want;
+    explore::RayCells::Builder rays;
+    for (int j = 0; j < c.rays_y(); ++j)
+      for (int i = 0; i < c.rays_x(); ++i) {
+        const Vec3 d = explore::pixel_direction(c, pose, c.pixel_u(i), c.pixel_v(j));
+        const std::uint32_t begin = rays.begin_ray();
+        std::uint32_t hit = UINT32_MAX;
+        double hit_t = 0;
+        explore::traverse_ray_3d(world.geometry, pose.x, pose.y, pose.z, d[0], d[1], d[2], c.max_range, [&](int x, int y, int z, double t) {
+          const std::uint32_t idx = world.geometry.index(x, y, z);
+          if (world.cells[idx] == explore::CellState::Outside) return false;
+          if (hit == UINT32_MAX && world.cells[idx] == explore::CellState::Occupied) hit = rays.size(), hit_t = t;
+          rays.push(idx);
+          return true;
+        });
+        const bool too_near = hit != UINT32_MAX && hit_t < c.min_range;
+        want.ray_hit.push_back(too_near || hit == UINT32_MAX ? rays.size() : hit);
+        want.ray_free_end.push_back(too_near ? begin : hit == UINT32_MAX ? rays.size() : hit);
+      }
+    want.cells = rays.finish();
+    want.collect_hit_cells();
+    ASSERT_GT(want.cells.size(), 1000u);
+    EXPECT_EQ(got.cells.decoded(), want.cells.decoded());
+    ASSERT_EQ(got.cells.ray_count(), want.cells.ray_count());
+    for (std::size_t r = 0; r < want.cells.ray_count(); ++r) {
+      ASSERT_EQ(got.cells.begin(r), want.cells.begin(r)) << "ray " << r;
+      ASSERT_EQ(got.cells.lead_position(r), want.cells.lead_position(r)) << "ray " << r;
+    }
+    EXPECT_EQ(got.cells.coded(), want.cells.coded());
+    EXPECT_EQ(got.cells.heap_bytes(), want.cells.heap_bytes());
+    EXPECT_EQ(got.ray_hit, want.ray_hit);
+    EXPECT_EQ(got.ray_free_end, want.ray_free_end);
+    EXPECT_EQ(got.hit_cells, want.hit_cells);
+  }
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "explore/sensor/camera.h"
 
 #include <cmath>
+#include <type_traits>
+#include <vector>
 
 #include "explore/core/error.h"
 #include "explore/sensor/traversal.h"
@@ -46,15 +48,16 @@ void check_world(const World& world) {
   if (!world.geometry.volumetric()) throw InputError(world.source + ": the depth camera needs a 3D world");
 }
 
-/// One ray's cells to max range (stopping at the border or an Outside voxel); calls on_cell(position,
-/// voxel index, entry distance) for each, which returns false to stop early.
+/// One ray's cells to max range (stopping at the border or an Outside voxel); calls on_cell(voxel
+/// index, entry distance, direction) for each (traverse_ray_3d_indexed), which returns false to stop early.
 template <class OnCell>
 void walk(const World& world, const Pose& p, const Vec3& d, double range, OnCell&& on_cell) {
-  traverse_ray_3d(world.geometry, p.x, p.y, p.z, d[0], d[1], d[2], range, [&](int cx, int cy, int cz, double t) {
-    const std::uint32_t idx = world.geometry.index(cx, cy, cz);
-    if (world.cells[idx] == CellState::Outside) return false;
-    return on_cell(idx, t);
-  });
+  traverse_ray_3d_indexed(world.geometry, p.x, p.y, p.z, d[0], d[1], d[2], range,
+                          [&](std::uint32_t idx, double t, int direction) {
+                            if (world.cells[idx] == CellState::Outside) return false;
+                            if constexpr (std::is_invocable_v<OnCell, std::uint32_t, double, int>) return on_cell(idx, t, direction);
+                            else return on_cell(idx, t);
+                          });
 }
 
 }  // namespace
@@ -70,20 +73,29 @@ NodeView compute_camera_view(const World& world, const Pose& pose, const CameraC
   RayCells::Builder rays;
   view.ray_hit.reserve(c.ray_count());
   view.ray_free_end.reserve(c.ray_count());
+  // One ray's voxels and entry faces, then appended to the view at once (RayCells::Builder::push_ray).
+  // A segment crosses at most 3 voxels per voxel length, plus its first ones.
+  const auto most = static_cast<std::size_t>(3.0 * c.max_range / world.geometry.resolution) + 8;
+  std::vector<std::uint32_t> ray_cells(most), ray_dirs(most);
   for (int j = 0; j < c.rays_y(); ++j)
     for (int i = 0; i < c.rays_x(); ++i) {
       const Vec3 d = direction(c, R_W_B, c.pixel_u(i), c.pixel_v(j));
       const std::uint32_t begin = rays.begin_ray();
       std::uint32_t hit = UINT32_MAX;
       double hit_t = 0.0;
-      walk(world, pose, d, c.max_range, [&](std::uint32_t idx, double t) {
+      std::uint32_t* cells_out = ray_cells.data();
+      std::uint32_t* dirs_out = ray_dirs.data();
+      std::size_t n = 0;
+      walk(world, pose, d, c.max_range, [&](std::uint32_t idx, double t, int direction) {
         if (hit == UINT32_MAX && world.cells[idx] == CellState::Occupied) {
-          hit = rays.size();
+          hit = begin + static_cast<std::uint32_t>(n);
           hit_t = t;
         }
-        rays.push(idx);
-        return true;
+        cells_out[n] = idx;
+        dirs_out[n] = static_cast<std::uint32_t>(direction);
+        return ++n < most;
       });
+      rays.push_ray(cells_out, dirs_out, n);
       const auto end = rays.size();
       if (hit != UINT32_MAX && hit_t < c.min_range) {  // too near: the camera reports nothing
         view.ray_hit.push_back(end);

@@ -48,7 +48,7 @@ std::uint32_t RayCells::Builder::begin_ray() {
   return size();
 }
 
-void RayCells::Builder::push(std::uint32_t cell) {
+void RayCells::Builder::push_new(std::uint32_t cell) {
   if (out_.coded_) {
     std::size_t code = 0;
     if (ray_empty_) {
@@ -73,6 +73,26 @@ void RayCells::Builder::push(std::uint32_t cell) {
   }
   ray_empty_ = false;
   last_ = cell;
+}
+
+void RayCells::Builder::push_ray(const std::uint32_t* cells, const std::uint32_t* dirs, std::size_t n) {
+  if (n == 0) return;
+  bool known = out_.coded_ && ray_empty_;
+  for (std::size_t i = 1; i < n && known; ++i) known = dirs[i] < direction_code_.size() && direction_code_[dirs[i]] >= 0;
+  if (!known) {  // a first ray, a new direction or the plain form: cell by cell
+    for (std::size_t i = 0; i < n; ++i) push(cells[i], i == 0 ? -1 : static_cast<int>(dirs[i]));
+    return;
+  }
+  const std::array<int, 6> code_of = direction_code_;  // a local copy: the loop below reads no member
+  out_.first_.back() = cells[0];
+  out_.lead_.back() = cells[std::min<std::size_t>(kLead, n - 1)];
+  const std::size_t at = out_.codes_.size();
+  out_.codes_.resize(at + n);
+  std::uint8_t* codes = out_.codes_.data() + at;
+  codes[0] = 0;  // a ray's first cell has code 0, as push gives it
+  for (std::size_t i = 1; i < n; ++i) codes[i] = static_cast<std::uint8_t>(code_of[dirs[i]]);
+  ray_empty_ = false;
+  last_ = cells[n - 1];
 }
 
 void RayCells::Builder::switch_to_plain() {

@@ -5,6 +5,7 @@
 // stored as one byte naming its step from the cell before: 1 byte per cell instead of a 4-byte index.
 // 3D training keeps 5,400 views of about 555,000 cells each, and their indices were four fifths of its
 // memory (docs/PERFORMANCE.md, "3D training at the paper's scale").
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -107,17 +108,59 @@ class RayCells::Builder {
  public:
   /// Starts the next ray and returns the position of its first cell.
   std::uint32_t begin_ray();
-  void push(std::uint32_t cell);
+  /// Appends `cell` to the current ray. Inline for the common case (a step the view has taken before):
+  /// building a camera view pushes half a million cells.
+  void push(std::uint32_t cell) {
+    if (out_.coded_ && !ray_empty_) {
+      const std::uint32_t step = cell - last_;
+      const std::uint32_t* steps = out_.steps_.data();
+      const std::size_t n = out_.steps_.size();
+      for (std::size_t code = 0; code < n; ++code)
+        if (steps[code] == step) {
+          if (out_.codes_.size() - out_.ray_begin_.back() <= kLead) out_.lead_.back() = cell;
+          out_.codes_.push_back(static_cast<std::uint8_t>(code));
+          last_ = cell;
+          return;
+        }
+    }
+    push_new(cell);
+  }
+  /// Appends n cells to the current ray (begin_ray first): cells[i], entered through face dirs[i] of
+  /// traverse_ray_3d_indexed (dirs[0] is not read). The same result as n calls of push, with the codes
+  /// written in one pass: a camera view's traversal fills cells and dirs as 4-byte values, which the
+  /// compiler cannot take for its own state, where one-byte stores could be (C++ lets a char alias
+  /// anything) and kept the traversal's state in memory.
+  void push_ray(const std::uint32_t* cells, const std::uint32_t* dirs, std::size_t n);
+  /// push(cell) for a cell entered through face `direction` of traverse_ray_3d_indexed (−1: none): a
+  /// view's steps are one per direction, so the code is looked up once per direction, not per cell.
+  void push(std::uint32_t cell, int direction) {
+    if (direction >= 0 && out_.coded_ && !ray_empty_) {
+      const int code = direction_code_[static_cast<std::size_t>(direction)];
+      if (code >= 0) {
+        if (out_.codes_.size() - out_.ray_begin_.back() <= kLead) out_.lead_.back() = cell;
+        out_.codes_.push_back(static_cast<std::uint8_t>(code));
+        last_ = cell;
+        return;
+      }
+      push(cell);
+      if (out_.coded_) direction_code_[static_cast<std::size_t>(direction)] = out_.codes_.back();
+      return;
+    }
+    push(cell);
+  }
   /// Cells so far: the position of the next one pushed.
   std::uint32_t size() const { return static_cast<std::uint32_t>(out_.coded_ ? out_.codes_.size() : out_.plain_.size()); }
   RayCells finish();
 
  private:
   void switch_to_plain();
+  /// push for a ray's first cell, a step not taken before, or the plain form.
+  void push_new(std::uint32_t cell);
 
   RayCells out_;
   bool ray_empty_ = true;
   std::uint32_t last_ = 0;  ///< the current ray's last cell
+  std::array<int, 6> direction_code_{-1, -1, -1, -1, -1, -1};  ///< push(cell, direction): code per face, −1 unknown
 };
 
 }  // namespace explore

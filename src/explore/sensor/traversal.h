@@ -76,4 +76,64 @@ void traverse_ray_3d(const GridGeometry& g, double x, double y, double z, double
   }
 }
 
+/// traverse_ray_3d's voxels as grid indices (GridGeometry::index), the same voxels in the same order
+/// with the same entry distances: the same floating-point steps, with the index and the distance to
+/// the border kept per step instead of recomputed (what building a camera view spends its time on).
+/// `visit(index, t)` returns false to stop; a `visit(index, t, direction)` also gets which face the ray
+/// entered the voxel through: 2 k + (1 if it stepped down axis k), or −1 for the first voxel.
+template <class Visit>
+void traverse_ray_3d_indexed(const GridGeometry& g, double x, double y, double z, double dx, double dy, double dz,
+                             double length, Visit&& visit) {
+  const double gx = g.to_grid_x(x), gy = g.to_grid_y(y), gz = g.to_grid_z(z);
+  const double max_t = length / g.resolution;
+  int c[3] = {static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy)), static_cast<int>(std::floor(gz))};
+  if (!g.contains(c[0], c[1], c[2])) return;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double o[3] = {gx, gy, gz}, d[3] = {dx, dy, dz};
+  const int size[3] = {g.width, g.height, g.depth};
+  const std::uint32_t stride[3] = {1u, static_cast<std::uint32_t>(g.width),
+                                   static_cast<std::uint32_t>(g.width) * static_cast<std::uint32_t>(g.height)};
+  std::uint32_t step[3];  // index steps, modulo 2^32
+  int left[3];            // steps along each axis before the ray leaves the grid
+  int direction[3];
+  double delta[3], next[3];
+  for (int k = 0; k < 3; ++k) {
+    step[k] = d[k] > 0 ? stride[k] : 0u - stride[k];
+    left[k] = d[k] > 0 ? size[k] - 1 - c[k] : c[k];
+    direction[k] = 2 * k + (d[k] > 0 ? 0 : 1);
+    delta[k] = d[k] != 0 ? std::abs(1.0 / d[k]) : kInf;
+    next[k] = d[k] != 0 ? (d[k] > 0 ? (c[k] + 1 - o[k]) : (o[k] - c[k])) * delta[k] : kInf;
+  }
+  // Each axis's state in scalars, not in arrays indexed by the axis: an indexed array lives in memory,
+  // and its loads and stores would chain every step to the one before.
+  double next0 = next[0], next1 = next[1], next2 = next[2];
+  const double delta0 = delta[0], delta1 = delta[1], delta2 = delta[2];
+  int left0 = left[0], left1 = left[1], left2 = left[2];
+  std::uint32_t index = g.index(c[0], c[1], c[2]);
+  double t = 0.0;
+  int entered = -1;
+  for (;;) {
+    if constexpr (std::is_invocable_v<Visit, std::uint32_t, double, int>) {
+      if (!visit(index, t * g.resolution, entered)) return;
+    } else {
+      if (!visit(index, t * g.resolution)) return;
+    }
+    // The axis traverse_ray_3d steps along, ties included: 0 if next0 < next1 and next0 < next2, else
+    // 1 if next1 < next2 (and not next0 < next1), else 2.
+    if (next0 < next1 && next0 < next2) {
+      t = next0, next0 += delta0;
+      if (t >= max_t || left0-- == 0) return;
+      index += step[0], entered = direction[0];
+    } else if (!(next0 < next1) && next1 < next2) {
+      t = next1, next1 += delta1;
+      if (t >= max_t || left1-- == 0) return;
+      index += step[1], entered = direction[1];
+    } else {
+      t = next2, next2 += delta2;
+      if (t >= max_t || left2-- == 0) return;
+      index += step[2], entered = direction[2];
+    }
+  }
+}
+
 }  // namespace explore
