@@ -28,14 +28,14 @@ namespace {
 using namespace explore;
 using Clock = std::chrono::steady_clock;
 
-/// The six metrics along one ray, as evaluate_gain() defines them, on probabilities fed one voxel at a
+/// The registered metrics (Isler et al.'s six and unknown_count) along one ray, as evaluate_gain() defines them, on probabilities fed one voxel at a
 /// time (the reference's side of the comparison).
 struct RayAccumulator {
   const EvidenceGrid& belief;
   double visibility = 1.0, unknown_run = 0.0;
   bool previous_unknown = false, stopped = false;
   double entropy_sum = 0, occlusion = 0, unobserved = 0, rear_entropy = 0, proximity_sum = 0;
-  long cells = 0, rear_rays = 0;
+  long cells = 0, rear_rays = 0, unknown_cells = 0;
 
   void reset() { visibility = 1.0, unknown_run = 0.0, previous_unknown = false, stopped = false; }
   void add(double p, std::uint8_t proximity) {
@@ -49,13 +49,16 @@ struct RayAccumulator {
     }
     if (p >= belief.free_below()) {
       unobserved += weighted, unknown_run += weighted, proximity_sum += proximity, previous_unknown = true;
+      ++unknown_cells;
     } else {
       unknown_run = 0.0, previous_unknown = false;
     }
     visibility *= 1.0 - p;
   }
   GainVector result() const {
-    return {cells ? entropy_sum / cells : 0.0, occlusion, unobserved, static_cast<double>(rear_rays), rear_entropy, proximity_sum};
+    static_assert(kMetricCount == 7, "the reference computes every registered metric");
+    return {cells ? entropy_sum / cells : 0.0, occlusion, unobserved, static_cast<double>(rear_rays), rear_entropy, proximity_sum,
+            static_cast<double>(unknown_cells)};
   }
 };
 
