@@ -8,7 +8,7 @@ A table is a marked region of a Markdown file:
 `bench_table.py --update FILE.md` rewrites every marked region from its record (filter: a regular
 expression on benchmark names, default all); `bench_table.py RECORD [FILTER]` prints one table. Each
 table lists, per benchmark, the real and CPU time (the median where the record has repetitions) and its
-counters, followed by the machine, build and commit the record names."""
+counters (and its label, where it has one), followed by the machine, build and commit the record names."""
 import json
 import re
 import statistics
@@ -32,7 +32,11 @@ def fmt_counter(value):
 
 
 def table(path, pattern=""):
-    with open(path) as f:
+    try:
+        f = open(path)
+    except OSError as e:
+        sys.exit(f"bench_table: {path}: cannot read the record ({e.strerror})")
+    with f:
         record = json.load(f)
     want = re.compile(pattern or ".")
     runs = {}
@@ -52,7 +56,8 @@ def table(path, pattern=""):
         cpu = statistics.median(b["cpu_time"] for b in bs)
         counters = ", ".join(f"{k} {fmt_counter(statistics.median(b[k] for b in bs))}"
                              for k in bs[0] if k not in skip and isinstance(bs[0][k], (int, float)))
-        lines.append(f"| `{name}` | {fmt_time(real, unit)} | {fmt_time(cpu, unit)} | {len(bs)} | {counters} |")
+        label = f" ({bs[0]['label']})" if bs[0].get("label") else ""
+        lines.append(f"| `{name}`{label} | {fmt_time(real, unit)} | {fmt_time(cpu, unit)} | {len(bs)} | {counters} |")
     m, c = record.get("explore_machine", {}), record.get("context", {})
     lines += ["", f"Record `{path}`: {m.get('cpu_model', '?')}, {m.get('cores', '?')} cores, "
               f"{m.get('memory_kb', 0) / 2 ** 20:.0f} GiB, {m.get('compiler', '?')} {m.get('build_type', '')} "
@@ -77,7 +82,7 @@ def update(md_path):
 
 def main():
     args = sys.argv[1:]
-    if not args:
+    if not args or args[0] in ("-h", "--help"):
         sys.exit(__doc__)
     if args[0] == "--update":
         for p in args[1:]:

@@ -83,6 +83,7 @@ TEST(Feasibility, EveryPolicyStaysWithinBudgetAndVisitsNodesOnce) {
       }
     }
   }
+  EXPECT_GT(budget_bound, 0) << "the budget must stop some runs before the horizon, or the checks above test nothing";
 }
 
 TEST(Feasibility, FeasibleActionsAreUnvisitedAndReachable) {

@@ -33,15 +33,17 @@ std::array<double, sizeof...(M)> walk(const EvidenceGrid& belief, const NodeView
     const std::uint32_t begin = view.ray_begin(r), end = view.ray_end(r);
     // The belief record of a cell a few steps ahead: the walk jumps through the grid (a 3D ray crosses
     // its layers), and its next cells are known from the ray long before use. A lead cursor runs
-    // RayCells::kLead cells ahead, up to the ray's last cell; it starts on the cell the rays store for
-    // it, so it is not stepped there from the ray's first cell. Its position is the walk's plus kLead,
-    // not a variable of its own: with one, GCC spilled the code pointer and the 3D walk ran slower.
+    // RayCells::kLead cells ahead; it starts on the cell the rays store for it, so it is not stepped
+    // there from the ray's first cell. Its position is the walk's plus kLead, not a variable of its
+    // own: with one, GCC spilled the code pointer and the 3D walk ran slower. It steps on without a
+    // check (RayCells::kSpare): past the ray's last cell it prefetches meaningless cells, which costs
+    // less than the check did (the check's register made GCC keep a sum in memory).
     std::uint32_t next = rays.first(r), lead = rays.lead(r);
     std::uint32_t i = begin;
     for (; i < end; ++i) {
       const std::uint32_t c = next;
       next = rays.next(c, i + 1);
-      if (kPrefetch && i + RayCells::kLead + 1 < end) {  // the lead cell is i + kLead: step it on
+      if (kPrefetch) {  // the lead cell is i + kLead: step it on
         lead = rays.next(lead, i + RayCells::kLead + 1);
         __builtin_prefetch(&cells[lead]);
       }

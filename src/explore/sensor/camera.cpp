@@ -1,6 +1,7 @@
 #include "explore/sensor/camera.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
@@ -74,7 +75,7 @@ NodeView compute_camera_view(const World& world, const Pose& pose, const CameraC
   view.ray_hit.reserve(c.ray_count());
   view.ray_free_end.reserve(c.ray_count());
   // One ray's voxels and entry faces, then appended to the view at once (RayCells::Builder::push_ray).
-  // A segment crosses at most 3 voxels per voxel length, plus its first ones.
+  // A segment crosses at most √3 voxels per voxel length, plus its first ones.
   const auto most = static_cast<std::size_t>(3.0 * c.max_range / world.geometry.resolution) + 8;
   std::vector<std::uint32_t> ray_cells(most), ray_dirs(most);
   for (int j = 0; j < c.rays_y(); ++j)
@@ -93,7 +94,8 @@ NodeView compute_camera_view(const World& world, const Pose& pose, const CameraC
         }
         cells_out[n] = idx;
         dirs_out[n] = static_cast<std::uint32_t>(direction);
-        return ++n < most;
+        if (++n == most) throw std::logic_error("compute_camera_view: a ray crossed more voxels than a segment can");
+        return true;
       });
       rays.push_ray(cells_out, dirs_out, n);
       const auto end = rays.size();

@@ -115,12 +115,12 @@ void RayCells::Builder::switch_to_plain() {
 
 RayCells RayCells::Builder::finish() {
   out_.ray_begin_.push_back(size());
-  // The spare position, and a step for its code 0 (next() past a ray's end reads one).
+  // The spare positions, and a step for their code 0 (next() past a ray's end reads them).
   if (out_.coded_) {
-    out_.codes_.push_back(0);
+    out_.codes_.insert(out_.codes_.end(), kSpare, 0);
     if (out_.steps_.empty()) out_.steps_.push_back(0);
   } else {
-    out_.plain_.push_back(0);
+    out_.plain_.insert(out_.plain_.end(), kSpare, 0);
   }
   out_.ray_begin_.shrink_to_fit();
   out_.first_.shrink_to_fit();

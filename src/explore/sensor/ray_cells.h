@@ -19,10 +19,14 @@ class RayCells {
   /// How far into its ray the lead cell lies (lead_position): the information-gain walk prefetches the
   /// belief this many cells ahead.
   static constexpr std::uint32_t kLead = 24;
+  /// Positions past the last ray that next() may be asked for: the walk's next cell (one), and the lead
+  /// cursor, which steps on kLead positions past the walk without a check (its cells past a ray's end
+  /// are meaningless, and only prefetched).
+  static constexpr std::uint32_t kSpare = kLead + 1;
 
   /// The rays of a view in the compact form. A ray is read from first(r), each next cell from the one
-  /// before: cell at position i = next(cell at i − 1, i). next may also be asked for the position just
-  /// past a ray (its value is then meaningless), so loops need no check.
+  /// before: cell at position i = next(cell at i − 1, i). next may also be asked for up to kSpare
+  /// positions past a ray (its value is then meaningless), so loops need no check.
   class CodedRays {
    public:
     explicit CodedRays(const RayCells& rays)
@@ -97,9 +101,9 @@ class RayCells {
   std::vector<std::uint32_t> lead_;       ///< per ray: its cell at lead_position (0 for an empty ray)
   std::vector<std::uint32_t> steps_;      ///< the view's distinct steps (index differences, modulo 2^32)
   /// Per position: the index into steps_ of the step from the cell before (0 at a ray's first cell),
-  /// and one spare position at the end, for next() just past the last ray.
+  /// and kSpare spare positions at the end, for next() past the last ray (kSpare: see there).
   std::vector<std::uint8_t> codes_;
-  std::vector<std::uint32_t> plain_;  ///< the plain form: every cell, and the spare position
+  std::vector<std::uint32_t> plain_;  ///< the plain form: every cell, and the spare positions
   bool coded_ = true;
 };
 
