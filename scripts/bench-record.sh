@@ -25,14 +25,15 @@ mkdir -p "$records"
 commit=$(git rev-parse --short=12 HEAD)
 git diff --quiet HEAD -- src bench include CMakeLists.txt || commit="$commit+changes"
 stamp=$(date -u +%Y%m%dT%H%M%SZ)
+is_binary() { [[ -n $1 && ((-f $1 && -x $1) || (-f $build/$1 && -x $build/$1)) ]]; }  # not a folder
 while [[ $# -gt 0 ]]; do
   bin=$1
   shift
   filter=.
-  if [[ $# -gt 0 && ! -x $build/$1 && ! -x $1 ]]; then filter=$1; shift; fi
+  if [[ $# -gt 0 ]] && ! is_binary "$1"; then filter=${1:-.}; shift; fi  # '' is every benchmark
   path=$bin
-  [[ -x $path ]] || path=$build/$bin
-  [[ -x $path ]] || { echo "bench-record: no benchmark binary '$bin' (looked in $build/)" >&2; exit 2; }
+  [[ -f $path && -x $path ]] || path=$build/$bin
+  is_binary "$bin" || { echo "bench-record: no benchmark binary '$bin' (looked in $build/)" >&2; exit 2; }
   name=$(basename "$path")
   raw=$(mktemp)
   "$path" --benchmark_filter="$filter" --benchmark_repetitions="$reps" --benchmark_out="$raw" \
