@@ -26,6 +26,12 @@ commit=$(git rev-parse --short=12 HEAD)
 git diff --quiet HEAD -- src bench include CMakeLists.txt || commit="$commit+changes"
 stamp=$(date -u +%Y%m%dT%H%M%SZ)
 is_binary() { [[ -n $1 && ((-f $1 && -x $1) || (-f $build/$1 && -x $build/$1)) ]]; }  # not a folder
+# Every binary is checked before the first one runs, so a typo does not cost a finished run.
+args=("$@")
+for ((k = 0; k < ${#args[@]}; ++k)); do
+  is_binary "${args[k]}" || { echo "bench-record: no benchmark binary '${args[k]}' (looked in $build/)" >&2; exit 2; }
+  if ((k + 1 < ${#args[@]})) && ! is_binary "${args[k + 1]}"; then ((++k)); fi  # its filter
+done
 while [[ $# -gt 0 ]]; do
   bin=$1
   shift
