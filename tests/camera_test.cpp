@@ -1,11 +1,13 @@
 // The depth camera: pixel rays against a hand-computed pinhole projection, the depth image of a known
 // box scene, the node view's measurement semantics, and the 3D voxel traversal against brute force;
-// the indexed traversal and the camera view built from it against the cell-by-cell forms, bit for bit.
+// the indexed traversal and the camera view built from it against the array form of Amanatides & Woo
+// that the library used before it (reference_traverse_3d below) and its cell-by-cell view, bit for bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <tuple>
 #include <vector>
 
@@ -244,6 +246,36 @@ TEST(Traversal3d, MatchesBruteForceOnRandomRays) {
   EXPECT_GT(checked, 1000);  // voxels compared over all trials
 }
 
+/// The 3D traversal as the library had it before traverse_ray_3d_indexed (the axes' state in arrays,
+/// coordinates recomputed and bounds checked per voxel): the reference for the same voxels, entry
+/// distances and choice of axis on ties.
+template <class Visit>
+void reference_traverse_3d(const explore::GridGeometry& g, double x, double y, double z, double dx, double dy, double dz,
+                           double length, Visit&& visit) {
+  const double gx = g.to_grid_x(x), gy = g.to_grid_y(y), gz = g.to_grid_z(z);
+  const double max_t = length / g.resolution;
+  int c[3] = {static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy)), static_cast<int>(std::floor(gz))};
+  if (!g.contains(c[0], c[1], c[2])) return;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double o[3] = {gx, gy, gz}, d[3] = {dx, dy, dz};
+  int step[3];
+  double delta[3], next[3];
+  for (int k = 0; k < 3; ++k) {
+    step[k] = d[k] > 0 ? 1 : -1;
+    delta[k] = d[k] != 0 ? std::abs(1.0 / d[k]) : kInf;
+    next[k] = d[k] != 0 ? (d[k] > 0 ? (c[k] + 1 - o[k]) : (o[k] - c[k])) * delta[k] : kInf;
+  }
+  double t = 0.0;
+  for (;;) {
+    if (!visit(c[0], c[1], c[2], t * g.resolution)) return;
+    const int k = next[0] < next[1] ? (next[0] < next[2] ? 0 : 2) : (next[1] < next[2] ? 1 : 2);
+    t = next[k];
+    next[k] += delta[k];
+    c[k] += step[k];
+    if (t >= max_t || !g.contains(c[0], c[1], c[2])) return;
+  }
+}
+
 /// A random grid and ray for the traversal tests; every fourth ray starts on a voxel corner and runs
 /// along a diagonal, so that the axes tie.
 struct RandomRay {
@@ -280,7 +312,7 @@ TEST(Traversal3d, IndexedFormGivesTheSameVoxelsEntriesAndFaces) {
     const RandomRay r = random_ray(rng, trial);
     std::vector<std::uint32_t> want;
     std::vector<double> want_t;
-    explore::traverse_ray_3d(r.g, r.o[0], r.o[1], r.o[2], r.d[0], r.d[1], r.d[2], r.length, [&](int x, int y, int z, double t) {
+    reference_traverse_3d(r.g, r.o[0], r.o[1], r.o[2], r.d[0], r.d[1], r.d[2], r.length, [&](int x, int y, int z, double t) {
       want.push_back(r.g.index(x, y, z));
       want_t.push_back(t);
       return true;
@@ -321,7 +353,7 @@ TEST(Traversal3d, IndexedFormGivesTheSameVoxelsEntriesAndFaces) {
 }
 
 TEST(Camera, ViewFromTheIndexedTraversalEqualsTheCellByCellView) {
-  // compute_camera_view against the view built the plain way: traverse_ray_3d and one push per voxel.
+  // compute_camera_view against the view built the plain way: reference_traverse_3d and one push per voxel.
   explore::World world = explore_test::free_world_3d(50, 40, 25, 0.08);
   explore_test::fill_box(world, 1.5, 1.0, 0.0, 2.5, 2.0, 0.7);
   explore_test::fill_box(world, 3.6, 0.0, 0.0, 3.8, 3.2, 2.0);
@@ -340,7 +372,7 @@ TEST(Camera, ViewFromTheIndexedTraversalEqualsTheCellByCellView) {
         const std::uint32_t begin = rays.begin_ray();
         std::uint32_t hit = UINT32_MAX;
         double hit_t = 0;
-        explore::traverse_ray_3d(world.geometry, pose.x, pose.y, pose.z, d[0], d[1], d[2], c.max_range, [&](int x, int y, int z, double t) {
+        reference_traverse_3d(world.geometry, pose.x, pose.y, pose.z, d[0], d[1], d[2], c.max_range, [&](int x, int y, int z, double t) {
           const std::uint32_t idx = world.geometry.index(x, y, z);
           if (world.cells[idx] == explore::CellState::Outside) return false;
           if (hit == UINT32_MAX && world.cells[idx] == explore::CellState::Occupied) hit = rays.size(), hit_t = t;

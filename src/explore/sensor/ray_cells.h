@@ -120,12 +120,7 @@ class RayCells::Builder {
       const std::uint32_t* steps = out_.steps_.data();
       const std::size_t n = out_.steps_.size();
       for (std::size_t code = 0; code < n; ++code)
-        if (steps[code] == step) {
-          if (out_.codes_.size() - out_.ray_begin_.back() <= kLead) out_.lead_.back() = cell;
-          out_.codes_.push_back(static_cast<std::uint8_t>(code));
-          last_ = cell;
-          return;
-        }
+        if (steps[code] == step) return append(cell, static_cast<std::uint8_t>(code));
     }
     push_new(cell);
   }
@@ -140,12 +135,7 @@ class RayCells::Builder {
   void push(std::uint32_t cell, int direction) {
     if (direction >= 0 && out_.coded_ && !ray_empty_) {
       const int code = direction_code_[static_cast<std::size_t>(direction)];
-      if (code >= 0) {
-        if (out_.codes_.size() - out_.ray_begin_.back() <= kLead) out_.lead_.back() = cell;
-        out_.codes_.push_back(static_cast<std::uint8_t>(code));
-        last_ = cell;
-        return;
-      }
+      if (code >= 0) return append(cell, static_cast<std::uint8_t>(code));
       push(cell);
       if (out_.coded_) direction_code_[static_cast<std::size_t>(direction)] = out_.codes_.back();
       return;
@@ -160,6 +150,12 @@ class RayCells::Builder {
   void switch_to_plain();
   /// push for a ray's first cell, a step not taken before, or the plain form.
   void push_new(std::uint32_t cell);
+  /// Appends a coded cell after a ray's first (the lead cell is the last one within kLead of it).
+  void append(std::uint32_t cell, std::uint8_t code) {
+    if (out_.codes_.size() - out_.ray_begin_.back() <= kLead) out_.lead_.back() = cell;
+    out_.codes_.push_back(code);
+    last_ = cell;
+  }
 
   RayCells out_;
   bool ray_empty_ = true;

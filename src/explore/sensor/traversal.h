@@ -47,40 +47,12 @@ void traverse_ray(const GridGeometry& g, double x, double y, double dx, double d
 
 /// 3D version: visits every voxel that the segment from (x, y, z) in unit direction (dx, dy, dz) with
 /// length `length` passes through, starting with the voxel containing the origin (nothing if the origin
-/// is outside the grid). `visit(cx, cy, cz, t)` gets the distance t (metres) at which the ray enters the
-/// voxel (0 for the first) and returns false to stop. Stops at the grid border.
-template <class Visit>
-void traverse_ray_3d(const GridGeometry& g, double x, double y, double z, double dx, double dy, double dz,
-                     double length, Visit&& visit) {
-  const double gx = g.to_grid_x(x), gy = g.to_grid_y(y), gz = g.to_grid_z(z);
-  const double max_t = length / g.resolution;
-  int c[3] = {static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy)), static_cast<int>(std::floor(gz))};
-  if (!g.contains(c[0], c[1], c[2])) return;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const double o[3] = {gx, gy, gz}, d[3] = {dx, dy, dz};
-  int step[3];
-  double delta[3], next[3];
-  for (int k = 0; k < 3; ++k) {
-    step[k] = d[k] > 0 ? 1 : -1;
-    delta[k] = d[k] != 0 ? std::abs(1.0 / d[k]) : kInf;
-    next[k] = d[k] != 0 ? (d[k] > 0 ? (c[k] + 1 - o[k]) : (o[k] - c[k])) * delta[k] : kInf;
-  }
-  double t = 0.0;
-  for (;;) {
-    if (!visit(c[0], c[1], c[2], t * g.resolution)) return;
-    const int k = next[0] < next[1] ? (next[0] < next[2] ? 0 : 2) : (next[1] < next[2] ? 1 : 2);
-    t = next[k];
-    next[k] += delta[k];
-    c[k] += step[k];
-    if (t >= max_t || !g.contains(c[0], c[1], c[2])) return;
-  }
-}
-
-/// traverse_ray_3d's voxels as grid indices (GridGeometry::index), the same voxels in the same order
-/// with the same entry distances: the same floating-point steps, with the index and the distance to
-/// the border kept per step instead of recomputed (what building a camera view spends its time on).
-/// `visit(index, t)` returns false to stop; a `visit(index, t, direction)` also gets which face the ray
-/// entered the voxel through: 2 k + (1 if it stepped down axis k), or −1 for the first voxel.
+/// is outside the grid), as grid indices (GridGeometry::index). `visit(index, t)` gets the distance t
+/// (metres) at which the ray enters the voxel (0 for the first) and returns false to stop; a
+/// `visit(index, t, direction)` also gets which face the ray entered the voxel through: 2 k + (1 if it
+/// stepped down axis k), or −1 for the first voxel. Stops at the grid border. The index and each axis's
+/// distance to the border are kept per step, not recomputed (what building a camera view spends its
+/// time on).
 template <class Visit>
 void traverse_ray_3d_indexed(const GridGeometry& g, double x, double y, double z, double dx, double dy, double dz,
                              double length, Visit&& visit) {
@@ -134,6 +106,19 @@ void traverse_ray_3d_indexed(const GridGeometry& g, double x, double y, double z
       index += step[2], entered = direction[2];
     }
   }
+}
+
+/// traverse_ray_3d_indexed's voxels as coordinates: `visit(cx, cy, cz, t)`, the same voxels, entry
+/// distances and stops.
+template <class Visit>
+void traverse_ray_3d(const GridGeometry& g, double x, double y, double z, double dx, double dy, double dz,
+                     double length, Visit&& visit) {
+  int c[3] = {static_cast<int>(std::floor(g.to_grid_x(x))), static_cast<int>(std::floor(g.to_grid_y(y))),
+              static_cast<int>(std::floor(g.to_grid_z(z)))};
+  traverse_ray_3d_indexed(g, x, y, z, dx, dy, dz, length, [&](std::uint32_t, double t, int face) {
+    if (face >= 0) c[face / 2] += face % 2 ? -1 : 1;
+    return visit(c[0], c[1], c[2], t);
+  });
 }
 
 }  // namespace explore
