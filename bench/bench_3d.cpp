@@ -75,7 +75,7 @@ void BM_CameraView(benchmark::State& state) {
 }
 BENCHMARK(BM_CameraView)->Unit(benchmark::kMillisecond);
 
-/// One 3D heuristic decision: all six metrics for the 50 candidate views.
+/// The all-metrics walk for the 50 candidate views (what the learned policy's features need).
 void BM_Gain3d50(benchmark::State& state) {
   const Fixture3d& f = fixture();
   for (auto _ : state) {
@@ -90,6 +90,21 @@ void BM_Gain3d50(benchmark::State& state) {
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(f.fan_cells), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Gain3d50)->Unit(benchmark::kMillisecond);
+
+/// One 3D heuristic's decision as its policy makes it: its own metric for the 50 candidate views
+/// (evaluate_metric). state.range(0) is the GainVector index.
+void BM_OneGain3d50(benchmark::State& state) {
+  const Fixture3d& f = fixture();
+  const int metric = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    double sum = 0;
+    for (const auto& view : f.instance.views) sum += evaluate_metric(*f.belief, view, metric);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetLabel(metric_name(metric));
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(f.fan_cells), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_OneGain3d50)->ArgName("metric")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
 void BM_BeliefIntegrate3dDense(benchmark::State& state) {
   const Fixture3d& f = fixture();
