@@ -15,7 +15,7 @@ echo "installed $(find "$prefix" -type f | wc -l) files into a temporary prefix"
 
 # The public headers and the library headers they pull in name only the standard library.
 third_party=$(grep -rhoE '^#include <[^>]+>' "$prefix/include" | sort -u |
-  grep -vE '<(algorithm|array|cmath|cstddef|cstdint|cstdio|functional|limits|memory|optional|string|type_traits|utility|vector)>' || true)
+  grep -vE '<(algorithm|array|cmath|cstddef|cstdint|cstdio|cstring|functional|limits|memory|optional|string|type_traits|utility|vector)>' || true)
 if [ -n "$third_party" ]; then
   echo "installed headers include non-standard headers:"; echo "$third_party"; exit 1
 fi

@@ -237,11 +237,43 @@ TEST(InfoGain, PluginWalkEqualsTheHandFusedLoopBitForBit) {
     for (const NodeView& view : inst.views) {
       const GainVector g = explore::evaluate_gain(belief, view);
       const auto want = explore_reference::hand_fused_six(belief, view);
-      for (int k = 0; k < 6; ++k) ASSERT_EQ(std::memcmp(&g[k], &want[k], sizeof(double)), 0) << "metric " << k;
+      for (int k = 0; k < 6; ++k) {
+        ASSERT_EQ(std::memcmp(&g[k], &want[k], sizeof(double)), 0) << "metric " << k;
+        // The one-metric walk, which does not branch on the class (gain/metric.h, "The class").
+        const double one = explore::evaluate_metric(belief, view, k);
+        ASSERT_EQ(std::memcmp(&one, &want[k], sizeof(double)), 0) << "one-metric walk of metric " << k;
+      }
       ++compared;
     }
   }
   EXPECT_EQ(compared, 12u * 60u);
+}
+
+TEST(InfoGain, RearSideEntropyOfLongRaysWithManyUnknownRuns) {
+  // Rays of 700 and 3000 cells whose class alternates in runs of 1 to 7 cells and which end in an
+  // occupied cell after an unknown run: rear_side_entropy's one-metric walk keeps the ray's values in a
+  // buffer that grows past its first size (256) on these rays, and must still equal the running sum of
+  // the hand-fused loop, bit for bit, and the fused walk.
+  std::vector<double> ps;
+  explore::Rng rng(4);
+  while (ps.size() < 3700) {
+    const double p = ps.size() % 2 ? 0.1 : 0.21 + 0.09 * rng.uniform();  // free, or unknown
+    for (std::size_t k = 1 + rng.index(7); k > 0; --k) ps.push_back(p);
+  }
+  ps[699] = ps[3699] = 0.9;  // the occupied ends
+  ps[698] = ps[3698] = 0.45;  // entered from an unknown cell
+  const EvidenceGrid b = belief_of(ps);
+  std::vector<std::uint32_t> first(700), second(3000);
+  for (std::uint32_t i = 0; i < 700; ++i) first[i] = i;
+  for (std::uint32_t i = 0; i < 3000; ++i) second[i] = 700 + i;
+  const NodeView view = view_of({first, second, first});
+  const auto want = explore_reference::hand_fused_six(b, view);
+  const int rear = static_cast<int>(Metric::RearSideEntropy);
+  ASSERT_GT(want[rear], 0.0);
+  const double one = explore::evaluate_metric(b, view, rear), fused = explore::evaluate_gain(b, view)[rear];
+  EXPECT_EQ(std::memcmp(&one, &want[rear], sizeof(double)), 0) << one << " against " << want[rear];
+  EXPECT_EQ(std::memcmp(&fused, &want[rear], sizeof(double)), 0) << fused << " against " << want[rear];
+  EXPECT_EQ(explore::evaluate_metric(b, view, static_cast<int>(Metric::RearSideVoxel)), 3.0);
 }
 
 /// A view's rays read from plain lists (its decoded cells): the input of the reference walk below.

@@ -55,8 +55,17 @@ std::array<double, sizeof...(M)> walk(const EvidenceGrid& belief, const NodeView
         ++i;  // the occupied cell counts
         break;
       }
-      cell.unknown = p >= free_below;
-      (m.open(cell), ...);
+      // The class: a branch for several metrics, a value for one (gain/metric.h, "The class").
+      if constexpr (sizeof...(M) == 1) {
+        cell.unknown = p >= free_below;
+        (m.open(cell), ...);
+      } else if (p >= free_below) {
+        cell.unknown = true;
+        (m.open(cell), ...);
+      } else {
+        cell.unknown = false;
+        (m.open(cell), ...);
+      }
       visibility *= 1.0 - p;
     }
     walked += i - begin;  // cells walked on this ray

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace explore {
 namespace {
@@ -62,6 +63,12 @@ bool parse_metric(const std::string& name, Metric& out) {
       return true;
     }
   return false;
+}
+
+RayBuffer thread_ray_buffer(std::uint32_t cells) {
+  thread_local std::vector<double> buffer;
+  if (buffer.size() < cells) buffer.resize(cells);
+  return RayBuffer{buffer.data(), static_cast<std::uint32_t>(buffer.size())};
 }
 
 GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view) {
