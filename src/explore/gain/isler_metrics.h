@@ -39,7 +39,7 @@ struct UnobservedVoxel {
   void begin_ray() {}
   void any(const RayCell&) {}
   void open(const RayCell& c) {
-    if (class_is_constant(c.unknown)) {
+    if (EXPLORE_CLASS_IS_CONSTANT(c.unknown)) {
       if (c.unknown) sum += c.weighted;  // the branch is the walk's: no +0.0 on the free cells' chain
     } else {
       sum += masked(c.weighted, c.unknown);
@@ -83,7 +83,7 @@ struct RearSideEntropy {
   }
   void any(const RayCell&) {}
   void open(const RayCell& c) {
-    if (class_is_constant(c.unknown)) {
+    if (EXPLORE_CLASS_IS_CONSTANT(c.unknown)) {
       unknown_run = c.unknown ? unknown_run + c.weighted : 0.0;
     } else {
       if (open_cells == weighted.capacity) weighted = thread_ray_buffer(2 * open_cells + 256);

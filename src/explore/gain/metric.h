@@ -20,8 +20,9 @@
 // branch, once for all of them (without the branch every metric does its work on every cell, and the
 // all-metrics walk ran 1.3 times slower), and calls open() with `unknown` a constant in each branch.
 // So write the class-dependent work of open() without branches (masked below, an integer mask, or a
-// conditional move): it then folds to the free-cell or the unknown-cell work in the walk that branches,
-// and stays branch-free in the other. Where the best form differs, class_is_constant tells them apart.
+// conditional move): it then folds to the free-cell or the unknown-cell work in the walk that
+// branches, and stays branch-free in the other. Where the best forms differ, EXPLORE_CLASS_IS_CONSTANT
+// tells the two walks apart.
 #include <cstdint>
 #include <cstring>
 
@@ -44,10 +45,10 @@ inline double masked(double w, bool keep) {
   std::memcpy(&w, &bits, sizeof w);
   return w;
 }
-/// Whether the walk has branched on the class, so that `unknown` is a constant here. GCC decides it
-/// after inlining (__builtin_constant_p); a compiler that cannot, or a build without optimisation,
-/// answers false and gets the branch-free form, with the same values.
-#define class_is_constant(unknown) __builtin_constant_p(unknown)
+/// Whether the walk has branched on the class, so that `unknown` is a constant here. A macro: GCC
+/// decides __builtin_constant_p after inlining. A compiler that cannot, or a build without
+/// optimisation, answers false and gets the branch-free form, with the same values.
+#define EXPLORE_CLASS_IS_CONSTANT(unknown) __builtin_constant_p(unknown)
 
 /// A buffer of per-cell values of one ray (a metric that must look back along its ray).
 struct RayBuffer {
