@@ -38,8 +38,7 @@ while [[ $# -gt 0 ]]; do
   filter=.
   if [[ $# -gt 0 ]] && ! is_binary "$1"; then filter=${1:-.}; shift; fi  # '' is every benchmark
   path=$bin
-  [[ -f $path && -x $path ]] || path=$build/$bin
-  is_binary "$bin" || { echo "bench-record: no benchmark binary '$bin' (looked in $build/)" >&2; exit 2; }
+  [[ -f $path && -x $path ]] || path=$build/$bin  # checked above
   name=$(basename "$path")
   raw=$(mktemp)
   "$path" --benchmark_filter="$filter" --benchmark_repetitions="$reps" --benchmark_out="$raw" \

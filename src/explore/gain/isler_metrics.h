@@ -66,8 +66,8 @@ struct RearSideVoxel {
 
 /// For those rays, Σ P_v · H over the unknown run just before the occupied cell plus the occupied
 /// cell's own P_v · H. Where the walk branches on the class, the run is a running sum reset on every free
-/// cell. Where it does not, that sum would need a mask on its chain of dependent additions (1.5 times
-/// slower than the branch), so the run is summed when the ray ends instead, from the P_v · H of the
+/// cell. Where it does not, that sum would need a mask on its chain of dependent additions (about 1.5
+/// times slower than the branch), so the run is summed when the ray ends instead, from the P_v · H of the
 /// ray's open cells kept in a buffer, in the order the running sum adds them: the same value bit for bit.
 struct RearSideEntropy {
   static constexpr const char* kName = "rear_side_entropy";

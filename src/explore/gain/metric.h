@@ -18,7 +18,8 @@
 // ray it changes between free and unknown unpredictably, and the mispredicted branches cost more than
 // the work they skip. There open() sees RayCell::unknown as a value. A walk of several metrics does
 // branch, once for all of them (without the branch every metric does its work on every cell, and the
-// all-metrics walk ran 1.3 times slower), and calls open() with `unknown` a constant in each branch.
+// all-metrics walk ran 1.07–1.15 times slower in 2D, 1.2 in 3D), and calls open() with `unknown` a
+// constant in each branch.
 // So write the class-dependent work of open() without branches (masked below, an integer mask, or a
 // conditional move): it then folds to the free-cell or the unknown-cell work in the walk that
 // branches, and stays branch-free in the other. Where the best forms differ, EXPLORE_CLASS_IS_CONSTANT
