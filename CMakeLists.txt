@@ -103,6 +103,11 @@ endif()
 set_source_files_properties(${explore_page_cpp} PROPERTIES COMPILE_OPTIONS "-Wno-overlength-strings")
 target_sources(explore_core PRIVATE ${explore_page_cpp})
 
+# The information-gain walks' loops start on a 64-byte boundary, so their speed does not depend on
+# where the linker places them: the same walk measured 1.8 and 2.9 ms in two binaries whose only
+# difference was another benchmark's code (docs/PERFORMANCE.md, "The class as a mask").
+set_source_files_properties(src/explore/gain/info_gain.cpp PROPERTIES COMPILE_OPTIONS "-falign-functions=64;-falign-loops=64")
+
 add_executable(explore src/cli/main.cpp)
 target_link_libraries(explore PRIVATE explore_core CLI11::CLI11)
 

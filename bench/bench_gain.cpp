@@ -78,6 +78,21 @@ void BM_HeuristicDecision(benchmark::State& state, const std::string& generator)
 BENCHMARK_CAPTURE(BM_HeuristicDecision, parallel_lines, std::string("parallel_lines"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_HeuristicDecision, block_world, std::string("block_world"))->Unit(benchmark::kMillisecond);
 
+/// BM_HeuristicDecision with each view walked twice in a row. The second walk of a view finds its
+/// cells in cache and its branches just seen by the predictor, so the time above BM_HeuristicDecision is
+/// what a walk costs without those misses (docs/PERFORMANCE.md, "The class as a mask").
+void BM_EachViewTwice(benchmark::State& state, const std::string& generator) {
+  const Fixture& f = fixture(generator);
+  for (auto _ : state) {
+    double sum = 0;
+    for (const auto& view : f.instance.views)
+      for (int twice = 0; twice < 2; ++twice)
+        for (double x : evaluate_gain(*f.belief, view)) sum += x;
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK_CAPTURE(BM_EachViewTwice, block_world, std::string("block_world"))->Unit(benchmark::kMillisecond);
+
 /// One heuristic's decision as its policy makes it: only its own metric for the 300 candidates
 /// (evaluate_metric, the walk of that metric alone), cold. state.range(0) is the GainVector index.
 void BM_OneHeuristicDecision(benchmark::State& state, const std::string& generator) {

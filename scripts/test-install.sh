@@ -13,9 +13,10 @@ prefix="$tmp/prefix"
 cmake --install "$build" --prefix "$prefix" > "$tmp/install.log"
 echo "installed $(find "$prefix" -type f | wc -l) files into a temporary prefix"
 
-# The public headers and the library headers they pull in name only the standard library.
+# The public headers and the library headers they pull in name only the standard library (and the
+# compiler's own SSE2 intrinsics, <emmintrin.h>, which gain/metric.h includes on x86-64).
 third_party=$(grep -rhoE '^#include <[^>]+>' "$prefix/include" | sort -u |
-  grep -vE '<(algorithm|array|cmath|cstddef|cstdint|cstdio|cstring|functional|limits|memory|optional|string|type_traits|utility|vector)>' || true)
+  grep -vE '<(algorithm|array|cmath|cstddef|cstdint|cstdio|cstring|emmintrin\.h|functional|limits|memory|optional|string|type_traits|utility|vector)>' || true)
 if [ -n "$third_party" ]; then
   echo "installed headers include non-standard headers:"; echo "$third_party"; exit 1
 fi

@@ -4,13 +4,16 @@
 // Default classes: free p < 0.2, occupied p > 0.8, otherwise unknown.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "../bench/hand_fused_walk.h"
 #include "explore/belief/evidence_grid.h"
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
+#include "explore/gain/fused_walk.h"
 #include "explore/gain/info_gain.h"
 #include "explore/world/generator.h"
 #include "explore/world/node_set.h"
@@ -251,9 +254,9 @@ TEST(InfoGain, PluginWalkEqualsTheHandFusedLoopBitForBit) {
 
 TEST(InfoGain, RearSideEntropyOfLongRaysWithManyUnknownRuns) {
   // Rays of 700 and 3000 cells whose class alternates in runs of 1 to 7 cells and which end in an
-  // occupied cell after an unknown run: rear_side_entropy's one-metric walk keeps the ray's values in a
-  // buffer that grows past its first size (256) on these rays, and must still equal the running sum of
-  // the hand-fused loop, bit for bit, and the fused walk.
+  // occupied cell after an unknown run: rear_side_entropy's masked running sum (reset to +0.0 by every
+  // free cell, gain/isler_metrics.h) must equal the hand-fused loop's, which branches, bit for bit, in
+  // its one-metric walk and in the fused walk.
   std::vector<double> ps;
   explore::Rng rng(4);
   while (ps.size() < 3700) {
@@ -274,6 +277,56 @@ TEST(InfoGain, RearSideEntropyOfLongRaysWithManyUnknownRuns) {
   EXPECT_EQ(std::memcmp(&one, &want[rear], sizeof(double)), 0) << one << " against " << want[rear];
   EXPECT_EQ(std::memcmp(&fused, &want[rear], sizeof(double)), 0) << fused << " against " << want[rear];
   EXPECT_EQ(explore::evaluate_metric(b, view, static_cast<int>(Metric::RearSideVoxel)), 3.0);
+}
+
+TEST(InfoGain, ClassAtTheThresholdsIsTheFloatComparison) {
+  // The walk tells the class by comparing the bits of p with those of the thresholds as integers
+  // (gain/fused_walk.h). At and next to each threshold, at 0 and at 1, every metric must equal the
+  // hand-fused loop's, which compares the floats.
+  const EvidenceGrid probe = belief_of({0.5});
+  const float free_below = probe.free_below(), occupied_above = probe.occupied_above();
+  const std::vector<float> edges = {0.0f, free_below, std::nextafter(free_below, 0.0f), std::nextafter(free_below, 1.0f),
+                                    occupied_above, std::nextafter(occupied_above, 0.0f),
+                                    std::nextafter(occupied_above, 1.0f), 1.0f};
+  int unknown_count = 0;
+  while (std::string(explore::metric_name(unknown_count)) != "unknown_count") ++unknown_count;
+  for (float last : edges) {
+    for (float before : edges) {
+      // A ray of an unknown cell, `before` and `last`, and one of `before` alone.
+      EvidenceGrid b = belief_of({0.5, before, last});
+      const NodeView view = view_of({{0, 1, 2}, {1}});
+      const GainVector g = explore::evaluate_gain(b, view);
+      const auto want = explore_reference::hand_fused_six(b, view);
+      for (int k = 0; k < 6; ++k)
+        ASSERT_EQ(std::memcmp(&g[k], &want[k], sizeof(double)), 0) << "metric " << k << ", p " << before << ", " << last;
+      const bool before_unknown = before >= free_below && before <= occupied_above;
+      const bool last_walked_unknown = before <= occupied_above && last >= free_below && last <= occupied_above;
+      EXPECT_EQ(g[unknown_count], 1.0 + 2 * before_unknown + last_walked_unknown) << before << ", " << last;
+    }
+  }
+}
+
+TEST(InfoGain, TheLibraryWalkEqualsTheWalkCompiledHereForEveryMetric) {
+  // The library runs an AVX2 form of its walks where the processor has it (gain/info_gain.cpp); this
+  // test's own instantiation of the same walk is compiled for the baseline. Every registered metric,
+  // unknown_count too, must be the same bit for bit, on the views of a half-explored world.
+  explore::GeneratorConfig gen("parallel_lines");
+  gen.width = gen.height = 120;
+  auto world = std::make_shared<const explore::World>(explore::generate_world(gen, 6));
+  const explore::ProblemInstance inst =
+      explore::build_instance(world, explore::sample_nodes(*world, 40, 3), explore::LaserConfig{}, "walk");
+  EvidenceGrid belief(world->geometry, BeliefConfig{});
+  for (int i = 0; i < 8; ++i) belief.integrate(inst.views[static_cast<std::size_t>(i * 5)]);
+  ::testing::Test::RecordProperty("library_walk_avx2", explore::gain_walk_uses_avx2() ? "yes" : "no");
+  for (const NodeView& view : inst.views) {
+    const GainVector g = explore::evaluate_gain(belief, view);
+    const auto here = explore::fused_walk(belief, view, explore::RegisteredMetrics{});
+    for (int k = 0; k < explore::kMetricCount; ++k) {
+      ASSERT_EQ(std::memcmp(&g[k], &here[k], sizeof(double)), 0) << explore::metric_name(k);
+      const double one = explore::evaluate_metric(belief, view, k);
+      ASSERT_EQ(std::memcmp(&one, &here[k], sizeof(double)), 0) << "one-metric walk of " << explore::metric_name(k);
+    }
+  }
 }
 
 /// A view's rays read from plain lists (its decoded cells): the input of the reference walk below.

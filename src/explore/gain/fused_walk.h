@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 
 #include "explore/belief/evidence_grid.h"
 #include "explore/gain/metric.h"
@@ -24,7 +25,12 @@ template <bool kPrefetch, class Rays, class... M>
 std::array<double, sizeof...(M)> walk(const EvidenceGrid& belief, const NodeView& view, const Rays rays, M... m) {
   const CellBelief* cells = belief.cells().data();
   const std::uint8_t* proximity = belief.proximity().data();
+  // The thresholds' bits: p and the thresholds are non-negative floats, which compare as their bit
+  // patterns do (gain/metric.h, free_mask), so both tests of a cell's class are integer operations.
+  std::uint32_t free_below_bits, occupied_above_bits;
   const float free_below = belief.free_below(), occupied_above = belief.occupied_above();
+  std::memcpy(&free_below_bits, &free_below, sizeof free_below_bits);
+  std::memcpy(&occupied_above_bits, &occupied_above, sizeof occupied_above_bits);
   long walked = 0;
   const std::size_t ray_count = view.ray_count();
   for (std::size_t r = 0; r < ray_count; ++r) {
@@ -48,24 +54,19 @@ std::array<double, sizeof...(M)> walk(const EvidenceGrid& belief, const NodeView
         __builtin_prefetch(&cells[lead]);
       }
       const float p = cells[c].p;
-      RayCell cell{p, cells[c].entropy, visibility * cells[c].entropy, false, proximity[c]};
+      std::uint32_t p_bits;
+      std::memcpy(&p_bits, &p, sizeof p_bits);
+      RayCell cell{p, cells[c].entropy, visibility * cells[c].entropy, 0, {}, proximity[c]};
       (m.any(cell), ...);
-      if (p > occupied_above) {
+      if (p_bits > occupied_above_bits) {  // p > occupied_above (the bits of non-negative floats)
         (m.occupied(cell), ...);
         ++i;  // the occupied cell counts
         break;
       }
-      // The class: a branch for several metrics, a value for one (gain/metric.h, "The class").
-      if constexpr (sizeof...(M) == 1) {
-        cell.unknown = p >= free_below;
-        (m.open(cell), ...);
-      } else if (p >= free_below) {
-        cell.unknown = true;
-        (m.open(cell), ...);
-      } else {
-        cell.unknown = false;
-        (m.open(cell), ...);
-      }
+      // The class, as a mask (gain/metric.h, "The class").
+      cell.free = free_mask(p_bits, free_below_bits);
+      cell.free_double = double_mask(cell.free);
+      (m.open(cell), ...);
       visibility *= 1.0 - p;
     }
     walked += i - begin;  // cells walked on this ray

@@ -22,11 +22,49 @@ template <class... M>
 constexpr std::array<bool, sizeof...(M)> defaults_of(MetricList<M...>) {
   return {M::kDefaultPolicy...};
 }
+// Every walk is compiled twice: for the baseline x86-64 (SSE2) and for AVX2 with BMI1, chosen when the
+// library is loaded by what the processor has. The AVX2 form uses three-operand instructions and
+// and-not on integers, which leaves fewer instructions per cell (the walk is bound by how many it
+// issues). No FMA: the target leaves it out, so every product and sum is rounded as in the baseline
+// form, and the values are the same bit for bit (tests/info_gain_test.cpp compares the library's walk,
+// whichever form it runs, with walks compiled in the test itself).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define EXPLORE_GAIN_AVX2 1
+#define EXPLORE_TARGET_AVX2 __attribute__((target("avx2,bmi"), flatten))
+#else
+#define EXPLORE_TARGET_AVX2
+#endif
+// flatten: the whole walk inlined into each form (without it GCC called one shared baseline copy).
+
+template <class List>
+auto walk_baseline(const EvidenceGrid& belief, const NodeView& view) {
+  return fused_walk(belief, view, List{});
+}
+template <class List>
+EXPLORE_TARGET_AVX2 auto walk_avx2(const EvidenceGrid& belief, const NodeView& view) {
+  return fused_walk(belief, view, List{});
+}
+
+bool processor_has_avx2() {
+#ifdef EXPLORE_GAIN_AVX2
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi");
+#else
+  return false;
+#endif
+}
+const bool kUseAvx2 = processor_has_avx2();
+
+template <class List>
+auto walk(const EvidenceGrid& belief, const NodeView& view) {
+  return kUseAvx2 ? walk_avx2<List>(belief, view) : walk_baseline<List>(belief, view);
+}
+
 /// One walk per metric, of that metric alone (fused_walk over a list of one).
 using SingleWalk = double (*)(const EvidenceGrid&, const NodeView&);
 template <class... M>
 constexpr std::array<SingleWalk, sizeof...(M)> single_walks_of(MetricList<M...>) {
-  return {[](const EvidenceGrid& belief, const NodeView& view) { return fused_walk(belief, view, MetricList<M>{})[0]; }...};
+  return {[](const EvidenceGrid& belief, const NodeView& view) { return walk<MetricList<M>>(belief, view)[0]; }...};
 }
 constexpr auto kNames = names_of(RegisteredMetrics{});
 constexpr auto kFeatures = features_of(RegisteredMetrics{});
@@ -65,15 +103,11 @@ bool parse_metric(const std::string& name, Metric& out) {
   return false;
 }
 
-RayBuffer thread_ray_buffer(std::uint32_t cells) {
-  thread_local std::vector<double> buffer;
-  if (buffer.size() < cells) buffer.resize(cells);
-  return RayBuffer{buffer.data(), static_cast<std::uint32_t>(buffer.size())};
+GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view) {
+  return walk<RegisteredMetrics>(belief, view);
 }
 
-GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view) {
-  return fused_walk(belief, view, RegisteredMetrics{});
-}
+bool gain_walk_uses_avx2() { return kUseAvx2; }
 
 double evaluate_metric(const EvidenceGrid& belief, const NodeView& view, int metric) {
   if (metric < 0 || metric >= kMetricCount) throw std::out_of_range("evaluate_metric: no metric " + std::to_string(metric));

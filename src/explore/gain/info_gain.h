@@ -65,4 +65,7 @@ GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view);
 /// heuristic's decision needs one): average_entropy, for one, needs no visibility product.
 double evaluate_metric(const EvidenceGrid& belief, const NodeView& view, int metric);
 
+/// Whether the walks run their AVX2 form on this processor (info_gain.cpp; the same values either way).
+bool gain_walk_uses_avx2();
+
 }  // namespace explore

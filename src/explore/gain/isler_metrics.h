@@ -38,13 +38,7 @@ struct UnobservedVoxel {
   double sum = 0;
   void begin_ray() {}
   void any(const RayCell&) {}
-  void open(const RayCell& c) {
-    if (EXPLORE_CLASS_IS_CONSTANT(c.unknown)) {
-      if (c.unknown) sum += c.weighted;  // the branch is the walk's: no +0.0 on the free cells' chain
-    } else {
-      sum += masked(c.weighted, c.unknown);
-    }
-  }
+  void open(const RayCell& c) { sum += unknown_only(c.weighted, c); }
   void occupied(const RayCell&) {}
   double value(long) const { return sum; }
 };
@@ -54,51 +48,33 @@ struct RearSideVoxel {
   static constexpr const char* kName = "rear_side_voxel";
   static constexpr bool kFeature = true, kDefaultPolicy = true;
   long rays = 0;
-  bool previous_unknown = false;
-  void begin_ray() { previous_unknown = false; }
+  std::int64_t previous_free = -1;  // the ray's first cell has no unknown cell before it
+  void begin_ray() { previous_free = -1; }
   void any(const RayCell&) {}
-  void open(const RayCell& c) { previous_unknown = c.unknown; }
+  void open(const RayCell& c) { previous_free = c.free; }
   void occupied(const RayCell&) {
-    if (previous_unknown) ++rays;
+    if (!previous_free) ++rays;
   }
   double value(long) const { return static_cast<double>(rays); }
 };
 
 /// For those rays, Σ P_v · H over the unknown run just before the occupied cell plus the occupied
-/// cell's own P_v · H. Where the walk branches on the class, the run is a running sum reset on every free
-/// cell. Where it does not, that sum would need a mask on its chain of dependent additions (about 1.5
-/// times slower than the branch), so the run is summed when the ray ends instead, from the P_v · H of the
-/// ray's open cells kept in a buffer, in the order the running sum adds them: the same value bit for bit.
+/// cell's own P_v · H: a running sum of the run, which a free cell resets to +0.0 (a mask, not a branch).
 struct RearSideEntropy {
   static constexpr const char* kName = "rear_side_entropy";
   static constexpr bool kFeature = true, kDefaultPolicy = true;
   double sum = 0;
-  double unknown_run = 0;  // the running sum (a walk that branches on the class)
-  std::uint32_t open_cells = 0, run_begin = 0;  // the buffer's form: open cells so far, where the run began
-  RayBuffer weighted;
-  bool previous_unknown = false;
+  double unknown_run = 0;
+  std::int64_t previous_free = -1;
 
-  void begin_ray() {
-    unknown_run = 0, open_cells = 0, run_begin = 0, previous_unknown = false;
-  }
+  void begin_ray() { unknown_run = 0, previous_free = -1; }
   void any(const RayCell&) {}
   void open(const RayCell& c) {
-    if (EXPLORE_CLASS_IS_CONSTANT(c.unknown)) {
-      unknown_run = c.unknown ? unknown_run + c.weighted : 0.0;
-    } else {
-      if (open_cells == weighted.capacity) weighted = thread_ray_buffer(2 * open_cells + 256);
-      weighted.data[open_cells++] = c.weighted;
-      run_begin = c.unknown ? run_begin : open_cells;  // a conditional move
-    }
-    previous_unknown = c.unknown;
+    unknown_run = unknown_only(unknown_run + c.weighted, c);
+    previous_free = c.free;
   }
   void occupied(const RayCell& c) {
-    if (!previous_unknown) return;
-    if (open_cells > 0) {  // the buffer's form (the running sum's leaves open_cells at 0)
-      unknown_run = 0;
-      for (std::uint32_t k = run_begin; k < open_cells; ++k) unknown_run += weighted.data[k];
-    }
-    sum += unknown_run + c.weighted;
+    if (!previous_free) sum += unknown_run + c.weighted;
   }
   double value(long) const { return sum; }
 };
@@ -110,7 +86,7 @@ struct ProximityCount {
   long sum = 0;  // integers: exactly the double sum of the weights, with no conversion per cell
   void begin_ray() {}
   void any(const RayCell&) {}
-  void open(const RayCell& c) { sum += c.proximity & -static_cast<long>(c.unknown); }
+  void open(const RayCell& c) { sum += c.proximity & ~c.free; }
   void occupied(const RayCell&) {}
   double value(long) const { return sum; }
 };

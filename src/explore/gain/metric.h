@@ -14,51 +14,78 @@
 //   double value(long walked) const;      the metric after all rays (walked: cells walked in total)
 // and is default-constructible (one fresh object per view).
 //
-// The class. A walk of one metric (a heuristic's decision) does not branch on a cell's class: along a
-// ray it changes between free and unknown unpredictably, and the mispredicted branches cost more than
-// the work they skip. There open() sees RayCell::unknown as a value. A walk of several metrics does
-// branch, once for all of them (without the branch every metric does its work on every cell, and the
-// all-metrics walk ran 1.07–1.15 times slower in 2D, 1.2 in 3D), and calls open() with `unknown` a
-// constant in each branch.
-// So write the class-dependent work of open() without branches (masked below, an integer mask, or a
-// conditional move): it then folds to the free-cell or the unknown-cell work in the walk that
-// branches, and stays branch-free in the other. Where the best forms differ, EXPLORE_CLASS_IS_CONSTANT
-// tells the two walks apart.
+// The class. The walk does not branch on whether an open cell is free or unknown: along a ray the
+// class changes unpredictably (a cell measured once or twice is still unknown, its neighbour measured
+// four times is free), and the mispredicted branches cost more than the work they skip (a walk whose
+// branches the predictor has just seen ran 1.4 times faster). open() gets the class as a mask,
+// RayCell::free, and does its class-dependent work without branches: unknown_only() on a double (a
+// bitwise and-not in the floating-point registers, so a running sum's chain gains one cheap
+// operation and no trip through an integer register) and `& ~c.free` on an integer. Adding the +0.0
+// of a free cell leaves a sum of non-negative terms bit for bit unchanged, so the values are those of
+// a walk that branches.
 #include <cstdint>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace explore {
 
-/// One cell of a ray walk as a metric sees it. `unknown` is set for open cells only.
+/// A cell's class as a mask in a floating-point register (all bits set for a free cell): masking a double
+/// with it takes one instruction, where an integer mask would move the double to an integer register
+/// and back.
+#if defined(__SSE2__)
+using DoubleMask = __m128d;
+#else
+using DoubleMask = double;
+#endif
+
+/// One cell of a ray walk as a metric sees it. The class fields are set for open cells only.
 struct RayCell {
-  float p;                  ///< occupancy probability
-  float entropy;            ///< binary entropy H(p), nats
-  double weighted;          ///< P_v · H, with P_v = ∏ (1 − p) over the ray's cells before this one
-  bool unknown;             ///< free_below ≤ p ≤ occupied_above (open cells only)
-  std::uint8_t proximity;   ///< EvidenceGrid::proximity() of the cell
+  float p;                 ///< occupancy probability
+  float entropy;           ///< binary entropy H(p), nats
+  double weighted;         ///< P_v · H, with P_v = ∏ (1 − p) over the ray's cells before this one
+  std::int64_t free;       ///< −1 (all bits set) for a free cell (p < free_below), 0 for an unknown one
+  DoubleMask free_double;  ///< the same mask, for unknown_only()
+  std::uint8_t proximity;  ///< EvidenceGrid::proximity() of the cell
+  bool unknown() const { return free == 0; }
 };
 
-/// w where keep, else +0.0 (adding it leaves a sum of non-negative terms bit for bit unchanged).
-inline double masked(double w, bool keep) {
+/// w for an unknown cell, +0.0 for a free one, without a branch.
+inline double unknown_only(double w, const RayCell& c) {
+#if defined(__SSE2__)
+#if defined(__GNUC__) && !defined(__clang__)
+  __m128d v;
+  asm("" : "=x"(v) : "0"(w));  // w as the low lane, the upper one as it is: GCC zeroes it for _mm_set_sd
+#else
+  const __m128d v = _mm_set_sd(w);  // Clang drops the zeroing where the upper lane is unused
+#endif
+  return _mm_cvtsd_f64(_mm_andnot_pd(c.free_double, v));
+#else
   std::uint64_t bits;
   std::memcpy(&bits, &w, sizeof bits);
-  bits &= -static_cast<std::uint64_t>(keep);
+  bits &= ~static_cast<std::uint64_t>(c.free);
   std::memcpy(&w, &bits, sizeof w);
   return w;
+#endif
 }
-/// Whether the walk has branched on the class, so that `unknown` is a constant here. A macro: GCC
-/// decides __builtin_constant_p after inlining. A compiler that cannot, or a build without
-/// optimisation, answers false and gets the branch-free form, with the same values.
-#define EXPLORE_CLASS_IS_CONSTANT(unknown) __builtin_constant_p(unknown)
 
-/// A buffer of per-cell values of one ray (a metric that must look back along its ray).
-struct RayBuffer {
-  double* data = nullptr;
-  std::uint32_t capacity = 0;
-};
-/// This thread's ray buffer, grown to room for at least `cells` values with its contents kept; it stays
-/// valid until the next call on this thread (walks do not nest). Out of line: a metric calls it on a
-/// cold path of its walk, which then keeps the metric's state in registers.
-RayBuffer thread_ray_buffer(std::uint32_t cells);
+/// The class mask of an open cell (−1 when p < free_below), from the bits of p and of the threshold:
+/// for non-negative floats the order of their bit patterns is the order of their values, so the sign of
+/// the integer difference is the comparison (a subtraction and a shift, no compare-and-set). A belief's
+/// probabilities lie in [0, 1] and its thresholds in (0, 1) (EvidenceGrid checks them).
+inline std::int64_t free_mask(std::uint32_t p_bits, std::uint32_t free_below_bits) {
+  return (static_cast<std::int64_t>(p_bits) - static_cast<std::int64_t>(free_below_bits)) >> 63;
+}
+/// The mask in a floating-point register, for unknown_only().
+inline DoubleMask double_mask(std::int64_t mask) {
+#if defined(__SSE2__)
+  return _mm_castsi128_pd(_mm_cvtsi64_si128(mask));
+#else
+  double d;
+  std::memcpy(&d, &mask, sizeof d);
+  return d;
+#endif
+}
 
 }  // namespace explore

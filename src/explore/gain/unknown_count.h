@@ -14,7 +14,7 @@ struct UnknownCount {
   long count = 0;
   void begin_ray() {}
   void any(const RayCell&) {}
-  void open(const RayCell& c) { count += c.unknown; }
+  void open(const RayCell& c) { count += c.free + 1; }
   void occupied(const RayCell&) {}
   double value(long) const { return static_cast<double>(count); }
 };
