@@ -8,13 +8,21 @@ A table is a marked region of a Markdown file:
 `bench_table.py --update FILE.md` rewrites every marked region from its record (filter: a regular
 expression on benchmark names, default all); `bench_table.py RECORD [FILTER]` prints one table. Each
 table lists, per benchmark, the real and CPU time (the median where the record has repetitions) and its
-counters (and its label, where it has one), followed by the machine, build and commit the record names."""
+counters (and its label, where it has one), followed by the machine, build and commit the record names.
+
+A ratio table compares a walk with the memory stream in each of several records:
+    <!-- bench-ratio records="bench/records/A.json bench/records/B.json" walk="BM_Gain3d50" stream="BM_MemoryStream" -->
+    ...
+    <!-- /bench-ratio -->
+one row per record: the walk's and the stream's median steps per second (counters steps_per_s and
+steps_per_s_at_13B) and how many times faster the stream is."""
 import json
 import re
 import statistics
 import sys
 
 MARK = re.compile(r'<!-- bench-table record="([^"]+)"(?: filter="([^"]*)")? -->\n.*?<!-- /bench-table -->', re.S)
+RATIO = re.compile(r'<!-- bench-ratio records="([^"]+)" walk="([^"]+)" stream="([^"]+)" -->\n.*?<!-- /bench-ratio -->', re.S)
 
 
 def fmt_time(value, unit):
@@ -66,6 +74,33 @@ def table(path, pattern=""):
     return "\n".join(lines)
 
 
+def load(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except OSError as e:
+        sys.exit(f"bench_table: {path}: cannot read the record ({e.strerror})")
+
+
+def median_counter(record, path, name, counter):
+    values = [b[counter] for b in record["benchmarks"]
+              if b.get("run_type") != "aggregate" and b.get("run_name", b["name"]) == name and counter in b]
+    if not values:
+        sys.exit(f"bench_table: {path}: no {name} with counter {counter}")
+    return statistics.median(values)
+
+
+def ratio_table(paths, walk, stream):
+    lines = [f"| record | load | {walk} (steps/s) | {stream} (steps/s at 13 B) | stream / walk |", "|---|---|---|---|---|"]
+    for path in paths.split():
+        record = load(path)
+        w = median_counter(record, path, walk, "steps_per_s")
+        s = median_counter(record, path, stream, "steps_per_s_at_13B")
+        load_avg = " ".join(f"{x:.2f}" for x in record.get("context", {}).get("load_avg", []))
+        lines.append(f"| `{path.rsplit('/', 1)[-1]}` | {load_avg} | {fmt_counter(w)} | {fmt_counter(s)} | {s / w:.2f}× |")
+    return "\n".join(lines)
+
+
 def update(md_path):
     with open(md_path) as f:
         text = f.read()
@@ -74,7 +109,13 @@ def update(md_path):
         head = m.group(0).split("\n", 1)[0]
         return f"{head}\n{table(m.group(1), m.group(2) or '')}\n<!-- /bench-table -->"
 
+    def render_ratio(m):
+        head = m.group(0).split("\n", 1)[0]
+        return f"{head}\n{ratio_table(m.group(1), m.group(2), m.group(3))}\n<!-- /bench-ratio -->"
+
     new, n = MARK.subn(render, text)
+    new, k = RATIO.subn(render_ratio, new)
+    n += k
     with open(md_path, "w") as f:
         f.write(new)
     print(f"bench_table: {md_path}: {n} table(s) regenerated")
