@@ -17,7 +17,7 @@
 // The class. The walk does not branch on whether an open cell is free or unknown: along a ray the
 // class changes unpredictably (a cell measured once or twice is still unknown, its neighbour measured
 // four times is free), and the mispredicted branches cost more than the work they skip (a walk whose
-// branches the predictor has just seen ran 1.4 times faster). open() gets the class as a mask,
+// branches the predictor has just seen ran 1.3 times faster). open() gets the class as a mask,
 // RayCell::free, and does its class-dependent work without branches: unknown_only() on a double (a
 // bitwise and-not in the floating-point registers, so a running sum's chain gains one cheap
 // operation and no trip through an integer register) and `& ~c.free` on an integer. Adding the +0.0
