@@ -224,15 +224,19 @@ TEST(InfoGain, UnknownCountCountsUnknownCellsBeforeTheFirstSurface) {
   EXPECT_FALSE(explore::metric_in_default_policies(static_cast<int>(m)));
 }
 
+/// The laser views of `nodes` random nodes on a 120 x 120 generated world.
+explore::ProblemInstance laser_instance(const char* generator, int world_seed, int nodes, int node_seed) {
+  explore::GeneratorConfig gen(generator);
+  gen.width = gen.height = 120;
+  auto world = std::make_shared<const explore::World>(explore::generate_world(gen, world_seed));
+  return explore::build_instance(world, explore::sample_nodes(*world, nodes, node_seed), explore::LaserConfig{}, "walk");
+}
+
 TEST(InfoGain, PluginWalkEqualsTheHandFusedLoopBitForBit) {
   // Half-explored beliefs of a generated world: every view's six metrics equal, bit for bit, those of
   // the hand-written fused loop the plug-ins replaced (bench/hand_fused_walk.h).
-  explore::GeneratorConfig gen("block_world");
-  gen.width = gen.height = 120;
-  auto world = std::make_shared<const explore::World>(explore::generate_world(gen, 5));
-  const explore::ProblemInstance inst =
-      explore::build_instance(world, explore::sample_nodes(*world, 60, 9), explore::LaserConfig{}, "walk");
-  EvidenceGrid belief(world->geometry, BeliefConfig{});
+  const explore::ProblemInstance inst = laser_instance("block_world", 5, 60, 9);
+  EvidenceGrid belief(inst.world->geometry, BeliefConfig{});
   explore::Rng rng(2);
   std::size_t compared = 0;
   for (int step = 0; step < 12; ++step) {
@@ -310,12 +314,8 @@ TEST(InfoGain, TheLibraryWalkEqualsTheWalkCompiledHereForEveryMetric) {
   // The library runs an AVX2 form of its walks where the processor has it (gain/info_gain.cpp); this
   // test's own instantiation of the same walk is compiled for the baseline. Every registered metric,
   // unknown_count too, must be the same bit for bit, on the views of a half-explored world.
-  explore::GeneratorConfig gen("parallel_lines");
-  gen.width = gen.height = 120;
-  auto world = std::make_shared<const explore::World>(explore::generate_world(gen, 6));
-  const explore::ProblemInstance inst =
-      explore::build_instance(world, explore::sample_nodes(*world, 40, 3), explore::LaserConfig{}, "walk");
-  EvidenceGrid belief(world->geometry, BeliefConfig{});
+  const explore::ProblemInstance inst = laser_instance("parallel_lines", 6, 40, 3);
+  EvidenceGrid belief(inst.world->geometry, BeliefConfig{});
   for (int i = 0; i < 8; ++i) belief.integrate(inst.views[static_cast<std::size_t>(i * 5)]);
   ::testing::Test::RecordProperty("library_walk_avx2", explore::gain_walk_uses_avx2() ? "yes" : "no");
   for (const NodeView& view : inst.views) {
