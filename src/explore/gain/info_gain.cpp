@@ -2,10 +2,8 @@
 
 #include "explore/gain/fused_walk.h"
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace explore {
 namespace {

@@ -25,8 +25,9 @@
 // a walk that branches.
 #include <cstdint>
 #include <cstring>
-#if defined(__SSE2__)
+#if defined(__SSE2__) && defined(__x86_64__)
 #include <emmintrin.h>
+#define EXPLORE_MASK_IN_SSE2 1  // masks in SSE2 registers (x86-64; elsewhere, bitwise on integers)
 #endif
 
 namespace explore {
@@ -34,7 +35,7 @@ namespace explore {
 /// A cell's class as a mask in a floating-point register (all bits set for a free cell): masking a double
 /// with it takes one instruction, where an integer mask would move the double to an integer register
 /// and back.
-#if defined(__SSE2__)
+#ifdef EXPLORE_MASK_IN_SSE2
 using DoubleMask = __m128d;
 #else
 using DoubleMask = double;
@@ -53,7 +54,7 @@ struct RayCell {
 
 /// w for an unknown cell, +0.0 for a free one, without a branch.
 inline double unknown_only(double w, const RayCell& c) {
-#if defined(__SSE2__)
+#ifdef EXPLORE_MASK_IN_SSE2
 #if defined(__GNUC__) && !defined(__clang__)
   __m128d v;
   asm("" : "=x"(v) : "0"(w));  // w as the low lane, the upper one as it is: GCC zeroes it for _mm_set_sd
@@ -79,7 +80,7 @@ inline std::int64_t free_mask(std::uint32_t p_bits, std::uint32_t free_below_bit
 }
 /// The mask in a floating-point register, for unknown_only().
 inline DoubleMask double_mask(std::int64_t mask) {
-#if defined(__SSE2__)
+#ifdef EXPLORE_MASK_IN_SSE2
   return _mm_castsi128_pd(_mm_cvtsi64_si128(mask));
 #else
   double d;
