@@ -107,6 +107,12 @@ target_sources(explore_core PRIVATE ${explore_page_cpp})
 # where the linker places them: the same walk measured 1.8 and 2.9 ms in two binaries whose only
 # difference was another benchmark's code (docs/PERFORMANCE.md, "The class as a mask").
 set_source_files_properties(src/explore/gain/info_gain.cpp PROPERTIES COMPILE_OPTIONS "-falign-functions=64;-falign-loops=64")
+# The walks' AVX2 form, picked at load time where the processor has AVX2 and BMI1 (gain/info_gain.cpp).
+# OFF builds the baseline form only: the same values, for comparing the two forms' speed.
+option(EXPLORE_AVX2_WALK "compile the information-gain walks' AVX2 form too (chosen at load time)" ON)
+if(NOT EXPLORE_AVX2_WALK)
+  set_property(SOURCE src/explore/gain/info_gain.cpp APPEND PROPERTY COMPILE_DEFINITIONS EXPLORE_NO_AVX2_WALK)
+endif()
 
 add_executable(explore src/cli/main.cpp)
 target_link_libraries(explore PRIVATE explore_core CLI11::CLI11)

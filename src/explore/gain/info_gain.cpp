@@ -26,7 +26,8 @@ constexpr std::array<bool, sizeof...(M)> defaults_of(MetricList<M...>) {
 // issues). No FMA: the target leaves it out, so every product and sum is rounded as in the baseline
 // form, and the values are the same bit for bit (tests/info_gain_test.cpp compares the library's walk,
 // whichever form it runs, with walks compiled in the test itself).
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// A build with -DEXPLORE_AVX2_WALK=OFF (CMake) has the baseline form only.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(EXPLORE_NO_AVX2_WALK)
 #define EXPLORE_GAIN_AVX2 1
 #define EXPLORE_TARGET_AVX2 __attribute__((target("avx2,bmi"), flatten))
 #else
