@@ -39,13 +39,18 @@ def fmt_counter(value):
     return f"{value:.3g}"
 
 
-def table(path, pattern=""):
+def load(path):
     try:
-        f = open(path)
+        with open(path) as f:
+            return json.load(f)
     except OSError as e:
         sys.exit(f"bench_table: {path}: cannot read the record ({e.strerror})")
-    with f:
-        record = json.load(f)
+    except ValueError as e:
+        sys.exit(f"bench_table: {path}: not a JSON record ({e})")
+
+
+def table(path, pattern=""):
+    record = load(path)
     want = re.compile(pattern or ".")
     runs = {}
     for b in record["benchmarks"]:
@@ -72,14 +77,6 @@ def table(path, pattern=""):
               f"`{m.get('flags', '')}`, commit {m.get('commit', '?')}, {c.get('date', '?')}, load "
               f"{' '.join(f'{x:.2f}' for x in c.get('load_avg', []))}; command `{m.get('command', '?')}`."]
     return "\n".join(lines)
-
-
-def load(path):
-    try:
-        with open(path) as f:
-            return json.load(f)
-    except OSError as e:
-        sys.exit(f"bench_table: {path}: cannot read the record ({e.strerror})")
 
 
 def median_counter(record, path, name, counter):

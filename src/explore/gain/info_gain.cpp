@@ -29,34 +29,33 @@ constexpr std::array<bool, sizeof...(M)> defaults_of(MetricList<M...>) {
 // A build with -DEXPLORE_AVX2_WALK=OFF (CMake) has the baseline form only.
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(EXPLORE_NO_AVX2_WALK)
 #define EXPLORE_GAIN_AVX2 1
-#define EXPLORE_TARGET_AVX2 __attribute__((target("avx2,bmi"), flatten))
-#else
-#define EXPLORE_TARGET_AVX2
 #endif
-// flatten: the whole walk inlined into each form (without it GCC called one shared baseline copy).
 
 template <class List>
 auto walk_baseline(const EvidenceGrid& belief, const NodeView& view) {
   return fused_walk(belief, view, List{});
 }
+#ifdef EXPLORE_GAIN_AVX2
+// flatten: the whole walk inlined into this form (without it GCC called one shared baseline copy).
 template <class List>
-EXPLORE_TARGET_AVX2 auto walk_avx2(const EvidenceGrid& belief, const NodeView& view) {
+__attribute__((target("avx2,bmi"), flatten)) auto walk_avx2(const EvidenceGrid& belief, const NodeView& view) {
   return fused_walk(belief, view, List{});
 }
-
 bool processor_has_avx2() {
-#ifdef EXPLORE_GAIN_AVX2
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi");
-#else
-  return false;
-#endif
 }
 const bool kUseAvx2 = processor_has_avx2();
+#else
+const bool kUseAvx2 = false;
+#endif
 
 template <class List>
 auto walk(const EvidenceGrid& belief, const NodeView& view) {
-  return kUseAvx2 ? walk_avx2<List>(belief, view) : walk_baseline<List>(belief, view);
+#ifdef EXPLORE_GAIN_AVX2
+  if (kUseAvx2) return walk_avx2<List>(belief, view);
+#endif
+  return walk_baseline<List>(belief, view);
 }
 
 /// One walk per metric, of that metric alone (fused_walk over a list of one).
