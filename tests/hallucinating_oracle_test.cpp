@@ -11,7 +11,7 @@
 #include "explore/eval/prior_pool.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
-#include "explore/oracle/gcb.h"
+#include "explore/oracle/oracle.h"
 #include "explore/policy/hallucinating_oracle.h"
 #include "explore/policy/oracle_policy.h"
 #include "explore/world/generator.h"

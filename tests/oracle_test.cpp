@@ -6,9 +6,13 @@
 #include <functional>
 #include <memory>
 
+#include "explore/core/error.h"
 #include "explore/core/rng.h"
 #include "explore/episode/episode.h"
+#include "explore/oracle/exact.h"
 #include "explore/oracle/gcb.h"
+#include "explore/oracle/local_search.h"
+#include "explore/oracle/oracle.h"
 #include "explore/oracle/route.h"
 #include "explore/policy/oracle_policy.h"
 #include "explore/world/generator.h"
@@ -257,6 +261,124 @@ TEST(CoverageInstance, HasTheSameCoverageAsTheFullInstance) {
     EXPECT_EQ(cov.object_nodes, full.object_nodes);
     EXPECT_TRUE(cov.views.empty());
   }
+}
+
+}  // namespace
+}  // namespace explore
+
+namespace explore {
+namespace {
+
+/// The start state of an instance: the start's objects covered, the start visited.
+struct StartState {
+  std::vector<std::uint8_t> covered, visited;
+  explicit StartState(const ProblemInstance& inst) : covered(inst.object_count(), 0), visited(inst.nodes.size(), 0) {
+    for (std::uint32_t id : inst.object_hits[0]) covered[id] = 1;
+    visited[0] = 1;
+  }
+};
+
+double route_length(const ProblemInstance& inst, const std::vector<int>& route) {
+  return path_length(0, route, [&](int a, int b) { return inst.distance(a, b); });
+}
+
+/// A plan is what its route says and respects B and T, with distinct unvisited nodes.
+void expect_valid_plan(const ProblemInstance& inst, const OraclePlan& plan, double budget, int steps, const char* what) {
+  ASSERT_LE(static_cast<int>(plan.route.size()), steps) << what;
+  ASSERT_LE(route_length(inst, plan.route), budget) << what;
+  ASSERT_EQ(plan.gain, coverage_of(inst, plan.route)) << what;
+  std::vector<int> sorted = plan.route;
+  std::sort(sorted.begin(), sorted.end());
+  ASSERT_TRUE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()) << what << ": a node twice";
+  ASSERT_TRUE(sorted.empty() || sorted.front() > 0) << what << ": the start node planned";
+}
+
+TEST(ExactOracle, EqualsBruteForceEnumerationOnTinyInstances) {
+  int instances = 0, gcb_below = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const ProblemInstance inst = tiny_instance(seed, 8);  // the start and 7 others: every subset and order
+    const StartState s(inst);
+    for (const auto& [budget, steps] : {std::pair{20.0, 3}, std::pair{45.0, 4}, std::pair{1e9, 7}}) {
+      const std::size_t want = brute_force_best(inst, budget, steps);
+      const ExactPlan exact = plan_exact(inst, s.covered, s.visited, 0, budget, steps, 0);
+      ASSERT_TRUE(exact.proven_optimal);
+      ASSERT_EQ(exact.plan.gain, want) << "seed " << seed << " budget " << budget << " steps " << steps;
+      expect_valid_plan(inst, exact.plan, budget, steps, "exact");
+      ASSERT_NEAR(exact.plan.cost, route_length(inst, exact.plan.route), 1e-12);
+      const OraclePlan oracle = plan_oracle(inst, s.covered, s.visited, 0, budget, steps, OracleConfig{});
+      ASSERT_LE(oracle.gain, want);
+      gcb_below += plan_gcb(inst, s.covered, s.visited, 0, budget, steps).gain < want;
+      ++instances;
+    }
+  }
+  EXPECT_EQ(instances, 60);
+  EXPECT_GT(gcb_below, 0) << "the instances should include some where GCB alone misses the optimum";
+}
+
+TEST(ExactOracle, ATimeLimitMarksTheResultNotProven) {
+  const ProblemInstance inst = tiny_instance(3, 60);
+  const StartState s(inst);
+  // A search this size does not finish in a microsecond; the best route so far is still valid.
+  const ExactPlan cut = plan_exact(inst, s.covered, s.visited, 0, 1e9, 8, 1e-6);
+  EXPECT_FALSE(cut.proven_optimal);
+  expect_valid_plan(inst, cut.plan, 1e9, 8, "cut short");
+}
+
+TEST(ExactOracle, RefusesTooManyCandidates) {
+  const ProblemInstance inst = tiny_instance(2, 200);
+  const StartState s(inst);
+  EXPECT_THROW(plan_exact(inst, s.covered, s.visited, 0, 1e9, 4, 0), InputError);
+}
+
+TEST(OracleFamily, ChosenPlanIsNeverBelowAnyMemberAndLocalSearchNeverHurts) {
+  int plans = 0, improved = 0;
+  for (const char* gen : {"periphery_blocks", "parallel_lines", "block_world"}) {
+    GeneratorConfig g(gen);
+    g.width = g.height = 150;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      auto world = std::make_shared<const World>(generate_world(g, seed));
+      LaserConfig laser;
+      laser.range = 30;
+      const ProblemInstance inst = build_instance(world, sample_nodes(*world, 100, seed + 20), laser, "family");
+      Rng rng(seed * 7);
+      for (int trial = 0; trial < 8; ++trial) {
+        const StartState s(inst);
+        const double budget = rng.uniform(40, 600);
+        const int steps = 1 + static_cast<int>(rng.index(20));
+        for (LocalSearch mode : {LocalSearch::None, LocalSearch::Best, LocalSearch::Each}) {
+          OracleConfig config;
+          config.local_search = mode;
+          const OraclePlan chosen = plan_oracle(inst, s.covered, s.visited, 0, budget, steps, config);
+          expect_valid_plan(inst, chosen, budget, steps, "chosen");
+          for (double r : config.exponents) {
+            const OraclePlan member = plan_gcb(inst, s.covered, s.visited, 0, budget, steps, r);
+            expect_valid_plan(inst, member, budget, steps, "member");
+            ASSERT_GE(chosen.gain, member.gain) << gen << " r " << r;
+            if (mode != LocalSearch::None) continue;
+            const OraclePlan better = improve_plan(inst, s.covered, s.visited, 0, budget, steps, member);
+            expect_valid_plan(inst, better, budget, steps, "improved");
+            ASSERT_GE(better.gain, member.gain) << "local search lowered the gain";
+            improved += better.gain > member.gain;
+          }
+          ++plans;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(plans, 216);
+  EXPECT_GT(improved, 0) << "local search should improve some plans";
+}
+
+TEST(OracleFamily, ExponentOneWithoutLocalSearchIsGcb) {
+  const ProblemInstance inst = tiny_instance(4, 40);
+  const StartState s(inst);
+  OracleConfig gcb;
+  gcb.exponents = {1.0};
+  gcb.local_search = LocalSearch::None;
+  const OraclePlan a = plan_oracle(inst, s.covered, s.visited, 0, 80, 6, gcb);
+  const OraclePlan b = plan_gcb(inst, s.covered, s.visited, 0, 80, 6);
+  EXPECT_EQ(a.route, b.route);
+  EXPECT_EQ(a.cost, b.cost);
 }
 
 }  // namespace

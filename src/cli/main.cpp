@@ -19,6 +19,7 @@
 #include "explore/eval/draw.h"
 #include "explore/eval/episodes.h"
 #include "explore/eval/html_report.h"
+#include "explore/eval/oracle_gap.h"
 #include "explore/eval/evaluate.h"
 #include "explore/eval/export3d.h"
 #include "explore/eval/render3d.h"
@@ -201,6 +202,30 @@ int run_replay(const std::string& run_dir, int episode, std::string out_dir, boo
   return 0;
 }
 
+int run_oracle_gap_command(const std::string& config_path, const std::string& out_dir, const std::vector<std::string>& sets,
+                           int threads, const std::string& split, double time_limit_s) {
+  ConfigTree tree = load_config(config_path, sets, threads);
+  refuse_split_key(tree, "explore oracle-gap");
+  parse_eval_split(split, "--split");
+  tree.apply_override("split=" + split);
+  const ExperimentConfig config = read_experiment(tree);
+  read_train_config(tree);
+  tree.check_unknown_keys();
+  if (!(time_limit_s >= 0)) throw InputError("--time-limit: must be >= 0 seconds (0 = none)");
+  ensure_directory(out_dir);
+  OracleGapOptions options;
+  options.time_limit_s = time_limit_s;
+  std::printf("oracle-gap: %s split, %d instances, T = %d, B = %g, |A| = %d, time limit %g s per instance\n",
+              split.c_str(), config.instance_count(), config.episode.horizon, config.episode.budget, config.nodes,
+              time_limit_s);
+  Progress progress("oracle-gap");
+  const auto rows = run_oracle_gap(config, options, std::ref(progress));
+  const OracleGapSummary summary = summarize_oracle_gap(rows);
+  write_oracle_gap_json(out_dir + "/oracle_gap.json", tree.resolved().dump(), options, rows, summary);
+  std::printf("%s\nwrote %s/oracle_gap.json\n", oracle_gap_line(summary).c_str(), out_dir.c_str());
+  return 0;
+}
+
 int run_train(const std::string& config_path, const std::string& out_dir, const std::string& resume_dir,
               const std::vector<std::string>& sets, int threads) {
   TrainingOptions options;
@@ -261,6 +286,17 @@ int run_command(int argc, char** argv) {
   train->add_option("--set", sets, "override a config key");
   train->add_option("--threads", threads, "worker threads (0 = all cores); same model for any count");
 
+  double gap_time_limit = 30.0;
+  auto* gap = app.add_subcommand("oracle-gap",
+                                 "the clairvoyant oracle against the exact optimum on small instances; writes oracle_gap.json");
+  gap->add_option("--config", config_path, "YAML configuration; set nodes and horizon small (e.g. --set nodes=30 --set horizon=6)");
+  gap->add_option("--out", out_dir, "output directory")->required();
+  gap->add_option("--set", sets, "override a config key");
+  gap->add_option("--threads", threads, "worker threads (0 = all cores); the same plans for any count");
+  gap->add_option("--split", split, "dev (default) or test")->check(CLI::IsMember({"dev", "test"}));
+  gap->add_option("--time-limit", gap_time_limit,
+                  "seconds per instance for the exact search (default 30; 0 = none); a cut-short instance is marked not proven optimal");
+
   auto* world = app.add_subcommand("world", "world utilities");
   world->require_subcommand(1);
   auto* exportc = world->add_subcommand("export", "write a ground-truth world: 2D as PGM + map_server YAML, 3D as .ply or .bt");
@@ -291,6 +327,7 @@ int run_command(int argc, char** argv) {
   try {
     if (eval->parsed()) return run_eval(config_path, out_dir, sets, threads, episodes, !no_html, split);
     if (replay->parsed()) return run_replay(run_dir, replay_episode_index, replay_out, replay_html, threads);
+    if (gap->parsed()) return run_oracle_gap_command(config_path, out_dir, sets, threads, split, gap_time_limit);
     if (train->parsed()) return run_train(config_path, out_dir, resume_dir, sets, threads);
     if (exportc->parsed()) return run_world_export(config_path, sets, world_index, world_out);
     if (drawc->parsed()) return run_world_draw(config_path, sets, world_index, draw_count, world_out);

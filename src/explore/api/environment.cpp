@@ -59,7 +59,7 @@ Observation observe_episode(const Episode& ep, const std::vector<int>& feasible,
   return o;
 }
 
-StepTruth truth_of(const Episode& ep, const std::vector<int>& feasible, bool with_oracle_q, bool oracle_replan) {
+StepTruth truth_of(const Episode& ep, const std::vector<int>& feasible, bool with_oracle_q, const OracleConfig& oracle) {
   StepTruth t;
   const std::size_t n = ep.instance.nodes.size();
   const double coverable = static_cast<double>(ep.instance.coverable);
@@ -68,8 +68,6 @@ StepTruth truth_of(const Episode& ep, const std::vector<int>& feasible, bool wit
     if (!ep.visited[a]) t.marginal_coverage[a] = static_cast<double>(ep.coverage.marginal(static_cast<int>(a))) / coverable;
   if (with_oracle_q) {
     t.oracle_q.assign(n, std::numeric_limits<double>::quiet_NaN());
-    OracleConfig oracle;
-    oracle.replan = oracle_replan;
     for (int a : feasible) t.oracle_q[static_cast<std::size_t>(a)] = oracle_q_label(ep, a, oracle);  // the training labels
   }
   return t;
@@ -96,7 +94,7 @@ class CallbackPolicyAdapter : public Policy {
       : fn_(std::move(fn)), name_(std::move(name)) {}
   std::string name() const override { return name_; }
   int select(const Episode& episode, const std::vector<int>& feasible, Rng&) override {
-    const int a = (*fn_)(observe_episode(episode, feasible, true), truth_of(episode, feasible, false, false));
+    const int a = (*fn_)(observe_episode(episode, feasible, true), truth_of(episode, feasible, false, OracleConfig{}));
     if (!std::binary_search(feasible.begin(), feasible.end(), a))
       throw InputError("policy " + name_ + ": chose node " + std::to_string(a) + ", which is not feasible at step " +
                        std::to_string(episode.step));
@@ -260,7 +258,7 @@ Observation Environment::observe(bool with_features) const {
 
 StepTruth Environment::truth(bool with_oracle_q) const {
   const Episode& ep = state_->episode();
-  return truth_of(ep, ep.feasible_actions(), with_oracle_q, state_->config.policy.oracle_replan);
+  return truth_of(ep, ep.feasible_actions(), with_oracle_q, state_->config.policy.oracle);
 }
 
 int Environment::policy_action(const std::string& name) {

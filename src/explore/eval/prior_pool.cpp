@@ -32,7 +32,7 @@ std::shared_ptr<const HallucinationPool> build_prior_pool(const ExperimentConfig
                                                           const std::vector<std::shared_ptr<const World>>& worlds) {
   auto pool = std::make_shared<HallucinationPool>();
   pool->sensor = c.sensor;
-  pool->oracle.replan = c.policy.oracle_replan;
+  pool->oracle = c.policy.oracle;
   for (const auto& w : worlds) {
     const bool known = std::any_of(pool->groups.begin(), pool->groups.end(),
                                    [&](const HallucinationPool::Group& g) { return g.geometry.same_placement(w->geometry); });

@@ -167,7 +167,7 @@ void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
   h.threads = t.get_int("hallucinating_oracle.threads", h.threads);
   if (h.threads < 0) throw InputError(t.where("hallucinating_oracle.threads") + " must be >= 0 (0 = all cores)");
   auto& p = c.prior;
-  c.policy.oracle_replan = t.get_bool("train.oracle_replan", c.policy.oracle_replan);  // the labels' roll-out
+  c.policy.oracle.replan = t.get_bool("train.oracle_replan", c.policy.oracle.replan);  // the labels' roll-out
   p.file = t.get_string("hallucinating_oracle.prior", "");
   if (!p.file.empty()) {
     p.file = relative_to_config(t, p.file);
@@ -218,6 +218,18 @@ void refuse_split_key(const ConfigTree& tree, const std::string& command) {
                      ", not in a config or --set");
 }
 
+void read_oracle_planner(ConfigTree& t, OracleConfig& oracle) {
+  oracle.exponents = t.get_doubles("oracle.exponents", oracle.exponents);
+  if (oracle.exponents.empty() || oracle.exponents.size() > 16)
+    throw InputError(t.where("oracle.exponents") + " must list 1 to 16 exponents of the GCB ratio gain / cost^r");
+  for (double r : oracle.exponents)
+    if (!(r >= 0 && r <= 4))
+      throw InputError(t.where("oracle.exponents") + " must hold numbers in [0, 4] (1 = GCB, 0 = gain alone)");
+  const std::string ls = t.get_string("oracle.local_search", local_search_name(oracle.local_search));
+  if (!parse_local_search(ls, oracle.local_search))
+    throw InputError(t.where("oracle.local_search") + " must be 'none', 'best' or 'each', not '" + ls + "'");
+}
+
 ExperimentConfig read_experiment(ConfigTree& t) {
   register_learned_policies();  // explore:MODEL names are checked below
   ExperimentConfig c;
@@ -233,6 +245,7 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   c.threads = t.get_int("threads", c.threads);
   if (c.threads < 0) throw InputError(t.where("threads") + " must be >= 0 (0 = all cores)");
   c.policy.lambda = t.get_double("lambda", c.policy.lambda);
+  read_oracle_planner(t, c.policy.oracle);
   if (!(c.policy.lambda >= 0) || std::isinf(c.policy.lambda)) throw InputError(t.where("lambda") + " must be a finite number >= 0");
   c.policies = t.get_strings("policies", builtin_policy_names());
   if (c.policies.empty()) throw InputError(t.where("policies") + " must name at least one policy");

@@ -15,7 +15,7 @@
 #include "explore/learn/features.h"
 #include "explore/learn/q_model.h"
 #include "explore/learn/training_files.h"
-#include "explore/oracle/gcb.h"
+#include "explore/oracle/oracle.h"
 
 namespace explore {
 

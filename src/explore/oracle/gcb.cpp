@@ -1,30 +1,16 @@
 #include "explore/oracle/gcb.h"
 
 #include <algorithm>
+#include <cmath>
 
+#include "explore/oracle/coverage_sets.h"
 #include "explore/oracle/route.h"
 
 namespace explore {
 
-namespace {
-
-std::size_t marginal(const ProblemInstance& inst, const std::vector<std::uint8_t>& covered, int n) {
-  std::size_t g = 0;
-  for (std::uint32_t id : inst.object_hits[n]) g += covered[id] == 0;
-  return g;
-}
-
-std::size_t cover(const ProblemInstance& inst, std::vector<std::uint8_t>& covered, int n) {
-  std::size_t g = 0;
-  for (std::uint32_t id : inst.object_hits[n])
-    if (!covered[id]) covered[id] = 1, ++g;
-  return g;
-}
-
-}  // namespace
-
 OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>& covered_in,
-                    const std::vector<std::uint8_t>& visited, int current, double budget_left, int steps_left) {
+                    const std::vector<std::uint8_t>& visited, int current, double budget_left, int steps_left,
+                    double exponent) {
   OraclePlan plan;
   if (steps_left <= 0) return plan;
   const auto d = [&inst](int a, int b) { return inst.distance(a, b); };
@@ -35,7 +21,7 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
     // Every candidate is then in the current node's connected part of the world, and so are all the
     // distances among them and the route: no insertion below can cost +inf.
     if (visited[v] || d(current, v) > budget_left || !reachable(d(current, v))) continue;
-    gain[v] = marginal(inst, covered_in, v);
+    gain[v] = newly_covered(inst, covered_in, v);
     if (gain[v] > 0) candidates.push_back(v);
   }
   if (candidates.empty()) return plan;
@@ -76,7 +62,10 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
       if (in_route[v] || gain[v] == 0) continue;
       const double extra = insertion[v].extra;
       if (plan.cost + extra > budget_left) continue;
-      const double ratio = static_cast<double>(gain[v]) / std::max(extra, 1e-6);
+      // r = 1 keeps the original expression (bit for bit); r = 0 is the gain alone.
+      const double ratio = exponent == 1.0   ? static_cast<double>(gain[v]) / std::max(extra, 1e-6)
+                           : exponent == 0.0 ? static_cast<double>(gain[v])
+                                             : static_cast<double>(gain[v]) / std::pow(std::max(extra, 1e-6), exponent);
       if (ratio > best_ratio) best_ratio = ratio, best = v, best_pos = insertion[v].pos, best_extra = extra;
     }
     if (best < 0) break;
@@ -129,9 +118,9 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
           if (candidate[inst.object_nodes[k]]) --gain[inst.object_nodes[k]];
       }
     } else {
-      plan.gain += cover(inst, covered, best);
+      plan.gain += cover_node(inst, covered, best);
       for (int v : candidates)
-        if (!in_route[v] && gain[v] > 0) gain[v] = marginal(inst, covered, v);
+        if (!in_route[v] && gain[v] > 0) gain[v] = newly_covered(inst, covered, v);
     }
     // Drop the nodes that can no longer be chosen (in the route, or nothing left to gain: gains only
     // fall), keeping the order, so that the scans above shrink as the route grows.
@@ -139,41 +128,13 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
                                     [&](int v) { return in_route[v] || gain[v] == 0; }),
                      candidates.end());
   }
-  const std::size_t single_gain = marginal(inst, covered_in, best_single);
+  const std::size_t single_gain = newly_covered(inst, covered_in, best_single);
   if (single_gain > plan.gain) {
     plan.route = {best_single};
     plan.gain = single_gain;
     plan.cost = d(current, best_single);
   }
   return plan;
-}
-
-std::size_t oracle_rollout_gain(const ProblemInstance& inst, std::vector<std::uint8_t> covered,
-                                std::vector<std::uint8_t> visited, int current, double budget, double cost,
-                                int steps_left, const OracleConfig& config) {
-  if (!config.replan) return plan_gcb(inst, covered, visited, current, budget - cost, steps_left).gain;
-  std::size_t total = 0;
-  while (steps_left > 0) {
-    const OraclePlan plan = plan_gcb(inst, covered, visited, current, budget - cost, steps_left);
-    if (plan.route.empty()) break;  // nothing left to gain within the budget
-    const int next = plan.route.front();
-    cost += inst.distance(current, next);
-    current = next;
-    visited[next] = 1;
-    total += cover(inst, covered, next);
-    --steps_left;
-  }
-  return total;
-}
-
-std::size_t oracle_q_gain(const ProblemInstance& inst, std::vector<std::uint8_t> covered, std::vector<std::uint8_t> visited,
-                          int current, double budget, double cost, int steps_left, int action,
-                          const OracleConfig& config) {
-  std::size_t gain = cover(inst, covered, action);
-  visited[action] = 1;
-  cost += inst.distance(current, action);
-  gain += oracle_rollout_gain(inst, std::move(covered), std::move(visited), action, budget, cost, steps_left - 1, config);
-  return gain;
 }
 
 }  // namespace explore

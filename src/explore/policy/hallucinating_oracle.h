@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "explore/oracle/gcb.h"
+#include "explore/oracle/oracle.h"
 #include "explore/policy/policy.h"
 #include "explore/sensor/sensor.h"
 #include "explore/world/grid.h"

@@ -7,8 +7,8 @@ namespace explore {
 int OraclePolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
   const bool plan_valid = !plan_.empty() && std::binary_search(feasible.begin(), feasible.end(), plan_.front());
   if (replan_ || !plan_valid) {
-    plan_ = plan_gcb(ep.instance, ep.coverage.covered(), ep.visited, ep.current(), ep.remaining_budget(),
-                     ep.config.horizon - ep.step)
+    plan_ = plan_oracle(ep.instance, ep.coverage.covered(), ep.visited, ep.current(), ep.remaining_budget(),
+                        ep.config.horizon - ep.step, planner_)
                 .route;
   }
   if (plan_.empty()) {

@@ -10,6 +10,7 @@
 #include "explore/core/rng.h"
 #include "explore/episode/episode.h"
 #include "explore/episode/policy.h"
+#include "explore/oracle/oracle.h"
 
 namespace explore {
 
@@ -37,8 +38,11 @@ struct PolicySettings {
   /// candidate's share of the total gain and its share of the total travel distance equally.
   double lambda = 0.1;
   HallucinationSettings hallucination;
-  /// train.oracle_replan: the roll-out behind Q^{π_OR} for oracle_argmax_q (the labels' oracle).
-  bool oracle_replan = false;
+  /// The clairvoyant planner (oracle.exponents, oracle.local_search) of the oracle policies and of
+  /// every oracle roll-out; `replan` is train.oracle_replan, the roll-out behind Q^{π_OR} for
+  /// oracle_argmax_q (the labels' oracle). The `oracle` and `oracle_open_loop` policies re-plan or not
+  /// by their name.
+  OracleConfig oracle = OracleConfig{false};
   /// The hallucinating oracle's prior worlds and the oracle its roll-outs use (built once per
   /// evaluation by eval/prior_pool.h; null when no policy needs it).
   std::shared_ptr<const HallucinationPool> pool;

@@ -24,11 +24,9 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       v.emplace_back(metric_name(m), [m](const PolicySettings& s) { return std::make_unique<HeuristicPolicy>(m, s.lambda); });
     v.emplace_back("random", [](const PolicySettings&) { return std::make_unique<RandomPolicy>(); });
     v.emplace_back("greedy", [](const PolicySettings&) { return std::make_unique<GreedyPolicy>(); });
-    v.emplace_back("oracle", [](const PolicySettings&) { return std::make_unique<OraclePolicy>(true); });
-    v.emplace_back("oracle_open_loop", [](const PolicySettings&) { return std::make_unique<OraclePolicy>(false); });
-    v.emplace_back("oracle_argmax_q", [](const PolicySettings& s) {
-      return std::make_unique<OracleArgmaxQPolicy>(OracleConfig{s.oracle_replan});
-    });
+    v.emplace_back("oracle", [](const PolicySettings& s) { return std::make_unique<OraclePolicy>(true, s.oracle); });
+    v.emplace_back("oracle_open_loop", [](const PolicySettings& s) { return std::make_unique<OraclePolicy>(false, s.oracle); });
+    v.emplace_back("oracle_argmax_q", [](const PolicySettings& s) { return std::make_unique<OracleArgmaxQPolicy>(s.oracle); });
     v.emplace_back("hallucinating_oracle", [](const PolicySettings& s) {
       return std::make_unique<HallucinatingOraclePolicy>(s.pool, s.hallucination);
     });
