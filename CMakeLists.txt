@@ -59,6 +59,13 @@ target_link_libraries(explore_core PUBLIC Threads::Threads yaml-cpp nlohmann_jso
                       ZLIB::ZLIB ${OCTOMAP_LIBRARIES})
 target_include_directories(explore_core SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(explore_core PUBLIC EXPLORE_VERSION="${PROJECT_VERSION}")
+# The commit of the build, for the record of test-split evaluations (eval/test_looks.h).
+add_custom_target(explore_git_commit
+                  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/explore_git_commit.h
+                          -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
+                  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/explore_git_commit.h)
+add_dependencies(explore_core explore_git_commit)
+target_include_directories(explore_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
 if(MPI_CXX_FOUND)
   target_link_libraries(explore_core PUBLIC MPI::MPI_CXX)
   target_compile_definitions(explore_core PUBLIC EXPLORE_WITH_MPI=1)

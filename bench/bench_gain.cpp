@@ -207,17 +207,20 @@ BENCHMARK_CAPTURE(BM_OraclePlan, periphery_blocks, std::string("periphery_blocks
 BENCHMARK_CAPTURE(BM_OraclePlan, parallel_lines, std::string("parallel_lines"))->Unit(benchmark::kMillisecond);
 
 /// The oracle's plan (plan_oracle) from the same state, by planner: 0 = GCB alone (exponent 1, no local
-/// search: the oracle before the family), 1 = the family {1, 0.5, 0} without local search, 2 = the
-/// family with local search on its best plan, 3 = local search on each member. One Q label with
-/// train.oracle_replan false costs one such plan.
+/// search: the oracle before the family), 1 = {1, 0} without local search, 2 = {1, 0} with local search
+/// on its best plan (the default), 3 = {1, 0.5, 0} with local search on its best plan, 4 = {1, 0.5, 0}
+/// with local search on each member, 5 = {1, 0} with local search on each member. One Q label with train.oracle_replan false costs one such plan.
 void BM_OracleFamilyPlan(benchmark::State& state, const std::string& generator) {
   const Fixture& f = fixture(generator);
   std::vector<std::uint8_t> covered(f.instance.object_count(), 0), visited(f.instance.nodes.size(), 0);
   visited[0] = 1;
   for (std::uint32_t id : f.instance.object_hits[0]) covered[id] = 1;
+  const int planner = static_cast<int>(state.range(0));
   OracleConfig config;
-  if (state.range(0) == 0) config.exponents = {1.0};
-  config.local_search = state.range(0) <= 1 ? LocalSearch::None : state.range(0) == 2 ? LocalSearch::Best : LocalSearch::Each;
+  config.exponents = planner == 0                 ? std::vector<double>{1.0}
+                     : planner <= 2 || planner == 5 ? std::vector<double>{1.0, 0.0}
+                                                    : std::vector<double>{1.0, 0.5, 0.0};
+  config.local_search = planner <= 1 ? LocalSearch::None : planner <= 3 ? LocalSearch::Best : LocalSearch::Each;
   std::size_t gain = 0;
   for (auto _ : state) {
     const OraclePlan plan = plan_oracle(f.instance, covered, visited, 0, 2500.0, 30, config);
@@ -227,9 +230,9 @@ void BM_OracleFamilyPlan(benchmark::State& state, const std::string& generator) 
   state.counters["gain"] = static_cast<double>(gain);
 }
 BENCHMARK_CAPTURE(BM_OracleFamilyPlan, periphery_blocks, std::string("periphery_blocks"))
-    ->ArgName("planner")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+    ->ArgName("planner")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OracleFamilyPlan, block_world, std::string("block_world"))
-    ->ArgName("planner")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+    ->ArgName("planner")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
 /// One learned decision: the 16 features of all 300 candidates on the half-explored belief, and the
 /// forest's prediction for each (50 trees grown on 10,000 rows, min 5 samples per leaf, the defaults).

@@ -31,8 +31,20 @@ else
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# The HTML report's page (web/): its npm packages, exactly as web/package-lock.json pins them, once per
-# lock file. Without node and npm the C++ project still builds, and explore eval skips report.html.
+# The HTML report's page (web/) needs node and npm: Debian's, installed only when either command is
+# missing (a machine with another build of node that bundles npm keeps it).
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  echo "install-deps: installing Debian's nodejs and npm (for report.html)"
+  SUDO=""
+  if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends nodejs npm ||
+    echo "install-deps: could not install nodejs and npm: the HTML report (report.html) will be skipped"
+fi
+
+# Its npm packages, exactly as web/package-lock.json pins them, once per lock file. Without node and npm
+# the C++ project still builds, and explore eval skips report.html.
 web="$(dirname "$0")/../web"
 if [[ ! -f $web/package-lock.json ]]; then
   :  # a checkout without the page

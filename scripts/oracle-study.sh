@@ -6,7 +6,8 @@
 #   2. the planner sweep: the `oracle` policy with each planner variant on every preset (what chose
 #      oracle.exponents and oracle.local_search);
 #   3. the ceiling: the oracle with the default planner against every other policy on every preset
-#      (the default policies, oracle_open_loop and the preset's shipped model where there is one).
+#      (the default policies, oracle_open_loop and the preset's shipped model where there is one),
+#      the shared maps also with travel planned on the robot's belief (travel.known: belief).
 #   scripts/oracle-study.sh [OUT_DIR=out/oracle-study]
 # Writes OUT_DIR/..., then docs/oracle/gap.md, docs/oracle/planner_sweep.md and docs/oracle/ceiling.md
 # (scripts/oracle_table.py). Finished runs are kept (delete OUT_DIR to redo). THREADS (default: all
@@ -36,7 +37,8 @@ presets=(
   "room3d_construction_site|configs/room3d_construction_site.yaml||-"
 )
 if [[ $have_maps == 1 ]]; then
-  presets+=("real2d_maps_geodesic|configs/real2d_maps.yaml|travel.cost=geodesic|models/real2d.bin")
+  presets+=("real2d_maps_geodesic|configs/real2d_maps.yaml|travel.cost=geodesic|models/real2d.bin"
+            "real2d_maps_belief|configs/real2d_maps.yaml|travel.cost=geodesic travel.known=belief|models/real2d.bin")
 fi
 
 sets_of() {  # the --set arguments of a space-separated override list

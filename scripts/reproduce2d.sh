@@ -22,10 +22,13 @@ train() {  # config dir: a fresh run, or resume (a finished run resumes to a no-
   fi
 }
 
-evaluate() {  # config out_dir model [--set ...]: skipped when results.json is newer than the model
+evaluate() {  # config out_dir model [--set ...]: a test look, made once: skipped whenever results.json exists
   local cfg=$1 dir=$2 model=$3
   shift 3
-  [[ -f $dir/results.json && $dir/results.json -nt $model ]] && return 0
+  if [[ -f $dir/results.json ]]; then
+    [[ $dir/results.json -ot $model ]] && echo "reproduce2d: $dir is older than $model; not re-run (a test look is made once: delete $dir to make another)" >&2
+    return 0
+  fi
   $bin eval --config "$cfg" --split test --out "$dir" \
     --set "policies=[$heuristics,random,greedy,hallucinating_oracle,oracle,explore:$model]" "$@"
 }

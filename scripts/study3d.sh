@@ -22,10 +22,13 @@ else
   $bin train --config configs/paper3d_office_desk.yaml --out "$dir/train"
 fi
 
-evaluate() {  # config out_dir policies [--set ...]: skipped when its report is newer than the model
+evaluate() {  # config out_dir policies [--set ...]: a test look, made once: skipped whenever its report exists
   local cfg=$1 sub=$2 pols=$3
   shift 3
-  [[ -f $sub/report.md && $sub/report.md -nt $model ]] && return 0  # report.md is written last
+  if [[ -f $sub/report.md ]]; then  # report.md is written last
+    [[ $sub/report.md -ot $model ]] && echo "study3d: $sub is older than $model; not re-run (a test look is made once: delete $sub to make another)" >&2
+    return 0
+  fi
   $bin eval --config "$cfg" --split test --out "$sub" --set "policies=[$pols,explore:$model]" "$@"
 }
 

@@ -21,7 +21,10 @@ for preset in ${PRESETS:-room3d_office room3d_construction_site}; do
   else
     $bin train --config "configs/$preset.yaml" --out "$dir/train"
   fi
-  if [[ ! -f $dir/test_rooms/report.md || $dir/test_rooms/report.md -ot $model ]]; then  # report.md is written last
+  if [[ -f $dir/test_rooms/report.md && $dir/test_rooms/report.md -ot $model ]]; then
+    echo "study3d_rooms: $dir/test_rooms is older than $model; not re-run (a test look is made once: delete it to make another)" >&2
+  fi
+  if [[ ! -f $dir/test_rooms/report.md ]]; then  # report.md is written last
     $bin eval --config "configs/$preset.yaml" --split test --out "$dir/test_rooms" --no-html \
       --set "policies=[$heuristics,random,greedy,hallucinating_oracle,oracle,explore:$model]"
   fi

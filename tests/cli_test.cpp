@@ -3,6 +3,8 @@
 // contract), the pictures and the report; --set overrides reach the resolved config; the thread count
 // does not change the results.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -228,6 +230,15 @@ TEST_F(CliErrors, ValidMapConfigRuns) {
   explore_test::write_pgm_p2(pgm, block_map());
   const CliResult r = eval(config(map_config(pgm, "start: [15.5, 15.5, 0]\n")));
   EXPECT_EQ(r.status, 0) << r.err;
+}
+
+/// results.json holds no sentinel numbers (an unbounded interval end is null with a note).
+void expect_no_sentinel_numbers(const nlohmann::json& j, const std::string& where) {
+  if (j.is_number()) {
+    EXPECT_LT(std::fabs(j.get<double>()), 1e9) << where;
+  } else if (j.is_structured()) {
+    for (const auto& [key, value] : j.items()) expect_no_sentinel_numbers(value, where + "/" + key);
+  }
 }
 
 nlohmann::json load_results(const std::string& dir) {
@@ -667,6 +678,14 @@ TEST(CliProtocol, ResultsCarryPairedDifferencesAndGapShares) {
   EXPECT_TRUE(share["best_heuristic"] == "average_entropy" || share["best_heuristic"] == "proximity_count");
   EXPECT_TRUE(share.contains("vs_hallucinating_oracle"));
   EXPECT_TRUE(share.contains("vs_oracle"));
+  // Three worlds are too few for a bootstrap: the shares are marked not defined, with the reason.
+  for (const char* ref : {"vs_hallucinating_oracle", "vs_oracle"}) {
+    EXPECT_FALSE(share[ref]["defined"].get<bool>()) << ref;
+    EXPECT_TRUE(share[ref]["share"].is_null()) << ref;
+    EXPECT_NE(share[ref]["why"].get<std::string>().find("fewer than 10 worlds (3)"), std::string::npos) << share[ref];
+  }
+  EXPECT_NE(read_text(dir.file("e") + "/report.md").find("n/a (fewer than 10 worlds"), std::string::npos);
+  expect_no_sentinel_numbers(j, "results.json");
   // Every hallucinating-oracle episode records its effective sample size per decision.
   std::istringstream lines(read_text(dir.file("e") + "/episodes.jsonl"));
   int seen = 0;
@@ -683,6 +702,40 @@ TEST(CliProtocol, ResultsCarryPairedDifferencesAndGapShares) {
   EXPECT_EQ(seen, 6);
   const CliResult replay = run_cli(dir, "replay --run '" + dir.file("e") + "'");
   EXPECT_EQ(replay.status, 0) << replay.out << replay.err;
+}
+
+TEST(Cli, OracleGapMeasuresTheOracleAgainstTheExactOptimumOnAnyThreadCount) {
+  TempDir dir("cli_gap");
+  write_text(dir.file("c.yaml"), kBaseConfig);
+  const std::string base = "oracle-gap --config '" + dir.file("c.yaml") +
+                           "' --set nodes=14 --set horizon=4 --set budget=60 --set \"eval.snapshot_steps=[4]\" "
+                           "--set eval.worlds=3 --set eval.node_sets=4 ";
+  const CliResult one = run_cli(dir, base + "--threads 1 --out '" + dir.file("g1") + "'");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(one.out.find("oracle-gap: 12 instances"), std::string::npos) << one.out;
+  const CliResult two = run_cli(dir, base + "--threads 2 --out '" + dir.file("g2") + "'");
+  ASSERT_EQ(two.status, 0) << two.err;
+  const auto a = nlohmann::json::parse(read_text(dir.file("g1") + "/oracle_gap.json"));
+  const auto b = nlohmann::json::parse(read_text(dir.file("g2") + "/oracle_gap.json"));
+  ASSERT_EQ(a["instances"].size(), 12u);
+  for (std::size_t i = 0; i < a["instances"].size(); ++i) {
+    const auto &x = a["instances"][i], &y = b["instances"][i];
+    if (x.contains("skipped")) continue;
+    EXPECT_TRUE(x["exact"]["proven_optimal"].get<bool>());
+    for (const char* k : {"exact", "gcb", "oracle"}) EXPECT_EQ(x[k]["gain"], y[k]["gain"]) << k << " instance " << i;
+    EXPECT_EQ(x["members"], y["members"]);
+    EXPECT_LE(x["oracle"]["gain"].get<int>(), x["exact"]["gain"].get<int>()) << "no plan beats the optimum";
+    EXPECT_GE(x["oracle"]["gain"].get<int>(), x["gcb"]["gain"].get<int>()) << "the family holds GCB alone";
+  }
+  EXPECT_EQ(a["summary"], b["summary"]);
+  // Bad input: a clear one-line error, exit status 2.
+  const CliResult bad = run_cli(dir, base + "--time-limit -1 --out '" + dir.file("g3") + "'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.first_err_line().find("--time-limit"), std::string::npos) << bad.err;
+  const CliResult big = run_cli(dir, "oracle-gap --config '" + dir.file("c.yaml") +
+                                         "' --set nodes=200 --set budget=1000 --out '" + dir.file("g4") + "'");
+  EXPECT_EQ(big.status, 2);
+  EXPECT_NE(big.first_err_line().find("set nodes smaller"), std::string::npos) << big.err;
 }
 
 TEST(CliProtocol, TheHallucinatingOracleOnMapsNeedsAPrior) {

@@ -151,6 +151,59 @@ TEST(HallucinatingOracle, WorldsThatContradictTheMeasurementsLoseWeight) {
   EXPECT_NEAR(d[0].second.back(), 1.0, 1e-6);
 }
 
+/// The hallucinating oracle's choices on `instance`, and every cell its visited nodes measured.
+std::vector<int> hallucinated_choices(const ProblemInstance& instance, const EpisodeConfig& cfg,
+                                      const std::shared_ptr<const HallucinationPool>& pool, std::vector<std::uint8_t>* seen) {
+  HallucinatingOraclePolicy policy(pool, HallucinationSettings{});
+  Episode ep(instance, cfg);
+  Rng rng(1);
+  std::vector<int> choices;
+  auto mark = [&](int node) {
+    if (seen)
+      instance.views[static_cast<std::size_t>(node)].for_each_measured([&](std::uint32_t c) { (*seen)[c] = 1; },
+                                                                        [&](std::uint32_t c) { (*seen)[c] = 1; });
+  };
+  mark(0);
+  while (ep.step < cfg.horizon) {
+    const auto feasible = ep.feasible_actions();
+    if (feasible.empty()) break;
+    const int a = policy.select(ep, feasible, rng);
+    choices.push_back(a);
+    ep.apply(a);
+    mark(a);
+  }
+  return choices;
+}
+
+TEST(HallucinatingOracle, ItsChoicesDoNotChangeWhenCellsTheRobotNeverObservedChange) {
+  for (std::uint64_t seed : {6, 7}) {
+    Truth s = setup_2d(seed);
+    const auto pool = pool_of(SensorConfig(kLaser), other_worlds(3000, 6));
+    std::vector<std::uint8_t> seen(s.truth->cells.size(), 0);
+    const std::vector<int> want = hallucinated_choices(s.instance, s.episode, pool, &seen);
+    ASSERT_GE(want.size(), 3u);
+    // Another truth: every cell never measured flips between free and occupied (the nodes' own cells
+    // stay free, so that every node is still a pose in free space).
+    World other = *s.truth;
+    std::vector<std::uint8_t> keep = seen;
+    for (const Pose& p : s.instance.nodes) {
+      int cx = 0, cy = 0;
+      ASSERT_TRUE(other.geometry.cell_of(p.x, p.y, cx, cy));
+      keep[other.geometry.index(cx, cy)] = 1;
+    }
+    std::size_t flipped = 0;
+    for (std::size_t c = 0; c < other.cells.size(); ++c) {
+      if (keep[c]) continue;
+      if (other.cells[c] == CellState::Free) other.cells[c] = CellState::Occupied, ++flipped;
+      else if (other.cells[c] == CellState::Occupied) other.cells[c] = CellState::Free, ++flipped;
+    }
+    ASSERT_GT(flipped, other.cells.size() / 4) << "most of the world was never observed";
+    const ProblemInstance changed =
+        build_instance(std::make_shared<const World>(std::move(other)), s.instance.nodes, kLaser, "changed");
+    EXPECT_EQ(hallucinated_choices(changed, s.episode, pool, nullptr), want) << "seed " << seed;
+  }
+}
+
 TEST(HallucinatingOracle, TopKValuesOnlyTheHeaviestWorlds) {
   Truth s = setup_2d(5);
   auto pool = pool_of(SensorConfig(kLaser), other_worlds(2000, 6));

@@ -2,6 +2,7 @@
 // seed, and the trainer and the evaluation draw from the streams they are meant to.
 #include <gtest/gtest.h>
 
+#include <iterator>
 #include <set>
 
 #include "explore/core/error.h"
@@ -13,7 +14,8 @@ namespace explore {
 namespace {
 
 TEST(Splits, NoTwoStreamsShareAWorldOrANodeSetSeed) {
-  const Stream streams[] = {Stream::Train, Stream::Dev, Stream::Test, Stream::Prior};
+  const auto& streams = kStreams;
+  ASSERT_EQ(std::size(streams), 5u);
   for (std::uint64_t master : {1ull, 2ull, 7ull, 12345ull, 0xFFFFFFFFFFFFFFFFull}) {
     std::set<std::uint64_t> worlds, node_sets;
     std::size_t world_count = 0, node_set_count = 0;

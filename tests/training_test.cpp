@@ -23,6 +23,7 @@
 #include "explore/learn/learned_policy.h"
 #include "explore/learn/trainer.h"
 #include "explore/policy/oracle_policy.h"
+#include "explore/policy/policy.h"
 #include "test_util.h"
 
 namespace explore {
@@ -122,6 +123,52 @@ TEST(Training, QLabelEqualsTheRewardOfTheExecutedRollout) {
     }
   }
   EXPECT_GT(checked, 10);
+}
+
+TEST(Training, LearnerRolloutLabelEqualsTheReturnOfTheRolloutThatProducedIt) {
+  // train.rollout: learner labels an action with policy_q_label: what the learner's own roll-out from
+  // s ∪ a gathers. Checked against an episode run independently to the end: its final cumulative
+  // reward minus what the state had gathered, for a seeded policy (random) and a deterministic one.
+  const TrainSetup s = make_setup();
+  const TrainContext ctx = make_train_context(s.experiment, s.train);
+  int checked = 0;
+  for (const char* name : {"random", "average_entropy"}) {
+    for (std::size_t i = 0; i < ctx.train_instances.size() && i < 6; ++i) {
+      const ProblemInstance& inst = ctx.train_instances[i];
+      Episode ep(inst, s.experiment.episode);
+      Rng rng(i + 40);
+      double gathered = 0;
+      for (int k = 0; k < 2; ++k) {
+        const auto f = ep.feasible_actions();
+        if (f.empty()) break;
+        gathered += ep.apply(f[rng.index(f.size())]);
+      }
+      const auto feasible = ep.feasible_actions();
+      for (std::size_t j = 0; j < feasible.size() && j < 3; ++j) {
+        const int a = feasible[j];
+        const std::uint64_t seed = 1000 + i * 10 + j;
+        auto labeller = make_policy(name, {});
+        const double label = policy_q_label(ep, a, *labeller, seed);
+        // The same episode, driven to its end by a fresh policy with the same seed.
+        Episode run(inst, s.experiment.episode);
+        double total = 0;
+        for (std::size_t k = 1; k < ep.path.size(); ++k) total += run.apply(ep.path[k]);
+        ASSERT_DOUBLE_EQ(total, gathered);
+        total += run.apply(a);
+        auto driver = make_policy(name, {});
+        Rng policy_rng(seed);
+        while (run.step < s.experiment.episode.horizon) {
+          const auto f = run.feasible_actions();
+          if (f.empty()) break;
+          total += run.apply(driver->select(run, f, policy_rng));
+        }
+        EXPECT_NEAR(label, total - gathered, 1e-12) << name << " instance " << i << " action " << a;
+        EXPECT_GT(label, 0.0);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, 20);
 }
 
 TEST(Training, AggregationGrowsTheDataSetAndEveryModelIsKept) {

@@ -17,6 +17,10 @@ struct EvaluationOptions {
   std::string split = "dev";           ///< "dev" (make choices here) or "test" (final numbers, once)
   std::string out_dir;                 ///< where results.json, curves, snapshots and report.md go; empty: nowhere
   bool episodes = false;               ///< also write out_dir/episodes.jsonl (explore replay reads it)
+  /// split "test" with an out_dir: the log that records each test evaluation (time, commit, config
+  /// hash, policies); results.json and report.md say how many times this config's test split has been
+  /// evaluated. Empty = test_looks.jsonl in out_dir's parent.
+  std::string test_log;
   /// Also write out_dir/report.html (docs/REPORT.md): the table and curves, and with `episodes` a viewer
   /// of every episode, which re-runs each one to trace it (about the time of the evaluation again).
   bool html = true;
@@ -38,6 +42,8 @@ struct PolicyOutcome {
 struct EvaluationOutcome {
   std::vector<PolicyOutcome> policies;  ///< in the configuration's order
   std::string results_json;             ///< the results.json document (also written to out_dir)
+  int test_looks = 0;                   ///< split "test": this config's test evaluations so far, this one included
+  std::string test_log;                 ///< and the log that counts them
   bool html_written = false;            ///< out_dir/report.html was written
   std::string html_skipped;             ///< why not, when `html` asked for it (a build without the page)
   std::size_t html_largest_episode_bytes = 0;  ///< the biggest episode data file beside report.html

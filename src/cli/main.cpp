@@ -68,7 +68,7 @@ ConfigTree load_config(const std::string& path, const std::vector<std::string>& 
 }
 
 int run_eval(const std::string& config_path, const std::string& out_dir, const std::vector<std::string>& sets,
-             int threads, bool episodes, bool html, const std::string& split) {
+             int threads, bool episodes, bool html, const std::string& split, const std::string& test_log) {
   EvaluationOptions options;
   options.config_path = config_path;
   options.overrides = sets;
@@ -77,6 +77,7 @@ int run_eval(const std::string& config_path, const std::string& out_dir, const s
   options.out_dir = out_dir;
   options.episodes = episodes;
   options.html = html;
+  options.test_log = test_log;
   options.on_start = [](const std::string& line) { std::printf("eval: %s\n", line.c_str()); };
   Progress progress("eval");
   options.progress = std::ref(progress);
@@ -91,6 +92,9 @@ int run_eval(const std::string& config_path, const std::string& out_dir, const s
   if (outcome.html_written && episodes)
     std::printf("report.html: largest episode file %.0f KB (report/episodes/)\n", outcome.html_largest_episode_bytes / 1024.0);
   if (html && !outcome.html_written) std::printf("report.html skipped: %s\n", outcome.html_skipped.c_str());
+  if (outcome.test_looks > 0)
+    std::printf("test split of this config evaluated %d time%s (%s)\n", outcome.test_looks,
+                outcome.test_looks == 1 ? "" : "s", outcome.test_log.c_str());
   return 0;
 }
 
@@ -267,6 +271,9 @@ int run_command(int argc, char** argv) {
                  "also write episodes.jsonl (every episode's world, nodes, path, rewards, costs) and the episode viewer of report.html");
   bool no_html = false;
   eval->add_flag("--no-html", no_html, "do not write report.html (docs/REPORT.md)");
+  std::string test_log;
+  eval->add_option("--test-log", test_log,
+                   "--split test: the log of test evaluations (default: test_looks.jsonl beside the output directory)");
 
   std::string run_dir, replay_out;
   int replay_episode_index = -1;
@@ -325,7 +332,7 @@ int run_command(int argc, char** argv) {
     return 2;
   }
   try {
-    if (eval->parsed()) return run_eval(config_path, out_dir, sets, threads, episodes, !no_html, split);
+    if (eval->parsed()) return run_eval(config_path, out_dir, sets, threads, episodes, !no_html, split, test_log);
     if (replay->parsed()) return run_replay(run_dir, replay_episode_index, replay_out, replay_html, threads);
     if (gap->parsed()) return run_oracle_gap_command(config_path, out_dir, sets, threads, split, gap_time_limit);
     if (train->parsed()) return run_train(config_path, out_dir, resume_dir, sets, threads);

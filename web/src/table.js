@@ -93,8 +93,11 @@ export function renderTable(container, results) {
 
   function gapCell(g) {
     if (!g) return { text: '—', value: null };
-    if (g.defined === false) return { text: 'undefined', value: null, title: 'the gap is not defined (the oracle does not beat the best heuristic)' };
-    return { text: fmt(g.share, 2), ci: fmtCI(g.ci95, 2), value: num(g.share) };
+    if (g.defined === false) return { text: 'n/a', value: null, title: `not defined: ${g.why || 'no gap to divide by'}` };
+    // A null bound is unbounded (resamples without a gap); results.json says so in ci95_note.
+    const ci = Array.isArray(g.ci95) && g.ci95.length === 2
+      ? `[${g.ci95[0] == null ? '−∞' : fmt(g.ci95[0], 2)}, ${g.ci95[1] == null ? '∞' : fmt(g.ci95[1], 2)}]` : fmtCI(g.ci95, 2);
+    return { text: fmt(g.share, 2), ci, value: num(g.share), title: g.ci95_note };
   }
 
   function rowData(n, i) {

@@ -10,6 +10,7 @@
 #include "explore/eval/evaluate.h"
 #include "explore/eval/html_report.h"
 #include "explore/eval/report.h"
+#include "explore/eval/test_looks.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
 #include "explore/learn/trainer.h"
@@ -38,7 +39,16 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   EvaluationOutcome out;
   out.root = Cluster::root();
   if (!out.root) return out;
-  out.results_json = results_json(eval, config, tree.resolved()).dump(2) + "\n";
+  nlohmann::json results = results_json(eval, config, tree.resolved());
+  if (o.split == "test" && !o.out_dir.empty()) {
+    const TestLook look = record_test_look(o.test_log.empty() ? default_test_log(o.out_dir) : o.test_log,
+                                           tree.resolved(), o.config_path, o.out_dir, config.policies);
+    results["test_looks"] = {{"count", look.looks}, {"log", look.log}, {"commit", build_commit()},
+                             {"config_hash", test_split_hash(tree.resolved())}};
+    out.test_looks = look.looks;
+    out.test_log = look.log;
+  }
+  out.results_json = results.dump(2) + "\n";
   if (!o.out_dir.empty()) write_report(eval, config, out.results_json, o.out_dir);
   if (o.episodes) write_episodes_jsonl(eval, config, o.out_dir + "/episodes.jsonl");
   if (o.html && !o.out_dir.empty()) {

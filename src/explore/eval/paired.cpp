@@ -1,8 +1,12 @@
 #include "explore/eval/paired.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
 #include <map>
 #include <numeric>
+#include <string>
 
 #include "explore/core/rng.h"
 #include "explore/gain/info_gain.h"
@@ -75,8 +79,21 @@ GapShare gap_share(const std::vector<double>& learned, const std::vector<double>
     total.learned += sums[g].learned, total.heuristic += sums[g].heuristic, total.reference += sums[g].reference;
   }
   auto share_of = [](const Sums& s) { return (s.learned - s.heuristic) / (s.reference - s.heuristic); };
+  if (out.units < kMinGapShareUnits) {
+    out.why = "fewer than " + std::to_string(kMinGapShareUnits) + " " + out.unit + "s (" + std::to_string(out.units) +
+              "): a bootstrap over so few has too few distinct resamples";
+    return out;
+  }
   if (!(total.reference > total.heuristic)) {
     out.why = "the reference is not above the best heuristic";
+    return out;
+  }
+  const PairedDifference gap = paired_difference(reference, heuristic, world_of_instance);
+  if (!(gap.difference.low > 0)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the paired 95%% CI of reference - best heuristic, [%+.4f, %+.4f], is not above 0",
+                  gap.difference.low, gap.difference.high);
+    out.why = buf;
     return out;
   }
   out.defined = true;
@@ -90,11 +107,14 @@ GapShare gap_share(const std::vector<double>& learned, const std::vector<double>
       s.learned += g.learned, s.heuristic += g.heuristic, s.reference += g.reference;
     }
     if (s.reference > s.heuristic) draws.push_back(share_of(s));
-    else draws.push_back(s.learned >= s.heuristic ? 1e9 : -1e9);  // no gap in this draw: an unbounded share
+    else  // no gap in this draw: an unbounded share
+      draws.push_back(s.learned >= s.heuristic ? std::numeric_limits<double>::infinity()
+                                               : -std::numeric_limits<double>::infinity());
   }
   std::sort(draws.begin(), draws.end());
   out.low = draws[static_cast<std::size_t>(0.025 * (draws.size() - 1))];
   out.high = draws[static_cast<std::size_t>(0.975 * (draws.size() - 1))];
+  out.low_unbounded = std::isinf(out.low), out.high_unbounded = std::isinf(out.high);
   return out;
 }
 

@@ -27,14 +27,21 @@ std::string clustering_unit(const std::vector<std::size_t>& world_of_instance);
 PairedDifference paired_difference(const std::vector<double>& a, const std::vector<double>& b,
                                    const std::vector<std::size_t>& world_of_instance);
 
+/// Resampling units (worlds, or instances of a single world) a gap share needs: with 3 worlds a
+/// bootstrap has 10 distinct resamples, and its percentile interval means nothing.
+constexpr int kMinGapShareUnits = 10;
+
 /// share = (learned − best heuristic) / (reference − best heuristic) of the final rewards, with a 95%
 /// percentile CI from a bootstrap over worlds (over instances with one world), `resamples` draws from
-/// `seed`. `defined` is false (and `why` says so) when the reference is not above the best heuristic,
-/// where the share means nothing.
+/// `seed`. `defined` is false (and `why` says so) with fewer than kMinGapShareUnits units, or when the
+/// paired 95% CI of reference − best heuristic does not lie above 0: the share then means nothing. A
+/// CI bound is unbounded (`low_unbounded`, `high_unbounded`) when more than 2.5% of the resamples have
+/// no gap to divide by.
 struct GapShare {
   bool defined = false;
   std::string why;
   double share = 0.0, low = 0.0, high = 0.0;
+  bool low_unbounded = false, high_unbounded = false;
   std::string unit;
   int units = 0;
 };

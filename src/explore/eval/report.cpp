@@ -59,8 +59,18 @@ nlohmann::json gap_shares_json(const Evaluation& eval, const ExperimentConfig& c
       const GapShare g = gap_share(final_rewards(learned), heuristic, final_rewards(reference), worlds,
                                    derive_seed(c.seed, "gap_share_bootstrap"));
       nlohmann::json gj = {{"defined", g.defined}, {"unit", g.unit}, {"units", g.units}};
-      if (g.defined) gj["share"] = g.share, gj["ci95"] = ci_json(g.low, g.high);
-      else gj["why"] = g.why;
+      if (g.defined) {
+        // JSON has no infinity: an unbounded end is null, and the note says why.
+        gj["share"] = g.share;
+        gj["ci95"] = nlohmann::json::array({g.low_unbounded ? nlohmann::json(nullptr) : nlohmann::json(g.low),
+                                            g.high_unbounded ? nlohmann::json(nullptr) : nlohmann::json(g.high)});
+        if (g.low_unbounded || g.high_unbounded)
+          gj["ci95_note"] = "a null bound is unbounded: in more than 2.5% of the resamples the reference is not above "
+                            "the best heuristic";
+      } else {
+        gj["share"] = nullptr;
+        gj["why"] = g.why;
+      }
       j["vs_" + reference.name] = gj;
     }
     out[learned.name] = j;
@@ -77,7 +87,7 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
   j["instances"] = c.instance_count();
   j["split"] = stream_name(c.split);
   nlohmann::json streams = nlohmann::json::object();  // the seed tags behind each stream (core/splits.h)
-  for (Stream st : {Stream::Train, Stream::Dev, Stream::Test, Stream::Prior}) {
+  for (Stream st : kStreams) {
     const StreamTags tags = stream_tags(st);
     streams[stream_name(st)] = {{"world", tags.world}, {"node_set", tags.node_set}, {"episode", tags.episode}};
   }
@@ -146,6 +156,13 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const std::
   std::ostringstream md;
   md << "# Evaluation report\n\n" << title.str() << ", split " << stream_name(c.split) << ". Seed " << c.seed << ", " << eval.threads << " thread(s), "
      << eval.wall_seconds << " s.\n\n";
+  const nlohmann::json recorded = nlohmann::json::parse(results, nullptr, false);
+  if (recorded.is_object() && recorded.contains("test_looks")) {
+    const auto& t = recorded["test_looks"];
+    md << "This configuration's test split has now been evaluated " << t["count"].get<int>() << " time"
+       << (t["count"].get<int>() == 1 ? "" : "s") << " (log: " << t["log"].get<std::string>() << ", config hash "
+       << t["config_hash"].get<std::string>() << ", commit " << t["commit"].get<std::string>() << ").\n\n";
+  }
   md << "Cumulative reward = ΔF summed over the steps, normalised by F(V) (the coverage all nodes together "
         "reach; here on average " << eval.coverable_fraction.mean * 100 << "% of all object cells).\n\n";
   md << "| policy | final reward (mean) | 95% CI | mean path length |\n|---|---|---|---|\n";
@@ -182,19 +199,19 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const std::
         md << "\nShare of the gap from " << h.name << " to " << std::string(ref).substr(3) << " that " << learned
            << " closes: ";
         if (!g["defined"].get<bool>()) {
-          md << "undefined (" << g["why"].get<std::string>() << ").\n";
+          md << "n/a (" << g["why"].get<std::string>() << ").\n";
           continue;
         }
-        // A resample without a gap has an unbounded share (paired.cpp marks it ±1e9).
-        auto bound = [](double x) {
+        // A null bound is unbounded: resamples without a gap to divide by.
+        auto bound = [](const nlohmann::json& x, const char* side) {
+          if (x.is_null()) return std::string(side);
           char b[32];
-          if (std::fabs(x) >= 1e8) return std::string(x > 0 ? "unbounded" : "-unbounded");
-          std::snprintf(b, sizeof b, "%.3f", x);
+          std::snprintf(b, sizeof b, "%.3f", x.get<double>());
           return std::string(b);
         };
         char buf[64];
         std::snprintf(buf, sizeof buf, "%.3f", g["share"].get<double>());
-        md << buf << ", 95% CI [" << bound(g["ci95"][0].get<double>()) << ", " << bound(g["ci95"][1].get<double>())
+        md << buf << ", 95% CI [" << bound(g["ci95"][0], "-unbounded") << ", " << bound(g["ci95"][1], "unbounded")
            << "] (bootstrap over " << g["units"].get<int>() << " " << g["unit"].get<std::string>() << "s).\n";
       }
   }

@@ -82,7 +82,7 @@ TrainContext make_train_context(const ExperimentConfig& experiment, const TrainC
   ctx.train = train;
   const int threads = resolve_threads(experiment.threads);
   const auto train_worlds = stream_worlds(experiment, Stream::Train, train.worlds, threads);
-  const auto validation_worlds = stream_worlds(experiment, Stream::Dev, train.validation_worlds, threads);
+  const auto validation_worlds = stream_worlds(experiment, Stream::Validation, train.validation_worlds, threads);
   std::vector<std::shared_ptr<const World>> worlds = train_worlds;
   worlds.insert(worlds.end(), validation_worlds.begin(), validation_worlds.end());
   require_memory_for_episodes(worlds, static_cast<std::size_t>(threads), 0, "train");
@@ -99,7 +99,7 @@ TrainContext make_train_context(const ExperimentConfig& experiment, const TrainC
                  "train", detail,
                  "use fewer train.worlds / train.node_sets, fewer nodes, or fewer camera rays (sensor.camera.stride)");
   build_stream(experiment, Stream::Train, "train", train_worlds, train.node_sets, threads, ctx.train_instances);
-  build_stream(experiment, Stream::Dev, "validation", validation_worlds, train.validation_node_sets, threads,
+  build_stream(experiment, Stream::Validation, "validation", validation_worlds, train.validation_node_sets, threads,
                ctx.validation_instances);
   return ctx;
 }

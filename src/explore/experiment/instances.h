@@ -30,7 +30,8 @@ ProblemInstance build_eval_instance(const ExperimentConfig& config, std::shared_
                                     std::size_t k);
 
 /// The training context: train.worlds × train.node_sets instances of the train stream and
-/// train.validation_worlds × train.validation_node_sets of the dev stream, built in parallel, with the
+/// train.validation_worlds × train.validation_node_sets of the validation stream (core/splits.h: disjoint
+/// from the dev stream that explore eval uses), built in parallel, with the
 /// memory they will need checked first. Throws InputError for imported worlds (training needs a
 /// generator).
 TrainContext make_train_context(const ExperimentConfig& experiment, const TrainConfig& train);

@@ -30,7 +30,7 @@ MeanCI validate_model(const TrainContext& ctx, const std::shared_ptr<const QMode
   const auto payloads = Cluster::map_all(ctx.validation_instances.size(), threads, [&](std::size_t i) {
     LearnedPolicy policy(model, "validation");
     const auto r = run_episode(ctx.validation_instances[i], policy, ctx.episode,
-                               stream_episode_seed(ctx.seed, Stream::Dev, i));
+                               stream_episode_seed(ctx.seed, Stream::Validation, i));
     ByteWriter w;
     w.put<double>(r.cumulative_reward.back());
     return w.take();
@@ -143,6 +143,13 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     j["best_iteration"] = done[best].iteration;
     j["best_validation"] = done[best].validation.mean;
     j["selection_window"] = ctx.train.selection_window;
+    const StreamTags tags = stream_tags(Stream::Validation);  // disjoint from train, dev, test and prior
+    j["validation_stream"] = {{"name", stream_name(Stream::Validation)},
+                              {"world", tags.world},
+                              {"node_set", tags.node_set},
+                              {"episode", tags.episode},
+                              {"worlds", ctx.train.validation_worlds},
+                              {"node_sets", ctx.train.validation_node_sets}};
     j["best_selection_score"] = selection_score(done, best, ctx.train.selection_window);
     j["best_model"] = model_path(dir, done[best].iteration);
     j["iterations"] = nlohmann::json::array();

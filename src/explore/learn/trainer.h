@@ -52,7 +52,7 @@ struct TrainConfig {
   FeatureMask features = FeatureMask::legacy16();
   /// How roll-outs for Q labels run: following the first GCB plan (replan = false, the default: one
   /// plan per label, and what a clairvoyant oracle that executes its plan collects) or re-planning.
-  OracleConfig oracle = OracleConfig{false};
+  OracleConfig oracle = open_loop_oracle();
   /// Who rolls out after the exploratory action to form the label: "oracle" (the paper: Q^{π_OR}),
   /// "learner" (the current π̂_i, as in LOLS / AggreVaTe with the learner as reference: the label then
   /// values what the robot itself will make of the information), or "mixture" (oracle with probability

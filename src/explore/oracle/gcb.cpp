@@ -49,7 +49,9 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
   struct Insertion {
     double extra = 0;
     std::size_t pos = 0;  ///< before route[pos]; route.size() = append
+    double scaled_for = -1, scaled = 1;  ///< extra^exponent, for the extra it was computed from
   };
+  const auto scale = [exponent](double x) { return std::pow(x, exponent); };
   std::vector<Insertion> insertion(inst.nodes.size());
   auto recompute = [&](int v) { insertion[v].extra = cheapest_insertion(current, plan.route, v, d, insertion[v].pos); };
   for (int v : candidates) recompute(v);
@@ -63,9 +65,17 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
       const double extra = insertion[v].extra;
       if (plan.cost + extra > budget_left) continue;
       // r = 1 keeps the original expression (bit for bit); r = 0 is the gain alone.
-      const double ratio = exponent == 1.0   ? static_cast<double>(gain[v]) / std::max(extra, 1e-6)
-                           : exponent == 0.0 ? static_cast<double>(gain[v])
-                                             : static_cast<double>(gain[v]) / std::pow(std::max(extra, 1e-6), exponent);
+      double ratio;
+      if (exponent == 1.0) {
+        ratio = static_cast<double>(gain[v]) / std::max(extra, 1e-6);
+      } else if (exponent == 0.0) {
+        ratio = static_cast<double>(gain[v]);
+      } else {
+        // extra^r is kept per candidate: its insertion changes far less often than it is read.
+        Insertion& ins = insertion[v];
+        if (ins.scaled_for != extra) ins.scaled_for = extra, ins.scaled = scale(std::max(extra, 1e-6));
+        ratio = static_cast<double>(gain[v]) / ins.scaled;
+      }
       if (ratio > best_ratio) best_ratio = ratio, best = v, best_pos = insertion[v].pos, best_extra = extra;
     }
     if (best < 0) break;

@@ -28,12 +28,21 @@ struct OracleConfig {
   /// (TrainConfig::oracle), one plan per label.
   bool replan = true;
   /// oracle.exponents: the family, one GCB plan per exponent r of its ratio gain / cost^r (1: GCB as
-  /// published; 0: gain alone). {1, 0.5, 0} was chosen on dev (docs/ORACLE.md): r = 1 alone fills a
-  /// binding horizon with cheap nodes of small gain, r = 0 alone wastes a binding budget.
-  std::vector<double> exponents = {1.0, 0.5, 0.0};
+  /// published; 0: gain alone). r = 1 alone fills a binding horizon with cheap nodes of small gain,
+  /// r = 0 alone wastes a binding budget. {1, 0} was chosen on dev (docs/oracle/planner_sweep.md): within
+  /// 0.001 of {1, 0.5, 0} on every preset, at two plans instead of three.
+  std::vector<double> exponents = {1.0, 0.0};
   /// oracle.local_search: see LocalSearch; "best" was chosen on dev (docs/ORACLE.md).
   LocalSearch local_search = LocalSearch::Best;
 };
+
+/// The labels' default oracle: the planner's defaults, following its first plan (train.oracle_replan
+/// false).
+inline OracleConfig open_loop_oracle() {
+  OracleConfig c;
+  c.replan = false;
+  return c;
+}
 
 /// The oracle's plan from a state: one plan_gcb per exponent, local search per `config`, and the plan
 /// of highest gain (ties: the earlier exponent, unimproved before improved). Never below any member.

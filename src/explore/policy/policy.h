@@ -42,7 +42,7 @@ struct PolicySettings {
   /// every oracle roll-out; `replan` is train.oracle_replan, the roll-out behind Q^{π_OR} for
   /// oracle_argmax_q (the labels' oracle). The `oracle` and `oracle_open_loop` policies re-plan or not
   /// by their name.
-  OracleConfig oracle = OracleConfig{false};
+  OracleConfig oracle = open_loop_oracle();
   /// The hallucinating oracle's prior worlds and the oracle its roll-outs use (built once per
   /// evaluation by eval/prior_pool.h; null when no policy needs it).
   std::shared_ptr<const HallucinationPool> pool;
