@@ -7,6 +7,8 @@ import json
 import os
 import sys
 
+from models_table import algorithm  # which learned algorithm a model is, from results.json
+
 HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
               "rear_side_entropy", "proximity_count"]
 
@@ -53,6 +55,9 @@ def main():
             pol = json.load(f)["policies"]
         lines.append(f"| {fold} | " + " | ".join(f"{pol[p]['mean_path_length']:.1f}" for p in [explore] + HEURISTICS + ["random"]) + " |")
     lines += ["", f"ExpLOre is above every heuristic with a paired CI above 0 on {sum(above_all)} of {len(folds)} folds."]
+    with open(os.path.join(out, folds[0], "results.json")) as f:
+        about = json.load(f)["policies"][explore].get("about")
+    lines += ["", f"Which learned algorithm \"ExpLOre\" is in this table: {algorithm(about)}."]
     dev = os.path.join(out, "dev_buildings", "results.json")
     if os.path.exists(dev):
         with open(dev) as f:

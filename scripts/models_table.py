@@ -15,6 +15,16 @@ TRAIN = {"real2d": "configs/real2d_train.yaml"}
 TEST = {"real2d": "configs/real2d_maps.yaml with --set travel.cost=geodesic (the three shared SLAM maps)"}
 
 
+def algorithm(about):
+    """Which learned algorithm a model is, from results.json's `about` (written since model format 5)."""
+    if not about or "label_source" not in about:
+        return "unrecorded (model file before format 5)"
+    actions = "every action" if about["actions_per_state"] == "all" else f"{about['actions_per_state']} actions"
+    objective = f", {about['objective']}" if "objective" in about else ""
+    return (f"{about['algorithm']} (labels: {about['label_source']} roll-outs, {about['label']}, {actions} per state; "
+            f"{about['regressor']}{objective})")
+
+
 def main():
     out, names = sys.argv[1], sys.argv[2:]
     lines = ["# Pretrained models", "",
@@ -24,8 +34,8 @@ def main():
              "policies=[explore:models/NAME.bin]`. A model file names its feature set and is refused with a "
              "clear error by a build that computes other features. `ShippedModels.*` in the test suite loads "
              "every model here and checks that it beats random on a small instance of its preset.", "",
-             "| model | trained with | commit | training (2 threads) | peak memory | size | test set | ExpLOre | random | best heuristic | ExpLOre − best heuristic [95% CI] |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| model | algorithm (labels) | trained with | commit | training (2 threads) | peak memory | size | test set | ExpLOre | random | best heuristic | ExpLOre − best heuristic [95% CI] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name in names:
         d = os.path.join(out, name)
         if not os.path.exists(os.path.join(d, "test", "results.json")):
@@ -54,7 +64,7 @@ def main():
         diff = pol[explore]["paired"][best]
         cell = f"{diff['mean']:+.4f} [{diff['ci95'][0]:+.4f}, {diff['ci95'][1]:+.4f}] ({diff.get('unit', 'world')}s)"
         lines.append(
-            f"| `models/{name}.bin` | `explore train --config {train_config}` (best of {t['iterations_done']} iterations: {t['best_iteration']}) "
+            f"| `models/{name}.bin` | {algorithm(pol[explore].get('about'))} | `explore train --config {train_config}` (best of {t['iterations_done']} iterations: {t['best_iteration']}) "
             f"| {commit} | {seconds:.0f} s | {peak} | {size / 1e3:.0f} KB | {TEST.get(name, train_config)}, {r['instances']} instances "
             f"| {pol[explore]['final']['mean']:.4f} | {pol['random']['final']['mean']:.4f} | {best} {pol[best]['final']['mean']:.4f} | {cell} |")
     lines += ["", "Training time is the wall time of the whole run (instances, data collection, fits, "

@@ -3,7 +3,11 @@
 # settings (configs/paper2d_*.yaml) and evaluate it against every heuristic, random, greedy and the
 # oracle on 10 unseen worlds x 10 node sets and on 1 unseen world x 100 node sets; then train on
 # synthetic block worlds at SLAM-map scale and test on the real maps. Every evaluation is on the test
-# split (explore eval --split test) and includes the hallucinating oracle. Interrupted runs resume.
+# split (explore eval --split test) and includes the hallucinating oracle. Beside each dataset's
+# ExpLOre (the presets' learner: every feasible action's advantage, boosted trees) it trains the
+# paper's Algorithm 1 as printed (one action per sampled state, its raw Q from the re-planning
+# oracle's roll-out, a random forest; its iteration chosen on the validation stream like every model)
+# and evaluates both in the same test look. Interrupted runs resume.
 # Usage: scripts/reproduce2d.sh [OUT_DIR]   (default out/reproduction; about 15 minutes per dataset
 # on 2 cores at the paper's N = 100). REPRO_ITERATIONS=K trains new runs with N = K instead (a shorter
 # study; the tables then say so through training.json). Finished trainings and evaluations are kept.
@@ -14,41 +18,53 @@ bin=${EXPLORE_BIN:-./build/explore}  # EXPLORE_BIN: a fixed copy of the binary, 
 [[ -x $bin ]] || scripts/build.sh
 heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
 
-train() {  # config dir: a fresh run, or resume (a finished run resumes to a no-op)
-  if [[ -f $2/config.json ]]; then
-    $bin train --resume "$2"
+train() {  # config dir [--set ...]: a fresh run, or resume (a finished run resumes to a no-op)
+  local cfg=$1 dir=$2
+  shift 2
+  if [[ -f $dir/config.json ]]; then
+    $bin train --resume "$dir"
   else
-    $bin train --config "$1" --out "$2" ${REPRO_ITERATIONS:+--set train.iterations=$REPRO_ITERATIONS}
+    $bin train --config "$cfg" --out "$dir" ${REPRO_ITERATIONS:+--set train.iterations=$REPRO_ITERATIONS} "$@"
   fi
 }
 
-evaluate() {  # config out_dir model [--set ...]: a test look, made once: skipped whenever results.json exists
-  local cfg=$1 dir=$2 model=$3
-  shift 3
+# The paper's Algorithm 1 as printed (Choudhury et al. 2017): m sampled states per iteration, one random
+# feasible action each, labelled with Q of the oracle's roll-out (re-planning, its Q^{π_OR}), regressed
+# raw by a random forest.
+algorithm1=(--set train.regressor=random_forest --set train.query_all_actions=false --set train.actions_per_state=1
+            --set train.label=q --set train.rollout=oracle --set train.oracle_replan=true --set train.max_train_points=0)
+
+evaluate() {  # config out_dir model model2 [--set ...]: a test look, made once: skipped whenever results.json exists
+  local cfg=$1 dir=$2 model=$3 model2=$4
+  shift 4
   if [[ -f $dir/results.json ]]; then
     [[ $dir/results.json -ot $model ]] && echo "reproduce2d: $dir is older than $model; not re-run (a test look is made once: delete $dir to make another)" >&2
     return 0
   fi
   $bin eval --config "$cfg" --split test --out "$dir" \
-    --set "policies=[$heuristics,random,greedy,hallucinating_oracle,oracle,explore:$model]" "$@"
+    --set "policies=[$heuristics,random,greedy,hallucinating_oracle,oracle,explore:$model,explore:$model2]" "$@"
 }
 
 for ds in periphery_blocks parallel_lines poisson_disks block_world; do
   cfg=configs/paper2d_$ds.yaml
   dir=$out/$ds
   train "$cfg" "$dir/train"
-  evaluate "$cfg" "$dir/test_10x10" "$dir/train/model.bin"
-  evaluate "$cfg" "$dir/test_1x100" "$dir/train/model.bin" --set eval.worlds=1 --set eval.node_sets=100
+  train "$cfg" "$dir/train_algorithm1" "${algorithm1[@]}"
+  models=("$dir/train/model.bin" "$dir/train_algorithm1/model.bin")
+  evaluate "$cfg" "$dir/test_10x10" "${models[@]}"
+  evaluate "$cfg" "$dir/test_1x100" "${models[@]}" --set eval.worlds=1 --set eval.node_sets=100
 done
 
 dir=$out/real_maps
 train configs/real2d_blocks_train.yaml "$dir/train"
+train configs/real2d_blocks_train.yaml "$dir/train_algorithm1" "${algorithm1[@]}"
+models=("$dir/train/model.bin" "$dir/train_algorithm1/model.bin")
 if [[ -d ../shared/data/maps2d ]]; then
-  evaluate configs/real2d_maps.yaml "$dir/test_maps" "$dir/train/model.bin" --set hallucinating_oracle.prior=real2d_blocks_train.yaml
+  evaluate configs/real2d_maps.yaml "$dir/test_maps" "${models[@]}" --set hallucinating_oracle.prior=real2d_blocks_train.yaml
 else
   echo "reproduce2d: ../shared/data/maps2d is absent; skipping the real-map test" >&2
 fi
-evaluate configs/real2d_blocks_train.yaml "$dir/test_10x10" "$dir/train/model.bin" --set eval.worlds=10 --set eval.node_sets=10
+evaluate configs/real2d_blocks_train.yaml "$dir/test_10x10" "${models[@]}" --set eval.worlds=10 --set eval.node_sets=10
 
 python3 scripts/reproduction_table.py "$out" > "$out/results.md"
 mkdir -p docs/reproduction

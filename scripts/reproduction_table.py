@@ -82,28 +82,30 @@ def table(results, title):
     lines[0:0] = [f"Split: **{split}**. Config: `{results.get('_config_file', '?')}`; command: `{results.get('_command', '?')}`.", ""]
     learned = [k for k in results["policies"] if k.startswith("explore:")]
     if learned and "paired" in results["policies"][learned[0]]:
+      for model in learned:
         # World-clustered paired CIs and gap shares, as explore eval computed them (docs/CONFIG.md).
-        full = results["policies"][learned[0]]
+        full = results["policies"][model]
+        name = f"{short(model)} ({algorithm(results['policies'], model)})"
         d = full["paired"][[k for k in full["paired"] if short(k) == best_h][0]]
-        lines += ["", f"Paired over the same instances, ExpLOre minus {best_h}: {d['mean']:+.3f} "
+        lines += ["", f"Paired over the same instances, {name} minus {best_h}: {d['mean']:+.3f} "
                       f"[{d['ci95'][0]:+.3f}, {d['ci95'][1]:+.3f}] (95% CI, unit: {d['unit']}, {d['units']} units)."]
         others = [h for h in HEURISTICS if h in full["paired"]]
         beaten = [h for h in others if full["paired"][h]["ci95"][0] > 0]
-        lines += [f"ExpLOre is above {len(beaten)} of the {len(others)} heuristics beyond the paired 95% CI."]
-        if "hallucinating_oracle" in pol:
-            hd = pol["hallucinating_oracle"]["paired"][best_h]
-            lines += [f"Hallucinating oracle minus {best_h}: {hd['mean']:+.3f} [{hd['ci95'][0]:+.3f}, {hd['ci95'][1]:+.3f}]."]
-        shares = results.get("gap_shares", {}).get(learned[0], {})
+        lines += [f"It is above {len(beaten)} of the {len(others)} heuristics beyond the paired 95% CI."]
+        shares = results.get("gap_shares", {}).get(model, {})
         for ref, label in (("vs_hallucinating_oracle", "hallucinating oracle"), ("vs_oracle", "clairvoyant oracle")):
             g = shares.get(ref)
             if g is None:
                 continue
             if not g["defined"]:
-                lines += [f"Share of the gap from {best_h} to the {label} that ExpLOre closes: undefined ({g['why']})."]
+                lines += [f"Share of the gap from {best_h} to the {label} that it closes: n/a ({g['why']})."]
             else:
-                lo, hi = (("unbounded" if abs(x) >= 1e8 else f"{x:+.3f}") for x in g["ci95"])
-                lines += [f"Share of the gap from {best_h} to the {label} that ExpLOre closes: {g['share']:+.3f} "
+                lo, hi = (("unbounded" if x is None or abs(x) >= 1e8 else f"{x:+.3f}") for x in g["ci95"])
+                lines += [f"Share of the gap from {best_h} to the {label} that it closes: {g['share']:+.3f} "
                           f"[{lo}, {hi}] (bootstrap over {g['units']} {g['unit']}s)."]
+      if "hallucinating_oracle" in pol:
+        hd = pol["hallucinating_oracle"]["paired"][best_h]
+        lines += ["", f"Hallucinating oracle minus {best_h}: {hd['mean']:+.3f} [{hd['ci95'][0]:+.3f}, {hd['ci95'][1]:+.3f}]."]
     elif "explore" in pol and "oracle" in pol:
         e, h, o = (pol[n]["final"]["mean"] for n in ("explore", best_h, "oracle"))
         gap = (e - h) / (o - h) if o > h else float("nan")
@@ -116,13 +118,27 @@ def table(results, title):
     return "\n".join(lines) + "\n"
 
 
+def algorithm(pol, name):
+    """Which learned algorithm a policy of results.json is (its `about`, since model format 5)."""
+    about = pol[name].get("about") or {}
+    if "label_source" not in about:
+        return "ExpLOre (unrecorded labels: model file before format 5)"
+    actions = "every action" if about["actions_per_state"] == "all" else f"{about['actions_per_state']} action(s)"
+    return (f"{about['algorithm']}: {about['label_source']} roll-outs, {about['label']}, {actions} per state, "
+            f"{about['regressor']}")
+
+
 def summary(out):
     """One row per dataset and test set: the numbers the claims in docs/REPRODUCTION.md rest on."""
     rows = ["### Summary (every test set of the study)", "",
-            "| dataset | test set | split | best heuristic | ExpLOre | ExpLOre - best heuristic [95% CI, unit] | "
+            "| dataset | test set | split | learned algorithm | best heuristic | learned | learned - best heuristic [95% CI, unit] | "
             "hallucinating oracle | oracle | share of gap to hallucinating oracle | share of gap to oracle |",
-            "|---|---|---|---|---|---|---|---|---|---|"]
-    fmt_ci = lambda g: ("unbounded" if abs(g) >= 1e8 else f"{g:+.2f}")
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
+    # An unbounded end is null (older results.json files wrote ±1e9).
+    fmt_ci = lambda g: ("unbounded" if g is None or abs(g) >= 1e8 else f"{g:+.2f}")
+    # What a test set is, where its name alone would mislead.
+    what = {("real_maps", "test_10x10"): "test_10x10 (synthetic block worlds at SLAM-map scale, "
+                                         "configs/real2d_blocks_train.yaml; not the real maps)"}
     for ds in sorted(os.listdir(out)):
         for sub in ("test_10x10", "test_1x100", "test_maps", "test_desks", "test_scans", "test_tum", "test_rooms"):
             rj = os.path.join(out, ds, sub, "results.json")
@@ -133,24 +149,26 @@ def summary(out):
             learned = [k for k in pol if k.startswith("explore:")]
             if not learned or "paired" not in pol[learned[0]]:
                 continue
-            e = pol[learned[0]]
-            best_h = max((h for h in HEURISTICS if h in pol), key=lambda h: pol[h]["final"]["mean"])
-            d = e["paired"][best_h]
-            share = r.get("gap_shares", {}).get(learned[0], {})
-            cells = []
-            for ref in ("vs_hallucinating_oracle", "vs_oracle"):
-                g = share.get(ref)
-                if g is None:
-                    cells.append("-")
-                elif not g["defined"]:
-                    cells.append("undefined")
-                else:
-                    cells.append(f"{g['share']:+.2f} [{fmt_ci(g['ci95'][0])}, {fmt_ci(g['ci95'][1])}]")
-            ho = f"{pol['hallucinating_oracle']['final']['mean']:.3f}" if "hallucinating_oracle" in pol else "-"
-            orc = f"{pol['oracle']['final']['mean']:.3f}" if "oracle" in pol else "-"
-            rows.append(f"| {ds} | {sub} | {r.get('split', '?')} | {best_h} {pol[best_h]['final']['mean']:.3f} | "
-                        f"{e['final']['mean']:.3f} | {d['mean']:+.3f} [{d['ci95'][0]:+.3f}, {d['ci95'][1]:+.3f}, "
-                        f"{d['unit']}] | {ho} | {orc} | {cells[0]} | {cells[1]} |")
+            for model in learned:  # one row per learned algorithm of the test look
+                e = pol[model]
+                best_h = max((h for h in HEURISTICS if h in pol), key=lambda h: pol[h]["final"]["mean"])
+                d = e["paired"][best_h]
+                share = r.get("gap_shares", {}).get(model, {})
+                cells = []
+                for ref in ("vs_hallucinating_oracle", "vs_oracle"):
+                    g = share.get(ref)
+                    if g is None:
+                        cells.append("-")
+                    elif not g["defined"]:
+                        cells.append(f"n/a ({g['why']})" if "why" in g else "n/a")
+                    else:
+                        cells.append(f"{g['share']:+.2f} [{fmt_ci(g['ci95'][0])}, {fmt_ci(g['ci95'][1])}]")
+                ho = f"{pol['hallucinating_oracle']['final']['mean']:.3f}" if "hallucinating_oracle" in pol else "-"
+                orc = f"{pol['oracle']['final']['mean']:.3f}" if "oracle" in pol else "-"
+                rows.append(f"| {ds} | {what.get((ds, sub), sub)} | {r.get('split', '?')} | {algorithm(pol, model)} | "
+                            f"{best_h} {pol[best_h]['final']['mean']:.3f} | "
+                            f"{e['final']['mean']:.3f} | {d['mean']:+.3f} [{d['ci95'][0]:+.3f}, {d['ci95'][1]:+.3f}, "
+                            f"{d['unit']}] | {ho} | {orc} | {cells[0]} | {cells[1]} |")
     return "\n".join(rows) + "\n"
 
 

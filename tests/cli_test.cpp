@@ -653,6 +653,37 @@ TEST(CliProtocol, TheSplitIsChosenOnTheCommandLineOnly) {
   EXPECT_NE(dev["policies"]["random"]["final_per_instance"], test["policies"]["random"]["final_per_instance"]);
 }
 
+TEST(CliProtocol, EveryTestEvaluationIsLoggedAndCounted) {
+  TempDir dir("cli_looks");
+  write_text(dir.file("c.yaml"), kBaseConfig);
+  const std::string eval = "eval --config '" + dir.file("c.yaml") + "' --no-html --set \"policies=[random]\" ";
+  ASSERT_EQ(run_cli(dir, eval + "--out '" + dir.file("d") + "'").status, 0);  // dev: not a test look
+  EXPECT_FALSE(load_results(dir.file("d")).contains("test_looks"));
+  const CliResult first = run_cli(dir, eval + "--split test --out '" + dir.file("t1") + "'");
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_NE(first.out.find("evaluated 1 time"), std::string::npos) << first.out;
+  // Other policies on the same test split count as another look; another config does not.
+  ASSERT_EQ(run_cli(dir, "eval --config '" + dir.file("c.yaml") + "' --no-html --set \"policies=[greedy]\" --split test --out '" +
+                             dir.file("t2") + "'").status, 0);
+  const auto second = load_results(dir.file("t2"));
+  EXPECT_EQ(second["test_looks"]["count"], 2);
+  EXPECT_EQ(second["test_looks"]["config_hash"], load_results(dir.file("t1"))["test_looks"]["config_hash"]);
+  EXPECT_NE(read_text(dir.file("t2") + "/report.md").find("evaluated 2 times"), std::string::npos);
+  ASSERT_EQ(run_cli(dir, eval + "--set budget=90 --split test --out '" + dir.file("t3") + "'").status, 0);
+  EXPECT_EQ(load_results(dir.file("t3"))["test_looks"]["count"], 1);
+  const auto lines = read_jsonl(dir.file("test_looks.jsonl"));
+  ASSERT_EQ(lines.size(), 3u);
+  for (const auto& l : lines) {
+    EXPECT_FALSE(l["commit"].get<std::string>().empty());
+    EXPECT_TRUE(l.contains("time") && l.contains("policies") && l.contains("out"));
+  }
+  // A damaged log is refused with its line named, not overwritten.
+  write_text(dir.file("test_looks.jsonl"), "not json\n");
+  const CliResult bad = run_cli(dir, eval + "--split test --out '" + dir.file("t4") + "'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.first_err_line().find("test_looks.jsonl: line 1"), std::string::npos) << bad.err;
+}
+
 TEST(CliProtocol, ResultsCarryPairedDifferencesAndGapShares) {
   TempDir dir("cli_paired");
   write_text(dir.file("c.yaml"), kBaseConfig);
@@ -686,6 +717,24 @@ TEST(CliProtocol, ResultsCarryPairedDifferencesAndGapShares) {
   }
   EXPECT_NE(read_text(dir.file("e") + "/report.md").find("n/a (fewer than 10 worlds"), std::string::npos);
   expect_no_sentinel_numbers(j, "results.json");
+  // Every policy says what it is; a learned one, how its labels were made (from the model file).
+  const auto& about = j["policies"][model]["about"];
+  EXPECT_EQ(about["kind"], "learned");
+  EXPECT_EQ(about["algorithm"], "ExpLOre");
+  EXPECT_EQ(about["label_source"], "oracle");
+  EXPECT_EQ(about["label"], "advantage");
+  EXPECT_EQ(about["actions_per_state"], "all");
+  EXPECT_EQ(about["regressor"], "xgboost_boosted");
+  EXPECT_EQ(about["validation_stream"], "validation");
+  EXPECT_EQ(j["policies"]["average_entropy"]["about"]["kind"], "heuristic");
+  EXPECT_EQ(j["policies"]["average_entropy"]["about"]["lambda"], 0.1);
+  EXPECT_EQ(j["policies"]["oracle"]["about"]["planner"]["local_search"], "best");
+  EXPECT_EQ(j["policies"]["hallucinating_oracle"]["about"]["kind"], "yardstick");
+  EXPECT_EQ(j["policies"]["average_entropy"]["final"]["unit"], "instance");
+  EXPECT_NE(read_text(dir.file("e") + "/report.md").find("ExpLOre: labels from oracle roll-outs"), std::string::npos);
+  const auto training = nlohmann::json::parse(read_text(dir.file("t") + "/training.json"));
+  EXPECT_EQ(training["validation_stream"]["name"], "validation");
+  EXPECT_EQ(training["validation_stream"]["world"], "holdout_world");
   // Every hallucinating-oracle episode records its effective sample size per decision.
   std::istringstream lines(read_text(dir.file("e") + "/episodes.jsonl"));
   int seen = 0;

@@ -7,7 +7,23 @@ import { fmt, fmtSigned, fmtCI } from './format.js';
 export const HEURISTICS = ['average_entropy', 'occlusion_aware', 'unobserved_voxel', 'rear_side_voxel', 'rear_side_entropy', 'proximity_count'];
 const ORACLES = ['oracle', 'oracle_open_loop', 'hallucinating_oracle', 'oracle_argmax_q', 'greedy'];
 
-export function policyKind(name) {
+// What results.json says a policy is (its `about`: kind, a learned model's algorithm and labels, a
+// heuristic's λ), in one line for the policy cell's title; empty for results written before it.
+export function policyAbout(about) {
+  if (!about || typeof about !== 'object') return '';
+  if (about.kind === 'heuristic') return `heuristic, λ = ${about.lambda}`;
+  if (about.kind === 'learned') {
+    if (!about.label_source) return about.algorithm || 'learned';
+    const actions = about.actions_per_state === 'all' ? 'every action' : `${about.actions_per_state} actions`;
+    return `${about.algorithm}: labels from ${about.label_source} roll-outs, ${about.label}, ${actions} per state, ` +
+      `${about.regressor}${about.objective ? ` (${about.objective})` : ''}`;
+  }
+  if (about.planner) return `${about.kind}, planner exponents [${about.planner.exponents}], local search ${about.planner.local_search}`;
+  return about.what ? `${about.kind}: ${about.what}` : about.kind || '';
+}
+
+export function policyKind(name, about) {
+  if (about && about.kind === 'learned' && about.algorithm && about.label_source) return about.algorithm;
   if (HEURISTICS.includes(name)) return 'heuristic';
   if (ORACLES.includes(name)) return name === 'hallucinating_oracle' ? 'oracle (belief)' : 'clairvoyant';
   if (name.startsWith('explore:')) return 'learned';
@@ -58,7 +74,7 @@ export function renderTable(container, results) {
     { key: 'order', label: '#', title: 'order in the configuration', cls: 'num narrow' },
     { key: 'policy', label: 'Policy', cls: 'policy' },
     { key: 'final', label: 'Final reward', title: 'mean final reward (fraction of the coverable objects seen)', cls: 'num' },
-    { key: 'ci', label: '95% CI', cls: 'num ci', sortable: false },
+    { key: 'ci', label: '95% CI', title: '95% confidence interval of the mean final reward, over instances (Student t)', cls: 'num ci', sortable: false },
     { key: 'n', label: 'n', title: 'instances', cls: 'num narrow' },
     { key: 'path', label: 'Path (m)', title: 'mean path length (metres)', cls: 'num' },
     { key: 'diff', label: 'Δ vs reference', title: 'paired difference policy − reference over the same instances, with its 95% CI', cls: 'num' },
@@ -135,11 +151,13 @@ export function renderTable(container, results) {
     });
     tbody.replaceChildren(...rows.map((r) => {
       const tr = h('tr', { 'data-policy': r.name, class: r.isRef ? 'is-ref' : '' });
-      const kind = policyKind(r.name);
+      const about = (P[r.name] || {}).about;
+      const kind = policyKind(r.name, about);
       tr.appendChild(h('td', { class: 'num narrow muted', text: r.order }));
-      tr.appendChild(h('td', { class: 'policy', title: r.name },
+      const what = policyAbout(about);
+      tr.appendChild(h('td', { class: 'policy', title: what ? `${r.name}: ${what}` : r.name },
         h('span', { class: 'policy-name', text: r.name }),
-        kind ? h('span', { class: `badge badge-${kind.split(' ')[0]}`, text: kind }) : null,
+        kind ? h('span', { class: `badge badge-${about && about.kind === 'learned' ? 'learned' : kind.split(' ')[0]}`, text: kind }) : null,
         r.isRef ? h('span', { class: 'badge badge-ref', text: 'reference' }) : null));
       const fin = h('td', { class: 'num final' + (r.final === bestFinal ? ' best' : ''), text: fmt(r.final) });
       if (r.final != null) fin.dataset.value = String(r.final);

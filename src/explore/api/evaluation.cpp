@@ -35,14 +35,16 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
                   config.nodes);
     o.on_start(line);
   }
+  const bool test_look = o.split == "test" && !o.out_dir.empty();
+  const std::string test_log = o.test_log.empty() ? default_test_log(o.out_dir) : o.test_log;
+  if (test_look && Cluster::root()) count_test_looks(test_log, tree.resolved());  // a damaged log: refused before the run
   const Evaluation eval = evaluate(config, o.progress);
   EvaluationOutcome out;
   out.root = Cluster::root();
   if (!out.root) return out;
   nlohmann::json results = results_json(eval, config, tree.resolved());
-  if (o.split == "test" && !o.out_dir.empty()) {
-    const TestLook look = record_test_look(o.test_log.empty() ? default_test_log(o.out_dir) : o.test_log,
-                                           tree.resolved(), o.config_path, o.out_dir, config.policies);
+  if (test_look) {
+    const TestLook look = record_test_look(test_log, tree.resolved(), o.config_path, o.out_dir, config.policies);
     results["test_looks"] = {{"count", look.looks}, {"log", look.log}, {"commit", build_commit()},
                              {"config_hash", test_split_hash(tree.resolved())}};
     out.test_looks = look.looks;

@@ -20,6 +20,10 @@ class Policy {
   /// Per-decision numbers a policy reports for the episode record (name, one value per decision), e.g.
   /// the hallucinating oracle's effective sample size. Empty for most policies.
   virtual std::vector<std::pair<std::string, std::vector<double>>> diagnostics() const { return {}; }
+  /// What the policy is, as a JSON object's text, for results.json and every table: at least `kind`
+  /// (heuristic, baseline, clairvoyant, yardstick or learned) and the settings that make it this
+  /// policy (a heuristic's λ, the oracle's planner, a learned model's training: QModel::about).
+  virtual std::string about() const { return R"({"kind": "unknown"})"; }
   /// The scores behind the last select(), one per feasible node in the same order (the chosen node
   /// scores highest, ties to the lowest index), or empty for a policy that does not score nodes one by
   /// one (random, the oracles' routes). What the online planner reports per candidate.

@@ -148,6 +148,7 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
   for (std::size_t p = 0; p < np; ++p) {
     PolicyEvaluation pe;
     pe.name = c.policies[p];
+    pe.about = make_policy(c.policies[p], settings)->about();
     for (std::size_t i = 0; i < n; ++i) {
       pe.episodes.push_back(results[i][p].cumulative_reward);
       pe.steps.push_back(results[i][p].step_reward);

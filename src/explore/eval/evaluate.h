@@ -16,6 +16,7 @@ namespace explore {
 
 struct PolicyEvaluation {
   std::string name;
+  std::string about = "{}";  ///< what the policy is (Policy::about, JSON text)
   std::vector<std::vector<double>> episodes;  ///< per instance: cumulative reward after steps 1..T
   std::vector<std::vector<double>> steps;     ///< per instance: reward of each step 1..T
   std::vector<std::vector<double>> costs;     ///< per instance: path length after steps 1..T

@@ -43,6 +43,39 @@ void export_snapshot_3d(const ProblemInstance& inst, const PolicyEvaluation& p, 
 
 nlohmann::json ci_json(double low, double high) { return nlohmann::json::array({low, high}); }
 
+}  // namespace
+
+std::string about_summary(const std::string& about_text) {
+  const nlohmann::json a = nlohmann::json::parse(about_text, nullptr, false);
+  if (!a.is_object()) return "unknown";
+  const std::string kind = a.value("kind", std::string("unknown"));
+  std::ostringstream s;
+  auto planner = [&](const nlohmann::json& p) {
+    s << "planner exponents " << p.value("exponents", nlohmann::json::array()).dump() << ", local search "
+      << p.value("local_search", std::string("?"));
+  };
+  if (kind == "heuristic") {
+    s << "heuristic, λ = " << a.value("lambda", 0.0);
+  } else if (kind == "learned") {
+    s << a.value("algorithm", std::string("unrecorded"));
+    if (a.contains("label_source")) {
+      s << ": labels from " << a["label_source"].get<std::string>() << " roll-outs, " << a.value("label", std::string("?"))
+        << ", " << (a["actions_per_state"].is_string() ? std::string("every action") : a["actions_per_state"].dump() + " actions")
+        << " per state, " << a.value("regressor", std::string("?"));
+      if (a.contains("objective")) s << " (" << a["objective"].get<std::string>() << ")";
+    }
+  } else if (kind == "clairvoyant" && a.contains("planner")) {
+    s << "clairvoyant, " << (a.value("replan", true) ? "re-planning" : "open loop") << ", ";
+    planner(a["planner"]);
+  } else {
+    s << kind;
+    if (a.contains("what")) s << ": " << a["what"].get<std::string>();
+  }
+  return s.str();
+}
+
+namespace {
+
 /// The learned policies' shares of the gap from the best heuristic to each reference that was run.
 nlohmann::json gap_shares_json(const Evaluation& eval, const ExperimentConfig& c) {
   nlohmann::json out = nlohmann::json::object();
@@ -99,7 +132,10 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
   nlohmann::json policies = nlohmann::json::object();
   for (const auto& p : eval.policies) {
     nlohmann::json pj;
-    pj["final"] = {{"mean", p.final.mean}, {"ci95", {p.final.low, p.final.high}}, {"n", p.final.n}};
+    // These intervals are over instances (Student t); the paired ones below are clustered by world.
+    pj["final"] = {{"mean", p.final.mean}, {"ci95", {p.final.low, p.final.high}}, {"n", p.final.n}, {"unit", "instance"}};
+    pj["about"] = nlohmann::json::parse(p.about, nullptr, false);
+    if (!pj["about"].is_object()) pj["about"] = {{"kind", "unknown"}};
     nlohmann::json per_step = nlohmann::json::array(), per_ci = nlohmann::json::array();
     for (const auto& m : p.per_step) {
       per_step.push_back(m.mean);
@@ -110,6 +146,7 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
     pj["final_per_instance"] = finals;
     pj["per_step"] = per_step;
     pj["per_step_ci95"] = per_ci;
+    pj["per_step_ci95_unit"] = "instance";
     double cost = 0;
     for (double x : p.final_cost) cost += x;
     pj["mean_path_length"] = p.final_cost.empty() ? 0.0 : cost / p.final_cost.size();
@@ -165,7 +202,8 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const std::
   }
   md << "Cumulative reward = ΔF summed over the steps, normalised by F(V) (the coverage all nodes together "
         "reach; here on average " << eval.coverable_fraction.mean * 100 << "% of all object cells).\n\n";
-  md << "| policy | final reward (mean) | 95% CI | mean path length |\n|---|---|---|---|\n";
+  md << "| policy | what it is | final reward (mean) | 95% CI (over instances) | mean path length |\n"
+        "|---|---|---|---|---|\n";
   std::vector<const PolicyEvaluation*> order;
   for (const auto& p : eval.policies) order.push_back(&p);
   std::sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->final.mean > b->final.mean; });
@@ -173,9 +211,9 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const std::
     double cost = 0;
     for (double x : p->final_cost) cost += x;
     char buf[256];
-    std::snprintf(buf, sizeof buf, "| %s | %.4f | [%.4f, %.4f] | %.1f |\n", p->name.c_str(), p->final.mean,
-                  p->final.low, p->final.high, p->final_cost.empty() ? 0.0 : cost / p->final_cost.size());
-    md << buf;
+    std::snprintf(buf, sizeof buf, " | %.4f | [%.4f, %.4f] | %.1f |\n", p->final.mean, p->final.low, p->final.high,
+                  p->final_cost.empty() ? 0.0 : cost / p->final_cost.size());
+    md << "| " << p->name << " | " << about_summary(p->about) << buf;
   }
   if (const auto best = best_heuristic(eval)) {
     const PolicyEvaluation& h = eval.policies[*best];

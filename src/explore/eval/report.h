@@ -17,6 +17,10 @@ namespace explore {
 /// `instances`, `coverable_fraction`, `wall_seconds`, `threads`, `version`.
 nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& config, const nlohmann::json& resolved);
 
+/// One line for tables: what a policy is, from its Policy::about() text ("heuristic, λ = 0.1",
+/// "ExpLOre-API: labels from learner roll-outs, ...", "clairvoyant, re-planning, planner ...").
+std::string about_summary(const std::string& about);
+
 /// Writes `results` (the results_json document, as text) to results.json, and curves.png, one
 /// snapshots_<policy>.png per policy and report.md into `dir`.
 void write_report(const Evaluation& eval, const ExperimentConfig& config, const std::string& results,

@@ -30,6 +30,21 @@ std::string default_test_log(const std::string& out_dir) {
   return ((parent.empty() ? std::filesystem::path(".") : parent) / "test_looks.jsonl").string();
 }
 
+int count_test_looks(const std::string& log, const nlohmann::json& resolved) {
+  const std::string hash = test_split_hash(resolved);
+  int looks = 0;
+  std::ifstream in(log);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("config_hash"))
+      throw InputError(log + ": line " + std::to_string(n) + " is not a test-look record");
+    looks += j["config_hash"] == hash;
+  }
+  return looks;
+}
+
 TestLook record_test_look(const std::string& log, const nlohmann::json& resolved, const std::string& config_path,
                           const std::string& out_dir, const std::vector<std::string>& policies) {
   TestLook out;
@@ -37,17 +52,7 @@ TestLook record_test_look(const std::string& log, const nlohmann::json& resolved
   const std::string hash = test_split_hash(resolved);
   const std::filesystem::path folder = std::filesystem::path(log).parent_path();
   if (!folder.empty()) ensure_directory(folder.string());
-  {
-    std::ifstream in(log);
-    std::string line;
-    for (int n = 1; std::getline(in, line); ++n) {
-      if (line.empty()) continue;
-      const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-      if (j.is_discarded() || !j.is_object() || !j.contains("config_hash"))
-        throw InputError(log + ": line " + std::to_string(n) + " is not a test-look record");
-      out.looks += j["config_hash"] == hash;
-    }
-  }
+  out.looks = count_test_looks(log, resolved);
   char when[32];
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm utc{};

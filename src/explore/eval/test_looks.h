@@ -21,9 +21,12 @@ struct TestLook {
   int looks = 0;       ///< entries with this config hash, this one included
 };
 
+/// The entries of `log` with the hash of `resolved` (0 when the log does not exist). A malformed line is
+/// an InputError naming the log and the line; the evaluation checks this before it runs.
+int count_test_looks(const std::string& log, const nlohmann::json& resolved);
+
 /// Appends {time, commit, config_hash, config_path, out, policies} as one JSON line to `log` (created
-/// with its folder when missing) and counts this hash's entries. A malformed line is an InputError
-/// naming the log and the line.
+/// with its folder when missing) and counts this hash's entries, this one included.
 TestLook record_test_look(const std::string& log, const nlohmann::json& resolved, const std::string& config_path,
                           const std::string& out_dir, const std::vector<std::string>& policies);
 

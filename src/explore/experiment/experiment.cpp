@@ -245,6 +245,13 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   c.threads = t.get_int("threads", c.threads);
   if (c.threads < 0) throw InputError(t.where("threads") + " must be >= 0 (0 = all cores)");
   c.policy.lambda = t.get_double("lambda", c.policy.lambda);
+  for (int m = 0; m < kMetricCount; ++m) {  // lambdas.NAME: a heuristic's own λ (any other name is an unknown key)
+    const std::string key = std::string("lambdas.") + metric_name(m);
+    if (!t.has(key)) continue;
+    const double l = t.get_double(key, c.policy.lambda);
+    if (!(l >= 0) || std::isinf(l)) throw InputError(t.where(key) + " must be a finite number >= 0");
+    c.policy.heuristic_lambda[metric_name(m)] = l;
+  }
   read_oracle_planner(t, c.policy.oracle);
   if (!(c.policy.lambda >= 0) || std::isinf(c.policy.lambda)) throw InputError(t.where("lambda") + " must be a finite number >= 0");
   c.policies = t.get_strings("policies", builtin_policy_names());

@@ -1,9 +1,19 @@
 #include "explore/learn/learned_policy.h"
 
+#include <nlohmann/json.hpp>
+
 #include "explore/core/error.h"
 #include "explore/learn/features.h"
 
 namespace explore {
+
+std::string LearnedPolicy::about() const {
+  nlohmann::json j = nlohmann::json::parse(model_->about(), nullptr, false);
+  if (!j.is_object()) j = nlohmann::json::object();
+  if (!j.contains("algorithm")) j["algorithm"] = "unrecorded (a model file older than format version 5)";
+  j["kind"] = "learned";
+  return j.dump();
+}
 
 int LearnedPolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
   const std::vector<FeatureVector> features = compute_features(ep, feasible, model_->features());

@@ -14,6 +14,9 @@ class LearnedPolicy : public Policy {
   std::string name() const override { return name_; }
   /// Ties go to the lowest node index.
   int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
+  /// kind "learned" and the model's own description (QModel::about: its algorithm and how its labels
+  /// were made; "unrecorded" for a model file older than format version 5).
+  std::string about() const override;
 
  private:
   std::shared_ptr<const QModel> model_;

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
 
 #include "explore/core/checked_file.h"
 #include "explore/core/error.h"
@@ -95,9 +96,10 @@ std::vector<double> QModel::predict(const std::vector<FeatureVector>& rows) cons
   return out;
 }
 
-std::string QModel::payload_header(const std::string& kind, const FeatureMask& mask) {
+std::string QModel::payload_header(const std::string& kind, const FeatureMask& mask, const std::string& about) {
   // u32 kind length, kind, u32 feature count, per feature u32 name length, name and one byte (1: the
-  // model sees it, 0: held at 0); the library bytes follow (little-endian).
+  // model sees it, 0: held at 0), u32 length and the `about` JSON text; the library bytes follow
+  // (little-endian).
   std::string payload;
   put_u32(payload, static_cast<std::uint32_t>(kind.size()));
   payload += kind;
@@ -108,11 +110,13 @@ std::string QModel::payload_header(const std::string& kind, const FeatureMask& m
     payload += name;
     payload += static_cast<char>(mask.on[static_cast<std::size_t>(i)] ? 1 : 0);
   }
+  put_u32(payload, static_cast<std::uint32_t>(about.size()));
+  payload += about;
   return payload;
 }
 
 void QModel::save(const std::string& path) const {
-  write_checked_file(path, "model", kFormatVersion, payload_header(kind_, mask_) + impl_->serialize());
+  write_checked_file(path, "model", kFormatVersion, payload_header(kind_, mask_, about_) + impl_->serialize());
 }
 
 QModel QModel::load(const std::string& path) {
@@ -157,6 +161,14 @@ QModel QModel::load(const std::string& path) {
     }
   }
   check_features(names, path);
+  if (version >= 5) {
+    const std::uint32_t len = u32_at(at);
+    if (len > (1u << 20) || payload.size() < at + 4 + len) throw InputError(path + ": truncated model description");
+    m.about_ = payload.substr(at + 4, len);
+    const nlohmann::json about = nlohmann::json::parse(m.about_, nullptr, false);
+    if (about.is_discarded() || !about.is_object()) throw InputError(path + ": malformed model description");
+    at += 4 + len;
+  }
   m.impl_ = find_regressor_kind(m.kind_, path + ": regressor").load(payload.substr(at), path);
   return m;
 }

@@ -12,11 +12,12 @@ namespace explore {
 
 class QModel {
  public:
-  /// Model file format version. Version 4 records the names of the features this build computes and,
-  /// for each, whether the model sees it (FeatureMask); version 3 recorded the names only (every one
-  /// seen), and version 2 files are read as having the 16 features those builds computed. A file whose
-  /// names differ from this build's is refused, naming the first difference. Other versions are refused.
-  static constexpr std::uint32_t kFormatVersion = 4;
+  /// Model file format version. Version 5 adds what the model is (`about`: how it was trained, as JSON
+  /// text). Version 4 records the names of the features this build computes and, for each, whether the
+  /// model sees it (FeatureMask); version 3 recorded the names only (every one seen), and version 2
+  /// files are read as having the 16 features those builds computed. A file whose names differ from
+  /// this build's is refused, naming the first difference. Other versions are refused.
+  static constexpr std::uint32_t kFormatVersion = 5;
 
   /// Trains on (x, y); deterministic for a seed whatever the thread count. Requires x.size() == y.size() > 0.
   /// `threads` > 0 caps XGBoost's training threads (the run's thread setting; XGBoost's default of all
@@ -32,6 +33,11 @@ class QModel {
   std::vector<double> predict(const std::vector<FeatureVector>& rows) const;
   const std::string& kind() const { return kind_; }
   const FeatureMask& features() const { return mask_; }
+  /// What the model is, as a JSON object's text: the label source (train.rollout), the label type, the
+  /// actions labelled per state, the regressor and the oracle of its labels (learn/trainer.h,
+  /// describe_training). "{}" for a file older than version 5, which did not record it.
+  const std::string& about() const { return about_; }
+  void set_about(std::string about) { about_ = std::move(about); }
 
   /// Saves in a checked container (kind "model": format version, regressor kind, the feature names in
   /// order, library bytes, checksum), atomically.
@@ -41,14 +47,17 @@ class QModel {
   /// build computes (the message lists the first difference).
   static QModel load(const std::string& path);
   /// The payload of a model file of this build before its library bytes: regressor kind, every feature
-  /// name and whether the model sees it. save() writes it; tests and fuzz targets wrap library bytes in it.
-  static std::string payload_header(const std::string& kind, const FeatureMask& mask = FeatureMask::all());
+  /// name and whether the model sees it, and `about`. save() writes it; tests and fuzz targets wrap
+  /// library bytes in it.
+  static std::string payload_header(const std::string& kind, const FeatureMask& mask = FeatureMask::all(),
+                                    const std::string& about = "{}");
   /// Loads once per path and shares the (read-only, thread-safe) model.
   static std::shared_ptr<const QModel> load_shared(const std::string& path);
 
  private:
   std::string kind_;
   FeatureMask mask_ = FeatureMask::all();
+  std::string about_ = "{}";
   std::shared_ptr<const Regressor> impl_;
 };
 

@@ -25,6 +25,23 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
 
+std::string describe_training(const TrainConfig& t) {
+  nlohmann::json j;
+  j["algorithm"] = t.rollout == "oracle" ? "ExpLOre" : t.rollout == "learner" ? "ExpLOre-API" : "ExpLOre-mixture";
+  j["label_source"] = t.rollout;
+  j["label"] = t.label;
+  j["actions_per_state"] = t.query_all_actions ? nlohmann::json("all") : nlohmann::json(t.actions_per_state);
+  j["regressor"] = t.regressor.kind;
+  if (t.regressor.kind == "xgboost_boosted") j["objective"] = t.regressor.boost.objective;
+  j["oracle"] = {{"exponents", t.oracle.exponents},
+                 {"local_search", local_search_name(t.oracle.local_search)},
+                 {"replan", t.oracle.replan}};
+  j["iterations"] = t.iterations;
+  j["online"] = t.online;
+  j["validation_stream"] = stream_name(Stream::Validation);
+  return j.dump();
+}
+
 MeanCI validate_model(const TrainContext& ctx, const std::shared_ptr<const QModel>& model, int threads) {
   // One unit per validation episode, over the MPI ranks (if any) and their threads.
   const auto payloads = Cluster::map_all(ctx.validation_instances.size(), threads, [&](std::size_t i) {
@@ -233,9 +250,10 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     std::vector<FeatureVector> x;
     std::vector<float> y;
     for (std::size_t k : rows) x.push_back(train_set[k].features), y.push_back(train_set[k].q);
-    auto model = std::make_shared<const QModel>(
-        QModel::train(x, y, ctx.train.regressor, derive_seed(ctx.seed, "forest", {static_cast<std::uint64_t>(i)}), threads,
-                      ctx.train.features, state_groups(train_set, rows)));
+    QModel trained = QModel::train(x, y, ctx.train.regressor, derive_seed(ctx.seed, "forest", {static_cast<std::uint64_t>(i)}),
+                                   threads, ctx.train.features, state_groups(train_set, rows));
+    trained.set_about(describe_training(ctx.train));
+    auto model = std::make_shared<const QModel>(std::move(trained));
     rec.train_seconds = seconds_since(t1);
 
     const auto t2 = Clock::now();

@@ -54,7 +54,7 @@ struct TrainConfig {
   /// plan per label, and what a clairvoyant oracle that executes its plan collects) or re-planning.
   OracleConfig oracle = open_loop_oracle();
   /// Who rolls out after the exploratory action to form the label: "oracle" (the paper: Q^{π_OR}),
-  /// "learner" (the current π̂_i, as in LOLS / AggreVaTe with the learner as reference: the label then
+  /// "learner" (the current π̂_i: approximate policy iteration, LOLS's learned roll-out; the label then
   /// values what the robot itself will make of the information), or "mixture" (oracle with probability
   /// β_i per data point, else the learner). Without a learner yet (iteration 1) the oracle rolls out.
   std::string rollout = "oracle";
@@ -78,6 +78,14 @@ double mixture_beta(const TrainConfig& train, int iteration);
 /// Q^{π_OR}_{T−t+1}(s, φ, a) for the episode's current state s and feasible action a: the reward of a
 /// plus what the oracle's roll-out from s ∪ a to the horizon covers, normalised by F(V).
 double oracle_q_label(const Episode& episode, int action, const OracleConfig& oracle);
+
+/// What a model trained with `train` is, as a JSON object's text (QModel::about): `algorithm` (the
+/// name tables show: "ExpLOre" for oracle roll-outs, the paper's; "ExpLOre-API" for the learner's own
+/// roll-outs, approximate policy iteration, to which the paper's bound against the oracle does not
+/// apply; "ExpLOre-mixture"), `label_source` (oracle / learner / mixture), `label` (advantage / q),
+/// `actions_per_state` ("all" or a count), `regressor` (and its objective), `oracle` (exponents,
+/// local_search, replan: the planner behind oracle labels), `iterations`, `validation_stream`.
+std::string describe_training(const TrainConfig& train);
 
 /// Q of action a at the episode's state when `policy` rolls out after it: R(a) plus the rewards the
 /// policy collects to the horizon (executed as an episode, belief updates included).

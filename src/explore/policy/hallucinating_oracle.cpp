@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "explore/core/error.h"
@@ -10,6 +11,19 @@
 #include "explore/episode/episode.h"
 
 namespace explore {
+
+std::string HallucinatingOraclePolicy::about() const {
+  nlohmann::json j{{"kind", "yardstick"},
+                   {"what", "argmax of the oracle's Q averaged over a posterior of prior worlds"},
+                   {"pool_size", settings_.pool_size},
+                   {"epsilon", settings_.epsilon},
+                   {"top_k", settings_.top_k}};
+  if (pool_)
+    j["planner"] = {{"exponents", pool_->oracle.exponents},
+                    {"local_search", local_search_name(pool_->oracle.local_search)},
+                    {"replan", pool_->oracle.replan}};
+  return j.dump();
+}
 
 const std::vector<std::shared_ptr<const World>>& HallucinationPool::worlds_for(const GridGeometry& g) const {
   for (const auto& group : groups)

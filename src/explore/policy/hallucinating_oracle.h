@@ -52,6 +52,7 @@ class HallucinatingOraclePolicy : public Policy {
   /// pool worlds the decision's value averaged over: those with a weight above 0 in double precision,
   /// at most top_k).
   std::vector<std::pair<std::string, std::vector<double>>> diagnostics() const override;
+  std::string about() const override;
 
   /// Posterior weights of the pool worlds at the last decision (pool order; 0 for a pool world in
   /// which no node sees any object, which cannot define a reward). ε keeps every log-weight finite, but

@@ -1,8 +1,13 @@
 #include "explore/policy/heuristic.h"
 
+#include <nlohmann/json.hpp>
 #include <vector>
 
 namespace explore {
+
+std::string HeuristicPolicy::about() const {
+  return nlohmann::json{{"kind", "heuristic"}, {"metric", metric_name(metric_)}, {"lambda", lambda_}}.dump();
+}
 
 int HeuristicPolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
   std::vector<double> gain(feasible.size()), dist(feasible.size());

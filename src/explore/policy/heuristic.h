@@ -15,6 +15,7 @@ class HeuristicPolicy : public Policy {
   HeuristicPolicy(Metric metric, double lambda) : HeuristicPolicy(static_cast<int>(metric), lambda) {}
   std::string name() const override { return metric_name(metric_); }
   int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
+  std::string about() const override;
 
  private:
   int metric_;
@@ -26,6 +27,7 @@ class RandomPolicy : public Policy {
  public:
   std::string name() const override { return "random"; }
   int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
+  std::string about() const override { return R"({"kind": "baseline", "what": "a feasible node uniformly at random"})"; }
 };
 
 /// Clairvoyant one-step greedy: the node with the largest true marginal coverage (ties: nearest).
@@ -33,6 +35,9 @@ class GreedyPolicy : public Policy {
  public:
   std::string name() const override { return "greedy"; }
   int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
+  std::string about() const override {
+    return R"({"kind": "clairvoyant", "what": "one-step greedy on the true marginal coverage"})";
+  }
 };
 
 }  // namespace explore

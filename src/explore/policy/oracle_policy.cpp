@@ -1,8 +1,27 @@
 #include "explore/policy/oracle_policy.h"
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 
 namespace explore {
+
+namespace {
+nlohmann::json planner_json(const OracleConfig& c) {
+  return {{"exponents", c.exponents}, {"local_search", local_search_name(c.local_search)}};
+}
+}  // namespace
+
+std::string OraclePolicy::about() const {
+  return nlohmann::json{{"kind", "clairvoyant"}, {"replan", replan_}, {"planner", planner_json(planner_)}}.dump();
+}
+
+std::string OracleArgmaxQPolicy::about() const {
+  return nlohmann::json{{"kind", "clairvoyant"},
+                        {"what", "argmax of the true Q of the oracle's roll-out"},
+                        {"replan", oracle_.replan},
+                        {"planner", planner_json(oracle_)}}
+      .dump();
+}
 
 int OraclePolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
   const bool plan_valid = !plan_.empty() && std::binary_search(feasible.begin(), feasible.end(), plan_.front());

@@ -15,6 +15,7 @@ class OraclePolicy : public Policy {
   OraclePolicy(bool replan, OracleConfig planner = {}) : replan_(replan), planner_(std::move(planner)) {}
   std::string name() const override { return replan_ ? "oracle" : "oracle_open_loop"; }
   int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
+  std::string about() const override;
 
  private:
   bool replan_;
@@ -31,6 +32,7 @@ class OracleArgmaxQPolicy : public Policy {
   explicit OracleArgmaxQPolicy(OracleConfig oracle) : oracle_(oracle) {}
   std::string name() const override { return "oracle_argmax_q"; }
   int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
+  std::string about() const override;
 
  private:
   OracleConfig oracle_;

@@ -2,6 +2,7 @@
 // The built-in policies by name. The Policy interface itself lives beside the episode runner
 // (episode/policy.h); new policies register a factory in policy/registry.cpp.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -37,6 +38,13 @@ struct PolicySettings {
   /// λ in the heuristic score IG(v)/ΣIG − λ·d(v)/Σd (sums over the feasible nodes). λ = 0.1 (chosen by the sweep in docs/CONFIG.md) lets the gain dominate and breaks near-ties toward closer nodes; λ = 1 would weigh a
   /// candidate's share of the total gain and its share of the total travel distance equally.
   double lambda = 0.1;
+  /// `lambdas`: a heuristic's own λ by policy name, chosen per preset on dev (scripts/tune-lambda.sh,
+  /// docs/baselines/); a heuristic without an entry uses `lambda`.
+  std::map<std::string, double> heuristic_lambda;
+  double lambda_for(const std::string& heuristic) const {
+    const auto it = heuristic_lambda.find(heuristic);
+    return it == heuristic_lambda.end() ? lambda : it->second;
+  }
   HallucinationSettings hallucination;
   /// The clairvoyant planner (oracle.exponents, oracle.local_search) of the oracle policies and of
   /// every oracle roll-out; `replan` is train.oracle_replan, the roll-out behind Q^{π_OR} for

@@ -21,7 +21,7 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> r = [] {
     std::vector<std::pair<std::string, Factory>> v;
     for (int m = 0; m < kMetricCount; ++m)
-      v.emplace_back(metric_name(m), [m](const PolicySettings& s) { return std::make_unique<HeuristicPolicy>(m, s.lambda); });
+      v.emplace_back(metric_name(m), [m](const PolicySettings& s) { return std::make_unique<HeuristicPolicy>(m, s.lambda_for(metric_name(m))); });
     v.emplace_back("random", [](const PolicySettings&) { return std::make_unique<RandomPolicy>(); });
     v.emplace_back("greedy", [](const PolicySettings&) { return std::make_unique<GreedyPolicy>(); });
     v.emplace_back("oracle", [](const PolicySettings& s) { return std::make_unique<OraclePolicy>(true, s.oracle); });
