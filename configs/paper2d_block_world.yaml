@@ -25,3 +25,13 @@ train:
   points_per_iteration: 100
   worlds: 10
   node_sets: 10
+
+# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh
+# on paper2d_block_world's dev split (docs/baselines/lambda_paper2d_block_world.md).
+lambdas:
+  average_entropy: 0.03
+  occlusion_aware: 10
+  unobserved_voxel: 10
+  rear_side_voxel: 0
+  rear_side_entropy: 0
+  proximity_count: 0

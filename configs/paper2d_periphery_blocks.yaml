@@ -25,3 +25,13 @@ train:
   points_per_iteration: 100
   worlds: 10
   node_sets: 10
+
+# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh
+# on paper2d_periphery_blocks's dev split (docs/baselines/lambda_paper2d_periphery_blocks.md).
+lambdas:
+  average_entropy: 0.03
+  occlusion_aware: 3
+  unobserved_voxel: 1
+  rear_side_voxel: 0
+  rear_side_entropy: 0.03
+  proximity_count: 0

@@ -25,3 +25,13 @@ train:
   points_per_iteration: 100
   worlds: 10
   node_sets: 10
+
+# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh
+# on paper2d_poisson_disks's dev split (docs/baselines/lambda_paper2d_poisson_disks.md).
+lambdas:
+  average_entropy: 0.1
+  occlusion_aware: 3
+  unobserved_voxel: 0.3
+  rear_side_voxel: 0.03
+  rear_side_entropy: 10
+  proximity_count: 0.03

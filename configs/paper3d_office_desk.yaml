@@ -40,3 +40,13 @@ train:
   node_sets: 1
   validation_worlds: 8
   validation_node_sets: 1
+
+# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh
+# on paper3d_office_desk's dev split (docs/baselines/lambda_paper3d_office_desk.md).
+lambdas:
+  average_entropy: 0.1
+  occlusion_aware: 0.3
+  unobserved_voxel: 0.3
+  rear_side_voxel: 3
+  rear_side_entropy: 10
+  proximity_count: 3

@@ -18,3 +18,13 @@ eval:
 # docs/REPRODUCTION.md; the default for imported maps is geodesic (around walls): --set travel.cost=geodesic.
 travel:
   cost: euclidean
+
+# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh
+# on real2d_train's dev split (docs/baselines/lambda_real2d_train.md).
+lambdas:
+  average_entropy: 0.03
+  occlusion_aware: 10
+  unobserved_voxel: 0.03
+  rear_side_voxel: 10
+  rear_side_entropy: 10
+  proximity_count: 10

@@ -48,3 +48,13 @@ train:
              ig_rear_side_entropy, ig_proximity_count, distance_rel_max, distance_rel_budget, bearing_cos,
              bearing_sin, heading_change_cos, heading_change_sin, travelled, remaining_budget, time,
              unknown_visible_frac]
+
+# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh
+# on real2d_train's dev split (docs/baselines/lambda_real2d_train.md).
+lambdas:
+  average_entropy: 0.03
+  occlusion_aware: 10
+  unobserved_voxel: 0.03
+  rear_side_voxel: 10
+  rear_side_entropy: 10
+  proximity_count: 10

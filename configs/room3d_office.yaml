@@ -48,3 +48,13 @@ train:
   node_sets: 1
   validation_worlds: 8
   validation_node_sets: 1
+
+# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh
+# on room3d_office's dev split (docs/baselines/lambda_room3d_office.md).
+lambdas:
+  average_entropy: 1
+  occlusion_aware: 3
+  unobserved_voxel: 3
+  rear_side_voxel: 10
+  rear_side_entropy: 10
+  proximity_count: 10

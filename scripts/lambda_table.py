@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """The λ tuning table of scripts/tune-lambda.sh (standard library only): per heuristic, its mean dev final
 reward at every λ of the grid, and the λ chosen (the highest mean; ties: the smaller λ).
-Usage: lambda_table.py [--yaml] PRESET CONFIG RUN_DIR... (RUN_DIR ends in lambda_L, with a results.json)
---yaml prints the `lambdas:` block for the preset instead of the table."""
+Usage: lambda_table.py [--yaml | --write CONFIG_FILE...] PRESET CONFIG RUN_DIR...
+(RUN_DIR ends in lambda_L, with a results.json). --yaml prints the `lambdas:` block for the preset
+instead of the table; --write puts that block at the end of each CONFIG_FILE (comma-separated),
+replacing the block an earlier run wrote there (it starts with the MARK comment line)."""
 import json
 import os
 import subprocess
@@ -12,11 +14,33 @@ HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_si
               "rear_side_entropy", "proximity_count"]
 
 
+MARK = "# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh"
+
+
+def write_block(path, block):
+    """Replaces the marked `lambdas:` block of a config file (or appends one)."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    if MARK in lines:
+        start = lines.index(MARK)
+        end = start + 1
+        while end < len(lines) and (lines[end].startswith("lambdas:") or lines[end].startswith("  ")):
+            end += 1
+        lines[start:end] = []
+    while lines and not lines[-1].strip():
+        lines.pop()
+    with open(path, "w") as f:
+        f.write("\n".join(lines + [""] + block) + "\n")
+
+
 def main():
     args = sys.argv[1:]
     yaml = bool(args) and args[0] == "--yaml"
+    targets = []
     if yaml:
         args = args[1:]
+    elif args and args[0] == "--write":
+        targets, args = args[1].split(","), args[2:]
     if len(args) < 3:
         sys.exit(__doc__)
     preset, config, runs = args[0], args[1], args[2:]
@@ -36,11 +60,14 @@ def main():
             table.setdefault(h, {})[lam] = r["policies"][h]["final"]["mean"]
     grid = sorted(next(iter(table.values())))
     chosen = {h: max(grid, key=lambda l: (table[h][l], -l)) for h in HEURISTICS}
+    block = [MARK, f"# on {preset}'s dev split (docs/baselines/lambda_{preset}.md).", "lambdas:"]
+    block += [f"  {h}: {chosen[h]:g}" for h in HEURISTICS]
     if yaml:
-        print(f"# {preset}: λ per heuristic, chosen on dev (docs/baselines/lambda_{preset}.md)")
-        print("lambdas:")
-        for h in HEURISTICS:
-            print(f"  {h}: {chosen[h]:g}")
+        print("\n".join(block))
+        return
+    if targets:
+        for t in targets:
+            write_block(t, block)
         return
     try:
         commit = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], capture_output=True, text=True,
@@ -55,9 +82,16 @@ def main():
           "holds. Test numbers compare against these tuned baselines.\n")
     print("| heuristic | " + " | ".join(f"λ = {l:g}" for l in grid) + " | chosen |")
     print("|---|" + "---|" * len(grid) + "---|")
+    edge = []
     for h in HEURISTICS:
         cells = [f"**{table[h][l]:.4f}**" if l == chosen[h] else f"{table[h][l]:.4f}" for l in grid]
-        print(f"| {h} | " + " | ".join(cells) + f" | {chosen[h]:g} |")
+        mark = " (grid's largest)" if chosen[h] == grid[-1] and grid[-1] > 0 else ""
+        if mark:
+            edge.append(h)
+        print(f"| {h} | " + " | ".join(cells) + f" | {chosen[h]:g}{mark} |")
+    if edge:
+        print(f"\n{', '.join(edge)}: chosen at the largest λ of the grid, so a larger λ might do better "
+              "(the distance term then dominates the gain).")
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@ import sys
 
 VARIANTS = [("gcb", "[1]", "none"), ("family", "[1, 0.5, 0]", "none"), ("family_best", "[1, 0.5, 0]", "best"),
             ("family_each", "[1, 0.5, 0]", "each"), ("pair_best", "[1, 0]", "best")]
+DEFAULT = "pair_best"  # oracle.exponents [1, 0], oracle.local_search best: the defaults this table chose
 
 
 def load(path):
@@ -69,9 +70,11 @@ def sweep(d):
              "preset's dev split with `policies=[greedy,oracle,oracle_open_loop]` and the planner set by "
              "`oracle.exponents` and `oracle.local_search` (docs/CONFIG.md, \"Oracle\"). Each cell is the mean "
              "final reward of `oracle` (re-planning every step); the last columns are greedy's (one-step "
-             "clairvoyant), and the wall time of the whole evaluation of the default variant against GCB alone "
-             "(2 threads; it includes building the instances and greedy's episodes).", "",
-             "| preset | instances | " + " | ".join(f"{v} ({e}, {ls})" for v, e, ls in VARIANTS) +
+             f"clairvoyant), oracle_open_loop's with the default planner ({DEFAULT}: the defaults), and the wall "
+             "time of the whole evaluation of the default against GCB alone (2 threads; it includes building "
+             "the instances and greedy's episodes).", "",
+             "| preset | instances | " + " | ".join(f"{v}{' (default)' if v == DEFAULT else ''} ({e}, {ls})"
+                                                   for v, e, ls in VARIANTS) +
              " | greedy | oracle_open_loop (default) | wall time, default / gcb (s) |",
              "|---|---|" + "---|" * len(VARIANTS) + "---|---|---|"]
     for preset in sorted(os.listdir(d)):
@@ -89,9 +92,9 @@ def sweep(d):
             cell = f"{means[v]:.4f}"
             cells.append(f"**{cell}**" if means[v] == best else cell)
         any_r = next(iter(res.values()))
-        default = res.get("family_best", any_r)
-        wall = (f"{res['family_best']['wall_seconds']:.1f} / {res['gcb']['wall_seconds']:.1f}"
-                if "family_best" in res and "gcb" in res else "–")
+        default = res.get(DEFAULT, any_r)
+        wall = (f"{res[DEFAULT]['wall_seconds']:.1f} / {res['gcb']['wall_seconds']:.1f}"
+                if DEFAULT in res and "gcb" in res else "–")
         lines.append(f"| {preset} | {any_r['instances']} | " + " | ".join(cells) +
                      f" | {any_r['policies']['greedy']['final']['mean']:.4f} | "
                      f"{default['policies']['oracle_open_loop']['final']['mean']:.4f} | {wall} |")

@@ -5,9 +5,10 @@
 # final reward is chosen for each (ties: the smaller λ).
 #   scripts/tune-lambda.sh [OUT_DIR=out/tune-lambda] [PRESET...]
 # PRESET: a name of configs/ without .yaml (default: the four paper 2D presets, real2d_train and the
-# three 3D presets). GRID (default "0 0.03 0.1 0.3 1 3"), THREADS (default: all cores), EXPLORE_BIN.
+# three 3D presets). GRID (default "0 0.03 0.1 0.3 1 3 10"), THREADS (default: all cores), EXPLORE_BIN.
 # Writes OUT_DIR/PRESET/lambda_L/results.json, docs/baselines/lambda_PRESET.md (scripts/lambda_table.py)
-# and prints the `lambdas:` block to put into configs/PRESET.yaml. Finished runs are kept.
+# and the `lambdas:` block at the end of configs/PRESET.yaml (real2d_train's also into
+# configs/real2d_maps.yaml). Finished runs are kept.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/tune-lambda}
@@ -15,7 +16,7 @@ shift || true
 presets=("$@")
 ((${#presets[@]})) || presets=(paper2d_parallel_lines paper2d_periphery_blocks paper2d_poisson_disks paper2d_block_world
                                real2d_train paper3d_office_desk room3d_office room3d_construction_site)
-grid=${GRID:-"0 0.03 0.1 0.3 1 3"}
+grid=${GRID:-"0 0.03 0.1 0.3 1 3 10"}
 bin=${EXPLORE_BIN:-./build/explore}
 threads=${THREADS:-0}
 [[ -x $bin ]] || scripts/build.sh
@@ -34,6 +35,10 @@ for preset in "${presets[@]}"; do
       --set "policies=[$heuristics]" --set lambda="$l" --set "lambdas={}"
   done
   python3 scripts/lambda_table.py "$preset" "$config" "${runs[@]}" > "docs/baselines/lambda_$preset.md"
-  echo "tune-lambda: wrote docs/baselines/lambda_$preset.md"
-  python3 scripts/lambda_table.py --yaml "$preset" "$config" "${runs[@]}"
+  # The chosen λs go into the preset; the real maps are evaluated with the λs of the buildings the
+  # real-map model was trained on (nothing is chosen on the maps themselves).
+  targets=$config
+  [[ $preset == real2d_train ]] && targets+=",configs/real2d_maps.yaml"
+  python3 scripts/lambda_table.py --write "$targets" "$preset" "$config" "${runs[@]}"
+  echo "tune-lambda: wrote docs/baselines/lambda_$preset.md and the lambdas: of $targets"
 done

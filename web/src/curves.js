@@ -53,7 +53,7 @@ export function renderCurves(container, results, order) {
     scales: { x: { time: false }, y: { range: (u, min, max) => [0, Math.max(0.05, max * 1.05)] } },
     axes: [
       { label: 'step', stroke: '#4a5160', grid: { stroke: '#eceef2' }, ticks: { stroke: '#d5d9e0' }, incrs: [1, 2, 5, 10, 20, 50, 100] },
-      { label: 'cumulative reward', stroke: '#4a5160', grid: { stroke: '#eceef2' }, ticks: { stroke: '#d5d9e0' }, values: (u, v) => v.map((x) => x.toFixed(2)), size: 56 },
+      { label: 'cumulative reward (bands: 95% CI over instances)', stroke: '#4a5160', grid: { stroke: '#eceef2' }, ticks: { stroke: '#d5d9e0' }, values: (u, v) => v.map((x) => x.toFixed(2)), size: 56 },
     ],
     cursor: { points: { size: 7 } },
     legend: { live: true },

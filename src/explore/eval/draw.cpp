@@ -107,7 +107,7 @@ void draw_curves(const std::vector<Curve>& curves, const std::string& title, con
   cairo_save(cr);
   cairo_move_to(cr, 22, top + ph / 2);
   cairo_rotate(cr, -M_PI / 2);
-  draw_text(cr, 0, 0, "cumulative reward (mean, 95% CI)", 14, 0.5);
+  draw_text(cr, 0, 0, "cumulative reward (mean, 95% CI over instances)", 14, 0.5);
   cairo_restore(cr);
   draw_text(cr, left + pw / 2, 30, title, 16, 0.5);
 

@@ -36,7 +36,6 @@ std::string describe_training(const TrainConfig& t) {
   j["oracle"] = {{"exponents", t.oracle.exponents},
                  {"local_search", local_search_name(t.oracle.local_search)},
                  {"replan", t.oracle.replan}};
-  j["iterations"] = t.iterations;
   j["online"] = t.online;
   j["validation_stream"] = stream_name(Stream::Validation);
   return j.dump();

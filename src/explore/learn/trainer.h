@@ -84,7 +84,8 @@ double oracle_q_label(const Episode& episode, int action, const OracleConfig& or
 /// roll-outs, approximate policy iteration, to which the paper's bound against the oracle does not
 /// apply; "ExpLOre-mixture"), `label_source` (oracle / learner / mixture), `label` (advantage / q),
 /// `actions_per_state` ("all" or a count), `regressor` (and its objective), `oracle` (exponents,
-/// local_search, replan: the planner behind oracle labels), `iterations`, `validation_stream`.
+/// local_search, replan: the planner behind oracle labels), `online`, `validation_stream`. Nothing that
+/// differs between a run and the same run resumed with more iterations (so their models are the same).
 std::string describe_training(const TrainConfig& train);
 
 /// Q of action a at the episode's state when `policy` rolls out after it: R(a) plus the rewards the
