@@ -33,7 +33,9 @@ def main():
              "heuristic and random. Use one with `explore eval --config CONFIG --set "
              "policies=[explore:models/NAME.bin]`. A model file names its feature set and is refused with a "
              "clear error by a build that computes other features. `ShippedModels.*` in the test suite loads "
-             "every model here and checks that it beats random on a small instance of its preset.", "",
+             "every model here, checks that it beats random on a small instance of its preset, and that it "
+             "reproduces exactly its score on a few of the test instances below (models/subset_scores.json, "
+             "written by scripts/models-subset.sh).", "",
              "| model | algorithm (labels) | trained with | commit | training (2 threads) | peak memory | size | test set | ExpLOre | random | best heuristic | ExpLOre − best heuristic [95% CI] |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name in names:

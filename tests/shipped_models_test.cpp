@@ -1,9 +1,11 @@
 // The pretrained models of models/ (models/README.md, scripts/train-models.sh): every one loads with
-// this build and beats random on a small instance of its own preset (dev split, so the test instances
-// of its README score stay unseen).
+// this build, beats random on a small instance of its own preset (dev split), and reproduces exactly
+// its recorded score on a few of the test instances of its README score (models/subset_scores.json).
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -54,6 +56,39 @@ TEST_P(ShippedModels, LoadsAndBeatsRandomOnASmallInstance) {
   ASSERT_EQ(outcome.policies.size(), 2u);
   EXPECT_GT(outcome.policies[1].mean, outcome.policies[0].mean)
       << m.name << ": ExpLOre " << outcome.policies[1].mean << ", random " << outcome.policies[0].mean;
+}
+
+// Each model on a few of the test instances of its models/README.md score: the scores that
+// scripts/models-subset.sh recorded in models/subset_scores.json, reproduced exactly by this build (the
+// same instances, no output directory, so no test look is logged).
+TEST_P(ShippedModels, ReproducesItsTestSubsetScore) {
+  const ShippedModel& m = GetParam();
+  const std::string source = EXPLORE_SOURCE_DIR;
+  std::ifstream in(source + "/models/subset_scores.json");
+  ASSERT_TRUE(in) << "models/subset_scores.json is missing (scripts/models-subset.sh writes it)";
+  const nlohmann::json scores = nlohmann::json::parse(in);
+  ASSERT_TRUE(scores["models"].contains(m.name)) << m.name << " has no recorded subset score";
+  const auto& want = scores["models"][m.name];
+  EvaluationOptions options;
+  options.config_path = source + "/" + want["config"].get<std::string>();
+  for (const auto& o : want["overrides"]) {
+    std::string set = o.get<std::string>();
+    const std::size_t shared = set.find("../shared/");  // relative to the repository root, as in the presets
+    if (shared != std::string::npos) {
+      if (!std::filesystem::exists(source + "/../shared/data/maps2d"))
+        GTEST_SKIP() << "../shared/data/maps2d is absent: " << m.name << "'s test instances are on the shared maps";
+      set.replace(shared, 3, source + "/../");
+    }
+    options.overrides.push_back(set);
+  }
+  options.overrides.push_back("policies=[explore:" + source + "/models/" + m.name + ".bin]");
+  options.split = want["split"].get<std::string>();
+  options.threads = 2;
+  options.html = false;
+  const EvaluationOutcome outcome = run_evaluation(options);
+  ASSERT_EQ(outcome.policies.size(), 1u);
+  const auto expected = want["final_per_instance"].get<std::vector<double>>();
+  EXPECT_EQ(outcome.policies[0].final_per_instance, expected) << m.name << " on its test subset";
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, ShippedModels, ::testing::ValuesIn(shipped_models()),
