@@ -23,7 +23,7 @@ namespace {
 using explore::CameraConfig;
 using explore::Pose;
 using explore::Vec3;
-constexpr double kPi = 3.14159265358979323846;
+using explore_test::kPi;
 
 void expect_vec(const Vec3& a, const Vec3& b, double tol, const std::string& what) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], tol) << what << " component " << k;

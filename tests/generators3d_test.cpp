@@ -20,7 +20,7 @@
 namespace explore {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using explore_test::kPi;
 
 /// The generator's config, at another resolution with the same metric extent when `resolution` > 0.
 GeneratorConfig config_for(const std::string& name, double resolution = 0) {

@@ -19,7 +19,7 @@ using explore::Pose;
 using explore::World;
 using explore_test::free_world;
 using explore_test::set_cell;
-constexpr double kPi = 3.14159265358979323846;
+using explore_test::kPi;
 
 /// One ray exactly along the heading: with rays = 1 the only angle is heading − fov/2 + fov/2 = heading.
 LaserConfig single_ray(double range) {

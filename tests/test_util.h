@@ -28,6 +28,10 @@
 
 namespace explore_test {
 
+/// π, for the tests that draw or check angles (one definition: the sanitizer builds compile several
+/// test files in one unit).
+inline constexpr double kPi = 3.14159265358979323846;
+
 namespace fs = std::filesystem;
 
 /// A fresh directory under the system temp dir, removed (with its contents) on destruction. The name

@@ -10,12 +10,13 @@
 
 #include "explore/core/rng.h"
 #include "explore/sensor/traversal.h"
+#include "test_util.h"
 
 namespace {
 
 using explore::GridGeometry;
 using Cells = std::vector<std::pair<int, int>>;
-constexpr double kPi = 3.14159265358979323846;
+using explore_test::kPi;
 
 Cells traversal(const GridGeometry& g, double x, double y, double dx, double dy, double length) {
   Cells out;

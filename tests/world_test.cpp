@@ -25,7 +25,7 @@ using explore::GeneratorConfig;
 using explore::InputError;
 using explore::Pose;
 using explore::World;
-constexpr double kPi = 3.14159265358979323846;
+using explore_test::kPi;
 
 GeneratorConfig small(const std::string& name) {
   GeneratorConfig c(name);
