@@ -12,20 +12,12 @@ out=${OUT:-out/models}/subset
 bin=${EXPLORE_BIN:-./build/explore}
 subset=${SUBSET:-2}
 [[ -x $bin ]] || scripts/build.sh
-# name -> "test config | extra --set arguments (space separated)"
-declare -A presets=(
-  [paper2d_parallel_lines]="configs/paper2d_parallel_lines.yaml|"
-  [paper2d_periphery_blocks]="configs/paper2d_periphery_blocks.yaml|"
-  [paper2d_poisson_disks]="configs/paper2d_poisson_disks.yaml|"
-  [paper2d_block_world]="configs/paper2d_block_world.yaml|"
-  [real2d]="configs/real2d_maps.yaml|travel.cost=geodesic"
-  [paper3d_office_desk]="configs/paper3d_office_desk.yaml|"
-)
-order=(paper2d_parallel_lines paper2d_periphery_blocks paper2d_poisson_disks paper2d_block_world real2d paper3d_office_desk)
+source scripts/shipped-models.inc.sh  # shipped_presets: name -> "training config | test config | extra eval --set"
+order=("${shipped_order[@]}")
 mkdir -p "$out"
 entries=()
 for name in "${order[@]}"; do
-  IFS='|' read -r config extra <<<"${presets[$name]}"
+  IFS='|' read -r _ config extra <<<"${shipped_presets[$name]}"
   [[ -f models/$name.bin ]] || { echo "models-subset: models/$name.bin is absent; left out" >&2; continue; }
   if [[ $name == real2d && ! -f ../shared/data/maps2d/intel.pgm ]]; then
     echo "models-subset: ../shared/data/maps2d is absent: the real2d entry is kept as it was" >&2

@@ -14,16 +14,8 @@ out=${OUT:-out/models}
 bin=${EXPLORE_BIN:-./build/explore}
 threads=${THREADS:-0}
 [[ -x $bin ]] || scripts/build.sh
-# name -> "training config | test config | extra eval --set arguments"
-declare -A presets=(
-  [paper2d_parallel_lines]="configs/paper2d_parallel_lines.yaml|configs/paper2d_parallel_lines.yaml|"
-  [paper2d_periphery_blocks]="configs/paper2d_periphery_blocks.yaml|configs/paper2d_periphery_blocks.yaml|"
-  [paper2d_poisson_disks]="configs/paper2d_poisson_disks.yaml|configs/paper2d_poisson_disks.yaml|"
-  [paper2d_block_world]="configs/paper2d_block_world.yaml|configs/paper2d_block_world.yaml|"
-  [real2d]="configs/real2d_train.yaml|configs/real2d_maps.yaml|travel.cost=geodesic"
-  [paper3d_office_desk]="configs/paper3d_office_desk.yaml|configs/paper3d_office_desk.yaml|"
-)
-order=(paper2d_parallel_lines paper2d_periphery_blocks paper2d_poisson_disks paper2d_block_world real2d paper3d_office_desk)
+source scripts/shipped-models.inc.sh  # shipped_presets: name -> "training config | test config | extra eval --set"
+order=("${shipped_order[@]}")
 names=("$@")
 [[ ${#names[@]} -gt 0 ]] || names=("${order[@]}")
 heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
@@ -35,8 +27,8 @@ commit() {
 }
 mkdir -p models
 for name in "${names[@]}"; do
-  [[ -n ${presets[$name]:-} ]] || { echo "train-models: unknown model '$name' (known: ${order[*]})" >&2; exit 2; }
-  IFS='|' read -r train_config test_config eval_set <<< "${presets[$name]}"
+  [[ -n ${shipped_presets[$name]:-} ]] || { echo "train-models: unknown model '$name' (known: ${order[*]})" >&2; exit 2; }
+  IFS='|' read -r train_config test_config eval_set <<< "${shipped_presets[$name]}"
   dir=$out/$name
   if [[ ! -f $dir/train/dataset.bin ]]; then
     if [[ -f $dir/train/training.json ]]; then
