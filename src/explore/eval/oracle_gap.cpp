@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "explore/core/error.h"
@@ -52,11 +51,10 @@ std::vector<OracleGapInstance> run_oracle_gap(const ExperimentConfig& c, const O
           const double dv = inst.distance(current, v);
           r.candidates += !ep.visited[v] && dv <= budget && reachable(dv) && newly_covered(inst, covered, v) > 0;
         }
-        Clock::time_point t = Clock::now();
         const ExactPlan exact = plan_exact(inst, covered, ep.visited, current, budget, steps, options.time_limit_s);
         r.exact_gain = exact.plan.gain, r.proven_optimal = exact.proven_optimal, r.expanded = exact.expanded;
         r.exact_seconds = exact.seconds;
-        t = Clock::now();
+        Clock::time_point t = Clock::now();
         r.gcb_gain = plan_gcb(inst, covered, ep.visited, current, budget, steps, 1.0).gain;
         r.gcb_seconds = seconds_since(t);
         t = Clock::now();
