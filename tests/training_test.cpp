@@ -234,6 +234,35 @@ TEST(Training, ModelRoundTripGivesIdenticalPredictions) {
   }
 }
 
+TEST(Training, ASharedModelRewrittenOnDiskIsLoadedAgain) {
+  std::vector<FeatureVector> x;
+  std::vector<float> a, b;
+  Rng rng(4);
+  for (int i = 0; i < 200; ++i) {
+    FeatureVector f;
+    for (auto& v : f) v = static_cast<float>(rng.uniform());
+    x.push_back(f);
+    a.push_back(f[0]);
+    b.push_back(-f[0]);  // the opposite preference
+  }
+  RegressorConfig rc;
+  rc.kind = "xgboost_boosted";
+  TempDir dir("model_reload");
+  const std::string path = dir.file("m.model");
+  QModel::train(x, a, rc, 1).save(path);
+  const auto first = QModel::load_shared(path);
+  EXPECT_EQ(QModel::load_shared(path), first) << "an unchanged file is served from the cache";
+  const FeatureVector hi{1, 0, 0, 0}, lo{0, 0, 0, 0};
+  ASSERT_GT(first->predict(hi), first->predict(lo));
+  // Rewritten in place (another size or time stamp): the next load serves the new model.
+  QModel::train(x, b, rc, 2).save(path);
+  std::filesystem::last_write_time(path, std::filesystem::last_write_time(path) + std::chrono::seconds(2));
+  const auto second = QModel::load_shared(path);
+  EXPECT_NE(second, first);
+  EXPECT_LT(second->predict(hi), second->predict(lo));
+  EXPECT_GT(first->predict(hi), first->predict(lo)) << "a policy holding the old model keeps it";
+}
+
 class BadModelFile : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -177,11 +178,24 @@ std::shared_ptr<const QModel> QModel::load_shared(const std::string& path) {
   static std::mutex mutex;
   // Deliberately never destroyed: a model freed by static destructors at exit would run after
   // XGBoost's own static state is gone (a crash at exit, seen with xgboost_boosted).
-  static auto* cache = new std::map<std::string, std::shared_ptr<const QModel>>();
+  // A model file rewritten on disk (a Python user training and evaluating in one process, a node told
+  // to reload) is loaded again: the cache keeps each path's size and modification time beside it.
+  struct Entry {
+    std::shared_ptr<const QModel> model;
+    std::uintmax_t size = 0;
+    std::filesystem::file_time_type written;
+  };
+  static auto* cache = new std::map<std::string, Entry>();
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const auto written = ec ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(path, ec);
   std::lock_guard<std::mutex> lock(mutex);
-  auto& slot = (*cache)[path];
-  if (!slot) slot = std::make_shared<const QModel>(load(path));
-  return slot;
+  Entry& slot = (*cache)[path];
+  if (!slot.model || ec || slot.size != size || slot.written != written) {
+    slot.model = std::make_shared<const QModel>(load(path));  // throws InputError for a missing or bad file
+    slot.size = size, slot.written = written;
+  }
+  return slot.model;
 }
 
 }  // namespace explore

@@ -51,7 +51,8 @@ class QModel {
   /// library bytes in it.
   static std::string payload_header(const std::string& kind, const FeatureMask& mask = FeatureMask::all(),
                                     const std::string& about = "{}");
-  /// Loads once per path and shares the (read-only, thread-safe) model.
+  /// Loads once per path and shares the (read-only, thread-safe) model; a file whose size or
+  /// modification time has changed since is loaded again (a model retrained in place is not served stale).
   static std::shared_ptr<const QModel> load_shared(const std::string& path);
 
  private:
