@@ -1,0 +1,24 @@
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { policyAbout, policyKind } from '../src/table.js';
+
+test('a learned policy is named by the algorithm its model file records', () => {
+  const about = { kind: 'learned', algorithm: 'ExpLOre-API', label_source: 'learner', label: 'advantage',
+    actions_per_state: 8, regressor: 'xgboost_boosted', objective: 'pairwise' };
+  assert.equal(policyKind('explore:models/real2d.bin', about), 'ExpLOre-API');
+  assert.equal(policyAbout(about),
+    'ExpLOre-API: labels from learner roll-outs, advantage, 8 actions per state, xgboost_boosted (pairwise)');
+  // A results.json from before model format 5, or without `about`: the name decides, as before.
+  assert.equal(policyKind('explore:old.bin', { kind: 'learned', algorithm: 'unrecorded' }), 'learned');
+  assert.equal(policyKind('explore:old.bin'), 'learned');
+  assert.equal(policyAbout(undefined), '');
+});
+
+test('heuristics show their λ, clairvoyant policies their planner', () => {
+  assert.equal(policyAbout({ kind: 'heuristic', lambda: 0.03 }), 'heuristic, λ = 0.03');
+  assert.equal(policyAbout({ kind: 'clairvoyant', planner: { exponents: [1, 0], local_search: 'best' } }),
+    'clairvoyant, planner exponents [1,0], local search best');
+  assert.equal(policyAbout({ kind: 'baseline', what: 'a feasible node uniformly at random' }),
+    'baseline: a feasible node uniformly at random');
+  assert.equal(policyKind('average_entropy', { kind: 'heuristic', lambda: 0.1 }), 'heuristic');
+});
