@@ -24,6 +24,9 @@ def write_block(path, block):
     if MARK in lines:
         start = lines.index(MARK)
         end = start + 1
+        # The mark, the comment lines under it, then `lambdas:` and its indented entries.
+        while end < len(lines) and lines[end].startswith("#"):
+            end += 1
         while end < len(lines) and (lines[end].startswith("lambdas:") or lines[end].startswith("  ")):
             end += 1
         lines[start:end] = []

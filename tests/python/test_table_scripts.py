@@ -1,0 +1,76 @@
+"""The generated-table scripts behind docs/baselines/ and docs/oracle/ (scripts/lambda_table.py,
+scripts/oracle_table.py) on small results.json files made here: the λ chosen is the dev mean's argmax,
+the preset block is replaced, not appended twice, and the ceiling verdict follows the issue's rule."""
+import json
+import os
+import subprocess
+import sys
+
+SOURCE = os.environ.get("EXPLORE_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+SCRIPTS = os.path.join(SOURCE, "scripts")
+HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel", "rear_side_entropy",
+              "proximity_count"]
+
+
+def write_results(path, split, policies, worlds=None, config=None):
+    os.makedirs(path, exist_ok=True)
+    doc = {"split": split, "instances": len(next(iter(policies.values()))), "config": config or {}, "policies": {}}
+    for name, finals in policies.items():
+        mean = sum(finals) / len(finals)
+        doc["policies"][name] = {"final": {"mean": mean, "ci95": [mean - 0.01, mean + 0.01]},
+                                 "final_per_instance": finals, "paired": {}}
+    for a in policies:
+        for b in policies:
+            if a != b:
+                d = sum(x - y for x, y in zip(policies[a], policies[b])) / len(policies[a])
+                doc["policies"][a]["paired"][b] = {"mean": d, "ci95": [d - 0.01, d + 0.01], "unit": "world"}
+    with open(os.path.join(path, "results.json"), "w") as f:
+        json.dump(doc, f)
+
+
+def run(*args):
+    return subprocess.run([sys.executable, *args], capture_output=True, text=True, check=True, cwd=SOURCE).stdout
+
+
+def test_lambda_table_chooses_the_dev_argmax_and_rewrites_its_block(tmp_path):
+    runs = []
+    for lam, best in ((0, "proximity_count"), (0.1, "average_entropy"), (1, "average_entropy")):
+        policies = {h: [0.1 + (0.05 if h == best else 0.0) + 0.01 * lam] * 2 for h in HEURISTICS}
+        d = tmp_path / f"lambda_{lam}"
+        write_results(str(d), "dev", policies)
+        runs.append(str(d))
+    table = run(os.path.join(SCRIPTS, "lambda_table.py"), "demo", "configs/demo.yaml", *runs)
+    assert "| proximity_count | **0.1500** |" in table  # λ = 0 wins for proximity_count
+    assert "| average_entropy |" in table and "| 1 (grid's largest) |" in table
+    config = tmp_path / "demo.yaml"
+    config.write_text("seed: 1\nbudget: 10\n")
+    for _ in range(2):  # a second run replaces the block
+        run(os.path.join(SCRIPTS, "lambda_table.py"), "--write", str(config), "demo", "configs/demo.yaml", *runs)
+    text = config.read_text()
+    assert text.count("\nlambdas:\n") == 1 and text.count("# on demo's dev split") == 1
+    assert "  proximity_count: 0\n" in text and "  average_entropy: 1\n" in text
+    assert text.startswith("seed: 1\nbudget: 10\n")
+
+
+def test_lambda_table_refuses_a_test_split(tmp_path):
+    d = tmp_path / "lambda_0.1"
+    write_results(str(d), "test", {h: [0.1, 0.2] for h in HEURISTICS})
+    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "lambda_table.py"), "demo", "c.yaml", str(d)],
+                       capture_output=True, text=True, cwd=SOURCE)
+    assert r.returncode != 0 and "tuned on dev only" in r.stderr
+
+
+def test_ceiling_verdict_counts_ties_within_1e9(tmp_path):
+    base = {h: [0.2, 0.2, 0.2] for h in HEURISTICS}
+    # Equal coverage summed in another order differs in the last bits: a tie, not a loss.
+    write_results(str(tmp_path / "ceiling" / "tie"), "dev",
+                  dict(base, random=[0.1] * 3, greedy=[0.5, 1.0000000000000002, 0.5], oracle=[0.6, 1.0, 0.6],
+                       oracle_open_loop=[0.6, 1.0, 0.6]))
+    write_results(str(tmp_path / "ceiling" / "below"), "dev",
+                  dict(base, random=[0.1] * 3, greedy=[0.5, 0.9, 0.5], oracle=[0.6, 0.8, 0.4],
+                       oracle_open_loop=[0.6, 0.8, 0.4]))
+    (tmp_path / "commit").write_text("abc\n")
+    table = run(os.path.join(SCRIPTS, "oracle_table.py"), "ceiling", str(tmp_path / "ceiling"))
+    rows = {line.split("|")[1].strip(): line for line in table.splitlines() if line.startswith("| tie") or line.startswith("| below")}
+    assert rows["tie"].rstrip().endswith("| met |") and "3 of 3 (100%)" in rows["tie"]
+    assert "**not met**" in rows["below"] and "1 of 3 (33%)" in rows["below"]
