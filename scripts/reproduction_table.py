@@ -7,6 +7,8 @@ import math
 import os
 import sys
 
+from models_table import algorithm as describe_learned  # one wording for every table
+
 HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
               "rear_side_entropy", "proximity_count"]
 ORDER = HEURISTICS + ["random", "greedy", "hallucinating_oracle", "oracle", "explore"]
@@ -120,12 +122,7 @@ def table(results, title):
 
 def algorithm(pol, name):
     """Which learned algorithm a policy of results.json is (its `about`, since model format 5)."""
-    about = pol[name].get("about") or {}
-    if "label_source" not in about:
-        return "ExpLOre (unrecorded labels: model file before format 5)"
-    actions = "every action" if about["actions_per_state"] == "all" else f"{about['actions_per_state']} action(s)"
-    return (f"{about['algorithm']}: {about['label_source']} roll-outs, {about['label']}, {actions} per state, "
-            f"{about['regressor']}")
+    return describe_learned(pol[name].get("about"))
 
 
 def summary(out):

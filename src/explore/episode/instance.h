@@ -91,22 +91,31 @@ ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<P
 ProblemInstance build_coverage_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
                                         const SensorConfig& sensor, std::string label, std::vector<double> distances);
 
+/// Objects node `n` would newly cover given `covered` (one flag per object id).
+inline std::size_t newly_covered(const ProblemInstance& inst, const std::vector<std::uint8_t>& covered, int n) {
+  std::size_t g = 0;
+  for (std::uint32_t id : inst.object_hits[n]) g += covered[id] == 0;
+  return g;
+}
+
+/// Marks node `n`'s objects in `covered`; returns how many were new.
+inline std::size_t cover_node(const ProblemInstance& inst, std::vector<std::uint8_t>& covered, int n) {
+  std::size_t g = 0;
+  for (std::uint32_t id : inst.object_hits[n])
+    if (!covered[id]) covered[id] = 1, ++g;
+  return g;
+}
+
 /// Set of covered objects during an episode (ground truth; only clairvoyant policies may read it).
 class CoverageTracker {
  public:
   explicit CoverageTracker(const ProblemInstance& instance)
       : instance_(&instance), covered_(instance.object_count(), 0) {}
   /// Objects node `n` would newly cover.
-  std::size_t marginal(int n) const {
-    std::size_t gain = 0;
-    for (std::uint32_t id : instance_->object_hits[n]) gain += covered_[id] == 0;
-    return gain;
-  }
+  std::size_t marginal(int n) const { return newly_covered(*instance_, covered_, n); }
   /// Marks node `n`'s objects covered and returns how many were new.
   std::size_t add(int n) {
-    std::size_t gain = 0;
-    for (std::uint32_t id : instance_->object_hits[n])
-      if (!covered_[id]) covered_[id] = 1, ++gain;
+    const std::size_t gain = cover_node(*instance_, covered_, n);
     count_ += gain;
     return gain;
   }

@@ -47,10 +47,7 @@ std::vector<OracleGapInstance> run_oracle_gap(const ExperimentConfig& c, const O
         const int current = ep.current(), steps = c.episode.horizon - ep.step;
         const double budget = ep.remaining_budget();
         r.label = inst.label;
-        for (int v = 0; v < static_cast<int>(inst.nodes.size()); ++v) {
-          const double dv = inst.distance(current, v);
-          r.candidates += !ep.visited[v] && dv <= budget && reachable(dv) && newly_covered(inst, covered, v) > 0;
-        }
+        r.candidates = plan_candidates(inst, covered, ep.visited, current, budget).size();
         const ExactPlan exact = plan_exact(inst, covered, ep.visited, current, budget, steps, options.time_limit_s);
         r.exact_gain = exact.plan.gain, r.proven_optimal = exact.proven_optimal, r.expanded = exact.expanded;
         r.exact_seconds = exact.seconds;

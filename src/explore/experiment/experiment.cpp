@@ -244,16 +244,17 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   if (c.nodes > 200000) throw InputError(t.where("nodes") + " must be at most 200000");
   c.threads = t.get_int("threads", c.threads);
   if (c.threads < 0) throw InputError(t.where("threads") + " must be >= 0 (0 = all cores)");
-  c.policy.lambda = t.get_double("lambda", c.policy.lambda);
+  auto read_lambda = [&t](const std::string& key, double fallback) {
+    const double l = t.get_double(key, fallback);
+    if (!(l >= 0) || std::isinf(l)) throw InputError(t.where(key) + " must be a finite number >= 0");
+    return l;
+  };
+  c.policy.lambda = read_lambda("lambda", c.policy.lambda);
   for (int m = 0; m < kMetricCount; ++m) {  // lambdas.NAME: a heuristic's own λ (any other name is an unknown key)
     const std::string key = std::string("lambdas.") + metric_name(m);
-    if (!t.has(key)) continue;
-    const double l = t.get_double(key, c.policy.lambda);
-    if (!(l >= 0) || std::isinf(l)) throw InputError(t.where(key) + " must be a finite number >= 0");
-    c.policy.heuristic_lambda[metric_name(m)] = l;
+    if (t.has(key)) c.policy.heuristic_lambda[metric_name(m)] = read_lambda(key, c.policy.lambda);
   }
   read_oracle_planner(t, c.policy.oracle);
-  if (!(c.policy.lambda >= 0) || std::isinf(c.policy.lambda)) throw InputError(t.where("lambda") + " must be a finite number >= 0");
   c.policies = t.get_strings("policies", builtin_policy_names());
   if (c.policies.empty()) throw InputError(t.where("policies") + " must name at least one policy");
   for (const auto& p : c.policies) {

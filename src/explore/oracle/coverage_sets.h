@@ -1,6 +1,6 @@
 #pragma once
-// Coverage arithmetic shared by the oracle's planners: what a node newly covers against a covered set.
-#include <cstddef>
+// The nodes a clairvoyant plan from a state may use, shared by the planners (local search, the exact
+// search) and the oracle-gap report.
 #include <cstdint>
 #include <vector>
 
@@ -8,26 +8,17 @@
 
 namespace explore {
 
-/// Objects node `n` would newly cover given `covered`.
-inline std::size_t newly_covered(const ProblemInstance& inst, const std::vector<std::uint8_t>& covered, int n) {
-  std::size_t g = 0;
-  for (std::uint32_t id : inst.object_hits[n]) g += covered[id] == 0;
-  return g;
-}
-
-/// Marks node `n`'s objects in `covered`; returns how many were new.
-inline std::size_t cover_node(const ProblemInstance& inst, std::vector<std::uint8_t>& covered, int n) {
-  std::size_t g = 0;
-  for (std::uint32_t id : inst.object_hits[n])
-    if (!covered[id]) covered[id] = 1, ++g;
-  return g;
-}
-
-/// Objects the whole `route` newly covers given `covered` (the plan's F(V) gain).
-inline std::size_t route_gain(const ProblemInstance& inst, std::vector<std::uint8_t> covered, const std::vector<int>& route) {
-  std::size_t g = 0;
-  for (int n : route) g += cover_node(inst, covered, n);
-  return g;
+/// In index order, the nodes a route from `current` may visit: unvisited, reachable within
+/// `budget_left`, and newly covering at least one object given `covered`.
+inline std::vector<int> plan_candidates(const ProblemInstance& inst, const std::vector<std::uint8_t>& covered,
+                                        const std::vector<std::uint8_t>& visited, int current, double budget_left) {
+  std::vector<int> out;
+  for (int v = 0; v < static_cast<int>(inst.nodes.size()); ++v) {
+    const double dv = inst.distance(current, v);
+    if (visited[v] || v == current || dv > budget_left || !reachable(dv)) continue;
+    if (newly_covered(inst, covered, v) > 0) out.push_back(v);
+  }
+  return out;
 }
 
 }  // namespace explore

@@ -39,11 +39,7 @@ ExactPlan plan_exact(const ProblemInstance& inst, const std::vector<std::uint8_t
   ExactPlan out;
   const auto d = [&inst](int a, int b) { return inst.distance(a, b); };
   // Candidates, most gain first (the search tries them in this order, which finds good routes early).
-  std::vector<int> nodes;
-  for (int v = 0; v < static_cast<int>(inst.nodes.size()); ++v) {
-    if (visited[v] || v == current || d(current, v) > budget_left || !reachable(d(current, v))) continue;
-    if (newly_covered(inst, covered_in, v) > 0) nodes.push_back(v);
-  }
+  std::vector<int> nodes = plan_candidates(inst, covered_in, visited, current, budget_left);
   if (static_cast<int>(nodes.size()) > kMaxExactCandidates)
     throw InputError("exact oracle: " + std::to_string(nodes.size()) + " nodes can add coverage, more than " +
                      std::to_string(kMaxExactCandidates) + ": set nodes smaller");

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "explore/oracle/coverage_sets.h"
 #include "explore/oracle/route.h"
 
 namespace explore {

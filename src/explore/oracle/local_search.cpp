@@ -39,11 +39,7 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
   std::vector<std::uint8_t> in_route(static_cast<std::size_t>(n), 0);
   for (int v : plan.route) in_route[static_cast<std::size_t>(v)] = 1;
   // The nodes that can enter: unvisited, reachable within the budget, with something of their own.
-  std::vector<int> candidates;
-  for (int v = 0; v < n; ++v) {
-    if (visited[v] || v == current || d(current, v) > budget_left || !reachable(d(current, v))) continue;
-    if (newly_covered(inst, covered, v) > 0) candidates.push_back(v);
-  }
+  const std::vector<int> candidates = plan_candidates(inst, covered, visited, current, budget_left);
   // times[o]: how many route nodes cover object o (objects covered before the plan are never counted).
   std::vector<std::uint32_t> times(inst.object_count(), 0);
   auto count = [&](int v, int by) {

@@ -1,6 +1,5 @@
 #include "explore/oracle/oracle.h"
 
-#include "explore/oracle/coverage_sets.h"
 #include "explore/oracle/local_search.h"
 
 namespace explore {
