@@ -15,7 +15,8 @@
 #    pairwise). With the clairvoyant oracle's roll-outs the learner spent its whole budget by about
 #    step 20 and ended below average_entropy; with its own roll-outs it paces the budget and ends above
 #    it (docs/learning/learner.md; measured with GCB alone as the oracle: with today's oracle family,
-#    oracle roll-outs match or beat learner roll-outs on dev, docs/learning/label_source.md).
+#    oracle roll-outs match or beat learner roll-outs on dev with truth travel and are level with
+#    belief travel, docs/learning/label_source.md).
 #    Training time on 2 cores: models/README.md (measured, generated).
 seed: 1
 budget: 150

@@ -28,7 +28,8 @@ def main():
              "`train.rollout: oracle`; both trained with the oracle of docs/ORACLE.md and validated on the "
              "validation stream. Evaluated on the **dev** split only: `dev_buildings` is the preset's own "
              "generated buildings, `dev_maps` the three shared SLAM maps (configs/real2d_maps.yaml, geodesic "
-             "travel). The heuristics run at the preset's tuned λ. The difference is oracle-roll-out minus "
+             "travel on the true floor plan), `dev_maps_belief` the same with routes planned on the robot's "
+             "belief (travel.known: belief). The heuristics run at the preset's tuned λ. The difference is oracle-roll-out minus "
              "learner-roll-out, paired, with its 95% CI and unit.", "",
              "| dev set | instances | learner roll-outs | oracle roll-outs | oracle − learner [95% CI] (unit) | "
              "best heuristic | its reward | oracle (ceiling) | distance driven, learner / oracle-labelled (m) |",

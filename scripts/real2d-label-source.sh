@@ -3,9 +3,10 @@
 # preset configs/real2d_train.yaml as committed (train.rollout: learner, ExpLOre-API) against the same
 # preset with the oracle's roll-outs (train.rollout: oracle, the paper's ExpLOre), both trained on the
 # train stream and compared on the **dev** split only: the generated buildings of the preset and the
-# shared SLAM maps with geodesic travel, beside every heuristic at the preset's tuned λ.
+# shared SLAM maps with geodesic travel (routes planned on the true floor plan, and on the robot's
+# belief), beside every heuristic at the preset's tuned λ.
 #   scripts/real2d-label-source.sh [OUT_DIR=out/real2d-label-source]
-# Writes OUT_DIR/{learner,oracle}/ (the runs), OUT_DIR/dev_{buildings,maps}/results.json and
+# Writes OUT_DIR/{learner,oracle}/ (the runs), OUT_DIR/dev_{buildings,maps,maps_belief}/results.json and
 # docs/learning/label_source.md (scripts/label_source_table.py). Finished runs are kept. THREADS
 # (default: all cores), EXPLORE_BIN. Without ../shared/data/maps2d the maps row is left out.
 set -euo pipefail
@@ -32,6 +33,11 @@ if [[ -f ../shared/data/maps2d/intel.pgm ]]; then
   [[ -f $out/dev_maps/results.json ]] ||
     "$bin" eval --config configs/real2d_maps.yaml --out "$out/dev_maps" --threads "$threads" --no-html \
       --set travel.cost=geodesic --set "policies=[$policies]"
+  # And as a robot drives there: routes planned on its own belief (travel.known: belief).
+  runs+=(dev_maps_belief)
+  [[ -f $out/dev_maps_belief/results.json ]] ||
+    "$bin" eval --config configs/real2d_maps.yaml --out "$out/dev_maps_belief" --threads "$threads" --no-html \
+      --set travel.cost=geodesic --set travel.known=belief --set "policies=[$policies]"
 else
   echo "real2d-label-source: ../shared/data/maps2d is absent: the maps row is left out" >&2
 fi
