@@ -13,6 +13,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib  # the Python module, its tests and examples
   libroscpp-dev ros-core libtf2-ros-dev libnav-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev  # the ROS 1 nodes
   libvisualization-msgs-dev libstd-srvs-dev libmap-msgs-dev libros-rosgraph-msgs-dev             # and their tests
+  python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-visualization-msgs  # rostopic echo of the nodes' topics
   clang libclang-rt-14-dev  # scripts/fuzz.sh: clang 14 and its libFuzzer / sanitizer runtimes (libclang_rt.fuzzer)
   chromium                  # the HTML report's browser test (web/test/e2e.mjs drives it headless)
 )

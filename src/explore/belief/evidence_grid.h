@@ -58,6 +58,9 @@ class EvidenceGrid {
     return p < free_below_ ? BeliefClass::Free : p > occupied_above_ ? BeliefClass::Occupied : BeliefClass::Unknown;
   }
   const std::vector<CellBelief>& cells() const { return cache_; }
+  /// Whether any measurement has touched the cell (its probability has left the prior), as a SLAM map
+  /// tells a cell it has seen from one it has not (the frontier policies read the belief so).
+  bool measured(std::uint32_t cell) const { return cache_[cell].p != static_cast<float>(config_.prior); }
   /// Proximity weight of a cell: proximity_depth + 1 − k for a cell k ∈ [1, depth] cells behind an
   /// observed surface point (along the ray that observed it, minimum k over all rays), else 0.
   const std::vector<std::uint8_t>& proximity() const { return proximity_; }

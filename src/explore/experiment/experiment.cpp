@@ -9,6 +9,7 @@
 #include "explore/core/geometry.h"
 #include "explore/experiment/generator_config.h"
 #include "explore/learn/learned_policy.h"
+#include "explore/policy/frontier.h"
 
 namespace explore {
 namespace {
@@ -154,6 +155,23 @@ void read_start_and_views(ConfigTree& t, ExperimentConfig& c) {
   }
 }
 
+/// frontier.*: the frontier baselines' settings.
+void read_frontier(ConfigTree& t, ExperimentConfig& c) {
+  auto& f = c.policy.frontier;
+  f.potential_scale = t.get_double("frontier.potential_scale", f.potential_scale);
+  f.gain_scale = t.get_double("frontier.gain_scale", f.gain_scale);
+  f.min_size = t.get_double("frontier.min_size", f.min_size);
+  const std::string goal = t.get_string("frontier.goal", f.goal_closest ? "closest" : "centroid");
+  if (goal != "centroid" && goal != "closest")
+    throw InputError(t.where("frontier.goal") + " must be 'centroid' or 'closest', not '" + goal + "'");
+  f.goal_closest = goal == "closest";
+  try {
+    validate(f, "frontier.");
+  } catch (const InputError& e) {
+    throw with_origin(t, e);
+  }
+}
+
 /// hallucinating_oracle.* and the prior it averages over.
 void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
   auto& h = c.policy.hallucination;
@@ -218,16 +236,17 @@ void refuse_split_key(const ConfigTree& tree, const std::string& command) {
                      ", not in a config or --set");
 }
 
-void read_oracle_planner(ConfigTree& t, OracleConfig& oracle) {
-  oracle.exponents = t.get_doubles("oracle.exponents", oracle.exponents);
+void read_oracle_planner(ConfigTree& t, OracleConfig& oracle, const std::string& prefix) {
+  const std::string exponents = prefix + ".exponents", local_search = prefix + ".local_search";
+  oracle.exponents = t.get_doubles(exponents, oracle.exponents);
   if (oracle.exponents.empty() || oracle.exponents.size() > 16)
-    throw InputError(t.where("oracle.exponents") + " must list 1 to 16 exponents of the GCB ratio gain / cost^r");
+    throw InputError(t.where(exponents) + " must list 1 to 16 exponents of the GCB ratio gain / cost^r");
   for (double r : oracle.exponents)
     if (!(r >= 0 && r <= 4))
-      throw InputError(t.where("oracle.exponents") + " must hold numbers in [0, 4] (1 = GCB, 0 = gain alone)");
-  const std::string ls = t.get_string("oracle.local_search", local_search_name(oracle.local_search));
+      throw InputError(t.where(exponents) + " must hold numbers in [0, 4] (1 = GCB, 0 = gain alone)");
+  const std::string ls = t.get_string(local_search, local_search_name(oracle.local_search));
   if (!parse_local_search(ls, oracle.local_search))
-    throw InputError(t.where("oracle.local_search") + " must be 'none', 'best' or 'each', not '" + ls + "'");
+    throw InputError(t.where(local_search) + " must be 'none', 'best' or 'each', not '" + ls + "'");
 }
 
 ExperimentConfig read_experiment(ConfigTree& t) {
@@ -326,6 +345,7 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   if (c.snapshot_instance < 0 || c.snapshot_instance >= c.instance_count())
     throw InputError(t.where("eval.snapshot_instance") + " must be in [0, worlds x node_sets)");
   read_hallucination(t, c);
+  read_frontier(t, c);
   // The online planner's policy (include/explore/planner.h); recorded only when given, so that the
   // resolved configuration of a run without it stays as it was.
   if (t.has("planner.policy")) {

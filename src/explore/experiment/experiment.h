@@ -70,9 +70,10 @@ void refuse_split_key(const ConfigTree& tree, const std::string& command);
 /// Reads and validates the train.* section (docs/CONFIG.md, "Training"); InputError names the key.
 TrainConfig read_train_config(ConfigTree& tree);
 
-/// Reads oracle.exponents and oracle.local_search (docs/CONFIG.md, "Oracle") into `oracle`, leaving
-/// its `replan` as it is; InputError names the key.
-void read_oracle_planner(ConfigTree& tree, OracleConfig& oracle);
+/// Reads PREFIX.exponents and PREFIX.local_search (docs/CONFIG.md, "Oracle") into `oracle`, leaving
+/// its `replan` as it is; InputError names the key. "oracle" is the evaluated oracle, "train.oracle"
+/// the labels' planner (which defaults to the former).
+void read_oracle_planner(ConfigTree& tree, OracleConfig& oracle, const std::string& prefix = "oracle");
 
 /// Reads and validates an experiment from a config tree (overrides already applied) and records the
 /// resolved values in the tree. The caller reads any other sections, then calls check_unknown_keys().

@@ -48,7 +48,8 @@ TrainConfig read_train_config(ConfigTree& t) {
     t.get_strings("train.features", c.features.names());  // records the default in the resolved config
   }
   c.oracle.replan = t.get_bool("train.oracle_replan", c.oracle.replan);
-  read_oracle_planner(t, c.oracle);
+  read_oracle_planner(t, c.oracle);                  // the evaluated oracle's keys, then the labels' own
+  read_oracle_planner(t, c.oracle, "train.oracle");
   c.rollout = t.get_string("train.rollout", c.rollout);
   if (c.rollout != "oracle" && c.rollout != "learner" && c.rollout != "mixture")
     throw InputError(t.where("train.rollout") + " must be 'oracle', 'learner' or 'mixture'");

@@ -33,6 +33,17 @@ struct HallucinationSettings {
   int threads = 1;
 };
 
+/// frontier.* in a config (docs/CONFIG.md). The defaults are explore_lite's launch file's.
+struct FrontierSettings {
+  double potential_scale = 3.0;  ///< weight of the distance to a frontier in frontier_cost
+  double gain_scale = 1.0;       ///< weight of a frontier's size in frontier_cost
+  double min_size = 0.75;        ///< metres: a frontier counts once its cells × resolution reach this
+  /// frontier_cost's goal on the cheapest frontier: its centroid (explore_lite as released) or its cell
+  /// closest to the robot (explore_lite's Frontier::middle, which some of its forks drive to). A ring of
+  /// frontier around a robot in the open has its centroid at the robot, so `closest` keeps it moving.
+  bool goal_closest = false;
+};
+
 /// Parameters shared by the built-in policies.
 struct PolicySettings {
   /// λ in the heuristic score IG(v)/ΣIG − λ·d(v)/Σd (sums over the feasible nodes). λ = 0.1 (chosen by the sweep in docs/CONFIG.md) lets the gain dominate and breaks near-ties toward closer nodes; λ = 1 would weigh a
@@ -46,6 +57,7 @@ struct PolicySettings {
     return it == heuristic_lambda.end() ? lambda : it->second;
   }
   HallucinationSettings hallucination;
+  FrontierSettings frontier;
   /// The clairvoyant planner (oracle.exponents, oracle.local_search) of the oracle policies and of
   /// every oracle roll-out; `replan` is train.oracle_replan, the roll-out behind Q^{π_OR} for
   /// oracle_argmax_q (the labels' oracle). The `oracle` and `oracle_open_loop` policies re-plan or not

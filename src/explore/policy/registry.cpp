@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "explore/core/error.h"
+#include "explore/policy/frontier.h"
 #include "explore/policy/hallucinating_oracle.h"
 #include "explore/policy/heuristic.h"
 #include "explore/policy/oracle_policy.h"
@@ -22,6 +23,8 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
     std::vector<std::pair<std::string, Factory>> v;
     for (int m = 0; m < kMetricCount; ++m)
       v.emplace_back(metric_name(m), [m](const PolicySettings& s) { return std::make_unique<HeuristicPolicy>(m, s.lambda_for(metric_name(m))); });
+    v.emplace_back("frontier_nearest", [](const PolicySettings& s) { return std::make_unique<FrontierNearestPolicy>(s.frontier); });
+    v.emplace_back("frontier_cost", [](const PolicySettings& s) { return std::make_unique<FrontierCostPolicy>(s.frontier); });
     v.emplace_back("random", [](const PolicySettings&) { return std::make_unique<RandomPolicy>(); });
     v.emplace_back("greedy", [](const PolicySettings&) { return std::make_unique<GreedyPolicy>(); });
     v.emplace_back("oracle", [](const PolicySettings& s) { return std::make_unique<OraclePolicy>(true, s.oracle); });
