@@ -10,13 +10,14 @@
 #  - problem: an 8 m, 90-degree laser with 64 rays, T = 30 views, B = 150 m, |A| = 300 candidate nodes;
 #  - features: the 15 of the paper's set plus unknown_visible_frac (the unknown share of the fan), all
 #    ratios that mean the same at any resolution (docs/LEARNING.md, "Features");
-#  - labels: 8 random feasible actions per sampled state, each valued by rolling out the current learner
-#    after it (train.rollout: learner), fitted as their order within the state (train.boost.objective:
-#    pairwise). With the clairvoyant oracle's roll-outs the learner spent its whole budget by about
-#    step 20 and ended below average_entropy; with its own roll-outs it paces the budget and ends above
-#    it (docs/learning/learner.md; measured with GCB alone as the oracle: with today's oracle family,
-#    oracle roll-outs match or beat learner roll-outs on dev with truth travel and are level with
-#    belief travel, docs/learning/label_source.md).
+#  - labels: 8 random feasible actions per sampled state, each valued by rolling out the clairvoyant
+#    oracle after it (train.rollout: oracle, the paper's ExpLOre), fitted as their order within the
+#    state (train.boost.objective: pairwise). On dev, with the oracle of docs/ORACLE.md, the oracle's
+#    roll-outs matched or beat the learner's own (train.rollout: learner, shipped as
+#    models/real2d_learner_rollouts.bin) with truth travel and were level with belief travel
+#    (docs/learning/label_source.md). With GCB alone as the oracle it was the other way round: the
+#    learner spent its whole budget by about step 20 and ended below average_entropy
+#    (docs/learning/learner.md).
 #    Training time on 2 cores: models/README.md (measured, generated).
 seed: 1
 budget: 150
@@ -44,7 +45,7 @@ train:
   node_sets: 10
   query_all_actions: false
   actions_per_state: 8
-  rollout: learner
+  rollout: oracle
   boost:
     objective: pairwise
   features: [ig_average_entropy, ig_occlusion_aware, ig_unobserved_voxel, ig_rear_side_voxel,

@@ -3,7 +3,8 @@
 # twice from the same train stream, once with the labels' oracle as evaluated (train.oracle.local_search:
 # best, the family [1, 0] with local search on its best plan) and once without local search (none, which
 # meets the training-time target), then both models compared on the **dev** split beside every heuristic
-# at the preset's tuned λ. The wall time of each training is kept (/usr/bin/time), one run each.
+# at the preset's tuned λ. Each training keeps /usr/bin/time -v's record (PRESET/LS.time) and the commit it
+# ran at (PRESET/LS.commit), as scripts/train-models.sh does, so that the chosen run can be shipped as is.
 #   scripts/label-planner-study.sh [OUT_DIR=out/label-planner] (PRESETS: default block_world poisson_disks)
 # Writes OUT_DIR/PRESET/{none,best}/ (the runs), OUT_DIR/PRESET/dev/results.json and
 # docs/learning/label_planner.md (scripts/label_planner_table.py). Finished runs are kept. THREADS
@@ -24,7 +25,10 @@ for preset in "${presets[@]}"; do
     rm -rf "$dir"
     mkdir -p "$out/$preset"
     echo "label-planner-study: $preset, labels with oracle.local_search=$ls"
-    /usr/bin/time -f "%e %U" -o "$out/$preset/$ls.time.tmp" "$bin" train --config "$config" --out "$dir" \
+    c=$(git rev-parse --short=12 HEAD)
+    git diff --quiet HEAD -- src configs || c="$c+changes"
+    echo "$c" > "$out/$preset/$ls.commit"
+    /usr/bin/time -v -o "$out/$preset/$ls.time.tmp" "$bin" train --config "$config" --out "$dir" \
       --threads "$threads" --set train.oracle.local_search="$ls"
     mv "$out/$preset/$ls.time.tmp" "$out/$preset/$ls.time"
   done

@@ -5,28 +5,28 @@
 # It is the same model on the same instances as its models/README.md score, only fewer of them.
 #   scripts/models-subset.sh   (run by scripts/train-models.sh after it has written models/README.md)
 # Writes models/subset_scores.json. Its test looks go to OUT/subset/test_looks.jsonl (OUT=out/models).
-# Without ../shared/data/maps2d the real-map model keeps the entry it had. EXPLORE_BIN, SUBSET (default 2).
+# Without ../shared/data/maps2d the real-map models keep the entries they had. EXPLORE_BIN, SUBSET (default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${OUT:-out/models}/subset
 bin=${EXPLORE_BIN:-./build/explore}
 subset=${SUBSET:-2}
 [[ -x $bin ]] || scripts/build.sh
-source scripts/shipped-models.inc.sh  # shipped_presets: name -> "training config | test config | extra eval --set"
+source scripts/shipped-models.inc.sh  # shipped_presets: name -> "train config | test config | eval --set | train --set"
 order=("${shipped_order[@]}")
 mkdir -p "$out"
 entries=()
 for name in "${order[@]}"; do
-  IFS='|' read -r _ config extra <<<"${shipped_presets[$name]}"
+  IFS='|' read -r _ config extra _ <<<"${shipped_presets[$name]}"
   [[ -f models/$name.bin ]] || { echo "models-subset: models/$name.bin is absent; left out" >&2; continue; }
-  if [[ $name == real2d && ! -f ../shared/data/maps2d/intel.pgm ]]; then
-    echo "models-subset: ../shared/data/maps2d is absent: the real2d entry is kept as it was" >&2
+  if [[ $config == configs/real2d_maps.yaml && ! -f ../shared/data/maps2d/intel.pgm ]]; then
+    echo "models-subset: ../shared/data/maps2d is absent: the $name entry is kept as it was" >&2
     entries+=("$name|KEEP")
     continue
   fi
   overrides=("eval.worlds=1" "eval.node_sets=$subset")
   # With map files every map is a world: world 0 of the three shared maps is the first, Intel.
-  [[ $name == real2d ]] && overrides=("world.maps=[../shared/data/maps2d/intel.pgm]" "eval.node_sets=$subset")
+  [[ $config == configs/real2d_maps.yaml ]] && overrides=("world.maps=[../shared/data/maps2d/intel.pgm]" "eval.node_sets=$subset")
   for s in $extra; do overrides+=("$s"); done
   sets=()
   for s in "${overrides[@]}"; do sets+=(--set "$s"); done

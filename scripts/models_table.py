@@ -11,8 +11,9 @@ import sys
 
 HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
               "rear_side_entropy", "proximity_count"]
-TRAIN = {"real2d": "configs/real2d_train.yaml"}
-TEST = {"real2d": "configs/real2d_maps.yaml with --set travel.cost=geodesic (the three shared SLAM maps)"}
+TRAIN = {"real2d": "configs/real2d_train.yaml", "real2d_learner_rollouts": "configs/real2d_train.yaml"}
+SHARED_MAPS = "configs/real2d_maps.yaml with --set travel.cost=geodesic (the three shared SLAM maps)"
+TEST = {"real2d": SHARED_MAPS, "real2d_learner_rollouts": SHARED_MAPS}
 
 
 def algorithm(about):
@@ -36,7 +37,7 @@ def main():
              "every model here, checks that it beats random on a small instance of its preset, and that it "
              "reproduces exactly its score on a few of the test instances below (models/subset_scores.json, "
              "written by scripts/models-subset.sh).", "",
-             "| model | algorithm (labels) | trained with | commit | training (2 threads) | peak memory | size | test set | ExpLOre | random | best heuristic | ExpLOre − best heuristic [95% CI] |",
+             "| model | algorithm (labels) | trained with | commit | training (2 threads) | peak memory | size | test set | the model | random | best heuristic | the model − best heuristic [95% CI] |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name in names:
         d = os.path.join(out, name)
@@ -47,6 +48,10 @@ def main():
             t = json.load(f)
         seconds = sum(i["wall_seconds"] for i in t["iterations"])
         commit = open(os.path.join(d, "commit")).read().strip() if os.path.exists(os.path.join(d, "commit")) else "unknown"
+        # The command train-models.sh ran (written since the preset's extra train --set arguments).
+        command_txt = os.path.join(d, "command")
+        command = (open(command_txt).read().strip() if os.path.exists(command_txt)
+                   else f"explore train --config {train_config}")
         peak = "-"
         time_txt = os.path.join(d, "time.txt")
         if os.path.exists(time_txt):
@@ -66,7 +71,7 @@ def main():
         diff = pol[explore]["paired"][best]
         cell = f"{diff['mean']:+.4f} [{diff['ci95'][0]:+.4f}, {diff['ci95'][1]:+.4f}] ({diff.get('unit', 'world')}s)"
         lines.append(
-            f"| `models/{name}.bin` | {algorithm(pol[explore].get('about'))} | `explore train --config {train_config}` (best of {t['iterations_done']} iterations: {t['best_iteration']}) "
+            f"| `models/{name}.bin` | {algorithm(pol[explore].get('about'))} | `{command}` (best of {t['iterations_done']} iterations: {t['best_iteration']}) "
             f"| {commit} | {seconds:.0f} s | {peak} | {size / 1e3:.0f} KB | {TEST.get(name, train_config)}, {r['instances']} instances "
             f"| {pol[explore]['final']['mean']:.4f} | {pol['random']['final']['mean']:.4f} | {best} {pol[best]['final']['mean']:.4f} | {cell} |")
     lines += ["", "Training time is the wall time of the whole run (instances, data collection, fits, "

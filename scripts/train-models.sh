@@ -14,7 +14,7 @@ out=${OUT:-out/models}
 bin=${EXPLORE_BIN:-./build/explore}
 threads=${THREADS:-0}
 [[ -x $bin ]] || scripts/build.sh
-source scripts/shipped-models.inc.sh  # shipped_presets: name -> "training config | test config | extra eval --set"
+source scripts/shipped-models.inc.sh  # shipped_presets: name -> "train config | test config | eval --set | train --set"
 order=("${shipped_order[@]}")
 names=("$@")
 [[ ${#names[@]} -gt 0 ]] || names=("${order[@]}")
@@ -28,16 +28,20 @@ commit() {
 mkdir -p models
 for name in "${names[@]}"; do
   [[ -n ${shipped_presets[$name]:-} ]] || { echo "train-models: unknown model '$name' (known: ${order[*]})" >&2; exit 2; }
-  IFS='|' read -r train_config test_config eval_set <<< "${shipped_presets[$name]}"
+  IFS='|' read -r train_config test_config eval_set train_set <<< "${shipped_presets[$name]}"
   dir=$out/$name
+  train_sets=()
+  for s in $train_set; do train_sets+=(--set "$s"); done
   if [[ ! -f $dir/train/dataset.bin ]]; then
     if [[ -f $dir/train/training.json ]]; then
       "$bin" train --resume "$dir/train" --threads "$threads"
     else
       mkdir -p "$dir"
       commit > "$dir/commit"
-      echo "train-models: $name from $train_config"
-      /usr/bin/time -v -o "$dir/time.txt" "$bin" train --config "$train_config" --out "$dir/train" --threads "$threads"
+      echo "explore train --config $train_config${train_sets[*]:+ ${train_sets[*]}}" > "$dir/command"  # for models/README.md
+      echo "train-models: $name from $train_config ${train_set}"
+      /usr/bin/time -v -o "$dir/time.txt" "$bin" train --config "$train_config" --out "$dir/train" --threads "$threads" \
+        "${train_sets[@]}"
     fi
   fi
   cp "$dir/train/model.bin" "models/$name.bin"

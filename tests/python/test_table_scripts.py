@@ -74,3 +74,20 @@ def test_ceiling_verdict_counts_ties_within_1e9(tmp_path):
     rows = {line.split("|")[1].strip(): line for line in table.splitlines() if line.startswith("| tie") or line.startswith("| below")}
     assert rows["tie"].rstrip().endswith("| met |") and "3 of 3 (100%)" in rows["tie"]
     assert "**not met**" in rows["below"] and "1 of 3 (33%)" in rows["below"]
+
+
+def test_label_planner_table_reads_time_records_and_marks_a_ci_that_excludes_0(tmp_path):
+    out = tmp_path / "lp"
+    none, best = f"explore:{out}/demo/none/model.bin", f"explore:{out}/demo/best/model.bin"
+    write_results(str(out / "demo" / "dev"), "dev",
+                  dict({h: [0.1, 0.1] for h in HEURISTICS}, random=[0.0, 0.0], **{none: [0.2, 0.2], best: [0.3, 0.3]}))
+    (out / "demo" / "none.time").write_text("\tElapsed (wall clock) time (h:mm:ss or m:ss): 4:03.50\n")
+    (out / "demo" / "best.time").write_text("\tElapsed (wall clock) time (h:mm:ss or m:ss): 1:02:00\n")
+    table = run(os.path.join(SCRIPTS, "label_planner_table.py"), str(out), "demo")
+    row = next(line for line in table.splitlines() if line.startswith("| demo |"))
+    assert "| 0.2000 | 0.3000 | **+0.1000 [+0.0900, +0.1100] (world)** |" in row
+    assert row.rstrip().endswith("| 244 / 3720 |")
+    (out / "demo" / "best.time").write_text("no record\n")
+    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "label_planner_table.py"), str(out), "demo"],
+                       capture_output=True, text=True, cwd=SOURCE)
+    assert r.returncode != 0 and "best.time" in r.stderr
