@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Which labels the real-map learner should imitate, now that the oracle is a ceiling (issue 29): the
-# preset configs/real2d_train.yaml as committed (train.rollout: learner, ExpLOre-API) against the same
-# preset with the oracle's roll-outs (train.rollout: oracle, the paper's ExpLOre), both trained on the
+# preset configs/real2d_train.yaml with the learner's own roll-outs (train.rollout: learner, ExpLOre-API)
+# against the same preset with the oracle's roll-outs (train.rollout: oracle, the paper's ExpLOre, the
+# preset's choice since this study), both trained on the
 # train stream and compared on the **dev** split only: the generated buildings of the preset and the
 # shared SLAM maps with geodesic travel (routes planned on the true floor plan, and on the robot's
 # belief), beside every heuristic at the preset's tuned λ.

@@ -91,6 +91,45 @@ TEST(BeliefTravel, ChangingCellsOneByOneEqualsBuildingTheGridAfresh) {
   }
 }
 
+TEST(BeliefTravel, RoutesAreShortestInVoxelsAndOnPlanesWithEveryStepOpen) {
+  // The route search (A*) against the cost search (Dijkstra) on random masks: the same length bit for
+  // bit, in 2D and 3D, on open and cluttered grids, and nothing where the cost search finds nothing.
+  explore::Rng rng(23);
+  for (int dims : {2, 3}) {
+    explore::GridGeometry g;
+    g.width = dims == 3 ? 12 : 40;
+    g.height = dims == 3 ? 10 : 31;
+    g.depth = dims == 3 ? 8 : 1;
+    g.dims = dims;
+    g.resolution = 0.05;
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<std::uint8_t> open(g.size());
+      const double closed = trial % 2 == 0 ? 0.05 : 0.35;
+      for (auto& c : open) c = rng.uniform() < closed ? 0 : 1;
+      explore::TravelGrid grid(g, open);
+      const auto from = static_cast<std::uint32_t>(rng.index(g.size()));
+      for (int k = 0; k < 10; ++k) {
+        const auto to = static_cast<std::uint32_t>(rng.index(g.size()));
+        const double limit = k % 2 == 0 ? INFINITY : 0.4;
+        const double cost = grid.costs(from, {to}, limit)[0];
+        const std::vector<std::uint32_t> route = grid.route(from, to, limit);
+        if (std::isinf(cost)) {
+          EXPECT_TRUE(route.empty()) << dims << "D trial " << trial << " target " << k;
+          continue;
+        }
+        ASSERT_FALSE(route.empty()) << dims << "D trial " << trial << " target " << k;
+        double length = 0;
+        std::vector<std::uint32_t> passed;
+        for (std::size_t s = 1; s < route.size(); ++s) {
+          length += explore::step_cells(g, route[s - 1], route[s], passed);
+          for (std::uint32_t c : passed) EXPECT_TRUE(open[c]);
+        }
+        EXPECT_EQ(length * g.resolution, cost) << dims << "D trial " << trial << " target " << k;
+      }
+    }
+  }
+}
+
 /// 20 x 10 cells of 1 m, a wall at x = 10 with a door in the top row, an object to see near the start.
 std::shared_ptr<const World> walled_world() {
   World world;

@@ -1,5 +1,6 @@
 #include "explore/world/geodesic.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -70,6 +71,12 @@ struct Search {
   /// kSparse searches: the cells whose dist the last search wrote, reset by the next one instead of the
   /// whole array (a belief-travel search often settles a small part of a large map).
   std::vector<std::uint32_t> touched;
+  /// astar(): its open list, a binary heap.
+  struct Open {
+    double f, g;
+    std::uint32_t cell;
+  };
+  std::vector<Open> heap;
 };
 
 /// The length of a step of `components` unit components: 1, √2 or √3 cells.
@@ -140,6 +147,74 @@ void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Sear
         if (m >> q & 1) relax(c + offset[q], d + step_length(q, kSteps));
     }
     current.clear();
+  }
+}
+
+/// A lower bound, in cells, on any route between padded cells a and b: the shortest path of steps with
+/// no cell closed (octile in 2D, its 26-neighbour form in 3D), shrunk by a relative 1e-9 so that the
+/// rounding of the sums never makes it overestimate. It is consistent: no step shortens it by more than
+/// the step's length, with a margin of 1e-9 of the step, far above rounding.
+double free_space_cells(const PaddedGrid& g, std::size_t a, std::size_t b) {
+  int ax, ay, az, bx, by, bz;
+  g.coords(a, ax, ay, az);
+  g.coords(b, bx, by, bz);
+  int d[3] = {std::abs(ax - bx), std::abs(ay - by), std::abs(az - bz)};
+  std::sort(d, d + 3);  // d[2] the largest
+  const double cells = static_cast<double>(d[2] - d[1]) + unit_step_length(2) * static_cast<double>(d[1] - d[0]) +
+                       unit_step_length(3) * static_cast<double>(d[0]);
+  return cells * (1.0 - 1e-9);
+}
+
+/// The route search: A* from `source` to `target` with free_space_cells as its heuristic, so that it
+/// settles a band toward the target instead of a disc around the source (a robot replanning after each
+/// contact with an unseen wall searches again and again, and Dijkstra made those searches 48% of a
+/// belief-travel evaluation). Same steps, lengths and dist convention as dijkstra<true, kSteps, true>,
+/// whose cost it equals: a cell is settled with the least sum over its predecessors, as there, since the
+/// heuristic is consistent. Among routes of equal length it may take another one. Stops once the
+/// target is settled or the least f passes `limit` cells (the target is then farther).
+template <int kSteps>
+void astar(const PaddedGrid& g, std::size_t source, std::size_t target, Search& s, double limit) {
+  if (s.dist.size() != g.free.size()) s.dist.assign(g.free.size(), kInf), s.touched.clear();
+  for (std::uint32_t c : s.touched) s.dist[c] = kInf;
+  s.touched.clear();
+  if (s.parent.size() != g.free.size()) s.parent.assign(g.free.size(), 0);
+  // Least f first; on a tie the deeper entry (larger g), which reaches the target sooner; then the cell.
+  auto later = [](const Search::Open& x, const Search::Open& y) {
+    if (x.f != y.f) return x.f > y.f;
+    if (x.g != y.g) return x.g < y.g;
+    return x.cell > y.cell;
+  };
+  s.heap.clear();
+  double* dist = s.dist.data();
+  dist[source] = 0.0;
+  s.touched.push_back(static_cast<std::uint32_t>(source));
+  s.heap.push_back({free_space_cells(g, source, target), 0.0, static_cast<std::uint32_t>(source)});
+  using Mask = std::conditional_t<kSteps == 8, std::uint8_t, std::uint32_t>;
+  const Mask* moves;
+  if constexpr (kSteps == 8) moves = g.moves8.data();
+  else moves = g.moves26.data();
+  while (!s.heap.empty()) {
+    std::pop_heap(s.heap.begin(), s.heap.end(), later);
+    const Search::Open top = s.heap.back();
+    s.heap.pop_back();
+    if (top.f > limit) break;
+    const std::ptrdiff_t c = top.cell;
+    const double d = dist[c];
+    if (d < 0 || d != top.g) continue;  // settled already, or a stale entry
+    dist[c] = -d;
+    if (static_cast<std::size_t>(c) == target) break;
+    const std::uint32_t m = moves[c];
+    for (int q = 0; q < kSteps; ++q) {
+      if (!(m >> q & 1)) continue;
+      const std::ptrdiff_t to = c + g.offset[q];
+      const double nd = d + step_length(q, kSteps);
+      if (!(dist[to] > nd)) continue;  // settled (negative) or at least as near
+      if (dist[to] == kInf) s.touched.push_back(static_cast<std::uint32_t>(to));
+      dist[to] = nd;
+      s.parent[static_cast<std::size_t>(to)] = static_cast<std::uint32_t>(c);
+      s.heap.push_back({nd + free_space_cells(g, static_cast<std::size_t>(to), target), nd, static_cast<std::uint32_t>(to)});
+      std::push_heap(s.heap.begin(), s.heap.end(), later);
+    }
   }
 }
 
@@ -284,10 +359,9 @@ struct TravelGrid::Impl {
     grid.coords(c, cx, cy, cz);
     return geometry.index(cx, cy, cz);
   }
-  template <bool kParents>
   void run(std::size_t source, std::size_t targets, double limit_cells) {
-    if (grid.steps == 8) dijkstra<kParents, 8, true>(grid, source, targets, search, limit_cells);
-    else dijkstra<kParents, 26, true>(grid, source, targets, search, limit_cells);
+    if (grid.steps == 8) dijkstra<false, 8, true>(grid, source, targets, search, limit_cells);
+    else dijkstra<false, 26, true>(grid, source, targets, search, limit_cells);
   }
 };
 
@@ -338,7 +412,7 @@ std::vector<double> TravelGrid::costs(std::uint32_t from, const std::vector<std:
     if (!m.search.target[padded[j]]) m.search.target[padded[j]] = 1, ++targets;
   }
   const double limit_cells = limit / m.geometry.resolution;
-  m.run<false>(m.padded(from), targets, limit_cells);
+  m.run(m.padded(from), targets, limit_cells);
   std::vector<double> out(to.size(), kInf);
   for (std::size_t j = 0; j < to.size(); ++j) {
     m.search.target[padded[j]] = 0;
@@ -353,10 +427,9 @@ std::vector<std::uint32_t> TravelGrid::route(std::uint32_t from, std::uint32_t t
   if (from == to) return {from};
   Impl& m = *impl_;
   const std::size_t source = m.padded(from), target = m.padded(to);
-  m.search.target[target] = 1;
   const double limit_cells = limit / m.geometry.resolution;
-  m.run<true>(source, 1, limit_cells);
-  m.search.target[target] = 0;
+  if (m.grid.steps == 8) astar<8>(m.grid, source, target, m.search, limit_cells);
+  else astar<26>(m.grid, source, target, m.search, limit_cells);
   if (!(m.search.dist[target] < 0) || -m.search.dist[target] > limit_cells) return {};
   std::vector<std::uint32_t> cells = {to};
   for (std::size_t c = m.search.parent[target]; c != source; c = m.search.parent[c]) cells.push_back(m.unpadded(c));

@@ -74,7 +74,8 @@ class TravelGrid {
   std::vector<double> costs(std::uint32_t from, const std::vector<std::uint32_t>& to, double limit);
   /// The cells of one shortest route from `from` to `to` (both included, in driving order); empty if there
   /// is none within `limit` metres. Summing step_cells' lengths along it, in order, gives exactly the cost
-  /// costs() reports, in cells.
+  /// costs() reports, in cells. Cost: one A* search toward `to` (the free-space distance as its
+  /// heuristic), which settles a band between the cells rather than a disc around `from`.
   std::vector<std::uint32_t> route(std::uint32_t from, std::uint32_t to, double limit);
 
  private:
