@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Travel planned on the robot's belief against travel planned on the true floor plan, on the three real
 # SLAM maps of ../shared/data/maps2d (docs/LEARNING.md, "Travel on the belief"): the shipped real-map
-# model and every heuristic, dev node sets, the problem of configs/real2d_maps.yaml with geodesic travel,
+# model, every heuristic and both frontier baselines, dev node sets, the problem of configs/real2d_maps.yaml with geodesic travel,
 # once with travel.known: truth and once with travel.known: belief (docs/CONFIG.md, "Travel").
 #   scripts/belief-travel.sh [OUT_DIR=out/belief-travel]
 # Writes OUT_DIR/MAP_KNOWN/results.json, docs/learning/belief_travel.md (scripts/belief_travel_table.py)
@@ -17,7 +17,8 @@ model=${MODEL:-models/real2d.bin}
 maps=../shared/data/maps2d
 [[ -f $maps/intel.pgm ]] || { echo "belief-travel: $maps is absent (the shared real maps); nothing to do" >&2; exit 1; }
 [[ -x $bin ]] || scripts/build.sh
-policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,explore:$model"
+policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+policies+=",frontier_nearest,frontier_cost,random,explore:$model"
 runs=()
 for map in intel aces csail; do
   for known in truth belief; do

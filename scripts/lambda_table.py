@@ -17,17 +17,18 @@ HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_si
 MARK = "# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh"
 
 
-def write_block(path, block):
-    """Replaces the marked `lambdas:` block of a config file (or appends one)."""
+def write_block(path, block, mark=MARK, key="lambdas"):
+    """Replaces the `key:` block of a config file that starts with the comment line `mark` (or appends
+    one). scripts/frontier_table.py writes its `frontier:` block with it too."""
     with open(path) as f:
         lines = f.read().splitlines()
-    if MARK in lines:
-        start = lines.index(MARK)
+    if mark in lines:
+        start = lines.index(mark)
         end = start + 1
-        # The mark, the comment lines under it, then `lambdas:` and its indented entries.
+        # The mark, the comment lines under it, then `key:` and its indented entries.
         while end < len(lines) and lines[end].startswith("#"):
             end += 1
-        while end < len(lines) and (lines[end].startswith("lambdas:") or lines[end].startswith("  ")):
+        while end < len(lines) and (lines[end].startswith(key + ":") or lines[end].startswith("  ")):
             end += 1
         lines[start:end] = []
     while lines and not lines[-1].strip():

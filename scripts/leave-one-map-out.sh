@@ -7,7 +7,9 @@
 #   scripts/leave-one-map-out.sh [OUT_DIR=out/leave-one-map-out]
 # Then the same three folds at 0.1 m per cell as map_server maps (OUT_DIR/MAP_0.1m), and the dev split
 # of configs/real2d_train.yaml itself (generated buildings), OUT_DIR/dev_buildings.
-# Writes OUT_DIR/train (unless MODEL names a model to use instead), OUT_DIR/FOLD/results.json and
+# Writes OUT_DIR/train (unless MODEL names the models to use instead, comma-separated, all evaluated on
+# the same instances of each fold: e.g. MODEL=models/real2d.bin,models/real2d_learner_rollouts.bin),
+# OUT_DIR/FOLD/results.json and
 # docs/learning/leave_one_map_out.md (scripts/lomo_table.py). Finished steps are kept. EXPLORE_BIN runs a
 # fixed copy of the binary; NODE_SETS (default 30) sets the node sets per map; THREADS (default: all
 # cores) is passed to train and eval.
@@ -29,7 +31,8 @@ if [[ -z $model ]]; then
     "$bin" train --config configs/real2d_train.yaml --out "$out/train" --threads "$threads"
   fi
 fi
-policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,explore:$model"
+policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+policies+=",frontier_nearest,frontier_cost,random,explore:${model//,/,explore:}"
 folds=()
 for map in intel aces csail; do
   folds+=("$map")
@@ -65,7 +68,9 @@ pol = json.load(open(sys.argv[1]))["policies"]
 print(max((p for p in pol if not p.startswith("explore:") and p != "random"), key=lambda p: pol[p]["final"]["mean"]))
 PY
 )
-cp "$out/${folds[0]}"/snapshots_explore_*.png "docs/learning/lomo_${folds[0]}_explore.png"
+first=${model%%,*}  # the first model's pictures; the file name as the report makes it (report.cpp, file_safe)
+cp "$out/${folds[0]}/snapshots_$(printf '%s' "explore:$first" | tr -c 'A-Za-z0-9_-' '_').png" \
+  "docs/learning/lomo_${folds[0]}_explore.png"
 cp "$out/${folds[0]}/snapshots_$best.png" "docs/learning/lomo_${folds[0]}_best_heuristic.png"
 python3 scripts/lomo_table.py "$out" "$model" "${folds[@]}" > docs/learning/leave_one_map_out.md
 echo "leave-one-map-out: wrote docs/learning/leave_one_map_out.md"

@@ -8,7 +8,8 @@
 #   3. the ceiling: the oracle with the default planner against every other policy on every preset
 #      (the default policies, oracle_open_loop and the preset's shipped model where there is one),
 #      the shared maps also with travel planned on the robot's belief (travel.known: belief).
-#   scripts/oracle-study.sh [OUT_DIR=out/oracle-study]
+#   scripts/oracle-study.sh [OUT_DIR=out/oracle-study]   (STEPS: default "1 2 3"; e.g. STEPS=3 redoes the
+#   ceiling alone after a retraining: delete OUT_DIR/ceiling first)
 # Writes OUT_DIR/..., then docs/oracle/gap.md, docs/oracle/planner_sweep.md and docs/oracle/ceiling.md
 # (scripts/oracle_table.py). Finished runs are kept (delete OUT_DIR to redo). THREADS (default: all
 # cores), EXPLORE_BIN. Without ../shared/data/maps2d the map rows are left out, with a message.
@@ -25,20 +26,20 @@ if [[ -n $(git status --porcelain -- src 2>/dev/null) ]]; then echo "$(cat "$out
 have_maps=1
 [[ -f $maps/intel.pgm ]] || { have_maps=0; echo "oracle-study: $maps is absent (the shared real maps): map rows left out" >&2; }
 
-# name|config|--set overrides (space separated)|model or -
+# name|config|--set overrides (space separated)|models (comma-separated) or -
 presets=(
   "paper2d_parallel_lines|configs/paper2d_parallel_lines.yaml||models/paper2d_parallel_lines.bin"
   "paper2d_periphery_blocks|configs/paper2d_periphery_blocks.yaml||models/paper2d_periphery_blocks.bin"
   "paper2d_poisson_disks|configs/paper2d_poisson_disks.yaml||models/paper2d_poisson_disks.bin"
   "paper2d_block_world|configs/paper2d_block_world.yaml||models/paper2d_block_world.bin"
-  "real2d_train|configs/real2d_train.yaml||models/real2d.bin"
+  "real2d_train|configs/real2d_train.yaml||models/real2d.bin,models/real2d_learner_rollouts.bin"
   "paper3d_office_desk|configs/paper3d_office_desk.yaml||models/paper3d_office_desk.bin"
   "room3d_office|configs/room3d_office.yaml||-"
   "room3d_construction_site|configs/room3d_construction_site.yaml||-"
 )
 if [[ $have_maps == 1 ]]; then
-  presets+=("real2d_maps_geodesic|configs/real2d_maps.yaml|travel.cost=geodesic|models/real2d.bin"
-            "real2d_maps_belief|configs/real2d_maps.yaml|travel.cost=geodesic travel.known=belief|models/real2d.bin")
+  presets+=("real2d_maps_geodesic|configs/real2d_maps.yaml|travel.cost=geodesic|models/real2d.bin,models/real2d_learner_rollouts.bin"
+            "real2d_maps_belief|configs/real2d_maps.yaml|travel.cost=geodesic travel.known=belief|models/real2d.bin,models/real2d_learner_rollouts.bin")
 fi
 
 sets_of() {  # the --set arguments of a space-separated override list
@@ -46,6 +47,7 @@ sets_of() {  # the --set arguments of a space-separated override list
   for s in $1; do printf -- '--set\n%s\n' "$s"; done
 }
 
+steps=" ${STEPS:-1 2 3} "
 # 1. The gap to the exact optimum.
 gap() {  # name config extra-overrides...
   local name=$1 config=$2
@@ -55,10 +57,11 @@ gap() {  # name config extra-overrides...
     --set nodes=30 --set horizon=6 --set "eval.snapshot_steps=[6]" "$@"
 }
 for g in parallel_lines periphery_blocks poisson_disks block_world; do
+  [[ $steps == *" 1 "* ]] || break
   gap "${g}_B2500" "configs/paper2d_$g.yaml" --set eval.worlds=20 --set eval.node_sets=10
   gap "${g}_B400" "configs/paper2d_$g.yaml" --set eval.worlds=20 --set eval.node_sets=10 --set budget=400
 done
-if [[ $have_maps == 1 ]]; then
+if [[ $have_maps == 1 && $steps == *" 1 "* ]]; then
   gap real2d_maps_geodesic configs/real2d_maps.yaml --set travel.cost=geodesic --set eval.node_sets=67
 fi
 
@@ -66,6 +69,7 @@ fi
 variants=("gcb|[1]|none" "family|[1,0.5,0]|none" "family_best|[1,0.5,0]|best" "family_each|[1,0.5,0]|each"
           "pair_best|[1,0]|best")
 for p in "${presets[@]}"; do
+  [[ $steps == *" 2 "* ]] || break
   IFS='|' read -r name config extra model <<<"$p"
   mapfile -t extra_sets < <(sets_of "$extra")
   for v in "${variants[@]}"; do
@@ -79,16 +83,18 @@ done
 
 # 3. The ceiling, with the default planner.
 for p in "${presets[@]}"; do
+  [[ $steps == *" 3 "* ]] || break
   IFS='|' read -r name config extra model <<<"$p"
   mapfile -t extra_sets < <(sets_of "$extra")
   dir=$out/ceiling/$name
   [[ -f $dir/results.json ]] && continue
-  policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,greedy,oracle,oracle_open_loop"
-  [[ $model != - ]] && policies+=",explore:$model"
+  policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+  policies+=",frontier_nearest,frontier_cost,random,greedy,oracle,oracle_open_loop"
+  [[ $model != - ]] && policies+=",explore:${model//,/,explore:}"
   "$bin" eval --config "$config" --out "$dir" --threads "$threads" --no-html "${extra_sets[@]}" --set "policies=[$policies]"
 done
 
-python3 scripts/oracle_table.py gap "$out/gap" > docs/oracle/gap.md
-python3 scripts/oracle_table.py sweep "$out/sweep" > docs/oracle/planner_sweep.md
-python3 scripts/oracle_table.py ceiling "$out/ceiling" > docs/oracle/ceiling.md
-echo "oracle-study: wrote docs/oracle/gap.md, planner_sweep.md, ceiling.md"
+[[ $steps == *" 1 "* ]] && python3 scripts/oracle_table.py gap "$out/gap" > docs/oracle/gap.md
+[[ $steps == *" 2 "* ]] && python3 scripts/oracle_table.py sweep "$out/sweep" > docs/oracle/planner_sweep.md
+[[ $steps == *" 3 "* ]] && python3 scripts/oracle_table.py ceiling "$out/ceiling" > docs/oracle/ceiling.md
+echo "oracle-study: wrote the tables of steps${steps% } in docs/oracle/"

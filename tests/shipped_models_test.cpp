@@ -33,6 +33,8 @@ const std::vector<ShippedModel>& shipped_models() {
       // Fewer nodes and steps: the geodesic tables of 300 nodes on 0.05 m floor plans, and the desk's
       // camera views, made these the slowest tests under ASan (86 s and 27 s of the suite).
       {"real2d", "configs/real2d_train.yaml", {"eval.worlds=2", "eval.node_sets=2", "nodes=100", "horizon=15"}},
+      {"real2d_learner_rollouts", "configs/real2d_train.yaml",
+       {"eval.worlds=2", "eval.node_sets=2", "nodes=100", "horizon=15"}},
       {"paper3d_office_desk", "configs/paper3d_office_desk.yaml", {"eval.worlds=2", "eval.node_sets=1", "nodes=30"}},
   };
   return models;

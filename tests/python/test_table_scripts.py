@@ -1,6 +1,7 @@
-"""The generated-table scripts behind docs/baselines/ and docs/oracle/ (scripts/lambda_table.py,
-scripts/oracle_table.py) on small results.json files made here: the λ chosen is the dev mean's argmax,
-the preset block is replaced, not appended twice, and the ceiling verdict follows the issue's rule."""
+"""The generated-table scripts behind docs/baselines/, docs/oracle/ and docs/learning/ (scripts/lambda_table.py,
+frontier_table.py, oracle_table.py, label_planner_table.py) on small results.json files made here: the λ and
+the frontier scales chosen are the dev mean's argmax, a preset block is replaced, not appended twice, the
+ceiling verdict follows the issue's rule, and time records are read as /usr/bin/time -v writes them."""
 import json
 import os
 import subprocess
@@ -91,3 +92,47 @@ def test_label_planner_table_reads_time_records_and_marks_a_ci_that_excludes_0(t
     r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "label_planner_table.py"), str(out), "demo"],
                        capture_output=True, text=True, cwd=SOURCE)
     assert r.returncode != 0 and "best.time" in r.stderr
+
+
+def test_frontier_table_chooses_the_dev_argmax_and_writes_its_block_once(tmp_path):
+    runs = []
+    for gain in (0.3, 1, 3):
+        for goal in ("centroid", "closest"):
+            d = tmp_path / f"gain_{gain:g}_goal_{goal}"
+            best = gain == 1 and goal == "closest"
+            write_results(str(d), "dev", {"frontier_cost": [0.3 if best else 0.1 + 0.01 * gain] * 2})
+            runs.append(str(d))
+    table = run(os.path.join(SCRIPTS, "frontier_table.py"), "demo", "configs/demo.yaml", *runs)
+    assert "| 1 | 0.1100 | **0.3000** |" in table and "largest gain_scale" not in table
+    config = tmp_path / "demo.yaml"
+    config.write_text("seed: 1\nlambdas:\n  average_entropy: 0.1\n")
+    for _ in range(2):  # a second run replaces the block
+        run(os.path.join(SCRIPTS, "frontier_table.py"), "--write", str(config), "demo", "configs/demo.yaml", *runs)
+    text = config.read_text()
+    assert text.count("\nfrontier:\n") == 1 and text.endswith("frontier:\n  gain_scale: 1\n  goal: closest\n")
+    assert text.startswith("seed: 1\nlambdas:\n  average_entropy: 0.1\n")
+    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "frontier_table.py"), "demo", "c.yaml",
+                        str(tmp_path / "wrongly_named")], capture_output=True, text=True, cwd=SOURCE)
+    assert r.returncode != 0 and "gain_G_goal_X" in r.stderr
+
+
+def test_lomo_table_gives_every_model_its_row_on_the_same_folds(tmp_path):
+    a, b = "explore:m/a.bin", "explore:m/b.bin"
+    for fold in ("intel", "aces"):
+        policies = dict({h: [0.1, 0.1] for h in HEURISTICS}, frontier_nearest=[0.1, 0.1], frontier_cost=[0.25, 0.25],
+                        random=[0.0, 0.0], **{a: [0.3, 0.3], b: [0.2, 0.2]})
+        write_results(str(tmp_path / fold), "test", policies)
+        path = tmp_path / fold / "results.json"
+        doc = json.loads(path.read_text())
+        for p in doc["policies"].values():
+            p["mean_path_length"] = 100.0
+        doc["policies"][a]["about"] = {"algorithm": "ExpLOre"}
+        doc["policies"][b]["about"] = {"algorithm": "ExpLOre-API"}
+        path.write_text(json.dumps(doc))
+    table = run(os.path.join(SCRIPTS, "lomo_table.py"), str(tmp_path), "m/a.bin,m/b.bin", "intel", "aces")
+    rows = [line for line in table.splitlines() if line.startswith("| intel |") or line.startswith("| aces |")]
+    assert sum("| ExpLOre |" in r for r in rows) == 2 and sum("| ExpLOre-API |" in r for r in rows) == 2
+    assert "frontier_cost" in table
+    # b is below frontier_cost (0.2 < 0.25), so it is above every baseline on no fold; a on both.
+    assert "(`m/a.bin`) is above every baseline with a paired CI above 0 on 2 of 2 folds" in table
+    assert "(`m/b.bin`) is above every baseline with a paired CI above 0 on 0 of 2 folds" in table
