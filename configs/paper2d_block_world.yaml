@@ -35,3 +35,10 @@ lambdas:
   rear_side_voxel: 0
   rear_side_entropy: 0
   proximity_count: 0
+
+# frontier: frontier_cost's gain_scale and goal, chosen on dev by scripts/tune-frontier.sh
+# on paper2d_block_world's dev split (docs/baselines/frontier_paper2d_block_world.md); potential_scale stays at its
+# default: only the ratio of the two scales matters.
+frontier:
+  gain_scale: 10
+  goal: closest

@@ -35,3 +35,10 @@ lambdas:
   rear_side_voxel: 0
   rear_side_entropy: 0
   proximity_count: 0
+
+# frontier: frontier_cost's gain_scale and goal, chosen on dev by scripts/tune-frontier.sh
+# on paper2d_parallel_lines's dev split (docs/baselines/frontier_paper2d_parallel_lines.md); potential_scale stays at its
+# default: only the ratio of the two scales matters.
+frontier:
+  gain_scale: 0.1
+  goal: closest

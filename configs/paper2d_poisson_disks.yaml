@@ -35,3 +35,10 @@ lambdas:
   rear_side_voxel: 0.03
   rear_side_entropy: 10
   proximity_count: 0.03
+
+# frontier: frontier_cost's gain_scale and goal, chosen on dev by scripts/tune-frontier.sh
+# on paper2d_poisson_disks's dev split (docs/baselines/frontier_paper2d_poisson_disks.md); potential_scale stays at its
+# default: only the ratio of the two scales matters.
+frontier:
+  gain_scale: 0.3
+  goal: closest

@@ -50,3 +50,10 @@ lambdas:
   rear_side_voxel: 3
   rear_side_entropy: 10
   proximity_count: 3
+
+# frontier: frontier_cost's gain_scale and goal, chosen on dev by scripts/tune-frontier.sh
+# on paper3d_office_desk's dev split (docs/baselines/frontier_paper3d_office_desk.md); potential_scale stays at its
+# default: only the ratio of the two scales matters.
+frontier:
+  gain_scale: 0.1
+  goal: centroid

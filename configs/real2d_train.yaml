@@ -62,3 +62,10 @@ lambdas:
   rear_side_voxel: 10
   rear_side_entropy: 10
   proximity_count: 10
+
+# frontier: frontier_cost's gain_scale and goal, chosen on dev by scripts/tune-frontier.sh
+# on real2d_train's dev split (docs/baselines/frontier_real2d_train.md); potential_scale stays at its
+# default: only the ratio of the two scales matters.
+frontier:
+  gain_scale: 0.3
+  goal: centroid

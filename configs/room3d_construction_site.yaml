@@ -57,3 +57,10 @@ lambdas:
   rear_side_voxel: 10
   rear_side_entropy: 10
   proximity_count: 10
+
+# frontier: frontier_cost's gain_scale and goal, chosen on dev by scripts/tune-frontier.sh
+# on room3d_construction_site's dev split (docs/baselines/frontier_room3d_construction_site.md); potential_scale stays at its
+# default: only the ratio of the two scales matters.
+frontier:
+  gain_scale: 0.1
+  goal: centroid

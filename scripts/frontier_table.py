@@ -94,6 +94,9 @@ def main():
         print(f"| {gain:g} | " + " | ".join(cells) + " |")
     if len(gains) > 1 and chosen[0] == gains[-1]:
         print("\nChosen at the largest gain_scale of the grid: a larger one might do better.")
+    if len(gains) > 1 and chosen[0] == gains[0] and gains[0] > 0:
+        print("\nChosen at the smallest gain_scale of the grid: a smaller one (down to 0, the nearest "
+              "frontier by straight-line distance) might do better.")
 
 
 if __name__ == "__main__":
