@@ -5,8 +5,9 @@
 # then each map is one fold: the model and every heuristic on that map's **test** node sets
 # (eval.node_sets per map, geodesic travel, the problem of configs/real2d_maps.yaml), paired per instance.
 #   scripts/leave-one-map-out.sh [OUT_DIR=out/leave-one-map-out]
-# Then the same three folds at 0.1 m per cell as map_server maps (OUT_DIR/MAP_0.1m), and the dev split
-# of configs/real2d_train.yaml itself (generated buildings), OUT_DIR/dev_buildings.
+# Then the same three folds at 0.1 m per cell as map_server maps (OUT_DIR/MAP_0.1m), with travel planned
+# on the robot's belief (OUT_DIR/MAP_belief), and the dev split of configs/real2d_train.yaml itself
+# (generated buildings), OUT_DIR/dev_buildings.
 # Writes OUT_DIR/train (unless MODEL names the models to use instead, comma-separated, all evaluated on
 # the same instances of each fold: e.g. MODEL=models/real2d.bin,models/real2d_learner_rollouts.bin),
 # OUT_DIR/FOLD/results.json and
@@ -53,6 +54,16 @@ for map in intel aces csail; do
     --set "world.maps=[$out/maps_0.1/$map.yaml]" --set travel.cost=geodesic --set eval.node_sets="$node_sets" \
     --set "policies=[$policies]"
 done
+# The same three folds with travel planned on the robot's belief (travel.known: belief: occupied cells
+# blocked, free and unknown ones open, replanning at each contact with a wall not seen yet), the setting
+# a robot in a building it does not know is in.
+for map in intel aces csail; do
+  folds+=("${map}_belief")
+  [[ -f $out/${map}_belief/results.json ]] && continue
+  "$bin" eval --split test --config configs/real2d_maps.yaml --out "$out/${map}_belief" --threads "$threads" --no-html \
+    --set "world.maps=[$maps/$map.pgm]" --set travel.cost=geodesic --set travel.known=belief \
+    --set eval.node_sets="$node_sets" --set "policies=[$policies]"
+done
 # The same model and heuristics on the dev stream of its own training distribution (generated
 # buildings at 0.05-0.1 m): where the preset's choices were checked, for comparison with the maps.
 if [[ ! -f $out/dev_buildings/results.json ]]; then
@@ -72,5 +83,9 @@ first=${model%%,*}  # the first model's pictures; the file name as the report ma
 cp "$out/${folds[0]}/snapshots_$(printf '%s' "explore:$first" | tr -c 'A-Za-z0-9_-' '_').png" \
   "docs/learning/lomo_${folds[0]}_explore.png"
 cp "$out/${folds[0]}/snapshots_$best.png" "docs/learning/lomo_${folds[0]}_best_heuristic.png"
+# With belief travel: the model beside frontier_cost (ROS explore_lite's rule), the routes as driven.
+cp "$out/intel_belief/snapshots_$(printf '%s' "explore:$first" | tr -c 'A-Za-z0-9_-' '_').png" \
+  docs/learning/lomo_intel_belief_explore.png
+cp "$out/intel_belief/snapshots_frontier_cost.png" docs/learning/lomo_intel_belief_frontier_cost.png
 python3 scripts/lomo_table.py "$out" "$model" "${folds[@]}" > docs/learning/leave_one_map_out.md
 echo "leave-one-map-out: wrote docs/learning/leave_one_map_out.md"

@@ -231,6 +231,7 @@ TEST(BeliefTravel, AStrandedEpisodeRunsToItsHorizonAndItsTraceEndsAtItsLastScan)
   explore::EpisodeTrace trace(inst, config);
   const explore::EpisodeResult result = explore::run_episode(inst, policy, config.episode, 1, {}, &trace);
   EXPECT_EQ(result.path, std::vector<int>({0}));
+  EXPECT_TRUE(result.stranded);  // counted in results.json's `stranded` and marked in episodes.jsonl
   ASSERT_EQ(result.cumulative_cost.size(), 4u);
   EXPECT_GT(result.cumulative_cost[0], 0.0);
   EXPECT_LE(result.cumulative_cost[0], 14.0);

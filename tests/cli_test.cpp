@@ -395,6 +395,8 @@ TEST(Cli, Small3dRunWritesResultsRendersAndExportsAndIsThreadIndependent) {
     ASSERT_EQ(p["per_step"].size(), 3u) << name;
     EXPECT_GT(p["final"]["mean"].get<double>(), 0.0) << name;
     EXPECT_LE(p["mean_path_length"].get<double>(), 6.0 + 1e-9) << name << ": the budget binds the path";
+    EXPECT_NEAR(p["mean_budget_share"].get<double>(), p["mean_path_length"].get<double>() / 6.0, 1e-12) << name;
+    EXPECT_EQ(p["stranded"].get<int>(), 0) << name << ": straight-line travel on the truth never strands";
     EXPECT_TRUE(is_png(out1 + "/snapshots_" + std::string(name) + ".png")) << name;
     EXPECT_GT(explore_test::fs::file_size(out1 + "/" + name + "_belief.bt"), 100u) << name;
     EXPECT_GT(explore_test::fs::file_size(out1 + "/" + name + "_covered.ply"), 100u) << name;

@@ -293,6 +293,7 @@ EpisodeResult run_episode(const ProblemInstance& instance, Policy& policy, const
   }
   result.path = ep.path;
   result.routes = ep.routes;
+  result.stranded = ep.stranded;
   result.diagnostics = policy.diagnostics();
   return result;
 }

@@ -108,6 +108,8 @@ struct EpisodeResult {
   std::vector<double> cumulative_reward;  ///< after each step 1..T (held constant once no action is feasible)
   std::vector<double> cumulative_cost;    ///< path length after each step 1..T
   std::vector<std::vector<Pose>> routes;  ///< Episode::routes at the end (travel.known: belief; else empty)
+  /// Episode::stranded at the end: the robot stopped on its way (travel.known: belief only)
+  bool stranded = false;
   std::vector<Snapshot> snapshots;
   /// The policy's per-decision numbers (Policy::diagnostics()), e.g. the hallucinating oracle's "ess".
   std::vector<std::pair<std::string, std::vector<double>>> diagnostics;

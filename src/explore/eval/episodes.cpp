@@ -105,6 +105,7 @@ void write_episodes_jsonl(const Evaluation& eval, const ExperimentConfig& c, con
       j["coverable"] = inst.coverable;
       j["objects"] = inst.objects;
       j["final"] = cum.empty() ? 0.0 : cum.back();
+      j["stranded"] = pe.stranded[i] != 0;  // the robot stopped on its way (travel.known: belief)
       if (!pe.diagnostics[i].empty()) {
         nlohmann::json d = nlohmann::json::object();
         for (const auto& [name, values] : pe.diagnostics[i]) d[name] = values;

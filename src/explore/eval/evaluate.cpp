@@ -53,6 +53,7 @@ std::string encode_unit(const InstanceRecord& rec, const std::vector<EpisodeResu
       put_routes(w, s.routes);
     }
     put_routes(w, e.routes);
+    w.put<std::uint8_t>(e.stranded ? 1 : 0);
     w.put<std::uint64_t>(e.diagnostics.size());
     for (const auto& [name, values] : e.diagnostics) {
       w.put_string(name);
@@ -84,6 +85,7 @@ void decode_unit(const std::string& bytes, InstanceRecord& rec, std::vector<Epis
       s.routes = get_routes(r);
     }
     e.routes = get_routes(r);
+    e.stranded = r.get<std::uint8_t>() != 0;
     e.diagnostics.resize(r.get<std::uint64_t>());
     for (auto& [name, values] : e.diagnostics) {
       name = r.get_string();
@@ -157,6 +159,7 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
       pe.routes.push_back(std::move(results[i][p].routes));
       pe.seeds.push_back(episode_seed(c, i, c.policies[p]));
       pe.final_cost.push_back(results[i][p].cumulative_cost.back());
+      pe.stranded.push_back(results[i][p].stranded ? 1 : 0);
       pe.diagnostics.push_back(std::move(results[i][p].diagnostics));
       if (static_cast<int>(i) == c.snapshot_instance) pe.snapshots = std::move(results[i][p].snapshots);
     }

@@ -27,6 +27,7 @@ struct PolicyEvaluation {
   std::vector<MeanCI> per_step;               ///< mean and 95% CI of cumulative reward after each step
   MeanCI final;                               ///< per_step.back()
   std::vector<double> final_cost;             ///< per instance: path length used
+  std::vector<std::uint8_t> stranded;         ///< per instance: 1 if the robot was stranded (EpisodeResult::stranded)
   std::vector<Snapshot> snapshots;            ///< of the snapshot instance
   /// per instance: the policy's per-decision numbers (EpisodeResult::diagnostics)
   std::vector<std::vector<std::pair<std::string, std::vector<double>>>> diagnostics;

@@ -1,5 +1,6 @@
 #include "explore/eval/report.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -150,6 +151,9 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
     double cost = 0;
     for (double x : p.final_cost) cost += x;
     pj["mean_path_length"] = p.final_cost.empty() ? 0.0 : cost / p.final_cost.size();
+    // The share of the budget driven, and how many robots stopped on their way (belief travel only).
+    pj["mean_budget_share"] = p.final_cost.empty() ? 0.0 : cost / p.final_cost.size() / c.episode.budget;
+    pj["stranded"] = std::count(p.stranded.begin(), p.stranded.end(), std::uint8_t{1});
     nlohmann::json paired = nlohmann::json::object();  // this policy minus each other, on the same instances
     for (const auto& q : eval.policies) {
       if (&q == &p) continue;
