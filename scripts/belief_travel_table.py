@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The table of scripts/belief-travel.sh (standard library only): per map and travel.known, ExpLOre's
-dev reward, the best baseline's (the heuristics and, where evaluated, the frontier baselines), their paired difference with its 95% CI over the map's instances, and
-the mean distance driven. Usage: belief_travel_table.py OUT_DIR MODEL RUN... > docs/learning/belief_travel.md
+dev reward, the best baseline's (the heuristics and, where evaluated, the frontier baselines), their
+paired difference with its 95% CI over the map's instances, the mean distance driven and the stranded
+episodes (the robot stopped on its way).
+Usage: belief_travel_table.py OUT_DIR MODEL RUN... > docs/learning/belief_travel.md
 (RUN = MAP_truth or MAP_belief, a directory of OUT_DIR with a results.json)."""
 import json
 import os
@@ -28,8 +30,9 @@ def main():
              "instances, with 95% Student-t CIs; **bold** where the CI is above 0. The wall time is the whole "
              f"evaluation's ({len(first)} policies, 2 threads on the machine of docs/PERFORMANCE.md).", "",
              "| map | travel.known | instances | ExpLOre | best baseline | its reward | ExpLOre − best | "
-             "ExpLOre above every baseline | distance driven, ExpLOre / best (m) | eval wall time (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "ExpLOre above every baseline | distance driven, ExpLOre / best (m) | stranded, ExpLOre / best | "
+             "eval wall time (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for run in runs:
         with open(os.path.join(out, run, "results.json")) as f:
             r = json.load(f)
@@ -43,7 +46,8 @@ def main():
         lines.append(f"| {mapname} | {known} | {r['instances']} | {pol[explore]['final']['mean']:.4f} | {best} | "
                      f"{pol[best]['final']['mean']:.4f} | {'**' + cell + '**' if lo > 0 else cell} | "
                      f"{'yes' if above else 'no'} | {pol[explore]['mean_path_length']:.1f} / "
-                     f"{pol[best]['mean_path_length']:.1f} | {r['wall_seconds']:.0f} |")
+                     f"{pol[best]['mean_path_length']:.1f} | {pol[explore].get('stranded', '–')} / "
+                     f"{pol[best].get('stranded', '–')} | {r['wall_seconds']:.0f} |")
     lines += ["", "Rewards of every policy:", "",
               "| map | travel.known | ExpLOre | " + " | ".join(baselines + ["random"]) + " |",
               "|" + "---|" * (3 + len(baselines) + 1)]

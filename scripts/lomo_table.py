@@ -3,12 +3,16 @@
 the model's test reward and its paired difference to every heuristic, both frontier baselines and
 random, with the 95% CI over the map's instances (one world per fold, so the pairs are instances, as
 results.json marks them). Each model is named by the learned algorithm it is (results.json's about).
+Then the share of the budget each policy drove and its stranded episodes, and per kind of fold (the
+maps as they are, at 0.1 m, with belief travel: the suffix after the map's name) each model against the
+single best baseline over the three maps, paired over all their instances.
 Usage: lomo_table.py OUT_DIR MODEL[,MODEL...] FOLD... > docs/learning/leave_one_map_out.md"""
 import json
 import os
 import sys
 
 from models_table import algorithm  # which learned algorithm a model is, from results.json
+from reproduction_table import paired  # mean of a − b with its 95% Student-t interval over instances
 
 HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
               "rear_side_entropy", "proximity_count"]
@@ -40,7 +44,9 @@ def main():
              "others, are unseen. Each fold is one map of ../shared/data/maps2d with its **test** node sets, "
              "geodesic travel and the problem of configs/real2d_maps.yaml; the folds named MAP_0.1m are the same "
              "maps coarsened to 0.1 m per cell (scripts/coarsen_map.py) and read as ROS map_server maps with "
-             "their unknown areas. Differences are the model minus the policy, paired over the map's instances, "
+             "their unknown areas; the folds named MAP_belief are the maps with travel planned on the robot's "
+             "belief (`travel.known: belief`: unknown cells open, replanning at each wall met), the others "
+             "with travel on the true floor plan. Differences are the model minus the policy, paired over the map's instances, "
              "with 95% Student-t CIs; **bold** where the CI is above 0. The heuristics run at the λ of "
              "configs/real2d_maps.yaml (tuned on real2d_train's dev split); every model is in the same "
              "evaluation of each fold, on the same instances.", ""]
@@ -70,16 +76,51 @@ def main():
     for fold in folds:
         pol = load(os.path.join(out, fold, "results.json"))["policies"]
         lines.append(f"| {fold} | " + " | ".join(f"{pol[b]['final']['mean']:.4f}" for b in baselines + ["random"]) + " |")
-    lines += ["", "Mean distance driven per episode, metres (budget B = 150):", "",
+    everyone = learned + baselines + ["random"]
+    lines += ["", "Share of the budget driven, mean over the fold's episodes, and in brackets the episodes whose "
+              "robot was stranded (stopped on its way, out of budget or with no way left on its belief; "
+              "travel on the true floor plan never strands):", "",
               "| fold | " + " | ".join([name[p] for p in learned] + baselines + ["random"]) + " |",
-              "|" + "---|" * (1 + len(learned) + len(baselines) + 1)]
+              "|" + "---|" * (1 + len(everyone))]
     for fold in folds:
-        pol = load(os.path.join(out, fold, "results.json"))["policies"]
-        lines.append(f"| {fold} | " + " | ".join(f"{pol[p]['mean_path_length']:.1f}" for p in learned + baselines + ["random"]) + " |")
+        r = load(os.path.join(out, fold, "results.json"))
+        budget = r.get("config", {}).get("budget")
+        cells = []
+        for p in everyone:
+            q = r["policies"][p]
+            share = q.get("mean_budget_share", q["mean_path_length"] / budget if budget else float("nan"))
+            truth = r.get("config", {}).get("travel", {}).get("known", "truth") == "truth"
+            stranded = q.get("stranded", 0 if truth else None)
+            cells.append(f"{100 * share:.0f}%" + ("" if stranded is None else f" ({stranded})"))
+        lines.append(f"| {fold} | " + " | ".join(cells) + " |")
     lines.append("")
     for p in learned:
         lines.append(f"{name[p]} (`{p[len('explore:'):]}`) is above every baseline with a paired CI above 0 on "
                      f"{above_all[p]} of {len(folds)} folds.")
+    # Each kind of fold over the three maps: one baseline for all of them (the highest mean over their
+    # instances), as a user who runs one method everywhere would.
+    kinds = {}
+    for fold in folds:
+        kinds.setdefault(fold.partition("_")[2], []).append(fold)
+    lines += ["", "Over the maps: per kind of fold, the single baseline with the highest mean over all the maps' "
+              "instances, and each model minus it, paired over those instances (the CI is over instances, not "
+              "maps: with three maps a CI clustered by map would say little):", "",
+              "| folds | instances | single best baseline | its mean | " +
+              " | ".join(f"{name[p]} − it [95% CI]" for p in learned) + " |", "|" + "---|" * (4 + len(learned))]
+    for kind, members in kinds.items():
+        finals = {p: [] for p in everyone}
+        for fold in members:
+            pol = load(os.path.join(out, fold, "results.json"))["policies"]
+            for p in everyone:
+                finals[p] += pol[p]["final_per_instance"]
+        best = max(baselines, key=lambda b: sum(finals[b]))
+        cells = []
+        for p in learned:
+            m, lo, hi = paired(finals[p], finals[best])
+            cell = f"{m:+.4f} [{lo:+.4f}, {hi:+.4f}]"
+            cells.append(f"**{cell}**" if lo > 0 else cell)
+        lines.append(f"| {', '.join(members)} | {len(finals[best])} | {best} | "
+                     f"{sum(finals[best]) / len(finals[best]):.4f} | " + " | ".join(cells) + " |")
     dev = os.path.join(out, "dev_buildings", "results.json")
     if os.path.exists(dev):
         r = load(dev)

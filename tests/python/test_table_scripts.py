@@ -1,5 +1,5 @@
 """The generated-table scripts behind docs/baselines/, docs/oracle/ and docs/learning/ (scripts/lambda_table.py,
-frontier_table.py, oracle_table.py, label_planner_table.py) on small results.json files made here: the λ and
+frontier_table.py, oracle_table.py, label_planner_table.py, lomo_table.py) on small results.json files made here: the λ and
 the frontier scales chosen are the dev mean's argmax, a preset block is replaced, not appended twice, the
 ceiling verdict follows the issue's rule, and time records are read as /usr/bin/time -v writes them."""
 import json
@@ -121,11 +121,11 @@ def test_lomo_table_gives_every_model_its_row_on_the_same_folds(tmp_path):
     for fold in ("intel", "aces"):
         policies = dict({h: [0.1, 0.1] for h in HEURISTICS}, frontier_nearest=[0.1, 0.1], frontier_cost=[0.25, 0.25],
                         random=[0.0, 0.0], **{a: [0.3, 0.3], b: [0.2, 0.2]})
-        write_results(str(tmp_path / fold), "test", policies)
+        write_results(str(tmp_path / fold), "test", policies, config={"budget": 150})
         path = tmp_path / fold / "results.json"
         doc = json.loads(path.read_text())
         for p in doc["policies"].values():
-            p["mean_path_length"] = 100.0
+            p["mean_path_length"] = 100.0  # no mean_budget_share or stranded: results.json before they were
         doc["policies"][a]["about"] = {"algorithm": "ExpLOre"}
         doc["policies"][b]["about"] = {"algorithm": "ExpLOre-API"}
         path.write_text(json.dumps(doc))
@@ -136,3 +136,22 @@ def test_lomo_table_gives_every_model_its_row_on_the_same_folds(tmp_path):
     # b is below frontier_cost (0.2 < 0.25), so it is above every baseline on no fold; a on both.
     assert "(`m/a.bin`) is above every baseline with a paired CI above 0 on 2 of 2 folds" in table
     assert "(`m/b.bin`) is above every baseline with a paired CI above 0 on 0 of 2 folds" in table
+    assert "| intel | 67% (0) |" in table  # 100 m of the budget of 150, truth travel: never stranded
+    # Over the maps, one baseline for both folds: frontier_cost, and a − it = 0.05 on all 4 instances.
+    assert "| intel, aces | 4 | frontier_cost | 0.2500 | **+0.0500 [+0.0500, +0.0500]** | -0.0500" in table
+
+
+def test_lomo_table_counts_stranded_robots_with_belief_travel(tmp_path):
+    a = "explore:m/a.bin"
+    for fold in ("intel_belief", "aces_belief"):
+        policies = dict({h: [0.1, 0.2] for h in HEURISTICS + ["frontier_nearest", "frontier_cost", "random"]},
+                        **{a: [0.3, 0.1]})
+        write_results(str(tmp_path / fold), "test", policies, config={"budget": 150, "travel": {"known": "belief"}})
+        path = tmp_path / fold / "results.json"
+        doc = json.loads(path.read_text())
+        for p in doc["policies"].values():
+            p.update(mean_path_length=75.0, mean_budget_share=0.5, stranded=1)
+        path.write_text(json.dumps(doc))
+    table = run(os.path.join(SCRIPTS, "lomo_table.py"), str(tmp_path), "m/a.bin", "intel_belief", "aces_belief")
+    assert "| intel_belief | 50% (1) |" in table
+    assert "| intel_belief, aces_belief | 4 | average_entropy |" in table  # ties: the first baseline

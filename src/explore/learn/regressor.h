@@ -14,7 +14,7 @@ namespace explore {
 struct ForestConfig {
   int trees = 50;                       ///< number of trees
   int min_samples_per_leaf = 5;         ///< a node with fewer samples becomes a leaf
-  double feature_fraction = 1.0 / 3.0;  ///< fraction of the 16 features tried at each split (as in Breiman's RF)
+  double feature_fraction = 1.0 / 3.0;  ///< fraction of the features (kFeatureCount) tried at each split (as in Breiman's RF)
   int max_depth = 20;                   ///< xgboost kinds only (dlib grows trees until min_samples_per_leaf)
 };
 

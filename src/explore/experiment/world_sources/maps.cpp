@@ -1,4 +1,4 @@
-// world.maps: 2D occupancy maps, each a map_server YAML or a PGM (world/map_import.h, docs/MAPS.md).
+// world.maps: 2D occupancy maps, each a map_server YAML or a PGM (world/map_import.h, docs/CONFIG.md, "World").
 #include "explore/experiment/world_source.h"
 #include "explore/world/map_import.h"
 
