@@ -400,6 +400,7 @@ PYBIND11_MODULE(_explore, m) {
         const int dims = p.config().grid.volumetric() ? 3 : 2;
         d["index"] = v.index;
         d["pose"] = poses_array({v.pose}, dims)[py::int_(0)];
+        d["route"] = poses_array(v.route, dims);  // (k, 3) or (k, 6): the route the budget was priced with
         d["policy"] = v.policy;
         d["feasible"] = py::array_t<std::uint8_t>(static_cast<py::ssize_t>(v.feasible.size()), v.feasible.data());
         d["scores"] = doubles(v.scores);

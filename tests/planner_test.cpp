@@ -104,6 +104,72 @@ TEST(Planner, DrivenByScansOnAMapChoosesExactlyTheViewsEvalRecords) {
   EXPECT_GT(moves, 20);
 }
 
+TEST(Planner, WithBeliefTravelChoosesTheViewsAndPlansTheRoutesEvalRecords) {
+  // travel.known: belief: the planner prices every candidate by its route on the planner's own belief,
+  // as `explore eval` does. Eval's robot also learns the walls it bumps into on its way (a contact the
+  // planner is not told of), so each episode is compared up to the first step whose driven route is not
+  // the route planned: until then both decide on the same belief, budget and costs.
+  TempDir dir("planner_belief");
+  explore_test::write_floor_plan(dir.file("plan.pgm"));
+  write_text(dir.file("map.yaml"), map_config(dir.file("plan.pgm")) + "travel:\n  cost: geodesic\n  known: belief\n");
+  const std::string run = dir.file("run");
+  ASSERT_EQ(run_explore(dir, "eval --config '" + dir.file("map.yaml") + "' --episodes --out '" + run +
+                                 "' --set \"policies=[average_entropy,unobserved_voxel,proximity_count,random]\""),
+            0)
+      << read_text(dir.file("err.txt"));
+  explore::ConfigTree tree = explore::ConfigTree::from_file(dir.file("map.yaml"));
+  const explore::ExperimentConfig experiment = explore::read_experiment(tree);
+  const explore::World world = explore::build_world(experiment, 0);
+  const double budget = experiment.episode.budget;
+  const int horizon = experiment.episode.horizon;
+  int compared = 0, detours = 0;
+  for (const auto& e : read_jsonl(run + "/episodes.jsonl")) {
+    const std::string policy = e["policy"].get<std::string>();
+    Planner planner = Planner::from_config_file(dir.file("map.yaml"), {"planner.policy=" + policy});
+    explore::PlannerConfig config = planner.config();
+    ASSERT_EQ(config.episode.travel_known, explore::TravelKnown::Belief);
+    config.seed = e["seed"].get<std::uint64_t>();
+    planner = Planner(config);
+    std::vector<Pose> nodes;
+    for (const auto& n : e["nodes"]) nodes.push_back(pose_of(n));
+    planner.set_candidates(nodes);
+    planner.mark_visited(0);
+    Pose at = nodes[0];
+    planner.integrate(explore::simulate_laser_scan(world, at, config.sensor.laser), at);
+    const auto& path = e["path"];
+    const auto& routes = e["routes"];
+    double travelled = 0;
+    for (std::size_t t = 1; t < path.size(); ++t) {
+      const explore::ViewChoice choice =
+          planner.next_view(at, budget - travelled, horizon - static_cast<int>(t) + 1, travelled);
+      ASSERT_EQ(choice.index, path[t].get<int>()) << policy << ", instance " << e["instance"] << ", step " << t;
+      ++compared;
+      // The route: from the robot to the view, through cells the belief does not hold occupied.
+      ASSERT_GE(choice.route.size(), 2u);
+      EXPECT_EQ(choice.route.front().x, at.x);
+      EXPECT_EQ(choice.route.back().x, choice.pose.x);
+      for (std::size_t k = 1; k + 1 < choice.route.size(); ++k) {
+        int cx, cy;
+        ASSERT_TRUE(planner.belief().geometry().cell_of(choice.route[k].x, choice.route[k].y, cx, cy));
+        EXPECT_NE(planner.belief().classify(planner.belief().geometry().index(cx, cy)), explore::BeliefClass::Occupied);
+      }
+      const auto& driven = routes[t - 1];
+      bool same = driven.size() == choice.route.size();
+      for (std::size_t k = 0; same && k < driven.size(); ++k)
+        same = driven[k][0].get<double>() == choice.route[k].x && driven[k][1].get<double>() == choice.route[k].y;
+      if (!same) {  // eval's robot met a wall on its way and replanned: its belief is no longer ours
+        ++detours;
+        break;
+      }
+      travelled = e["cumulative_cost"][t - 1].get<double>();
+      at = choice.pose;
+      planner.integrate(explore::simulate_laser_scan(world, at, config.sensor.laser), at);
+    }
+  }
+  EXPECT_GT(compared, 20);  // 30 of the 8 episodes' decisions, 6 episodes ending in a detour, when written
+  EXPECT_LT(detours, compared);
+}
+
 TEST(Planner, ReportsEveryCandidatesMetricsAndScores) {
   explore::PlannerConfig c;
   c.grid.width = 40;
@@ -209,6 +275,18 @@ TEST(Planner, RefusesBadInputWithTheFieldNamed) {
   bad.data = {0, 0, 0, 101};
   expect_input_error([&] { p.set_belief(bad); }, "cell 3 is 101");
   expect_input_error([&] { Planner::from_config_file("/no/such/config.yaml"); }, "/no/such/config.yaml");
+  // Belief travel routes from cell to cell: the robot and the candidates must lie in the grid.
+  auto b = c;
+  b.grid.resolution = 1.0;  // 10 x 10 m from the origin
+  b.episode.travel_known = explore::TravelKnown::Belief;
+  Planner on_belief(b);
+  expect_input_error([&] { on_belief.set_candidates({{1, 1, 0}, {12, 1, 0}}); }, "pose 1 lies outside the grid");
+  on_belief.set_candidates({{1, 1, 0}, {5, 5, 0}});
+  expect_input_error([&] { on_belief.next_view(Pose{-3, 1, 0}, 10, 1); }, "current_pose: outside the grid");
+  const explore::ViewChoice open_room = on_belief.next_view(Pose{1, 1, 0}, 100, 1);  // all unknown: open
+  ASSERT_GE(open_room.index, 0);
+  EXPECT_EQ(open_room.route.front().x, 1.0);
+  EXPECT_EQ(open_room.route.back().x, open_room.pose.x);
 }
 
 /// A 2 x 2 x 1 m room of 5 cm voxels with a wall at x = 1.5 m.

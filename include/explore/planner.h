@@ -8,8 +8,9 @@
 //   planner.sample_candidates(300, 7);                   // in the space known to be free
 //   explore::ViewChoice next = planner.next_view(pose, budget_left, steps_left);
 //
-// The clairvoyant policies (greedy, the oracles) need the ground truth and are refused here; evaluate
-// them offline with explore::run_evaluation (explore/evaluation.h). Cost of next_view: one fused walk of
+// Travel is measured in straight lines, or with episode.travel_known = Belief planned as geodesic routes
+// on the planner's own belief (next_view returns the route it priced). The clairvoyant policies
+// (greedy, the oracles) need the ground truth and are refused here; evaluate them offline with explore::run_evaluation (explore/evaluation.h). Cost of next_view: one fused walk of
 // the registered metrics over every candidate's rays (the same walk as one step of `explore eval`), plus the
 // policy's own work (a learned policy: one prediction per feasible candidate).
 #include <array>
@@ -45,8 +46,13 @@ struct PlannerConfig {
   /// region outside the building): rays stop there, as they do in `explore eval` on that map.
   std::vector<std::uint8_t> outside;
   SensorConfig sensor;  ///< the robot's sensor (laser in 2D, depth camera in 3D)
-  /// The total budget B, the horizon T and the belief's update model. The learned policy's features
-  /// are scaled by B and T, so they must be the values the model was trained for.
+  /// The total budget B, the horizon T, the belief's update model and what travel is planned on
+  /// (episode.travel_known). The learned policy's features are scaled by B and T, so they must be the
+  /// values the model was trained for. travel_known: Truth measures travel in straight lines (the
+  /// planner has no floor plan); Belief plans geodesic routes on the planner's own belief, through every
+  /// cell it does not hold occupied (free or unknown), for feasibility, the heuristics' distance term and
+  /// the learned features, as `explore eval` with travel.known: belief does; every candidate and the
+  /// current pose must then lie inside the grid.
   EpisodeConfig episode;
   std::string policy = "average_entropy";  ///< a heuristic, random, or explore:MODEL_FILE
   double lambda = 0.1;                     ///< the heuristics' distance weight λ (docs/CONFIG.md)
@@ -58,6 +64,11 @@ struct PlannerConfig {
 struct ViewChoice {
   int index = -1;     ///< the chosen candidate; −1 when none is feasible (the episode is over)
   Pose pose;          ///< its pose
+  /// The route planned from the current pose to `pose` (Episode::planned_route): with belief travel the
+  /// current pose, the centres of the cells of a shortest route on the belief, then `pose`; with
+  /// straight-line travel {current pose, pose}. Empty when index is −1. Its length is what the budget
+  /// was priced with; the robot's navigation stack may drive another way.
+  std::vector<Pose> route;
   std::string policy;
   std::vector<std::uint8_t> feasible;  ///< 1: not visited and reachable within the budget left
   /// The policy's score (higher is better: the heuristics' IG share − λ · distance share, a learned

@@ -165,8 +165,10 @@ class Planner:
         self._impl.mark_visited(index)
 
     def next_view(self, current_pose, budget_left, steps_left):
-        """{"index", "pose", "policy", "feasible", "scores", "metrics"}: the chosen candidate (-1: none is
-        feasible), and per candidate its feasibility, the policy's score and the registered metrics."""
+        """{"index", "pose", "route", "policy", "feasible", "scores", "metrics"}: the chosen candidate (-1:
+        none is feasible), the route the budget was priced with (poses from the robot to the view: two with
+        straight-line travel, the cells of a route on the planner's belief with travel.known: belief), and
+        per candidate its feasibility, the policy's score and the registered metrics."""
         return self._impl.next_view(current_pose, float(budget_left), int(steps_left))
 
     def belief(self):

@@ -179,6 +179,16 @@ def test_the_planner_takes_numpy_maps_and_scans():
     v = planner.next_view((100.0, 100.0, 0.0), budget_left=500.0, steps_left=10)
     assert 0 <= v["index"] < 30 and v["feasible"][v["index"]] == 1
     assert v["metrics"].shape[0] == 30 and v["scores"].shape == (30,)
+    assert v["route"].shape == (2, 3)  # straight-line travel: the robot, then the view
+    assert tuple(v["route"][0]) == (100.0, 100.0, 0.0) and np.array_equal(v["route"][1], v["pose"])
+    # Travel planned on the planner's own belief: the route runs from the robot to the view through
+    # cells it does not hold occupied.
+    on_belief = explore.Planner(explore.load_config(QUICKSTART, {"travel.cost": "geodesic", "travel.known": "belief"}))
+    on_belief.integrate_scan(angles, np.full(91, 15.0), (100.0, 100.0, 0.0))
+    on_belief.sample_candidates(30, seed=3)
+    w = on_belief.next_view((100.0, 100.0, 0.0), budget_left=500.0, steps_left=10)
+    assert w["route"].shape[1] == 3 and len(w["route"]) >= 2
+    assert tuple(w["route"][0][:2]) == (100.0, 100.0) and np.array_equal(w["route"][-1], w["pose"])
     # An occupancy grid in ROS semantics, of another size: the planner re-bases, the old view stays valid.
     grid = np.full((50, 80), -1, dtype=np.int8)
     grid[20:30, 10:70] = 0

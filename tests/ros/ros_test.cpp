@@ -10,6 +10,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
 #include <netinet/in.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
@@ -293,6 +294,57 @@ TEST(Ros, AnOccupancyGridGivesTheLibrarysNextViewAndBadMapsAreRejected) {
   // Asked without driving: no goal was published, and asking again gives the same view.
   EXPECT_EQ(rec.goal_count(), 0);
   EXPECT_EQ(next_view("/explore_ros/next_view"), answer);
+}
+
+TEST(Ros, WithBeliefTravelThePublishedRouteGoesAroundTheWall) {
+  // travel.known: belief: the node prices the candidate by a route on its own belief and publishes it.
+  // A wall splits the map but for a gap at the top; the one candidate lies behind it.
+  std::ifstream quickstart(std::string(EXPLORE_SOURCE_DIR) + "/configs/quickstart.yaml");
+  std::stringstream text;
+  text << quickstart.rdbuf() << "\ntravel:\n  cost: geodesic\n  known: belief\n";
+  const std::string config = g_tmp + "/belief.yaml";
+  explore_test::write_text(config, text.str());
+  nav_msgs::OccupancyGrid map = test_map();
+  std::fill(map.data.begin(), map.data.end(), 0);
+  for (int y = 0; y < 50; ++y) map.data[static_cast<std::size_t>(y) * 80 + 40] = 100;  // x = 10.0 .. 10.25 m
+  ros::NodeHandle nh;
+  std::mutex m;
+  nav_msgs::Path route;
+  ros::Subscriber sub = nh.subscribe<nav_msgs::Path>("/explore_ros/route", 1, [&](const nav_msgs::Path::ConstPtr& p) {
+    std::lock_guard<std::mutex> l(m);
+    route = *p;
+  });
+  tf2_ros::StaticTransformBroadcaster tf;
+  ros::Publisher map_pub = nh.advertise<nav_msgs::OccupancyGrid>("/map", 1, true);
+  ros::Publisher cand_pub = nh.advertise<geometry_msgs::PoseArray>("/candidates", 1, true);
+  auto planner = node("explore_ros", {"_config:=" + config, "_policy:=unobserved_voxel", "_budget:=60",
+                                      "_sample_candidates:=false"},
+                      "belief_route");
+  publish_robot(tf, Pose{5.0, 5.0, 0.0});
+  map_pub.publish(map);
+  geometry_msgs::PoseArray candidates;
+  candidates.header.frame_id = "map";
+  geometry_msgs::Pose behind;
+  behind.position.x = 15.0, behind.position.y = 5.0, behind.orientation.w = 1.0;
+  candidates.poses = {behind};
+  cand_pub.publish(candidates);
+  ASSERT_TRUE(wait_for([&] {
+    std::lock_guard<std::mutex> l(m);
+    return !route.poses.empty();
+  }, 30));
+  std::lock_guard<std::mutex> l(m);
+  ASSERT_GT(route.poses.size(), 2u);
+  EXPECT_EQ(route.header.frame_id, "map");
+  EXPECT_NEAR(route.poses.front().pose.position.x, 5.0, 1e-9);
+  EXPECT_NEAR(route.poses.back().pose.position.x, 15.0, 1e-9);
+  double length = 0;
+  for (std::size_t k = 0; k < route.poses.size(); ++k) {
+    const auto& p = route.poses[k].pose.position;
+    const int cx = static_cast<int>(std::floor(p.x / 0.25)), cy = static_cast<int>(std::floor(p.y / 0.25));
+    EXPECT_FALSE(cx == 40 && cy < 50) << "the route crosses the wall at (" << p.x << ", " << p.y << ")";
+    if (k > 0) length += std::hypot(p.x - route.poses[k - 1].pose.position.x, p.y - route.poses[k - 1].pose.position.y);
+  }
+  EXPECT_GT(length, 2 * std::hypot(5.0, 7.5));  // up to the gap at y = 12.5 m and down again, not 10 m across
 }
 
 TEST(Ros, StartStopAndRemappedTopics) {

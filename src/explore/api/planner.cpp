@@ -27,6 +27,12 @@ bool clairvoyant(const std::string& name) {
          name == "hallucinating_oracle";
 }
 
+/// Whether `p` lies in a cell of `g` (belief travel routes from cell to cell).
+bool inside(const GridGeometry& g, const Pose& p) {
+  int cx, cy, cz = 0;
+  return g.volumetric() ? g.cell_of(p.x, p.y, p.z, cx, cy, cz) : g.cell_of(p.x, p.y, cx, cy);
+}
+
 /// The world the candidates' rays are cast in: the grid, Free everywhere but the outside cells.
 std::shared_ptr<World> make_region(const GridGeometry& grid, const std::vector<std::uint8_t>& outside) {
   auto region = std::make_shared<World>();
@@ -135,18 +141,17 @@ Planner Planner::from_config_file(const std::string& path, const std::vector<std
   const bool travel_given = tree.has("travel.cost");
   ExperimentConfig experiment = read_experiment(tree);
   // An imported map's default is geodesic travel, on a floor plan this planner does not have: online,
-  // travel is measured in straight lines unless geodesic was asked for (which is then refused).
-  if (!travel_given) experiment.travel = TravelCost::Euclidean;
+  // travel is measured in straight lines, or planned on the planner's own belief (travel.known: belief).
+  const bool on_belief = experiment.episode.travel_known == TravelKnown::Belief;
+  if (!travel_given && !on_belief) experiment.travel = TravelCost::Euclidean;
   PlannerConfig c;
   c.policy = experiment.planner_policy.empty() ? experiment.policies.front() : experiment.planner_policy;
   read_train_config(tree);  // a config may carry the train section it was trained with
   tree.check_unknown_keys();
-  if (experiment.travel == TravelCost::Geodesic)
-    throw InputError(path + ": travel.cost: geodesic travel needs the ground truth's floor plan, which an online "
-                            "planner does not have; it measures travel in straight lines (travel.cost: euclidean)");
-  if (experiment.episode.travel_known == TravelKnown::Belief)
-    throw InputError(path + ": travel.known: belief is not supported by the online planner, which measures travel in "
-                            "straight lines; the robot's own navigation stack drives between the views it gives");
+  if (experiment.travel == TravelCost::Geodesic && !on_belief)
+    throw InputError(path + ": travel.cost: geodesic travel on the truth needs the ground truth's floor plan, which an "
+                            "online planner does not have; plan on its own belief (travel.known: belief) or measure "
+                            "straight lines (travel.cost: euclidean)");
   if (experiment.world.nodes_are_frames())
     throw InputError(path + ": world." + experiment.world.name() +
                      ": a recorded sequence has no grid of its own to plan on; give the planner "
@@ -230,6 +235,8 @@ void Planner::set_candidates(std::vector<Pose> poses) {
         !std::isfinite(p.pitch) || !std::isfinite(p.roll))
       throw InputError("candidates: pose " + std::to_string(i) + " is not finite");
     if (p.frame >= 0) throw InputError("candidates: pose " + std::to_string(i) + " names a recorded frame");
+    if (s.config.episode.travel_known == TravelKnown::Belief && !inside(s.config.grid, p))
+      throw InputError("candidates: pose " + std::to_string(i) + " lies outside the grid, where belief travel has no route");
   }
   s.candidates = std::move(poses);
   s.visited.assign(s.candidates.size(), 0);
@@ -287,6 +294,12 @@ ViewChoice Planner::next_view(const Pose& current_pose, double budget_left, int 
     }
   }
 
+  if (ec.travel_known == TravelKnown::Belief) {
+    if (!inside(s.config.grid, current_pose)) throw InputError("current_pose: outside the grid, where belief travel has no route");
+    for (std::size_t i = 0; i < s.candidates.size(); ++i)  // a re-basing set_belief may have moved the grid
+      if (!inside(s.config.grid, s.candidates[i]))
+        throw InputError("candidates: pose " + std::to_string(i) + " lies outside the grid, where belief travel has no route");
+  }
   s.place_current(current_pose);
   const int current = static_cast<int>(s.candidates.size());
   Episode episode(s.instance, ec, std::move(*s.belief), current);  // the cells keep their memory
@@ -310,6 +323,7 @@ ViewChoice Planner::next_view(const Pose& current_pose, double budget_left, int 
         out.feasible[static_cast<std::size_t>(feasible[k])] = 1;
         if (scores.size() == feasible.size()) out.scores[static_cast<std::size_t>(feasible[k])] = scores[k];
       }
+      out.route = episode.planned_route(out.index);  // on the belief, before it moves back
     }
   } catch (...) {
     *s.belief = std::move(episode.belief);

@@ -136,6 +136,32 @@ std::vector<int> Episode::feasible_actions() const {
   return out;
 }
 
+namespace {
+
+/// Where a route passes through cell c: its centre (z = 0 on a 2D grid).
+Pose cell_centre(const GridGeometry& g, std::uint32_t c) {
+  int cx, cy, cz;
+  g.coords(c, cx, cy, cz);
+  return Pose{g.cell_center_x(cx), g.cell_center_y(cy), g.volumetric() ? g.cell_center_z(cz) : 0.0};
+}
+
+}  // namespace
+
+std::vector<Pose> Episode::planned_route(int a) const {
+  const Pose& from = instance.nodes[static_cast<std::size_t>(current())];
+  const Pose& to = instance.nodes[static_cast<std::size_t>(a)];
+  if (config.travel_known == TravelKnown::Truth) return {from, to};
+  if (stranded) return {};
+  const GridGeometry& g = instance.world->geometry;
+  // The same search and slack as drive_to's first one.
+  const std::vector<std::uint32_t> cells = travel_grid().route(node_cell(current()), node_cell(a), remaining_budget() + g.resolution);
+  if (cells.empty()) return {};
+  std::vector<Pose> route = {from};
+  for (std::size_t k = 1; k + 1 < cells.size(); ++k) route.push_back(cell_centre(g, cells[k]));
+  route.push_back(to);
+  return route;
+}
+
 double Episode::drive_to(int a) {
   const GridGeometry& g = instance.world->geometry;
   const World& truth = *instance.world;
@@ -143,11 +169,7 @@ double Episode::drive_to(int a) {
   const std::uint32_t goal = node_cell(a);
   std::uint32_t at = node_cell(current());
   std::vector<Pose> route = {start};
-  auto centre = [&](std::uint32_t c) {
-    int cx, cy, cz;
-    g.coords(c, cx, cy, cz);
-    return Pose{g.cell_center_x(cx), g.cell_center_y(cy), g.volumetric() ? g.cell_center_z(cz) : 0.0};
-  };
+  auto centre = [&](std::uint32_t c) { return cell_centre(g, c); };
   const double left = remaining_budget();
   double driven = 0.0;  // cells, summed in driving order as the search sums them
   bool arrived = at == goal;

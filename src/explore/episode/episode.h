@@ -58,6 +58,11 @@ struct Episode {
   double travel_cost(int a) const;
   /// A_feas(s): unvisited nodes reachable (a finite travel cost) within the remaining budget, ascending index.
   std::vector<int> feasible_actions() const;
+  /// The route the robot plans from the current node to node `a`, as apply() would start to drive it:
+  /// with travel.known: belief the current node's pose, the centres of the cells of one shortest route on
+  /// its belief, then a's pose (empty when no route fits in the budget left); with travel.known: truth
+  /// the straight segment {current pose, a's pose}. Cost: one search with belief travel.
+  std::vector<Pose> planned_route(int a) const;
   /// Moves to node `a` (must be feasible), senses there, updates belief and coverage; returns the reward
   /// ΔF(a | s) / F(V). With travel.known: belief the robot drives the route planned on its belief, cell by
   /// cell; where the ground truth blocks the next step it learns which cells around it are blocked (a
