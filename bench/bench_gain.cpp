@@ -16,6 +16,7 @@
 #include "explore/learn/q_model.h"
 #include "explore/oracle/oracle.h"
 #include "explore/world/generator.h"
+#include "explore/planner.h"
 #include "explore/world/geodesic.h"
 #include "hand_fused_walk.h"
 
@@ -270,6 +271,69 @@ void BM_LearnedDecision(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(feasible.size());
 }
 BENCHMARK(BM_LearnedDecision)->ArgName("cached")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// A 50 x 50 m building at 0.05 m (1000 x 1000 cells) as a robot's map half way through: rooms of 5 m
+/// with 1 m doors, the western half mapped (free and walls), the eastern half unknown.
+OccupancyGridMap half_mapped_building() {
+  OccupancyGridMap m;
+  m.width = m.height = 1000;
+  m.resolution = 0.05;
+  m.data.assign(1000 * 1000, -1);
+  for (int y = 0; y < 1000; ++y)
+    for (int x = 0; x < 500; ++x) {
+      const bool wall_x = x % 100 == 0 && (y % 100) / 20 != 2, wall_y = y % 100 == 0 && (x % 100) / 20 != 2;
+      m.data[static_cast<std::size_t>(y) * 1000 + x] = static_cast<std::int8_t>(wall_x || wall_y ? 100 : 0);
+    }
+  return m;
+}
+
+/// Planner::next_view on that map with 300 candidates sampled in its known free space, the real-map
+/// problem (8 m laser of 64 rays over 90°, B = 150 m, T = 30), unobserved_voxel. belief 0: straight-line
+/// travel; 1: routes planned on the belief, a decision on a belief the planner has planned on before
+/// (its travel grid is kept between decisions); 2: the same, the first decision of a planner that has
+/// just been given the map (the travel grid built from it). Each call rebuilds the episode state from
+/// the belief, as the ROS node's every decision does (issue 30's target: at most 50 ms, the first
+/// map included).
+PlannerConfig next_view_config(int belief) {
+  PlannerConfig c;
+  c.grid.width = c.grid.height = 1000;
+  c.grid.resolution = 0.05;
+  LaserConfig laser;
+  laser.fov_deg = 90, laser.rays = 64, laser.range = 8;
+  c.sensor = laser;
+  c.episode.budget = 150;
+  c.episode.horizon = 30;
+  c.episode.travel_known = belief ? TravelKnown::Belief : TravelKnown::Truth;
+  c.policy = "unobserved_voxel";
+  return c;
+}
+
+void BM_PlannerNextView(benchmark::State& state) {
+  const int belief = static_cast<int>(state.range(0));
+  const OccupancyGridMap map = half_mapped_building();
+  auto fresh = [&] {
+    auto p = std::make_unique<Planner>(next_view_config(belief));
+    p->set_belief(map);
+    p->sample_candidates(300, 7);
+    return p;
+  };
+  std::unique_ptr<Planner> planner = fresh();
+  const Pose at{12.5, 12.5, 0.0};  // in a room of the mapped half
+  std::size_t route = 0;
+  for (auto _ : state) {
+    if (belief == 2) {
+      state.PauseTiming();
+      planner = fresh();
+      state.ResumeTiming();
+    }
+    const ViewChoice v = planner->next_view(at, 150, 30);
+    planner->mark_visited(v.index, false);  // the same state again
+    route = v.route.size();
+    benchmark::DoNotOptimize(v.index);
+  }
+  state.counters["route_poses"] = static_cast<double>(route);
+}
+BENCHMARK(BM_PlannerNextView)->ArgName("belief")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "explore/core/error.h"
 #include "explore/core/rng.h"
@@ -83,6 +84,10 @@ struct Planner::State {
   ProblemInstance instance;
   std::unique_ptr<Policy> policy;
   Rng rng;
+  /// Belief travel: the grid routes are planned on, kept between decisions and updated cell by cell
+  /// (Episode::swap_travel_grid), and the belief revision it reflects; reset when the grid changes.
+  std::optional<TravelGrid> travel_grid;
+  std::uint64_t travel_grid_revision = 0;
 
   explicit State(PlannerConfig c)
       : config(std::move(c)),
@@ -211,6 +216,7 @@ void Planner::set_belief(const OccupancyGridMap& map) {
       throw InputError("map: its grid differs from the planner's, which has outside cells of its own");
     s.config.grid = grid;
     s.region = make_region(grid, {});
+    s.travel_grid.reset();
     if (!s.candidates.empty()) s.build_instance();
   }
   const BeliefConfig& b = s.config.episode.belief;
@@ -303,6 +309,7 @@ ViewChoice Planner::next_view(const Pose& current_pose, double budget_left, int 
   s.place_current(current_pose);
   const int current = static_cast<int>(s.candidates.size());
   Episode episode(s.instance, ec, std::move(*s.belief), current);  // the cells keep their memory
+  episode.swap_travel_grid(s.travel_grid, s.travel_grid_revision);
   for (std::size_t i = 0; i < s.visited.size(); ++i) episode.visited[i] = s.visited[i];
   episode.cost = cost;
   episode.step = ec.horizon - steps_left;
@@ -327,9 +334,11 @@ ViewChoice Planner::next_view(const Pose& current_pose, double budget_left, int 
     }
   } catch (...) {
     *s.belief = std::move(episode.belief);
+    episode.swap_travel_grid(s.travel_grid, s.travel_grid_revision);
     throw;
   }
   *s.belief = std::move(episode.belief);
+  episode.swap_travel_grid(s.travel_grid, s.travel_grid_revision);
   if (out.index >= 0) {
     out.pose = s.candidates[static_cast<std::size_t>(out.index)];
     s.visited[static_cast<std::size_t>(out.index)] = 1;

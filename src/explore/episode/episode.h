@@ -63,6 +63,13 @@ struct Episode {
   /// its belief, then a's pose (empty when no route fits in the budget left); with travel.known: truth
   /// the straight segment {current pose, a's pose}. Cost: one search with belief travel.
   std::vector<Pose> planned_route(int a) const;
+  /// The online planner picks up one episode per decision; it keeps the travel grid (belief travel)
+  /// between them, swapping its kept grid in before deciding and out after. `revision` is the belief
+  /// revision the grid reflects; a grid of another geometry must not be swapped in.
+  void swap_travel_grid(std::optional<TravelGrid>& grid, std::uint64_t& revision) {
+    std::swap(travel_grid_, grid);
+    std::swap(travel_grid_revision_, revision);
+  }
   /// Moves to node `a` (must be feasible), senses there, updates belief and coverage; returns the reward
   /// ΔF(a | s) / F(V). With travel.known: belief the robot drives the route planned on its belief, cell by
   /// cell; where the ground truth blocks the next step it learns which cells around it are blocked (a
