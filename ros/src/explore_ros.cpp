@@ -118,6 +118,7 @@ class ExploreNode {
     running_ = pnh_.param("autostart", true);
     goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base_simple/goal", 10);
     path_pub_ = pnh_.advertise<nav_msgs::Path>("views", 1, true);
+    route_pub_ = pnh_.advertise<nav_msgs::Path>("route", 1, true);
     marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("candidate_markers", 1, true);
     map_sub_ = nh_.subscribe("map", 1, &ExploreNode::on_map, this);
     update_sub_ = nh_.subscribe("map_updates", 10, &ExploreNode::on_map_update, this);
@@ -314,6 +315,17 @@ class ExploreNode {
     views_.header = g.header;
     views_.poses.push_back(g);
     path_pub_.publish(views_);
+    // The route the budget was priced with: a straight segment, or (travel.known: belief) the cells of a
+    // route on the belief, around the walls it holds.
+    nav_msgs::Path route;
+    route.header = g.header;
+    for (const Pose& p : v.route) {
+      geometry_msgs::PoseStamped s;
+      s.header = g.header;
+      s.pose = message_of(p);
+      route.poses.push_back(s);
+    }
+    route_pub_.publish(route);
     publish_markers(v);
     return true;
   }
@@ -430,7 +442,7 @@ class ExploreNode {
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener listener_;
   std::unique_ptr<explore::Planner> planner_;
-  ros::Publisher goal_pub_, path_pub_, marker_pub_;
+  ros::Publisher goal_pub_, path_pub_, route_pub_, marker_pub_;
   ros::Subscriber map_sub_, update_sub_, scan_sub_, cloud_sub_, candidate_sub_;
   ros::ServiceServer start_srv_, stop_srv_, next_srv_;
   std::mutex mutex_;
