@@ -14,6 +14,7 @@
 #include "explore/episode/episode.h"
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/instances.h"
+#include "explore/learn/trainer.h"
 #include "explore/world/geodesic.h"
 #include "test_util.h"
 
@@ -209,6 +210,44 @@ TEST(BeliefTravel, OutOfBudgetOnTheWayTheRobotIsStranded) {
   cfg.travel_known = explore::TravelKnown::Truth;
   explore::Episode told(inst, cfg);
   EXPECT_EQ(told.feasible_actions(), std::vector<int>({2}));
+}
+
+TEST(BeliefTravel, TheOraclesLabelPricesTheDriveOnTheBelief) {
+  // Node 1 lies behind a wall the robot has not seen: 10 m on its belief, 18+ m around the wall. With
+  // B = 14 it is feasible on the belief, and the drive strands the robot: the label is 0, which is
+  // what choosing it is worth. Labelling leaves the state as it was.
+  World world = *walled_world();
+  world.cells[world.geometry.index(16, 2)] = CellState::Occupied;  // something for node 1 to see
+  explore::LaserConfig laser;
+  laser.range = 3.0, laser.rays = 32, laser.fov_deg = 360;
+  const explore::ProblemInstance inst =
+      explore::build_instance(std::make_shared<const World>(world), {{5.5, 0.5, 0}, {15.5, 0.5, 0}, {5.5, 8.5, 0}}, laser,
+                              "wall", explore::TravelCost::Geodesic, 1);
+  explore::EpisodeConfig cfg;
+  cfg.budget = INFINITY;
+  cfg.horizon = 3;
+  {  // with budget enough for the detour, node 1 is worth what it sees
+    cfg.travel_known = explore::TravelKnown::Belief;
+    explore::Episode rich(inst, cfg);
+    EXPECT_GT(explore::oracle_q_label(rich, 1, explore::OracleConfig{}), 0.0);
+  }
+  cfg.budget = 14.0;
+  cfg.travel_known = explore::TravelKnown::Belief;
+  explore::Episode ep(inst, cfg);
+  ASSERT_EQ(ep.feasible_actions(), std::vector<int>({1, 2}));
+  const explore::OracleConfig oracle;
+  EXPECT_EQ(explore::oracle_q_label(ep, 1, oracle), 0.0);
+  const double to_2 = explore::oracle_q_label(ep, 2, oracle);
+  EXPECT_GE(to_2, 0.0);
+  EXPECT_EQ(ep.path, std::vector<int>({0}));
+  EXPECT_EQ(ep.cost, 0.0);
+  EXPECT_FALSE(ep.stranded);
+  // The same state with travel on the truth: node 1 is out of reach, node 2 valued by the oracle alone,
+  // the same here, since the way to node 2 crosses no unseen wall.
+  cfg.travel_known = explore::TravelKnown::Truth;
+  explore::Episode told(inst, cfg);
+  ASSERT_EQ(told.feasible_actions(), std::vector<int>({2}));
+  EXPECT_DOUBLE_EQ(explore::oracle_q_label(told, 2, oracle), to_2);
 }
 
 TEST(BeliefTravel, AStrandedEpisodeRunsToItsHorizonAndItsTraceEndsAtItsLastScan) {

@@ -14,6 +14,17 @@ namespace explore {
 double mixture_beta(const TrainConfig& train, int iteration) { return std::pow(1.0 - train.alpha, iteration - 1); }
 
 double oracle_q_label(const Episode& ep, int a, const OracleConfig& oracle) {
+  if (ep.config.travel_known == TravelKnown::Belief) {
+    // The step to `a` is priced as the robot would spend it: driven on its belief, with the detours at
+    // walls it has not seen, or nothing at all if it is stranded on the way. The clairvoyant teacher
+    // then plans the rest from where the robot really is, with what is really left of the budget.
+    Episode next(ep);
+    const double reward = next.apply(a);
+    if (next.stranded || next.step >= next.config.horizon) return reward;
+    const std::size_t rest = oracle_rollout_gain(ep.instance, next.coverage.covered(), next.visited, next.current(),
+                                                 next.config.budget, next.cost, next.config.horizon - next.step, oracle);
+    return reward + static_cast<double>(rest) / static_cast<double>(ep.instance.coverable);
+  }
   const std::size_t gain = oracle_q_gain(ep.instance, ep.coverage.covered(), ep.visited, ep.current(), ep.config.budget,
                                          ep.cost, ep.config.horizon - ep.step, a, oracle);
   return static_cast<double>(gain) / static_cast<double>(ep.instance.coverable);

@@ -76,7 +76,10 @@ struct TrainContext {
 double mixture_beta(const TrainConfig& train, int iteration);
 
 /// Q^{π_OR}_{T−t+1}(s, φ, a) for the episode's current state s and feasible action a: the reward of a
-/// plus what the oracle's roll-out from s ∪ a to the horizon covers, normalised by F(V).
+/// plus what the oracle's roll-out from s ∪ a to the horizon covers, normalised by F(V). With
+/// travel.known: belief the step to a is driven on the belief (Episode::apply on a copy of the state:
+/// its detours cost budget, and a robot stranded on the way gets 0) and the oracle's roll-out starts from
+/// where that drive ended, with the budget it left. Cost: one roll-out, plus the drive with belief travel.
 double oracle_q_label(const Episode& episode, int action, const OracleConfig& oracle);
 
 /// What a model trained with `train` is, as a JSON object's text (QModel::about): `algorithm` (the
