@@ -10,9 +10,11 @@
 //
 // Travel is measured in straight lines, or with episode.travel_known = Belief planned as geodesic routes
 // on the planner's own belief (next_view returns the route it priced). The clairvoyant policies
-// (greedy, the oracles) need the ground truth and are refused here; evaluate them offline with explore::run_evaluation (explore/evaluation.h). Cost of next_view: one fused walk of
-// the registered metrics over every candidate's rays (the same walk as one step of `explore eval`), plus the
-// policy's own work (a learned policy: one prediction per feasible candidate).
+// (greedy, the oracles) need the ground truth and are refused here; evaluate them offline with
+// explore::run_evaluation (explore/evaluation.h). Cost of next_view: one fused walk of the registered
+// metrics over every candidate's rays (the same walk as one step of `explore eval`), plus the policy's
+// own work (a learned policy: one prediction per feasible candidate), plus with belief travel one
+// search of the belief up to the budget left.
 #include <array>
 #include <cstdint>
 #include <memory>
