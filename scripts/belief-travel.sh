@@ -5,8 +5,10 @@
 # once with travel.known: truth and once with travel.known: belief (docs/CONFIG.md, "Travel").
 #   scripts/belief-travel.sh [OUT_DIR=out/belief-travel]
 # Writes OUT_DIR/MAP_KNOWN/results.json, docs/learning/belief_travel.md (scripts/belief_travel_table.py)
-# and docs/learning/belief_travel_intel_explore.png. Finished runs are kept. MODEL (default
-# models/real2d.bin), NODE_SETS (default 10) per map, THREADS (default: all cores), EXPLORE_BIN.
+# and docs/learning/belief_travel_intel_explore.png (the first model's). Finished runs are kept. MODEL
+# (default models/real2d.bin; several, comma-separated, are evaluated on the same instances, e.g. the
+# shipped model beside one trained with travel.known: belief), NODE_SETS (default 10) per map, THREADS
+# (default: all cores), EXPLORE_BIN.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/belief-travel}
@@ -18,7 +20,7 @@ maps=../shared/data/maps2d
 [[ -f $maps/intel.pgm ]] || { echo "belief-travel: $maps is absent (the shared real maps); nothing to do" >&2; exit 1; }
 [[ -x $bin ]] || scripts/build.sh
 policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
-policies+=",frontier_nearest,frontier_cost,random,explore:$model"
+policies+=",frontier_nearest,frontier_cost,random,explore:${model//,/,explore:}"
 runs=()
 for map in intel aces csail; do
   for known in truth belief; do
@@ -30,6 +32,8 @@ for map in intel aces csail; do
   done
 done
 mkdir -p docs/learning
-cp "$out"/intel_belief/snapshots_explore_*.png docs/learning/belief_travel_intel_explore.png
+first=${model%%,*}  # its file name as the report makes it (report.cpp, file_safe)
+cp "$out/intel_belief/snapshots_$(printf '%s' "explore:$first" | tr -c 'A-Za-z0-9_-' '_').png" \
+  docs/learning/belief_travel_intel_explore.png
 python3 scripts/belief_travel_table.py "$out" "$model" "${runs[@]}" > docs/learning/belief_travel.md
 echo "belief-travel: wrote docs/learning/belief_travel.md"

@@ -1,5 +1,5 @@
 """The generated-table scripts behind docs/baselines/, docs/oracle/ and docs/learning/ (scripts/lambda_table.py,
-frontier_table.py, oracle_table.py, label_planner_table.py, lomo_table.py) on small results.json files made here: the λ and
+frontier_table.py, oracle_table.py, label_planner_table.py, lomo_table.py, belief_travel_table.py) on small results.json files made here: the λ and
 the frontier scales chosen are the dev mean's argmax, a preset block is replaced, not appended twice, the
 ceiling verdict follows the issue's rule, and time records are read as /usr/bin/time -v writes them."""
 import json
@@ -155,3 +155,26 @@ def test_lomo_table_counts_stranded_robots_with_belief_travel(tmp_path):
     table = run(os.path.join(SCRIPTS, "lomo_table.py"), str(tmp_path), "m/a.bin", "intel_belief", "aces_belief")
     assert "| intel_belief | 50% (1) |" in table
     assert "| intel_belief, aces_belief | 4 | average_entropy |" in table  # ties: the first baseline
+
+
+def test_belief_travel_table_names_each_model_by_the_travel_it_was_trained_with(tmp_path):
+    trained = tmp_path / "train"
+    trained.mkdir()
+    (trained / "config.json").write_text(json.dumps({"travel": {"cost": "geodesic", "known": "belief"}}))
+    a, b = "explore:m/shipped.bin", f"explore:{trained}/model.bin"
+    for name in ("intel_truth", "intel_belief"):
+        policies = dict({h: [0.1, 0.1] for h in HEURISTICS}, frontier_nearest=[0.1, 0.1], frontier_cost=[0.15, 0.15],
+                        random=[0.0, 0.0], **{a: [0.2, 0.2], b: [0.25, 0.25]})
+        write_results(str(tmp_path / name), "dev", policies)
+        path = tmp_path / name / "results.json"
+        doc = json.loads(path.read_text())
+        doc["wall_seconds"] = 1.0
+        for p in doc["policies"].values():
+            p.update(mean_path_length=100.0, stranded=0)
+        doc["policies"][a]["about"] = doc["policies"][b]["about"] = {"algorithm": "ExpLOre"}
+        path.write_text(json.dumps(doc))
+    table = run(os.path.join(SCRIPTS, "belief_travel_table.py"), str(tmp_path), f"m/shipped.bin,{trained}/model.bin",
+                "intel_truth", "intel_belief")
+    assert "| intel | belief | 2 | ExpLOre, trained with belief travel | 0.2500 | frontier_cost |" in table
+    assert "| intel | belief | 2 | ExpLOre | 0.2000 | frontier_cost |" in table
+    assert "| intel | belief | **+0.0500 [+0.0400, +0.0600]** |" in table  # the second model minus the first
