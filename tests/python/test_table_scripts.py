@@ -1,7 +1,8 @@
 """The generated-table scripts behind docs/baselines/, docs/oracle/ and docs/learning/ (scripts/lambda_table.py,
-frontier_table.py, oracle_table.py, label_planner_table.py, lomo_table.py, belief_travel_table.py) on small results.json files made here: the λ and
-the frontier scales chosen are the dev mean's argmax, a preset block is replaced, not appended twice, the
-ceiling verdict follows the issue's rule, and time records are read as /usr/bin/time -v writes them."""
+frontier_table.py, oracle_table.py, label_planner_table.py, lomo_table.py, belief_travel_table.py) on small
+results.json files made here: the λ and the frontier scales chosen are the dev mean's argmax, a preset block
+is replaced, not appended twice, the ceiling verdict follows the issue's rule, time records are read as
+/usr/bin/time -v writes them, and models are named by what they are."""
 import json
 import os
 import subprocess
