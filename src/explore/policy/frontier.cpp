@@ -190,7 +190,9 @@ class FrontierSearch {
     dist[start] = centre_distance(g_, start, robot_);
     heap.push({dist[start], start});
     while (!heap.empty()) {
-      const auto [d, c] = heap.top();
+      // Named copies, not structured bindings: clang before 16 cannot capture a binding in a lambda.
+      const double d = heap.top().first;
+      const std::uint32_t c = heap.top().second;
       heap.pop();
       if (d > dist[c]) continue;
       bool found = false;
