@@ -1,6 +1,7 @@
 // A simulated robot driven by explore::Planner: at each step it scans, samples candidate views in the
 // space it knows to be free, and asks the planner where to go next, until the budget or the horizon
 // of the configuration runs out. Usage: planner_scan_loop CONFIG.yaml [POLICY]
+#include <explore/error.h>
 #include <explore/planner.h>
 #include <explore/simulation.h>
 
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
                   100.0 * known / world.cells.size());
     }
     return 0;
+  } catch (const explore::InputError& e) {  // a bad config or value: the user's to fix
+    std::fprintf(stderr, "planner_scan_loop: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "planner_scan_loop: %s\n", e.what());
     return 1;

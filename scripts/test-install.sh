@@ -16,7 +16,7 @@ echo "installed $(find "$prefix" -type f | wc -l) files into a temporary prefix"
 # The public headers and the library headers they pull in name only the standard library (and the
 # compiler's own SSE2 intrinsics, <emmintrin.h>, which gain/metric.h includes on x86-64).
 third_party=$(grep -rhoE '^#include <[^>]+>' "$prefix/include" | sort -u |
-  grep -vE '<(algorithm|array|cmath|cstddef|cstdint|cstdio|cstring|emmintrin\.h|functional|limits|memory|optional|string|type_traits|utility|vector)>' || true)
+  grep -vE '<(algorithm|array|cmath|cstddef|cstdint|cstdio|cstring|emmintrin\.h|functional|limits|memory|optional|stdexcept|string|type_traits|utility|vector)>' || true)
 if [ -n "$third_party" ]; then
   echo "installed headers include non-standard headers:"; echo "$third_party"; exit 1
 fi
@@ -38,6 +38,11 @@ cmake --build "$tmp/examples" -j2 > "$tmp/build.log" || { cat "$tmp/build.log"; 
 "$tmp/examples/planner_scan_loop" "$config" | tee "$tmp/cmake_run.txt"
 steps=$(grep -c '^step' "$tmp/cmake_run.txt")
 [ "$steps" -ge 3 ] || { echo "the example took $steps steps, expected at least 3"; exit 1; }
+# A bad input reaches the user's code as explore::InputError (include/explore/error.h), caught by type.
+rc=0
+"$tmp/examples/planner_scan_loop" "$tmp/no_such_config.yaml" 2> "$tmp/bad_run.txt" || rc=$?
+[ "$rc" -eq 2 ] && grep -q "no_such_config.yaml" "$tmp/bad_run.txt" ||
+  { echo "a missing config gave exit $rc, expected 2 and a message naming the file:"; cat "$tmp/bad_run.txt"; exit 1; }
 
 pc=$(find "$prefix" -name explore.pc)
 export PKG_CONFIG_PATH=$(dirname "$pc")

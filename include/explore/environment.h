@@ -20,6 +20,7 @@
 
 #include "explore/belief/evidence_grid.h"
 #include "explore/core/geometry.h"
+#include "explore/error.h"
 #include "explore/sensor/sensor.h"
 #include "explore/world/grid.h"
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "explore/error.h"
+
 namespace explore {
 
 class QModel;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "explore/error.h"
 #include "explore/sensor/camera.h"
 #include "explore/sensor/laser.h"
 #include "explore/world/grid.h"

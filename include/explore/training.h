@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "explore/error.h"
+
 namespace explore {
 
 struct TrainingOptions {
