@@ -371,9 +371,14 @@ TravelGrid::TravelGrid(const GridGeometry& geometry) : impl_(std::make_unique<Im
   impl_->search.target.assign(impl_->grid.free.size(), 0);
 }
 
-TravelGrid::TravelGrid(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable) : TravelGrid(geometry) {
+// Not delegating to the constructor above: that would build the padded grid twice, a full pass over a
+// large map that an online planner's first decision pays for.
+TravelGrid::TravelGrid(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable)
+    : impl_(std::make_unique<Impl>()) {
   if (traversable.size() != geometry.size()) throw std::logic_error("TravelGrid: one byte per cell expected");
+  impl_->geometry = geometry;
   impl_->grid = padded_cells(geometry, [&](int cx, int cy, int cz) { return traversable[geometry.index(cx, cy, cz)] != 0; });
+  impl_->search.target.assign(impl_->grid.free.size(), 0);
 }
 
 TravelGrid::TravelGrid(const TravelGrid& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
