@@ -4,7 +4,9 @@
 # model, every heuristic and both frontier baselines, dev node sets, the problem of configs/real2d_maps.yaml with geodesic travel,
 # once with travel.known: truth and once with travel.known: belief (docs/CONFIG.md, "Travel").
 #   scripts/belief-travel.sh [OUT_DIR=out/belief-travel]
-# Writes OUT_DIR/MAP_KNOWN/results.json, docs/learning/belief_travel.md (scripts/belief_travel_table.py)
+# Then the dev split of configs/real2d_train.yaml (generated buildings) with belief travel,
+# OUT_DIR/buildings_belief. Writes OUT_DIR/MAP_KNOWN/results.json, docs/learning/belief_travel.md
+# (scripts/belief_travel_table.py)
 # and docs/learning/belief_travel_intel_explore.png (the first model's). Finished runs are kept. MODEL
 # (default models/real2d.bin; several, comma-separated, are evaluated on the same instances, e.g. the
 # shipped model beside one trained with travel.known: belief), NODE_SETS (default 10) per map, THREADS
@@ -31,6 +33,13 @@ for map in intel aces csail; do
       --set eval.node_sets="$node_sets" --set "policies=[$policies]"
   done
 done
+# The same policies on the dev split of the models' own distribution (configs/real2d_train.yaml's
+# generated buildings) with belief travel.
+runs+=(buildings_belief)
+if [[ ! -f $out/buildings_belief/results.json ]]; then
+  "$bin" eval --config configs/real2d_train.yaml --out "$out/buildings_belief" --threads "$threads" --no-html \
+    --set travel.known=belief --set "policies=[$policies]"
+fi
 mkdir -p docs/learning
 first=${model%%,*}  # its file name as the report makes it (report.cpp, file_safe)
 cp "$out/intel_belief/snapshots_$(printf '%s' "explore:$first" | tr -c 'A-Za-z0-9_-' '_').png" \

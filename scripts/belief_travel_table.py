@@ -47,7 +47,8 @@ def main():
              "**dev** node sets and the problem of configs/real2d_maps.yaml with geodesic travel. `truth`: routes "
              "planned on the true floor plan (travel.known: truth, the setting of the leave-one-map-out table). "
              "`belief`: planned on the robot's belief, free or unknown, replanned at each step and on each contact "
-             "(travel.known: belief). Differences are the model minus the best baseline of that row (heuristics "
+             "(travel.known: belief). The `buildings` row is the dev split of configs/real2d_train.yaml, the models' own "
+             "distribution of generated buildings, with belief travel. Differences are the model minus the best baseline of that row (heuristics "
              "at the preset's tuned λ, and the frontier baselines where evaluated), paired over the map's "
              "instances, with 95% Student-t CIs; **bold** where the CI is above 0. The wall time is the whole "
              f"evaluation's ({len(first)} policies, 2 threads on the machine of docs/PERFORMANCE.md).", "",
