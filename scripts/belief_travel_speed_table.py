@@ -9,13 +9,7 @@ import statistics
 import subprocess
 import sys
 
-
-def load(path):
-    try:
-        with open(path) as f:
-            return json.load(f)
-    except (OSError, ValueError) as e:
-        sys.exit(f"belief_travel_speed_table.py: {path}: {e}")
+from models_table import load  # JSON or a clear exit
 
 
 def main():

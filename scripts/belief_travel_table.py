@@ -6,20 +6,11 @@ and the stranded episodes (the robot stopped on its way). Each model is named by
 it is and the travel it was trained with (results.json's about and the model's training config).
 Usage: belief_travel_table.py OUT_DIR MODEL[,MODEL...] RUN... > docs/learning/belief_travel.md
 (RUN = MAP_truth or MAP_belief, a directory of OUT_DIR with a results.json)."""
-import json
 import os
 import sys
 
 from lomo_table import FRONTIER, HEURISTICS  # the same baselines, in the same order
-from models_table import algorithm  # which learned algorithm a model is, from results.json
-
-
-def load(path):
-    try:
-        with open(path) as f:
-            return json.load(f)
-    except (OSError, ValueError) as e:
-        sys.exit(f"belief_travel_table.py: {path}: {e}")
+from models_table import algorithm, load  # which learned algorithm a model is; JSON or a clear exit
 
 
 def trained_travel(model):

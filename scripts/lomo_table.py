@@ -7,24 +7,15 @@ Then the share of the budget each policy drove and its stranded episodes, and pe
 maps as they are, at 0.1 m, with belief travel: the suffix after the map's name) each model against the
 single best baseline over the three maps, paired over all their instances.
 Usage: lomo_table.py OUT_DIR MODEL[,MODEL...] FOLD... > docs/learning/leave_one_map_out.md"""
-import json
 import os
 import sys
 
-from models_table import algorithm  # which learned algorithm a model is, from results.json
+from models_table import algorithm, load  # which learned algorithm a model is; JSON or a clear exit
 from reproduction_table import paired  # mean of a − b with its 95% Student-t interval over instances
 
 HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
               "rear_side_entropy", "proximity_count"]
 FRONTIER = ["frontier_nearest", "frontier_cost"]  # the frontier exploration that ROS users run
-
-
-def load(path):
-    try:
-        with open(path) as f:
-            return json.load(f)
-    except (OSError, ValueError) as e:
-        sys.exit(f"lomo_table.py: {path}: {e}")
 
 
 def main():

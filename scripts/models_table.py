@@ -16,6 +16,15 @@ SHARED_MAPS = "configs/real2d_maps.yaml with --set travel.cost=geodesic (the thr
 TEST = {"real2d": SHARED_MAPS, "real2d_learner_rollouts": SHARED_MAPS}
 
 
+def load(path):
+    """A JSON file, or an exit naming the running table script and the file (every table script here)."""
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {path}: {e}")
+
+
 def algorithm(about):
     """Which learned algorithm a model is, from results.json's `about` (written since model format 5)."""
     if not about or "label_source" not in about:

@@ -4,23 +4,14 @@
   oracle_table.py sweep DIR    > docs/oracle/planner_sweep.md (DIR/PRESET/VARIANT/results.json)
   oracle_table.py ceiling DIR  > docs/oracle/ceiling.md       (DIR/PRESET/results.json)
 Each table names the commit its runs were made at (DIR/../commit, written by the study script)."""
-import json
 import os
 import sys
 
-from models_table import algorithm  # which learned algorithm a model is, from results.json
+from models_table import algorithm, load  # which learned algorithm a model is; JSON or a clear exit
 
 VARIANTS = [("gcb", "[1]", "none"), ("family", "[1, 0.5, 0]", "none"), ("family_best", "[1, 0.5, 0]", "best"),
             ("family_each", "[1, 0.5, 0]", "each"), ("pair_best", "[1, 0]", "best")]
 DEFAULT = "pair_best"  # oracle.exponents [1, 0], oracle.local_search best: the defaults this table chose
-
-
-def load(path):
-    try:
-        with open(path) as f:
-            return json.load(f)
-    except (OSError, ValueError) as e:
-        sys.exit(f"oracle_table.py: {path}: {e}")
 
 
 def commit_of(d):

@@ -35,6 +35,22 @@ std::string map_config(const std::string& map) {
 
 Pose pose_of(const nlohmann::json& v) { return Pose{v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
 
+/// The planner at the start of episode `e` of an episodes.jsonl: the config's planner with the episode's
+/// policy and seed (random draws the same numbers), its node set as the candidates, the start node
+/// visited and scanned in `world`.
+Planner planner_at_start(const std::string& config_path, const nlohmann::json& e, const explore::World& world) {
+  Planner planner = Planner::from_config_file(config_path, {"planner.policy=" + e["policy"].get<std::string>()});
+  explore::PlannerConfig config = planner.config();
+  config.seed = e["seed"].get<std::uint64_t>();
+  planner = Planner(config);
+  std::vector<Pose> nodes;
+  for (const auto& n : e["nodes"]) nodes.push_back(pose_of(n));
+  planner.set_candidates(nodes);
+  planner.mark_visited(0);
+  planner.integrate(explore::simulate_laser_scan(world, nodes[0], config.sensor.laser), nodes[0]);
+  return planner;
+}
+
 TEST(Planner, DrivenByScansOnAMapChoosesExactlyTheViewsEvalRecords) {
   TempDir dir("planner_eval");
   explore_test::write_floor_plan(dir.file("plan.pgm"));
@@ -70,16 +86,10 @@ TEST(Planner, DrivenByScansOnAMapChoosesExactlyTheViewsEvalRecords) {
   int moves = 0;
   for (const auto& e : episodes) {
     const std::string policy = e["policy"].get<std::string>();
-    Planner planner = Planner::from_config_file(dir.file("map.yaml"), {"planner.policy=" + policy});
-    explore::PlannerConfig config = planner.config();
-    config.seed = e["seed"].get<std::uint64_t>();  // the episode's seed: random draws the same numbers
-    planner = Planner(config);
-    std::vector<Pose> nodes;
-    for (const auto& n : e["nodes"]) nodes.push_back(pose_of(n));
-    planner.set_candidates(nodes);
-    planner.mark_visited(0);
+    Planner planner = planner_at_start(dir.file("map.yaml"), e, world);
+    const explore::PlannerConfig& config = planner.config();
+    const std::vector<Pose>& nodes = planner.candidates();
     Pose at = nodes[0];
-    planner.integrate(explore::simulate_laser_scan(world, at, config.sensor.laser), at);
     std::vector<int> path = {0};
     double travelled = 0;
     for (int t = 1; t <= horizon; ++t) {
@@ -125,17 +135,10 @@ TEST(Planner, WithBeliefTravelChoosesTheViewsAndPlansTheRoutesEvalRecords) {
   int compared = 0, detours = 0;
   for (const auto& e : read_jsonl(run + "/episodes.jsonl")) {
     const std::string policy = e["policy"].get<std::string>();
-    Planner planner = Planner::from_config_file(dir.file("map.yaml"), {"planner.policy=" + policy});
-    explore::PlannerConfig config = planner.config();
+    Planner planner = planner_at_start(dir.file("map.yaml"), e, world);
+    const explore::PlannerConfig& config = planner.config();
     ASSERT_EQ(config.episode.travel_known, explore::TravelKnown::Belief);
-    config.seed = e["seed"].get<std::uint64_t>();
-    planner = Planner(config);
-    std::vector<Pose> nodes;
-    for (const auto& n : e["nodes"]) nodes.push_back(pose_of(n));
-    planner.set_candidates(nodes);
-    planner.mark_visited(0);
-    Pose at = nodes[0];
-    planner.integrate(explore::simulate_laser_scan(world, at, config.sensor.laser), at);
+    Pose at = planner.candidates()[0];
     const auto& path = e["path"];
     const auto& routes = e["routes"];
     double travelled = 0;
