@@ -153,8 +153,9 @@ TEST(HallucinatingOracle, WorldsThatContradictTheMeasurementsLoseWeight) {
 
 /// The hallucinating oracle's choices on `instance`, and every cell its visited nodes measured.
 std::vector<int> hallucinated_choices(const ProblemInstance& instance, const EpisodeConfig& cfg,
-                                      const std::shared_ptr<const HallucinationPool>& pool, std::vector<std::uint8_t>* seen) {
-  HallucinatingOraclePolicy policy(pool, HallucinationSettings{});
+                                      const std::shared_ptr<const HallucinationPool>& pool, std::vector<std::uint8_t>* seen,
+                                      const HallucinationSettings& settings = {}) {
+  HallucinatingOraclePolicy policy(pool, settings);
   Episode ep(instance, cfg);
   Rng rng(1);
   std::vector<int> choices;
@@ -175,12 +176,29 @@ std::vector<int> hallucinated_choices(const ProblemInstance& instance, const Epi
   return choices;
 }
 
-TEST(HallucinatingOracle, ItsChoicesDoNotChangeWhenCellsTheRobotNeverObservedChange) {
+HallucinationSettings composite_posterior() {
+  HallucinationSettings h;
+  h.posterior = Posterior::Composite;
+  return h;
+}
+
+class EveryPosterior : public ::testing::TestWithParam<Posterior> {
+ protected:
+  HallucinationSettings settings() const {
+    HallucinationSettings h;
+    h.posterior = GetParam();
+    return h;
+  }
+};
+INSTANTIATE_TEST_SUITE_P(HallucinatingOracle, EveryPosterior, ::testing::Values(Posterior::Reweight, Posterior::Composite),
+                         [](const auto& info) { return std::string(posterior_name(info.param)); });
+
+TEST_P(EveryPosterior, ItsChoicesDoNotChangeWhenCellsTheRobotNeverObservedChange) {
   for (std::uint64_t seed : {6, 7}) {
     Truth s = setup_2d(seed);
     const auto pool = pool_of(SensorConfig(kLaser), other_worlds(3000, 6));
     std::vector<std::uint8_t> seen(s.truth->cells.size(), 0);
-    const std::vector<int> want = hallucinated_choices(s.instance, s.episode, pool, &seen);
+    const std::vector<int> want = hallucinated_choices(s.instance, s.episode, pool, &seen, settings());
     ASSERT_GE(want.size(), 3u);
     // Another truth: every cell never measured flips between free and occupied (the nodes' own cells
     // stay free, so that every node is still a pose in free space).
@@ -200,7 +218,79 @@ TEST(HallucinatingOracle, ItsChoicesDoNotChangeWhenCellsTheRobotNeverObservedCha
     ASSERT_GT(flipped, other.cells.size() / 4) << "most of the world was never observed";
     const ProblemInstance changed =
         build_instance(std::make_shared<const World>(std::move(other)), s.instance.nodes, kLaser, "changed");
-    EXPECT_EQ(hallucinated_choices(changed, s.episode, pool, nullptr), want) << "seed " << seed;
+    EXPECT_EQ(hallucinated_choices(changed, s.episode, pool, nullptr, settings()), want) << "seed " << seed;
+  }
+}
+
+TEST(HallucinatingOracle, ACompositeSampleAgreesWithEveryObservedCellAndIsTheSameAsOneBuiltAfresh) {
+  Truth s = setup_2d(8);
+  const auto pool = pool_of(SensorConfig(kLaser), other_worlds(4000, 4));
+  HallucinatingOraclePolicy policy(pool, composite_posterior());
+  Episode ep(s.instance, s.episode);
+  Rng rng(1);
+  std::size_t changed_cells = 0;
+  while (ep.step < s.episode.horizon) {
+    const auto feasible = ep.feasible_actions();
+    if (feasible.empty()) break;
+    const int a = policy.select(ep, feasible, rng);
+    for (std::size_t k = 0; k < 4; ++k) {
+      const World& sample = *policy.sample(k);
+      const World& prior = *pool->groups[0].worlds[k];
+      std::vector<std::uint8_t> observed(sample.cells.size(), 0);
+      for (int node : ep.path)
+        s.instance.views[static_cast<std::size_t>(node)].for_each_measured(
+            [&](std::uint32_t c) {
+              observed[c] = 1;
+              EXPECT_EQ(sample.cells[c], CellState::Free) << c;
+            },
+            [&](std::uint32_t c) {
+              observed[c] = 1;
+              EXPECT_EQ(sample.cells[c], CellState::Occupied) << c;
+            });
+      for (std::size_t c = 0; c < sample.cells.size(); ++c) {
+        if (!observed[c]) {
+          EXPECT_EQ(sample.cells[c], prior.cells[c]) << "an unobserved cell keeps the prior's state";
+        }
+        changed_cells += sample.cells[c] != prior.cells[c];
+      }
+      EXPECT_EQ(policy.weights()[k], 0.25) << "every composite sample agrees with the history: equal weights";
+    }
+    // The values come from the completed worlds as if built from scratch (the incremental recasts
+    // miss no changed view).
+    std::vector<double> want(feasible.size(), 0.0);
+    for (std::size_t k = 0; k < 4; ++k) {
+      const ProblemInstance fresh =
+          build_coverage_instance(policy.sample(k), s.instance.nodes, kLaser, "fresh", s.instance.distances);
+      std::vector<std::uint8_t> covered(fresh.object_count(), 0);
+      for (int node : ep.path) cover_node(fresh, covered, node);
+      for (std::size_t j = 0; j < feasible.size(); ++j)
+        want[j] += 0.25 * static_cast<double>(oracle_q_gain(fresh, covered, ep.visited, ep.current(), ep.config.budget,
+                                                            ep.cost, ep.config.horizon - ep.step, feasible[j], pool->oracle)) /
+                   static_cast<double>(fresh.coverable);
+    }
+    ASSERT_EQ(policy.values().size(), want.size());
+    for (std::size_t j = 0; j < want.size(); ++j) EXPECT_NEAR(policy.values()[j], want[j], 1e-12) << "action " << j;
+    ep.apply(a);
+  }
+  EXPECT_GT(changed_cells, 0u) << "the observations contradicted the prior worlds somewhere";
+}
+
+TEST(HallucinatingOracle, CompositeWithTheTrueWorldAsItsOnlyPriorIsTheTruthAndChoosesTheClairvoyantArgmaxQ) {
+  for (std::uint64_t seed : {1, 2}) {
+    Truth s = setup_2d(seed);
+    const auto pool = pool_of(SensorConfig(kLaser), {s.truth});
+    HallucinatingOraclePolicy policy(pool, composite_posterior());
+    OracleArgmaxQPolicy argmax_q(pool->oracle);
+    Episode ep(s.instance, s.episode);
+    Rng rng(1);
+    while (ep.step < s.episode.horizon) {
+      const auto feasible = ep.feasible_actions();
+      if (feasible.empty()) break;
+      const int a = policy.select(ep, feasible, rng);
+      EXPECT_EQ(policy.sample(0)->cells, s.truth->cells);
+      EXPECT_EQ(a, argmax_q.select(ep, feasible, rng)) << "seed " << seed << " step " << ep.step;
+      ep.apply(a);
+    }
   }
 }
 
@@ -240,8 +330,8 @@ TEST(HallucinatingOracle, Works3DWithTheDepthCamera) {
   EXPECT_GT(policy.weights()[1], 0.99) << "the true desk explains the depth images";
 }
 
-TEST(HallucinatingOracle, EvaluationIsTheSameOnOneAndTwoThreads) {
-  auto run = [](int threads, int inner) {
+TEST_P(EveryPosterior, EvaluationIsTheSameOnOneAndTwoThreads) {
+  auto run = [this](int threads, int inner) {
     ConfigTree t = ConfigTree::from_string(R"(seed: 5
 budget: 300
 horizon: 5
@@ -254,7 +344,9 @@ hallucinating_oracle: {pool_size: 6}
 )", "test");
     t.apply_override("threads=" + std::to_string(threads));
     t.apply_override("hallucinating_oracle.threads=" + std::to_string(inner));
+    t.apply_override(std::string("hallucinating_oracle.posterior=") + posterior_name(GetParam()));
     ExperimentConfig c = read_experiment(t);
+    EXPECT_EQ(c.policy.hallucination.posterior, GetParam());
     return evaluate(c);
   };
   const Evaluation a = run(1, 1), b = run(2, 2);

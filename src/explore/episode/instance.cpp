@@ -79,6 +79,18 @@ void finish_coverage(ProblemInstance& inst) {
 
 }  // namespace
 
+void recount_coverage(ProblemInstance& inst, const std::vector<std::vector<std::uint32_t>>& hit_cells) {
+  inst.object_cells.clear();
+  const std::vector<std::int32_t> dense = number_objects(inst);
+  inst.object_hits.resize(hit_cells.size());
+  for (std::size_t n = 0; n < hit_cells.size(); ++n) {
+    inst.object_hits[n].resize(hit_cells[n].size());
+    for (std::size_t i = 0; i < hit_cells[n].size(); ++i)
+      inst.object_hits[n][i] = static_cast<std::uint32_t>(dense[hit_cells[n][i]]);
+  }
+  finish_coverage(inst);
+}
+
 ProblemInstance build_coverage_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
                                         const SensorConfig& sensor, std::string label, std::vector<double> distances) {
   ProblemInstance inst;
@@ -86,14 +98,10 @@ ProblemInstance build_coverage_instance(std::shared_ptr<const World> world, std:
   inst.nodes = std::move(nodes);
   inst.label = std::move(label);
   inst.distances = std::move(distances);
-  const std::vector<std::int32_t> dense = number_objects(inst);
-  inst.object_hits.reserve(inst.nodes.size());
-  for (const Pose& pose : inst.nodes) {
-    std::vector<std::uint32_t> hits = node_hit_cells(*inst.world, pose, sensor);
-    for (std::uint32_t& c : hits) c = static_cast<std::uint32_t>(dense[c]);
-    inst.object_hits.push_back(std::move(hits));
-  }
-  finish_coverage(inst);
+  std::vector<std::vector<std::uint32_t>> hits;
+  hits.reserve(inst.nodes.size());
+  for (const Pose& pose : inst.nodes) hits.push_back(node_hit_cells(*inst.world, pose, sensor));
+  recount_coverage(inst, hits);
   return inst;
 }
 

@@ -91,6 +91,13 @@ ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<P
 ProblemInstance build_coverage_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
                                         const SensorConfig& sensor, std::string label, std::vector<double> distances);
 
+/// Recounts the coverage part of `instance` (object_cells, object_hits, coverable, the object -> nodes
+/// index) on its world as it is now, from `hit_cells`: per node, the cells its view hits there
+/// (node_hit_cells). Views, view boxes and distances are left alone. What a planner whose hallucinated
+/// world changes in place needs (the hallucinating oracle's composite posterior). Throws InputError as
+/// build_instance does when no node sees an object.
+void recount_coverage(ProblemInstance& instance, const std::vector<std::vector<std::uint32_t>>& hit_cells);
+
 /// Objects node `n` would newly cover given `covered` (one flag per object id).
 inline std::size_t newly_covered(const ProblemInstance& inst, const std::vector<std::uint8_t>& covered, int n) {
   std::size_t g = 0;

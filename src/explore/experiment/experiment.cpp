@@ -175,6 +175,9 @@ void read_frontier(ConfigTree& t, ExperimentConfig& c) {
 /// hallucinating_oracle.* and the prior it averages over.
 void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
   auto& h = c.policy.hallucination;
+  const std::string posterior = t.get_string("hallucinating_oracle.posterior", posterior_name(h.posterior));
+  if (!parse_posterior(posterior, h.posterior))
+    throw InputError(t.where("hallucinating_oracle.posterior") + " must be 'reweight' or 'composite', not '" + posterior + "'");
   h.pool_size = t.get_int("hallucinating_oracle.pool_size", h.pool_size);
   if (h.pool_size < 1 || h.pool_size > 4096) throw InputError(t.where("hallucinating_oracle.pool_size") + " must be in [1, 4096]");
   h.epsilon = t.get_double("hallucinating_oracle.epsilon", h.epsilon);

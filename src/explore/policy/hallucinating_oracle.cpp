@@ -12,12 +12,23 @@
 
 namespace explore {
 
+const char* posterior_name(Posterior posterior) {
+  return posterior == Posterior::Composite ? "composite" : "reweight";
+}
+
+bool parse_posterior(const std::string& name, Posterior& out) {
+  for (Posterior p : {Posterior::Reweight, Posterior::Composite})
+    if (name == posterior_name(p)) return out = p, true;
+  return false;
+}
+
 std::string HallucinatingOraclePolicy::about() const {
   nlohmann::json j{{"kind", "yardstick"},
                    {"what", "argmax of the oracle's Q averaged over a posterior of prior worlds"},
+                   {"posterior", posterior_name(settings_.posterior)},
                    {"pool_size", settings_.pool_size},
-                   {"epsilon", settings_.epsilon},
                    {"top_k", settings_.top_k}};
+  if (settings_.posterior == Posterior::Reweight) j["epsilon"] = settings_.epsilon;
   if (pool_)
     j["planner"] = {{"exponents", pool_->oracle.exponents},
                     {"local_search", local_search_name(pool_->oracle.local_search)},
@@ -63,30 +74,119 @@ HallucinatingOraclePolicy::HallucinatingOraclePolicy(std::shared_ptr<const Hallu
   if (!pool_) throw std::logic_error("hallucinating_oracle: built without a prior pool");
 }
 
+std::shared_ptr<const World> HallucinatingOraclePolicy::sample(std::size_t k) const {
+  if (worlds_.empty()) return nullptr;
+  if (!composite_.empty()) return composite_[k];
+  return pool_->groups.empty() ? nullptr : worlds_[k] ? worlds_[k]->world : nullptr;
+}
+
+namespace {
+
+/// The cells within `reach` metres of `pose`, as a box (what any ray of a sensor of that range can touch).
+CellBox reach_box(const GridGeometry& g, const Pose& pose, double reach) {
+  const int r = static_cast<int>(std::ceil(reach / g.resolution)) + 1, rz = g.volumetric() ? r : 0;
+  const int cx = static_cast<int>(std::floor(g.to_grid_x(pose.x))), cy = static_cast<int>(std::floor(g.to_grid_y(pose.y)));
+  const int cz = g.volumetric() ? static_cast<int>(std::floor(g.to_grid_z(pose.z))) : 0;
+  CellBox box;
+  box.lo[0] = cx - r, box.lo[1] = cy - r, box.lo[2] = cz - rz;
+  box.hi[0] = cx + r, box.hi[1] = cy + r, box.hi[2] = cz + rz;
+  return box;
+}
+
+void extend(CellBox& box, const GridGeometry& g, std::uint32_t cell) {
+  int xyz[3];
+  g.coords(cell, xyz[0], xyz[1], xyz[2]);
+  for (int k = 0; k < 3; ++k) {
+    if (box.lo[k] > box.hi[k]) box.lo[k] = box.hi[k] = xyz[k];
+    box.lo[k] = std::min(box.lo[k], xyz[k]);
+    box.hi[k] = std::max(box.hi[k], xyz[k]);
+  }
+}
+
+}  // namespace
+
 void HallucinatingOraclePolicy::lay_pool(const ProblemInstance& instance) {
   const auto& worlds = pool_->worlds_for(instance.world->geometry);
+  const bool composite = settings_.posterior == Posterior::Composite;
   worlds_.resize(worlds.size());
+  log_weights_.assign(worlds.size(), -std::numeric_limits<double>::infinity());
+  if (composite) {
+    composite_.resize(worlds.size());
+    hit_cells_.assign(worlds.size(), {});
+    const double reach =
+        pool_->sensor.kind == SensorKind::Laser ? pool_->sensor.laser.range : pool_->sensor.camera.max_range;
+    reach_boxes_.clear();
+    for (const Pose& p : instance.nodes) reach_boxes_.push_back(reach_box(instance.world->geometry, p, reach));
+  }
   parallel_for(worlds.size(), settings_.threads, [&](std::size_t k) {
+    if (composite) {
+      // A copy to complete; its instance keeps the same nodes and distances throughout the episode.
+      composite_[k] = std::make_shared<World>(*worlds[k]);
+      worlds_[k] = std::make_unique<ProblemInstance>();
+      ProblemInstance& w = *worlds_[k];
+      w.world = composite_[k], w.nodes = instance.nodes, w.label = worlds[k]->source, w.distances = instance.distances;
+      for (const Pose& p : instance.nodes) hit_cells_[k].push_back(node_hit_cells(*composite_[k], p, pool_->sensor));
+      try {
+        recount_coverage(w, hit_cells_[k]);
+        log_weights_[k] = 0.0;
+      } catch (const InputError&) {
+      }
+      return;
+    }
     try {
       // The same nodes, hence the same distances; only coverage is needed of a hallucinated world.
       worlds_[k] = std::make_unique<ProblemInstance>(
           build_coverage_instance(worlds[k], instance.nodes, pool_->sensor, worlds[k]->source, instance.distances));
+      log_weights_[k] = 0.0;  // the prior: every pool world equally likely
     } catch (const InputError&) {
       worlds_[k] = nullptr;  // no node sees an object in this world: F(V) = 0 defines no reward
     }
   });
   covered_.assign(worlds.size(), {});
-  log_weights_.assign(worlds.size(), -std::numeric_limits<double>::infinity());
   for (std::size_t k = 0; k < worlds.size(); ++k)
-    if (worlds_[k]) {
-      covered_[k].assign(worlds_[k]->object_count(), 0);
-      log_weights_[k] = 0.0;  // the prior: every pool world equally likely
-    }
-  if (std::none_of(worlds_.begin(), worlds_.end(), [](const auto& w) { return w != nullptr; }))
+    if (usable(k)) covered_[k].assign(worlds_[k]->object_count(), 0);
+  if (!composite && std::none_of(worlds_.begin(), worlds_.end(), [](const auto& w) { return w != nullptr; }))
     throw InputError("hallucinating_oracle: no prior world has an object that these nodes see (" + instance.label + ")");
 }
 
+void HallucinatingOraclePolicy::complete_worlds(const Episode& ep) {
+  const std::size_t first = absorbed_;
+  absorbed_ = ep.path.size();
+  if (first == absorbed_) return;
+  const GridGeometry& g = ep.instance.world->geometry;
+  parallel_for(composite_.size(), settings_.threads, [&](std::size_t k) {
+    World& w = *composite_[k];
+    CellBox changed;
+    for (std::size_t i = first; i < ep.path.size(); ++i)
+      ep.instance.views[static_cast<std::size_t>(ep.path[i])].for_each_measured(
+          [&](std::uint32_t c) {
+            if (w.cells[c] != CellState::Free) w.cells[c] = CellState::Free, extend(changed, g, c);
+          },
+          [&](std::uint32_t c) {
+            if (w.cells[c] != CellState::Occupied) w.cells[c] = CellState::Occupied, extend(changed, g, c);
+          });
+    const bool any_change = changed.lo[0] <= changed.hi[0];
+    if (any_change) {
+      // A view changes only where one of its rays touched a changed cell, all of which lie in reach.
+      for (std::size_t n = 0; n < reach_boxes_.size(); ++n)
+        if (reach_boxes_[n].overlaps(changed)) hit_cells_[k][n] = node_hit_cells(w, ep.instance.nodes[n], pool_->sensor);
+      try {
+        recount_coverage(*worlds_[k], hit_cells_[k]);
+        log_weights_[k] = 0.0;
+      } catch (const InputError&) {
+        log_weights_[k] = -std::numeric_limits<double>::infinity();
+      }
+    }
+    // What the path has covered in the composite world (its object ids change with every recount).
+    if (!usable(k)) return;
+    covered_[k].assign(worlds_[k]->object_count(), 0);
+    for (int node : ep.path)
+      for (std::uint32_t id : worlds_[k]->object_hits[static_cast<std::size_t>(node)]) covered_[k][id] = 1;
+  });
+}
+
 void HallucinatingOraclePolicy::absorb_measurements(const Episode& ep) {
+  if (settings_.posterior == Posterior::Composite) return complete_worlds(ep);
   const auto& worlds = pool_->worlds_for(ep.instance.world->geometry);
   for (; absorbed_ < ep.path.size(); ++absorbed_) {
     const int node = ep.path[absorbed_];
@@ -106,6 +206,9 @@ void HallucinatingOraclePolicy::absorb_measurements(const Episode& ep) {
 int HallucinatingOraclePolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
   if (worlds_.empty()) lay_pool(ep.instance);
   absorb_measurements(ep);
+  if (std::none_of(log_weights_.begin(), log_weights_.end(), [](double l) { return std::isfinite(l); }))
+    throw InputError("hallucinating_oracle: no posterior world has an object that these nodes see (" +
+                     ep.instance.label + ")");
   double ess = 0;
   weights_ = normalised_weights(log_weights_, &ess);
   // The worlds to average over: all, or the top_k by weight (ties to the lower pool index), renormalised.
@@ -113,7 +216,7 @@ int HallucinatingOraclePolicy::select(const Episode& ep, const std::vector<int>&
   // exactly 0 to every value: it is not rolled out, and the values are the same bit for bit.
   std::vector<std::size_t> chosen;
   for (std::size_t k = 0; k < worlds_.size(); ++k)
-    if (worlds_[k] && weights_[k] > 0.0) chosen.push_back(k);
+    if (usable(k) && weights_[k] > 0.0) chosen.push_back(k);
   if (settings_.top_k > 0 && chosen.size() > static_cast<std::size_t>(settings_.top_k)) {
     std::stable_sort(chosen.begin(), chosen.end(), [&](std::size_t a, std::size_t b) { return weights_[a] > weights_[b]; });
     chosen.resize(static_cast<std::size_t>(settings_.top_k));

@@ -1,8 +1,11 @@
 #pragma once
 // The hallucinating oracle π_OR^bel of the paper's analysis (Choudhury et al. 2017, Sec. IV):
 // argmax_a E_{φ ~ P(φ | ψ)} Q^{π_OR}_{T−t+1}(s, φ, a). The posterior is approximated by a pool of K
-// prior worlds reweighted by the likelihood of every ray recorded so far (importance-sampled QMDP).
-// It never reads the true world: only the recorded measurements and the node geometry.
+// prior worlds, either reweighted by the likelihood of every ray recorded so far (importance-sampled
+// QMDP) or completed: each prior world with the cells the robot observed set to what it observed
+// (hallucinating_oracle.posterior). It never reads the true world: only the recorded measurements and
+// the node geometry.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -44,9 +47,10 @@ class HallucinatingOraclePolicy : public Policy {
   HallucinatingOraclePolicy(std::shared_ptr<const HallucinationPool> pool, const HallucinationSettings& settings);
   std::string name() const override { return "hallucinating_oracle"; }
   /// The first call lays the pool worlds on the instance's nodes (K instances' coverage, O(K · |A|)
-  /// views). Each call adds the newly recorded views' likelihoods, then values every feasible action in
-  /// every weighted world with one oracle roll-out: O(K · |A_feas|) roll-outs. Ties go to the lowest
-  /// node index.
+  /// views). Each call adds the newly recorded views (reweight: their likelihoods; composite: their
+  /// cells written into every composite world, then the views of the nodes within sensor range of a
+  /// changed cell cast again there), then values every feasible action in every weighted world with one
+  /// oracle roll-out: O(K · |A_feas|) roll-outs. Ties go to the lowest node index.
   int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
   /// "ess" (effective sample size of the posterior at each decision) and "worlds_valued" (how many
   /// pool worlds the decision's value averaged over: those with a weight above 0 in double precision,
@@ -56,21 +60,38 @@ class HallucinatingOraclePolicy : public Policy {
 
   /// Posterior weights of the pool worlds at the last decision (pool order; 0 for a pool world in
   /// which no node sees any object, which cannot define a reward). ε keeps every log-weight finite, but
-  /// a world more than about 745 nats (log-likelihood) behind the best underflows to 0 in double.
+  /// a world more than about 745 nats (log-likelihood) behind the best underflows to 0 in double. Equal
+  /// with the composite posterior.
   const std::vector<double>& weights() const { return weights_; }
   /// Unnormalised log posterior of the pool worlds (−inf only for the unusable ones above).
   const std::vector<double>& log_weights() const { return log_weights_; }
   /// The weighted mean Q of each feasible action at the last decision, in `feasible` order.
   const std::vector<double>& values() const { return values_; }
+  /// The world the policy plans in for pool world k: with the composite posterior the prior world
+  /// completed by the observations so far, otherwise the prior world itself (null before the first
+  /// decision).
+  std::shared_ptr<const World> sample(std::size_t k) const;
 
  private:
   void lay_pool(const ProblemInstance& instance);
   void absorb_measurements(const Episode& episode);
+  /// Composite posterior: writes the newly recorded views' cells into every composite world, casts the
+  /// views that may have changed again and recounts each changed world's coverage.
+  void complete_worlds(const Episode& episode);
+  bool usable(std::size_t k) const { return worlds_[k] && log_weights_[k] > -std::numeric_limits<double>::infinity(); }
 
   std::shared_ptr<const HallucinationPool> pool_;
   HallucinationSettings settings_;
-  std::vector<std::unique_ptr<ProblemInstance>> worlds_;  ///< per pool world: its coverage at these nodes (null: unusable)
-  std::vector<std::vector<std::uint8_t>> covered_;        ///< per pool world: objects the path has covered
+  /// Per pool world: its coverage at these nodes (reweight: null when unusable; composite: the
+  /// coverage of the composite world, unusable while no node sees an object there).
+  std::vector<std::unique_ptr<ProblemInstance>> worlds_;
+  std::vector<std::vector<std::uint8_t>> covered_;  ///< per pool world: objects the path has covered
+  // Composite posterior only: per pool world its completed copy, and per node the cells its view hits
+  // there; per node the box of cells its sensor can reach (a changed cell outside it cannot change
+  // the view).
+  std::vector<std::shared_ptr<World>> composite_;
+  std::vector<std::vector<std::vector<std::uint32_t>>> hit_cells_;
+  std::vector<CellBox> reach_boxes_;
   std::vector<double> log_weights_, weights_, values_;
   std::size_t absorbed_ = 0;  ///< path nodes whose measurements are in the log-weights
   std::vector<double> ess_, worlds_valued_;

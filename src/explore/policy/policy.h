@@ -17,16 +17,32 @@ namespace explore {
 
 struct HallucinationPool;
 
+/// How the hallucinating oracle turns its prior worlds into posterior samples
+/// (hallucinating_oracle.posterior).
+enum class Posterior {
+  /// Each prior world as drawn, weighted by the likelihood of every recorded ray (self-normalised
+  /// importance sampling; the weights collapse onto the least-wrong world within a few scans).
+  Reweight,
+  /// Each prior world with every cell the robot has observed replaced by what it observed (free, or
+  /// occupied), the rest as drawn: K samples that all agree with the history, equally weighted.
+  Composite,
+};
+const char* posterior_name(Posterior posterior);
+/// Sets `out` from "reweight" or "composite"; false for any other name.
+bool parse_posterior(const std::string& name, Posterior& out);
+
 /// The hallucinating oracle's options (hallucinating_oracle.* in a config; docs/CONFIG.md).
 struct HallucinationSettings {
+  Posterior posterior = Posterior::Reweight;
   /// K: prior worlds in the pool. With 64, a decision on the 2D paper preset takes 0.16-0.30 s on 2
   /// threads (docs/PERFORMANCE.md) and the posterior still has several worlds to spread over early on.
   int pool_size = 64;
-  /// ε: probability that one cell of a recorded ray disagrees with a pool world (a free cell crossed
+  /// ε (reweight only): probability that one cell of a recorded ray disagrees with a pool world (a free cell crossed
   /// where the world has an object, or a hit where it has none). It keeps every log-weight finite; 0.05
   /// is a noisy-laser figure, and smaller values make the posterior collapse onto one world sooner.
   double epsilon = 0.05;
-  /// Value only the top_k worlds by posterior weight (renormalised); 0 = every pool world.
+  /// Value only the top_k worlds by posterior weight (renormalised; with equal weights, the first
+  /// top_k); 0 = every pool world.
   int top_k = 0;
   /// Threads inside one decision (the K × |A| roll-outs). 1 in evaluations, which already run one
   /// instance per thread; more for a single robot.
