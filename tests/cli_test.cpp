@@ -749,8 +749,15 @@ TEST(CliProtocol, ResultsCarryPairedDifferencesAndGapShares) {
       EXPECT_GE(x.get<double>(), 1.0 - 1e-9);
       EXPECT_LE(x.get<double>(), 4.0 + 1e-9);
     }
+    // ... and how well its posterior predicts the cells it has not observed.
+    ASSERT_EQ(e["diagnostics"]["posterior_log_loss"].size(), e["diagnostics"]["ess"].size());
+    for (const auto& x : e["diagnostics"]["posterior_accuracy"]) {
+      EXPECT_GE(x.get<double>(), 0.0);
+      EXPECT_LE(x.get<double>(), 1.0);
+    }
   }
   EXPECT_EQ(seen, 6);
+  EXPECT_NE(read_text(dir.file("e") + "/report.md").find("The posterior of hallucinating_oracle"), std::string::npos);
   const CliResult replay = run_cli(dir, "replay --run '" + dir.file("e") + "'");
   EXPECT_EQ(replay.status, 0) << replay.out << replay.err;
 }

@@ -145,7 +145,7 @@ TEST(HallucinatingOracle, WorldsThatContradictTheMeasurementsLoseWeight) {
     EXPECT_LE(wrong_mass[t], wrong_mass[t - 1] + 1e-12) << "the true world never loses weight to worlds the rays contradict";
   EXPECT_LT(wrong_mass.back(), 1e-6);
   const auto d = policy.diagnostics();
-  ASSERT_EQ(d.size(), 2u);
+  ASSERT_EQ(d.size(), 4u);
   EXPECT_EQ(d[0].first, "ess");
   EXPECT_EQ(d[0].second.size(), wrong_mass.size());
   EXPECT_NEAR(d[0].second.back(), 1.0, 1e-6);
@@ -273,6 +273,33 @@ TEST(HallucinatingOracle, ACompositeSampleAgreesWithEveryObservedCellAndIsTheSam
     ep.apply(a);
   }
   EXPECT_GT(changed_cells, 0u) << "the observations contradicted the prior worlds somewhere";
+}
+
+TEST_P(EveryPosterior, ThePosteriorMeasureIsPerfectForTheTrueWorldAndWorseForOthers) {
+  Truth s = setup_2d(9);
+  auto measure = [&](std::vector<std::shared_ptr<const World>> worlds) {
+    HallucinatingOraclePolicy policy(pool_of(SensorConfig(kLaser), std::move(worlds)), settings());
+    Episode ep(s.instance, s.episode);
+    Rng rng(1);
+    while (ep.step < s.episode.horizon) {
+      const auto feasible = ep.feasible_actions();
+      if (feasible.empty()) break;
+      ep.apply(policy.select(ep, feasible, rng));
+    }
+    const auto d = policy.diagnostics();
+    EXPECT_EQ(d[2].first, "posterior_log_loss");
+    EXPECT_EQ(d[3].first, "posterior_accuracy");
+    EXPECT_EQ(d[2].second.size(), static_cast<std::size_t>(ep.step));
+    return std::make_pair(d[2].second, d[3].second);
+  };
+  const auto [loss, accuracy] = measure({s.truth});
+  for (double l : loss) EXPECT_NEAR(l, -std::log1p(-HallucinatingOraclePolicy::kMinPredicted), 1e-12);
+  for (double a : accuracy) EXPECT_EQ(a, 1.0);
+  const auto [other_loss, other_accuracy] = measure(other_worlds(5000, 4));
+  ASSERT_FALSE(other_loss.empty());
+  EXPECT_GT(other_loss.front(), loss.front());
+  EXPECT_LT(other_accuracy.front(), 1.0);
+  EXPECT_GT(other_accuracy.front(), 0.5) << "most unobserved cells are free in both";
 }
 
 TEST(HallucinatingOracle, CompositeWithTheTrueWorldAsItsOnlyPriorIsTheTruthAndChoosesTheClairvoyantArgmaxQ) {

@@ -18,7 +18,8 @@ export function policyAbout(about) {
     return `${about.algorithm}: labels from ${about.label_source} roll-outs, ${about.label}, ${actions} per state, ` +
       `${about.regressor}${about.objective ? ` (${about.objective})` : ''}`;
   }
-  if (about.planner) return `${about.kind}, planner exponents [${about.planner.exponents}], local search ${about.planner.local_search}`;
+  const posterior = about.posterior ? `, posterior ${about.posterior}, K = ${about.pool_size}` : '';
+  if (about.planner) return `${about.kind}${posterior}, planner exponents [${about.planner.exponents}], local search ${about.planner.local_search}`;
   return about.what ? `${about.kind}: ${about.what}` : about.kind || '';
 }
 

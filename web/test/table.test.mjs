@@ -18,6 +18,9 @@ test('heuristics show their λ, clairvoyant policies their planner', () => {
   assert.equal(policyAbout({ kind: 'heuristic', lambda: 0.03 }), 'heuristic, λ = 0.03');
   assert.equal(policyAbout({ kind: 'clairvoyant', planner: { exponents: [1, 0], local_search: 'best' } }),
     'clairvoyant, planner exponents [1,0], local search best');
+  assert.equal(policyAbout({ kind: 'yardstick', posterior: 'composite', pool_size: 16,
+    planner: { exponents: [1, 0], local_search: 'best' } }),
+    'yardstick, posterior composite, K = 16, planner exponents [1,0], local search best');
   assert.equal(policyAbout({ kind: 'baseline', what: 'a feasible node uniformly at random' }),
     'baseline: a feasible node uniformly at random');
   assert.equal(policyKind('average_entropy', { kind: 'heuristic', lambda: 0.1 }), 'heuristic');

@@ -71,6 +71,8 @@ std::string about_summary(const std::string& about_text) {
   } else {
     s << kind;
     if (a.contains("what")) s << ": " << a["what"].get<std::string>();
+    if (a.contains("posterior"))
+      s << " (posterior " << a["posterior"].get<std::string>() << ", K = " << a.value("pool_size", 0) << ")";
   }
   return s.str();
 }
@@ -169,6 +171,48 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
   return j;
 }
 
+namespace {
+
+/// The mean over instances of diagnostic `name` at decision `step` (0-based), and how many instances
+/// reached it.
+std::pair<double, std::size_t> mean_diagnostic(const PolicyEvaluation& p, const std::string& name, std::size_t step) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& per_instance : p.diagnostics)
+    for (const auto& [key, values] : per_instance)
+      if (key == name && step < values.size()) sum += values[step], ++n;
+  return {n ? sum / static_cast<double>(n) : 0.0, n};
+}
+
+/// The section on the hallucinating oracle's posterior (its per-decision diagnostics), or "".
+std::string posterior_section(const Evaluation& eval) {
+  std::ostringstream md;
+  for (const auto& p : eval.policies) {
+    if (mean_diagnostic(p, "posterior_log_loss", 0).second == 0) continue;
+    md << "\nThe posterior of " << p.name << ", against the truth on the cells its path has not observed (mean over "
+       << "the instances that reached the decision; log loss in nats per cell, its predicted occupancy clamped to "
+          "[0.001, 0.999]; accuracy of p > 0.5; ESS = 1 / Σ w²):\n\n"
+          "| decision | log loss | accuracy | ESS | instances |\n|---|---|---|---|---|\n";
+    std::size_t last = 0;
+    for (const auto& per_instance : p.diagnostics)
+      for (const auto& [key, values] : per_instance)
+        if (key == "posterior_log_loss") last = std::max(last, values.size());
+    std::vector<std::size_t> steps;  // decisions 1, 5, 10 and the last, each once
+    for (std::size_t step : {std::size_t{0}, std::size_t{4}, std::size_t{9}, last - 1})
+      if (step < last && (steps.empty() || step > steps.back())) steps.push_back(step);
+    for (std::size_t step : steps) {
+      const auto [loss, n] = mean_diagnostic(p, "posterior_log_loss", step);
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "| %zu | %.4f | %.4f | %.1f | %zu |\n", step + 1, loss,
+                    mean_diagnostic(p, "posterior_accuracy", step).first, mean_diagnostic(p, "ess", step).first, n);
+      md << buf;
+    }
+  }
+  return md.str();
+}
+
+}  // namespace
+
 void write_report(const Evaluation& eval, const ExperimentConfig& c, const std::string& results,
                   const std::string& dir) {
   ensure_directory(dir);
@@ -257,6 +301,7 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const std::
            << "] (bootstrap over " << g["units"].get<int>() << " " << g["unit"].get<std::string>() << "s).\n";
       }
   }
+  md << posterior_section(eval);
   md << "\n![cumulative reward](curves.png)\n\n";
   if (eval.snapshot_instance)
     for (const auto& p : eval.policies) md << "![" << p.name << "](snapshots_" << file_safe(p.name) << ".png)\n\n";

@@ -245,11 +245,41 @@ int HallucinatingOraclePolicy::select(const Episode& ep, const std::vector<int>&
   for (std::size_t j = 1; j < na; ++j)
     if (values_[j] > values_[best]) best = j;
   last_scores_ = values_;
+  measure_posterior(ep, chosen, mass);
   return feasible[best];
 }
 
+void HallucinatingOraclePolicy::measure_posterior(const Episode& ep, const std::vector<std::size_t>& chosen, double mass) {
+  const World& truth = *ep.instance.world;
+  observed_.resize(truth.cells.size(), 0);
+  for (std::size_t i = measured_; i < ep.path.size(); ++i)
+    ep.instance.views[static_cast<std::size_t>(ep.path[i])].for_each_measured([&](std::uint32_t c) { observed_[c] = 1; },
+                                                                                [&](std::uint32_t c) { observed_[c] = 1; });
+  measured_ = ep.path.size();
+  std::vector<const World*> samples;
+  std::vector<double> weights;
+  for (std::size_t k : chosen) samples.push_back(sample(k).get()), weights.push_back(weights_[k] / mass);
+  double loss = 0;
+  std::size_t cells = 0, right = 0;
+  for (std::size_t c = 0; c < truth.cells.size(); ++c) {
+    if (observed_[c] || truth.cells[c] == CellState::Outside) continue;
+    double p = 0;
+    for (std::size_t i = 0; i < samples.size(); ++i) p += weights[i] * (samples[i]->cells[c] == CellState::Occupied);
+    const bool occupied = truth.cells[c] == CellState::Occupied;
+    p = std::clamp(p, kMinPredicted, 1.0 - kMinPredicted);
+    loss -= std::log(occupied ? p : 1.0 - p);
+    right += (p > 0.5) == occupied;
+    ++cells;
+  }
+  log_loss_.push_back(cells ? loss / static_cast<double>(cells) : 0.0);
+  accuracy_.push_back(cells ? static_cast<double>(right) / static_cast<double>(cells) : 1.0);
+}
+
 std::vector<std::pair<std::string, std::vector<double>>> HallucinatingOraclePolicy::diagnostics() const {
-  return {{"ess", ess_}, {"worlds_valued", worlds_valued_}};
+  return {{"ess", ess_},
+          {"worlds_valued", worlds_valued_},
+          {"posterior_log_loss", log_loss_},
+          {"posterior_accuracy", accuracy_}};
 }
 
 }  // namespace explore

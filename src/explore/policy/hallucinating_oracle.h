@@ -44,6 +44,9 @@ std::vector<double> normalised_weights(const std::vector<double>& log_weights, d
 
 class HallucinatingOraclePolicy : public Policy {
  public:
+  /// The clamp of the posterior's predicted occupancy in its log loss: a sample set that agrees on a
+  /// cell says so with probability 1, and a wrong certainty costs −log(1e-3) ≈ 6.9 nats, not infinity.
+  static constexpr double kMinPredicted = 1e-3;
   HallucinatingOraclePolicy(std::shared_ptr<const HallucinationPool> pool, const HallucinationSettings& settings);
   std::string name() const override { return "hallucinating_oracle"; }
   /// The first call lays the pool worlds on the instance's nodes (K instances' coverage, O(K · |A|)
@@ -52,9 +55,13 @@ class HallucinatingOraclePolicy : public Policy {
   /// changed cell cast again there), then values every feasible action in every weighted world with one
   /// oracle roll-out: O(K · |A_feas|) roll-outs. Ties go to the lowest node index.
   int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
-  /// "ess" (effective sample size of the posterior at each decision) and "worlds_valued" (how many
-  /// pool worlds the decision's value averaged over: those with a weight above 0 in double precision,
-  /// at most top_k).
+  /// Per decision: "ess" (effective sample size of the posterior), "worlds_valued" (how many pool
+  /// worlds the decision's value averaged over: those with a weight above 0 in double precision, at
+  /// most top_k), and the posterior measured against the truth after the choice (it never feeds back):
+  /// over the cells the path has not observed and the true world holds (not outside), the predicted
+  /// occupancy p = Σ_k w_k [φ_k has an object there] scored by "posterior_log_loss" (mean −log of the
+  /// probability given to the true state, p clamped to [kMinPredicted, 1 − kMinPredicted]) and
+  /// "posterior_accuracy" (share of cells where p > 0.5 matches the truth).
   std::vector<std::pair<std::string, std::vector<double>>> diagnostics() const override;
   std::string about() const override;
 
@@ -74,6 +81,8 @@ class HallucinatingOraclePolicy : public Policy {
 
  private:
   void lay_pool(const ProblemInstance& instance);
+  /// Appends the posterior's log loss and accuracy on the cells not yet observed (diagnostics()).
+  void measure_posterior(const Episode& episode, const std::vector<std::size_t>& chosen, double mass);
   void absorb_measurements(const Episode& episode);
   /// Composite posterior: writes the newly recorded views' cells into every composite world, casts the
   /// views that may have changed again and recounts each changed world's coverage.
@@ -93,8 +102,10 @@ class HallucinatingOraclePolicy : public Policy {
   std::vector<std::vector<std::vector<std::uint32_t>>> hit_cells_;
   std::vector<CellBox> reach_boxes_;
   std::vector<double> log_weights_, weights_, values_;
-  std::size_t absorbed_ = 0;  ///< path nodes whose measurements are in the log-weights
-  std::vector<double> ess_, worlds_valued_;
+  std::size_t absorbed_ = 0;  ///< path nodes whose measurements are in the posterior
+  std::size_t measured_ = 0;  ///< path nodes whose cells are in observed_
+  std::vector<double> ess_, worlds_valued_, log_loss_, accuracy_;
+  std::vector<std::uint8_t> observed_;  ///< per cell: measured by a view of the path
 };
 
 }  // namespace explore
