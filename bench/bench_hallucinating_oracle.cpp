@@ -1,8 +1,10 @@
 // One decision of the hallucinating oracle on the 2D paper preset (configs/paper2d_periphery_blocks.yaml:
 // |A| = 300, T = 30, B = 2500) with K = 64 prior worlds on 2 threads, as docs/PERFORMANCE.md records.
 // BM_LayPool is the once-per-episode cost of laying the K pool worlds on the instance's nodes;
-// BM_Decision the cost of each decision after it (likelihoods, K x |A_feas| oracle roll-outs), at the
-// first step (30 steps left: the longest roll-outs) and after 10 oracle steps.
+// BM_Decision the cost of each decision after it (the posterior's update, K x |A_feas| oracle
+// roll-outs), at the first step (30 steps left: the longest roll-outs) and after 10 oracle steps, with
+// the reweight (0) and the composite (1) posterior; BM_CompositeUpkeep the composite posterior's update
+// by one scan alone (its cells written into the K samples, the views near them cast again).
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -54,13 +56,18 @@ void BM_LayPool(benchmark::State& state) {
 }
 BENCHMARK(BM_LayPool)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
+HallucinationSettings with_posterior(HallucinationSettings h, std::int64_t composite) {
+  h.posterior = composite ? Posterior::Composite : Posterior::Reweight;
+  return h;
+}
+
 void BM_Decision(benchmark::State& state) {
   const Fixture& f = fixture();
   Episode ep(*f.instance, f.config.episode);
   Rng rng(1);
   OraclePolicy oracle(true);
   for (int t = 0; t < state.range(0); ++t) ep.apply(oracle.select(ep, ep.feasible_actions(), rng));
-  HallucinatingOraclePolicy policy(f.pool, f.config.policy.hallucination);
+  HallucinatingOraclePolicy policy(f.pool, with_posterior(f.config.policy.hallucination, state.range(1)));
   const auto feasible = ep.feasible_actions();
   policy.select(ep, feasible, rng);  // lays the pool
   for (auto _ : state) benchmark::DoNotOptimize(policy.select(ep, feasible, rng));
@@ -70,7 +77,25 @@ void BM_Decision(benchmark::State& state) {
   state.counters["pool"] = static_cast<double>(policy.weights().size());
   state.counters["ess"] = ess > 0 ? 1.0 / ess : 0.0;
 }
-BENCHMARK(BM_Decision)->Arg(0)->Arg(10)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Decision)->Args({0, 0})->Args({10, 0})->Args({0, 1})->Args({10, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_CompositeUpkeep(benchmark::State& state) {
+  const Fixture& f = fixture();
+  Episode ep(*f.instance, f.config.episode);
+  Rng rng(1);
+  OraclePolicy oracle(true);
+  for (int t = 0; t < state.range(0); ++t) ep.apply(oracle.select(ep, ep.feasible_actions(), rng));
+  Episode next = ep;
+  next.apply(oracle.select(next, next.feasible_actions(), rng));
+  for (auto _ : state) {
+    state.PauseTiming();
+    HallucinatingOraclePolicy policy(f.pool, with_posterior(f.config.policy.hallucination, 1));
+    policy.observe(ep);  // lays the pool and absorbs the path so far
+    state.ResumeTiming();
+    policy.observe(next);  // one more scan
+  }
+}
+BENCHMARK(BM_CompositeUpkeep)->Arg(10)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace
 

@@ -203,9 +203,13 @@ void HallucinatingOraclePolicy::absorb_measurements(const Episode& ep) {
   }
 }
 
-int HallucinatingOraclePolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
+void HallucinatingOraclePolicy::observe(const Episode& ep) {
   if (worlds_.empty()) lay_pool(ep.instance);
   absorb_measurements(ep);
+}
+
+int HallucinatingOraclePolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
+  observe(ep);
   if (std::none_of(log_weights_.begin(), log_weights_.end(), [](double l) { return std::isfinite(l); }))
     throw InputError("hallucinating_oracle: no posterior world has an object that these nodes see (" +
                      ep.instance.label + ")");

@@ -64,6 +64,9 @@ class HallucinatingOraclePolicy : public Policy {
   /// "posterior_accuracy" (share of cells where p > 0.5 matches the truth).
   std::vector<std::pair<std::string, std::vector<double>>> diagnostics() const override;
   std::string about() const override;
+  /// Brings the posterior up to date with the episode's path (laying the pool first if needed): what
+  /// select does before valuing the actions; public so that its cost can be measured alone.
+  void observe(const Episode& episode);
 
   /// Posterior weights of the pool worlds at the last decision (pool order; 0 for a pool world in
   /// which no node sees any object, which cannot define a reward). ε keeps every log-weight finite, but
