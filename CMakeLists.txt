@@ -1,5 +1,14 @@
 cmake_minimum_required(VERSION 3.18)
-project(explore VERSION 0.1.0 LANGUAGES CXX)
+# The version is written once, in include/explore/version.h (its EXPLORE_VERSION_* macros).
+foreach(part MAJOR MINOR PATCH)
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/explore/version.h line REGEX "^#define EXPLORE_VERSION_${part} [0-9]+$")
+  string(REGEX REPLACE "^#define EXPLORE_VERSION_${part} " "" explore_version_${part} "${line}")
+endforeach()
+project(explore VERSION ${explore_version_MAJOR}.${explore_version_MINOR}.${explore_version_PATCH} LANGUAGES CXX)
+file(STRINGS ${CMAKE_SOURCE_DIR}/include/explore/version.h explore_version_string REGEX "^#define EXPLORE_VERSION_STRING ")
+if(NOT explore_version_string STREQUAL "#define EXPLORE_VERSION_STRING \"${PROJECT_VERSION}\"")
+  message(FATAL_ERROR "include/explore/version.h: EXPLORE_VERSION_STRING does not match the MAJOR.MINOR.PATCH macros (${PROJECT_VERSION})")
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -225,8 +234,15 @@ endif()
 include(GNUInstallDirs)  # before the first CMAKE_INSTALL_* below (a fresh configure has no cached ones)
 set_target_properties(explore_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(explore_shared SHARED cmake/libexplore.cpp)
+# The ABI rule of docs/API.md: before 1.0 any MINOR may break it (SOVERSION 0.MINOR), from 1.0 on only a
+# MAJOR does (SOVERSION MAJOR).
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(explore_soversion 0.${PROJECT_VERSION_MINOR})
+else()
+  set(explore_soversion ${PROJECT_VERSION_MAJOR})
+endif()
 set_target_properties(explore_shared PROPERTIES OUTPUT_NAME explore EXPORT_NAME explore
-                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+                      VERSION ${PROJECT_VERSION} SOVERSION ${explore_soversion})
 target_link_libraries(explore_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,explore_core>")
 target_include_directories(explore_shared INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(explore::explore ALIAS explore_shared)

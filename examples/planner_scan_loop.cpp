@@ -4,6 +4,7 @@
 #include <explore/error.h>
 #include <explore/planner.h>
 #include <explore/simulation.h>
+#include <explore/version.h>
 
 #include <cstdio>
 #include <exception>
@@ -12,6 +13,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 2) return std::fprintf(stderr, "usage: %s CONFIG.yaml [POLICY]\n", argv[0]), 2;
+  std::printf("explore %s (headers %s)\n", explore::library_version(), EXPLORE_VERSION_STRING);
   try {
     std::vector<std::string> overrides;
     if (argc > 2) overrides.push_back(std::string("planner.policy=") + argv[2]);

@@ -37,6 +37,14 @@ cmake -S "$root/examples" -B "$tmp/examples" -DCMAKE_PREFIX_PATH="$prefix" -DCMA
 cmake --build "$tmp/examples" -j2 > "$tmp/build.log" || { cat "$tmp/build.log"; exit 1; }
 "$tmp/examples/planner_scan_loop" "$config" | tee "$tmp/cmake_run.txt"
 steps=$(grep -c '^step' "$tmp/cmake_run.txt")
+# The installed headers and library agree on the version (include/explore/version.h).
+version=$(sed -n 's/^#define EXPLORE_VERSION_STRING "\(.*\)"$/\1/p' "$root/include/explore/version.h")
+grep -qx "explore $version (headers $version)" "$tmp/cmake_run.txt" ||
+  { echo "the example did not report library and headers $version:"; head -1 "$tmp/cmake_run.txt"; exit 1; }
+soname=$(objdump -p "$(find "$prefix" -name 'libexplore.so')" | awk '/SONAME/ {print $2}')
+major=${version%%.*} minor=${version#*.}; minor=${minor%%.*}
+want=libexplore.so.$major; [ "$major" = 0 ] && want=libexplore.so.0.$minor
+[ "$soname" = "$want" ] || { echo "SONAME $soname, expected $want (docs/API.md, Versions and stability)"; exit 1; }
 [ "$steps" -ge 3 ] || { echo "the example took $steps steps, expected at least 3"; exit 1; }
 # A bad input reaches the user's code as explore::InputError (include/explore/error.h), caught by type.
 rc=0

@@ -1,6 +1,7 @@
 // The online planner (include/explore/planner.h): driven by simulated scans on an imported map, it
 // chooses exactly the views `explore eval --episodes` records; its inputs are checked.
 #include "explore/planner.h"
+#include "explore/version.h"
 
 #include <gtest/gtest.h>
 
@@ -49,6 +50,14 @@ Planner planner_at_start(const std::string& config_path, const nlohmann::json& e
   planner.mark_visited(0);
   planner.integrate(explore::simulate_laser_scan(world, nodes[0], config.sensor.laser), nodes[0]);
   return planner;
+}
+
+TEST(Version, TheLibraryReportsTheVersionOfItsHeadersAndTheCli) {
+  EXPECT_STREQ(explore::library_version(), EXPLORE_VERSION_STRING);
+  EXPECT_STREQ(explore::library_version(), EXPLORE_VERSION);  // the build's version, which results.json records
+  EXPECT_EQ(std::to_string(EXPLORE_VERSION_MAJOR) + "." + std::to_string(EXPLORE_VERSION_MINOR) + "." +
+                std::to_string(EXPLORE_VERSION_PATCH),
+            EXPLORE_VERSION_STRING);
 }
 
 TEST(Planner, DrivenByScansOnAMapChoosesExactlyTheViewsEvalRecords) {
