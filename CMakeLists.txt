@@ -173,6 +173,8 @@ if(EXPLORE_BUILD_TESTS)
     add_test(NAME Web.PageNotBuilt COMMAND sh -c "echo 'SKIPPED: the HTML report page is not built: ${explore_page_reason}'; exit 77")
     set_tests_properties(Web.PageNotBuilt PROPERTIES SKIP_RETURN_CODE 77)
   endif()
+  # Every tracked C++ file as .clang-format says (scripts/format.sh fixes them).
+  add_test(NAME Format.TheTreeIsClangFormatted COMMAND ${CMAKE_SOURCE_DIR}/scripts/format.sh --check)
   # cmake --install into a temporary prefix, then examples/ built against it (docs/API.md). Not in
   # sanitizer builds: a sanitized libexplore.so cannot be loaded by the example, which is not.
   if(NOT EXPLORE_SANITIZE AND NOT EXPLORE_BUILD_FUZZERS)

@@ -15,6 +15,7 @@ packages=(
   libvisualization-msgs-dev libstd-srvs-dev libmap-msgs-dev libros-rosgraph-msgs-dev             # and their tests
   python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-visualization-msgs  # rostopic echo of the nodes' topics
   clang libclang-rt-14-dev  # scripts/fuzz.sh: clang 14 and its libFuzzer / sanitizer runtimes (libclang_rt.fuzzer)
+  clang-format-14           # scripts/format.sh and the test Format.TheTreeIsClangFormatted
   chromium                  # the HTML report's browser test (web/test/e2e.mjs drives it headless)
 )
 missing=()
