@@ -87,7 +87,8 @@ void BM_Gain3d50(benchmark::State& state) {
     benchmark::DoNotOptimize(sum);
   }
   state.counters["fan_cells"] = static_cast<double>(f.fan_cells);
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(f.fan_cells), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(f.fan_cells), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Gain3d50)->Unit(benchmark::kMillisecond);
 
@@ -102,7 +103,8 @@ void BM_OneGain3d50(benchmark::State& state) {
     benchmark::DoNotOptimize(sum);
   }
   state.SetLabel(metric_name(metric));
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(f.fan_cells), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(f.fan_cells), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_OneGain3d50)->ArgName("metric")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
@@ -134,7 +136,8 @@ void BM_BeliefIntegrate3dOctoMap(benchmark::State& state) {
                               static_cast<float>(g.cell_center_z(cz)));
         } else {
           const Vec3 d = pixel_direction(cam, p, cam.pixel_u(i), cam.pixel_v(j));
-          clouds[n].push_back(static_cast<float>(p.x + d[0] * cam.max_range), static_cast<float>(p.y + d[1] * cam.max_range),
+          clouds[n].push_back(static_cast<float>(p.x + d[0] * cam.max_range),
+                              static_cast<float>(p.y + d[1] * cam.max_range),
                               static_cast<float>(p.z + d[2] * cam.max_range));
         }
       }
@@ -143,7 +146,8 @@ void BM_BeliefIntegrate3dOctoMap(benchmark::State& state) {
   std::size_t n = 0;
   for (auto _ : state) {
     const Pose& p = f.instance.nodes[n % 50];
-    tree.insertPointCloud(clouds[n % 50], octomap::point3d(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)),
+    tree.insertPointCloud(clouds[n % 50],
+                          octomap::point3d(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)),
                           cam.max_range);
     ++n;
   }
@@ -163,7 +167,8 @@ void BM_MemoryStream(benchmark::State& state) {
   }
   const double bytes = static_cast<double>(data.size() * sizeof(std::uint64_t));
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
-  state.counters["steps_per_s_at_13B"] = benchmark::Counter(bytes / 13.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["steps_per_s_at_13B"] =
+      benchmark::Counter(bytes / 13.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_MemoryStream)->Unit(benchmark::kMillisecond);
 

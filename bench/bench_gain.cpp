@@ -71,7 +71,8 @@ void BM_HeuristicDecision(benchmark::State& state, const std::string& generator)
     }
     benchmark::DoNotOptimize(sum);
   }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["candidates"] = static_cast<double>(f.instance.views.size());
   state.counters["known_fraction"] = f.known_fraction;
   state.counters["fan_cells"] = static_cast<double>(cells);
@@ -107,12 +108,17 @@ void BM_OneHeuristicDecision(benchmark::State& state, const std::string& generat
     benchmark::DoNotOptimize(sum);
   }
   state.SetLabel(metric_name(metric));
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK_CAPTURE(BM_OneHeuristicDecision, parallel_lines, std::string("parallel_lines"))
-    ->ArgName("metric")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+    ->ArgName("metric")
+    ->DenseRange(0, 5)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OneHeuristicDecision, block_world, std::string("block_world"))
-    ->ArgName("metric")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+    ->ArgName("metric")
+    ->DenseRange(0, 5)
+    ->Unit(benchmark::kMillisecond);
 
 /// The walk of BM_HeuristicDecision in three forms, on the same views in the same run (the A/B of the
 /// metric plug-ins, docs/PERFORMANCE.md): 0 = the hand-fused loop of the six metrics
@@ -141,10 +147,15 @@ void BM_FusedWalk(benchmark::State& state, const std::string& generator) {
     }
     benchmark::DoNotOptimize(sum);
   }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK_CAPTURE(BM_FusedWalk, block_world, std::string("block_world"))
-    ->ArgName("form")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+    ->ArgName("form")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond);
 
 /// Geodesic travel costs for every pair of 300 nodes on a 1000 x 1000 map (block_world at 0.5 m), on
 /// state.range(0) threads. Target (travel.cost: geodesic): <= 1 s on 2 threads.
@@ -210,7 +221,8 @@ BENCHMARK_CAPTURE(BM_OraclePlan, parallel_lines, std::string("parallel_lines"))-
 /// The oracle's plan (plan_oracle) from the same state, by planner: 0 = GCB alone (exponent 1, no local
 /// search: the oracle before the family), 1 = {1, 0} without local search, 2 = {1, 0} with local search
 /// on its best plan (the default), 3 = {1, 0.5, 0} with local search on its best plan, 4 = {1, 0.5, 0}
-/// with local search on each member, 5 = {1, 0} with local search on each member. One Q label with train.oracle_replan false costs one such plan.
+/// with local search on each member, 5 = {1, 0} with local search on each member. One Q label with train.oracle_replan
+/// false costs one such plan.
 void BM_OracleFamilyPlan(benchmark::State& state, const std::string& generator) {
   const Fixture& f = fixture(generator);
   std::vector<std::uint8_t> covered(f.instance.object_count(), 0), visited(f.instance.nodes.size(), 0);
@@ -218,7 +230,7 @@ void BM_OracleFamilyPlan(benchmark::State& state, const std::string& generator) 
   for (std::uint32_t id : f.instance.object_hits[0]) covered[id] = 1;
   const int planner = static_cast<int>(state.range(0));
   OracleConfig config;
-  config.exponents = planner == 0                 ? std::vector<double>{1.0}
+  config.exponents = planner == 0                   ? std::vector<double>{1.0}
                      : planner <= 2 || planner == 5 ? std::vector<double>{1.0, 0.0}
                                                     : std::vector<double>{1.0, 0.5, 0.0};
   config.local_search = planner <= 1 ? LocalSearch::None : planner <= 3 ? LocalSearch::Best : LocalSearch::Each;
@@ -231,9 +243,13 @@ void BM_OracleFamilyPlan(benchmark::State& state, const std::string& generator) 
   state.counters["gain"] = static_cast<double>(gain);
 }
 BENCHMARK_CAPTURE(BM_OracleFamilyPlan, periphery_blocks, std::string("periphery_blocks"))
-    ->ArgName("planner")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+    ->ArgName("planner")
+    ->DenseRange(0, 5)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_OracleFamilyPlan, block_world, std::string("block_world"))
-    ->ArgName("planner")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+    ->ArgName("planner")
+    ->DenseRange(0, 5)
+    ->Unit(benchmark::kMillisecond);
 
 /// One learned decision: the 16 features of all 300 candidates on the half-explored belief, and the
 /// forest's prediction for each (50 trees grown on 10,000 rows, min 5 samples per leaf, the defaults).

@@ -77,7 +77,13 @@ void BM_Decision(benchmark::State& state) {
   state.counters["pool"] = static_cast<double>(policy.weights().size());
   state.counters["ess"] = ess > 0 ? 1.0 / ess : 0.0;
 }
-BENCHMARK(BM_Decision)->Args({0, 0})->Args({10, 0})->Args({0, 1})->Args({10, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Decision)
+    ->Args({0, 0})
+    ->Args({10, 0})
+    ->Args({0, 1})
+    ->Args({10, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_CompositeUpkeep(benchmark::State& state) {
   const Fixture& f = fixture();

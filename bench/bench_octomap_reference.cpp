@@ -28,8 +28,8 @@ namespace {
 using namespace explore;
 using Clock = std::chrono::steady_clock;
 
-/// The registered metrics (Isler et al.'s six and unknown_count) along one ray, as evaluate_gain() defines them, on probabilities fed one voxel at a
-/// time (the reference's side of the comparison).
+/// The registered metrics (Isler et al.'s six and unknown_count) along one ray, as evaluate_gain() defines them, on
+/// probabilities fed one voxel at a time (the reference's side of the comparison).
 struct RayAccumulator {
   const EvidenceGrid& belief;
   double visibility = 1.0, unknown_run = 0.0;
@@ -57,7 +57,8 @@ struct RayAccumulator {
   }
   GainVector result() const {
     static_assert(kMetricCount == 7, "the reference computes every registered metric");
-    return {cells ? entropy_sum / cells : 0.0, occlusion, unobserved, static_cast<double>(rear_rays), rear_entropy, proximity_sum,
+    return {cells ? entropy_sum / cells : 0.0, occlusion,    unobserved,
+            static_cast<double>(rear_rays),    rear_entropy, proximity_sum,
             static_cast<double>(unknown_cells)};
   }
 };
@@ -77,9 +78,10 @@ struct Reference {
       if (p == prior) continue;  // unknown: no node, as in a map that never saw the voxel
       int x, y, z;
       g.coords(c, x, y, z);
-      tree.setNodeValue(octomap::point3d(static_cast<float>((x + 0.5) * g.resolution), static_cast<float>((y + 0.5) * g.resolution),
-                                         static_cast<float>((z + 0.5) * g.resolution)),
-                        static_cast<float>(logit(p)), true);
+      tree.setNodeValue(
+          octomap::point3d(static_cast<float>((x + 0.5) * g.resolution), static_cast<float>((y + 0.5) * g.resolution),
+                           static_cast<float>((z + 0.5) * g.resolution)),
+          static_cast<float>(logit(p)), true);
     }
     tree.updateInnerOccupancy();
   }
@@ -111,7 +113,8 @@ struct Reference {
         // centre: a segment to the centre bends off the ray and can cross other voxels. Without a hit
         // the walk ends just inside the range (or the grid).
         if (hit && tree.getRayIntersection(origin, dir, end, stop))
-          stop += dir * static_cast<float>(1e-3 * g.resolution);  // just inside the hit voxel, which computeRayKeys leaves out
+          stop += dir * static_cast<float>(1e-3 *
+                                           g.resolution);  // just inside the hit voxel, which computeRayKeys leaves out
         else
           stop = origin + dir * static_cast<float>(range - 1e-4);
         tree.computeRayKeys(origin, stop, keys);
@@ -161,7 +164,8 @@ void run_scene(const std::string& name, std::shared_ptr<const World> world, doub
     for (std::size_t n = 0; n < 50; ++n) ours[n] = evaluate_gain(belief, inst.views[n]);
   });
   const double t_ours_cold = median_time(3, [&] {  // including the ray geometry, as a one-off decision would
-    for (std::size_t n = 0; n < 50; ++n) ours[n] = evaluate_gain(belief, compute_camera_view(*world, inst.nodes[n], cam));
+    for (std::size_t n = 0; n < 50; ++n)
+      ours[n] = evaluate_gain(belief, compute_camera_view(*world, inst.nodes[n], cam));
   });
   octomap::KeyRay keys;
   const double t_ref = median_time(3, [&] {
@@ -169,8 +173,9 @@ void run_scene(const std::string& name, std::shared_ptr<const World> world, doub
   });
   // Agreement: relative difference per metric (median and largest over the 50 views), and whether the
   // heuristic built on each metric would pick the same view.
-  std::printf("| %s | %.3f | %zu | %.1f | %.1f | %.0f | **%.0f×** (%.0f× cold) |", name.c_str(), world->geometry.resolution,
-              world->geometry.size(), t_ours * 1e3, t_ours_cold * 1e3, t_ref * 1e3, t_ref / t_ours, t_ref / t_ours_cold);
+  std::printf("| %s | %.3f | %zu | %.1f | %.1f | %.0f | **%.0f×** (%.0f× cold) |", name.c_str(),
+              world->geometry.resolution, world->geometry.size(), t_ours * 1e3, t_ours_cold * 1e3, t_ref * 1e3,
+              t_ref / t_ours, t_ref / t_ours_cold);
   for (int m = 0; m < kMetricCount; ++m) {
     std::vector<double> rel;
     std::size_t best_ours = 0, best_theirs = 0;
@@ -181,7 +186,8 @@ void run_scene(const std::string& name, std::shared_ptr<const World> world, doub
       if (theirs[n][m] > theirs[best_theirs][m]) best_theirs = n;
     }
     std::sort(rel.begin(), rel.end());
-    std::printf(" %.2f%% / %.2f%% %s |", 100 * rel[rel.size() / 2], 100 * rel.back(), best_ours == best_theirs ? "same" : "differs");
+    std::printf(" %.2f%% / %.2f%% %s |", 100 * rel[rel.size() / 2], 100 * rel.back(),
+                best_ours == best_theirs ? "same" : "differs");
   }
   std::printf(" %.1f M |\n", ray_cells / 1e6);
   std::fflush(stdout);
@@ -191,8 +197,11 @@ void run_scene(const std::string& name, std::shared_ptr<const World> world, doub
 
 int main(int argc, char** argv) {
   const std::string geb = argc > 1 ? argv[1] : "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt";
-  std::printf("| scene | resolution (m) | voxels | ours (ms) | ours incl. ray geometry (ms) | OctoMap reference (ms) | speed-up |");
-  for (int m = 0; m < kMetricCount; ++m) std::printf(" %s: median / max rel. diff, argmax |", metric_name(static_cast<Metric>(m)));
+  std::printf(
+      "| scene | resolution (m) | voxels | ours (ms) | ours incl. ray geometry (ms) | OctoMap reference (ms) | "
+      "speed-up |");
+  for (int m = 0; m < kMetricCount; ++m)
+    std::printf(" %s: median / max rel. diff, argmax |", metric_name(static_cast<Metric>(m)));
   std::printf(" ray voxels |\n|---|---|---|---|---|---|---|");
   for (int m = 0; m < kMetricCount; ++m) std::printf("---|");
   std::printf("---|\n");

@@ -187,13 +187,15 @@ int main(int argc, char** argv) {
     std::vector<Split> splits;
     for (int k = 0; k < n_splits; ++k) splits.push_back(make_split(data, seed + static_cast<std::uint64_t>(k)));
 
-    std::printf("Data set `%s`: %zu points, %zu train / %zu test; %d split(s), seeds %llu..%llu (split and "
-                "training); XGBoost nthread %d%s.\n\n",
-                argv[1], data.size(), splits[0].x_train.size(), splits[0].x_test.size(), n_splits,
-                static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed + n_splits - 1), threads,
-                threads == 0 ? " (all cores)" : "");
-    std::printf("| regressor | parameters | RMSE | R² | Spearman | ΔRMSE vs random_forest defaults | train s | "
-                "predict µs/row | model KiB |\n");
+    std::printf(
+        "Data set `%s`: %zu points, %zu train / %zu test; %d split(s), seeds %llu..%llu (split and "
+        "training); XGBoost nthread %d%s.\n\n",
+        argv[1], data.size(), splits[0].x_train.size(), splits[0].x_test.size(), n_splits,
+        static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed + n_splits - 1), threads,
+        threads == 0 ? " (all cores)" : "");
+    std::printf(
+        "| regressor | parameters | RMSE | R² | Spearman | ΔRMSE vs random_forest defaults | train s | "
+        "predict µs/row | model KiB |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
     {
       std::vector<double> rmse, r2;
@@ -204,7 +206,8 @@ int main(int argc, char** argv) {
         rmse.push_back(s.rmse);
         r2.push_back(s.r2);
       }
-      std::printf("| (train mean) | constant | %.4f | %.3f | – | – | – | – | – |\n", mean_sd(rmse).mean, mean_sd(r2).mean);
+      std::printf("| (train mean) | constant | %.4f | %.3f | – | – | – | – | – |\n", mean_sd(rmse).mean,
+                  mean_sd(r2).mean);
     }
     std::vector<double> reference_rmse;  // random_forest defaults, per split (the first variant)
     for (const Variant& v : variants()) {

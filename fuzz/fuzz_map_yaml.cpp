@@ -8,7 +8,8 @@
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   // 4 x 3, maxval 255: occupied, free and unknown cells.
-  const std::string pgm = std::string("P5\n4 3\n255\n") + std::string("\x00\xfe\xcd\x00\xfe\xfe\xfe\xcd\x00\x00\xfe\xfe", 12);
+  const std::string pgm =
+      std::string("P5\n4 3\n255\n") + std::string("\x00\xfe\xcd\x00\xfe\xfe\xfe\xcd\x00\x00\xfe\xfe", 12);
   fuzz::write_file(fuzz::scratch_path("map.pgm"), pgm);
   return 0;
 }

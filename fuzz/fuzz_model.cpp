@@ -26,10 +26,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     explore::write_checked_file(path, "model", explore::QModel::kFormatVersion, payload);
   };
   switch (data[0] % 4) {
-    case 0: fuzz::write_file(path, rest); break;
-    case 1: write(rest); break;
-    case 2: write(explore::QModel::payload_header("random_forest") + rest); break;
-    default: write(explore::QModel::payload_header("xgboost_boosted") + rest); break;
+    case 0:
+      fuzz::write_file(path, rest);
+      break;
+    case 1:
+      write(rest);
+      break;
+    case 2:
+      write(explore::QModel::payload_header("random_forest") + rest);
+      break;
+    default:
+      write(explore::QModel::payload_header("xgboost_boosted") + rest);
+      break;
   }
   try {
     const explore::QModel model = explore::QModel::load(path);

@@ -23,7 +23,8 @@ void write_png(const std::string& path, int bytes_per_channel, int pattern) {
   img.Prepare(8, 6, 1, bytes_per_channel);
   for (int p = 0; p < 8 * 6; ++p) {
     if (bytes_per_channel == 2) {
-      const std::uint16_t v = (p + pattern) % 7 == 0 ? 0 : static_cast<std::uint16_t>(4000 + 300 * ((p * pattern) % 11));
+      const std::uint16_t v =
+          (p + pattern) % 7 == 0 ? 0 : static_cast<std::uint16_t>(4000 + 300 * ((p * pattern) % 11));
       reinterpret_cast<std::uint16_t*>(img.data_.data())[p] = v;
     } else {
       img.data_[p] = static_cast<std::uint8_t>(p * 5);

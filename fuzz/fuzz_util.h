@@ -44,7 +44,9 @@ inline void write_file(const std::string& path, const void* data, std::size_t si
     std::abort();
   }
 }
-inline void write_file(const std::string& path, const std::string& bytes) { write_file(path, bytes.data(), bytes.size()); }
+inline void write_file(const std::string& path, const std::string& bytes) {
+  write_file(path, bytes.data(), bytes.size());
+}
 
 /// Writes the fuzzed bytes to scratch_dir()/name and returns the path.
 inline std::string input_file(const std::string& name, const std::uint8_t* data, std::size_t size) {

@@ -30,7 +30,8 @@ Pose pose_from(const py::handle& h, const std::string& field) {
   try {
     v = h.cast<std::vector<double>>();
   } catch (const py::cast_error&) {
-    throw py::value_error(field + ": must be a sequence of numbers (x, y, heading) or (x, y, z, heading, pitch[, roll])");
+    throw py::value_error(field +
+                          ": must be a sequence of numbers (x, y, heading) or (x, y, z, heading, pitch[, roll])");
   }
   Pose p;
   if (v.size() == 3) {
@@ -39,7 +40,8 @@ Pose pose_from(const py::handle& h, const std::string& field) {
     p.x = v[0], p.y = v[1], p.z = v[2], p.heading = v[3], p.pitch = v[4];
     if (v.size() == 6) p.roll = v[5];
   } else {
-    throw py::value_error(field + ": must have 3 numbers (x, y, heading) or 5-6 (x, y, z, heading, pitch[, roll]), not " +
+    throw py::value_error(field +
+                          ": must have 3 numbers (x, y, heading) or 5-6 (x, y, z, heading, pitch[, roll]), not " +
                           std::to_string(v.size()));
   }
   for (double x : v)
@@ -59,7 +61,8 @@ py::array_t<double> poses_array(const std::vector<Pose>& poses, int dims) {
   return a;
 }
 
-std::vector<Pose> poses_from(const py::array_t<double, py::array::c_style | py::array::forcecast>& a, const std::string& field) {
+std::vector<Pose> poses_from(const py::array_t<double, py::array::c_style | py::array::forcecast>& a,
+                             const std::string& field) {
   if (a.ndim() != 2 || (a.shape(1) != 3 && a.shape(1) != 5 && a.shape(1) != 6))
     throw py::value_error(field + ": must be an array of shape (n, 3) in 2D or (n, 5|6) in 3D");
   std::vector<Pose> out;
@@ -98,17 +101,19 @@ std::vector<std::string> overrides_from(const py::object& overrides) {
   for (auto [k, v] : overrides.cast<py::dict>()) {
     const std::string key = py::str(k);
     std::string value;
-    if (py::isinstance<py::bool_>(v)) value = v.cast<bool>() ? "true" : "false";
+    if (py::isinstance<py::bool_>(v))
+      value = v.cast<bool>() ? "true" : "false";
     else if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
       value = "[";
       bool first = true;
       for (auto e : v) {
         value += (first ? "" : ",") + std::string(py::isinstance<py::bool_>(e) ? (e.cast<bool>() ? "true" : "false")
-                                                                                : std::string(py::str(e)));
+                                                                               : std::string(py::str(e)));
         first = false;
       }
       value += "]";
-    } else value = py::str(v);
+    } else
+      value = py::str(v);
     out.push_back(key + "=" + value);
   }
   return out;
@@ -183,10 +188,11 @@ explore::CallbackPolicy python_policy(py::object fn, const std::string& name) {
       obs["budget_left"] = o.budget_left;
       obs["step"] = o.step;
       obs["candidates"] = nodes;
-      obs["features"] = py::array_t<float>({static_cast<py::ssize_t>(o.action_mask.size()), static_cast<py::ssize_t>(features)},
-                                           o.features.data());
+      obs["features"] = py::array_t<float>(
+          {static_cast<py::ssize_t>(o.action_mask.size()), static_cast<py::ssize_t>(features)}, o.features.data());
       py::dict info = truth_dict(explore::StepTruth(t));
-      info["action_mask"] = py::array_t<std::uint8_t>(static_cast<py::ssize_t>(o.action_mask.size()), o.action_mask.data());
+      info["action_mask"] =
+          py::array_t<std::uint8_t>(static_cast<py::ssize_t>(o.action_mask.size()), o.action_mask.data());
       return (*owned)(obs, info).cast<int>();
     } catch (py::error_already_set& e) {
       throw std::runtime_error("policy callback:" + name + ": " + std::string(e.what()));
@@ -208,81 +214,101 @@ PYBIND11_MODULE(_explore, m) {
     }
   });
 
-  m.def("resolve_config", [](const std::string& path, const std::vector<std::string>& overrides) {
-    return explore::resolve_configuration(path, overrides);
-  }, py::arg("path"), py::arg("overrides"),
-        "The configuration resolved with every default, as a JSON string; ValueError naming a bad file or field.");
+  m.def(
+      "resolve_config",
+      [](const std::string& path, const std::vector<std::string>& overrides) {
+        return explore::resolve_configuration(path, overrides);
+      },
+      py::arg("path"), py::arg("overrides"),
+      "The configuration resolved with every default, as a JSON string; ValueError naming a bad file or field.");
 
   m.def("overrides_list", &overrides_from, py::arg("overrides"), "A dict of overrides as --set KEY=VALUE strings.");
 
-  m.def("register_policy", [](const std::string& name, py::object fn) {
-    if (!PyCallable_Check(fn.ptr())) throw py::type_error("policy " + name + ": must be callable as fn(obs, info) -> action");
-    explore::register_callback_policy(name, python_policy(std::move(fn), name));
-  }, py::arg("name"), py::arg("fn"));
+  m.def(
+      "register_policy",
+      [](const std::string& name, py::object fn) {
+        if (!PyCallable_Check(fn.ptr()))
+          throw py::type_error("policy " + name + ": must be callable as fn(obs, info) -> action");
+        explore::register_callback_policy(name, python_policy(std::move(fn), name));
+      },
+      py::arg("name"), py::arg("fn"));
   m.def("unregister_policy", &explore::unregister_callback_policy, py::arg("name"));
 
-  m.def("run_evaluation", [](const std::string& path, const std::vector<std::string>& overrides, const std::string& split,
-                             const std::string& out_dir, bool episodes, int threads) {
-    explore::EvaluationOptions o;
-    o.config_path = path, o.overrides = overrides, o.split = split, o.out_dir = out_dir, o.episodes = episodes;
-    o.threads = threads;
-    std::string json;
-    {
-      py::gil_scoped_release nogil;
-      json = explore::run_evaluation(o).results_json;
-    }
-    return json;
-  }, py::arg("path"), py::arg("overrides"), py::arg("split"), py::arg("out_dir"), py::arg("episodes"), py::arg("threads"));
+  m.def(
+      "run_evaluation",
+      [](const std::string& path, const std::vector<std::string>& overrides, const std::string& split,
+         const std::string& out_dir, bool episodes, int threads) {
+        explore::EvaluationOptions o;
+        o.config_path = path, o.overrides = overrides, o.split = split, o.out_dir = out_dir, o.episodes = episodes;
+        o.threads = threads;
+        std::string json;
+        {
+          py::gil_scoped_release nogil;
+          json = explore::run_evaluation(o).results_json;
+        }
+        return json;
+      },
+      py::arg("path"), py::arg("overrides"), py::arg("split"), py::arg("out_dir"), py::arg("episodes"),
+      py::arg("threads"));
 
-  m.def("run_training", [](const std::string& path, const std::vector<std::string>& overrides, const std::string& out_dir,
-                           const std::string& resume_dir, int threads, bool verbose) {
-    explore::TrainingOptions o;
-    o.config_path = path, o.overrides = overrides, o.out_dir = out_dir, o.resume_dir = resume_dir, o.threads = threads;
-    if (verbose) o.on_message = [](const std::string& line) {
-      py::gil_scoped_acquire gil;
-      py::print(line);
-    };
-    explore::TrainingOutcome r;
-    {
-      py::gil_scoped_release nogil;
-      r = explore::train_model(o);
-    }
-    py::dict d;
-    d["run_dir"] = r.run_dir;
-    d["model"] = r.model_path;
-    d["best_iteration"] = r.best_iteration;
-    d["already_finished"] = r.already_finished;
-    py::list its;
-    for (const auto& i : r.iterations) {
-      py::dict it;
-      it["iteration"] = i.iteration, it["beta"] = i.beta, it["data_points"] = i.data_points;
-      it["validation"] = i.validation, it["validation_ci95"] = py::make_tuple(i.validation_low, i.validation_high);
-      it["wall_seconds"] = i.wall_seconds;
-      its.append(it);
-    }
-    d["iterations"] = its;
-    return d;
-  }, py::arg("path"), py::arg("overrides"), py::arg("out_dir"), py::arg("resume_dir"), py::arg("threads"),
-        py::arg("verbose"));
+  m.def(
+      "run_training",
+      [](const std::string& path, const std::vector<std::string>& overrides, const std::string& out_dir,
+         const std::string& resume_dir, int threads, bool verbose) {
+        explore::TrainingOptions o;
+        o.config_path = path, o.overrides = overrides, o.out_dir = out_dir, o.resume_dir = resume_dir,
+        o.threads = threads;
+        if (verbose)
+          o.on_message = [](const std::string& line) {
+            py::gil_scoped_acquire gil;
+            py::print(line);
+          };
+        explore::TrainingOutcome r;
+        {
+          py::gil_scoped_release nogil;
+          r = explore::train_model(o);
+        }
+        py::dict d;
+        d["run_dir"] = r.run_dir;
+        d["model"] = r.model_path;
+        d["best_iteration"] = r.best_iteration;
+        d["already_finished"] = r.already_finished;
+        py::list its;
+        for (const auto& i : r.iterations) {
+          py::dict it;
+          it["iteration"] = i.iteration, it["beta"] = i.beta, it["data_points"] = i.data_points;
+          it["validation"] = i.validation, it["validation_ci95"] = py::make_tuple(i.validation_low, i.validation_high);
+          it["wall_seconds"] = i.wall_seconds;
+          its.append(it);
+        }
+        d["iterations"] = its;
+        return d;
+      },
+      py::arg("path"), py::arg("overrides"), py::arg("out_dir"), py::arg("resume_dir"), py::arg("threads"),
+      py::arg("verbose"));
 
   py::class_<explore::Model>(m, "Model", "A trained ExpLOre model (explore.load_model).")
       .def_property_readonly("kind", &explore::Model::kind)
       .def_property_readonly("features_seen", &explore::Model::features_seen)
-      .def("predict", [](const explore::Model& model, const py::array& features) {
-        if (!py::isinstance<py::array_t<float>>(features) || features.ndim() != 2 ||
-            features.shape(1) != static_cast<py::ssize_t>(model.feature_count()))
-          throw py::value_error("features: must be a float32 array of shape (n, " + std::to_string(model.feature_count()) +
-                                "), not " + std::string(py::str(features.dtype())) + " of shape " +
-                                std::string(py::str(py::tuple(py::cast(std::vector<py::ssize_t>(
-                                    features.shape(), features.shape() + features.ndim()))))));
-        auto rows = py::array_t<float, py::array::c_style>::ensure(features);
-        std::vector<double> q;
-        {
-          py::gil_scoped_release nogil;
-          q = model.predict(rows.data(), static_cast<std::size_t>(rows.shape(0)));
-        }
-        return doubles(q);
-      }, py::arg("features"), "Predicted Q of each row of a float32 (n, features) array.");
+      .def(
+          "predict",
+          [](const explore::Model& model, const py::array& features) {
+            if (!py::isinstance<py::array_t<float>>(features) || features.ndim() != 2 ||
+                features.shape(1) != static_cast<py::ssize_t>(model.feature_count()))
+              throw py::value_error(
+                  "features: must be a float32 array of shape (n, " + std::to_string(model.feature_count()) +
+                  "), not " + std::string(py::str(features.dtype())) + " of shape " +
+                  std::string(py::str(py::tuple(
+                      py::cast(std::vector<py::ssize_t>(features.shape(), features.shape() + features.ndim()))))));
+            auto rows = py::array_t<float, py::array::c_style>::ensure(features);
+            std::vector<double> q;
+            {
+              py::gil_scoped_release nogil;
+              q = model.predict(rows.data(), static_cast<std::size_t>(rows.shape(0)));
+            }
+            return doubles(q);
+          },
+          py::arg("features"), "Predicted Q of each row of a float32 (n, features) array.");
   m.def("load_model", &explore::Model::load, py::arg("path"));
 
   py::class_<explore::Environment>(m, "Environment", "explore::Environment: explore eval's instances, step by step.")
@@ -293,7 +319,8 @@ PYBIND11_MODULE(_explore, m) {
              o.neighbourhood_features = neighbourhood;
              return explore::Environment(o);
            }),
-           py::arg("path"), py::arg("overrides"), py::arg("split"), py::arg("threads"), py::arg("neighbourhood_features"))
+           py::arg("path"), py::arg("overrides"), py::arg("split"), py::arg("threads"),
+           py::arg("neighbourhood_features"))
       .def_property_readonly("instance_count", &explore::Environment::instance_count)
       .def_property_readonly("horizon", &explore::Environment::horizon)
       .def_property_readonly("budget", &explore::Environment::budget)
@@ -307,116 +334,155 @@ PYBIND11_MODULE(_explore, m) {
       .def_property_readonly("instance", &explore::Environment::instance)
       .def_property_readonly("path", &explore::Environment::path)
       .def("nodes", [](const explore::Environment& e) { return poses_array(e.nodes(), e.dims()); })
-      .def("belief", [](const explore::Environment& e) {
-        // The capsule owns a reference to the episode, so the view outlives a reset.
-        auto* handle = new std::shared_ptr<const void>(e.episode_handle());
-        py::capsule owner(handle, [](void* p) { delete static_cast<std::shared_ptr<const void>*>(p); });
-        return belief_view(e.belief(), owner);
-      })
-      .def("observe", [](const explore::Environment& e, bool features) {
-        return observation_dict(e.observe(features), explore::Environment::feature_names().size());
-      }, py::arg("features") = true)
+      .def("belief",
+           [](const explore::Environment& e) {
+             // The capsule owns a reference to the episode, so the view outlives a reset.
+             auto* handle = new std::shared_ptr<const void>(e.episode_handle());
+             py::capsule owner(handle, [](void* p) { delete static_cast<std::shared_ptr<const void>*>(p); });
+             return belief_view(e.belief(), owner);
+           })
+      .def(
+          "observe",
+          [](const explore::Environment& e, bool features) {
+            return observation_dict(e.observe(features), explore::Environment::feature_names().size());
+          },
+          py::arg("features") = true)
       .def("state", &env_state, py::arg("features"), py::arg("oracle_q"),
            "(observation parts, truth, terminated, truncated) of the current state")
-      .def("step_state", [](explore::Environment& e, int action, bool features, bool oracle_q) {
-        const double reward = e.step(action);
-        return py::make_tuple(reward, env_state(e, features, oracle_q));
-      }, py::arg("action"), py::arg("features"), py::arg("oracle_q"))
-      .def("truth", [](const explore::Environment& e, bool oracle_q) {
-        explore::StepTruth t;
-        {
-          py::gil_scoped_release nogil;
-          t = e.truth(oracle_q);
-        }
-        return truth_dict(std::move(t));
-      }, py::arg("oracle_q") = false)
+      .def(
+          "step_state",
+          [](explore::Environment& e, int action, bool features, bool oracle_q) {
+            const double reward = e.step(action);
+            return py::make_tuple(reward, env_state(e, features, oracle_q));
+          },
+          py::arg("action"), py::arg("features"), py::arg("oracle_q"))
+      .def(
+          "truth",
+          [](const explore::Environment& e, bool oracle_q) {
+            explore::StepTruth t;
+            {
+              py::gil_scoped_release nogil;
+              t = e.truth(oracle_q);
+            }
+            return truth_dict(std::move(t));
+          },
+          py::arg("oracle_q") = false)
       .def("policy_action", &explore::Environment::policy_action, py::arg("policy"))
-      .def("rollout", [](explore::Environment& e, const std::string& policy, bool observe, bool features) {
-        // The same episode as a Python loop of policy_action and step, in C++: the reference of the
-        // Env.step overhead benchmark (bench/python/env_overhead.py), with or without the observation
-        // and ground truth each step that explore.Env builds.
-        int steps = 0;
-        while (!e.truncated() && !e.terminated()) {
-          e.step(e.policy_action(policy)), ++steps;
-          if (observe) e.observe(features), e.truth(false);
-        }
-        return steps;
-      }, py::arg("policy"), py::arg("observe") = false, py::arg("features") = true,
-         py::call_guard<py::gil_scoped_release>());
+      .def(
+          "rollout",
+          [](explore::Environment& e, const std::string& policy, bool observe, bool features) {
+            // The same episode as a Python loop of policy_action and step, in C++: the reference of the
+            // Env.step overhead benchmark (bench/python/env_overhead.py), with or without the observation
+            // and ground truth each step that explore.Env builds.
+            int steps = 0;
+            while (!e.truncated() && !e.terminated()) {
+              e.step(e.policy_action(policy)), ++steps;
+              if (observe) e.observe(features), e.truth(false);
+            }
+            return steps;
+          },
+          py::arg("policy"), py::arg("observe") = false, py::arg("features") = true,
+          py::call_guard<py::gil_scoped_release>());
 
   py::class_<explore::Planner>(m, "Planner", "explore::Planner, the online next-best-view API (docs/API.md).")
-      .def_static("from_config", [](const std::string& path, const std::vector<std::string>& overrides) {
-        return explore::Planner::from_config_file(path, overrides);
-      }, py::arg("path"), py::arg("overrides"))
-      .def("integrate_scan", [](explore::Planner& p, const py::array_t<double, py::array::forcecast>& angles,
-                                const py::array_t<double, py::array::forcecast>& ranges, const py::object& pose) {
-        if (angles.ndim() != 1 || ranges.ndim() != 1 || angles.shape(0) != ranges.shape(0))
-          throw py::value_error("scan: angles and ranges must be 1-D arrays of the same length");
-        explore::LaserScan scan;
-        scan.angles.assign(angles.data(), angles.data() + angles.shape(0));
-        scan.ranges.assign(ranges.data(), ranges.data() + ranges.shape(0));
-        p.integrate(scan, pose_from(pose, "pose"));
-      }, py::arg("angles"), py::arg("ranges"), py::arg("pose"))
-      .def("integrate_depth", [](explore::Planner& p, const py::array& depth, const py::object& pose) {
-        if (!py::isinstance<py::array_t<float>>(depth) || depth.ndim() != 2)
-          throw py::value_error("depth: must be a float32 array of shape (height, width), metres of z-depth");
-        auto d = py::array_t<float, py::array::c_style>::ensure(depth);
-        explore::DepthImage image;
-        image.height = static_cast<int>(d.shape(0)), image.width = static_cast<int>(d.shape(1));
-        image.depth.assign(d.data(), d.data() + d.size());
-        p.integrate(image, pose_from(pose, "pose"));
-      }, py::arg("depth"), py::arg("pose"))
-      .def("integrate_points", [](explore::Planner& p, const py::array_t<double, py::array::c_style | py::array::forcecast>& pts,
-                                  const py::object& pose) {
-        if (pts.ndim() != 2 || pts.shape(1) != 3) throw py::value_error("points: must be an array of shape (n, 3) in the sensor's body frame");
-        explore::PointCloud cloud;
-        auto r = pts.unchecked<2>();
-        for (py::ssize_t i = 0; i < pts.shape(0); ++i) cloud.points.push_back({r(i, 0), r(i, 1), r(i, 2)});
-        p.integrate(cloud, pose_from(pose, "pose"));
-      }, py::arg("points"), py::arg("pose"))
-      .def("set_belief", [](explore::Planner& p, const py::array& data, double resolution, double origin_x, double origin_y) {
-        if (!py::isinstance<py::array_t<std::int8_t>>(data) || data.ndim() != 2)
-          throw py::value_error("map.data: must be an int8 array of shape (height, width): -1 unknown, 0-100 occupancy");
-        auto d = py::array_t<std::int8_t, py::array::c_style>::ensure(data);
-        explore::OccupancyGridMap map;
-        map.height = static_cast<int>(d.shape(0)), map.width = static_cast<int>(d.shape(1));
-        map.resolution = resolution, map.origin_x = origin_x, map.origin_y = origin_y;
-        map.data.assign(d.data(), d.data() + d.size());
-        p.set_belief(map);
-      }, py::arg("data"), py::arg("resolution"), py::arg("origin_x") = 0.0, py::arg("origin_y") = 0.0)
-      .def("set_candidates", [](explore::Planner& p, const py::array_t<double, py::array::c_style | py::array::forcecast>& poses) {
-        p.set_candidates(poses_from(poses, "candidates"));
-      }, py::arg("poses"))
-      .def("sample_candidates", [](explore::Planner& p, int count, std::uint64_t seed) {
-        return poses_array(p.sample_candidates(count, seed), p.config().grid.volumetric() ? 3 : 2);
-      }, py::arg("count"), py::arg("seed"))
-      .def("candidates", [](const explore::Planner& p) {
-        return poses_array(p.candidates(), p.config().grid.volumetric() ? 3 : 2);
-      })
+      .def_static(
+          "from_config",
+          [](const std::string& path, const std::vector<std::string>& overrides) {
+            return explore::Planner::from_config_file(path, overrides);
+          },
+          py::arg("path"), py::arg("overrides"))
+      .def(
+          "integrate_scan",
+          [](explore::Planner& p, const py::array_t<double, py::array::forcecast>& angles,
+             const py::array_t<double, py::array::forcecast>& ranges, const py::object& pose) {
+            if (angles.ndim() != 1 || ranges.ndim() != 1 || angles.shape(0) != ranges.shape(0))
+              throw py::value_error("scan: angles and ranges must be 1-D arrays of the same length");
+            explore::LaserScan scan;
+            scan.angles.assign(angles.data(), angles.data() + angles.shape(0));
+            scan.ranges.assign(ranges.data(), ranges.data() + ranges.shape(0));
+            p.integrate(scan, pose_from(pose, "pose"));
+          },
+          py::arg("angles"), py::arg("ranges"), py::arg("pose"))
+      .def(
+          "integrate_depth",
+          [](explore::Planner& p, const py::array& depth, const py::object& pose) {
+            if (!py::isinstance<py::array_t<float>>(depth) || depth.ndim() != 2)
+              throw py::value_error("depth: must be a float32 array of shape (height, width), metres of z-depth");
+            auto d = py::array_t<float, py::array::c_style>::ensure(depth);
+            explore::DepthImage image;
+            image.height = static_cast<int>(d.shape(0)), image.width = static_cast<int>(d.shape(1));
+            image.depth.assign(d.data(), d.data() + d.size());
+            p.integrate(image, pose_from(pose, "pose"));
+          },
+          py::arg("depth"), py::arg("pose"))
+      .def(
+          "integrate_points",
+          [](explore::Planner& p, const py::array_t<double, py::array::c_style | py::array::forcecast>& pts,
+             const py::object& pose) {
+            if (pts.ndim() != 2 || pts.shape(1) != 3)
+              throw py::value_error("points: must be an array of shape (n, 3) in the sensor's body frame");
+            explore::PointCloud cloud;
+            auto r = pts.unchecked<2>();
+            for (py::ssize_t i = 0; i < pts.shape(0); ++i) cloud.points.push_back({r(i, 0), r(i, 1), r(i, 2)});
+            p.integrate(cloud, pose_from(pose, "pose"));
+          },
+          py::arg("points"), py::arg("pose"))
+      .def(
+          "set_belief",
+          [](explore::Planner& p, const py::array& data, double resolution, double origin_x, double origin_y) {
+            if (!py::isinstance<py::array_t<std::int8_t>>(data) || data.ndim() != 2)
+              throw py::value_error(
+                  "map.data: must be an int8 array of shape (height, width): -1 unknown, 0-100 occupancy");
+            auto d = py::array_t<std::int8_t, py::array::c_style>::ensure(data);
+            explore::OccupancyGridMap map;
+            map.height = static_cast<int>(d.shape(0)), map.width = static_cast<int>(d.shape(1));
+            map.resolution = resolution, map.origin_x = origin_x, map.origin_y = origin_y;
+            map.data.assign(d.data(), d.data() + d.size());
+            p.set_belief(map);
+          },
+          py::arg("data"), py::arg("resolution"), py::arg("origin_x") = 0.0, py::arg("origin_y") = 0.0)
+      .def(
+          "set_candidates",
+          [](explore::Planner& p, const py::array_t<double, py::array::c_style | py::array::forcecast>& poses) {
+            p.set_candidates(poses_from(poses, "candidates"));
+          },
+          py::arg("poses"))
+      .def(
+          "sample_candidates",
+          [](explore::Planner& p, int count, std::uint64_t seed) {
+            return poses_array(p.sample_candidates(count, seed), p.config().grid.volumetric() ? 3 : 2);
+          },
+          py::arg("count"), py::arg("seed"))
+      .def("candidates",
+           [](const explore::Planner& p) { return poses_array(p.candidates(), p.config().grid.volumetric() ? 3 : 2); })
       .def("mark_visited", &explore::Planner::mark_visited, py::arg("index"), py::arg("visited") = true)
-      .def("next_view", [](explore::Planner& p, const py::object& pose, double budget_left, int steps_left) {
-        const explore::ViewChoice v = p.next_view(pose_from(pose, "current_pose"), budget_left, steps_left);
-        py::dict d;
-        const int dims = p.config().grid.volumetric() ? 3 : 2;
-        d["index"] = v.index;
-        d["pose"] = poses_array({v.pose}, dims)[py::int_(0)];
-        d["route"] = poses_array(v.route, dims);  // (k, 3) or (k, 6): the route the budget was priced with
-        d["policy"] = v.policy;
-        d["feasible"] = py::array_t<std::uint8_t>(static_cast<py::ssize_t>(v.feasible.size()), v.feasible.data());
-        d["scores"] = doubles(v.scores);
-        py::array_t<double> metrics({static_cast<py::ssize_t>(v.metrics.size()),
-                                     static_cast<py::ssize_t>(v.metrics.empty() ? 0 : v.metrics[0].size())});
-        auto m = metrics.mutable_unchecked<2>();
-        for (std::size_t i = 0; i < v.metrics.size(); ++i)
-          for (std::size_t k = 0; k < v.metrics[i].size(); ++k) m(i, k) = v.metrics[i][k];
-        d["metrics"] = metrics;
-        return d;
-      }, py::arg("current_pose"), py::arg("budget_left"), py::arg("steps_left"))
-      .def("belief", [](const explore::Planner& p) {
-        // The capsule holds the grid's memory: the view stays valid past a re-basing set_belief.
-        auto* handle = new std::shared_ptr<const void>(p.belief_handle());
-        py::capsule owner(handle, [](void* h) { delete static_cast<std::shared_ptr<const void>*>(h); });
-        return belief_view(p.belief(), owner);
-      })
+      .def(
+          "next_view",
+          [](explore::Planner& p, const py::object& pose, double budget_left, int steps_left) {
+            const explore::ViewChoice v = p.next_view(pose_from(pose, "current_pose"), budget_left, steps_left);
+            py::dict d;
+            const int dims = p.config().grid.volumetric() ? 3 : 2;
+            d["index"] = v.index;
+            d["pose"] = poses_array({v.pose}, dims)[py::int_(0)];
+            d["route"] = poses_array(v.route, dims);  // (k, 3) or (k, 6): the route the budget was priced with
+            d["policy"] = v.policy;
+            d["feasible"] = py::array_t<std::uint8_t>(static_cast<py::ssize_t>(v.feasible.size()), v.feasible.data());
+            d["scores"] = doubles(v.scores);
+            py::array_t<double> metrics({static_cast<py::ssize_t>(v.metrics.size()),
+                                         static_cast<py::ssize_t>(v.metrics.empty() ? 0 : v.metrics[0].size())});
+            auto m = metrics.mutable_unchecked<2>();
+            for (std::size_t i = 0; i < v.metrics.size(); ++i)
+              for (std::size_t k = 0; k < v.metrics[i].size(); ++k) m(i, k) = v.metrics[i][k];
+            d["metrics"] = metrics;
+            return d;
+          },
+          py::arg("current_pose"), py::arg("budget_left"), py::arg("steps_left"))
+      .def("belief",
+           [](const explore::Planner& p) {
+             // The capsule holds the grid's memory: the view stays valid past a re-basing set_belief.
+             auto* handle = new std::shared_ptr<const void>(p.belief_handle());
+             py::capsule owner(handle, [](void* h) { delete static_cast<std::shared_ptr<const void>*>(h); });
+             return belief_view(p.belief(), owner);
+           })
       .def_property_readonly("policy", [](const explore::Planner& p) { return p.config().policy; });
 }

@@ -76,7 +76,7 @@ TEST(Belief, ClampsAtMinAndMaxAndKeepsClampedLogOdds) {
   EXPECT_NEAR(b.probability(1), 0.97, 1e-6);
   // The stored log-odds are the clamped ones: one opposite measurement moves away from the clamp at once.
   // 0.97 then a miss: 0.97·0.4 / (0.97·0.4 + 0.03·0.6) = 0.388 / 0.406.
-  NodeView miss_only = line_view(1, 1, -1);     // cell 1 missed
+  NodeView miss_only = line_view(1, 1, -1);  // cell 1 missed
   b.integrate(miss_only);
   EXPECT_NEAR(b.probability(1), 0.388 / 0.406, 1e-5);
   // 0.12 then a hit: 0.12·0.7 / (0.12·0.7 + 0.88·0.3) = 0.084 / 0.348.
@@ -88,8 +88,8 @@ TEST(Belief, ClampsAtMinAndMaxAndKeepsClampedLogOdds) {
 TEST(Belief, ClassThresholds) {
   EvidenceGrid b(strip(8), BeliefConfig{});
   const double ps[] = {0.05, 0.19, 0.2, 0.5, 0.8, 0.81, 0.97, 0.199};
-  const BeliefClass expected[] = {BeliefClass::Free,     BeliefClass::Free,     BeliefClass::Unknown,
-                                  BeliefClass::Unknown,  BeliefClass::Unknown,  BeliefClass::Occupied,
+  const BeliefClass expected[] = {BeliefClass::Free,     BeliefClass::Free,    BeliefClass::Unknown,
+                                  BeliefClass::Unknown,  BeliefClass::Unknown, BeliefClass::Occupied,
                                   BeliefClass::Occupied, BeliefClass::Free};
   for (std::uint32_t c = 0; c < 8; ++c) {
     b.set_probability(c, ps[c]);

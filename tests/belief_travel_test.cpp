@@ -221,8 +221,8 @@ TEST(BeliefTravel, TheOraclesLabelPricesTheDriveOnTheBelief) {
   explore::LaserConfig laser;
   laser.range = 3.0, laser.rays = 32, laser.fov_deg = 360;
   const explore::ProblemInstance inst =
-      explore::build_instance(std::make_shared<const World>(world), {{5.5, 0.5, 0}, {15.5, 0.5, 0}, {5.5, 8.5, 0}}, laser,
-                              "wall", explore::TravelCost::Geodesic, 1);
+      explore::build_instance(std::make_shared<const World>(world), {{5.5, 0.5, 0}, {15.5, 0.5, 0}, {5.5, 8.5, 0}},
+                              laser, "wall", explore::TravelCost::Geodesic, 1);
   explore::EpisodeConfig cfg;
   cfg.budget = INFINITY;
   cfg.horizon = 3;
@@ -265,7 +265,9 @@ TEST(BeliefTravel, AStrandedEpisodeRunsToItsHorizonAndItsTraceEndsAtItsLastScan)
   config.sensor.laser.fov_deg = 360;
   struct LowestIndex : explore::Policy {  // drives for node 1, the lowest feasible index
     std::string name() const override { return "lowest_index"; }
-    int select(const explore::Episode&, const std::vector<int>& feasible, explore::Rng&) override { return feasible.front(); }
+    int select(const explore::Episode&, const std::vector<int>& feasible, explore::Rng&) override {
+      return feasible.front();
+    }
   } policy;
   explore::EpisodeTrace trace(inst, config);
   const explore::EpisodeResult result = explore::run_episode(inst, policy, config.episode, 1, {}, &trace);
@@ -305,7 +307,8 @@ TEST(BeliefTravel, WhereNothingBlocksTheWayBeliefAndTruthCostTheSame) {
   }
   explore::LaserConfig laser;
   laser.range = 4.0;
-  const explore::ProblemInstance inst = explore::build_instance(shared, nodes, laser, "room", explore::TravelCost::Geodesic, 1);
+  const explore::ProblemInstance inst =
+      explore::build_instance(shared, nodes, laser, "room", explore::TravelCost::Geodesic, 1);
   explore::EpisodeConfig cfg;
   cfg.budget = 60;
   cfg.travel_known = explore::TravelKnown::Belief;
@@ -333,14 +336,18 @@ TEST(BeliefTravel, ConfigKeys) {
   const std::string map = "world: {maps: [a.pgm], resolution: 0.05}\n";
   EXPECT_EQ(read(map).episode.travel_known, explore::TravelKnown::Truth);
   EXPECT_EQ(read(map + "travel: {known: belief}\n").episode.travel_known, explore::TravelKnown::Belief);
-  explore_test::expect_input_error([&] { read(map + "travel: {known: map}\n"); }, "travel.known must be truth or belief");
+  explore_test::expect_input_error([&] { read(map + "travel: {known: map}\n"); },
+                                   "travel.known must be truth or belief");
   explore_test::expect_input_error([&] { read(map + "travel: {known: belief, cost: euclidean}\n"); },
                                    "it needs travel.cost: geodesic, not euclidean");
   explore_test::expect_input_error([&] { read("world: {generator: block_world}\ntravel: {known: belief}\n"); },
                                    "it needs travel.cost: geodesic");
   explore_test::expect_input_error(
-      [&] { read(map + "travel: {known: belief}\npolicies: [random, hallucinating_oracle]\n"
-                       "hallucinating_oracle: {prior: configs/real2d_train.yaml}\n"); },
+      [&] {
+        read(map +
+             "travel: {known: belief}\npolicies: [random, hallucinating_oracle]\n"
+             "hallucinating_oracle: {prior: configs/real2d_train.yaml}\n");
+      },
       "belief is not supported with hallucinating_oracle");
 }
 
@@ -348,13 +355,17 @@ TEST(BeliefTravel, EvalOnAMapWithWallsDrivesOnFreeCellsWithinBudgetAndReplays) {
   // The map of Geodesic.EvalOnAMapWithWalls..., with a short laser so that walls are met unseen.
   explore_test::TempDir dir("belief_travel_eval");
   explore_test::write_pgm_p5(dir.file("map.pgm"), explore_test::walled_map_rows());
-  const std::string config = "seed: 4\nbudget: 60\nhorizon: 6\nnodes: 40\nsensor: {range: 6, rays: 32}\n"
-                             "world: {maps: ['" + dir.file("map.pgm") + "'], resolution: 0.5}\n"
-                             "eval: {node_sets: 3, snapshot_steps: [3]}\ntravel: {cost: geodesic, known: belief}\n"
-                             "policies: [unobserved_voxel, random, oracle]\n";
+  const std::string config =
+      "seed: 4\nbudget: 60\nhorizon: 6\nnodes: 40\nsensor: {range: 6, rays: 32}\n"
+      "world: {maps: ['" +
+      dir.file("map.pgm") +
+      "'], resolution: 0.5}\n"
+      "eval: {node_sets: 3, snapshot_steps: [3]}\ntravel: {cost: geodesic, known: belief}\n"
+      "policies: [unobserved_voxel, random, oracle]\n";
   explore_test::write_text(dir.file("c.yaml"), config);
   ASSERT_EQ(explore_test::run_explore(dir, "eval --config '" + dir.file("c.yaml") + "' --episodes --threads 2 --out '" +
-                                               dir.file("belief") + "'"), 0)
+                                               dir.file("belief") + "'"),
+            0)
       << explore_test::read_text(dir.file("err.txt"));
   ASSERT_EQ(explore_test::run_explore(dir, "replay --run '" + dir.file("belief") + "'"), 0)
       << explore_test::read_text(dir.file("err.txt"));
@@ -389,7 +400,9 @@ TEST(BeliefTravel, EvalOnAMapWithWallsDrivesOnFreeCellsWithinBudgetAndReplays) {
   EXPECT_EQ(checked, 9);
   EXPECT_GT(longer, 0);  // some robot met a wall it had not seen
   // The same numbers on one thread.
-  ASSERT_EQ(explore_test::run_explore(dir, "eval --config '" + dir.file("c.yaml") + "' --threads 1 --out '" + dir.file("one") + "'"), 0)
+  ASSERT_EQ(explore_test::run_explore(
+                dir, "eval --config '" + dir.file("c.yaml") + "' --threads 1 --out '" + dir.file("one") + "'"),
+            0)
       << explore_test::read_text(dir.file("err.txt"));
   const auto two = nlohmann::json::parse(explore_test::read_text(dir.file("belief") + "/results.json"));
   const auto one = nlohmann::json::parse(explore_test::read_text(dir.file("one") + "/results.json"));

@@ -79,7 +79,7 @@ explore::World box_scene() {
 
 TEST(Camera, DepthImageOfABoxIsItsFrontPlane) {
   const auto world = box_scene();
-  CameraConfig c;  // Kinect defaults: 640 x 480, f = 525
+  CameraConfig c;                    // Kinect defaults: 640 x 480, f = 525
   const Pose p{0.5, 1.0, 0.0, 1.0};  // 1 m in front of the box face, looking along +x
   const auto img = explore::render_depth_image(world, p, c);
   ASSERT_EQ(img.width, 640);
@@ -153,7 +153,8 @@ TEST(Camera, NodeViewMeasuresFreeSpaceUpToTheBoxAndWalksBeyond) {
   // Hit cells are exactly the face voxels that rays reach; free cells never include a hit cell.
   const auto measured = view.measured_cells(g.size());
   EXPECT_EQ(measured.hit, view.hit_cells);
-  for (std::uint32_t h : view.hit_cells) EXPECT_FALSE(std::binary_search(measured.free.begin(), measured.free.end(), h));
+  for (std::uint32_t h : view.hit_cells)
+    EXPECT_FALSE(std::binary_search(measured.free.begin(), measured.free.end(), h));
 }
 
 TEST(Camera, TooNearSurfaceMarksNothing) {
@@ -167,7 +168,8 @@ TEST(Camera, TooNearSurfaceMarksNothing) {
 
 TEST(Camera, SensorDispatchRefusesTheWrongSensor) {
   const auto world3d = box_scene();
-  EXPECT_THROW(explore::compute_node_view(world3d, Pose{0.5, 1.0, 0.0, 1.0}, explore::LaserConfig{}), explore::InputError);
+  EXPECT_THROW(explore::compute_node_view(world3d, Pose{0.5, 1.0, 0.0, 1.0}, explore::LaserConfig{}),
+               explore::InputError);
   const auto world2d = explore_test::free_world(10, 10);
   EXPECT_THROW(explore::compute_node_view(world2d, Pose{5, 5, 0}, CameraConfig{}), explore::InputError);
   CameraConfig bad;
@@ -198,7 +200,8 @@ TEST(Traversal3d, MatchesBruteForceOnRandomRays) {
     g.dims = 3;
     g.resolution = rng.uniform(0.05, 1.0);
     g.origin_x = rng.uniform(-3, 3), g.origin_y = rng.uniform(-3, 3), g.origin_z = rng.uniform(-3, 3);
-    const double o[3] = {g.origin_x + rng.uniform(0.01, 0.99) * g.extent_x(), g.origin_y + rng.uniform(0.01, 0.99) * g.extent_y(),
+    const double o[3] = {g.origin_x + rng.uniform(0.01, 0.99) * g.extent_x(),
+                         g.origin_y + rng.uniform(0.01, 0.99) * g.extent_y(),
                          g.origin_z + rng.uniform(0.01, 0.99) * g.extent_z()};
     double d[3] = {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
     if (trial % 10 == 0) d[trial % 3] = 0;  // axis-parallel components
@@ -240,7 +243,8 @@ TEST(Traversal3d, MatchesBruteForceOnRandomRays) {
     Voxels want;
     for (const auto& h : hits) want.emplace_back(h.x, h.y, h.z);
     ASSERT_EQ(got, want) << "trial " << trial;
-    for (std::size_t i = 0; i < hits.size(); ++i) ASSERT_NEAR(entries[i], hits[i].t0, 1e-9) << "entry distance, trial " << trial;
+    for (std::size_t i = 0; i < hits.size(); ++i)
+      ASSERT_NEAR(entries[i], hits[i].t0, 1e-9) << "entry distance, trial " << trial;
     checked += static_cast<int>(want.size());
   }
   EXPECT_GT(checked, 1000);  // voxels compared over all trials
@@ -250,8 +254,8 @@ TEST(Traversal3d, MatchesBruteForceOnRandomRays) {
 /// coordinates recomputed and bounds checked per voxel): the reference for the same voxels, entry
 /// distances and choice of axis on ties.
 template <class Visit>
-void reference_traverse_3d(const explore::GridGeometry& g, double x, double y, double z, double dx, double dy, double dz,
-                           double length, Visit&& visit) {
+void reference_traverse_3d(const explore::GridGeometry& g, double x, double y, double z, double dx, double dy,
+                           double dz, double length, Visit&& visit) {
   const double gx = g.to_grid_x(x), gy = g.to_grid_y(y), gz = g.to_grid_z(z);
   const double max_t = length / g.resolution;
   int c[3] = {static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy)), static_cast<int>(std::floor(gz))};
@@ -292,7 +296,8 @@ RandomRay random_ray(explore::Rng& rng, int trial) {
   g.resolution = trial % 4 == 0 ? 0.25 : rng.uniform(0.05, 1.0);
   g.origin_x = rng.uniform(-3, 3), g.origin_y = rng.uniform(-3, 3), g.origin_z = rng.uniform(-3, 3);
   const double f[3] = {rng.uniform(0.01, 0.99), rng.uniform(0.01, 0.99), rng.uniform(0.01, 0.99)};
-  r.o[0] = g.origin_x + f[0] * g.extent_x(), r.o[1] = g.origin_y + f[1] * g.extent_y(), r.o[2] = g.origin_z + f[2] * g.extent_z();
+  r.o[0] = g.origin_x + f[0] * g.extent_x(), r.o[1] = g.origin_y + f[1] * g.extent_y(),
+  r.o[2] = g.origin_z + f[2] * g.extent_z();
   for (double& x : r.d) x = rng.uniform(-1, 1);
   if (trial % 4 == 0) {  // a corner, and equal components: the traversal's choice of axis ties
     r.o[0] = g.origin_x + 2 * g.resolution, r.o[1] = g.origin_y + 2 * g.resolution, r.o[2] = g.origin_z + g.resolution;
@@ -312,11 +317,12 @@ TEST(Traversal3d, IndexedFormGivesTheSameVoxelsEntriesAndFaces) {
     const RandomRay r = random_ray(rng, trial);
     std::vector<std::uint32_t> want;
     std::vector<double> want_t;
-    reference_traverse_3d(r.g, r.o[0], r.o[1], r.o[2], r.d[0], r.d[1], r.d[2], r.length, [&](int x, int y, int z, double t) {
-      want.push_back(r.g.index(x, y, z));
-      want_t.push_back(t);
-      return true;
-    });
+    reference_traverse_3d(r.g, r.o[0], r.o[1], r.o[2], r.d[0], r.d[1], r.d[2], r.length,
+                          [&](int x, int y, int z, double t) {
+                            want.push_back(r.g.index(x, y, z));
+                            want_t.push_back(t);
+                            return true;
+                          });
     std::vector<std::uint32_t> got;
     std::vector<double> got_t;
     std::vector<int> faces;
@@ -335,7 +341,8 @@ TEST(Traversal3d, IndexedFormGivesTheSameVoxelsEntriesAndFaces) {
         continue;
       }
       // The face names the step from the voxel before: axis k, down when odd.
-      const std::uint32_t stride[3] = {1u, static_cast<std::uint32_t>(r.g.width), static_cast<std::uint32_t>(r.g.width * r.g.height)};
+      const std::uint32_t stride[3] = {1u, static_cast<std::uint32_t>(r.g.width),
+                                       static_cast<std::uint32_t>(r.g.width * r.g.height)};
       const int k = faces[i] / 2;
       ASSERT_TRUE(faces[i] >= 0 && faces[i] < 6) << "trial " << trial;
       ASSERT_EQ(got[i] - got[i - 1], faces[i] % 2 ? 0u - stride[k] : stride[k]) << "voxel " << i << ", trial " << trial;
@@ -361,7 +368,8 @@ TEST(Camera, ViewFromTheIndexedTraversalEqualsTheCellByCellView) {
   CameraConfig c;
   c.stride = 12;
   c.min_range = 0.3;
-  const std::vector<Pose> poses = {{0.6, 1.5, 0.2, 1.0}, {3.0, 2.8, -2.6, 1.3, 0.4}, {1.9, 1.5, 1.0, 1.0, 1.2}};  // x, y, heading, z, pitch
+  const std::vector<Pose> poses = {
+      {0.6, 1.5, 0.2, 1.0}, {3.0, 2.8, -2.6, 1.3, 0.4}, {1.9, 1.5, 1.0, 1.0, 1.2}};  // x, y, heading, z, pitch
   for (const Pose& pose : poses) {
     const explore::NodeView got = explore::compute_camera_view(world, pose, c);
     explore::NodeView want;
@@ -372,13 +380,15 @@ TEST(Camera, ViewFromTheIndexedTraversalEqualsTheCellByCellView) {
         const std::uint32_t begin = rays.begin_ray();
         std::uint32_t hit = UINT32_MAX;
         double hit_t = 0;
-        reference_traverse_3d(world.geometry, pose.x, pose.y, pose.z, d[0], d[1], d[2], c.max_range, [&](int x, int y, int z, double t) {
-          const std::uint32_t idx = world.geometry.index(x, y, z);
-          if (world.cells[idx] == explore::CellState::Outside) return false;
-          if (hit == UINT32_MAX && world.cells[idx] == explore::CellState::Occupied) hit = rays.size(), hit_t = t;
-          rays.push(idx);
-          return true;
-        });
+        reference_traverse_3d(world.geometry, pose.x, pose.y, pose.z, d[0], d[1], d[2], c.max_range,
+                              [&](int x, int y, int z, double t) {
+                                const std::uint32_t idx = world.geometry.index(x, y, z);
+                                if (world.cells[idx] == explore::CellState::Outside) return false;
+                                if (hit == UINT32_MAX && world.cells[idx] == explore::CellState::Occupied)
+                                  hit = rays.size(), hit_t = t;
+                                rays.push(idx);
+                                return true;
+                              });
         const bool too_near = hit != UINT32_MAX && hit_t < c.min_range;
         want.ray_hit.push_back(too_near || hit == UINT32_MAX ? rays.size() : hit);
         want.ray_free_end.push_back(too_near ? begin : hit == UINT32_MAX ? rays.size() : hit);

@@ -80,7 +80,8 @@ std::vector<std::vector<int>> block_map() {
 void expect_input_error(const CliResult& r, const std::vector<std::string>& needles) {
   EXPECT_EQ(r.status, 2) << "stderr: " << r.err;
   EXPECT_EQ(r.first_err_line().rfind("error:", 0), 0u)
-      << "the first stderr line must be the 'error: ...' line; stderr was:\n" << r.err;
+      << "the first stderr line must be the 'error: ...' line; stderr was:\n"
+      << r.err;
   // The needles are looked up in the error line wherever it is, so a misplaced line is reported once.
   std::string line;
   const auto at = r.err.rfind("error:", 0) == 0 ? 0 : r.err.find("\nerror:");
@@ -143,9 +144,7 @@ TEST_F(CliErrors, ZeroSensorRange) {
 
 TEST_F(CliErrors, ZeroNodes) { expect_input_error(eval(config(kBaseConfig), "--set nodes=0"), {"nodes"}); }
 
-TEST_F(CliErrors, BadSetSyntax) {
-  expect_input_error(eval(config(kBaseConfig), "--set budget"), {"--set", "budget"});
-}
+TEST_F(CliErrors, BadSetSyntax) { expect_input_error(eval(config(kBaseConfig), "--set budget"), {"--set", "budget"}); }
 
 TEST_F(CliErrors, WorldWithoutObjectCells) {
   const std::string pgm = dir.file("all_free.pgm");
@@ -192,8 +191,9 @@ TEST_F(CliErrors, HugeInputsAreRefusedWithTheirLimit) {
                      {"train.node_sets", "1000000 instances"});
   expect_input_error(run_cli(dir, train + "--set train.points_per_iteration=2000000000"),
                      {"train.points_per_iteration", "10000000"});
-  expect_input_error(eval(config(kBaseConfig), "--set world.generator=office_desk --set world.width=4000 "
-                                               "--set world.height=4000 --set world.depth=4000"),
+  expect_input_error(eval(config(kBaseConfig),
+                          "--set world.generator=office_desk --set world.width=4000 "
+                          "--set world.height=4000 --set world.depth=4000"),
                      {"world.width/height/depth", "60 million"});
 }
 
@@ -203,10 +203,11 @@ TEST_F(CliErrors, RunsThatWouldNotFitInMemoryAreRefusedUpFront) {
   setenv("EXPLORE_MEMORY_LIMIT", "20000000", 1);  // 20 MB
   const std::string big = "--set world.width=1000 --set world.height=1000 --threads 2";
   const CliResult e = eval(config(kBaseConfig), big);
-  const CliResult t = run_cli(dir, "train --config '" + config(kBaseConfig) + "' --out '" + dir.file("train") + "' " + big);
+  const CliResult t =
+      run_cli(dir, "train --config '" + config(kBaseConfig) + "' --out '" + dir.file("train") + "' " + big);
   // Training keeps every instance: their views are estimated from the first one.
-  const CliResult views = run_cli(dir, "train --config '" + config(kBaseConfig) + "' --out '" + dir.file("train_views") +
-                                           "' --set nodes=3000 --set sensor.rays=720");
+  const CliResult views = run_cli(dir, "train --config '" + config(kBaseConfig) + "' --out '" +
+                                           dir.file("train_views") + "' --set nodes=3000 --set sensor.rays=720");
   setenv("EXPLORE_MEMORY_LIMIT", "not-a-number", 1);
   const CliResult bad = eval(config(kBaseConfig));
   unsetenv("EXPLORE_MEMORY_LIMIT");
@@ -241,9 +242,7 @@ void expect_no_sentinel_numbers(const nlohmann::json& j, const std::string& wher
   }
 }
 
-nlohmann::json load_results(const std::string& dir) {
-  return nlohmann::json::parse(read_text(dir + "/results.json"));
-}
+nlohmann::json load_results(const std::string& dir) { return nlohmann::json::parse(read_text(dir + "/results.json")); }
 
 bool is_png(const std::string& path) {
   const std::string head = read_text(path).substr(0, 8);
@@ -359,13 +358,16 @@ TEST_F(CliErrors, LaserKeysInA3dWorldAndViewKeysInA2dWorld) {
 TEST_F(CliErrors, Bad3dValuesNameTheirField) {
   expect_input_error(eval(config(kDeskConfig), "--set sensor.camera.stride=0"), {"sensor.camera.stride"});
   expect_input_error(eval(config(kDeskConfig), "--set sensor.camera.max_range=0.1"), {"sensor.camera.max_range"});
-  expect_input_error(eval(config(kDeskConfig), "--set views.radius_min=3 --set views.radius_max=2"), {"views.radius_min"});
+  expect_input_error(eval(config(kDeskConfig), "--set views.radius_min=3 --set views.radius_max=2"),
+                     {"views.radius_min"});
   expect_input_error(eval(config(kDeskConfig), "--set start=[1,1,0]"), {"start", "pitch_deg"});
-  expect_input_error(eval(config(kDeskConfig), "--set world.office_desk.clutter_min=20 --set world.office_desk.clutter_max=5"),
-                     {"world.office_desk.clutter_min"});
+  expect_input_error(
+      eval(config(kDeskConfig), "--set world.office_desk.clutter_min=20 --set world.office_desk.clutter_max=5"),
+      {"world.office_desk.clutter_min"});
   expect_input_error(eval(config(kDeskConfig), "--set world.depth=2"), {"world.depth"});
   // Views that cannot be placed: a band entirely outside the grid.
-  expect_input_error(eval(config(kDeskConfig), "--set views.radius_min=9 --set views.radius_max=10"), {"views.radius_min"});
+  expect_input_error(eval(config(kDeskConfig), "--set views.radius_min=9 --set views.radius_max=10"),
+                     {"views.radius_min"});
 }
 
 TEST_F(CliErrors, TumSourceRefusesStartViewsAndMissingDirectories) {
@@ -382,7 +384,8 @@ TEST(Cli, Small3dRunWritesResultsRendersAndExportsAndIsThreadIndependent) {
   TempDir dir("cli_3d");
   write_text(dir.file("config.yaml"), kDeskConfig);
   const std::string out1 = dir.file("out1"), out2 = dir.file("out2");
-  const std::string common = "eval --config '" + dir.file("config.yaml") + "' --set policies=[occlusion_aware,random,oracle] ";
+  const std::string common =
+      "eval --config '" + dir.file("config.yaml") + "' --set policies=[occlusion_aware,random,oracle] ";
   const CliResult r1 = run_cli(dir, common + "--threads 1 --out '" + out1 + "'");
   ASSERT_EQ(r1.status, 0) << r1.err;
   const CliResult r2 = run_cli(dir, common + "--threads 2 --out '" + out2 + "'");
@@ -401,24 +404,31 @@ TEST(Cli, Small3dRunWritesResultsRendersAndExportsAndIsThreadIndependent) {
     EXPECT_GT(explore_test::fs::file_size(out1 + "/" + name + "_belief.bt"), 100u) << name;
     EXPECT_GT(explore_test::fs::file_size(out1 + "/" + name + "_covered.ply"), 100u) << name;
   }
-  EXPECT_GE(j["policies"]["oracle"]["final"]["mean"].get<double>(), j["policies"]["random"]["final"]["mean"].get<double>());
+  EXPECT_GE(j["policies"]["oracle"]["final"]["mean"].get<double>(),
+            j["policies"]["random"]["final"]["mean"].get<double>());
   // world export writes the ground truth's object voxels.
-  const CliResult w = run_cli(dir, "world export --config '" + dir.file("config.yaml") + "' --out '" + dir.file("desk.ply") + "'");
+  const CliResult w =
+      run_cli(dir, "world export --config '" + dir.file("config.yaml") + "' --out '" + dir.file("desk.ply") + "'");
   ASSERT_EQ(w.status, 0) << w.err;
   EXPECT_EQ(read_text(dir.file("desk.ply")).rfind("ply\n", 0), 0u);
-  expect_input_error(run_cli(dir, "world export --config '" + dir.file("config.yaml") + "' --out '" + dir.file("desk.yaml") + "'"),
-                     {"--out", ".ply"});
+  expect_input_error(
+      run_cli(dir, "world export --config '" + dir.file("config.yaml") + "' --out '" + dir.file("desk.yaml") + "'"),
+      {"--out", ".ply"});
 }
 
 TEST(Cli, WorldDrawDrawsTwoDimensionalWorldsAndRefusesBadRequests) {
   TempDir dir("cli_world_draw");
-  const CliResult ok = run_cli(dir, "world draw --set world.generator=floor_plan --set world.width=400 --set world.height=300 "
-                                    "--count 2 --out '" + dir.file("plans.png") + "'");
+  const CliResult ok =
+      run_cli(dir,
+              "world draw --set world.generator=floor_plan --set world.width=400 --set world.height=300 "
+              "--count 2 --out '" +
+                  dir.file("plans.png") + "'");
   ASSERT_EQ(ok.status, 0) << ok.err;
   EXPECT_TRUE(is_png(dir.file("plans.png")));
   EXPECT_NE(ok.out.find("2 worlds"), std::string::npos) << ok.out;
   expect_input_error(run_cli(dir, "world draw --set world.generator=ladder --out '" + dir.file("l.png") + "'"), {"3D"});
-  expect_input_error(run_cli(dir, "world draw --set eval.worlds=2 --first 2 --out '" + dir.file("f.png") + "'"), {"--first"});
+  expect_input_error(run_cli(dir, "world draw --set eval.worlds=2 --first 2 --out '" + dir.file("f.png") + "'"),
+                     {"--first"});
   expect_input_error(run_cli(dir, "world draw --count 0 --out '" + dir.file("c.png") + "'"), {"--count"});
   // Another generator's keys do not apply to the chosen one: an unknown key, not silently ignored.
   expect_input_error(run_cli(dir, "world draw --set world.block_world.count_min=3 --out '" + dir.file("k.png") + "'"),
@@ -485,16 +495,17 @@ TEST(Replay, EpisodesAreRecordedReplayedExactlyAndCheckedIndependently) {
 
   // The exported world and a small independent script (its own ray casting and coverage, no explore
   // code) give the same coverage: every episode exactly, and the per-policy means of results.json.
-  if (!explore_test::fs::exists("/usr/bin/python3")) GTEST_SKIP() << "/usr/bin/python3 is absent: independent check skipped";
-  const CliResult w = run_cli(dir, "world export --config '" + dir.file("config.yaml") + "' --index 0 --out '" +
-                                       dir.file("world0.yaml") + "'");
+  if (!explore_test::fs::exists("/usr/bin/python3"))
+    GTEST_SKIP() << "/usr/bin/python3 is absent: independent check skipped";
+  const CliResult w = run_cli(
+      dir, "world export --config '" + dir.file("config.yaml") + "' --index 0 --out '" + dir.file("world0.yaml") + "'");
   ASSERT_EQ(w.status, 0) << w.err;
   const std::string script = std::string(EXPLORE_SOURCE_DIR) + "/scripts/check_coverage.py";
   const CliResult check = [&] {
     CliResult c;
-    const std::string cmd = "/usr/bin/python3 '" + script + "' --world '" + dir.file("world0.yaml") + "' --results '" + run +
-                            "/results.json' --episodes '" + run + "/episodes.jsonl' --summary '" + dir.file("summary.json") +
-                            "' >'" + dir.file("check.txt") + "' 2>&1";
+    const std::string cmd = "/usr/bin/python3 '" + script + "' --world '" + dir.file("world0.yaml") + "' --results '" +
+                            run + "/results.json' --episodes '" + run + "/episodes.jsonl' --summary '" +
+                            dir.file("summary.json") + "' >'" + dir.file("check.txt") + "' 2>&1";
     const int rc = std::system(cmd.c_str());
     c.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
     c.out = read_text(dir.file("check.txt"));
@@ -520,7 +531,8 @@ TEST(Cli, AScanInMillimetresWithWorldScaleEvaluatesAsTheSameScanInMetres) {
     if (desk.cells[i] != explore::CellState::Occupied) continue;
     int x, y, z;
     desk.geometry.coords(i, x, y, z);
-    const double p[3] = {desk.geometry.cell_center_x(x), desk.geometry.cell_center_y(y), desk.geometry.cell_center_z(z)};
+    const double p[3] = {desk.geometry.cell_center_x(x), desk.geometry.cell_center_y(y),
+                         desk.geometry.cell_center_z(z)};
     std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", p[0], p[1], p[2]);
     metres += line;
     std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", p[0] * 1000, p[1] * 1000, p[2] * 1000);
@@ -532,9 +544,10 @@ TEST(Cli, AScanInMillimetresWithWorldScaleEvaluatesAsTheSameScanInMetres) {
   write_text(dir.file("desk_m.ply"), header + metres);
   write_text(dir.file("desk_mm.ply"), header + millimetres);
   auto run = [&](const std::string& file, const std::string& scale) {
-    write_text(dir.file("c.yaml"), "seed: 2\nbudget: 8\nhorizon: 4\nnodes: 20\nworld:\n  scenes: ['" + dir.file(file) +
-                                       "']\n  resolution: 0.08\n  margin: 0.6\n" + scale +
-                                       "sensor:\n  camera: {stride: 16}\neval:\n  node_sets: 2\n  snapshot_steps: []\n");
+    write_text(dir.file("c.yaml"),
+               "seed: 2\nbudget: 8\nhorizon: 4\nnodes: 20\nworld:\n  scenes: ['" + dir.file(file) +
+                   "']\n  resolution: 0.08\n  margin: 0.6\n" + scale +
+                   "sensor:\n  camera: {stride: 16}\neval:\n  node_sets: 2\n  snapshot_steps: []\n");
     const CliResult r = run_cli(dir, "eval --config '" + dir.file("c.yaml") + "' --out '" + dir.file("run_" + file) +
                                          "' --set policies=[average_entropy,random,oracle]");
     EXPECT_EQ(r.status, 0) << r.err;
@@ -543,12 +556,14 @@ TEST(Cli, AScanInMillimetresWithWorldScaleEvaluatesAsTheSameScanInMetres) {
   const nlohmann::json m = run("desk_m.ply", ""), mm = run("desk_mm.ply", "  scale: mm\n");
   for (const char* name : {"average_entropy", "random", "oracle"}) {
     EXPECT_EQ(m["policies"][name]["final_per_instance"], mm["policies"][name]["final_per_instance"]) << name;
-    EXPECT_NEAR(m["policies"][name]["mean_path_length"].get<double>(), mm["policies"][name]["mean_path_length"].get<double>(),
-                1e-9) << name;
+    EXPECT_NEAR(m["policies"][name]["mean_path_length"].get<double>(),
+                mm["policies"][name]["mean_path_length"].get<double>(), 1e-9)
+        << name;
   }
   EXPECT_EQ(mm["config"]["world"]["scale"].get<std::string>(), "mm");
-  expect_input_error(run_cli(dir, "eval --config '" + dir.file("c.yaml") + "' --out '" + dir.file("bad") +
-                                      "' --set world.scale=inch"), {"world.scale", "inch"});
+  expect_input_error(
+      run_cli(dir, "eval --config '" + dir.file("c.yaml") + "' --out '" + dir.file("bad") + "' --set world.scale=inch"),
+      {"world.scale", "inch"});
 }
 
 TEST(Replay, AMixtureOfGeneratorsAndResolutionsReplaysExactly) {
@@ -573,7 +588,8 @@ eval:
                                        "' --set policies=[average_entropy,random]");
   ASSERT_EQ(r.status, 0) << r.err;
   std::set<std::string> generators;
-  for (const auto& e : read_jsonl(run + "/episodes.jsonl")) generators.insert(e["world"]["generator"].get<std::string>());
+  for (const auto& e : read_jsonl(run + "/episodes.jsonl"))
+    generators.insert(e["world"]["generator"].get<std::string>());
   EXPECT_GE(generators.size(), 1u);
   for (const auto& g : generators) EXPECT_TRUE(g == "block_world" || g == "periphery_blocks") << g;
   const CliResult replay = run_cli(dir, "replay --run '" + run + "'");
@@ -609,11 +625,12 @@ TEST(Cli, TumSequenceRunsEndToEndAndReplays) {
   explore::ViewSamplingConfig views;
   const auto poses = explore::sample_nodes(desk, 24, 3, std::nullopt, views);
   explore::write_tum_sequence(dir.file("seq"), desk, poses, camera);
-  write_text(dir.file("tum.yaml"), "seed: 1\nbudget: 6\nhorizon: 4\nnodes: 12\nworld:\n  tum: ['" + dir.file("seq") +
-                                       "']\n  resolution: 0.08\n  camera: {width: 160, height: 120, fx: " +
-                                       std::to_string(camera.fx) + ", fy: " + std::to_string(camera.fy) + ", cx: " +
-                                       std::to_string(camera.cx) + ", cy: " + std::to_string(camera.cy) +
-                                       "}\nsensor:\n  camera: {stride: 4}\neval:\n  node_sets: 2\n  snapshot_steps: [4]\n");
+  write_text(dir.file("tum.yaml"),
+             "seed: 1\nbudget: 6\nhorizon: 4\nnodes: 12\nworld:\n  tum: ['" + dir.file("seq") +
+                 "']\n  resolution: 0.08\n  camera: {width: 160, height: 120, fx: " + std::to_string(camera.fx) +
+                 ", fy: " + std::to_string(camera.fy) + ", cx: " + std::to_string(camera.cx) +
+                 ", cy: " + std::to_string(camera.cy) +
+                 "}\nsensor:\n  camera: {stride: 4}\neval:\n  node_sets: 2\n  snapshot_steps: [4]\n");
   const std::string run = dir.file("run");
   const CliResult r = run_cli(dir, "eval --config '" + dir.file("tum.yaml") + "' --episodes --out '" + run +
                                        "' --set policies=[average_entropy,random,oracle]");
@@ -637,7 +654,8 @@ TEST(CliProtocol, TheSplitIsChosenOnTheCommandLineOnly) {
   write_text(dir.file("c.yaml"), kBaseConfig);
   write_text(dir.file("with_split.yaml"), std::string(kBaseConfig) + "split: test\n");
   const std::string base = "eval --config '" + dir.file("c.yaml") + "' --set policies=[average_entropy,random] ";
-  const CliResult in_file = run_cli(dir, "eval --config '" + dir.file("with_split.yaml") + "' --out '" + dir.file("a") + "'");
+  const CliResult in_file =
+      run_cli(dir, "eval --config '" + dir.file("with_split.yaml") + "' --out '" + dir.file("a") + "'");
   EXPECT_EQ(in_file.status, 2);
   EXPECT_NE(in_file.first_err_line().find("--split"), std::string::npos) << in_file.err;
   const CliResult by_set = run_cli(dir, base + "--set split=test --out '" + dir.file("b") + "'");
@@ -665,8 +683,10 @@ TEST(CliProtocol, EveryTestEvaluationIsLoggedAndCounted) {
   ASSERT_EQ(first.status, 0) << first.err;
   EXPECT_NE(first.out.find("evaluated 1 time"), std::string::npos) << first.out;
   // Other policies on the same test split count as another look; another config does not.
-  ASSERT_EQ(run_cli(dir, "eval --config '" + dir.file("c.yaml") + "' --no-html --set \"policies=[greedy]\" --split test --out '" +
-                             dir.file("t2") + "'").status, 0);
+  ASSERT_EQ(run_cli(dir, "eval --config '" + dir.file("c.yaml") +
+                             "' --no-html --set \"policies=[greedy]\" --split test --out '" + dir.file("t2") + "'")
+                .status,
+            0);
   const auto second = load_results(dir.file("t2"));
   EXPECT_EQ(second["test_looks"]["count"], 2);
   EXPECT_EQ(second["test_looks"]["config_hash"], load_results(dir.file("t1"))["test_looks"]["config_hash"]);
@@ -689,20 +709,24 @@ TEST(CliProtocol, EveryTestEvaluationIsLoggedAndCounted) {
 TEST(CliProtocol, ResultsCarryPairedDifferencesAndGapShares) {
   TempDir dir("cli_paired");
   write_text(dir.file("c.yaml"), kBaseConfig);
-  const std::string train = "train --config '" + dir.file("c.yaml") +
-                            "' --set train.iterations=2 --set train.points_per_iteration=20 --set train.worlds=2 "
-                            "--set train.node_sets=2 --set train.validation_worlds=1 --set train.validation_node_sets=2 ";
+  const std::string train =
+      "train --config '" + dir.file("c.yaml") +
+      "' --set train.iterations=2 --set train.points_per_iteration=20 --set train.worlds=2 "
+      "--set train.node_sets=2 --set train.validation_worlds=1 --set train.validation_node_sets=2 ";
   ASSERT_EQ(run_cli(dir, train + "--out '" + dir.file("t") + "'").status, 0);
   const std::string model = "explore:" + dir.file("t") + "/model.bin";
-  const CliResult r = run_cli(dir, "eval --config '" + dir.file("c.yaml") + "' --episodes --set eval.worlds=3 --set "
-                                   "\"policies=[average_entropy,proximity_count,hallucinating_oracle,oracle," + model +
-                                   "]\" --set hallucinating_oracle.pool_size=4 --out '" + dir.file("e") + "'");
+  const CliResult r =
+      run_cli(dir, "eval --config '" + dir.file("c.yaml") +
+                       "' --episodes --set eval.worlds=3 --set "
+                       "\"policies=[average_entropy,proximity_count,hallucinating_oracle,oracle," +
+                       model + "]\" --set hallucinating_oracle.pool_size=4 --out '" + dir.file("e") + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = load_results(dir.file("e"));
   const auto& pair = j["policies"]["hallucinating_oracle"]["paired"]["average_entropy"];
   EXPECT_EQ(pair["unit"], "world");
   EXPECT_EQ(pair["units"], 3);
-  const auto a = j["policies"]["hallucinating_oracle"]["final_per_instance"], b = j["policies"]["average_entropy"]["final_per_instance"];
+  const auto a = j["policies"]["hallucinating_oracle"]["final_per_instance"],
+             b = j["policies"]["average_entropy"]["final_per_instance"];
   double diff = 0;
   for (std::size_t i = 0; i < a.size(); ++i) diff += a[i].get<double>() - b[i].get<double>();
   EXPECT_NEAR(pair["mean"].get<double>(), diff / a.size(), 1e-12);
@@ -812,8 +836,10 @@ namespace {
 TEST(CliProtocol, APriorPoolThatWouldNotFitIsRefusedUpFront) {
   TempDir dir("cli_pool_memory");
   write_text(dir.file("c.yaml"), kBaseConfig);
-  const std::string cmd = "eval --config '" + dir.file("c.yaml") + "' --set policies=[hallucinating_oracle] --set "
-                          "hallucinating_oracle.pool_size=400 --out '" + dir.file("o") + "'";
+  const std::string cmd = "eval --config '" + dir.file("c.yaml") +
+                          "' --set policies=[hallucinating_oracle] --set "
+                          "hallucinating_oracle.pool_size=400 --out '" +
+                          dir.file("o") + "'";
   const CliResult r = run_cli(dir, cmd + " --threads 1");
   ASSERT_EQ(r.status, 0) << r.err;  // 400 small worlds fit without a limit
   const std::string limited = std::string("EXPLORE_MEMORY_LIMIT=1000000 '") + EXPLORE_BINARY + "' " + cmd + " 2>'" +

@@ -12,7 +12,8 @@ namespace explore {
 namespace {
 
 ExperimentConfig read(const std::string& extra) {
-  ConfigTree t = ConfigTree::from_string("world: {generator: block_world, width: 50, height: 50}\n" + extra, "test.yaml");
+  ConfigTree t =
+      ConfigTree::from_string("world: {generator: block_world, width: 50, height: 50}\n" + extra, "test.yaml");
   ExperimentConfig c = read_experiment(t);
   read_train_config(t);
   t.check_unknown_keys();

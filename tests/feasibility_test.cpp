@@ -37,10 +37,12 @@ std::vector<explore::ProblemInstance> instances() {
   explore_test::fill_box(scene, 1.6, 1.5, 0.05, 1.8, 1.9, 1.1);
   auto world3d = std::make_shared<const explore::World>(std::move(scene));
   explore::CameraConfig camera;
-  camera.width = 80, camera.height = 60, camera.fx = camera.fy = 66, camera.cx = 39.5, camera.cy = 29.5, camera.stride = 4;
+  camera.width = 80, camera.height = 60, camera.fx = camera.fy = 66, camera.cx = 39.5, camera.cy = 29.5,
+  camera.stride = 4;
   explore::ViewSamplingConfig views;
   views.radius_min = 0.6, views.radius_max = 1.3, views.height_min = 0.3, views.height_max = 1.5;
-  out.push_back(explore::build_instance(world3d, explore::sample_nodes(*world3d, 60, 9, std::nullopt, views), camera, "3d"));
+  out.push_back(
+      explore::build_instance(world3d, explore::sample_nodes(*world3d, 60, 9, std::nullopt, views), camera, "3d"));
   return out;
 }
 

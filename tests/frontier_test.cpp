@@ -76,7 +76,7 @@ TEST(Frontier, CellsAreUnknownUntilMeasuredThenFreeOrOccupiedBySideOfThePrior) {
   EvidenceGrid b(plane(4, 1), explore::BeliefConfig{});
   b.set_probability(1, 0.45);  // one pass-through: the belief says unknown (free below 0.2), a SLAM map free
   b.set_probability(2, 0.55);
-  b.set_probability(3, 0.5);   // back at the prior exactly: as if never measured
+  b.set_probability(3, 0.5);  // back at the prior exactly: as if never measured
   EXPECT_EQ(explore::frontier_class(b, 0), FrontierCell::Unknown);
   EXPECT_EQ(explore::frontier_class(b, 1), FrontierCell::Free);
   EXPECT_EQ(explore::frontier_class(b, 2), FrontierCell::Occupied);

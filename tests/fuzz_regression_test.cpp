@@ -85,8 +85,8 @@ TEST(FuzzRegression, OverlongFileNameInTheConfigIsNotAnInternalError) {
 // overflowed (UBSan: signed integer overflow), found by running a hand-written config through
 // fuzz_config. The product is now bounded, naming the keys.
 TEST(FuzzRegression, InstanceCountThatOverflowsIntIsRefused) {
-  expect_input_error([] { read_config("eval:\n  worlds: 100000\n  node_sets: 100000\n"); }, "fuzz.yaml: key 'eval.node_sets'",
-                     "instances");
+  expect_input_error([] { read_config("eval:\n  worlds: 100000\n  node_sets: 100000\n"); },
+                     "fuzz.yaml: key 'eval.node_sets'", "instances");
   EXPECT_NO_THROW(read_config("eval:\n  worlds: 1000\n  node_sets: 1000\n"));
 }
 
@@ -118,8 +118,8 @@ TEST(FuzzRegression, StlThatAssimpCannotFinishIsRefusedFirst) {
     return "  facet normal 0 0 1\n    outer loop\n      vertex 0.1 0.1 0.1\n" + second_vertex +
            "      vertex 0.1 0.4 0.1\n    endloop\n  endfacet\n";
   };
-  const std::string good = "solid t\n" + facet("      vertex 0.4 0.1 0.1\n") + facet("      vertex 0.4 0.2 0.3\n") +
-                           "endsolid t\n";
+  const std::string good =
+      "solid t\n" + facet("      vertex 0.4 0.1 0.1\n") + facet("      vertex 0.4 0.2 0.3\n") + "endsolid t\n";
   write_text(dir.file("good.stl"), good);
   EXPECT_NO_THROW(load_scene_file(dir.file("good.stl")));
   const std::pair<const char*, const char*> bad[] = {
@@ -135,7 +135,8 @@ TEST(FuzzRegression, StlThatAssimpCannotFinishIsRefusedFirst) {
     expect_input_error([&] { load_scene_file(path); }, path + ": not a valid STL (line ", why);
   }
   write_text(dir.file("open.stl"), "solid t\n" + facet("      vertex 0.4 0.1 0.1\n"));
-  expect_input_error([&] { load_scene_file(dir.file("open.stl")); }, dir.file("open.stl") + ": ", "ends inside a solid");
+  expect_input_error([&] { load_scene_file(dir.file("open.stl")); }, dir.file("open.stl") + ": ",
+                     "ends inside a solid");
 }
 
 TEST(FuzzRegression, PlyPolygonWithAnIndexPastTheVerticesIsRefused) {
@@ -151,8 +152,9 @@ TEST(FuzzRegression, PlyPolygonWithAnIndexPastTheVerticesIsRefused) {
 TEST(FuzzRegression, PlyCountsBeyondTheFileAreRefused) {
   TempDir dir("fuzz_ply_count");
   const std::string path = dir.file("cloud.ply");
-  write_text(path, "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
-                   "property float y\nproperty float z\nend_header\n");
+  write_text(path,
+             "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+             "property float y\nproperty float z\nend_header\n");
   expect_input_error([&] { load_scene_file(path); }, path + ": ", "truncated");
 }
 
@@ -187,8 +189,9 @@ TEST(FuzzRegression, ObjFaceIndexPastTheVerticesIsRefused) {
 TEST(FuzzRegression, PcdWithPartialNormalsIsRefused) {
   TempDir dir("fuzz_pcd_normals");
   const std::string path = dir.file("partial.pcd");
-  write_text(path, "FIELDS x y z normal_x\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n"
-                   "DATA ascii\n0 0 0 1\n");
+  write_text(path,
+             "FIELDS x y z normal_x\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n"
+             "DATA ascii\n0 0 0 1\n");
   expect_input_error([&] { load_scene_file(path); }, path + ": ", "normal_x, normal_y and normal_z");
 }
 
@@ -200,10 +203,11 @@ TEST(FuzzRegression, PcdHeadersThatDoNotFitTheFileAreRefused) {
   const std::string fields = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
   write_text(path, fields + "WIDTH 100000000\nHEIGHT 1\nPOINTS 100000000\nDATA binary\n0000");
   expect_input_error([&] { load_scene_file(path); }, path + ": ", "truncated");
-  write_text(path, "FIELDS x y z\nSIZE -4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n0 0 0\n");
+  write_text(path,
+             "FIELDS x y z\nSIZE -4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n0 0 0\n");
   expect_input_error([&] { load_scene_file(path); }, path + ": ", "SIZE");
-  write_text(path, fields + "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary_compressed\n" + std::string("\x04\0\0\0\xff\xff\xff\x7f", 8) +
-                       "abcd");
+  write_text(path, fields + "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary_compressed\n" +
+                       std::string("\x04\0\0\0\xff\xff\xff\x7f", 8) + "abcd");
   expect_input_error([&] { load_scene_file(path); }, path + ": ", "uncompressed size");
 }
 
@@ -279,8 +283,8 @@ std::string ubj_string(const std::string& s) { return "S" + ubj_length(s); }
 // which threw nlohmann::json::type_error 316 out of load_xgboost (std::terminate in the fuzzer).
 TEST(FuzzRegression, XGBoostBoosterNameThatIsNotUtf8IsAnInputError) {
   const std::string ubj = "{" + ubj_length("learner") + "{" + ubj_length("learner_model_param") + "{" +
-                          ubj_length("num_feature") + ubj_string(std::to_string(explore::kFeatureCount)) + "}" + ubj_length("gradient_booster") + "{" +
-                          ubj_length("name") + ubj_string("g\xa8") + "}}}";
+                          ubj_length("num_feature") + ubj_string(std::to_string(explore::kFeatureCount)) + "}" +
+                          ubj_length("gradient_booster") + "{" + ubj_length("name") + ubj_string("g\xa8") + "}}}";
   expect_bad_model("xgboost_boosted", ubj, "is not supported");
 }
 
@@ -290,7 +294,8 @@ std::string dlib_small(unsigned v) { return std::string("\x01", 1) + static_cast
 const std::string kDlibFloatZero("\x01\x00\x01\x00", 4);  // float_details{mantissa 0, exponent 0}
 
 std::string dlib_forest_header() {
-  return dlib_string("random_forest_regression_function") + dlib_string("dense_feature_extractor") + dlib_small(explore::kFeatureCount);
+  return dlib_string("random_forest_regression_function") + dlib_string("dense_feature_extractor") +
+         dlib_small(explore::kFeatureCount);
 }
 
 // Review: a dlib container count of 2^40 made dlib's deserialize() resize a vector to it.
@@ -303,8 +308,8 @@ TEST(FuzzRegression, DlibPayloadWithAHugeCountIsRefused) {
 TEST(FuzzRegression, DlibForestsThatCannotBeWalkedAreRefused) {
   auto forest = [](unsigned left, unsigned right, unsigned feature) {
     const std::string node = dlib_small(left) + dlib_small(right) + kDlibFloatZero + dlib_small(feature);
-    return dlib_forest_header() + dlib_small(1) + dlib_small(1) + node + dlib_small(1) + dlib_small(2) + kDlibFloatZero +
-           kDlibFloatZero;
+    return dlib_forest_header() + dlib_small(1) + dlib_small(1) + node + dlib_small(1) + dlib_small(2) +
+           kDlibFloatZero + kDlibFloatZero;
   };
   expect_bad_model("random_forest", forest(0, 1, 0), "has child 0");
   expect_bad_model("random_forest", forest(1, 7, 0), "has child 7");
@@ -347,7 +352,8 @@ TEST(FuzzRegression, EpisodeIntegersOutOfRangeAreInputErrors) {
   const std::string path = dir.file("episodes.jsonl");
   const std::string rest =
       "\"policy\": \"greedy\", \"seed\": 1, \"world\": {\"index\": 0}, \"node_set\": 0, \"nodes\": [[1, 2, 0]], "
-      "\"path\": [0], \"step_reward\": [0.5], \"cumulative_reward\": [0.5], \"cumulative_cost\": [1], \"coverable\": 4}";
+      "\"path\": [0], \"step_reward\": [0.5], \"cumulative_reward\": [0.5], \"cumulative_cost\": [1], \"coverable\": "
+      "4}";
   write_text(path, "{\"instance\": -92233720368547758090, " + rest + "\n");
   expect_input_error([&] { explore::read_episodes_jsonl(path); }, path + ":1: ", "instance");
   write_text(path, "{\"instance\": 0, " + rest.substr(0, rest.find("\"path\"")) + "\"path\": [1e300], " +

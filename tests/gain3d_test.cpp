@@ -69,7 +69,8 @@ TEST(Gain3d, ViewsOfUnknownSpaceScoreAboveViewsOfKnownSpace) {
   CameraConfig c;
   c.width = 64, c.height = 48, c.fx = c.fy = 50, c.cx = 31.5, c.cy = 23.5, c.stride = 4, c.max_range = 3.0;
   const Pose known{0.3, 1.5, 3.14159265358979323846, 1.5};  // at x = 0.3 looking towards -x: known space only
-  const Pose unknown{2.7, 1.5, 3.14159265358979323846, 1.5};  // at x = 2.7 looking back at the box through unknown space
+  const Pose unknown{2.7, 1.5, 3.14159265358979323846,
+                     1.5};  // at x = 2.7 looking back at the box through unknown space
   const auto gk = explore::evaluate_gain(belief, explore::compute_camera_view(world, known, c));
   const auto gu = explore::evaluate_gain(belief, explore::compute_camera_view(world, unknown, c));
   // (Not occlusion_aware: each unknown voxel halves the visibility, while clamped free voxels keep

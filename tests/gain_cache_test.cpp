@@ -50,14 +50,18 @@ TEST(GainCache, EpisodeGainsMatchAFreshEvaluationAtEveryStep) {
     const auto feasible = ep.feasible_actions();
     if (feasible.empty()) break;
     // Every node (visited or not, feasible or not) against a fresh walk.
-    for (int n : all) ASSERT_TRUE(same_bits(ep.gain(n), explore::evaluate_gain(ep.belief, inst.views[n]))) << "node " << n << " step " << ep.step;
+    for (int n : all)
+      ASSERT_TRUE(same_bits(ep.gain(n), explore::evaluate_gain(ep.belief, inst.views[n])))
+          << "node " << n << " step " << ep.step;
     const std::vector<GainVector> before = [&] {
       std::vector<GainVector> g;
       for (int n : all) g.push_back(ep.gain(n));
       return g;
     }();
     ep.apply(policy.select(ep, feasible, rng));
-    for (int n : all) kept += std::memcmp(before[n].data(), explore::evaluate_gain(ep.belief, inst.views[n]).data(), sizeof(GainVector)) == 0;
+    for (int n : all)
+      kept += std::memcmp(before[n].data(), explore::evaluate_gain(ep.belief, inst.views[n]).data(),
+                          sizeof(GainVector)) == 0;
   }
   EXPECT_GT(kept, 0u) << "some views should be untouched by a step (the cache has something to keep)";
 
@@ -71,12 +75,14 @@ TEST(GainCache, EpisodeGainsMatchAFreshEvaluationAtEveryStep) {
 }
 
 /// evaluate_metric(belief, view, k) against evaluate_gain(belief, view)[k], bit for bit, every metric.
-::testing::AssertionResult each_metric_alone_matches(const explore::EvidenceGrid& belief, const explore::NodeView& view) {
+::testing::AssertionResult each_metric_alone_matches(const explore::EvidenceGrid& belief,
+                                                     const explore::NodeView& view) {
   const GainVector all = explore::evaluate_gain(belief, view);
   for (int k = 0; k < explore::kMetricCount; ++k) {
     const double one = explore::evaluate_metric(belief, view, k);
     if (std::memcmp(&one, &all[static_cast<std::size_t>(k)], sizeof(double)) != 0)
-      return ::testing::AssertionFailure() << explore::metric_name(k) << ": " << one << " alone, " << all[k] << " in the fused walk";
+      return ::testing::AssertionFailure()
+             << explore::metric_name(k) << ": " << one << " alone, " << all[k] << " in the fused walk";
   }
   return ::testing::AssertionSuccess();
 }
@@ -120,7 +126,8 @@ TEST(GainCache, OneMetricWalksMatchTheFusedWalkIn3d) {
   explore_test::fill_box(world, 3.5, 0.0, 0.0, 3.7, 4.0, 2.0);
   explore::CameraConfig camera;
   camera.stride = 16;
-  const std::vector<explore::Pose> poses = {{0.5, 0.5, 0.6, 1.0}, {0.5, 3.5, -0.6, 1.2}, {2.0, 3.6, -1.5, 0.8}};  // x, y, heading, z
+  const std::vector<explore::Pose> poses = {
+      {0.5, 0.5, 0.6, 1.0}, {0.5, 3.5, -0.6, 1.2}, {2.0, 3.6, -1.5, 0.8}};  // x, y, heading, z
   std::vector<explore::NodeView> views;
   for (const auto& p : poses) views.push_back(explore::compute_camera_view(world, p, camera));
   explore::EvidenceGrid belief(world.geometry, explore::BeliefConfig{});

@@ -41,7 +41,9 @@ World make(const GeneratorConfig& config, std::uint64_t seed) {
 }
 World make(const std::string& name, std::uint64_t seed) { return make(config_for(name), seed); }
 
-std::size_t count(const World& w, CellState s) { return static_cast<std::size_t>(std::count(w.cells.begin(), w.cells.end(), s)); }
+std::size_t count(const World& w, CellState s) {
+  return static_cast<std::size_t>(std::count(w.cells.begin(), w.cells.end(), s));
+}
 
 struct Bounds {
   int x0 = 1 << 30, x1 = -1, y0 = 1 << 30, y1 = -1, z0 = 1 << 30, z1 = -1;
@@ -287,8 +289,10 @@ TEST(Generators3D, SurfaceOnlyKeepsExactlyTheVisibleShell) {
             continue;
           }
           bool exposed = false;
-          for (auto [dx, dy, dz] : std::vector<std::array<int, 3>>{{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}})
-            exposed = exposed || (g.contains(x + dx, y + dy, z + dz) && solid.at(x + dx, y + dy, z + dz) == CellState::Free);
+          for (auto [dx, dy, dz] :
+               std::vector<std::array<int, 3>>{{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}})
+            exposed =
+                exposed || (g.contains(x + dx, y + dy, z + dz) && solid.at(x + dx, y + dy, z + dz) == CellState::Free);
           ASSERT_EQ(surface.at(x, y, z) == CellState::Occupied, exposed) << x << "," << y << "," << z;
         }
   }
@@ -336,7 +340,8 @@ TEST(Generators3D, ValidateNamesTheBadField) {
       {"ladder", "spread_min_deg", 20, "world.ladder.spread_min_deg: must be <= spread_max_deg"},
       {"ladder", "rail_depth_min", 0, "world.ladder.rail_depth_min: must be positive"},
       {"construction_site", "objects_min", 0, "world.construction_site.objects_min: must be >= 1"},
-      {"construction_site", "wall_height_min", 3, "world.construction_site.wall_height_min: must be <= wall_height_max"},
+      {"construction_site", "wall_height_min", 3,
+       "world.construction_site.wall_height_min: must be <= wall_height_max"},
       {"construction_site", "spacing", -1, "world.construction_site.spacing: must be >= 0"},
       {"construction_site", "pallet_stack_max", 0, "world.construction_site.pallet_stack_max: must be in [1, 10]"},
   };
@@ -371,7 +376,8 @@ TEST(Generators3D, ReadsConfigAndPrefixesErrorsWithOrigin) {
   EXPECT_NO_THROW(t.check_unknown_keys());
   EXPECT_TRUE(t.resolved().dump().find("floor_clutter_max") != std::string::npos) << "defaults are recorded";
 
-  ConfigTree bad = ConfigTree::from_string("world:\n  generator: office_desk\n  office_desk:\n    clutter_min: 12\n", "bad.yaml");
+  ConfigTree bad =
+      ConfigTree::from_string("world:\n  generator: office_desk\n  office_desk:\n    clutter_min: 12\n", "bad.yaml");
   GeneratorConfig q;
   try {
     read_generator(bad, q);
@@ -380,7 +386,8 @@ TEST(Generators3D, ReadsConfigAndPrefixesErrorsWithOrigin) {
     EXPECT_EQ(std::string(e.what()), "bad.yaml: world.office_desk.clutter_min: must be <= clutter_max");
   }
   // Another generator's parameters are not read, so the tree reports them as unknown keys.
-  ConfigTree other = ConfigTree::from_string("world:\n  generator: ladder\n  office_desk:\n    clutter_min: 2\n", "other.yaml");
+  ConfigTree other =
+      ConfigTree::from_string("world:\n  generator: ladder\n  office_desk:\n    clutter_min: 2\n", "other.yaml");
   GeneratorConfig r;
   read_generator(other, r);
   EXPECT_THROW(other.check_unknown_keys(), InputError);

@@ -45,7 +45,8 @@ TEST(Geodesic, EqualsAHeapDijkstraOnRandomGrids) {
   explore::Rng rng(17);
   int unreachable = 0, compared = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    const World world = random_grid(rng, 6 + static_cast<int>(rng.index(20)), 5 + static_cast<int>(rng.index(18)), 0.35);
+    const World world =
+        random_grid(rng, 6 + static_cast<int>(rng.index(20)), 5 + static_cast<int>(rng.index(18)), 0.35);
     if (world.count(CellState::Free) < 2) continue;
     const std::vector<Pose> nodes = explore::sample_nodes(world, 10, static_cast<std::uint64_t>(trial));
     const std::vector<double> table = explore::geodesic_distance_table(world, nodes, 1);
@@ -124,7 +125,8 @@ TEST(Geodesic, EqualsAHeapDijkstraThroughFreeVoxels) {
     for (auto& c : world.cells) c = rng.uniform() < 0.45 ? CellState::Occupied : CellState::Free;
     world.source = "random voxels";
     std::vector<Pose> nodes;
-    for (std::uint32_t i = 0; i < world.cells.size() && nodes.size() < 8; i += 1 + static_cast<std::uint32_t>(rng.index(40)))
+    for (std::uint32_t i = 0; i < world.cells.size() && nodes.size() < 8;
+         i += 1 + static_cast<std::uint32_t>(rng.index(40)))
       if (world.cells[i] == CellState::Free) {
         int x, y, z;
         g.coords(i, x, y, z);
@@ -235,7 +237,8 @@ TEST(Geodesic, TravelCostInAnExperiment) {
     explore::ConfigTree t = explore::ConfigTree::from_string(yaml, "travel.yaml");
     return explore::read_experiment(t);
   };
-  const std::string base = "seed: 2\nbudget: 150\nhorizon: 6\nnodes: 40\nworld: {generator: block_world, width: 80, height: 80}\n";
+  const std::string base =
+      "seed: 2\nbudget: 150\nhorizon: 6\nnodes: 40\nworld: {generator: block_world, width: 80, height: 80}\n";
   EXPECT_EQ(read(base).travel, explore::TravelCost::Euclidean);  // the paper's setting for generated worlds
   // Imported maps and scenes are driven around walls by default; a TUM recording keeps straight lines.
   EXPECT_EQ(read("world: {maps: [a.pgm], resolution: 0.05}\n").travel, explore::TravelCost::Geodesic);
@@ -244,7 +247,8 @@ TEST(Geodesic, TravelCostInAnExperiment) {
             explore::TravelCost::Euclidean);
   const explore::ExperimentConfig geo = read(base + "travel: {cost: geodesic}\n");
   ASSERT_EQ(geo.travel, explore::TravelCost::Geodesic);
-  explore_test::expect_input_error([&] { read(base + "travel: {cost: manhattan}\n"); }, "travel.cost must be euclidean or geodesic");
+  explore_test::expect_input_error([&] { read(base + "travel: {cost: manhattan}\n"); },
+                                   "travel.cost must be euclidean or geodesic");
   // Geodesic costs are never shorter than straight lines, and some pairs are longer.
   const auto world = std::make_shared<const World>(explore::build_world(geo, 0));
   const explore::ProblemInstance g = explore::build_eval_instance(geo, world, 0, 0);
@@ -253,7 +257,8 @@ TEST(Geodesic, TravelCostInAnExperiment) {
   std::size_t longer = 0;
   for (std::size_t a = 0; a < g.nodes.size(); ++a)
     for (std::size_t b = 0; b < g.nodes.size(); ++b) {
-      EXPECT_GE(g.distance(a, b) + 0.75 * std::sqrt(2.0), e.distance(a, b));  // within a cell of the straight line at worst
+      EXPECT_GE(g.distance(a, b) + 0.75 * std::sqrt(2.0),
+                e.distance(a, b));  // within a cell of the straight line at worst
       longer += g.distance(a, b) > e.distance(a, b) + 1.0;
     }
   EXPECT_GT(longer, 0u);
@@ -263,13 +268,19 @@ TEST(Geodesic, EvalOnAMapWithWallsRecordsGeodesicCostsAndReplaysThem) {
   // A 30 x 20 m map (0.5 m cells) split by a wall with one door: eval with geodesic travel, then replay.
   explore_test::TempDir dir("geodesic_eval");
   explore_test::write_pgm_p5(dir.file("map.pgm"), explore_test::walled_map_rows());
-  explore_test::write_text(dir.file("c.yaml"), "seed: 4\nbudget: 60\nhorizon: 6\nnodes: 40\nsensor: {range: 10, rays: 32}\n"
-                                               "world: {maps: ['" + dir.file("map.pgm") + "'], resolution: 0.5}\n"
-                                               "eval: {node_sets: 3, snapshot_steps: [1]}\ntravel: {cost: geodesic}\n"
-                                               "policies: [unobserved_voxel, random, oracle]\n");
-  ASSERT_EQ(explore_test::run_explore(dir, "eval --config '" + dir.file("c.yaml") + "' --episodes --out '" + dir.file("geo") + "'"), 0)
+  explore_test::write_text(dir.file("c.yaml"),
+                           "seed: 4\nbudget: 60\nhorizon: 6\nnodes: 40\nsensor: {range: 10, rays: 32}\n"
+                           "world: {maps: ['" +
+                               dir.file("map.pgm") +
+                               "'], resolution: 0.5}\n"
+                               "eval: {node_sets: 3, snapshot_steps: [1]}\ntravel: {cost: geodesic}\n"
+                               "policies: [unobserved_voxel, random, oracle]\n");
+  ASSERT_EQ(explore_test::run_explore(
+                dir, "eval --config '" + dir.file("c.yaml") + "' --episodes --out '" + dir.file("geo") + "'"),
+            0)
       << explore_test::read_text(dir.file("err.txt"));
-  ASSERT_EQ(explore_test::run_explore(dir, "replay --run '" + dir.file("geo") + "'"), 0) << explore_test::read_text(dir.file("err.txt"));
+  ASSERT_EQ(explore_test::run_explore(dir, "replay --run '" + dir.file("geo") + "'"), 0)
+      << explore_test::read_text(dir.file("err.txt"));
   EXPECT_NE(explore_test::read_text(dir.file("out.txt")).find("9 of 9 episodes reproduced exactly"), std::string::npos)
       << explore_test::read_text(dir.file("out.txt"));
   // Each step's cost is the geodesic table's entry, so the path never passes through the wall, and the

@@ -49,7 +49,8 @@ Truth setup_2d(std::uint64_t seed, int nodes = 60) {
   return s;
 }
 
-std::shared_ptr<const HallucinationPool> pool_of(const SensorConfig& sensor, std::vector<std::shared_ptr<const World>> worlds) {
+std::shared_ptr<const HallucinationPool> pool_of(const SensorConfig& sensor,
+                                                 std::vector<std::shared_ptr<const World>> worlds) {
   auto pool = std::make_shared<HallucinationPool>();
   pool->sensor = sensor;
   pool->oracle.replan = false;  // the training labels' default
@@ -142,7 +143,8 @@ TEST(HallucinatingOracle, WorldsThatContradictTheMeasurementsLoseWeight) {
   }
   ASSERT_GE(wrong_mass.size(), 3u);
   for (std::size_t t = 1; t < wrong_mass.size(); ++t)
-    EXPECT_LE(wrong_mass[t], wrong_mass[t - 1] + 1e-12) << "the true world never loses weight to worlds the rays contradict";
+    EXPECT_LE(wrong_mass[t], wrong_mass[t - 1] + 1e-12)
+        << "the true world never loses weight to worlds the rays contradict";
   EXPECT_LT(wrong_mass.back(), 1e-6);
   const auto d = policy.diagnostics();
   ASSERT_EQ(d.size(), 4u);
@@ -153,8 +155,8 @@ TEST(HallucinatingOracle, WorldsThatContradictTheMeasurementsLoseWeight) {
 
 /// The hallucinating oracle's choices on `instance`, and every cell its visited nodes measured.
 std::vector<int> hallucinated_choices(const ProblemInstance& instance, const EpisodeConfig& cfg,
-                                      const std::shared_ptr<const HallucinationPool>& pool, std::vector<std::uint8_t>* seen,
-                                      const HallucinationSettings& settings = {}) {
+                                      const std::shared_ptr<const HallucinationPool>& pool,
+                                      std::vector<std::uint8_t>* seen, const HallucinationSettings& settings = {}) {
   HallucinatingOraclePolicy policy(pool, settings);
   Episode ep(instance, cfg);
   Rng rng(1);
@@ -162,7 +164,7 @@ std::vector<int> hallucinated_choices(const ProblemInstance& instance, const Epi
   auto mark = [&](int node) {
     if (seen)
       instance.views[static_cast<std::size_t>(node)].for_each_measured([&](std::uint32_t c) { (*seen)[c] = 1; },
-                                                                        [&](std::uint32_t c) { (*seen)[c] = 1; });
+                                                                       [&](std::uint32_t c) { (*seen)[c] = 1; });
   };
   mark(0);
   while (ep.step < cfg.horizon) {
@@ -190,7 +192,8 @@ class EveryPosterior : public ::testing::TestWithParam<Posterior> {
     return h;
   }
 };
-INSTANTIATE_TEST_SUITE_P(HallucinatingOracle, EveryPosterior, ::testing::Values(Posterior::Reweight, Posterior::Composite),
+INSTANTIATE_TEST_SUITE_P(HallucinatingOracle, EveryPosterior,
+                         ::testing::Values(Posterior::Reweight, Posterior::Composite),
                          [](const auto& info) { return std::string(posterior_name(info.param)); });
 
 TEST_P(EveryPosterior, ItsChoicesDoNotChangeWhenCellsTheRobotNeverObservedChange) {
@@ -212,8 +215,10 @@ TEST_P(EveryPosterior, ItsChoicesDoNotChangeWhenCellsTheRobotNeverObservedChange
     std::size_t flipped = 0;
     for (std::size_t c = 0; c < other.cells.size(); ++c) {
       if (keep[c]) continue;
-      if (other.cells[c] == CellState::Free) other.cells[c] = CellState::Occupied, ++flipped;
-      else if (other.cells[c] == CellState::Occupied) other.cells[c] = CellState::Free, ++flipped;
+      if (other.cells[c] == CellState::Free)
+        other.cells[c] = CellState::Occupied, ++flipped;
+      else if (other.cells[c] == CellState::Occupied)
+        other.cells[c] = CellState::Free, ++flipped;
     }
     ASSERT_GT(flipped, other.cells.size() / 4) << "most of the world was never observed";
     const ProblemInstance changed =
@@ -264,8 +269,9 @@ TEST(HallucinatingOracle, ACompositeSampleAgreesWithEveryObservedCellAndIsTheSam
       std::vector<std::uint8_t> covered(fresh.object_count(), 0);
       for (int node : ep.path) cover_node(fresh, covered, node);
       for (std::size_t j = 0; j < feasible.size(); ++j)
-        want[j] += 0.25 * static_cast<double>(oracle_q_gain(fresh, covered, ep.visited, ep.current(), ep.config.budget,
-                                                            ep.cost, ep.config.horizon - ep.step, feasible[j], pool->oracle)) /
+        want[j] += 0.25 *
+                   static_cast<double>(oracle_q_gain(fresh, covered, ep.visited, ep.current(), ep.config.budget,
+                                                     ep.cost, ep.config.horizon - ep.step, feasible[j], pool->oracle)) /
                    static_cast<double>(fresh.coverable);
     }
     ASSERT_EQ(policy.values().size(), want.size());
@@ -368,7 +374,8 @@ sensor: {range: 25, rays: 32}
 eval: {worlds: 2, node_sets: 2}
 policies: [hallucinating_oracle]
 hallucinating_oracle: {pool_size: 6}
-)", "test");
+)",
+                                           "test");
     t.apply_override("threads=" + std::to_string(threads));
     t.apply_override("hallucinating_oracle.threads=" + std::to_string(inner));
     t.apply_override(std::string("hallucinating_oracle.posterior=") + posterior_name(GetParam()));
@@ -386,7 +393,8 @@ TEST(PriorPool, WorldsComeFromThePriorStreamAndLieInTheEvaluatedGrid) {
   ConfigTree t = ConfigTree::from_string(R"(world: {generator: poisson_disks, width: 90, height: 70}
 policies: [hallucinating_oracle]
 hallucinating_oracle: {pool_size: 3}
-)", "test");
+)",
+                                         "test");
   const ExperimentConfig c = read_experiment(t);
   auto worlds = build_worlds(c);
   const auto pool = build_prior_pool(c, worlds);

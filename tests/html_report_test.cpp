@@ -48,8 +48,13 @@ nlohmann::json decode_data_file(const std::string& path, const std::string& kind
 }
 
 TEST(Encode, Base64MatchesRfc4648AndGzipRoundTrips) {
-  const std::pair<const char*, const char*> vectors[] = {
-      {"", ""}, {"f", "Zg=="}, {"fo", "Zm8="}, {"foo", "Zm9v"}, {"foob", "Zm9vYg=="}, {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+  const std::pair<const char*, const char*> vectors[] = {{"", ""},
+                                                         {"f", "Zg=="},
+                                                         {"fo", "Zm8="},
+                                                         {"foo", "Zm9v"},
+                                                         {"foob", "Zm9vYg=="},
+                                                         {"fooba", "Zm9vYmE="},
+                                                         {"foobar", "Zm9vYmFy"}};
   for (const auto& [plain, coded] : vectors) {
     EXPECT_EQ(base64_encode(plain), coded);
     EXPECT_EQ(base64_decode(coded), plain);
@@ -111,11 +116,14 @@ TEST(EpisodeTrace, ItsDeltasRebuildTheBeliefAndTheCoverageOfEveryDecision) {
     // The snapshot after k actions is the belief the deltas must give.
     const auto& p = result.snapshots[k].probability;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (level[i] < 0) ASSERT_EQ(p[i], prior) << "cell " << i << " after " << k << " actions: never in a delta";
-      else ASSERT_EQ(level[i], belief_level(p[i])) << "cell " << i << " after " << k << " actions";
+      if (level[i] < 0)
+        ASSERT_EQ(p[i], prior) << "cell " << i << " after " << k << " actions: never in a delta";
+      else
+        ASSERT_EQ(level[i], belief_level(p[i])) << "cell " << i << " after " << k << " actions";
     }
     if (k > 0) {
-      EXPECT_NEAR(states[k]["cumulative"].get<double>(), result.cumulative_reward[k - 1], 1e-6) << "6 significant digits";
+      EXPECT_NEAR(states[k]["cumulative"].get<double>(), result.cumulative_reward[k - 1], 1e-6)
+          << "6 significant digits";
       EXPECT_EQ(static_cast<long long>(covered_count),
                 std::llround(result.cumulative_reward[k - 1] * static_cast<double>(instance.coverable)));
     }
@@ -135,7 +143,8 @@ TEST(EpisodeTrace, ItsDeltasRebuildTheBeliefAndTheCoverageOfEveryDecision) {
     const auto metric_nodes = undelta(d["metrics"]["nodes"]);
     EXPECT_EQ(d["metrics"]["values"].size(), metric_nodes.size() * kMetricCount);
     for (long long n : metric_nodes) has_metrics[static_cast<std::size_t>(n)] = 1;
-    for (long long n : feasible) EXPECT_TRUE(has_metrics[static_cast<std::size_t>(n)]) << "every feasible node's metrics are known";
+    for (long long n : feasible)
+      EXPECT_TRUE(has_metrics[static_cast<std::size_t>(n)]) << "every feasible node's metrics are known";
     if (k == 0) {
       EXPECT_EQ(metric_nodes.size(), feasible.size());
     }
@@ -173,8 +182,7 @@ policies: [average_entropy, random]
 )";
 
 TEST(HtmlReport, EvalWritesThePageAndOneDataFilePerEpisodeAndWorld) {
-  if (report_page_template().empty())
-    GTEST_SKIP() << "this build has no report page: " << report_page_missing_reason();
+  if (report_page_template().empty()) GTEST_SKIP() << "this build has no report page: " << report_page_missing_reason();
   TempDir dir("html_report");
   write_text(dir.file("config.yaml"), kReportConfig);
   EvaluationOptions options;
@@ -207,7 +215,8 @@ TEST(HtmlReport, EvalWritesThePageAndOneDataFilePerEpisodeAndWorld) {
     EXPECT_EQ(ep["format"], 1);
     EXPECT_EQ(ep["policy"], episodes[e]["policy"]);
     EXPECT_EQ(ep["path"], episodes[e]["path"]);
-    EXPECT_EQ(entry["bytes"].get<std::size_t>(), std::filesystem::file_size(dir.file("run/" + entry["file"].get<std::string>())));
+    EXPECT_EQ(entry["bytes"].get<std::size_t>(),
+              std::filesystem::file_size(dir.file("run/" + entry["file"].get<std::string>())));
     EXPECT_EQ(ep["decisions"][0]["scores"].is_null(), ep["policy"] == "random") << "random does not score nodes";
   }
 

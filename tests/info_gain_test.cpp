@@ -199,8 +199,8 @@ TEST(InfoGain, ProximityCountSumsWeightsOfUnknownCells) {
 }
 
 TEST(InfoGain, MetricNames) {
-  const char* names[] = {"average_entropy",   "occlusion_aware",   "unobserved_voxel", "rear_side_voxel",
-                         "rear_side_entropy", "proximity_count",   "unknown_count"};
+  const char* names[] = {"average_entropy",   "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
+                         "rear_side_entropy", "proximity_count", "unknown_count"};
   ASSERT_EQ(explore::kMetricCount, 7);
   for (int i = 0; i < explore::kMetricCount; ++i) {
     EXPECT_STREQ(explore::metric_name(static_cast<Metric>(i)), names[i]);
@@ -229,7 +229,8 @@ explore::ProblemInstance laser_instance(const char* generator, int world_seed, i
   explore::GeneratorConfig gen(generator);
   gen.width = gen.height = 120;
   auto world = std::make_shared<const explore::World>(explore::generate_world(gen, world_seed));
-  return explore::build_instance(world, explore::sample_nodes(*world, nodes, node_seed), explore::LaserConfig{}, "walk");
+  return explore::build_instance(world, explore::sample_nodes(*world, nodes, node_seed), explore::LaserConfig{},
+                                 "walk");
 }
 
 TEST(InfoGain, PluginWalkEqualsTheHandFusedLoopBitForBit) {
@@ -267,7 +268,7 @@ TEST(InfoGain, RearSideEntropyOfLongRaysWithManyUnknownRuns) {
     const double p = ps.size() % 2 ? 0.1 : 0.21 + 0.09 * rng.uniform();  // free, or unknown
     for (std::size_t k = 1 + rng.index(7); k > 0; --k) ps.push_back(p);
   }
-  ps[699] = ps[3699] = 0.9;  // the occupied ends
+  ps[699] = ps[3699] = 0.9;   // the occupied ends
   ps[698] = ps[3698] = 0.45;  // entered from an unknown cell
   const EvidenceGrid b = belief_of(ps);
   std::vector<std::uint32_t> first(700), second(3000);
@@ -289,9 +290,14 @@ TEST(InfoGain, ClassAtTheThresholdsIsTheFloatComparison) {
   // hand-fused loop's, which compares the floats.
   const EvidenceGrid probe = belief_of({0.5});
   const float free_below = probe.free_below(), occupied_above = probe.occupied_above();
-  const std::vector<float> edges = {0.0f, free_below, std::nextafter(free_below, 0.0f), std::nextafter(free_below, 1.0f),
-                                    occupied_above, std::nextafter(occupied_above, 0.0f),
-                                    std::nextafter(occupied_above, 1.0f), 1.0f};
+  const std::vector<float> edges = {0.0f,
+                                    free_below,
+                                    std::nextafter(free_below, 0.0f),
+                                    std::nextafter(free_below, 1.0f),
+                                    occupied_above,
+                                    std::nextafter(occupied_above, 0.0f),
+                                    std::nextafter(occupied_above, 1.0f),
+                                    1.0f};
   int unknown_count = 0;
   while (std::string(explore::metric_name(unknown_count)) != "unknown_count") ++unknown_count;
   for (float last : edges) {
@@ -302,7 +308,8 @@ TEST(InfoGain, ClassAtTheThresholdsIsTheFloatComparison) {
       const GainVector g = explore::evaluate_gain(b, view);
       const auto want = explore_reference::hand_fused_six(b, view);
       for (int k = 0; k < 6; ++k)
-        ASSERT_EQ(std::memcmp(&g[k], &want[k], sizeof(double)), 0) << "metric " << k << ", p " << before << ", " << last;
+        ASSERT_EQ(std::memcmp(&g[k], &want[k], sizeof(double)), 0)
+            << "metric " << k << ", p " << before << ", " << last;
       const bool before_unknown = before >= free_below && before <= occupied_above;
       const bool last_walked_unknown = before <= occupied_above && last >= free_below && last <= occupied_above;
       EXPECT_EQ(g[unknown_count], 1.0 + 2 * before_unknown + last_walked_unknown) << before << ", " << last;
@@ -363,7 +370,8 @@ TEST(InfoGain, BothRayFormsWalkAsThePlainListsBitForBit) {
   explore::Rng rng(4);
   std::vector<std::vector<std::uint32_t>> rays(300);
   for (auto& ray : rays)
-    for (std::size_t k = rng.index(40); k > 0; --k) ray.push_back(static_cast<std::uint32_t>(rng.index(world->cells.size())));
+    for (std::size_t k = rng.index(40); k > 0; --k)
+      ray.push_back(static_cast<std::uint32_t>(rng.index(world->cells.size())));
   const NodeView plain = view_of(rays);
   ASSERT_FALSE(plain.cells.coded());
   expect_walk_of_lists(belief, plain);

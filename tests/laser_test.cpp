@@ -18,8 +18,8 @@ using explore::NodeView;
 using explore::Pose;
 using explore::World;
 using explore_test::free_world;
-using explore_test::set_cell;
 using explore_test::kPi;
+using explore_test::set_cell;
 
 /// One ray exactly along the heading: with rays = 1 the only angle is heading − fov/2 + fov/2 = heading.
 LaserConfig single_ray(double range) {
@@ -30,11 +30,14 @@ LaserConfig single_ray(double range) {
   return c;
 }
 
-std::vector<std::uint32_t> free_cells(const NodeView& v, const World& w) { return v.measured_cells(w.geometry.size()).free; }
+std::vector<std::uint32_t> free_cells(const NodeView& v, const World& w) {
+  return v.measured_cells(w.geometry.size()).free;
+}
 
 std::vector<std::uint32_t> row_cells(const World& w, int from, int to, int cy) {
   std::vector<std::uint32_t> out;
-  for (int cx = from; from <= to ? cx <= to : cx >= to; cx += from <= to ? 1 : -1) out.push_back(w.geometry.index(cx, cy));
+  for (int cx = from; from <= to ? cx <= to : cx >= to; cx += from <= to ? 1 : -1)
+    out.push_back(w.geometry.index(cx, cy));
   return out;
 }
 

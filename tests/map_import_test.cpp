@@ -135,13 +135,18 @@ void expect_load_error(const std::string& path, const std::string& needle) {
 TEST(MapImport, BadFilesThrowInputErrorNamingFileAndField) {
   TempDir dir("map_bad");
   write_pgm_p5(dir.file("m.pgm"), kImage);
-  write_text(dir.file("nores.yaml"), "image: m.pgm\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  write_text(dir.file("nores.yaml"),
+             "image: m.pgm\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   expect_load_error(dir.file("nores.yaml"), "resolution");
-  write_text(dir.file("noimage.yaml"), "resolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  write_text(dir.file("noimage.yaml"),
+             "resolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   expect_load_error(dir.file("noimage.yaml"), "image");
-  write_text(dir.file("scale.yaml"), yaml_text("m.pgm", "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: scale\n"));
+  write_text(dir.file("scale.yaml"),
+             yaml_text("m.pgm", "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: scale\n"));
   expect_load_error(dir.file("scale.yaml"), "mode");
-  write_text(dir.file("yaw.yaml"), "image: m.pgm\nresolution: 1\norigin: [0, 0, 0.5]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  write_text(
+      dir.file("yaw.yaml"),
+      "image: m.pgm\nresolution: 1\norigin: [0, 0, 0.5]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   expect_load_error(dir.file("yaw.yaml"), "origin");
   write_text(dir.file("trunc.pgm"), "P5\n10 10\n255\n" + std::string(50, static_cast<char>(254)));
   expect_load_error(dir.file("trunc.pgm"), "trunc.pgm");

@@ -71,13 +71,18 @@ class Mpi : public ::testing::Test {
 };
 
 TEST_F(Mpi, EvalWithTwoAndThreeRanksMatchesOneProcessBitForBit) {
-  const std::string common = " eval --config '" + dir.file("c.yaml") + "' --episodes --set policies=[average_entropy,random,greedy,oracle,hallucinating_oracle] --set hallucinating_oracle.pool_size=5";
-  ASSERT_EQ(run(std::string("'") + EXPLORE_BINARY + "'" + common + " --threads 2 --out '" + dir.file("one") + "'", dir.file("one.log")), 0)
+  const std::string common = " eval --config '" + dir.file("c.yaml") +
+                             "' --episodes --set policies=[average_entropy,random,greedy,oracle,hallucinating_oracle] "
+                             "--set hallucinating_oracle.pool_size=5";
+  ASSERT_EQ(run(std::string("'") + EXPLORE_BINARY + "'" + common + " --threads 2 --out '" + dir.file("one") + "'",
+                dir.file("one.log")),
+            0)
       << read_text(dir.file("one.log"));
   const auto one = nlohmann::json::parse(read_text(dir.file("one") + "/results.json"));
   for (int np : {2, 3}) {
     const std::string out = dir.file("np" + std::to_string(np));
-    ASSERT_EQ(run(mpirun(np) + common + " --threads 1 --out '" + out + "'", out + ".log"), 0) << read_text(out + ".log");
+    ASSERT_EQ(run(mpirun(np) + common + " --threads 1 --out '" + out + "'", out + ".log"), 0)
+        << read_text(out + ".log");
     const auto many = nlohmann::json::parse(read_text(out + "/results.json"));
     EXPECT_EQ(one["policies"], many["policies"]) << np << " ranks";
     EXPECT_EQ(read_text(dir.file("one") + "/episodes.jsonl"), read_text(out + "/episodes.jsonl")) << np << " ranks";
@@ -92,7 +97,9 @@ TEST_F(Mpi, EvalWithTwoAndThreeRanksMatchesOneProcessBitForBit) {
 
 TEST_F(Mpi, TrainWithTwoRanksGivesTheSameModelAndDataAsOneProcess) {
   const std::string common = " train --config '" + dir.file("c.yaml") + "'";
-  ASSERT_EQ(run(std::string("'") + EXPLORE_BINARY + "'" + common + " --threads 2 --out '" + dir.file("one") + "'", dir.file("one.log")), 0)
+  ASSERT_EQ(run(std::string("'") + EXPLORE_BINARY + "'" + common + " --threads 2 --out '" + dir.file("one") + "'",
+                dir.file("one.log")),
+            0)
       << read_text(dir.file("one.log"));
   ASSERT_EQ(run(mpirun(2) + common + " --threads 1 --out '" + dir.file("two") + "'", dir.file("two.log")), 0)
       << read_text(dir.file("two.log"));
@@ -131,7 +138,9 @@ pid_t find_rank(pid_t launcher, int rank) {
 TEST_F(Mpi, AKilledRankFailsTheRunAndResumeFinishesWithTheSameModel) {
   const std::string cfg = dir.file("c.yaml"), ref = dir.file("ref"), run_dir = dir.file("run");
   const std::string sets = " --set train.iterations=6";
-  ASSERT_EQ(run(std::string("'") + EXPLORE_BINARY + "' train --config '" + cfg + "' --out '" + ref + "'" + sets, dir.file("ref.log")), 0);
+  ASSERT_EQ(run(std::string("'") + EXPLORE_BINARY + "' train --config '" + cfg + "' --out '" + ref + "'" + sets,
+                dir.file("ref.log")),
+            0);
   const pid_t launcher = fork();
   ASSERT_GE(launcher, 0);
   if (launcher == 0) {
@@ -161,7 +170,8 @@ TEST_F(Mpi, AKilledRankFailsTheRunAndResumeFinishesWithTheSameModel) {
   if (iterations_done() >= 6) GTEST_SKIP() << "the run finished before the kill landed";
   EXPECT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "mpirun must fail when a rank dies:\n" << log;
   EXPECT_NE(log.find("signal 9"), std::string::npos) << "mpirun names the killed rank's signal:\n" << log;
-  ASSERT_EQ(run(mpirun(2) + " train --resume '" + run_dir + "'", dir.file("resume.log")), 0) << read_text(dir.file("resume.log"));
+  ASSERT_EQ(run(mpirun(2) + " train --resume '" + run_dir + "'", dir.file("resume.log")), 0)
+      << read_text(dir.file("resume.log"));
   EXPECT_EQ(read_text(ref + "/model.bin"), read_text(run_dir + "/model.bin"));
   EXPECT_EQ(read_text(ref + "/dataset.bin"), read_text(run_dir + "/dataset.bin"));
 }

@@ -53,7 +53,8 @@ TEST(OfficeRoom, IsARoomOfFurnitureWithOutsideBeyondItsWalls) {
     const auto& g = w.geometry;
     // Inside the walls every column above the floor is Free or Occupied; beyond them all Outside.
     const Box inside = bounds_of(w, CellState::Free);
-    const double room_w = (inside.x1 - inside.x0 + 1) * g.resolution, room_d = (inside.y1 - inside.y0 + 1) * g.resolution;
+    const double room_w = (inside.x1 - inside.x0 + 1) * g.resolution,
+                 room_d = (inside.y1 - inside.y0 + 1) * g.resolution;
     EXPECT_GE(room_w, config.get("room_width_min") - 2 * g.resolution) << seed;
     EXPECT_LE(room_w, config.get("room_width_max") + g.resolution) << seed;
     EXPECT_GE(room_d, config.get("room_depth_min") - 2 * g.resolution) << seed;
@@ -62,7 +63,8 @@ TEST(OfficeRoom, IsARoomOfFurnitureWithOutsideBeyondItsWalls) {
       for (int y = 0; y < g.height; ++y)
         for (int x = 0; x < g.width; ++x) {
           const bool in = x >= inside.x0 && x <= inside.x1 && y >= inside.y0 && y <= inside.y1;
-          ASSERT_EQ(w.at(x, y, z) == CellState::Outside, !in) << "seed " << seed << " voxel " << x << " " << y << " " << z;
+          ASSERT_EQ(w.at(x, y, z) == CellState::Outside, !in)
+              << "seed " << seed << " voxel " << x << " " << y << " " << z;
         }
     for (int i = 0; i < g.width * g.height; ++i) ASSERT_EQ(w.cells[i], CellState::Outside) << "the floor layer";
     // Several pieces of furniture, none taller than the tallest shelf allowed.
@@ -133,9 +135,11 @@ TEST(ViewPlacement, EachPlacementReadsItsKeysAndRefusesTheOthers) {
   explore_test::expect_input_error([&] { read(base + "views:\n  placement: inside\n"); }, "must be ring or free_space");
   explore_test::expect_input_error([&] { read(base + "views:\n  placement: free_space\n  radius_min: 1\n"); },
                                    "views.radius_min");
-  explore_test::expect_input_error([&] { read(base + "views:\n  clearance: 0.3\n"); }, "does not apply to views.placement: ring");
+  explore_test::expect_input_error([&] { read(base + "views:\n  clearance: 0.3\n"); },
+                                   "does not apply to views.placement: ring");
   explore_test::expect_input_error(
-      [&] { read(base + "views:\n  placement: free_space\n  pitch_min_deg: 40\n  pitch_max_deg: 20\n"); }, "pitch_min_deg");
+      [&] { read(base + "views:\n  placement: free_space\n  pitch_min_deg: 40\n  pitch_max_deg: 20\n"); },
+      "pitch_min_deg");
 }
 
 }  // namespace

@@ -27,7 +27,9 @@ TEST(Route, ApproximationIsCloseToBruteForceOnSmallSets) {
     const int n = 2 + static_cast<int>(rng.index(6));  // 2..7 nodes plus the start
     std::vector<std::pair<double, double>> pts(n + 1);
     for (auto& p : pts) p = {rng.uniform(0, 100), rng.uniform(0, 100)};
-    const DistanceFn d = [&](int a, int b) { return std::hypot(pts[a].first - pts[b].first, pts[a].second - pts[b].second); };
+    const DistanceFn d = [&](int a, int b) {
+      return std::hypot(pts[a].first - pts[b].first, pts[a].second - pts[b].second);
+    };
     std::vector<int> nodes;
     for (int i = 1; i <= n; ++i) nodes.push_back(i);
     const auto route = approximate_path(0, nodes, d);
@@ -46,7 +48,9 @@ TEST(Route, TwoOptNeverLengthensAndFixesACrossing) {
   // Square corners visited in a crossing order from (0,0): 0 -> (1,1) -> (1,0) -> (0,1) is worse than
   // 0 -> (1,0) -> (1,1) -> (0,1).
   const std::vector<std::pair<double, double>> pts = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
-  const DistanceFn d = [&](int a, int b) { return std::hypot(pts[a].first - pts[b].first, pts[a].second - pts[b].second); };
+  const DistanceFn d = [&](int a, int b) {
+    return std::hypot(pts[a].first - pts[b].first, pts[a].second - pts[b].second);
+  };
   std::vector<int> route = {1, 2, 3};
   const double before = path_length(0, route, d);
   const double after = two_opt(0, route, d);
@@ -283,7 +287,8 @@ double route_length(const ProblemInstance& inst, const std::vector<int>& route) 
 }
 
 /// A plan is what its route says and respects B and T, with distinct unvisited nodes.
-void expect_valid_plan(const ProblemInstance& inst, const OraclePlan& plan, double budget, int steps, const char* what) {
+void expect_valid_plan(const ProblemInstance& inst, const OraclePlan& plan, double budget, int steps,
+                       const char* what) {
   ASSERT_LE(static_cast<int>(plan.route.size()), steps) << what;
   ASSERT_LE(route_length(inst, plan.route), budget) << what;
   ASSERT_EQ(plan.gain, coverage_of(inst, plan.route)) << what;

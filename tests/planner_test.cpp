@@ -28,10 +28,10 @@ using explore_test::run_explore;
 using explore_test::TempDir;
 using explore_test::write_text;
 
-
 std::string map_config(const std::string& map) {
   return "seed: 11\nbudget: 30\nhorizon: 6\nnodes: 40\nsensor:\n  range: 6\n  rays: 48\n  fov_deg: 120\n"
-         "world:\n  maps: ['" + map + "']\n  resolution: 0.2\neval:\n  node_sets: 2\n  snapshot_steps: [1]\n";
+         "world:\n  maps: ['" +
+         map + "']\n  resolution: 0.2\neval:\n  node_sets: 2\n  snapshot_steps: [1]\n";
 }
 
 Pose pose_of(const nlohmann::json& v) { return Pose{v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
@@ -75,10 +75,11 @@ TEST(Planner, DrivenByScansOnAMapChoosesExactlyTheViewsEvalRecords) {
   const std::string model = "explore:" + dir.file("t") + "/model.bin";
   const std::string run = dir.file("run");
   // Straight-line travel, as the online planner measures it (an imported map's default is geodesic).
-  ASSERT_EQ(run_explore(dir, "eval --config '" + dir.file("map.yaml") + "' --episodes --set travel.cost=euclidean --out '" +
-                                 run + "' --set \"policies=[average_entropy,unobserved_voxel,proximity_count,random," +
-                                 model + "]\""),
-            0)
+  ASSERT_EQ(
+      run_explore(dir, "eval --config '" + dir.file("map.yaml") + "' --episodes --set travel.cost=euclidean --out '" +
+                           run + "' --set \"policies=[average_entropy,unobserved_voxel,proximity_count,random," +
+                           model + "]\""),
+      0)
       << read_text(dir.file("err.txt"));
 
   // The simulated robot's world: the map itself, as eval loads it.
@@ -253,22 +254,64 @@ TEST(Planner, ReadsTheShippedConfigurations) {
   EXPECT_EQ(p.config().policy, "proximity_count");
   EXPECT_TRUE(p.config().outside.empty());
   expect_input_error(
-      [] { Planner::from_config_file(std::string(EXPLORE_SOURCE_DIR) + "/configs/quickstart.yaml", {"planner.policy=oracle"}); },
+      [] {
+        Planner::from_config_file(std::string(EXPLORE_SOURCE_DIR) + "/configs/quickstart.yaml",
+                                  {"planner.policy=oracle"});
+      },
       "ground truth");
   expect_input_error(
-      [] { Planner::from_config_file(std::string(EXPLORE_SOURCE_DIR) + "/configs/quickstart.yaml", {"travel.cost=geodesic"}); },
+      [] {
+        Planner::from_config_file(std::string(EXPLORE_SOURCE_DIR) + "/configs/quickstart.yaml",
+                                  {"travel.cost=geodesic"});
+      },
       "travel.cost");
 }
 
 TEST(Planner, RefusesBadInputWithTheFieldNamed) {
   explore::PlannerConfig c;
   c.grid.width = 10, c.grid.height = 10;
-  expect_input_error([&] { auto d = c; d.policy = "oracle"; Planner p(d); }, "ground truth");
-  expect_input_error([&] { auto d = c; d.policy = "nope"; Planner p(d); }, "unknown policy 'nope'");
-  expect_input_error([&] { auto d = c; d.policy = "explore:/no/such/model.bin"; Planner p(d); }, "/no/such/model.bin");
-  expect_input_error([&] { auto d = c; d.grid.resolution = 0; Planner p(d); }, "grid.resolution");
-  expect_input_error([&] { auto d = c; d.outside.assign(7, 0); Planner p(d); }, "outside");
-  expect_input_error([&] { auto d = c; d.sensor = explore::CameraConfig{}; Planner p(d); }, "sensor.type");
+  expect_input_error(
+      [&] {
+        auto d = c;
+        d.policy = "oracle";
+        Planner p(d);
+      },
+      "ground truth");
+  expect_input_error(
+      [&] {
+        auto d = c;
+        d.policy = "nope";
+        Planner p(d);
+      },
+      "unknown policy 'nope'");
+  expect_input_error(
+      [&] {
+        auto d = c;
+        d.policy = "explore:/no/such/model.bin";
+        Planner p(d);
+      },
+      "/no/such/model.bin");
+  expect_input_error(
+      [&] {
+        auto d = c;
+        d.grid.resolution = 0;
+        Planner p(d);
+      },
+      "grid.resolution");
+  expect_input_error(
+      [&] {
+        auto d = c;
+        d.outside.assign(7, 0);
+        Planner p(d);
+      },
+      "outside");
+  expect_input_error(
+      [&] {
+        auto d = c;
+        d.sensor = explore::CameraConfig{};
+        Planner p(d);
+      },
+      "sensor.type");
   Planner p(c);
   expect_input_error([&] { p.next_view(Pose{}, 10, 1); }, "candidates: none set");
   p.set_candidates({{1, 1, 0}, {5, 5, 0}});
@@ -333,7 +376,8 @@ TEST(Planner, IntegratesDepthImagesIn3D) {
   // The wall's voxel straight ahead is occupied evidence, the air before it free evidence.
   EXPECT_GT(planner.belief().probability(g.index(30, 20, 10)), 0.5);
   EXPECT_LT(planner.belief().probability(g.index(26, 20, 10)), 0.5);
-  EXPECT_EQ(planner.belief().probability(g.index(10, 20, 10)), static_cast<float>(c.episode.belief.prior));  // behind the camera
+  EXPECT_EQ(planner.belief().probability(g.index(10, 20, 10)),
+            static_cast<float>(c.episode.belief.prior));  // behind the camera
   // A view into the unseen half of the room sees cells of higher entropy on average than one facing the
   // wall it has just seen.
   planner.set_candidates({{1.2, 1.0, 3.14159, 0.5}, {1.25, 1.0, 0.0, 0.5}});
@@ -344,7 +388,8 @@ TEST(Planner, IntegratesDepthImagesIn3D) {
   expect_input_error([&] { planner.integrate(explore::DepthImage{}, eye); }, "depth: image of 0 x 0");
   explore::PlannerConfig flat;
   flat.grid.width = flat.grid.height = 10;
-  expect_input_error([&] { Planner(flat).integrate(explore::PointCloud{}, eye); }, "cloud: a point cloud needs a 3D planner");
+  expect_input_error([&] { Planner(flat).integrate(explore::PointCloud{}, eye); },
+                     "cloud: a point cloud needs a 3D planner");
   expect_input_error([&] { planner.integrate(explore::LaserScan{}, eye); }, "2D planner");
 }
 
@@ -377,14 +422,16 @@ TEST(Planner, IntegratesPointCloudsLikeTheDepthImageTheyCameFrom) {
     differ += a != b || (from_image.belief().probability(i) < 0.5) != (from_cloud.belief().probability(i) < 0.5);
   }
   EXPECT_GT(hits, 50u);
-  EXPECT_LE(differ, hits / 100) << "of " << hits << " hit voxels";  // (0 here; rounding at voxel boundaries could differ)
+  EXPECT_LE(differ, hits / 100) << "of " << hits
+                                << " hit voxels";  // (0 here; rounding at voxel boundaries could differ)
   // A point beyond max_range clears its ray to max_range and hits nothing.
   c.grid.width = 100;
   Planner far(c);
   far.integrate(explore::PointCloud{{{4.0, 0.0, 0.0}}}, Pose{0.1, 1.0, 0.0, 0.5});
   const auto& g = far.belief().geometry();
   EXPECT_LT(far.belief().probability(g.index(50, 20, 10)), 0.5);  // 2.5 m ahead: seen free
-  EXPECT_EQ(far.belief().probability(g.index(70, 20, 10)), static_cast<float>(c.episode.belief.prior));  // 3.5 m: unseen
+  EXPECT_EQ(far.belief().probability(g.index(70, 20, 10)),
+            static_cast<float>(c.episode.belief.prior));  // 3.5 m: unseen
 }
 
 }  // namespace

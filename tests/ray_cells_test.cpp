@@ -58,7 +58,8 @@ void expect_reads(const RayCells& rays, const Lists& want) {
       EXPECT_EQ(lead, e - b > RayCells::kLead ? b + RayCells::kLead : e - 1);
       EXPECT_EQ(form.lead(r), want.cells[lead]);
       std::uint32_t c = form.first(r);
-      for (std::uint32_t i = b; i < e; c = form.next(c, ++i)) ASSERT_EQ(c, want.cells[i]) << "ray " << r << " position " << i;
+      for (std::uint32_t i = b; i < e; c = form.next(c, ++i))
+        ASSERT_EQ(c, want.cells[i]) << "ray " << r << " position " << i;
       std::uint32_t from_lead = form.lead(r);
       for (std::uint32_t i = lead; i < e; from_lead = form.next(from_lead, ++i)) ASSERT_EQ(from_lead, want.cells[i]);
     }

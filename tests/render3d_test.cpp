@@ -40,8 +40,10 @@ std::shared_ptr<World> box_world() {
     for (int cy = 0; cy < kH; ++cy)
       for (int cx = 0; cx < kW; ++cx) {
         CellState& c = w->cells[g.index(cx, cy, cz)];
-        if (cz == 0) c = CellState::Outside;
-        else if (in_box(cx, cy, cz)) c = CellState::Occupied;
+        if (cz == 0)
+          c = CellState::Outside;
+        else if (in_box(cx, cy, cz))
+          c = CellState::Occupied;
       }
   w->source = "hand-built box";
   return w;

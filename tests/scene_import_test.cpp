@@ -461,8 +461,8 @@ TEST(SceneImportScale, AFileInMillimetresGivesTheWorldOfTheSameFileInMetres) {
   for (const Vec3& p : cloud) cloud_cm.push_back({p[0] * 100, p[1] * 100, p[2] * 100});
   write_ply_points(dir.file("m.ply"), cloud);
   write_ply_points(dir.file("cm.ply"), cloud_cm);
-  for (const auto& [metres, scaled, unit] : {std::tuple<const char*, const char*, const char*>{"m.stl", "mm.stl", "mm"},
-                                             {"m.ply", "cm.ply", "cm"}}) {
+  for (const auto& [metres, scaled, unit] :
+       {std::tuple<const char*, const char*, const char*>{"m.stl", "mm.stl", "mm"}, {"m.ply", "cm.ply", "cm"}}) {
     SCOPED_TRACE(scaled);
     SceneImportConfig cfg = config(0.1, 0.5);
     const World a = explore::load_scene(dir.file(metres), cfg);
@@ -477,11 +477,14 @@ TEST(SceneImportScale, AFileInMillimetresGivesTheWorldOfTheSameFileInMetres) {
     EXPECT_NEAR(a.geometry.origin_z, b.geometry.origin_z, 1e-6);
   }
   // Without the scale, the millimetre box is a grid of about 10^10 voxels: refused, not allocated.
-  EXPECT_NE(input_error([&] { explore::load_scene(dir.file("mm.stl"), config(0.1, 0.5)); }).find("voxels"), std::string::npos);
+  EXPECT_NE(input_error([&] { explore::load_scene(dir.file("mm.stl"), config(0.1, 0.5)); }).find("voxels"),
+            std::string::npos);
   EXPECT_EQ(explore::parse_scene_scale("m", "f"), 1.0);
   EXPECT_EQ(explore::parse_scene_scale("0.0254", "f"), 0.0254);  // inches
   for (const char* bad : {"km", "0", "-1", "1e400", "2 m", ""})
-    EXPECT_EQ(input_error([&] { explore::parse_scene_scale(bad, "world.scale"); }).rfind("world.scale must be mm, cm, m", 0), 0u)
+    EXPECT_EQ(
+        input_error([&] { explore::parse_scene_scale(bad, "world.scale"); }).rfind("world.scale must be mm, cm, m", 0),
+        0u)
         << bad;
 }
 

@@ -17,8 +17,8 @@ namespace explore {
 namespace {
 
 struct ShippedModel {
-  const char* name;    ///< models/NAME.bin
-  const char* config;  ///< the preset it was trained with (the instances it is tested on here)
+  const char* name;                ///< models/NAME.bin
+  const char* config;              ///< the preset it was trained with (the instances it is tested on here)
   std::vector<std::string> small;  ///< overrides that make the instances small
 };
 
@@ -33,7 +33,8 @@ const std::vector<ShippedModel>& shipped_models() {
       // Fewer nodes and steps: the geodesic tables of 300 nodes on 0.05 m floor plans, and the desk's
       // camera views, made these the slowest tests under ASan (86 s and 27 s of the suite).
       {"real2d", "configs/real2d_train.yaml", {"eval.worlds=2", "eval.node_sets=2", "nodes=100", "horizon=15"}},
-      {"real2d_learner_rollouts", "configs/real2d_train.yaml",
+      {"real2d_learner_rollouts",
+       "configs/real2d_train.yaml",
        {"eval.worlds=2", "eval.node_sets=2", "nodes=100", "horizon=15"}},
       {"paper3d_office_desk", "configs/paper3d_office_desk.yaml", {"eval.worlds=2", "eval.node_sets=1", "nodes=30"}},
   };
@@ -94,7 +95,9 @@ TEST_P(ShippedModels, ReproducesItsTestSubsetScore) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, ShippedModels, ::testing::ValuesIn(shipped_models()),
-                         [](const ::testing::TestParamInfo<ShippedModel>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<ShippedModel>& info) {
+                           return std::string(info.param.name);
+                         });
 
 }  // namespace
 }  // namespace explore

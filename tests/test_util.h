@@ -132,8 +132,10 @@ inline void write_floor_plan(const std::string& path) {
       const bool wall_a = col == 22 && !(cy >= 10 && cy < 15);
       const bool wall_b = cy == 25 && col > 22 && !(col >= 40 && col < 45);
       const bool pillar = col >= 8 && col < 11 && cy >= 30 && cy < 33;
-      if (cy > h - 8) rows[row][col] = 128;  // unknown in the map
-      else if (outer || wall_a || wall_b || pillar) rows[row][col] = 0;
+      if (cy > h - 8)
+        rows[row][col] = 128;  // unknown in the map
+      else if (outer || wall_a || wall_b || pillar)
+        rows[row][col] = 0;
     }
   write_pgm_p5(path, rows);
 }
@@ -234,9 +236,7 @@ inline explore::World free_world(int w, int h, double resolution = 1.0) {
   return world;
 }
 
-inline void set_cell(explore::World& w, int cx, int cy, explore::CellState s) {
-  w.cells[w.geometry.index(cx, cy)] = s;
-}
+inline void set_cell(explore::World& w, int cx, int cy, explore::CellState s) { w.cells[w.geometry.index(cx, cy)] = s; }
 
 /// An all-free 3D world of nx x ny x nz voxels at `resolution`, origin (0, 0, 0).
 inline explore::World free_world_3d(int nx, int ny, int nz, double resolution) {

@@ -289,10 +289,10 @@ class BadModelFile : public ::testing::Test {
   std::string good_;
 };
 
-TEST_F(BadModelFile, Missing) {
-  EXPECT_THROW(QModel::load(dir_.file("nope.model")), InputError);
+TEST_F(BadModelFile, Missing) { EXPECT_THROW(QModel::load(dir_.file("nope.model")), InputError); }
+TEST_F(BadModelFile, NotAModel) {
+  EXPECT_NE(expect_error("hello world, not a model").find("not an explore"), std::string::npos);
 }
-TEST_F(BadModelFile, NotAModel) { EXPECT_NE(expect_error("hello world, not a model").find("not an explore"), std::string::npos); }
 TEST_F(BadModelFile, Truncated) {
   EXPECT_NE(expect_error(good_.substr(0, good_.size() / 2)).find("truncated"), std::string::npos);
   EXPECT_NE(expect_error(good_.substr(0, 12)).find("truncated"), std::string::npos);
@@ -362,7 +362,8 @@ TEST_F(BadModelFile, RecordsItsFeatureNamesAndRefusesOthers) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("trained on 16 features"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("feature 16 is none in the model and 'unknown_visible_frac' here"),
-                std::string::npos) << e.what();
+                std::string::npos)
+          << e.what();
     }
   }
 }
@@ -373,7 +374,9 @@ TEST(FeatureMask, ReadByNameSavedWithTheModelAndHeldAtZero) {
     FeatureMask::from_names({"time", "option_value"}, "cfg.yaml: key 'train.features'");
     FAIL() << "unknown feature accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("cfg.yaml: key 'train.features': unknown feature 'option_value' (known: ig_", 0), 0u)
+    EXPECT_EQ(
+        std::string(e.what()).rfind("cfg.yaml: key 'train.features': unknown feature 'option_value' (known: ig_", 0),
+        0u)
         << e.what();
   }
   // A model trained without feature 17 predicts the same whatever that feature's value.
@@ -496,9 +499,10 @@ TEST(Training, SameDataAndModelWithOneAndTwoThreads) {
 
 TEST(Training, QueryAllActionsAndOnlineVariantsRun) {
   const TrainSetup s = make_setup({"train.query_all_actions=true", "train.label=advantage", "train.online=true",
-                         "train.iterations=2", "train.points_per_iteration=3", "train.oracle_replan=false"});
+                                   "train.iterations=2", "train.points_per_iteration=3", "train.oracle_replan=false"});
   TempDir dir("variants");
-  const auto records = run_training(make_train_context(s.experiment, s.train), dir.path().string(), s.resolved, false, {});
+  const auto records =
+      run_training(make_train_context(s.experiment, s.train), dir.path().string(), s.resolved, false, {});
   ASSERT_EQ(records.size(), 2u);
   // Every feasible action of each sampled state is labelled: far more points than states.
   EXPECT_GT(records[0].data_points, 3u * 5u);
@@ -518,7 +522,8 @@ TEST(Training, TrainingSetCapSubsamplesDeterministically) {
   EXPECT_EQ(read_text(a.file("model.bin")), read_text(b.file("model.bin")));
   const TrainSetup uncapped = make_setup({"train.iterations=2"});
   TempDir c("cap_c");
-  run_training(make_train_context(uncapped.experiment, uncapped.train), c.path().string(), uncapped.resolved, false, {});
+  run_training(make_train_context(uncapped.experiment, uncapped.train), c.path().string(), uncapped.resolved, false,
+               {});
   EXPECT_NE(read_text(a.file("model.bin")), read_text(c.file("model.bin"))) << "the cap must change what is fitted";
 }
 
@@ -610,7 +615,8 @@ TEST(Training, LearnerRolloutsRankedPairwiseAreThreadIndependent) {
   one.push_back("threads=1"), two.push_back("threads=2");
   const TrainSetup a = make_setup(one), b = make_setup(two);
   TempDir da("rollout_1"), db("rollout_2");
-  const auto records = run_training(make_train_context(a.experiment, a.train), da.path().string(), a.resolved, false, {});
+  const auto records =
+      run_training(make_train_context(a.experiment, a.train), da.path().string(), a.resolved, false, {});
   run_training(make_train_context(b.experiment, b.train), db.path().string(), b.resolved, false, {});
   ASSERT_EQ(records.size(), 2u);
   EXPECT_LE(records[0].data_points, 6u * 4u) << "at most 4 labelled actions for each of the 6 states";
@@ -632,9 +638,10 @@ TEST(Training, LearnerKeysAreChecked) {
   EXPECT_NE(error_of({"train.selection_window=0"}).find("train.selection_window"), std::string::npos);
   EXPECT_NE(error_of({"train.boost.objective=pairwise"}).find("train.boost.objective"), std::string::npos)
       << "one action per state has nothing to compare";
-  EXPECT_NE(error_of({"train.query_all_actions=true", "train.regressor=random_forest", "train.boost.objective=pairwise"})
-                .find("xgboost_boosted"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of({"train.query_all_actions=true", "train.regressor=random_forest", "train.boost.objective=pairwise"})
+          .find("xgboost_boosted"),
+      std::string::npos);
 }
 
 /// End to end through the CLI: kill -9 a training run at random points, resume, and compare with an
@@ -647,9 +654,11 @@ TEST(TrainingCli, KillNineAndResumeFinishesWithTheSameModel) {
   const std::string ref = dir.file("ref"), run = dir.file("run");
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(std::system(("'" + bin + "' train --config '" + dir.file("train.yaml") + "' --out '" + ref + "'" + sets +
-                         " >/dev/null 2>&1").c_str()),
+                         " >/dev/null 2>&1")
+                            .c_str()),
             0);
-  const auto full_ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0).count();
+  const auto full_ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0).count();
   auto iterations_done = [&] {
     std::ifstream in(run + "/training.json");
     if (!in) return 0;
@@ -712,7 +721,8 @@ TEST(TrainingCli, ResumingAFinishedRunChecksItsModel) {
   const std::string bin = EXPLORE_BINARY, run = dir.file("run");
   const std::string out = " >'" + dir.file("out.txt") + "' 2>'" + dir.file("err.txt") + "'";
   ASSERT_EQ(std::system(("'" + bin + "' train --config '" + dir.file("train.yaml") + "' --out '" + run +
-                         "' --set train.iterations=2" + out).c_str()),
+                         "' --set train.iterations=2" + out)
+                            .c_str()),
             0);
   ASSERT_EQ(std::system(("'" + bin + "' train --resume '" + run + "'" + out).c_str()), 0);
   EXPECT_NE(read_text(dir.file("out.txt")).find("nothing to resume"), std::string::npos);

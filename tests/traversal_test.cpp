@@ -90,8 +90,8 @@ TEST(Traversal, MatchesBruteForceOnRandomRays) {
     const Cells got = traversal(g, x, y, dx, dy, length);
     ASSERT_FALSE(expected.empty());
     ASSERT_EQ(got, expected) << "ray " << i << ": start (" << x << ", " << y << ") angle " << angle << " length "
-                             << length << " in " << g.width << "x" << g.height << " res " << g.resolution
-                             << " origin (" << g.origin_x << ", " << g.origin_y << ")";
+                             << length << " in " << g.width << "x" << g.height << " res " << g.resolution << " origin ("
+                             << g.origin_x << ", " << g.origin_y << ")";
     // Classify how the ray ended, to make sure both stopping rules were exercised.
     const double end_x = x + length * dx, end_y = y + length * dy;
     int ecx, ecy;

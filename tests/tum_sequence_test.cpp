@@ -266,7 +266,7 @@ TEST_F(TumSequence, LoadsFramesAndPosesRoundTrip) {
 TEST_F(TumSequence, FusedVoxelsLieOnTheTrueSurface) {
   const World truth = box_scene();
   const World w = load_tum_sequence(dir(), test_config());
-  const auto& g = w.geometry, &tg = truth.geometry;
+  const auto &g = w.geometry, &tg = truth.geometry;
   EXPECT_GT(w.recording->fused_points, 10000u);
   // (b1) every fused voxel is within one voxel of a true object voxel.
   std::size_t fused = 0, near_truth = 0;
@@ -477,7 +477,8 @@ TEST_F(TumSequence, MalformedInputNamesFileAndLine) {
     const std::string e = error_of(dir(), huge);
     EXPECT_NE(e.find("depth.txt line 4): the first depth image is 160 x 120 pixels but world.camera.width / height say "
                      "10000 x 10000"),
-              std::string::npos) << e;
+              std::string::npos)
+        << e;
   }
   {
     const std::string e = error_of(dir_->file("no_such_dir"), cfg);

@@ -49,8 +49,11 @@ TEST(WorldSources, AreExclusiveAndKeepTheirParametersToThemselves) {
   explore_test::expect_input_error([] { read("world: {scenes: [a.ply], scale: furlong}\n"); }, "world.scale");
   explore_test::expect_input_error([] { read("world: {tum: [seq]}\nsensor: {camera: {fx: 500}}\n"); },
                                    "'sensor.camera.fx' does not apply to world.tum");
-  explore_test::expect_input_error([] { read("world: {tum: [seq], camera: {width: 64, height: 48, cx: 32, cy: 24}}\nsensor: {camera: {stride: 100}}\n"); },
-                                   "at most the recording's image size");
+  explore_test::expect_input_error(
+      [] {
+        read("world: {tum: [seq], camera: {width: 64, height: 48, cx: 32, cy: 24}}\nsensor: {camera: {stride: 100}}\n");
+      },
+      "at most the recording's image size");
 }
 
 TEST(WorldSources, ASourcesParametersReachItsLoader) {

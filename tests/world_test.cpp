@@ -43,8 +43,9 @@ bool same_nodes(const std::vector<Pose>& a, const std::vector<Pose>& b) {
 }
 
 TEST(Generators, TheRegistryListsEveryGeneratorWithItsDimensionAndGrid) {
-  const std::vector<std::string> expected = {"parallel_lines", "periphery_blocks", "poisson_disks", "block_world",
-                                             "floor_plan", "office_desk", "ladder", "construction_site", "office_room"};
+  const std::vector<std::string> expected = {"parallel_lines", "periphery_blocks",  "poisson_disks",
+                                             "block_world",    "floor_plan",        "office_desk",
+                                             "ladder",         "construction_site", "office_room"};
   EXPECT_EQ(explore::generator_names(), expected);
   for (const auto& kind : explore::generator_kinds()) {
     const GeneratorConfig c(kind.name);
@@ -79,7 +80,8 @@ TEST(Generators, ParametersAreSetAndReadByKeyAndCopiesAreDeep) {
     return std::string("no error");
   };
   EXPECT_EQ(message([&] { a.set("count_min", 2.5); }), "world.block_world.count_min: must be a whole number");
-  EXPECT_EQ(message([&] { a.set("gap_min_frac", 0.1); }), "world.block_world.gap_min_frac: unknown parameter of block_world");
+  EXPECT_EQ(message([&] { a.set("gap_min_frac", 0.1); }),
+            "world.block_world.gap_min_frac: unknown parameter of block_world");
   EXPECT_EQ(message([&] { a.get("radius"); }), "world.block_world.radius: unknown parameter of block_world");
   a.set("count_max", 2);
   EXPECT_EQ(message([&] { explore::validate(a, "world."); }), "world.block_world.count_min: must be <= count_max");
@@ -120,7 +122,8 @@ TEST(Generators, InvalidConfigurationsThrowInputError) {
     GeneratorConfig spiral("spiral");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("world.generator: unknown generator 'spiral' (known: parallel_lines, ", 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind("world.generator: unknown generator 'spiral' (known: parallel_lines, ", 0),
+              0u)
         << e.what();
   }
   GeneratorConfig c = small("block_world");
@@ -146,7 +149,7 @@ TEST(NodeSet, DeterministicForSeedAndDifferentAcrossSeeds) {
   std::uint32_t free_cell = 0;
   while (w.cells[free_cell] != CellState::Free) ++free_cell;
   const Pose start{w.geometry.cell_center_x(static_cast<int>(free_cell % w.geometry.width)),
-                     w.geometry.cell_center_y(static_cast<int>(free_cell / w.geometry.width)), 0.0};
+                   w.geometry.cell_center_y(static_cast<int>(free_cell / w.geometry.width)), 0.0};
   const auto s1 = explore::sample_nodes(w, 50, 3, start), s2 = explore::sample_nodes(w, 50, 3, start);
   EXPECT_TRUE(same_nodes(s1, s2));
   EXPECT_FALSE(same_nodes(s1, explore::sample_nodes(w, 50, 4, start)));
@@ -215,7 +218,8 @@ TEST(FloorPlan, ABuildingWithConnectedFreeSpaceAndOutsideAroundIt) {
     // Doors and cross corridors join every room and corridor; only small pockets between furniture
     // pieces standing in a corner may be closed off.
     const auto parts = explore_test::component_sizes(w, CellState::Free, false);  // 4-connected
-    EXPECT_GE(static_cast<double>(parts[0]), 0.99 * static_cast<double>(free)) << seed << ": " << parts.size() << " parts";
+    EXPECT_GE(static_cast<double>(parts[0]), 0.99 * static_cast<double>(free))
+        << seed << ": " << parts.size() << " parts";
   }
 }
 
@@ -228,7 +232,8 @@ TEST(FloorPlan, LooksTheSameAtAnyResolution) {
     coarse.resolution = 0.1;
     const World a = explore::generate_world(fine, seed), b = explore::generate_world(coarse, seed);
     for (CellState s : {CellState::Free, CellState::Occupied, CellState::Outside}) {
-      const double fa = static_cast<double>(a.count(s)) / a.cells.size(), fb = static_cast<double>(b.count(s)) / b.cells.size();
+      const double fa = static_cast<double>(a.count(s)) / a.cells.size(),
+                   fb = static_cast<double>(b.count(s)) / b.cells.size();
       EXPECT_NEAR(fa, fb, 0.03) << seed << " state " << static_cast<int>(s);
     }
   }
@@ -241,7 +246,8 @@ TEST(FloorPlan, AGridTooSmallForABuildingIsRefusedByName) {
     explore::validate(c, "world.");
     FAIL() << "a 7.5 m grid accepted a floor plan";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("world.floor_plan.building_min_frac: the grid is too small", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("world.floor_plan.building_min_frac: the grid is too small", 0), 0u)
+        << e.what();
   }
   c = GeneratorConfig("floor_plan");
   c.set("door_width_max", 3.0);

@@ -115,8 +115,10 @@ TEST_P(XGBoostKinds, ConcurrentPredictionMatchesSerial) {
       std::vector<double> out(kRows);
       for (int rep = 0; rep < 50; ++rep) {
         model->predict(test.x.data() + t * kRows, kRows, out.data());
-        if (rep == 0) got[t] = out;
-        else if (out != got[t]) got[t].clear();
+        if (rep == 0)
+          got[t] = out;
+        else if (out != got[t])
+          got[t].clear();
       }
     });
   for (auto& th : threads) th.join();
@@ -253,7 +255,8 @@ TEST(XGBoostLoad, QModelNamesTheFileForABadXGBoostPayload) {
     ADD_FAILURE() << "loaded";
   } catch (const explore::InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
-    EXPECT_NE(std::string(e.what()).find("xgboost"), std::string::npos) << e.what() << ": the payload itself is refused";
+    EXPECT_NE(std::string(e.what()).find("xgboost"), std::string::npos)
+        << e.what() << ": the payload itself is refused";
   }
 }
 

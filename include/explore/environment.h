@@ -40,13 +40,13 @@ struct EnvironmentOptions {
 
 /// What a policy may see at one state: no ground truth.
 struct Observation {
-  int step = 0;           ///< actions taken so far (0 … T)
-  int horizon = 0;        ///< T
-  int current = 0;        ///< the node the robot is at
-  Pose pose;              ///< its pose
-  double budget = 0.0;    ///< B (+inf: unbounded)
-  double travelled = 0.0; ///< path length so far
-  double budget_left = 0.0;  ///< B − travelled
+  int step = 0;                           ///< actions taken so far (0 … T)
+  int horizon = 0;                        ///< T
+  int current = 0;                        ///< the node the robot is at
+  Pose pose;                              ///< its pose
+  double budget = 0.0;                    ///< B (+inf: unbounded)
+  double travelled = 0.0;                 ///< path length so far
+  double budget_left = 0.0;               ///< B − travelled
   std::vector<std::uint8_t> action_mask;  ///< per node: 1 if feasible (unvisited, reachable within the budget left)
   /// nodes × feature_names().size(), row-major: ExpLOre's features of each feasible node (the learned
   /// policy's inputs, learn/features.h); rows of infeasible nodes are 0. Empty when not asked for.
@@ -89,8 +89,8 @@ class Environment {
   void reset(std::size_t instance);
   /// Takes node `action` (must be feasible; InputError otherwise) and returns its reward ΔF / F(V).
   double step(int action);
-  bool terminated() const;  ///< no feasible node is left (the budget is spent or every node visited)
-  bool truncated() const;   ///< T steps were taken
+  bool terminated() const;      ///< no feasible node is left (the budget is spent or every node visited)
+  bool truncated() const;       ///< T steps were taken
   double total_reward() const;  ///< sum of the rewards so far, added in step order (as explore eval does)
 
   std::size_t instance() const;

@@ -17,8 +17,8 @@ class Model {
   /// Loads and checks a model file; throws InputError naming the file for a missing, corrupted or
   /// other-version file, or one trained on features this build does not compute.
   static Model load(const std::string& path);
-  std::string kind() const;                  ///< the regressor: random_forest, xgboost_forest, ...
-  std::size_t feature_count() const;         ///< columns of a row: Environment::feature_names().size()
+  std::string kind() const;                        ///< the regressor: random_forest, xgboost_forest, ...
+  std::size_t feature_count() const;               ///< columns of a row: Environment::feature_names().size()
   std::vector<std::string> features_seen() const;  ///< the features the model was trained on (others are ignored)
   /// Predicted Q of `n` rows of feature_count() floats each (row-major). Thread-safe. Cost: one
   /// regressor evaluation per row.

@@ -36,7 +36,7 @@ namespace explore {
 /// The map's origin is the lower-left corner of cell (0, 0); a rotated map origin is not supported.
 struct OccupancyGridMap {
   int width = 0, height = 0;
-  double resolution = 0.05;             ///< metres per cell
+  double resolution = 0.05;  ///< metres per cell
   double origin_x = 0.0, origin_y = 0.0;
   std::vector<std::int8_t> data;
 };
@@ -65,8 +65,8 @@ struct PlannerConfig {
 /// The answer of Planner::next_view. Per-candidate vectors have one entry per candidate, in the
 /// order they were given.
 struct ViewChoice {
-  int index = -1;     ///< the chosen candidate; −1 when none is feasible (the episode is over)
-  Pose pose;          ///< its pose
+  int index = -1;  ///< the chosen candidate; −1 when none is feasible (the episode is over)
+  Pose pose;       ///< its pose
   /// The route planned from the current pose to `pose` (Episode::planned_route): with belief travel the
   /// current pose, the centres of the cells of a shortest route on the belief, then `pose`; with
   /// straight-line travel {current pose, pose}. Empty when index is −1. Its length is what the budget

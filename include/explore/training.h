@@ -19,22 +19,23 @@ struct TrainingOptions {
   /// Instead of out_dir: the folder of a run to continue, with its own config.json (config_path and
   /// overrides must then be empty). A finished run is kept as it is.
   std::string resume_dir;
-  int threads = -1;                    ///< −1: the configuration's `threads`; 0 = all cores; same model for any count
+  int threads = -1;  ///< −1: the configuration's `threads`; 0 = all cores; same model for any count
   std::function<void(const std::string&)> on_message;  ///< one-line progress messages (what the CLI prints)
 };
 
 /// One finished iteration.
 struct TrainingIteration {
   int iteration = 0;
-  double beta = 0.0;             ///< the oracle's share of the roll-in mixture
-  std::size_t data_points = 0;   ///< aggregated data set size
-  double validation = 0.0, validation_low = 0.0, validation_high = 0.0;  ///< mean reward and 95% CI on the validation instances
+  double beta = 0.0;            ///< the oracle's share of the roll-in mixture
+  std::size_t data_points = 0;  ///< aggregated data set size
+  double validation = 0.0, validation_low = 0.0,
+         validation_high = 0.0;  ///< mean reward and 95% CI on the validation instances
   double wall_seconds = 0.0;
 };
 
 struct TrainingOutcome {
   std::string run_dir;
-  std::string model_path;        ///< run_dir/model.bin: the best iteration's model
+  std::string model_path;  ///< run_dir/model.bin: the best iteration's model
   int best_iteration = 0;
   std::vector<TrainingIteration> iterations;  ///< empty when a finished run was resumed
   bool already_finished = false;              ///< resume_dir held a finished run: nothing was trained

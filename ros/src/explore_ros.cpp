@@ -67,7 +67,8 @@ class ExploreNode {
  public:
   ExploreNode() : pnh_("~"), listener_(tf_) {
     std::string config;
-    if (!pnh_.getParam("config", config)) throw std::runtime_error("~config: the explore configuration file is required");
+    if (!pnh_.getParam("config", config))
+      throw std::runtime_error("~config: the explore configuration file is required");
     std::vector<std::string> overrides;
     std::string policy;
     if (pnh_.getParam("policy", policy)) overrides.push_back("planner.policy=" + policy);
@@ -355,8 +356,11 @@ class ExploreNode {
       const double s = v.scores[i];
       const double t = std::isfinite(s) && hi > lo ? (s - lo) / (hi - lo) : 0.0;
       m.color.a = v.feasible[i] ? 0.9 : 0.25;
-      if (chosen) m.color.r = 1.0, m.color.g = 0.1, m.color.b = 1.0;  // magenta: the chosen view
-      else m.color.r = static_cast<float>(t), m.color.g = static_cast<float>(0.3 + 0.5 * t), m.color.b = static_cast<float>(1 - t);
+      if (chosen)
+        m.color.r = 1.0, m.color.g = 0.1, m.color.b = 1.0;  // magenta: the chosen view
+      else
+        m.color.r = static_cast<float>(t), m.color.g = static_cast<float>(0.3 + 0.5 * t),
+        m.color.b = static_cast<float>(1 - t);
       markers.markers.push_back(m);
     }
     marker_pub_.publish(markers);
@@ -397,7 +401,8 @@ class ExploreNode {
 
   // --- poses ----------------------------------------------------------------------------------------
 
-  bool lookup(const std::string& frame, const ros::Time& stamp, Pose& pose, geometry_msgs::TransformStamped* out = nullptr) {
+  bool lookup(const std::string& frame, const ros::Time& stamp, Pose& pose,
+              geometry_msgs::TransformStamped* out = nullptr) {
     try {
       const auto T = tf_.lookupTransform(global_frame_, frame, stamp, ros::Duration(tf_timeout_));
       pose = pose_of(T.transform);

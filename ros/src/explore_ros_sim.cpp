@@ -42,11 +42,13 @@ class SimNode {
  public:
   SimNode() : pnh_("~") {
     std::string config;
-    if (!pnh_.getParam("config", config)) throw std::runtime_error("~config: the explore configuration file is required");
+    if (!pnh_.getParam("config", config))
+      throw std::runtime_error("~config: the explore configuration file is required");
     const int instance = pnh_.param("instance", 0);
     const std::string split = pnh_.param<std::string>("split", "dev");
     env_ = std::make_unique<explore::Environment>(explore::EnvironmentOptions{config, {}, split});
-    if (env_->dims() != 2) throw std::runtime_error(config + ": the simulator drives a 2D laser robot; give a 2D world");
+    if (env_->dims() != 2)
+      throw std::runtime_error(config + ": the simulator drives a 2D laser robot; give a 2D world");
     if (instance < 0 || static_cast<std::size_t>(instance) >= env_->instance_count())
       throw std::runtime_error("~instance must be in [0, " + std::to_string(env_->instance_count()) + ")");
     env_->reset(static_cast<std::size_t>(instance));
@@ -95,7 +97,8 @@ class SimNode {
  private:
   void on_goal(const geometry_msgs::PoseStamped::ConstPtr& goal) {
     std::lock_guard<std::mutex> lock(mutex_);
-    tf2::Quaternion q(goal->pose.orientation.x, goal->pose.orientation.y, goal->pose.orientation.z, goal->pose.orientation.w);
+    tf2::Quaternion q(goal->pose.orientation.x, goal->pose.orientation.y, goal->pose.orientation.z,
+                      goal->pose.orientation.w);
     double roll = 0, pitch = 0, yaw = 0;
     tf2::Matrix3x3(q).getRPY(roll, pitch, yaw);
     const auto& nodes = env_->nodes();
@@ -137,7 +140,8 @@ class SimNode {
     m.angle_max = static_cast<float>(-fov / 2 + fov / (2 * laser.rays) + fov * (laser.rays - 1) / laser.rays);
     m.range_min = 0.0f;
     m.range_max = static_cast<float>(laser.range);
-    for (double r : scan.ranges) m.ranges.push_back(std::isfinite(r) ? static_cast<float>(r) : std::numeric_limits<float>::infinity());
+    for (double r : scan.ranges)
+      m.ranges.push_back(std::isfinite(r) ? static_cast<float>(r) : std::numeric_limits<float>::infinity());
     scan_pub_.publish(m);
     std_msgs::Float64 c;
     c.data = env_->total_reward();
@@ -158,7 +162,8 @@ class SimNode {
     nav_msgs::OccupancyGrid m;
     m.header.frame_id = global_frame_;
     m.header.stamp = ros::Time::now();
-    m.info.width = static_cast<std::uint32_t>(w.geometry.width), m.info.height = static_cast<std::uint32_t>(w.geometry.height);
+    m.info.width = static_cast<std::uint32_t>(w.geometry.width),
+    m.info.height = static_cast<std::uint32_t>(w.geometry.height);
     m.info.resolution = static_cast<float>(w.geometry.resolution);
     m.info.origin.position.x = w.geometry.origin_x, m.info.origin.position.y = w.geometry.origin_y;
     m.info.origin.orientation.w = 1.0;

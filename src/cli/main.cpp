@@ -90,7 +90,8 @@ int run_eval(const std::string& config_path, const std::string& out_dir, const s
   std::printf("wrote %s/results.json, curves.png, snapshots_*.png, report.md%s%s\n", out_dir.c_str(),
               episodes ? ", episodes.jsonl" : "", outcome.html_written ? ", report.html" : "");
   if (outcome.html_written && episodes)
-    std::printf("report.html: largest episode file %.0f KB (report/episodes/)\n", outcome.html_largest_episode_bytes / 1024.0);
+    std::printf("report.html: largest episode file %.0f KB (report/episodes/)\n",
+                outcome.html_largest_episode_bytes / 1024.0);
   if (html && !outcome.html_written) std::printf("report.html skipped: %s\n", outcome.html_skipped.c_str());
   if (outcome.test_looks > 0)
     std::printf("test split of this config evaluated %d time%s (%s)\n", outcome.test_looks,
@@ -136,7 +137,8 @@ int run_world_draw(const std::string& config_path, const std::vector<std::string
   const ExperimentConfig config = read_experiment(tree);
   read_train_config(tree);
   tree.check_unknown_keys();
-  if (config.world.volumetric()) throw InputError("world draw: " + config.world.name() + " worlds are 3D; use world export");
+  if (config.world.volumetric())
+    throw InputError("world draw: " + config.world.name() + " worlds are 3D; use world export");
   if (first < 0 || first >= config.world_count())
     throw InputError("--first: must be in [0, " + std::to_string(config.world_count()) + ")");
   if (count < 1) throw InputError("--count: must be at least 1");
@@ -167,8 +169,9 @@ int run_replay(const std::string& run_dir, int episode, std::string out_dir, boo
     Progress progress("report");
     const HtmlReportOutcome o = write_html_report(run_dir, true, threads < 0 ? 0 : threads, std::ref(progress));
     if (!o.written) throw InputError("--html: report.html cannot be written: " + o.skipped);
-    std::printf("replay: %zu episodes reproduced exactly; wrote %s/report.html (%zu worlds, largest episode file %.0f KB)\n",
-                o.episodes, run_dir.c_str(), o.worlds, o.largest_episode_bytes / 1024.0);
+    std::printf(
+        "replay: %zu episodes reproduced exactly; wrote %s/report.html (%zu worlds, largest episode file %.0f KB)\n",
+        o.episodes, run_dir.c_str(), o.worlds, o.largest_episode_bytes / 1024.0);
     return 0;
   }
   const ExperimentConfig config = read_results_config(run_dir + "/results.json");
@@ -201,13 +204,15 @@ int run_replay(const std::string& run_dir, int episode, std::string out_dir, boo
     }
   }
   if (failed > 0)
-    throw ReplayMismatch(std::to_string(failed) + " of " + std::to_string(last - first) + " episodes did not reproduce");
+    throw ReplayMismatch(std::to_string(failed) + " of " + std::to_string(last - first) +
+                         " episodes did not reproduce");
   std::printf("replay: %zu of %zu episodes reproduced exactly\n", last - first, last - first);
   return 0;
 }
 
-int run_oracle_gap_command(const std::string& config_path, const std::string& out_dir, const std::vector<std::string>& sets,
-                           int threads, const std::string& split, double time_limit_s) {
+int run_oracle_gap_command(const std::string& config_path, const std::string& out_dir,
+                           const std::vector<std::string>& sets, int threads, const std::string& split,
+                           double time_limit_s) {
   ConfigTree tree = load_config(config_path, sets, threads);
   refuse_split_key(tree, "explore oracle-gap");
   parse_eval_split(split, "--split");
@@ -268,7 +273,8 @@ int run_command(int argc, char** argv) {
       ->check(CLI::IsMember({"dev", "test"}));
   bool episodes = false;
   eval->add_flag("--episodes", episodes,
-                 "also write episodes.jsonl (every episode's world, nodes, path, rewards, costs) and the episode viewer of report.html");
+                 "also write episodes.jsonl (every episode's world, nodes, path, rewards, costs) and the episode "
+                 "viewer of report.html");
   bool no_html = false;
   eval->add_flag("--no-html", no_html, "do not write report.html (docs/REPORT.md)");
   std::string test_log;
@@ -277,16 +283,20 @@ int run_command(int argc, char** argv) {
 
   std::string run_dir, replay_out;
   int replay_episode_index = -1;
-  auto* replay = app.add_subcommand("replay", "re-run the episodes of an explore eval --episodes run and check them exactly");
+  auto* replay =
+      app.add_subcommand("replay", "re-run the episodes of an explore eval --episodes run and check them exactly");
   replay->add_option("--run", run_dir, "the eval output directory (results.json, episodes.jsonl)")->required();
-  replay->add_option("--episode", replay_episode_index, "only this episode (0-based line of episodes.jsonl); also renders its snapshots");
+  replay->add_option("--episode", replay_episode_index,
+                     "only this episode (0-based line of episodes.jsonl); also renders its snapshots");
   replay->add_option("--out", replay_out, "where the snapshots go (default RUN/replay)");
   bool replay_html = false;
-  replay->add_flag("--html", replay_html, "(re)write RUN/report.html with the viewer of every episode (docs/REPORT.md)");
+  replay->add_flag("--html", replay_html,
+                   "(re)write RUN/report.html with the viewer of every episode (docs/REPORT.md)");
   replay->add_option("--threads", threads, "worker threads for --html (0 = all cores); the same files for any count");
 
   std::string resume_dir;
-  auto* train = app.add_subcommand("train", "train ExpLOre by imitating the clairvoyant oracle; writes model.bin, dataset.bin, training.json");
+  auto* train = app.add_subcommand(
+      "train", "train ExpLOre by imitating the clairvoyant oracle; writes model.bin, dataset.bin, training.json");
   train->add_option("--config", config_path, "YAML configuration (docs/CONFIG.md, docs/LEARNING.md)");
   train->add_option("--out", out_dir, "output directory of a new run");
   train->add_option("--resume", resume_dir, "continue the interrupted run in this directory");
@@ -294,23 +304,28 @@ int run_command(int argc, char** argv) {
   train->add_option("--threads", threads, "worker threads (0 = all cores); same model for any count");
 
   double gap_time_limit = 30.0;
-  auto* gap = app.add_subcommand("oracle-gap",
-                                 "the clairvoyant oracle against the exact optimum on small instances; writes oracle_gap.json");
-  gap->add_option("--config", config_path, "YAML configuration; set nodes and horizon small (e.g. --set nodes=30 --set horizon=6)");
+  auto* gap = app.add_subcommand(
+      "oracle-gap", "the clairvoyant oracle against the exact optimum on small instances; writes oracle_gap.json");
+  gap->add_option("--config", config_path,
+                  "YAML configuration; set nodes and horizon small (e.g. --set nodes=30 --set horizon=6)");
   gap->add_option("--out", out_dir, "output directory")->required();
   gap->add_option("--set", sets, "override a config key");
   gap->add_option("--threads", threads, "worker threads (0 = all cores); the same plans for any count");
   gap->add_option("--split", split, "dev (default) or test")->check(CLI::IsMember({"dev", "test"}));
   gap->add_option("--time-limit", gap_time_limit,
-                  "seconds per instance for the exact search (default 30; 0 = none); a cut-short instance is marked not proven optimal");
+                  "seconds per instance for the exact search (default 30; 0 = none); a cut-short instance is marked "
+                  "not proven optimal");
 
   auto* world = app.add_subcommand("world", "world utilities");
   world->require_subcommand(1);
-  auto* exportc = world->add_subcommand("export", "write a ground-truth world: 2D as PGM + map_server YAML, 3D as .ply or .bt");
+  auto* exportc =
+      world->add_subcommand("export", "write a ground-truth world: 2D as PGM + map_server YAML, 3D as .ply or .bt");
   exportc->add_option("--config", config_path, "YAML configuration");
   exportc->add_option("--set", sets, "override a config key");
   exportc->add_option("--index", world_index, "which world (0-based) of the configuration");
-  exportc->add_option("--out", world_out, "output path: .yaml for 2D (the .pgm is written beside it), .ply or .bt for 3D")->required();
+  exportc
+      ->add_option("--out", world_out, "output path: .yaml for 2D (the .pgm is written beside it), .ply or .bt for 3D")
+      ->required();
   int draw_count = 3;
   auto* drawc = world->add_subcommand("draw", "draw 2D ground-truth worlds side by side at one scale (PNG)");
   drawc->add_option("--config", config_path, "YAML configuration");

@@ -72,7 +72,8 @@ class Process {
   void stop() {
     if (pid_ <= 0) return;
     kill(-pid_, SIGINT);
-    for (int i = 0; i < 50 && waitpid(pid_, nullptr, WNOHANG) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    for (int i = 0; i < 50 && waitpid(pid_, nullptr, WNOHANG) == 0; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
     kill(-pid_, SIGKILL);
     waitpid(pid_, nullptr, 0);
     pid_ = -1;
@@ -120,14 +121,17 @@ bool wait_for(const std::function<bool()>& done, double seconds, int poll_ms = 1
   return done();
 }
 
-
 std::string map_config() {
   static const std::string path = [] {
     explore_test::write_floor_plan(g_tmp + "/plan.pgm");
     const std::string p = g_tmp + "/map.yaml";
-    explore_test::write_text(p, "seed: 11\nbudget: 30\nhorizon: 6\nnodes: 40\nsensor:\n  range: 6\n  rays: 48\n  fov_deg: 120\n"
-                                "world:\n  maps: ['" + g_tmp + "/plan.pgm']\n  resolution: 0.2\n"
-                                "travel: {cost: euclidean}\neval:\n  node_sets: 2\n");
+    explore_test::write_text(
+        p,
+        "seed: 11\nbudget: 30\nhorizon: 6\nnodes: 40\nsensor:\n  range: 6\n  rays: 48\n  fov_deg: 120\n"
+        "world:\n  maps: ['" +
+            g_tmp +
+            "/plan.pgm']\n  resolution: 0.2\n"
+            "travel: {cost: euclidean}\neval:\n  node_sets: 2\n");
     return p;
   }();
   return path;
@@ -141,10 +145,11 @@ struct Recorder {
   double coverage = -1;
   int goals = 0;
   std::vector<std::string> errors, warnings;
-  ros::Subscriber a = nh.subscribe<std_msgs::Int32>("/explore_ros_sim/node", 100, [this](const std_msgs::Int32::ConstPtr& n) {
-    std::lock_guard<std::mutex> l(m);
-    nodes.push_back(n->data);
-  });
+  ros::Subscriber a =
+      nh.subscribe<std_msgs::Int32>("/explore_ros_sim/node", 100, [this](const std_msgs::Int32::ConstPtr& n) {
+        std::lock_guard<std::mutex> l(m);
+        nodes.push_back(n->data);
+      });
   ros::Subscriber b = nh.subscribe<std_msgs::Float64>("/coverage", 100, [this](const std_msgs::Float64::ConstPtr& c) {
     std::lock_guard<std::mutex> l(m);
     coverage = c->data;
@@ -156,8 +161,10 @@ struct Recorder {
                                                                });
   ros::Subscriber d = nh.subscribe<rosgraph_msgs::Log>("/rosout", 100, [this](const rosgraph_msgs::Log::ConstPtr& log) {
     std::lock_guard<std::mutex> l(m);
-    if (log->level >= rosgraph_msgs::Log::ERROR) errors.push_back(log->msg);
-    else if (log->level == rosgraph_msgs::Log::WARN) warnings.push_back(log->msg);
+    if (log->level >= rosgraph_msgs::Log::ERROR)
+      errors.push_back(log->msg);
+    else if (log->level == rosgraph_msgs::Log::WARN)
+      warnings.push_back(log->msg);
   });
   int goal_count() {
     std::lock_guard<std::mutex> l(m);
@@ -173,8 +180,9 @@ struct Recorder {
 
 TEST(Ros, ClosedLoopWithTheSimulatorEqualsExploreEvalEpisodes) {
   const std::string config = map_config(), run = g_tmp + "/eval";
-  const std::string cmd = std::string("'") + EXPLORE_BINARY + "' eval --config '" + config + "' --episodes --out '" + run +
-                          "' --set 'policies=[average_entropy,unobserved_voxel,random]' >'" + g_tmp + "/eval.log' 2>&1";
+  const std::string cmd = std::string("'") + EXPLORE_BINARY + "' eval --config '" + config + "' --episodes --out '" +
+                          run + "' --set 'policies=[average_entropy,unobserved_voxel,random]' >'" + g_tmp +
+                          "/eval.log' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << explore_test::read_text(g_tmp + "/eval.log");
   int compared = 0;
   for (const auto& e : explore_test::read_jsonl(run + "/episodes.jsonl")) {
@@ -187,8 +195,9 @@ TEST(Ros, ClosedLoopWithTheSimulatorEqualsExploreEvalEpisodes) {
     auto sim = node("explore_ros_sim", {"_config:=" + config, "_instance:=" + std::to_string(instance)}, sim_log);
     // The planner waits for ~start until this test hears the sim's node topic: it is latched, so a
     // subscription that connects late (a loaded machine) would hear only the last node of the loop.
-    auto planner = node("explore_ros", {"_config:=" + config, "_policy:=" + policy, "_sample_candidates:=false", "_tf_timeout:=5.0",
-                                        "_autostart:=false", "_seed:=" + hex(e["seed"].get<std::uint64_t>())},
+    auto planner = node("explore_ros",
+                        {"_config:=" + config, "_policy:=" + policy, "_sample_candidates:=false", "_tf_timeout:=5.0",
+                         "_autostart:=false", "_seed:=" + hex(e["seed"].get<std::uint64_t>())},
                         planner_log);
     const auto logs = [&] {
       return "\n--- sim log:\n" + explore_test::read_text(g_tmp + "/" + sim_log + ".log") + "\n--- planner log:\n" +
@@ -198,10 +207,14 @@ TEST(Ros, ClosedLoopWithTheSimulatorEqualsExploreEvalEpisodes) {
     ASSERT_TRUE(ros::service::waitForService("/explore_ros/start", ros::Duration(30))) << logs();
     std_srvs::Trigger start;
     ASSERT_TRUE(ros::service::call("/explore_ros/start", start)) << logs();
-    ASSERT_TRUE(wait_for([&] {
-      std::lock_guard<std::mutex> l(rec.m);
-      return rec.nodes.size() >= path.size();
-    }, 60)) << policy << " on instance " << instance << ": " << rec.nodes.size() << " of " << path.size() << " goals" << logs();
+    ASSERT_TRUE(wait_for(
+        [&] {
+          std::lock_guard<std::mutex> l(rec.m);
+          return rec.nodes.size() >= path.size();
+        },
+        60))
+        << policy << " on instance " << instance << ": " << rec.nodes.size() << " of " << path.size() << " goals"
+        << logs();
     wait_for([] { return false; }, 0.3);  // nothing more may come
     std::lock_guard<std::mutex> l(rec.m);
     EXPECT_EQ(rec.nodes, path) << policy << " on instance " << instance;
@@ -219,7 +232,8 @@ void publish_robot(tf2_ros::StaticTransformBroadcaster& tf, const Pose& at) {
   t.transform.translation.x = at.x, t.transform.translation.y = at.y;
   tf2::Quaternion q;
   q.setRPY(0, 0, at.heading);
-  t.transform.rotation.x = q.x(), t.transform.rotation.y = q.y(), t.transform.rotation.z = q.z(), t.transform.rotation.w = q.w();
+  t.transform.rotation.x = q.x(), t.transform.rotation.y = q.y(), t.transform.rotation.z = q.z(),
+  t.transform.rotation.w = q.w();
   tf.sendTransform(t);
 }
 
@@ -231,7 +245,8 @@ nav_msgs::OccupancyGrid test_map() {
   m.info.origin.orientation.w = 1.0;
   m.data.assign(80 * 60, -1);
   for (int y = 10; y < 40; ++y)
-    for (int x = 10; x < 50; ++x) m.data[static_cast<std::size_t>(y) * 80 + x] = (x == 10 || y == 10 || y == 39) ? 100 : 0;
+    for (int x = 10; x < 50; ++x)
+      m.data[static_cast<std::size_t>(y) * 80 + x] = (x == 10 || y == 10 || y == 39) ? 100 : 0;
   return m;
 }
 
@@ -249,22 +264,27 @@ TEST(Ros, AnOccupancyGridGivesTheLibrarysNextViewAndBadMapsAreRejected) {
   tf2_ros::StaticTransformBroadcaster tf;
   ros::Publisher map_pub = nh.advertise<nav_msgs::OccupancyGrid>("/map", 1, true);
   const std::string config = std::string(EXPLORE_SOURCE_DIR) + "/configs/quickstart.yaml";
-  auto planner = node("explore_ros", {"_config:=" + config, "_policy:=unobserved_voxel", "_autostart:=false",
-                                      "_candidates:=60", "_budget:=40"},
-                      "grid_planner");
+  auto planner =
+      node("explore_ros",
+           {"_config:=" + config, "_policy:=unobserved_voxel", "_autostart:=false", "_candidates:=60", "_budget:=40"},
+           "grid_planner");
   // No tf yet: the node waits, says so, and answers no view.
   map_pub.publish(test_map());
   bool ok = true;
-  EXPECT_TRUE(wait_for([&] {
-    EXPECT_NE(next_view("/explore_ros/next_view", &ok).find("no belief, candidates or robot pose"), std::string::npos);
-    EXPECT_FALSE(ok);
-    return rec.logged(rec.warnings, "no transform map -> base_link");
-  }, 20));
+  EXPECT_TRUE(wait_for(
+      [&] {
+        EXPECT_NE(next_view("/explore_ros/next_view", &ok).find("no belief, candidates or robot pose"),
+                  std::string::npos);
+        EXPECT_FALSE(ok);
+        return rec.logged(rec.warnings, "no transform map -> base_link");
+      },
+      20));
   // Malformed maps: a ROS error each, and the node keeps running.
   nav_msgs::OccupancyGrid bad = test_map();
   bad.data.pop_back();
   map_pub.publish(bad);
-  EXPECT_TRUE(wait_for([&] { return rec.logged(rec.errors, "map rejected: 80 x 60 cells at resolution 0.25 with 4799 values"); }, 10));
+  EXPECT_TRUE(wait_for(
+      [&] { return rec.logged(rec.errors, "map rejected: 80 x 60 cells at resolution 0.25 with 4799 values"); }, 10));
   bad = test_map();
   bad.info.resolution = 0;
   map_pub.publish(bad);
@@ -275,11 +295,14 @@ TEST(Ros, AnOccupancyGridGivesTheLibrarysNextViewAndBadMapsAreRejected) {
   publish_robot(tf, at);
   map_pub.publish(test_map());
   std::string answer;
-  ASSERT_TRUE(wait_for([&] {
-    bool s = false;
-    answer = next_view("/explore_ros/next_view", &s);
-    return s;
-  }, 20)) << answer;
+  ASSERT_TRUE(wait_for(
+      [&] {
+        bool s = false;
+        answer = next_view("/explore_ros/next_view", &s);
+        return s;
+      },
+      20))
+      << answer;
   explore::PlannerConfig lc = explore::Planner::from_config_file(config, {"planner.policy=unobserved_voxel"}).config();
   lc.episode.budget = 40;  // the node's ~budget
   explore::Planner lib(lc);
@@ -317,8 +340,8 @@ TEST(Ros, WithBeliefTravelThePublishedRouteGoesAroundTheWall) {
   tf2_ros::StaticTransformBroadcaster tf;
   ros::Publisher map_pub = nh.advertise<nav_msgs::OccupancyGrid>("/map", 1, true);
   ros::Publisher cand_pub = nh.advertise<geometry_msgs::PoseArray>("/candidates", 1, true);
-  auto planner = node("explore_ros", {"_config:=" + config, "_policy:=unobserved_voxel", "_budget:=60",
-                                      "_sample_candidates:=false"},
+  auto planner = node("explore_ros",
+                      {"_config:=" + config, "_policy:=unobserved_voxel", "_budget:=60", "_sample_candidates:=false"},
                       "belief_route");
   publish_robot(tf, Pose{5.0, 5.0, 0.0});
   map_pub.publish(map);
@@ -328,10 +351,12 @@ TEST(Ros, WithBeliefTravelThePublishedRouteGoesAroundTheWall) {
   behind.position.x = 15.0, behind.position.y = 5.0, behind.orientation.w = 1.0;
   candidates.poses = {behind};
   cand_pub.publish(candidates);
-  ASSERT_TRUE(wait_for([&] {
-    std::lock_guard<std::mutex> l(m);
-    return !route.poses.empty();
-  }, 30));
+  ASSERT_TRUE(wait_for(
+      [&] {
+        std::lock_guard<std::mutex> l(m);
+        return !route.poses.empty();
+      },
+      30));
   std::lock_guard<std::mutex> l(m);
   ASSERT_GT(route.poses.size(), 2u);
   EXPECT_EQ(route.header.frame_id, "map");
@@ -352,9 +377,9 @@ TEST(Ros, StartStopAndRemappedTopics) {
   const std::string config = map_config();
   // The scan travels on a remapped topic on both sides.
   auto sim = node("explore_ros_sim", {"_config:=" + config, "scan:=laser_front"}, "remap_sim");
-  auto planner = node("explore_ros", {"_config:=" + config, "_autostart:=false", "_sample_candidates:=false",
-                                      "scan:=laser_front"},
-                      "remap_planner");
+  auto planner =
+      node("explore_ros", {"_config:=" + config, "_autostart:=false", "_sample_candidates:=false", "scan:=laser_front"},
+           "remap_planner");
   ASSERT_TRUE(ros::service::waitForService("/explore_ros/start", ros::Duration(20)));
   wait_for([] { return false; }, 1.5);
   EXPECT_EQ(rec.goal_count(), 0) << "autostart false: no goal before ~start";
@@ -382,9 +407,13 @@ TEST(Ros, DISABLED_BenchmarkMapToGoal) {
   ros::Publisher map_pub = nh.advertise<nav_msgs::OccupancyGrid>("/map", 1, true);
   std::mutex m;
   std::vector<geometry_msgs::PoseStamped> goals;
-  ros::Subscriber goal_sub = nh.subscribe<geometry_msgs::PoseStamped>("/move_base_simple/goal", 10,
-      [&](const geometry_msgs::PoseStamped::ConstPtr& g) { std::lock_guard<std::mutex> l(m); goals.push_back(*g); });
-  auto planner = node("explore_ros", {"_config:=" + config, "_policy:=average_entropy", "_candidates:=300"}, "bench_planner");
+  ros::Subscriber goal_sub = nh.subscribe<geometry_msgs::PoseStamped>(
+      "/move_base_simple/goal", 10, [&](const geometry_msgs::PoseStamped::ConstPtr& g) {
+        std::lock_guard<std::mutex> l(m);
+        goals.push_back(*g);
+      });
+  auto planner =
+      node("explore_ros", {"_config:=" + config, "_policy:=average_entropy", "_candidates:=300"}, "bench_planner");
   Pose at{250.0, 250.0, 0.0};
   const int rounds = 20;
   std::vector<double> ms;
@@ -408,15 +437,23 @@ TEST(Ros, DISABLED_BenchmarkMapToGoal) {
     const std::size_t before = goals.size();
     const auto t0 = Clock::now();
     map_pub.publish(map);
-    ASSERT_TRUE(wait_for([&] { std::lock_guard<std::mutex> l(m); return goals.size() > before; }, 30, 0)) << "round " << r;
+    ASSERT_TRUE(wait_for(
+        [&] {
+          std::lock_guard<std::mutex> l(m);
+          return goals.size() > before;
+        },
+        30, 0))
+        << "round " << r;
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     std::lock_guard<std::mutex> l(m);
     at.x = goals.back().pose.position.x, at.y = goals.back().pose.position.y;
   }
   std::vector<double> sorted = ms;
   std::sort(sorted.begin(), sorted.end());
-  std::printf("{\"rounds\": %d, \"candidates\": 300, \"map\": \"500 x 500\", \"median_ms\": %.2f, \"max_ms\": %.2f, \"first_ms\": %.2f}\n",
-              rounds, sorted[sorted.size() / 2], sorted.back(), ms.front());
+  std::printf(
+      "{\"rounds\": %d, \"candidates\": 300, \"map\": \"500 x 500\", \"median_ms\": %.2f, \"max_ms\": %.2f, "
+      "\"first_ms\": %.2f}\n",
+      rounds, sorted[sorted.size() / 2], sorted.back(), ms.front());
 }
 
 }  // namespace
@@ -436,13 +473,15 @@ int main(int argc, char** argv) {
     Process master({"roscore", "-p", std::to_string(port)}, g_tmp + "/roscore.log");
     ros::init(argc, argv, "explore_ros_test", ros::init_options::NoSigintHandler);
     if (!wait_for([] { return ros::master::check(); }, 30)) {
-      std::fprintf(stderr, "explore_ros_tests: roscore did not start on port %d (see %s/roscore.log)\n", port, g_tmp.c_str());
+      std::fprintf(stderr, "explore_ros_tests: roscore did not start on port %d (see %s/roscore.log)\n", port,
+                   g_tmp.c_str());
       return 1;
     }
     ros::start();
     rc = RUN_ALL_TESTS();
     ros::shutdown();
   }  // roscore stops here
-  if (rc == 0 && !std::getenv("EXPLORE_ROS_TEST_KEEP")) std::system(("rm -rf '" + g_tmp + "'").c_str());  // logs kept on failure
+  if (rc == 0 && !std::getenv("EXPLORE_ROS_TEST_KEEP"))
+    std::system(("rm -rf '" + g_tmp + "'").c_str());  // logs kept on failure
   return rc;
 }

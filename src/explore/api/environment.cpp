@@ -54,21 +54,25 @@ Observation observe_episode(const Episode& ep, const std::vector<int>& feasible,
     std::vector<FeatureVector> rows = compute_features(ep, feasible, mask);
     for (FeatureVector& f : rows) mask.apply(f);
     for (std::size_t k = 0; k < feasible.size(); ++k)
-      std::copy(rows[k].begin(), rows[k].end(), o.features.begin() + static_cast<std::ptrdiff_t>(feasible[k]) * kFeatureCount);
+      std::copy(rows[k].begin(), rows[k].end(),
+                o.features.begin() + static_cast<std::ptrdiff_t>(feasible[k]) * kFeatureCount);
   }
   return o;
 }
 
-StepTruth truth_of(const Episode& ep, const std::vector<int>& feasible, bool with_oracle_q, const OracleConfig& oracle) {
+StepTruth truth_of(const Episode& ep, const std::vector<int>& feasible, bool with_oracle_q,
+                   const OracleConfig& oracle) {
   StepTruth t;
   const std::size_t n = ep.instance.nodes.size();
   const double coverable = static_cast<double>(ep.instance.coverable);
   t.marginal_coverage.assign(n, 0.0);
   for (std::size_t a = 0; a < n; ++a)
-    if (!ep.visited[a]) t.marginal_coverage[a] = static_cast<double>(ep.coverage.marginal(static_cast<int>(a))) / coverable;
+    if (!ep.visited[a])
+      t.marginal_coverage[a] = static_cast<double>(ep.coverage.marginal(static_cast<int>(a))) / coverable;
   if (with_oracle_q) {
     t.oracle_q.assign(n, std::numeric_limits<double>::quiet_NaN());
-    for (int a : feasible) t.oracle_q[static_cast<std::size_t>(a)] = oracle_q_label(ep, a, oracle);  // the training labels
+    for (int a : feasible)
+      t.oracle_q[static_cast<std::size_t>(a)] = oracle_q_label(ep, a, oracle);  // the training labels
   }
   return t;
 }
@@ -215,8 +219,10 @@ void Environment::reset(std::size_t instance) {
   const std::size_t w = instance / node_sets, k = instance % node_sets;
   // The same instance object is kept while the same index is reset again (its views are the cost).
   std::shared_ptr<const ProblemInstance> inst;
-  if (s.holder && s.instance == instance) inst = s.holder->instance;
-  else inst = std::make_shared<const ProblemInstance>(build_eval_instance(s.config, s.world(w), w, k));
+  if (s.holder && s.instance == instance)
+    inst = s.holder->instance;
+  else
+    inst = std::make_shared<const ProblemInstance>(build_eval_instance(s.config, s.world(w), w, k));
   s.holder = std::make_shared<EpisodeHolder>(std::move(inst), s.config.episode);
   s.instance = instance;
   s.total = 0.0;
@@ -226,10 +232,12 @@ void Environment::reset(std::size_t instance) {
 double Environment::step(int action) {
   State& s = *state_;
   Episode& ep = s.episode();
-  if (truncated()) throw InputError("action: the episode has taken its T = " + std::to_string(horizon()) + " steps; reset it");
+  if (truncated())
+    throw InputError("action: the episode has taken its T = " + std::to_string(horizon()) + " steps; reset it");
   const std::vector<int> feasible = ep.feasible_actions();
   if (!std::binary_search(feasible.begin(), feasible.end(), action))
-    throw InputError("action: node " + std::to_string(action) + " is not feasible (visited, unknown, or beyond the budget left)");
+    throw InputError("action: node " + std::to_string(action) +
+                     " is not feasible (visited, unknown, or beyond the budget left)");
   const double reward = ep.apply(action);
   s.total += reward;
   return reward;
@@ -269,7 +277,8 @@ int Environment::policy_action(const std::string& name) {
   auto it = s.policies.find(name);
   if (it == s.policies.end()) {
     check_policy_name(name);
-    State::RunningPolicy running{make_policy(name, s.settings_for(name)), Rng(episode_seed(s.config, s.instance, name))};
+    State::RunningPolicy running{make_policy(name, s.settings_for(name)),
+                                 Rng(episode_seed(s.config, s.instance, name))};
     it = s.policies.emplace(name, std::move(running)).first;
   }
   return it->second.policy->select(ep, feasible, it->second.rng);

@@ -37,7 +37,8 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   }
   const bool test_look = o.split == "test" && !o.out_dir.empty();
   const std::string test_log = o.test_log.empty() ? default_test_log(o.out_dir) : o.test_log;
-  if (test_look && Cluster::root()) count_test_looks(test_log, tree.resolved());  // a damaged log: refused before the run
+  if (test_look && Cluster::root())
+    count_test_looks(test_log, tree.resolved());  // a damaged log: refused before the run
   const Evaluation eval = evaluate(config, o.progress);
   EvaluationOutcome out;
   out.root = Cluster::root();
@@ -45,7 +46,9 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   nlohmann::json results = results_json(eval, config, tree.resolved());
   if (test_look) {
     const TestLook look = record_test_look(test_log, tree.resolved(), o.config_path, o.out_dir, config.policies);
-    results["test_looks"] = {{"count", look.looks}, {"log", look.log}, {"commit", build_commit()},
+    results["test_looks"] = {{"count", look.looks},
+                             {"log", look.log},
+                             {"commit", build_commit()},
                              {"config_hash", test_split_hash(tree.resolved())}};
     out.test_looks = look.looks;
     out.test_log = look.log;
@@ -54,7 +57,8 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   if (!o.out_dir.empty()) write_report(eval, config, out.results_json, o.out_dir);
   if (o.episodes) write_episodes_jsonl(eval, config, o.out_dir + "/episodes.jsonl");
   if (o.html && !o.out_dir.empty()) {
-    const HtmlReportOutcome html = write_html_report(o.out_dir, o.episodes, config.threads, o.episodes ? o.html_progress : nullptr);
+    const HtmlReportOutcome html =
+        write_html_report(o.out_dir, o.episodes, config.threads, o.episodes ? o.html_progress : nullptr);
     out.html_written = html.written;
     out.html_skipped = html.skipped;
     out.html_largest_episode_bytes = html.largest_episode_bytes;

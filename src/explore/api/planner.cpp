@@ -52,14 +52,16 @@ void validate(const PlannerConfig& c) {
   if (g.dims != 2 && g.dims != 3) throw InputError("grid.dims: must be 2 or 3");
   if (g.dims == 2 && g.depth != 1) throw InputError("grid.depth: must be 1 for a 2D grid");
   if (!c.outside.empty() && c.outside.size() != g.size())
-    throw InputError("outside: " + std::to_string(c.outside.size()) + " entries for a grid of " + std::to_string(g.size()) +
-                     " cells");
+    throw InputError("outside: " + std::to_string(c.outside.size()) + " entries for a grid of " +
+                     std::to_string(g.size()) + " cells");
   const bool laser = c.sensor.kind == SensorKind::Laser;
   if (laser == g.volumetric())
     throw InputError(std::string("sensor.type: ") + sensor_kind_name(c.sensor.kind) + " does not fit a " +
                      (g.volumetric() ? "3D" : "2D") + " grid");
-  if (laser) validate(c.sensor.laser, "sensor.");
-  else validate(c.sensor.camera, "sensor.camera.");
+  if (laser)
+    validate(c.sensor.laser, "sensor.");
+  else
+    validate(c.sensor.camera, "sensor.camera.");
   validate(c.episode);
   if (!(c.lambda >= 0) || !std::isfinite(c.lambda)) throw InputError("lambda: must be finite and >= 0");
   if (clairvoyant(c.policy))
@@ -154,18 +156,20 @@ Planner Planner::from_config_file(const std::string& path, const std::vector<std
   read_train_config(tree);  // a config may carry the train section it was trained with
   tree.check_unknown_keys();
   if (experiment.travel == TravelCost::Geodesic && !on_belief)
-    throw InputError(path + ": travel.cost: geodesic travel on the truth needs the ground truth's floor plan, which an "
-                            "online planner does not have; plan on its own belief (travel.known: belief) or measure "
-                            "straight lines (travel.cost: euclidean)");
+    throw InputError(path +
+                     ": travel.cost: geodesic travel on the truth needs the ground truth's floor plan, which an "
+                     "online planner does not have; plan on its own belief (travel.known: belief) or measure "
+                     "straight lines (travel.cost: euclidean)");
   if (experiment.world.nodes_are_frames())
     throw InputError(path + ": world." + experiment.world.name() +
                      ": a recorded sequence has no grid of its own to plan on; give the planner "
-                            "a grid (PlannerConfig) or a map");
+                     "a grid (PlannerConfig) or a map");
   const World world = build_world(experiment, 0);
   c.grid = world.geometry;
   c.outside.resize(world.cells.size());
   bool any_outside = false;
-  for (std::size_t i = 0; i < world.cells.size(); ++i) any_outside |= (c.outside[i] = world.cells[i] == CellState::Outside);
+  for (std::size_t i = 0; i < world.cells.size(); ++i)
+    any_outside |= (c.outside[i] = world.cells[i] == CellState::Outside);
   if (!any_outside) c.outside.clear();
   c.sensor = experiment.sensor;
   c.episode = experiment.episode;
@@ -202,8 +206,8 @@ void Planner::set_belief(const OccupancyGridMap& map) {
   if (map.width < 1 || map.height < 1) throw InputError("map: width and height must be at least 1");
   if (!(map.resolution > 0) || !std::isfinite(map.resolution)) throw InputError("map.resolution: must be positive");
   if (map.data.size() != static_cast<std::size_t>(map.width) * static_cast<std::size_t>(map.height))
-    throw InputError("map.data: " + std::to_string(map.data.size()) + " cells for a " + std::to_string(map.width) + " x " +
-                     std::to_string(map.height) + " map");
+    throw InputError("map.data: " + std::to_string(map.data.size()) + " cells for a " + std::to_string(map.width) +
+                     " x " + std::to_string(map.height) + " map");
   GridGeometry grid;
   grid.width = map.width;
   grid.height = map.height;
@@ -224,11 +228,14 @@ void Planner::set_belief(const OccupancyGridMap& map) {
   for (std::size_t i = 0; i < map.data.size(); ++i) {
     const int v = map.data[i];
     if (v == -1) continue;
-    if (v < 0 || v > 100) throw InputError("map.data: cell " + std::to_string(i) + " is " + std::to_string(v) + ", not -1 or 0-100");
+    if (v < 0 || v > 100)
+      throw InputError("map.data: cell " + std::to_string(i) + " is " + std::to_string(v) + ", not -1 or 0-100");
     belief.set_probability(static_cast<std::uint32_t>(i), std::clamp(v / 100.0, b.clamp_min, b.clamp_max));
   }
-  if (rebased) s.belief = std::make_shared<EvidenceGrid>(std::move(belief));
-  else s.belief->assign_contents(belief);
+  if (rebased)
+    s.belief = std::make_shared<EvidenceGrid>(std::move(belief));
+  else
+    s.belief->assign_contents(belief);
 }
 
 void Planner::set_candidates(std::vector<Pose> poses) {
@@ -242,7 +249,8 @@ void Planner::set_candidates(std::vector<Pose> poses) {
       throw InputError("candidates: pose " + std::to_string(i) + " is not finite");
     if (p.frame >= 0) throw InputError("candidates: pose " + std::to_string(i) + " names a recorded frame");
     if (s.config.episode.travel_known == TravelKnown::Belief && !inside(s.config.grid, p))
-      throw InputError("candidates: pose " + std::to_string(i) + " lies outside the grid, where belief travel has no route");
+      throw InputError("candidates: pose " + std::to_string(i) +
+                       " lies outside the grid, where belief travel has no route");
   }
   s.candidates = std::move(poses);
   s.visited.assign(s.candidates.size(), 0);
@@ -261,10 +269,13 @@ const std::vector<Pose>& Planner::sample_candidates(int count, std::uint64_t see
   std::size_t free = 0;
   for (std::uint32_t i = 0; i < known.cells.size(); ++i) {
     const BeliefClass c = s.belief->classify(i);
-    known.cells[i] = c == BeliefClass::Free ? CellState::Free : c == BeliefClass::Occupied ? CellState::Occupied : CellState::Outside;
+    known.cells[i] = c == BeliefClass::Free       ? CellState::Free
+                     : c == BeliefClass::Occupied ? CellState::Occupied
+                                                  : CellState::Outside;
     free += c == BeliefClass::Free;
   }
-  if (free == 0) throw InputError("candidates: the belief has no known free cell to place candidates in (integrate a scan first)");
+  if (free == 0)
+    throw InputError("candidates: the belief has no known free cell to place candidates in (integrate a scan first)");
   set_candidates(sample_nodes(known, count, seed));
   return s.candidates;
 }
@@ -301,10 +312,12 @@ ViewChoice Planner::next_view(const Pose& current_pose, double budget_left, int 
   }
 
   if (ec.travel_known == TravelKnown::Belief) {
-    if (!inside(s.config.grid, current_pose)) throw InputError("current_pose: outside the grid, where belief travel has no route");
+    if (!inside(s.config.grid, current_pose))
+      throw InputError("current_pose: outside the grid, where belief travel has no route");
     for (std::size_t i = 0; i < s.candidates.size(); ++i)  // a re-basing set_belief may have moved the grid
       if (!inside(s.config.grid, s.candidates[i]))
-        throw InputError("candidates: pose " + std::to_string(i) + " lies outside the grid, where belief travel has no route");
+        throw InputError("candidates: pose " + std::to_string(i) +
+                         " lies outside the grid, where belief travel has no route");
   }
   s.place_current(current_pose);
   const int current = static_cast<int>(s.candidates.size());

@@ -49,7 +49,8 @@ TrainingOutcome train_model(const TrainingOptions& o) {
     if (o.on_message && Cluster::root()) o.on_message(line);
   };
   if (dir.empty()) throw InputError("train: give --out DIR (new run) or --resume DIR (continue a run)");
-  if (resume && !o.out_dir.empty()) throw InputError("train: give either a new run's folder or one to resume, not both");
+  if (resume && !o.out_dir.empty())
+    throw InputError("train: give either a new run's folder or one to resume, not both");
   std::string config_path = o.config_path;
   if (resume) {
     if (!config_path.empty() || !o.overrides.empty())
@@ -59,7 +60,8 @@ TrainingOutcome train_model(const TrainingOptions& o) {
       throw InputError(config_path + ": not found; nothing to resume (start a run with explore train --config --out)");
   }
   if (!resume && std::filesystem::exists(dir + "/training.json"))
-    throw InputError(dir + ": holds a training run already; continue it with --resume " + dir + " or choose another --out");
+    throw InputError(dir + ": holds a training run already; continue it with --resume " + dir +
+                     " or choose another --out");
   ConfigTree tree = ConfigTree::load(config_path, resume ? std::vector<std::string>{} : o.overrides);
   if (o.threads >= 0) tree.apply_override("threads=" + std::to_string(o.threads));
   if (!resume) refuse_split_key(tree, "explore train");
@@ -88,7 +90,8 @@ TrainingOutcome train_model(const TrainingOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const TrainContext ctx = make_train_context(experiment, train);
   say(format("train: built %zu training and %zu validation instances in %.1f s", ctx.train_instances.size(),
-             ctx.validation_instances.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
+             ctx.validation_instances.size(),
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
   nlohmann::json resolved = tree.resolved();
   resolved.erase("threads");  // the thread count never changes results, so a resume may use another
   const auto records = run_training(ctx, dir, resolved.dump(2) + "\n", resume, [&](const IterationRecord& r) {
@@ -99,8 +102,8 @@ TrainingOutcome train_model(const TrainingOptions& o) {
   std::size_t best = 0;
   for (std::size_t k = 0; k < records.size(); ++k) {
     const IterationRecord& r = records[k];
-    out.iterations.push_back({r.iteration, r.beta, r.data_points, r.validation.mean, r.validation.low, r.validation.high,
-                              r.wall_seconds});
+    out.iterations.push_back(
+        {r.iteration, r.beta, r.data_points, r.validation.mean, r.validation.low, r.validation.high, r.wall_seconds});
     if (r.validation.mean > records[best].validation.mean) best = k;
   }
   if (!records.empty()) out.best_iteration = records[best].iteration;

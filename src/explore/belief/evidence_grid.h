@@ -12,14 +12,14 @@ namespace explore {
 
 /// Defaults follow the reference implementation of Isler et al. (rpg_ig_active_reconstruction).
 struct BeliefConfig {
-  double prior = 0.5;            ///< occupancy probability of a cell never measured
-  double hit = 0.7;              ///< P(occupied | ray ended here)
-  double miss = 0.4;             ///< P(occupied | ray passed through)
-  double clamp_min = 0.12;       ///< probabilities are clamped to [clamp_min, clamp_max]
+  double prior = 0.5;       ///< occupancy probability of a cell never measured
+  double hit = 0.7;         ///< P(occupied | ray ended here)
+  double miss = 0.4;        ///< P(occupied | ray passed through)
+  double clamp_min = 0.12;  ///< probabilities are clamped to [clamp_min, clamp_max]
   double clamp_max = 0.97;
-  double free_below = 0.2;       ///< class "free" if p < free_below
-  double occupied_above = 0.8;   ///< class "occupied" if p > occupied_above; in between: "unknown"
-  int proximity_depth = 6;       ///< cells behind an observed surface that Proximity Count weighs
+  double free_below = 0.2;      ///< class "free" if p < free_below
+  double occupied_above = 0.8;  ///< class "occupied" if p > occupied_above; in between: "unknown"
+  int proximity_depth = 6;      ///< cells behind an observed surface that Proximity Count weighs
   /// true: every ray is one measurement (a cell crossed by k rays of a scan gets k updates, as in
   /// beam-based 2D occupancy mapping: near cells become certain faster than far ones). false: OctoMap's
   /// insertPointCloud behaviour, each cell updated at most once per scan (occupied wins).
@@ -48,8 +48,8 @@ class EvidenceGrid {
  public:
   EvidenceGrid(const GridGeometry& geometry, const BeliefConfig& config);
 
-  /// Integrates one scan (per ray, or per unique cell: see BeliefConfig::per_ray_updates), then records, for Proximity Count, how far
-  /// behind each observed surface the cells along the ray lie. Cost: O(cells in the view).
+  /// Integrates one scan (per ray, or per unique cell: see BeliefConfig::per_ray_updates), then records, for Proximity
+  /// Count, how far behind each observed surface the cells along the ray lie. Cost: O(cells in the view).
   void integrate(const NodeView& view);
 
   double probability(std::uint32_t cell) const { return cache_[cell].p; }

@@ -60,14 +60,16 @@ void Cluster::abort(int status) {
 int Cluster::rank() { return g_rank; }
 int Cluster::size() { return g_size; }
 
-std::vector<std::string> Cluster::map_all(std::size_t n, int threads, const std::function<std::string(std::size_t)>& unit,
+std::vector<std::string> Cluster::map_all(std::size_t n, int threads,
+                                          const std::function<std::string(std::size_t)>& unit,
                                           const std::function<void(std::size_t)>& done) {
   const auto K = static_cast<std::size_t>(g_size), me = static_cast<std::size_t>(g_rank);
   std::vector<std::size_t> mine;
   for (std::size_t j = me; j < n; j += K) mine.push_back(j);
   std::vector<std::string> local(mine.size());
   try {
-    parallel_for(mine.size(), threads, [&](std::size_t k) { local[k] = unit(mine[k]); }, done);
+    parallel_for(
+        mine.size(), threads, [&](std::size_t k) { local[k] = unit(mine[k]); }, done);
   } catch (const std::exception& e) {
     if (K == 1) throw;
     // The other ranks would wait for this one's results forever: report and end the whole job.
@@ -88,7 +90,8 @@ std::vector<std::string> Cluster::map_all(std::size_t n, int threads, const std:
     pack.append(reinterpret_cast<const char*>(&len), sizeof len);
     pack += s;
   }
-  if (pack.size() > static_cast<std::size_t>(INT32_MAX)) throw std::runtime_error("cluster: a rank's results exceed 2 GiB");
+  if (pack.size() > static_cast<std::size_t>(INT32_MAX))
+    throw std::runtime_error("cluster: a rank's results exceed 2 GiB");
   const int my_size = static_cast<int>(pack.size());
   std::vector<int> sizes(K), offsets(K);
   MPI_Allgather(&my_size, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD);

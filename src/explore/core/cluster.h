@@ -30,7 +30,8 @@ class Cluster {
   /// Runs unit(j) for every j in [0, n) that belongs to this rank (j mod size == rank), `threads` at a
   /// time, and returns all n results, in unit order, on every rank. `done(k)` is called on this rank
   /// after each of its own units finishes, with the count finished here so far.
-  static std::vector<std::string> map_all(std::size_t n, int threads, const std::function<std::string(std::size_t)>& unit,
+  static std::vector<std::string> map_all(std::size_t n, int threads,
+                                          const std::function<std::string(std::size_t)>& unit,
                                           const std::function<void(std::size_t)>& done = {});
 };
 

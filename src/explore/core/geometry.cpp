@@ -9,9 +9,15 @@ std::array<double, 9> pose_rotation(const Pose& p) {
   const double cp = std::cos(p.pitch), sp = std::sin(p.pitch);
   const double cr = std::cos(p.roll), sr = std::sin(p.roll);
   // Rz(heading) · Ry(pitch) · Rx(roll)
-  return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
-          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
-          -sp,     cp * sr,                cp * cr};
+  return {cy * cp,
+          cy * sp * sr - sy * cr,
+          cy * sp * cr + sy * sr,
+          sy * cp,
+          sy * sp * sr + cy * cr,
+          sy * sp * cr - cy * sr,
+          -sp,
+          cp * sr,
+          cp * cr};
 }
 
 double distance(const Pose& a, const Pose& b) {

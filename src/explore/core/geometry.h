@@ -13,12 +13,12 @@ using Vec3 = std::array<double, 3>;
 /// R = Rz(heading) · Ry(pitch) · Rx(roll); positive pitch tilts the sensor down. In 2D, z, pitch and
 /// roll are 0. Field order keeps the 2D form Pose{x, y, heading}.
 struct Pose {
-  double x = 0.0, y = 0.0;           ///< metres, world frame
-  double heading = 0.0;              ///< yaw, radians, counter-clockwise from +x
-  double z = 0.0;                    ///< metres, world frame (up)
-  double pitch = 0.0;                ///< radians, positive looks down
-  double roll = 0.0;                 ///< radians
-  int frame = -1;                    ///< index of the recorded frame this node is (real sequences), else -1
+  double x = 0.0, y = 0.0;  ///< metres, world frame
+  double heading = 0.0;     ///< yaw, radians, counter-clockwise from +x
+  double z = 0.0;           ///< metres, world frame (up)
+  double pitch = 0.0;       ///< radians, positive looks down
+  double roll = 0.0;        ///< radians
+  int frame = -1;           ///< index of the recorded frame this node is (real sequences), else -1
 };
 
 /// R_W_B of the pose: rotates body-frame vectors into the world frame (row-major 3 x 3).

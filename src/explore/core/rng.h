@@ -53,7 +53,8 @@ class Rng {
     // Lemire's nearly-divisionless method would be faster; rejection keeps it exact and simple.
     const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
     std::uint64_t x;
-    do x = next(); while (x >= limit);
+    do x = next();
+    while (x >= limit);
     return x % n;
   }
   /// Uniform integer in [lo, hi] (inclusive).

@@ -9,11 +9,16 @@ namespace explore {
 
 const char* stream_name(Stream s) {
   switch (s) {
-    case Stream::Train: return "train";
-    case Stream::Validation: return "validation";
-    case Stream::Dev: return "dev";
-    case Stream::Test: return "test";
-    case Stream::Prior: return "prior";
+    case Stream::Train:
+      return "train";
+    case Stream::Validation:
+      return "validation";
+    case Stream::Dev:
+      return "dev";
+    case Stream::Test:
+      return "test";
+    case Stream::Prior:
+      return "prior";
   }
   throw std::logic_error("stream_name: unknown stream");
 }
@@ -26,11 +31,16 @@ Stream parse_eval_split(const std::string& name, const std::string& field) {
 
 StreamTags stream_tags(Stream s) {
   switch (s) {
-    case Stream::Train: return {"train_world", "train_nodeset", "train_episode"};
-    case Stream::Validation: return {"holdout_world", "holdout_nodeset", "holdout_episode"};
-    case Stream::Dev: return {"validation_world", "validation_nodeset", "validation_episode"};
-    case Stream::Test: return {"world", "nodeset", "episode"};
-    case Stream::Prior: return {"prior_world", "prior_nodeset", "prior_episode"};
+    case Stream::Train:
+      return {"train_world", "train_nodeset", "train_episode"};
+    case Stream::Validation:
+      return {"holdout_world", "holdout_nodeset", "holdout_episode"};
+    case Stream::Dev:
+      return {"validation_world", "validation_nodeset", "validation_episode"};
+    case Stream::Test:
+      return {"world", "nodeset", "episode"};
+    case Stream::Prior:
+      return {"prior_world", "prior_nodeset", "prior_episode"};
   }
   throw std::logic_error("stream_tags: unknown stream");
 }

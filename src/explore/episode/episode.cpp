@@ -66,7 +66,8 @@ const GainVector& Episode::gain(int n) const {
 }
 
 double Episode::gain(int n, int metric) const {
-  if (metric < 0 || metric >= kMetricCount) throw std::out_of_range("Episode::gain: no metric " + std::to_string(metric));
+  if (metric < 0 || metric >= kMetricCount)
+    throw std::out_of_range("Episode::gain: no metric " + std::to_string(metric));
   sync_gain_revision();
   const auto bit = static_cast<std::uint8_t>(1u << metric);
   if (!(gain_current_[n] & bit)) {
@@ -88,7 +89,8 @@ std::uint32_t Episode::node_cell(int n) const {
 TravelGrid& Episode::travel_grid() const {
   const std::size_t cells = instance.world->geometry.size();
   auto open = [&](std::size_t c) {
-    return belief.classify(static_cast<std::uint32_t>(c)) != BeliefClass::Occupied && (blocked_.empty() || !blocked_[c]);
+    return belief.classify(static_cast<std::uint32_t>(c)) != BeliefClass::Occupied &&
+           (blocked_.empty() || !blocked_[c]);
   };
   if (!travel_grid_) {
     std::vector<std::uint8_t> mask(cells);
@@ -154,7 +156,8 @@ std::vector<Pose> Episode::planned_route(int a) const {
   if (stranded) return {};
   const GridGeometry& g = instance.world->geometry;
   // The same search and slack as drive_to's first one.
-  const std::vector<std::uint32_t> cells = travel_grid().route(node_cell(current()), node_cell(a), remaining_budget() + g.resolution);
+  const std::vector<std::uint32_t> cells =
+      travel_grid().route(node_cell(current()), node_cell(a), remaining_budget() + g.resolution);
   if (cells.empty()) return {};
   std::vector<Pose> route = {from};
   for (std::size_t k = 1; k + 1 < cells.size(); ++k) route.push_back(cell_centre(g, cells[k]));

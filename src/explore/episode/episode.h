@@ -39,10 +39,10 @@ struct Episode {
   const EpisodeConfig& config;
   EvidenceGrid belief;
   CoverageTracker coverage;
-  std::vector<int> path;             ///< visited nodes, path[0] = start
-  std::vector<std::uint8_t> visited; ///< per node
-  double cost = 0.0;                 ///< path length so far
-  int step = 0;                      ///< actions taken so far
+  std::vector<int> path;              ///< visited nodes, path[0] = start
+  std::vector<std::uint8_t> visited;  ///< per node
+  double cost = 0.0;                  ///< path length so far
+  int step = 0;                       ///< actions taken so far
   /// travel.known: belief only: the route driven in each step (node pose, cell centres, node pose), and
   /// whether the robot stopped on its way, out of budget or with no way left on its belief; a stranded
   /// robot has no feasible action, and its last route ends where it stopped.
@@ -91,10 +91,10 @@ struct Episode {
   TravelGrid& travel_grid() const;
   double drive_to(int a);
 
-  std::vector<std::uint8_t> blocked_;           ///< per cell, belief travel: bumped into (empty until the first contact)
-  mutable std::optional<TravelGrid> travel_grid_;  ///< built on first use, then kept in step with the belief
+  std::vector<std::uint8_t> blocked_;  ///< per cell, belief travel: bumped into (empty until the first contact)
+  mutable std::optional<TravelGrid> travel_grid_;   ///< built on first use, then kept in step with the belief
   mutable std::uint64_t travel_grid_revision_ = 0;  ///< the belief revision travel_grid_ reflects
-  mutable std::vector<double> belief_costs_;    ///< travel_cost per node for belief_costs_key_
+  mutable std::vector<double> belief_costs_;        ///< travel_cost per node for belief_costs_key_
   mutable std::pair<int, std::uint64_t> belief_costs_key_{-1, 0};  ///< (path length, belief revision) they are for
 
   mutable std::vector<GainVector> gain_;
@@ -102,15 +102,15 @@ struct Episode {
   mutable std::vector<std::uint8_t> gain_current_;
   static_assert(kMetricCount <= 8, "gain_current_ holds one bit per metric");
   static constexpr std::uint8_t kAllGains = static_cast<std::uint8_t>((1u << kMetricCount) - 1);
-  mutable std::uint64_t gain_revision_ = 0;         ///< the belief revision gain_current_ refers to
+  mutable std::uint64_t gain_revision_ = 0;  ///< the belief revision gain_current_ refers to
 };
 
 class Policy;
 
 struct Snapshot {
   int step = 0;
-  std::vector<float> probability;  ///< belief occupancy per cell after `step` actions
-  std::vector<int> path;           ///< path after `step` actions
+  std::vector<float> probability;         ///< belief occupancy per cell after `step` actions
+  std::vector<int> path;                  ///< path after `step` actions
   std::vector<std::vector<Pose>> routes;  ///< Episode::routes after `step` actions (travel.known: belief)
 };
 

@@ -22,10 +22,11 @@ CellBox view_box(const GridGeometry& g, const NodeView& view) {
 }
 
 std::size_t ProblemInstance::heap_bytes() const {
-  std::size_t bytes = nodes.capacity() * sizeof(Pose) + views.capacity() * sizeof(NodeView) +
-                      object_hits.capacity() * sizeof(object_hits[0]) +
-                      (object_cells.capacity() + object_node_begin.capacity() + object_nodes.capacity()) * sizeof(std::uint32_t) +
-                      label.capacity() + distances.capacity() * sizeof(double) + view_boxes.capacity() * sizeof(CellBox);
+  std::size_t bytes =
+      nodes.capacity() * sizeof(Pose) + views.capacity() * sizeof(NodeView) +
+      object_hits.capacity() * sizeof(object_hits[0]) +
+      (object_cells.capacity() + object_node_begin.capacity() + object_nodes.capacity()) * sizeof(std::uint32_t) +
+      label.capacity() + distances.capacity() * sizeof(double) + view_boxes.capacity() * sizeof(CellBox);
   for (const NodeView& v : views) bytes += v.heap_bytes();
   for (const auto& hits : object_hits) bytes += hits.capacity() * sizeof(std::uint32_t);
   return bytes;
@@ -73,7 +74,8 @@ void finish_coverage(ProblemInstance& inst) {
   inst.coverable = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
   if (inst.coverable == 0)
     throw InputError(inst.label + ": no node sees any object cell, so the reward F(V) normalisation is undefined " +
-                     std::string(inst.world->geometry.volumetric() ? "(check views.* and sensor.camera.max_range)" : "(raise nodes or sensor.range)"));
+                     std::string(inst.world->geometry.volumetric() ? "(check views.* and sensor.camera.max_range)"
+                                                                   : "(raise nodes or sensor.range)"));
   index_object_nodes(inst);
 }
 
@@ -105,13 +107,13 @@ ProblemInstance build_coverage_instance(std::shared_ptr<const World> world, std:
   return inst;
 }
 
-ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
-                               const SensorConfig& sensor, std::string label) {
+ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes, const SensorConfig& sensor,
+                               std::string label) {
   return build_instance(std::move(world), std::move(nodes), sensor, std::move(label), TravelCost::Euclidean, 1);
 }
 
-ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
-                               const SensorConfig& sensor, std::string label, TravelCost travel, int threads) {
+ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes, const SensorConfig& sensor,
+                               std::string label, TravelCost travel, int threads) {
   if (travel == TravelCost::Geodesic && nodes.size() > kMaxDistanceTableNodes)
     throw InputError("travel.cost: geodesic travel needs a distance table, which holds at most " +
                      std::to_string(kMaxDistanceTableNodes) + " nodes (nodes is " + std::to_string(nodes.size()) + ")");
@@ -131,8 +133,9 @@ ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<P
   finish_coverage(inst);
   inst.view_boxes.reserve(inst.views.size());
   for (const NodeView& view : inst.views) inst.view_boxes.push_back(view_box(inst.world->geometry, view));
-  inst.distances = travel == TravelCost::Geodesic ? geodesic_distance_table(*inst.world, inst.nodes, threads, inst.label)
-                                                 : distance_table(inst.nodes);
+  inst.distances = travel == TravelCost::Geodesic
+                       ? geodesic_distance_table(*inst.world, inst.nodes, threads, inst.label)
+                       : distance_table(inst.nodes);
   return inst;
 }
 

@@ -34,10 +34,10 @@ struct CellBox {
 
 struct ProblemInstance {
   std::shared_ptr<const World> world;
-  std::vector<Pose> nodes;                             ///< node 0 is the start node v_s
-  std::vector<NodeView> views;                           ///< one per node
-  std::vector<std::vector<std::uint32_t>> object_hits;   ///< per node: dense ids of object cells it covers
-  std::vector<std::uint32_t> object_cells;               ///< dense object id -> cell index
+  std::vector<Pose> nodes;                              ///< node 0 is the start node v_s
+  std::vector<NodeView> views;                          ///< one per node
+  std::vector<std::vector<std::uint32_t>> object_hits;  ///< per node: dense ids of object cells it covers
+  std::vector<std::uint32_t> object_cells;              ///< dense object id -> cell index
   /// The inverse of object_hits (compressed rows): object o is covered by nodes
   /// object_nodes[object_node_begin[o] .. object_node_begin[o + 1]). The oracle uses it to update only
   /// the marginal gains an addition changed. Empty for a hand-built instance (gains are then recounted).
@@ -76,13 +76,13 @@ void index_object_nodes(ProblemInstance& instance);
 
 /// Precomputes every node's view. Throws InputError if no node sees any object (F(V) = 0), because
 /// the reward normalisation ΔF / F(V) is then undefined.
-ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
-                               const SensorConfig& sensor, std::string label);
+ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes, const SensorConfig& sensor,
+                               std::string label);
 
 /// The same, with the travel cost between nodes measured as `travel` says (world/geodesic.h; geodesic
 /// distances are computed on `threads` threads and need at most kMaxDistanceTableNodes nodes).
-ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes,
-                               const SensorConfig& sensor, std::string label, TravelCost travel, int threads);
+ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes, const SensorConfig& sensor,
+                               std::string label, TravelCost travel, int threads);
 
 /// The coverage part of build_instance(world, nodes, sensor, label) alone: object_hits, object_cells,
 /// coverable, the object -> nodes index and the given `distances` (those of the same nodes in another

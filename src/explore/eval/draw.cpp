@@ -14,7 +14,6 @@
 namespace explore {
 namespace {
 
-
 /// A white image surface with a context and the default font.
 struct Canvas {
   SurfacePtr surface;
@@ -49,10 +48,14 @@ void policy_colour(const std::string& name, double& r, double& g, double& b) {
     double r, g, b;
   };
   static const Entry table[] = {
-      {"average_entropy", 0.12, 0.47, 0.71},   {"occlusion_aware", 1.00, 0.50, 0.05},
-      {"unobserved_voxel", 0.17, 0.63, 0.17},  {"rear_side_voxel", 0.84, 0.15, 0.16},
-      {"rear_side_entropy", 0.58, 0.40, 0.74}, {"proximity_count", 0.55, 0.34, 0.29},
-      {"random", 0.50, 0.50, 0.50},            {"greedy", 0.09, 0.75, 0.81},
+      {"average_entropy", 0.12, 0.47, 0.71},
+      {"occlusion_aware", 1.00, 0.50, 0.05},
+      {"unobserved_voxel", 0.17, 0.63, 0.17},
+      {"rear_side_voxel", 0.84, 0.15, 0.16},
+      {"rear_side_entropy", 0.58, 0.40, 0.74},
+      {"proximity_count", 0.55, 0.34, 0.29},
+      {"random", 0.50, 0.50, 0.50},
+      {"greedy", 0.09, 0.75, 0.81},
       {"oracle", 0.0, 0.0, 0.0},
   };
   for (const auto& e : table)
@@ -162,7 +165,9 @@ void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const st
   std::map<std::pair<int, int>, std::vector<Pose>> routes;
   auto route = [&](int a, int b) -> const std::vector<Pose>& {
     auto& r = routes[{a, b}];
-    if (r.empty()) r = travel == TravelCost::Geodesic ? geodesic_path(world, nodes[a], nodes[b]) : std::vector<Pose>{nodes[a], nodes[b]};
+    if (r.empty())
+      r = travel == TravelCost::Geodesic ? geodesic_path(world, nodes[a], nodes[b])
+                                         : std::vector<Pose>{nodes[a], nodes[b]};
     return r;
   };
   if (snapshots.empty()) return;
@@ -283,4 +288,3 @@ void draw_worlds(const std::vector<const World*>& worlds, const std::vector<std:
 }
 
 }  // namespace explore
-

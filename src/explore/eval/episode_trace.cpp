@@ -171,7 +171,8 @@ nlohmann::json EpisodeTrace::to_json(const EpisodeRecord& record, const EpisodeR
                       {"dims", volumetric ? 3 : 2},
                       {"horizon", config_.episode.horizon},
                       {"sensor", sensor_json(config_.sensor)}};
-  j["budget"] = std::isfinite(config_.episode.budget) ? nlohmann::json(config_.episode.budget) : nlohmann::json(nullptr);
+  j["budget"] =
+      std::isfinite(config_.episode.budget) ? nlohmann::json(config_.episode.budget) : nlohmann::json(nullptr);
   nlohmann::json nodes = nlohmann::json::array();
   for (const Pose& p : instance_.nodes) {
     if (volumetric)
@@ -201,7 +202,8 @@ nlohmann::json EpisodeTrace::to_json(const EpisodeRecord& record, const EpisodeR
   }
   j["routes"] = std::move(routes);
   if (volumetric && config_.sensor.kind == SensorKind::DepthCamera) {
-    for (int n : result.path) frusta.push_back(frustum_json(config_.sensor.camera, instance_.nodes[static_cast<std::size_t>(n)]));
+    for (int n : result.path)
+      frusta.push_back(frustum_json(config_.sensor.camera, instance_.nodes[static_cast<std::size_t>(n)]));
     j["frusta"] = std::move(frusta);
   }
   nlohmann::json metric_names = nlohmann::json::array(), feature_names = nlohmann::json::array();

@@ -25,8 +25,7 @@ class EpisodeTrace : public EpisodeObserver {
  public:
   EpisodeTrace(const ProblemInstance& instance, const ExperimentConfig& config);
   void on_state(const Episode& episode) override;
-  void on_decision(const Episode& episode, const std::vector<int>& feasible, const Policy& policy,
-                   int chosen) override;
+  void on_decision(const Episode& episode, const std::vector<int>& feasible, const Policy& policy, int chosen) override;
 
   /// The episode document, with ids from `record` and rewards and costs from the replayed `result`.
   nlohmann::json to_json(const EpisodeRecord& record, const EpisodeResult& result, std::size_t id,

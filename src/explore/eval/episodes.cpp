@@ -68,7 +68,8 @@ void write_episodes_jsonl(const Evaluation& eval, const ExperimentConfig& c, con
     if (c.world.from_files())
       world["file"] = c.world.files[inst.world];
     else
-      world["generator"] = c.world.generator.draw(world_seed(c, inst.world)).name(), world["seed"] = world_seed(c, inst.world);
+      world["generator"] = c.world.generator.draw(world_seed(c, inst.world)).name(),
+      world["seed"] = world_seed(c, inst.world);
     world["source"] = inst.label.substr(0, inst.label.rfind(" / node set "));
     nlohmann::json nodes = nlohmann::json::array(), frames = nlohmann::json::array();
     for (const Pose& p : inst.nodes) {
@@ -148,7 +149,8 @@ std::vector<EpisodeRecord> read_episodes_jsonl(const std::string& path) {
       r.cumulative_cost = j.at("cumulative_cost").get<std::vector<double>>();
       r.coverable = integer<std::size_t>(j.at("coverable"), "coverable");
       for (int n : r.path)
-        if (n < 0 || n >= static_cast<int>(r.nodes.size())) throw InputError("path refers to a node that is not listed");
+        if (n < 0 || n >= static_cast<int>(r.nodes.size()))
+          throw InputError("path refers to a node that is not listed");
       out.push_back(std::move(r));
     } catch (const nlohmann::json::exception& e) {
       throw InputError(where + ": malformed episode (" + std::string(e.what()).substr(0, 100) + ")");
@@ -210,9 +212,12 @@ ReplayOutcome replay_episode(const ExperimentConfig& c, const ProblemInstance& i
   o.rewards_match = o.result.cumulative_reward == r.cumulative_reward && o.result.step_reward == r.step_reward;
   o.costs_match = o.result.cumulative_cost == r.cumulative_cost;
   if (o.detail.empty()) {
-    if (!o.path_match) o.detail = "the path differs";
-    else if (!o.rewards_match) o.detail = "the rewards differ";
-    else if (!o.costs_match) o.detail = "the costs differ";
+    if (!o.path_match)
+      o.detail = "the path differs";
+    else if (!o.rewards_match)
+      o.detail = "the rewards differ";
+    else if (!o.costs_match)
+      o.detail = "the costs differ";
   }
   return o;
 }

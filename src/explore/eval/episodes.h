@@ -54,7 +54,8 @@ std::shared_ptr<const ProblemInstance> rebuild_instance(const ExperimentConfig& 
 /// Re-runs the record's policy with its seed on `instance` (snapshots after `snapshot_steps`) and
 /// compares node poses, path, per-step and cumulative rewards and costs exactly. `observer`, if any,
 /// watches the re-run (the HTML report's trace).
-ReplayOutcome replay_episode(const ExperimentConfig& config, const ProblemInstance& instance, const EpisodeRecord& record,
-                             const std::vector<int>& snapshot_steps, EpisodeObserver* observer = nullptr);
+ReplayOutcome replay_episode(const ExperimentConfig& config, const ProblemInstance& instance,
+                             const EpisodeRecord& record, const std::vector<int>& snapshot_steps,
+                             EpisodeObserver* observer = nullptr);
 
 }  // namespace explore

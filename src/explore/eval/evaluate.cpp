@@ -110,8 +110,8 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
   register_learned_policies();
   const std::size_t n = static_cast<std::size_t>(c.instance_count());
   const std::size_t np = c.policies.size();
-  require_memory_for_episodes(worlds, std::min<std::size_t>(n, static_cast<std::size_t>(out.threads)), c.snapshot_steps.size(),
-                              "eval");
+  require_memory_for_episodes(worlds, std::min<std::size_t>(n, static_cast<std::size_t>(out.threads)),
+                              c.snapshot_steps.size(), "eval");
   std::vector<std::vector<EpisodeResult>> results(n, std::vector<EpisodeResult>(np));
   std::vector<double> coverable(n);
   out.instances.resize(n);
@@ -145,8 +145,8 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
   // The pictures need the snapshot instance itself; a rank that did not run it rebuilds it.
   out.snapshot_instance = snapshot ? snapshot
                                    : std::make_shared<const ProblemInstance>(build_eval_instance(
-                                         c, worlds[c.snapshot_instance / c.node_sets], c.snapshot_instance / c.node_sets,
-                                         c.snapshot_instance % c.node_sets));
+                                         c, worlds[c.snapshot_instance / c.node_sets],
+                                         c.snapshot_instance / c.node_sets, c.snapshot_instance % c.node_sets));
   for (std::size_t p = 0; p < np; ++p) {
     PolicyEvaluation pe;
     pe.name = c.policies[p];

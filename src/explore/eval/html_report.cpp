@@ -39,8 +39,10 @@ std::string script_safe(const nlohmann::json& j) {
   std::string out;
   out.reserve(text.size());
   for (char c : text) {
-    if (c == '<') out += "\\u003c";
-    else out += c;
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
   return out;
 }
@@ -122,7 +124,9 @@ HtmlReportOutcome write_html_report(const std::string& run_dir, bool with_episod
   nlohmann::json worlds = nlohmann::json::array(), episodes = nlohmann::json::array();
   for (const auto& [index, id] : world_ids) {
     (void)index;
-    worlds.push_back({{"id", id}, {"file", "report/worlds/" + numbered(id, 4) + ".js"}, {"bytes", world_bytes[id]},
+    worlds.push_back({{"id", id},
+                      {"file", "report/worlds/" + numbered(id, 4) + ".js"},
+                      {"bytes", world_bytes[id]},
                       {"dims", world_dims[id]}});
   }
   for (std::size_t e = 0; e < records.size(); ++e) {

@@ -11,7 +11,7 @@ namespace explore {
 
 struct HtmlReportOutcome {
   bool written = false;
-  std::string skipped;                ///< why nothing was written (the page was not built), if so
+  std::string skipped;  ///< why nothing was written (the page was not built), if so
   std::size_t episodes = 0, worlds = 0;
   std::size_t largest_episode_bytes = 0;  ///< the biggest report/episodes/*.js file
   std::size_t episode_bytes = 0;          ///< all episode files together

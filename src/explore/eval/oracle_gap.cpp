@@ -86,7 +86,9 @@ OracleGapSummary summarize_oracle_gap(const std::vector<OracleGapInstance>& inst
     s.oracle_optimal += r.oracle_gain == r.exact_gain;
     s.gcb_optimal += r.gcb_gain == r.exact_gain;
   }
-  if (s.proven > 0) s.oracle_mean_ratio = oracle_sum / static_cast<double>(s.proven), s.gcb_mean_ratio = gcb_sum / static_cast<double>(s.proven);
+  if (s.proven > 0)
+    s.oracle_mean_ratio = oracle_sum / static_cast<double>(s.proven),
+    s.gcb_mean_ratio = gcb_sum / static_cast<double>(s.proven);
   return s;
 }
 
@@ -102,12 +104,14 @@ void write_oracle_gap_json(const std::string& path, const std::string& config_js
                   {"skipped", s.skipped},
                   {"proven_optimal", s.proven},
                   {"not_proven_optimal", s.instances - s.skipped - s.proven},
-                  {"oracle", {{"mean_ratio", s.proven ? json(s.oracle_mean_ratio) : json(nullptr)},
-                              {"worst_ratio", s.proven ? json(s.oracle_worst_ratio) : json(nullptr)},
-                              {"at_optimum", s.oracle_optimal}}},
-                  {"gcb", {{"mean_ratio", s.proven ? json(s.gcb_mean_ratio) : json(nullptr)},
-                           {"worst_ratio", s.proven ? json(s.gcb_worst_ratio) : json(nullptr)},
-                           {"at_optimum", s.gcb_optimal}}}};
+                  {"oracle",
+                   {{"mean_ratio", s.proven ? json(s.oracle_mean_ratio) : json(nullptr)},
+                    {"worst_ratio", s.proven ? json(s.oracle_worst_ratio) : json(nullptr)},
+                    {"at_optimum", s.oracle_optimal}}},
+                  {"gcb",
+                   {{"mean_ratio", s.proven ? json(s.gcb_mean_ratio) : json(nullptr)},
+                    {"worst_ratio", s.proven ? json(s.gcb_worst_ratio) : json(nullptr)},
+                    {"at_optimum", s.gcb_optimal}}}};
   json rows = json::array();
   for (const auto& r : instances) {
     if (!r.skipped.empty()) {
@@ -121,10 +125,11 @@ void write_oracle_gap_json(const std::string& path, const std::string& config_js
                     {"world", r.world},
                     {"node_set", r.node_set},
                     {"candidates", r.candidates},
-                    {"exact", {{"gain", r.exact_gain},
-                               {"proven_optimal", r.proven_optimal},
-                               {"expanded", r.expanded},
-                               {"seconds", r.exact_seconds}}},
+                    {"exact",
+                     {{"gain", r.exact_gain},
+                      {"proven_optimal", r.proven_optimal},
+                      {"expanded", r.expanded},
+                      {"seconds", r.exact_seconds}}},
                     {"gcb", {{"gain", r.gcb_gain}, {"seconds", r.gcb_seconds}}},
                     {"oracle", {{"gain", r.oracle_gain}, {"seconds", r.oracle_seconds}}},
                     {"members", members}});
@@ -136,11 +141,12 @@ void write_oracle_gap_json(const std::string& path, const std::string& config_js
 
 std::string oracle_gap_line(const OracleGapSummary& s) {
   char line[320];
-  std::snprintf(line, sizeof line,
-                "oracle-gap: %zu instances (%zu skipped), %zu proven optimal; oracle mean %.4f worst %.4f (%zu at the optimum); "
-                "GCB alone mean %.4f worst %.4f (%zu)",
-                s.instances, s.skipped, s.proven, s.oracle_mean_ratio, s.oracle_worst_ratio, s.oracle_optimal, s.gcb_mean_ratio,
-                s.gcb_worst_ratio, s.gcb_optimal);
+  std::snprintf(
+      line, sizeof line,
+      "oracle-gap: %zu instances (%zu skipped), %zu proven optimal; oracle mean %.4f worst %.4f (%zu at the optimum); "
+      "GCB alone mean %.4f worst %.4f (%zu)",
+      s.instances, s.skipped, s.proven, s.oracle_mean_ratio, s.oracle_worst_ratio, s.oracle_optimal, s.gcb_mean_ratio,
+      s.gcb_worst_ratio, s.gcb_optimal);
   return line;
 }
 

@@ -27,14 +27,14 @@ struct OracleGapInstance {
   std::size_t world = 0, node_set = 0;
   /// Not empty: the instance could not be built (e.g. no node sees an object) and was left out.
   std::string skipped;
-  std::size_t candidates = 0;     ///< nodes reachable within the budget with something to gain
+  std::size_t candidates = 0;  ///< nodes reachable within the budget with something to gain
   std::size_t exact_gain = 0;
   bool proven_optimal = false;
   std::size_t expanded = 0;
   double exact_seconds = 0;
-  std::size_t gcb_gain = 0;       ///< GCB alone (exponent 1, no local search): the oracle before the family
+  std::size_t gcb_gain = 0;  ///< GCB alone (exponent 1, no local search): the oracle before the family
   double gcb_seconds = 0;
-  std::size_t oracle_gain = 0;    ///< plan_oracle with the config's oracle.* (the chosen plan)
+  std::size_t oracle_gain = 0;  ///< plan_oracle with the config's oracle.* (the chosen plan)
   double oracle_seconds = 0;
   std::vector<OracleGapMember> members;
 };

@@ -106,7 +106,8 @@ GapShare gap_share(const std::vector<double>& learned, const std::vector<double>
       const Sums& g = sums[rng.index(groups.size())];
       s.learned += g.learned, s.heuristic += g.heuristic, s.reference += g.reference;
     }
-    if (s.reference > s.heuristic) draws.push_back(share_of(s));
+    if (s.reference > s.heuristic)
+      draws.push_back(share_of(s));
     else  // no gap in this draw: an unbounded share
       draws.push_back(s.learned >= s.heuristic ? std::numeric_limits<double>::infinity()
                                                : -std::numeric_limits<double>::infinity());

@@ -21,8 +21,9 @@ World build_prior_world(const ExperimentConfig& c, const GridGeometry& g, std::s
   if (gen.volumetric()) gen.depth = g.depth;
   World w = generate_world(gen, seed);
   if (w.geometry.width != g.width || w.geometry.height != g.height || w.geometry.depth != g.depth)
-    throw InputError("hallucinating_oracle.prior: generator " + gen.name() + " does not produce a " + std::to_string(g.width) +
-                     " x " + std::to_string(g.height) + " x " + std::to_string(g.depth) + " grid");
+    throw InputError("hallucinating_oracle.prior: generator " + gen.name() + " does not produce a " +
+                     std::to_string(g.width) + " x " + std::to_string(g.height) + " x " + std::to_string(g.depth) +
+                     " grid");
   w.geometry.origin_x = g.origin_x, w.geometry.origin_y = g.origin_y, w.geometry.origin_z = g.origin_z;
   w.source = gen.name() + " prior seed " + std::to_string(k);
   return w;
@@ -34,8 +35,9 @@ std::shared_ptr<const HallucinationPool> build_prior_pool(const ExperimentConfig
   pool->sensor = c.sensor;
   pool->oracle = c.policy.oracle;
   for (const auto& w : worlds) {
-    const bool known = std::any_of(pool->groups.begin(), pool->groups.end(),
-                                   [&](const HallucinationPool::Group& g) { return g.geometry.same_placement(w->geometry); });
+    const bool known = std::any_of(pool->groups.begin(), pool->groups.end(), [&](const HallucinationPool::Group& g) {
+      return g.geometry.same_placement(w->geometry);
+    });
     if (!known) pool->groups.push_back({w->geometry, {}});
   }
   const std::size_t K = static_cast<std::size_t>(c.policy.hallucination.pool_size);

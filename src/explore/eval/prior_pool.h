@@ -23,6 +23,7 @@ std::shared_ptr<const HallucinationPool> build_prior_pool(const ExperimentConfig
                                                           const std::vector<std::shared_ptr<const World>>& worlds);
 
 /// config.policy with the prior pool attached when a policy needs it (else unchanged).
-PolicySettings policy_settings_for(const ExperimentConfig& config, const std::vector<std::shared_ptr<const World>>& worlds);
+PolicySettings policy_settings_for(const ExperimentConfig& config,
+                                   const std::vector<std::shared_ptr<const World>>& worlds);
 
 }  // namespace explore

@@ -30,9 +30,9 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
 // Colours (0xRRGGBB, RGB24). The belief and coverage shades are scaled per face by the Lambert term.
 constexpr std::uint32_t kBackground = 0xFFFFFF;
-constexpr std::uint32_t kFloor = 0xDCE3EE;     // Outside voxels (the floor layer): pale blue-grey
-constexpr double kBeliefGrey = 0.80;           // occupied belief voxels: grey
-constexpr double kUncoveredGrey = 0.93;        // ground-truth object not yet covered: light grey
+constexpr std::uint32_t kFloor = 0xDCE3EE;          // Outside voxels (the floor layer): pale blue-grey
+constexpr double kBeliefGrey = 0.80;                // occupied belief voxels: grey
+constexpr double kUncoveredGrey = 0.93;             // ground-truth object not yet covered: light grey
 constexpr double kCovered[3] = {0.20, 0.74, 0.28};  // covered object voxels: green
 
 double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -123,7 +123,8 @@ class Raycaster {
     const V3& d = rays_[p];
     const double origin[3] = {g_.origin_x, g_.origin_y, g_.origin_z};
     double lo[3], hi[3];
-    for (int k = 0; k < 3; ++k) lo[k] = origin[k] + box.lo[k] * g_.resolution, hi[k] = origin[k] + (box.hi[k] + 1) * g_.resolution;
+    for (int k = 0; k < 3; ++k)
+      lo[k] = origin[k] + box.lo[k] * g_.resolution, hi[k] = origin[k] + (box.hi[k] + 1) * g_.resolution;
     // Slab test.
     double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
     int axis = -1;
@@ -165,7 +166,8 @@ class Raycaster {
     // The face looking at the ray: normal −sign(d[axis]) along axis.
     float shade = face_shade_[axis][d[axis] > 0 ? 1 : 0];
     if (edge_ > 0) {
-      const double q[3] = {g_.to_grid_x(s[0] + d[0] * at), g_.to_grid_y(s[1] + d[1] * at), g_.to_grid_z(s[2] + d[2] * at)};
+      const double q[3] = {g_.to_grid_x(s[0] + d[0] * at), g_.to_grid_y(s[1] + d[1] * at),
+                           g_.to_grid_z(s[2] + d[2] * at)};
       for (int k = 0; k < 3; ++k) {
         if (k == axis) continue;
         const double f = std::clamp(q[k] - prev[k], 0.0, 1.0);
@@ -361,9 +363,12 @@ void draw_snapshots_3d(const ProblemInstance& instance, const std::vector<Snapsh
     });
     for (std::size_t p = 0; p < caster.size(); ++p) {
       const PixelHit h = caster.cast(p, held_box, floor_box, held);
-      if (h.cell == kNone) pixels[p] = kBackground;
-      else if (world.cells[h.cell] == CellState::Outside) pixels[p] = kFloor;
-      else pixels[p] = rgb(kBeliefGrey * h.shade, kBeliefGrey * h.shade, kBeliefGrey * h.shade);
+      if (h.cell == kNone)
+        pixels[p] = kBackground;
+      else if (world.cells[h.cell] == CellState::Outside)
+        pixels[p] = kFloor;
+      else
+        pixels[p] = rgb(kBeliefGrey * h.shade, kBeliefGrey * h.shade, kBeliefGrey * h.shade);
     }
     SurfacePtr belief = to_surface(pixels, pw, ph);
 
@@ -423,8 +428,10 @@ void draw_snapshots_3d(const ProblemInstance& instance, const std::vector<Snapsh
           open = false;
           continue;
         }
-        if (open) cairo_line_to(cr, u, v);
-        else cairo_move_to(cr, u, v);
+        if (open)
+          cairo_line_to(cr, u, v);
+        else
+          cairo_move_to(cr, u, v);
         open = true;
       }
       cairo_stroke(cr);
@@ -433,8 +440,7 @@ void draw_snapshots_3d(const ProblemInstance& instance, const std::vector<Snapsh
         const Pose& q = instance.nodes[snap.path[i]];
         if (!cam.project(q.x, q.y, q.z, u, v)) continue;
         // Viewing direction: a short tick along the optical axis (body x).
-        const double ch = std::cos(q.heading), sh = std::sin(q.heading), cp = std::cos(q.pitch),
-                     sp = std::sin(q.pitch);
+        const double ch = std::cos(q.heading), sh = std::sin(q.heading), cp = std::cos(q.pitch), sp = std::sin(q.pitch);
         double u2, v2;
         if (cam.project(q.x + tick * ch * cp, q.y + tick * sh * cp, q.z - tick * sp, u2, v2)) {
           cairo_set_source_rgb(cr, 0.85, 0.05, 0.05);

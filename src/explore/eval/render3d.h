@@ -33,9 +33,7 @@ struct Snapshot3dLayout {
   int gap = 8;      ///< between the two rows
   int foot = 26;    ///< coverage counts under the second row
 
-  int image_width(std::size_t columns) const {
-    return left + static_cast<int>(columns) * (panel_width + margin);
-  }
+  int image_width(std::size_t columns) const { return left + static_cast<int>(columns) * (panel_width + margin); }
   int image_height() const { return head + 2 * panel_height + gap + foot; }
   /// Top-left pixel of column `column`'s panel in row `row` (0 = belief, 1 = coverage).
   int panel_x(std::size_t column) const { return left + static_cast<int>(column) * (panel_width + margin); }
@@ -49,8 +47,8 @@ struct Snapshot3dLayout {
 struct ViewCamera3d {
   std::array<double, 3> eye{}, target{};
   std::array<double, 3> forward{}, right{}, up{};  ///< unit vectors, world frame
-  double focal = 1.0;                               ///< pixels
-  int width = 0, height = 0;                        ///< panel size, pixels
+  double focal = 1.0;                              ///< pixels
+  int width = 0, height = 0;                       ///< panel size, pixels
 
   /// Pixel position (u right, v down, panel coordinates; pixel (i, j) spans [i, i+1) × [j, j+1)) of a
   /// metric point; false if the point is not in front of the camera.

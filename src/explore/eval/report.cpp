@@ -60,8 +60,10 @@ std::string about_summary(const std::string& about_text) {
   } else if (kind == "learned") {
     s << a.value("algorithm", std::string("unrecorded"));
     if (a.contains("label_source")) {
-      s << ": labels from " << a["label_source"].get<std::string>() << " roll-outs, " << a.value("label", std::string("?"))
-        << ", " << (a["actions_per_state"].is_string() ? std::string("every action") : a["actions_per_state"].dump() + " actions")
+      s << ": labels from " << a["label_source"].get<std::string>() << " roll-outs, "
+        << a.value("label", std::string("?")) << ", "
+        << (a["actions_per_state"].is_string() ? std::string("every action")
+                                               : a["actions_per_state"].dump() + " actions")
         << " per state, " << a.value("regressor", std::string("?"));
       if (a.contains("objective")) s << " (" << a["objective"].get<std::string>() << ")";
     }
@@ -101,8 +103,9 @@ nlohmann::json gap_shares_json(const Evaluation& eval, const ExperimentConfig& c
         gj["ci95"] = nlohmann::json::array({g.low_unbounded ? nlohmann::json(nullptr) : nlohmann::json(g.low),
                                             g.high_unbounded ? nlohmann::json(nullptr) : nlohmann::json(g.high)});
         if (g.low_unbounded || g.high_unbounded)
-          gj["ci95_note"] = "a null bound is unbounded: in more than 2.5% of the resamples the reference is not above "
-                            "the best heuristic";
+          gj["ci95_note"] =
+              "a null bound is unbounded: in more than 2.5% of the resamples the reference is not above "
+              "the best heuristic";
       } else {
         gj["share"] = nullptr;
         gj["why"] = g.why;
@@ -136,7 +139,8 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
   for (const auto& p : eval.policies) {
     nlohmann::json pj;
     // These intervals are over instances (Student t); the paired ones below are clustered by world.
-    pj["final"] = {{"mean", p.final.mean}, {"ci95", {p.final.low, p.final.high}}, {"n", p.final.n}, {"unit", "instance"}};
+    pj["final"] = {
+        {"mean", p.final.mean}, {"ci95", {p.final.low, p.final.high}}, {"n", p.final.n}, {"unit", "instance"}};
     pj["about"] = nlohmann::json::parse(p.about, nullptr, false);
     if (!pj["about"].is_object()) pj["about"] = {{"kind", "unknown"}};
     nlohmann::json per_step = nlohmann::json::array(), per_ci = nlohmann::json::array();
@@ -160,8 +164,10 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
     for (const auto& q : eval.policies) {
       if (&q == &p) continue;
       const PairedDifference d = paired_difference(final_rewards(p), final_rewards(q), instance_worlds(eval));
-      paired[q.name] = {{"mean", d.difference.mean}, {"ci95", ci_json(d.difference.low, d.difference.high)},
-                        {"unit", d.unit}, {"units", d.units}};
+      paired[q.name] = {{"mean", d.difference.mean},
+                        {"ci95", ci_json(d.difference.low, d.difference.high)},
+                        {"unit", d.unit},
+                        {"units", d.units}};
     }
     pj["paired"] = paired;
     policies[p.name] = pj;
@@ -239,8 +245,9 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const std::
     }
 
   std::ostringstream md;
-  md << "# Evaluation report\n\n" << title.str() << ", split " << stream_name(c.split) << ". Seed " << c.seed << ", " << eval.threads << " thread(s), "
-     << eval.wall_seconds << " s.\n\n";
+  md << "# Evaluation report\n\n"
+     << title.str() << ", split " << stream_name(c.split) << ". Seed " << c.seed << ", " << eval.threads
+     << " thread(s), " << eval.wall_seconds << " s.\n\n";
   const nlohmann::json recorded = nlohmann::json::parse(results, nullptr, false);
   if (recorded.is_object() && recorded.contains("test_looks")) {
     const auto& t = recorded["test_looks"];
@@ -249,7 +256,8 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const std::
        << t["config_hash"].get<std::string>() << ", commit " << t["commit"].get<std::string>() << ").\n\n";
   }
   md << "Cumulative reward = ΔF summed over the steps, normalised by F(V) (the coverage all nodes together "
-        "reach; here on average " << eval.coverable_fraction.mean * 100 << "% of all object cells).\n\n";
+        "reach; here on average "
+     << eval.coverable_fraction.mean * 100 << "% of all object cells).\n\n";
   md << "| policy | what it is | final reward (mean) | 95% CI (over instances) | mean path length |\n"
         "|---|---|---|---|---|\n";
   std::vector<const PolicyEvaluation*> order;
@@ -267,8 +275,8 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const std::
     const PolicyEvaluation& h = eval.policies[*best];
     const auto worlds = instance_worlds(eval);
     md << "\nPaired differences to the best heuristic (" << h.name << "), on the same instances; the 95% CI "
-       << "treats the " << clustering_unit(worlds)
-       << " as the unit (Student t over its means):\n\n| policy | minus " << h.name << " | 95% CI |\n|---|---|---|\n";
+       << "treats the " << clustering_unit(worlds) << " as the unit (Student t over its means):\n\n| policy | minus "
+       << h.name << " | 95% CI |\n|---|---|---|\n";
     for (const auto* p : order) {
       if (p == &h) continue;
       const PairedDifference d = paired_difference(final_rewards(*p), final_rewards(h), worlds);

@@ -12,10 +12,10 @@ namespace explore {
 /// cumulative reward after each step 1..T), `per_step_ci95`, `mean_path_length`, `mean_budget_share`
 /// (mean path length / budget), `stranded` (episodes whose robot stopped on its way, travel.known:
 /// belief), `final_per_instance` and `paired` (per other policy: this one minus it on the same
-/// instances, {mean, ci95, unit, units}, eval/paired.h); `gap_shares` (per learned policy: the best heuristic and its share of the gap to
-/// `vs_hallucinating_oracle` and `vs_oracle`, where those ran); plus `split` (dev or test), `streams`
-/// (the seed tags of train, dev, test and prior), `config` (the full resolved configuration),
-/// `instances`, `coverable_fraction`, `wall_seconds`, `threads`, `version`.
+/// instances, {mean, ci95, unit, units}, eval/paired.h); `gap_shares` (per learned policy: the best heuristic and its
+/// share of the gap to `vs_hallucinating_oracle` and `vs_oracle`, where those ran); plus `split` (dev or test),
+/// `streams` (the seed tags of train, dev, test and prior), `config` (the full resolved configuration), `instances`,
+/// `coverable_fraction`, `wall_seconds`, `threads`, `version`.
 nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& config, const nlohmann::json& resolved);
 
 /// One line for tables: what a policy is, from its Policy::about() text ("heuristic, λ = 0.1",

@@ -58,8 +58,8 @@ TestLook record_test_look(const std::string& log, const nlohmann::json& resolved
   std::tm utc{};
   gmtime_r(&now, &utc);
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  const nlohmann::json entry = {{"time", when},           {"commit", build_commit()}, {"config_hash", hash},
-                                {"config", config_path},  {"out", out_dir},           {"policies", policies}};
+  const nlohmann::json entry = {{"time", when},          {"commit", build_commit()}, {"config_hash", hash},
+                                {"config", config_path}, {"out", out_dir},           {"policies", policies}};
   std::ofstream app(log, std::ios::app);
   app << entry.dump() << "\n";
   app.flush();

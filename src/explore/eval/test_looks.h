@@ -17,8 +17,8 @@ const char* build_commit();
 std::string test_split_hash(const nlohmann::json& resolved);
 
 struct TestLook {
-  std::string log;     ///< the log file
-  int looks = 0;       ///< entries with this config hash, this one included
+  std::string log;  ///< the log file
+  int looks = 0;    ///< entries with this config hash, this one included
 };
 
 /// The entries of `log` with the hash of `resolved` (0 when the log does not exist). A malformed line is

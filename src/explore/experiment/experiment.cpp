@@ -14,7 +14,6 @@
 namespace explore {
 namespace {
 
-
 /// A relative path names a file beside the config when it does not exist from the working directory,
 /// as a user writing the config would expect. (error_code forms: a name the file system refuses, e.g.
 /// one too long, is simply not found here.)
@@ -48,7 +47,8 @@ void read_world_source(ConfigTree& t, ExperimentConfig& c) {
   if (w.files.empty()) throw InputError(t.where(key) + " must list at least one file");
   for (auto& m : w.files) m = relative_to_config(t, m);
   if (t.has("eval.worlds"))
-    throw InputError(t.where("eval.worlds") + " applies to generated worlds; with " + key + " every entry is one world");
+    throw InputError(t.where("eval.worlds") + " applies to generated worlds; with " + key +
+                     " every entry is one world");
   t.mark_used("eval.worlds");
   try {
     w.params = w.files_kind->read(t);
@@ -64,8 +64,8 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
   if (type != "laser" && type != "depth_camera")
     throw InputError(t.where("sensor.type") + " must be laser or depth_camera");
   if ((type == "depth_camera") != volumetric)
-    throw InputError(t.where("sensor.type") + " " + type + " does not fit a " + (volumetric ? "3D" : "2D") + " world (use " +
-                     (volumetric ? "depth_camera" : "laser") + ")");
+    throw InputError(t.where("sensor.type") + " " + type + " does not fit a " + (volumetric ? "3D" : "2D") +
+                     " world (use " + (volumetric ? "depth_camera" : "laser") + ")");
   try {
     if (!volumetric) {
       c.sensor.kind = SensorKind::Laser;
@@ -90,7 +90,8 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
     cam.max_range = t.get_double("sensor.camera.max_range", cam.max_range);
     cam.stride = t.get_int("sensor.camera.stride", cam.stride);
     validate(cam, "sensor.camera.");
-    if (c.world.from_files() && c.world.files_kind->check_sensor) c.world.files_kind->check_sensor(*c.world.params, c.sensor);
+    if (c.world.from_files() && c.world.files_kind->check_sensor)
+      c.world.files_kind->check_sensor(*c.world.params, c.sensor);
   } catch (const InputError& e) {
     throw with_origin(t, e);
   }
@@ -98,8 +99,9 @@ void read_sensor(ConfigTree& t, ExperimentConfig& c) {
 
 /// Throws if any views.* key is given: `why` says why they do not apply.
 void refuse_view_keys(ConfigTree& t, const std::string& why) {
-  for (const char* k : {"views.placement", "views.radius_min", "views.radius_max", "views.height_min", "views.height_max",
-                        "views.aim_jitter_deg", "views.clearance", "views.pitch_min_deg", "views.pitch_max_deg"})
+  for (const char* k :
+       {"views.placement", "views.radius_min", "views.radius_max", "views.height_min", "views.height_max",
+        "views.aim_jitter_deg", "views.clearance", "views.pitch_min_deg", "views.pitch_max_deg"})
     if (t.has(k)) throw InputError(t.where(k) + " " + why);
 }
 
@@ -129,9 +131,12 @@ void read_start_and_views(ConfigTree& t, ExperimentConfig& c) {
   }
   auto& v = c.views;
   const std::string placement = t.get_string("views.placement", view_placement_name(v.placement));
-  if (placement == "ring") v.placement = ViewPlacement::Ring;
-  else if (placement == "free_space") v.placement = ViewPlacement::FreeSpace;
-  else throw InputError(t.where("views.placement") + " must be ring or free_space, got '" + placement + "'");
+  if (placement == "ring")
+    v.placement = ViewPlacement::Ring;
+  else if (placement == "free_space")
+    v.placement = ViewPlacement::FreeSpace;
+  else
+    throw InputError(t.where("views.placement") + " must be ring or free_space, got '" + placement + "'");
   // The other placement's keys would be ignored: refused instead.
   const bool ring = v.placement == ViewPlacement::Ring;
   for (const char* k : ring ? std::vector<const char*>{"views.clearance", "views.pitch_min_deg", "views.pitch_max_deg"}
@@ -177,9 +182,11 @@ void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
   auto& h = c.policy.hallucination;
   const std::string posterior = t.get_string("hallucinating_oracle.posterior", posterior_name(h.posterior));
   if (!parse_posterior(posterior, h.posterior))
-    throw InputError(t.where("hallucinating_oracle.posterior") + " must be 'reweight' or 'composite', not '" + posterior + "'");
+    throw InputError(t.where("hallucinating_oracle.posterior") + " must be 'reweight' or 'composite', not '" +
+                     posterior + "'");
   h.pool_size = t.get_int("hallucinating_oracle.pool_size", h.pool_size);
-  if (h.pool_size < 1 || h.pool_size > 4096) throw InputError(t.where("hallucinating_oracle.pool_size") + " must be in [1, 4096]");
+  if (h.pool_size < 1 || h.pool_size > 4096)
+    throw InputError(t.where("hallucinating_oracle.pool_size") + " must be in [1, 4096]");
   h.epsilon = t.get_double("hallucinating_oracle.epsilon", h.epsilon);
   if (!(h.epsilon > 0 && h.epsilon < 0.5))
     throw InputError(t.where("hallucinating_oracle.epsilon") + " must be in (0, 0.5): a per-cell error probability");
@@ -194,7 +201,8 @@ void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
     p.file = relative_to_config(t, p.file);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(p.file, ec))  // (a device or a directory would never parse)
-      throw InputError(t.where("hallucinating_oracle.prior") + " names " + p.file + ", which is not a readable config file");
+      throw InputError(t.where("hallucinating_oracle.prior") + " names " + p.file +
+                       ", which is not a readable config file");
     ConfigTree prior = ConfigTree::from_file(p.file);
     if (!prior.has("world.generator") && !prior.has("world.generators"))
       throw InputError(t.where("hallucinating_oracle.prior") + " names " + p.file +
@@ -210,8 +218,9 @@ void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
   }
   const bool wanted = std::find(c.policies.begin(), c.policies.end(), "hallucinating_oracle") != c.policies.end();
   if (wanted && !p.available)
-    throw InputError(t.where("hallucinating_oracle.prior") + " is needed with " + c.world.name() +
-                     " worlds: name the training config whose world.generator is the prior (e.g. configs/real2d_train.yaml)");
+    throw InputError(
+        t.where("hallucinating_oracle.prior") + " is needed with " + c.world.name() +
+        " worlds: name the training config whose world.generator is the prior (e.g. configs/real2d_train.yaml)");
   if (wanted && c.world.nodes_are_frames())
     throw InputError(t.origin() + ": hallucinating_oracle does not apply to world." + c.world.name() +
                      " (its nodes are recorded frames, "
@@ -308,19 +317,23 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   const bool imported = c.world.imported();
   try {
     c.travel = parse_travel_cost(
-        t.get_string("travel.cost", travel_cost_name(imported ? TravelCost::Geodesic : TravelCost::Euclidean)), "travel.cost");
+        t.get_string("travel.cost", travel_cost_name(imported ? TravelCost::Geodesic : TravelCost::Euclidean)),
+        "travel.cost");
     c.episode.travel_known = parse_travel_known(t.get_string("travel.known", "truth"), "travel.known");
   } catch (const InputError& e) {
     throw with_origin(t, e);
   }
   if (c.episode.travel_known == TravelKnown::Belief && c.travel != TravelCost::Geodesic)
-    throw InputError(t.where("travel.known") + ": belief plans geodesic routes on the robot's belief; it needs "
-                     "travel.cost: geodesic, not " + travel_cost_name(c.travel));
+    throw InputError(t.where("travel.known") +
+                     ": belief plans geodesic routes on the robot's belief; it needs "
+                     "travel.cost: geodesic, not " +
+                     travel_cost_name(c.travel));
   // Its hallucinated worlds keep the instance's node-to-node table, the true floor plan's: planning on
   // it while the robot drives on its belief would leak the floor plan into a non-clairvoyant yardstick.
   if (c.episode.travel_known == TravelKnown::Belief &&
       std::find(c.policies.begin(), c.policies.end(), "hallucinating_oracle") != c.policies.end())
-    throw InputError(t.where("travel.known") + ": belief is not supported with hallucinating_oracle, which plans its "
+    throw InputError(t.where("travel.known") +
+                     ": belief is not supported with hallucinating_oracle, which plans its "
                      "routes on the true floor plan; drop it from policies or use travel.known: truth");
   read_sensor(t, c);
   read_start_and_views(t, c);
@@ -331,9 +344,9 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   constexpr long long kMaxInstances = 1000000;
   const long long instances = static_cast<long long>(c.world_count()) * c.node_sets;
   if (instances > kMaxInstances)
-    throw InputError(t.where("eval.node_sets") + " times " + (c.world.from_files() ? "the world files" : "eval.worlds") +
-                     " gives " + std::to_string(instances) + " instances; at most " + std::to_string(kMaxInstances) +
-                     " are supported");
+    throw InputError(
+        t.where("eval.node_sets") + " times " + (c.world.from_files() ? "the world files" : "eval.worlds") + " gives " +
+        std::to_string(instances) + " instances; at most " + std::to_string(kMaxInstances) + " are supported");
   // Default snapshots: 7, 15 and 30 as in the paper's Fig. 2, clipped to the horizon, which is always
   // drawn last. Steps given explicitly must lie within the horizon.
   std::vector<int> default_steps;

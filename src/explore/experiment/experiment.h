@@ -24,32 +24,32 @@ struct PriorSource {
   /// training config of a model evaluated on imported maps). Its grid is replaced by each evaluated
   /// world's grid, so that pool worlds lie in the robot's frame.
   GeneratorMixture generator;
-  std::string file;              ///< hallucinating_oracle.prior, or empty (the evaluation's generator)
-  bool available = false;        ///< false: file worlds and no prior file (the policy is then refused)
+  std::string file;        ///< hallucinating_oracle.prior, or empty (the evaluation's generator)
+  bool available = false;  ///< false: file worlds and no prior file (the policy is then refused)
 };
 
 struct ExperimentConfig {
-  std::uint64_t seed = 1;       ///< master seed; every random choice derives from it
+  std::uint64_t seed = 1;  ///< master seed; every random choice derives from it
   /// The stream the evaluated worlds and node sets come from (core/splits.h): dev unless the run is
   /// `explore eval --split test`.
   Stream split = Stream::Dev;
   PriorSource prior;
-  EpisodeConfig episode;        ///< budget, horizon, belief
-  int nodes = 300;              ///< |A|: nodes per node set, start included
+  EpisodeConfig episode;  ///< budget, horizon, belief
+  int nodes = 300;        ///< |A|: nodes per node set, start included
   /// travel.cost: how far apart nodes are for the budget, feasibility, the oracle and the features
   /// (world/geodesic.h). Euclidean by default, the paper's setting.
   TravelCost travel = TravelCost::Euclidean;
   std::optional<Pose> start;  ///< [x, y, heading_deg] (2D) or [x, y, z, heading_deg, pitch_deg] (3D)
   SensorConfig sensor;        ///< laser in 2D worlds, depth camera in 3D worlds
   ViewSamplingConfig views;   ///< 3D node sampling (views.*)
-  PolicySettings policy;        ///< lambda
+  PolicySettings policy;      ///< lambda
   std::vector<std::string> policies;
-  WorldSource world;           ///< world.generator (default), or world.maps, world.scenes, world.tum
-  int worlds = 10;              ///< eval.worlds: generated worlds (generator source only)
-  int node_sets = 10;           ///< eval.node_sets: random node sets per world
+  WorldSource world;   ///< world.generator (default), or world.maps, world.scenes, world.tum
+  int worlds = 10;     ///< eval.worlds: generated worlds (generator source only)
+  int node_sets = 10;  ///< eval.node_sets: random node sets per world
   std::vector<int> snapshot_steps = {7, 15, 30};
-  int snapshot_instance = 0;    ///< which instance's episodes are drawn
-  int threads = 0;              ///< 0 = all cores
+  int snapshot_instance = 0;  ///< which instance's episodes are drawn
+  int threads = 0;            ///< 0 = all cores
   /// planner.policy: what explore::Planner::from_config_file runs; empty = the first of `policies`.
   std::string planner_policy;
 

@@ -56,7 +56,8 @@ void read_generators(ConfigTree& t, GeneratorMixture& m) {
       m.weights = {1.0};
     } else {
       if (t.has("world.generator"))
-        throw InputError(t.where("world.generators") + " and world.generator are exclusive: name one generator or a list");
+        throw InputError(t.where("world.generators") +
+                         " and world.generator are exclusive: name one generator or a list");
       const std::vector<std::string> names = t.get_strings("world.generators", {});
       if (names.empty()) throw InputError(t.where("world.generators") + " must name at least one generator");
       GeneratorConfig grid(names.front());  // the grid's defaults are the first generator's

@@ -95,9 +95,10 @@ TrainContext make_train_context(const ExperimentConfig& experiment, const TrainC
   char detail[160];
   std::snprintf(detail, sizeof detail, "%zu train and validation instances of about %.0f MB each, mostly their views",
                 count, instance_bytes / 1e6);
-  require_memory(episode_memory_bytes(worlds, static_cast<std::size_t>(threads), 0) + instance_bytes * static_cast<double>(count),
-                 "train", detail,
-                 "use fewer train.worlds / train.node_sets, fewer nodes, or fewer camera rays (sensor.camera.stride)");
+  require_memory(
+      episode_memory_bytes(worlds, static_cast<std::size_t>(threads), 0) + instance_bytes * static_cast<double>(count),
+      "train", detail,
+      "use fewer train.worlds / train.node_sets, fewer nodes, or fewer camera rays (sensor.camera.stride)");
   build_stream(experiment, Stream::Train, "train", train_worlds, train.node_sets, threads, ctx.train_instances);
   build_stream(experiment, Stream::Validation, "validation", validation_worlds, train.validation_node_sets, threads,
                ctx.validation_instances);

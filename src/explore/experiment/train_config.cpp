@@ -28,7 +28,8 @@ TrainConfig read_train_config(ConfigTree& t) {
   if (c.label != "q" && c.label != "advantage")
     throw InputError(t.where("train.label") + " must be 'q' or 'advantage'");
   if (c.label == "advantage" && c.actions_per_state < 2 && !c.query_all_actions)
-    throw InputError(t.where("train.label") + " 'advantage' needs train.actions_per_state >= 2 or train.query_all_actions");
+    throw InputError(t.where("train.label") +
+                     " 'advantage' needs train.actions_per_state >= 2 or train.query_all_actions");
   auto& r = c.regressor;
   r.kind = t.get_string("train.regressor", r.kind);
   r.forest.trees = t.get_int("train.forest.trees", r.forest.trees);
@@ -48,7 +49,7 @@ TrainConfig read_train_config(ConfigTree& t) {
     t.get_strings("train.features", c.features.names());  // records the default in the resolved config
   }
   c.oracle.replan = t.get_bool("train.oracle_replan", c.oracle.replan);
-  read_oracle_planner(t, c.oracle);                  // the evaluated oracle's keys, then the labels' own
+  read_oracle_planner(t, c.oracle);  // the evaluated oracle's keys, then the labels' own
   read_oracle_planner(t, c.oracle, "train.oracle");
   c.rollout = t.get_string("train.rollout", c.rollout);
   if (c.rollout != "oracle" && c.rollout != "learner" && c.rollout != "mixture")
@@ -69,12 +70,15 @@ TrainConfig read_train_config(ConfigTree& t) {
   if (static_cast<long long>(c.worlds) * c.node_sets > 1000000)
     throw InputError(t.where("train.node_sets") + " times train.worlds must be at most 1000000 instances");
   if (static_cast<long long>(c.validation_worlds) * c.validation_node_sets > 1000000)
-    throw InputError(t.where("train.validation_node_sets") + " times train.validation_worlds must be at most 1000000 instances");
+    throw InputError(t.where("train.validation_node_sets") +
+                     " times train.validation_worlds must be at most 1000000 instances");
   if (c.points_per_iteration > 10000000)
     throw InputError(t.where("train.points_per_iteration") + " must be at most 10000000");
   if (!(c.alpha >= 0 && c.alpha <= 1)) throw InputError(t.where("train.alpha") + " must be in [0, 1]");
   if (r.boost.objective == "pairwise" && c.actions_per_state < 2 && !c.query_all_actions)
-    throw InputError(t.where("train.boost.objective") + " 'pairwise' compares actions of one state: it needs train.actions_per_state >= 2 or train.query_all_actions");
+    throw InputError(
+        t.where("train.boost.objective") +
+        " 'pairwise' compares actions of one state: it needs train.actions_per_state >= 2 or train.query_all_actions");
   try {
     validate(c.regressor, "train.");
   } catch (const InputError& e) {

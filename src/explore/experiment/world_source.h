@@ -51,9 +51,9 @@ const std::vector<WorldSourceKind>& world_source_kinds();
 
 /// The world source of an experiment: the generator, or one kind of file source with its files.
 struct WorldSource {
-  GeneratorMixture generator;            ///< world.generator, or world.generators with weights, and world.resolutions
-  const WorldSourceKind* files_kind = nullptr;  ///< null: generated worlds
-  std::vector<std::string> files;        ///< the world.<name> entries
+  GeneratorMixture generator;  ///< world.generator, or world.generators with weights, and world.resolutions
+  const WorldSourceKind* files_kind = nullptr;      ///< null: generated worlds
+  std::vector<std::string> files;                   ///< the world.<name> entries
   std::shared_ptr<const WorldSourceParams> params;  ///< the file source's parameters
 
   bool from_files() const { return files_kind != nullptr; }

@@ -78,7 +78,6 @@ static_assert(same(kNames[static_cast<int>(Metric::AverageEntropy)], "average_en
                   same(kNames[static_cast<int>(Metric::ProximityCount)], "proximity_count"),
               "gain/metric_list.h must list Isler et al.'s six first, in the order of explore::Metric");
 
-
 }  // namespace
 
 const char* metric_name(Metric m) { return kNames[static_cast<int>(m)]; }
@@ -108,7 +107,8 @@ GainVector evaluate_gain(const EvidenceGrid& belief, const NodeView& view) {
 bool gain_walk_uses_avx2() { return kUseAvx2; }
 
 double evaluate_metric(const EvidenceGrid& belief, const NodeView& view, int metric) {
-  if (metric < 0 || metric >= kMetricCount) throw std::out_of_range("evaluate_metric: no metric " + std::to_string(metric));
+  if (metric < 0 || metric >= kMetricCount)
+    throw std::out_of_range("evaluate_metric: no metric " + std::to_string(metric));
   return kSingleWalks[static_cast<std::size_t>(metric)](belief, view);
 }
 

@@ -13,8 +13,8 @@ struct MetricList {
   static constexpr int size = sizeof...(M);
 };
 
-using RegisteredMetrics = MetricList<metrics::AverageEntropy, metrics::OcclusionAware, metrics::UnobservedVoxel,
-                                     metrics::RearSideVoxel, metrics::RearSideEntropy, metrics::ProximityCount,
-                                     metrics::UnknownCount>;
+using RegisteredMetrics =
+    MetricList<metrics::AverageEntropy, metrics::OcclusionAware, metrics::UnobservedVoxel, metrics::RearSideVoxel,
+               metrics::RearSideEntropy, metrics::ProximityCount, metrics::UnknownCount>;
 
 }  // namespace explore

@@ -21,8 +21,9 @@ double oracle_q_label(const Episode& ep, int a, const OracleConfig& oracle) {
     Episode next(ep);
     const double reward = next.apply(a);
     if (next.stranded || next.step >= next.config.horizon) return reward;
-    const std::size_t rest = oracle_rollout_gain(ep.instance, next.coverage.covered(), next.visited, next.current(),
-                                                 next.config.budget, next.cost, next.config.horizon - next.step, oracle);
+    const std::size_t rest =
+        oracle_rollout_gain(ep.instance, next.coverage.covered(), next.visited, next.current(), next.config.budget,
+                            next.cost, next.config.horizon - next.step, oracle);
     return reward + static_cast<double>(rest) / static_cast<double>(ep.instance.coverable);
   }
   const std::size_t gain = oracle_q_gain(ep.instance, ep.coverage.covered(), ep.visited, ep.current(), ep.config.budget,
@@ -54,9 +55,12 @@ std::vector<DataPoint> collect_data_point(const TrainContext& ctx, int iteration
     const int t = static_cast<int>(rng.integer(1, T));
     const bool oracle_rollin = rng.uniform() < mixture_beta(ctx.train, iteration);
     std::unique_ptr<Policy> rollin;
-    if (oracle_rollin) rollin = std::make_unique<OraclePolicy>(ctx.train.oracle.replan);
-    else if (learner) rollin = std::make_unique<LearnedPolicy>(learner, "learner");
-    else rollin = std::make_unique<RandomPolicy>();
+    if (oracle_rollin)
+      rollin = std::make_unique<OraclePolicy>(ctx.train.oracle.replan);
+    else if (learner)
+      rollin = std::make_unique<LearnedPolicy>(learner, "learner");
+    else
+      rollin = std::make_unique<RandomPolicy>();
     Episode ep(inst, e.episode);
     bool stuck = false;
     while (ep.step < t - 1) {

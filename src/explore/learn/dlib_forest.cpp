@@ -55,15 +55,15 @@ class DlibScan {
   void forest() {
     version("random_forest_regression_function");
     version("dense_feature_extractor");
-    unsigned_int(8);                               // num_feats
-    const std::uint64_t trees = count(1);          // std::vector<std::vector<internal_tree_node>>
+    unsigned_int(8);                       // num_feats
+    const std::uint64_t trees = count(1);  // std::vector<std::vector<internal_tree_node>>
     for (std::uint64_t t = 0; t < trees; ++t) {
-      const std::uint64_t nodes = count(8);        // a node: u32 left, u32 right, float, u32 feature
+      const std::uint64_t nodes = count(8);  // a node: u32 left, u32 right, float, u32 feature
       for (std::uint64_t n = 0; n < nodes; ++n) {
         unsigned_int(4), unsigned_int(4), floating(), unsigned_int(4);
       }
     }
-    const std::uint64_t leaf_sets = count(1);      // std::vector<std::vector<float>>
+    const std::uint64_t leaf_sets = count(1);  // std::vector<std::vector<float>>
     for (std::uint64_t t = 0; t < leaf_sets; ++t) {
       const std::uint64_t leaves = count(3);
       for (std::uint64_t n = 0; n < leaves; ++n) floating();
@@ -122,7 +122,9 @@ class DlibScan {
 /// the feature vector, and every child index naming a later node of the tree or one of its leaves (so
 /// each walk ends at a leaf).
 void check_forest(const Forest& forest, const std::string& origin) {
-  auto fail = [&](const std::string& why) { throw InputError(origin + ": malformed random-forest payload (" + why + ")"); };
+  auto fail = [&](const std::string& why) {
+    throw InputError(origin + ": malformed random-forest payload (" + why + ")");
+  };
   if (forest.get_feature_extractor().max_num_feats() != static_cast<std::size_t>(kFeatureCount))
     fail("the forest expects " + std::to_string(forest.get_feature_extractor().max_num_feats()) + " features, not " +
          std::to_string(kFeatureCount));

@@ -12,7 +12,8 @@ namespace explore {
 const char* feature_name(int i) {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v;
-    for (int k = 0; k < kFeatureMetricCount; ++k) v.push_back(std::string("ig_") + metric_name(feature_metric_index(k)));
+    for (int k = 0; k < kFeatureMetricCount; ++k)
+      v.push_back(std::string("ig_") + metric_name(feature_metric_index(k)));
     for (const char* n : {"distance_rel_max", "distance_rel_budget", "bearing_cos", "bearing_sin", "heading_change_cos",
                           "heading_change_sin", "travelled", "remaining_budget", "time", "unknown_visible_abs",
                           "unknown_visible_frac", "nearby_gain_share", "nearby_count_share", "gain_rate_rel"})
@@ -61,7 +62,8 @@ std::vector<std::string> FeatureMask::names() const {
   return out;
 }
 
-std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector<int>& feasible, const FeatureMask& needed) {
+std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector<int>& feasible,
+                                            const FeatureMask& needed) {
   const auto& inst = ep.instance;
   const auto& g = inst.world->geometry;
   const double diag = g.diagonal();

@@ -62,6 +62,4 @@ struct FeatureMask {
 std::vector<FeatureVector> compute_features(const Episode& episode, const std::vector<int>& feasible,
                                             const FeatureMask& needed = FeatureMask::all());
 
-
-
 }  // namespace explore

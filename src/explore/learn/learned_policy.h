@@ -10,7 +10,8 @@ namespace explore {
 
 class LearnedPolicy : public Policy {
  public:
-  LearnedPolicy(std::shared_ptr<const QModel> model, std::string name) : model_(std::move(model)), name_(std::move(name)) {}
+  LearnedPolicy(std::shared_ptr<const QModel> model, std::string name)
+      : model_(std::move(model)), name_(std::move(name)) {}
   std::string name() const override { return name_; }
   /// Ties go to the lowest node index.
   int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;

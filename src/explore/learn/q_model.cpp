@@ -17,18 +17,22 @@ void validate(const RegressorConfig& c, const std::string& prefix) {
   const auto& f = c.forest;
   if (f.trees < 1 || f.trees > 10000) throw InputError(prefix + "forest.trees: must be in [1, 10000]");
   if (f.min_samples_per_leaf < 1) throw InputError(prefix + "forest.min_samples_per_leaf: must be at least 1");
-  if (!(f.feature_fraction > 0 && f.feature_fraction <= 1)) throw InputError(prefix + "forest.feature_fraction: must be in (0, 1]");
+  if (!(f.feature_fraction > 0 && f.feature_fraction <= 1))
+    throw InputError(prefix + "forest.feature_fraction: must be in (0, 1]");
   if (f.max_depth < 1 || f.max_depth > 64) throw InputError(prefix + "forest.max_depth: must be in [1, 64]");
   const auto& b = c.boost;
   if (b.rounds < 1 || b.rounds > 100000) throw InputError(prefix + "boost.rounds: must be in [1, 100000]");
-  if (!(b.learning_rate > 0 && b.learning_rate <= 1)) throw InputError(prefix + "boost.learning_rate: must be in (0, 1]");
+  if (!(b.learning_rate > 0 && b.learning_rate <= 1))
+    throw InputError(prefix + "boost.learning_rate: must be in (0, 1]");
   if (b.max_depth < 1 || b.max_depth > 64) throw InputError(prefix + "boost.max_depth: must be in [1, 64]");
   if (!(b.subsample > 0 && b.subsample <= 1)) throw InputError(prefix + "boost.subsample: must be in (0, 1]");
   if (b.objective != "squared_error" && b.objective != "pairwise")
     throw InputError(prefix + "boost.objective: must be 'squared_error' or 'pairwise'");
   if (b.objective == "pairwise" && c.kind != "xgboost_boosted")
-    throw InputError(prefix + "boost.objective: 'pairwise' needs " + prefix + "regressor: xgboost_boosted, not '" + c.kind + "'");
-  if (b.pairs_per_row < 1 || b.pairs_per_row > 1000) throw InputError(prefix + "boost.pairs_per_row: must be in [1, 1000]");
+    throw InputError(prefix + "boost.objective: 'pairwise' needs " + prefix + "regressor: xgboost_boosted, not '" +
+                     c.kind + "'");
+  if (b.pairs_per_row < 1 || b.pairs_per_row > 1000)
+    throw InputError(prefix + "boost.pairs_per_row: must be in [1, 1000]");
 }
 
 namespace {
@@ -38,10 +42,10 @@ void put_u32(std::string& s, std::uint32_t v) { s.append(reinterpret_cast<const 
 /// The features of every version-2 model file, in order (the builds before feature names were recorded).
 const std::vector<std::string>& version2_features() {
   static const std::vector<std::string> names = {
-      "ig_average_entropy", "ig_occlusion_aware", "ig_unobserved_voxel", "ig_rear_side_voxel",
-      "ig_rear_side_entropy", "ig_proximity_count", "distance_rel_max", "distance_rel_budget",
-      "bearing_cos", "bearing_sin", "heading_change_cos", "heading_change_sin",
-      "travelled", "remaining_budget", "time", "unknown_visible_abs"};
+      "ig_average_entropy", "ig_occlusion_aware", "ig_unobserved_voxel", "ig_rear_side_voxel", "ig_rear_side_entropy",
+      "ig_proximity_count", "distance_rel_max",   "distance_rel_budget", "bearing_cos",        "bearing_sin",
+      "heading_change_cos", "heading_change_sin", "travelled",           "remaining_budget",   "time",
+      "unknown_visible_abs"};
   return names;
 }
 
@@ -49,11 +53,14 @@ const std::vector<std::string>& version2_features() {
 void check_features(const std::vector<std::string>& names, const std::string& path) {
   for (std::size_t i = 0; i < std::max<std::size_t>(names.size(), kFeatureCount); ++i) {
     const std::string model = i < names.size() ? "'" + names[i] + "'" : "none";
-    const std::string build = i < static_cast<std::size_t>(kFeatureCount) ? std::string("'") + feature_name(static_cast<int>(i)) + "'" : "none";
+    const std::string build = i < static_cast<std::size_t>(kFeatureCount)
+                                  ? std::string("'") + feature_name(static_cast<int>(i)) + "'"
+                                  : "none";
     if (model != build)
-      throw InputError(path + ": the model was trained on " + std::to_string(names.size()) + " features and this build computes " +
-                       std::to_string(kFeatureCount) + "; feature " + std::to_string(i) + " is " + model +
-                       " in the model and " + build + " here (retrain the model with this build)");
+      throw InputError(path + ": the model was trained on " + std::to_string(names.size()) +
+                       " features and this build computes " + std::to_string(kFeatureCount) + "; feature " +
+                       std::to_string(i) + " is " + model + " in the model and " + build +
+                       " here (retrain the model with this build)");
   }
 }
 
@@ -142,7 +149,8 @@ QModel QModel::load(const std::string& path) {
                        std::to_string(version2_features().size()));
     names = version2_features();
   } else {
-    if (features > 4096) throw InputError(path + ": malformed model payload (" + std::to_string(features) + " features)");
+    if (features > 4096)
+      throw InputError(path + ": malformed model payload (" + std::to_string(features) + " features)");
     const std::size_t flag = version >= 4 ? 1 : 0;
     std::vector<bool> seen;
     for (std::uint32_t i = 0; i < features; ++i) {
@@ -151,14 +159,16 @@ QModel QModel::load(const std::string& path) {
       names.push_back(payload.substr(at + 4, len));
       if (flag) {
         const char on = payload[at + 4 + len];
-        if (on != 0 && on != 1) throw InputError(path + ": malformed model feature list (flag of '" + names.back() + "')");
+        if (on != 0 && on != 1)
+          throw InputError(path + ": malformed model feature list (flag of '" + names.back() + "')");
         seen.push_back(on == 1);
       }
       at += 4 + len + flag;
     }
     if (flag) {
       check_features(names, path);
-      for (int i = 0; i < kFeatureCount; ++i) m.mask_.on[static_cast<std::size_t>(i)] = seen[static_cast<std::size_t>(i)];
+      for (int i = 0; i < kFeatureCount; ++i)
+        m.mask_.on[static_cast<std::size_t>(i)] = seen[static_cast<std::size_t>(i)];
     }
   }
   check_features(names, path);

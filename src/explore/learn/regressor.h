@@ -12,23 +12,24 @@
 namespace explore {
 
 struct ForestConfig {
-  int trees = 50;                       ///< number of trees
-  int min_samples_per_leaf = 5;         ///< a node with fewer samples becomes a leaf
-  double feature_fraction = 1.0 / 3.0;  ///< fraction of the features (kFeatureCount) tried at each split (as in Breiman's RF)
-  int max_depth = 20;                   ///< xgboost kinds only (dlib grows trees until min_samples_per_leaf)
+  int trees = 50;                ///< number of trees
+  int min_samples_per_leaf = 5;  ///< a node with fewer samples becomes a leaf
+  double feature_fraction =
+      1.0 / 3.0;       ///< fraction of the features (kFeatureCount) tried at each split (as in Breiman's RF)
+  int max_depth = 20;  ///< xgboost kinds only (dlib grows trees until min_samples_per_leaf)
 };
 
 struct BoostConfig {
-  int rounds = 100;             ///< boosting rounds (xgboost_boosted)
-  double learning_rate = 0.1;   ///< shrinkage
+  int rounds = 100;            ///< boosting rounds (xgboost_boosted)
+  double learning_rate = 0.1;  ///< shrinkage
   int max_depth = 6;
-  double subsample = 0.8;       ///< row subsampling per round
+  double subsample = 0.8;  ///< row subsampling per round
   /// What the trees fit. "squared_error": the label itself (Q or its per-state advantage). "pairwise":
   /// only the order of the actions within each state (RankNet's logistic loss on pairs of rows of the
   /// same state, each pair weighted by its label difference over the state's label spread), since the
   /// policy only takes the argmax within a state. Needs the rows' state groups (xgboost_boosted only).
   std::string objective = "squared_error";
-  int pairs_per_row = 8;        ///< pairwise: partners drawn per row and round, from the row's state
+  int pairs_per_row = 8;  ///< pairwise: partners drawn per row and round, from the row's state
 };
 
 struct RegressorConfig {

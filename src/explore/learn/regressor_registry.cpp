@@ -7,7 +7,8 @@ namespace explore {
 namespace {
 
 std::unique_ptr<Regressor> train_forest_kind(const std::vector<FeatureVector>& x, const std::vector<float>& y,
-                                             const StateGroups&, const RegressorConfig& config, std::uint64_t seed, int) {
+                                             const StateGroups&, const RegressorConfig& config, std::uint64_t seed,
+                                             int) {
   return train_dlib_forest(x, y, config.forest, seed);  // dlib's forest uses its own thread pool
 }
 

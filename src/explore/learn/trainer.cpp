@@ -74,13 +74,13 @@ nlohmann::json to_json(const IterationRecord& r) {
   return {{"iteration", r.iteration},
           {"beta", r.beta},
           {"data_points", r.data_points},
-          {"validation", {{"mean", r.validation.mean}, {"ci95", {r.validation.low, r.validation.high}}, {"n", r.validation.n}}},
+          {"validation",
+           {{"mean", r.validation.mean}, {"ci95", {r.validation.low, r.validation.high}}, {"n", r.validation.n}}},
           {"collect_seconds", r.collect_seconds},
           {"train_seconds", r.train_seconds},
           {"validate_seconds", r.validate_seconds},
           {"wall_seconds", r.wall_seconds}};
 }
-
 
 }  // namespace
 
@@ -98,7 +98,8 @@ std::size_t select_iteration(const std::vector<IterationRecord>& records, int wi
   return best;
 }
 
-std::vector<std::size_t> training_rows(const std::vector<DataPoint>& data, const TrainConfig& train, std::uint64_t seed) {
+std::vector<std::size_t> training_rows(const std::vector<DataPoint>& data, const TrainConfig& train,
+                                       std::uint64_t seed) {
   std::vector<std::size_t> rows(data.size());
   for (std::size_t k = 0; k < rows.size(); ++k) rows[k] = k;
   const auto cap = static_cast<std::size_t>(train.max_train_points);
@@ -140,8 +141,9 @@ StateGroups state_groups(const std::vector<DataPoint>& data, const std::vector<s
   return groups;
 }
 
-std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::string& dir, const std::string& config_json,
-                                          bool resume, const std::function<void(const IterationRecord&)>& on_iteration) {
+std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::string& dir,
+                                          const std::string& config_json, bool resume,
+                                          const std::function<void(const IterationRecord&)>& on_iteration) {
   // Under MPI every rank runs this loop on the same data; only rank 0 writes the run's files.
   const bool writer = Cluster::root();
   if (writer) ensure_directory(dir + "/models");
@@ -191,14 +193,14 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
         IterationCheckpoint c = load_iteration_checkpoint(part);
         if (c.record.iteration != k) throw InputError(part + ": holds iteration " + std::to_string(c.record.iteration));
         if (c.record.data_points != data.size() + c.data.size())
-          throw InputError(part + ": records " + std::to_string(c.record.data_points) + " points so far, the earlier checkpoints and this one hold " +
+          throw InputError(part + ": records " + std::to_string(c.record.data_points) +
+                           " points so far, the earlier checkpoints and this one hold " +
                            std::to_string(data.size() + c.data.size()));
         QModel::load(model_path(dir, k));  // verifies the model file; the last one is loaded again below
         records.push_back(c.record);
         data.insert(data.end(), c.data.begin(), c.data.end());
       } catch (const InputError& e) {
-        if (writer)
-          std::fprintf(stderr, "warning: %s; resuming after iteration %d\n", e.what(), k - 1);
+        if (writer) std::fprintf(stderr, "warning: %s; resuming after iteration %d\n", e.what(), k - 1);
         drop_from_here();
         break;
       }
@@ -211,7 +213,8 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     // A kill between the checkpoint and model.bin, or a dropped iteration that was the best, leaves
     // model.bin stale: restore it (byte for byte) from the best kept iteration, and the summary.
     if (writer) {
-      const std::string best_path = model_path(dir, records[select_iteration(records, ctx.train.selection_window)].iteration);
+      const std::string best_path =
+          model_path(dir, records[select_iteration(records, ctx.train.selection_window)].iteration);
       std::ifstream in(best_path, std::ios::binary);
       const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       if (!in.good() && !in.eof()) throw InputError(best_path + ": cannot read");
@@ -228,11 +231,12 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     rec.beta = mixture_beta(ctx.train, i);
     // Data points are pure functions of (context, iteration, index, learner): each one is a work unit
     // for any rank and thread, gathered in index order, so every rank holds the same data set.
-    const auto units = Cluster::map_all(static_cast<std::size_t>(ctx.train.points_per_iteration), threads, [&](std::size_t j) {
-      ByteWriter w;
-      w.put_vector(collect_data_point(ctx, i, static_cast<int>(j), learner));
-      return w.take();
-    });
+    const auto units =
+        Cluster::map_all(static_cast<std::size_t>(ctx.train.points_per_iteration), threads, [&](std::size_t j) {
+          ByteWriter w;
+          w.put_vector(collect_data_point(ctx, i, static_cast<int>(j), learner));
+          return w.take();
+        });
     std::vector<DataPoint> newest;
     for (const auto& u : units) {
       const auto part = ByteReader(u).get_vector<DataPoint>();
@@ -249,8 +253,9 @@ std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::st
     std::vector<FeatureVector> x;
     std::vector<float> y;
     for (std::size_t k : rows) x.push_back(train_set[k].features), y.push_back(train_set[k].q);
-    QModel trained = QModel::train(x, y, ctx.train.regressor, derive_seed(ctx.seed, "forest", {static_cast<std::uint64_t>(i)}),
-                                   threads, ctx.train.features, state_groups(train_set, rows));
+    QModel trained =
+        QModel::train(x, y, ctx.train.regressor, derive_seed(ctx.seed, "forest", {static_cast<std::uint64_t>(i)}),
+                      threads, ctx.train.features, state_groups(train_set, rows));
     trained.set_about(describe_training(ctx.train));
     auto model = std::make_shared<const QModel>(std::move(trained));
     rec.train_seconds = seconds_since(t1);

@@ -30,12 +30,12 @@ struct TrainConfig {
   /// Label every feasible action at each sampled state (the paper's remark; the default because it
   /// was the variant that beat the heuristics, docs/LEARNING.md) instead of actions_per_state of them.
   bool query_all_actions = true;
-  int actions_per_state = 1;       ///< otherwise: distinct random feasible actions labelled per sampled state
+  int actions_per_state = 1;  ///< otherwise: distinct random feasible actions labelled per sampled state
   /// Regression target: "q" (Q^{π_OR} itself, the paper's) or "advantage" (Q minus the mean Q of the
   /// actions labelled at the same state; needs several actions per state). The argmax is the same for a
   /// perfect regressor; centring removes the state-dependent part that dominates the variance of Q.
   std::string label = "advantage";
-  bool online = false;             ///< train π̂_{i+1} on the newest iteration's data only (no aggregation)
+  bool online = false;  ///< train π̂_{i+1} on the newest iteration's data only (no aggregation)
   /// If > 0 and the training set is larger, each iteration fits Q̂ on a seeded uniform subsample of this
   /// many points of the aggregate (all iterations stay equally likely), bounding the fit time.
   int max_train_points = 50000;
@@ -47,7 +47,7 @@ struct TrainConfig {
   /// selection_window − 1 iterations before it, is the highest: 1 takes the single best validation mean,
   /// larger windows trade a little recency for less of the selection noise of one validation set.
   int selection_window = 1;
-  RegressorConfig regressor;      ///< the learner of Q̂ (train.regressor, train.forest.*, train.boost.*)
+  RegressorConfig regressor;  ///< the learner of Q̂ (train.regressor, train.forest.*, train.boost.*)
   /// The features Q̂ sees (train.features, by name; learn/features.h). The others are held at 0.
   FeatureMask features = FeatureMask::legacy16();
   /// How roll-outs for Q labels run: following the first GCB plan (replan = false, the default: one
@@ -114,7 +114,8 @@ std::size_t select_iteration(const std::vector<IterationRecord>& records, int wi
 /// The rows of `data` that fit Q̂ this iteration: all of them, or max_train_points of them as a
 /// seeded subsample of rows or of whole states (train.subsample). In data order, so that the rows of
 /// each state stay contiguous.
-std::vector<std::size_t> training_rows(const std::vector<DataPoint>& data, const TrainConfig& train, std::uint64_t seed);
+std::vector<std::size_t> training_rows(const std::vector<DataPoint>& data, const TrainConfig& train,
+                                       std::uint64_t seed);
 /// The row count of each run of consecutive chosen rows from one state (iteration, state): the groups
 /// of a ranking objective (regressor.h).
 StateGroups state_groups(const std::vector<DataPoint>& data, const std::vector<std::size_t>& rows);
@@ -125,7 +126,8 @@ StateGroups state_groups(const std::vector<DataPoint>& data, const std::vector<s
 /// dataset.bin, the whole aggregated data set. With `resume`, it keeps iterations 1..k whose model and
 /// checkpoint both load and verify; the first missing or damaged one (a warning names it) and all
 /// after it are redone.
-std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::string& dir, const std::string& config_json,
-                                          bool resume, const std::function<void(const IterationRecord&)>& on_iteration);
+std::vector<IterationRecord> run_training(const TrainContext& ctx, const std::string& dir,
+                                          const std::string& config_json, bool resume,
+                                          const std::function<void(const IterationRecord&)>& on_iteration);
 
 }  // namespace explore

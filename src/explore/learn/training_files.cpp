@@ -39,7 +39,8 @@ std::vector<DataPoint> load_dataset(const std::string& path) {
   std::memcpy(&n, payload.data(), sizeof n);
   // Divide, not multiply: a fuzzed count times the record size can wrap around and match (fuzz_checkpoint).
   const std::size_t body = payload.size() - sizeof n;
-  if (n > body / kRecord || body != n * kRecord) throw InputError(path + ": dataset size does not match its record count");
+  if (n > body / kRecord || body != n * kRecord)
+    throw InputError(path + ": dataset size does not match its record count");
   std::vector<DataPoint> data(n);
   const char* p = payload.data() + sizeof n;
   for (auto& d : data) {

@@ -14,9 +14,10 @@ namespace explore {
 
 struct DataPoint {
   FeatureVector features;
-  float q = 0.0f;              ///< the label: Q^{π_OR}_{T−t+1}(s_t, φ, a_t), or its per-state advantage (train.label)
-  std::uint32_t iteration = 0; ///< 1-based iteration that collected it
-  std::uint32_t state = 0;     ///< the sampled state (data point unit) of that iteration: (iteration, state) names the decision
+  float q = 0.0f;  ///< the label: Q^{π_OR}_{T−t+1}(s_t, φ, a_t), or its per-state advantage (train.label)
+  std::uint32_t iteration = 0;  ///< 1-based iteration that collected it
+  std::uint32_t state =
+      0;  ///< the sampled state (data point unit) of that iteration: (iteration, state) names the decision
 };
 
 /// Saves / loads the aggregated data set (checked container, kind "dataset").

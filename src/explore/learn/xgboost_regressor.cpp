@@ -120,14 +120,12 @@ class XGBoostRegressor : public Regressor {
     static_assert(sizeof(FeatureVector) == kFeatureCount * sizeof(float), "rows must be contiguous floats");
     // __array_interface__ of the caller's rows: row-major float32 (little-endian), read-only, no copy.
     char array[192];
-    std::snprintf(array, sizeof array,
-                  R"({"data": [%llu, true], "shape": [%zu, %d], "typestr": "<f4", "version": 3})",
+    std::snprintf(array, sizeof array, R"({"data": [%llu, true], "shape": [%zu, %d], "typestr": "<f4", "version": 3})",
                   static_cast<unsigned long long>(reinterpret_cast<std::uintptr_t>(rows)), n, kFeatureCount);
     const bst_ulong* shape = nullptr;
     bst_ulong dim = 0;
     const float* result = nullptr;
-    check(XGBoosterPredictFromDense(booster_.get(), array, kPredictConfig, nullptr, &shape, &dim, &result),
-          "predict");
+    check(XGBoosterPredictFromDense(booster_.get(), array, kPredictConfig, nullptr, &shape, &dim, &result), "predict");
     for (std::size_t r = 0; r < n; ++r) out[r] = result[r];
   }
 
@@ -144,7 +142,8 @@ void quantize(const std::vector<double>& v, std::vector<float>& out) {
   int e = 0;
   std::frexp(max_abs, &e);  // max_abs < 2^e
   const double scale = std::ldexp(1.0, 23 - e), inv = std::ldexp(1.0, e - 23);
-  for (std::size_t i = 0; i < v.size(); ++i) out[i] = static_cast<float>(std::round(v[i] * scale) * inv);  // exact in float
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out[i] = static_cast<float>(std::round(v[i] * scale) * inv);  // exact in float
 }
 
 /// Gradients of ½(margin − y)², reg:squarederror's (hess = 1 is exact already).
@@ -179,7 +178,8 @@ void pairwise_gradients(const float* margin, const std::vector<float>& y, const 
           if (y[i] == y[j]) continue;
           const std::size_t hi = y[i] > y[j] ? i : j, lo = hi == i ? j : i;
           const double w = (static_cast<double>(y[hi]) - y[lo]) / spread;
-          const double p = 1.0 / (1.0 + std::exp(static_cast<double>(margin[hi]) - margin[lo]));  // sigmoid(-(s_hi - s_lo))
+          const double p =
+              1.0 / (1.0 + std::exp(static_cast<double>(margin[hi]) - margin[lo]));  // sigmoid(-(s_hi - s_lo))
           g[hi] -= w * p, g[lo] += w * p;
           h[hi] += w * p * (1 - p), h[lo] += w * p * (1 - p);
         }
@@ -241,21 +241,34 @@ class UbjDecoder {
   }
   static int number_size(char type) {
     switch (type) {
-      case 'i': case 'U': return 1;
-      case 'I': return 2;
-      case 'l': case 'd': return 4;
-      case 'L': case 'D': return 8;
-      default: return 0;
+      case 'i':
+      case 'U':
+        return 1;
+      case 'I':
+        return 2;
+      case 'l':
+      case 'd':
+        return 4;
+      case 'L':
+      case 'D':
+        return 8;
+      default:
+        return 0;
     }
   }
   nlohmann::json number(char type) {
     const std::uint64_t raw = big_endian(number_size(type));
     switch (type) {
-      case 'i': return static_cast<std::int8_t>(raw);
-      case 'U': return static_cast<std::uint8_t>(raw);
-      case 'I': return static_cast<std::int16_t>(raw);
-      case 'l': return static_cast<std::int32_t>(raw);
-      case 'L': return static_cast<std::int64_t>(raw);
+      case 'i':
+        return static_cast<std::int8_t>(raw);
+      case 'U':
+        return static_cast<std::uint8_t>(raw);
+      case 'I':
+        return static_cast<std::int16_t>(raw);
+      case 'l':
+        return static_cast<std::int32_t>(raw);
+      case 'L':
+        return static_cast<std::int64_t>(raw);
       case 'd': {
         const std::uint32_t r = static_cast<std::uint32_t>(raw);
         float f;
@@ -286,10 +299,14 @@ class UbjDecoder {
     if (depth > 32) fail("nested too deeply");
     if (number_size(type) > 0) return number(type);
     switch (type) {
-      case 'Z': return nullptr;
-      case 'T': return true;
-      case 'F': return false;
-      case 'S': return text();
+      case 'Z':
+        return nullptr;
+      case 'T':
+        return true;
+      case 'F':
+        return false;
+      case 'S':
+        return text();
       case '[': {
         nlohmann::json a = nlohmann::json::array();
         if (at_ < b_.size() && b_[at_] == '$') {
@@ -318,7 +335,8 @@ class UbjDecoder {
         next();  // '}'
         return o;
       }
-      default: fail(std::string("unsupported type marker '") + type + "'");
+      default:
+        fail(std::string("unsupported type marker '") + type + "'");
     }
   }
 
@@ -356,8 +374,10 @@ void check_xgboost_model(const nlohmann::json& doc, const std::string& origin) {
   if (int_param(param, "num_feature", origin) != kFeatureCount)
     throw InputError(origin + ": xgboost model expects " + std::to_string(int_param(param, "num_feature", origin)) +
                      " features, not " + std::to_string(kFeatureCount));
-  if (param.contains("num_class") && int_param(param, "num_class", origin) > 1) malformed(origin, "a multi-class model");
-  if (param.contains("num_target") && int_param(param, "num_target", origin) != 1) malformed(origin, "num_target is not 1");
+  if (param.contains("num_class") && int_param(param, "num_class", origin) > 1)
+    malformed(origin, "a multi-class model");
+  if (param.contains("num_target") && int_param(param, "num_target", origin) != 1)
+    malformed(origin, "num_target is not 1");
   const auto& booster = member(learner, "gradient_booster", origin);
   const auto& name = member(booster, "name", origin);
   if (name != "gbtree") malformed(origin, "booster " + shown(name) + " is not supported (gbtree is)");
@@ -381,7 +401,8 @@ void check_xgboost_model(const nlohmann::json& doc, const std::string& origin) {
     for (const char* key : {"left_children", "right_children", "parents", "split_indices", "split_conditions",
                             "default_left", "base_weights", "loss_changes", "sum_hessian", "split_type"}) {
       const auto& a = member(tree, key, origin);
-      if (!a.is_array() || static_cast<long long>(a.size()) != n) malformed(origin, at + " " + key + " has the wrong size");
+      if (!a.is_array() || static_cast<long long>(a.size()) != n)
+        malformed(origin, at + " " + key + " has the wrong size");
       for (const auto& v : a)
         if (!v.is_number()) malformed(origin, at + " " + key + " holds a non-number");
     }
@@ -397,7 +418,8 @@ void check_xgboost_model(const nlohmann::json& doc, const std::string& origin) {
       const double f = split[i].get<double>(), d = tree.at("default_left")[i].get<double>();
       if (!(f >= 0 && f < kFeatureCount && f == std::floor(f)))
         malformed(origin, at + " node " + std::to_string(i) + " splits on feature " + shown(split[i]));
-      if (d != 0 && d != 1) malformed(origin, at + " node " + std::to_string(i) + " has default_left " + shown(tree.at("default_left")[i]));
+      if (d != 0 && d != 1)
+        malformed(origin, at + " node " + std::to_string(i) + " has default_left " + shown(tree.at("default_left")[i]));
     }
     // XGBoost rebuilds each node's parent link from "parents" (an index past the nodes crashed its
     // RegTree::LoadModel, found by fuzz/fuzz_model.cpp); the root's parent is stored as 2^31 - 1.
@@ -415,7 +437,8 @@ void check_xgboost_model(const nlohmann::json& doc, const std::string& origin) {
       if (type[i] != 0) malformed(origin, at + " has a categorical split");
       for (const double c : {l, r}) {
         if (!(c >= 1 && c < static_cast<double>(n) && c == std::floor(c)) || seen[static_cast<std::size_t>(c)])
-          malformed(origin, at + " node " + std::to_string(i) + " has child " + std::to_string(static_cast<long long>(c)));
+          malformed(origin,
+                    at + " node " + std::to_string(i) + " has child " + std::to_string(static_cast<long long>(c)));
         if (parents[static_cast<std::size_t>(c)] != i)
           malformed(origin, at + " node " + std::to_string(static_cast<long long>(c)) + " has parent " +
                                 shown(parents[static_cast<std::size_t>(c)]) + ", not " + std::to_string(i));
@@ -443,7 +466,8 @@ std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, co
   if (pairwise) {
     std::size_t rows = 0;
     for (std::uint32_t g : groups) rows += g;
-    if (rows != x.size()) throw std::logic_error("train_xgboost: the pairwise objective needs state groups covering every row");
+    if (rows != x.size())
+      throw std::logic_error("train_xgboost: the pairwise objective needs state groups covering every row");
   }
   const bst_ulong n = static_cast<bst_ulong>(x.size());
 

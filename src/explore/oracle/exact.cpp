@@ -72,8 +72,8 @@ ExactPlan plan_exact(const ProblemInstance& inst, const std::vector<std::uint8_t
   bool out_of_time = false;
   std::vector<std::uint32_t> newly;  // objects covered along the route, popped on the way back
 
-  std::function<void(int, double, std::uint64_t, std::size_t)> search = [&](int last, double length,
-                                                                          std::uint64_t set, std::size_t gain) {
+  std::function<void(int, double, std::uint64_t, std::size_t)> search = [&](int last, double length, std::uint64_t set,
+                                                                            std::size_t gain) {
     ++out.expanded;
     if (gain > best_gain) best_gain = gain, best_route = route;
     const int left = steps_left - static_cast<int>(route.size());
@@ -95,7 +95,8 @@ ExactPlan plan_exact(const ProblemInstance& inst, const std::vector<std::uint8_t
       return a.first != b.first ? a.first > b.first : a.second < b.second;
     });
     std::size_t bound = gain;
-    for (int i = 0; i < left && i < static_cast<int>(open.size()); ++i) bound += open[static_cast<std::size_t>(i)].first;
+    for (int i = 0; i < left && i < static_cast<int>(open.size()); ++i)
+      bound += open[static_cast<std::size_t>(i)].first;
     if (bound <= best_gain) return;
     for (const auto& [g, j] : open) {
       const double next_length = length + direct[static_cast<std::size_t>(last * k + j)];

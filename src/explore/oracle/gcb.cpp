@@ -47,7 +47,7 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
   // reordered the route. Ties resolve as in cheapest_insertion: appending first, then the earliest edge.
   struct Insertion {
     double extra = 0;
-    std::size_t pos = 0;  ///< before route[pos]; route.size() = append
+    std::size_t pos = 0;                 ///< before route[pos]; route.size() = append
     double scaled_for = -1, scaled = 1;  ///< extra^exponent, for the extra it was computed from
   };
   const auto scale = [exponent](double x) { return std::pow(x, exponent); };
@@ -133,9 +133,9 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
     }
     // Drop the nodes that can no longer be chosen (in the route, or nothing left to gain: gains only
     // fall), keeping the order, so that the scans above shrink as the route grows.
-    candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
-                                    [&](int v) { return in_route[v] || gain[v] == 0; }),
-                     candidates.end());
+    candidates.erase(
+        std::remove_if(candidates.begin(), candidates.end(), [&](int v) { return in_route[v] || gain[v] == 0; }),
+        candidates.end());
   }
   const std::size_t single_gain = newly_covered(inst, covered_in, best_single);
   if (single_gain > plan.gain) {

@@ -22,7 +22,7 @@ struct Move {
   int out = -1;
   int in = -1;
   std::size_t pos = 0;
-  std::vector<int> route;  ///< an ejection's whole new route (out = -2), before 2-opt
+  std::vector<int> route;                ///< an ejection's whole new route (out = -2), before 2-opt
   bool operator<(const Move& o) const {  // best first: more gain, then shorter, then a fixed order
     return std::tie(o.delta, cost, out, in) < std::tie(delta, o.cost, o.out, o.in);
   }

@@ -12,9 +12,12 @@ bool parse_local_search(const std::string& name, LocalSearch& out) {
 
 const char* local_search_name(LocalSearch mode) {
   switch (mode) {
-    case LocalSearch::None: return "none";
-    case LocalSearch::Best: return "best";
-    case LocalSearch::Each: return "each";
+    case LocalSearch::None:
+      return "none";
+    case LocalSearch::Best:
+      return "best";
+    case LocalSearch::Each:
+      return "each";
   }
   return "none";
 }
@@ -54,13 +57,14 @@ std::size_t oracle_rollout_gain(const ProblemInstance& inst, std::vector<std::ui
   return total;
 }
 
-std::size_t oracle_q_gain(const ProblemInstance& inst, std::vector<std::uint8_t> covered, std::vector<std::uint8_t> visited,
-                          int current, double budget, double cost, int steps_left, int action,
-                          const OracleConfig& config) {
+std::size_t oracle_q_gain(const ProblemInstance& inst, std::vector<std::uint8_t> covered,
+                          std::vector<std::uint8_t> visited, int current, double budget, double cost, int steps_left,
+                          int action, const OracleConfig& config) {
   std::size_t gain = cover_node(inst, covered, action);
   visited[action] = 1;
   cost += inst.distance(current, action);
-  gain += oracle_rollout_gain(inst, std::move(covered), std::move(visited), action, budget, cost, steps_left - 1, config);
+  gain +=
+      oracle_rollout_gain(inst, std::move(covered), std::move(visited), action, budget, cost, steps_left - 1, config);
   return gain;
 }
 

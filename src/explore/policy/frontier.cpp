@@ -69,8 +69,12 @@ bool robot_cell(const GridGeometry& g, const Pose& p, std::uint32_t& cell) {
 class FrontierSearch {
  public:
   FrontierSearch(const EvidenceGrid& belief, const Pose& robot, double min_size)
-      : belief_(belief), g_(belief.geometry()), robot_(robot), min_cells_(min_size / g_.resolution),
-        frontier_of_(g_.size(), kNone), free_side_(g_.size(), 0) {}
+      : belief_(belief),
+        g_(belief.geometry()),
+        robot_(robot),
+        min_cells_(min_size / g_.resolution),
+        frontier_of_(g_.size(), kNone),
+        free_side_(g_.size(), 0) {}
 
   FrontierCell cls(std::uint32_t c) const { return frontier_class(belief_, c); }
 
@@ -235,7 +239,8 @@ double straight_line(const GridGeometry& g, const Pose& node, const double point
 }
 
 /// The feasible node of highest score (ties: the lowest index), with every score kept for the report.
-int best_scored(const std::vector<int>& feasible, std::vector<double>& scores, const std::function<double(int)>& score) {
+int best_scored(const std::vector<int>& feasible, std::vector<double>& scores,
+                const std::function<double(int)>& score) {
   scores.resize(feasible.size());
   std::size_t best = 0;
   for (std::size_t i = 0; i < feasible.size(); ++i) {
@@ -284,9 +289,8 @@ int FrontierNearestPolicy::select(const Episode& ep, const std::vector<int>& fea
   int x, y, z;
   g.coords(cell, x, y, z);
   const double target[3] = {g.cell_center_x(x), g.cell_center_y(y), g.volumetric() ? g.cell_center_z(z) : 0.0};
-  return best_scored(feasible, last_scores_, [&](int a) {
-    return -straight_line(g, ep.instance.nodes[static_cast<std::size_t>(a)], target);
-  });
+  return best_scored(feasible, last_scores_,
+                     [&](int a) { return -straight_line(g, ep.instance.nodes[static_cast<std::size_t>(a)], target); });
 }
 
 std::string FrontierNearestPolicy::about() const {
@@ -304,15 +308,14 @@ int FrontierCostPolicy::select(const Episode& ep, const std::vector<int>& feasib
   const Frontier* best = nullptr;
   double best_cost = std::numeric_limits<double>::infinity();
   for (const Frontier& f : frontiers) {  // ties: the one the search met first
-    const double cost = settings_.potential_scale * f.min_distance * r -
-                        settings_.gain_scale * static_cast<double>(f.cells.size()) * r;
+    const double cost =
+        settings_.potential_scale * f.min_distance * r - settings_.gain_scale * static_cast<double>(f.cells.size()) * r;
     if (cost < best_cost) best_cost = cost, best = &f;
   }
   const GridGeometry& g = ep.belief.geometry();
   const double* goal = settings_.goal_closest ? best->closest : best->centroid;
-  return best_scored(feasible, last_scores_, [&](int a) {
-    return -straight_line(g, ep.instance.nodes[static_cast<std::size_t>(a)], goal);
-  });
+  return best_scored(feasible, last_scores_,
+                     [&](int a) { return -straight_line(g, ep.instance.nodes[static_cast<std::size_t>(a)], goal); });
 }
 
 std::string FrontierCostPolicy::about() const {

@@ -12,9 +12,7 @@
 
 namespace explore {
 
-const char* posterior_name(Posterior posterior) {
-  return posterior == Posterior::Composite ? "composite" : "reweight";
-}
+const char* posterior_name(Posterior posterior) { return posterior == Posterior::Composite ? "composite" : "reweight"; }
 
 bool parse_posterior(const std::string& name, Posterior& out) {
   for (Posterior p : {Posterior::Reweight, Posterior::Composite})
@@ -45,9 +43,8 @@ const std::vector<std::shared_ptr<const World>>& HallucinationPool::worlds_for(c
 double ray_log_likelihood(const NodeView& view, const World& world, double epsilon) {
   const double agree = std::log1p(-epsilon), disagree = std::log(epsilon);
   std::size_t disagreements = 0, cells = 0;
-  view.for_each_measured(
-      [&](std::uint32_t c) { disagreements += world.cells[c] == CellState::Occupied, ++cells; },
-      [&](std::uint32_t c) { disagreements += world.cells[c] != CellState::Occupied, ++cells; });
+  view.for_each_measured([&](std::uint32_t c) { disagreements += world.cells[c] == CellState::Occupied, ++cells; },
+                         [&](std::uint32_t c) { disagreements += world.cells[c] != CellState::Occupied, ++cells; });
   return static_cast<double>(cells - disagreements) * agree + static_cast<double>(disagreements) * disagree;
 }
 
@@ -85,7 +82,8 @@ namespace {
 /// The cells within `reach` metres of `pose`, as a box (what any ray of a sensor of that range can touch).
 CellBox reach_box(const GridGeometry& g, const Pose& pose, double reach) {
   const int r = static_cast<int>(std::ceil(reach / g.resolution)) + 1, rz = g.volumetric() ? r : 0;
-  const int cx = static_cast<int>(std::floor(g.to_grid_x(pose.x))), cy = static_cast<int>(std::floor(g.to_grid_y(pose.y)));
+  const int cx = static_cast<int>(std::floor(g.to_grid_x(pose.x))),
+            cy = static_cast<int>(std::floor(g.to_grid_y(pose.y)));
   const int cz = g.volumetric() ? static_cast<int>(std::floor(g.to_grid_z(pose.z))) : 0;
   CellBox box;
   box.lo[0] = cx - r, box.lo[1] = cy - r, box.lo[2] = cz - rz;
@@ -146,7 +144,8 @@ void HallucinatingOraclePolicy::lay_pool(const ProblemInstance& instance) {
   for (std::size_t k = 0; k < worlds.size(); ++k)
     if (usable(k)) covered_[k].assign(worlds_[k]->object_count(), 0);
   if (!composite && std::none_of(worlds_.begin(), worlds_.end(), [](const auto& w) { return w != nullptr; }))
-    throw InputError("hallucinating_oracle: no prior world has an object that these nodes see (" + instance.label + ")");
+    throw InputError("hallucinating_oracle: no prior world has an object that these nodes see (" + instance.label +
+                     ")");
 }
 
 void HallucinatingOraclePolicy::complete_worlds(const Episode& ep) {
@@ -169,7 +168,8 @@ void HallucinatingOraclePolicy::complete_worlds(const Episode& ep) {
     if (any_change) {
       // A view changes only where one of its rays touched a changed cell, all of which lie in reach.
       for (std::size_t n = 0; n < reach_boxes_.size(); ++n)
-        if (reach_boxes_[n].overlaps(changed)) hit_cells_[k][n] = node_hit_cells(w, ep.instance.nodes[n], pool_->sensor);
+        if (reach_boxes_[n].overlaps(changed))
+          hit_cells_[k][n] = node_hit_cells(w, ep.instance.nodes[n], pool_->sensor);
       try {
         recount_coverage(*worlds_[k], hit_cells_[k]);
         log_weights_[k] = 0.0;
@@ -222,7 +222,8 @@ int HallucinatingOraclePolicy::select(const Episode& ep, const std::vector<int>&
   for (std::size_t k = 0; k < worlds_.size(); ++k)
     if (usable(k) && weights_[k] > 0.0) chosen.push_back(k);
   if (settings_.top_k > 0 && chosen.size() > static_cast<std::size_t>(settings_.top_k)) {
-    std::stable_sort(chosen.begin(), chosen.end(), [&](std::size_t a, std::size_t b) { return weights_[a] > weights_[b]; });
+    std::stable_sort(chosen.begin(), chosen.end(),
+                     [&](std::size_t a, std::size_t b) { return weights_[a] > weights_[b]; });
     chosen.resize(static_cast<std::size_t>(settings_.top_k));
     std::sort(chosen.begin(), chosen.end());
   }
@@ -253,12 +254,13 @@ int HallucinatingOraclePolicy::select(const Episode& ep, const std::vector<int>&
   return feasible[best];
 }
 
-void HallucinatingOraclePolicy::measure_posterior(const Episode& ep, const std::vector<std::size_t>& chosen, double mass) {
+void HallucinatingOraclePolicy::measure_posterior(const Episode& ep, const std::vector<std::size_t>& chosen,
+                                                  double mass) {
   const World& truth = *ep.instance.world;
   observed_.resize(truth.cells.size(), 0);
   for (std::size_t i = measured_; i < ep.path.size(); ++i)
-    ep.instance.views[static_cast<std::size_t>(ep.path[i])].for_each_measured([&](std::uint32_t c) { observed_[c] = 1; },
-                                                                                [&](std::uint32_t c) { observed_[c] = 1; });
+    ep.instance.views[static_cast<std::size_t>(ep.path[i])].for_each_measured(
+        [&](std::uint32_t c) { observed_[c] = 1; }, [&](std::uint32_t c) { observed_[c] = 1; });
   measured_ = ep.path.size();
   std::vector<const World*> samples;
   std::vector<double> weights;

@@ -20,8 +20,8 @@ namespace explore {
 /// each imported map has its own), drawn from the training distribution with seeds of their own.
 /// Built once per evaluation (eval/prior_pool.h) and shared read-only by every episode.
 struct HallucinationPool {
-  SensorConfig sensor;   ///< what the pool worlds are seen with at an instance's nodes (the eval's sensor)
-  OracleConfig oracle;   ///< the roll-out of Q^{π_OR}: the one the training labels use (train.oracle_replan)
+  SensorConfig sensor;  ///< what the pool worlds are seen with at an instance's nodes (the eval's sensor)
+  OracleConfig oracle;  ///< the roll-out of Q^{π_OR}: the one the training labels use (train.oracle_replan)
   struct Group {
     GridGeometry geometry;
     std::vector<std::shared_ptr<const World>> worlds;  ///< φ_1 .. φ_K, in seed order

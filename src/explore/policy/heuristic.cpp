@@ -22,7 +22,8 @@ int HeuristicPolicy::select(const Episode& ep, const std::vector<int>& feasible,
   double best_score = -1e300;
   last_scores_.resize(feasible.size());
   for (std::size_t i = 0; i < feasible.size(); ++i) {
-    const double score = (gain_sum > 0 ? gain[i] / gain_sum : 0.0) - lambda_ * (dist_sum > 0 ? dist[i] / dist_sum : 0.0);
+    const double score =
+        (gain_sum > 0 ? gain[i] / gain_sum : 0.0) - lambda_ * (dist_sum > 0 ? dist[i] / dist_sum : 0.0);
     last_scores_[i] = score;
     if (score > best_score) best_score = score, best = i;
   }

@@ -27,7 +27,9 @@ class RandomPolicy : public Policy {
  public:
   std::string name() const override { return "random"; }
   int select(const Episode& episode, const std::vector<int>& feasible, Rng& rng) override;
-  std::string about() const override { return R"({"kind": "baseline", "what": "a feasible node uniformly at random"})"; }
+  std::string about() const override {
+    return R"({"kind": "baseline", "what": "a feasible node uniformly at random"})";
+  }
 };
 
 /// Clairvoyant one-step greedy: the node with the largest true marginal coverage (ties: nearest).

@@ -62,8 +62,9 @@ struct FrontierSettings {
 
 /// Parameters shared by the built-in policies.
 struct PolicySettings {
-  /// λ in the heuristic score IG(v)/ΣIG − λ·d(v)/Σd (sums over the feasible nodes). λ = 0.1 (chosen by the sweep in docs/CONFIG.md) lets the gain dominate and breaks near-ties toward closer nodes; λ = 1 would weigh a
-  /// candidate's share of the total gain and its share of the total travel distance equally.
+  /// λ in the heuristic score IG(v)/ΣIG − λ·d(v)/Σd (sums over the feasible nodes). λ = 0.1 (chosen by the sweep in
+  /// docs/CONFIG.md) lets the gain dominate and breaks near-ties toward closer nodes; λ = 1 would weigh a candidate's
+  /// share of the total gain and its share of the total travel distance equally.
   double lambda = 0.1;
   /// `lambdas`: a heuristic's own λ by policy name, chosen per preset on dev (scripts/tune-lambda.sh,
   /// docs/baselines/); a heuristic without an entry uses `lambda`.

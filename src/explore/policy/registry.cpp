@@ -22,14 +22,20 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> r = [] {
     std::vector<std::pair<std::string, Factory>> v;
     for (int m = 0; m < kMetricCount; ++m)
-      v.emplace_back(metric_name(m), [m](const PolicySettings& s) { return std::make_unique<HeuristicPolicy>(m, s.lambda_for(metric_name(m))); });
-    v.emplace_back("frontier_nearest", [](const PolicySettings& s) { return std::make_unique<FrontierNearestPolicy>(s.frontier); });
-    v.emplace_back("frontier_cost", [](const PolicySettings& s) { return std::make_unique<FrontierCostPolicy>(s.frontier); });
+      v.emplace_back(metric_name(m), [m](const PolicySettings& s) {
+        return std::make_unique<HeuristicPolicy>(m, s.lambda_for(metric_name(m)));
+      });
+    v.emplace_back("frontier_nearest",
+                   [](const PolicySettings& s) { return std::make_unique<FrontierNearestPolicy>(s.frontier); });
+    v.emplace_back("frontier_cost",
+                   [](const PolicySettings& s) { return std::make_unique<FrontierCostPolicy>(s.frontier); });
     v.emplace_back("random", [](const PolicySettings&) { return std::make_unique<RandomPolicy>(); });
     v.emplace_back("greedy", [](const PolicySettings&) { return std::make_unique<GreedyPolicy>(); });
     v.emplace_back("oracle", [](const PolicySettings& s) { return std::make_unique<OraclePolicy>(true, s.oracle); });
-    v.emplace_back("oracle_open_loop", [](const PolicySettings& s) { return std::make_unique<OraclePolicy>(false, s.oracle); });
-    v.emplace_back("oracle_argmax_q", [](const PolicySettings& s) { return std::make_unique<OracleArgmaxQPolicy>(s.oracle); });
+    v.emplace_back("oracle_open_loop",
+                   [](const PolicySettings& s) { return std::make_unique<OraclePolicy>(false, s.oracle); });
+    v.emplace_back("oracle_argmax_q",
+                   [](const PolicySettings& s) { return std::make_unique<OracleArgmaxQPolicy>(s.oracle); });
     v.emplace_back("hallucinating_oracle", [](const PolicySettings& s) {
       return std::make_unique<HallucinatingOraclePolicy>(s.pool, s.hallucination);
     });

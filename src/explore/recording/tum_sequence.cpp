@@ -133,8 +133,7 @@ std::string where(const std::string& path, int line) { return path + " line " + 
 /// commas (as associate.py does).
 std::vector<IndexLine> read_index(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError(path + ": cannot open (a TUM RGB-D sequence has rgb.txt, depth.txt and groundtruth.txt)");
+  if (!in) throw InputError(path + ": cannot open (a TUM RGB-D sequence has rgb.txt, depth.txt and groundtruth.txt)");
   std::vector<IndexLine> lines;
   std::string text;
   int n = 0;
@@ -197,8 +196,7 @@ std::vector<GroundTruth> read_groundtruth(const std::string& path) {
     for (int k = 0; k < 8; ++k) v[k] = parse_number(l.fields[k], path, l.line, names[k]);
     const double norm = std::sqrt(v[4] * v[4] + v[5] * v[5] + v[6] * v[6] + v[7] * v[7]);
     if (!(std::abs(norm - 1.0) <= 1e-3))
-      throw InputError(where(path, l.line) + ": quaternion (qx qy qz qw) has norm " + std::to_string(norm) +
-                       ", not 1");
+      throw InputError(where(path, l.line) + ": quaternion (qx qy qz qw) has norm " + std::to_string(norm) + ", not 1");
     GroundTruth g;
     g.t = v[0];
     g.pose = {v[1], v[2], v[3], v[4] / norm, v[5] / norm, v[6] / norm, v[7] / norm};
@@ -334,7 +332,8 @@ bool png_size(const std::string& file, int& width, int& height) {
   static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (std::memcmp(h, signature, 8) != 0 || std::memcmp(h + 12, "IHDR", 4) != 0) return false;
   auto be32 = [&](int at) {
-    return (std::uint32_t{h[at]} << 24) | (std::uint32_t{h[at + 1]} << 16) | (std::uint32_t{h[at + 2]} << 8) | h[at + 3];
+    return (std::uint32_t{h[at]} << 24) | (std::uint32_t{h[at + 1]} << 16) | (std::uint32_t{h[at + 2]} << 8) |
+           h[at + 3];
   };
   const std::uint32_t w = be32(16), hh = be32(20);
   if (w > 1000000 || hh > 1000000) return false;
@@ -384,14 +383,16 @@ void fuse_frame(const std::string& dir, const TumConfig& cfg, const PixelRays& r
     const double length = z * rays.length_per_depth[p];
     if (length < c.min_range || length > c.max_range) continue;
     const double* ob = &rays.body[3 * p];  // body-frame unit ray of the pixel
-    const double d[3] = {R_W_B[0] * ob[0] + R_W_B[1] * ob[1] + R_W_B[2] * ob[2], R_W_B[3] * ob[0] + R_W_B[4] * ob[1] + R_W_B[5] * ob[2],
+    const double d[3] = {R_W_B[0] * ob[0] + R_W_B[1] * ob[1] + R_W_B[2] * ob[2],
+                         R_W_B[3] * ob[0] + R_W_B[4] * ob[1] + R_W_B[5] * ob[2],
                          R_W_B[6] * ob[0] + R_W_B[7] * ob[1] + R_W_B[8] * ob[2]};
     std::int64_t k[3];
     if (!voxel_key(job.pose.x + length * d[0], job.pose.y + length * d[1], job.pose.z + length * d[2], inv_res, k))
       throw InputError(at + ": a depth point lies implausibly far from the origin (check groundtruth.txt)");
     const std::int64_t key = pack_key(k[0], k[1], k[2]);
     ++job.points;
-    std::int64_t& slot = cache[static_cast<std::size_t>((k[0] * 73856093) ^ (k[1] * 19349663) ^ (k[2] * 83492791)) % kCache];
+    std::int64_t& slot =
+        cache[static_cast<std::size_t>((k[0] * 73856093) ^ (k[1] * 19349663) ^ (k[2] * 83492791)) % kCache];
     if (slot != key) {
       slot = key;
       job.keys.push_back(key);
@@ -401,9 +402,7 @@ void fuse_frame(const std::string& dir, const TumConfig& cfg, const PixelRays& r
   job.keys.erase(std::unique(job.keys.begin(), job.keys.end()), job.keys.end());
 }
 
-std::string plural(std::size_t n, const char* word) {
-  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
-}
+std::string plural(std::size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
 
 }  // namespace
 
@@ -464,9 +463,10 @@ World load_tum_sequence(const std::string& dir, const TumConfig& config) {
     const std::string file = (fs::path(dir) / jobs.front().depth->file).string();
     int w = 0, h = 0;
     if (png_size(file, w, h) && (w != config.camera.width || h != config.camera.height))
-      throw InputError(file + " (depth.txt line " + std::to_string(jobs.front().depth->line) + "): the first depth image is " +
-                       std::to_string(w) + " x " + std::to_string(h) + " pixels but world.camera.width / height say " +
-                       std::to_string(config.camera.width) + " x " + std::to_string(config.camera.height));
+      throw InputError(file + " (depth.txt line " + std::to_string(jobs.front().depth->line) +
+                       "): the first depth image is " + std::to_string(w) + " x " + std::to_string(h) +
+                       " pixels but world.camera.width / height say " + std::to_string(config.camera.width) + " x " +
+                       std::to_string(config.camera.height));
   }
   // Decode and fuse every kept frame (in parallel; each job owns its results).
   const PixelRays rays(config.camera);
@@ -512,10 +512,9 @@ World load_tum_sequence(const std::string& dir, const TumConfig& config) {
     volume *= static_cast<double>(dims[a]);
   }
   if (volume > static_cast<double>(config.max_voxels))
-    throw InputError(dir + ": the fused world would have " + std::to_string(dims[0]) + " x " +
-                     std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " voxels at " +
-                     std::to_string(res) + " m (limit " + std::to_string(config.max_voxels) +
-                     "); use a coarser world.resolution or a smaller world.margin");
+    throw InputError(dir + ": the fused world would have " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+                     " x " + std::to_string(dims[2]) + " voxels at " + std::to_string(res) + " m (limit " +
+                     std::to_string(config.max_voxels) + "); use a coarser world.resolution or a smaller world.margin");
 
   World world;
   GridGeometry& g = world.geometry;
@@ -549,8 +548,9 @@ World load_tum_sequence(const std::string& dir, const TumConfig& config) {
   }
   std::string src = dir + " (TUM RGB-D: " + plural(assoc.kept, "frame");
   if (config.frame_step > 1) src += " (every " + std::to_string(config.frame_step) + ")";
-  src += " of " + std::to_string(assoc.associated) + " associated; " + std::to_string(assoc.depth_frames - assoc.associated) +
-         " of " + plural(assoc.depth_frames, "depth frame") + " dropped)";
+  src += " of " + std::to_string(assoc.associated) + " associated; " +
+         std::to_string(assoc.depth_frames - assoc.associated) + " of " + plural(assoc.depth_frames, "depth frame") +
+         " dropped)";
   world.source = src;
   world.recording = std::move(seq);
   world.validate();

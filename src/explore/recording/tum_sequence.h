@@ -20,19 +20,20 @@ struct TumConfig {
   /// Intrinsics of the recording; defaults: the Freiburg 1 Kinect (fx 517.3, fy 516.5, cx 318.6,
   /// cy 255.3, 640 × 480). Stride and ranges come from the run's sensor.camera.
   CameraConfig camera = freiburg1_camera();
-  double depth_scale = 5000.0;         ///< depth PNG value per metre (TUM: 5000)
-  double max_time_difference = 0.02;   ///< seconds: depth / rgb / ground-truth association tolerance
-  int frame_step = 1;                  ///< keep every frame_step-th associated frame as a node
-  double resolution = 0.04;            ///< metres per voxel of the fused world
-  double margin = 0.5;                 ///< free space added around points and camera positions, metres
+  double depth_scale = 5000.0;        ///< depth PNG value per metre (TUM: 5000)
+  double max_time_difference = 0.02;  ///< seconds: depth / rgb / ground-truth association tolerance
+  int frame_step = 1;                 ///< keep every frame_step-th associated frame as a node
+  double resolution = 0.04;           ///< metres per voxel of the fused world
+  double margin = 0.5;                ///< free space added around points and camera positions, metres
   /// Interpolate the ground-truth pose (position linearly, orientation by slerp) between the two stamps
   /// around a depth stamp when both lie within max_time_difference; otherwise (or if false) the nearest.
   bool interpolate = true;
   std::size_t max_voxels = 60'000'000;  ///< refuse larger fused grids (memory guard)
-  int threads = 0;                     ///< image decoding threads (0 = all cores)
+  int threads = 0;                      ///< image decoding threads (0 = all cores)
 };
 
-/// Throws InputError naming the field (prefix e.g. "world.", giving world.resolution, world.camera.fx, ...); also validates the camera.
+/// Throws InputError naming the field (prefix e.g. "world.", giving world.resolution, world.camera.fx, ...); also
+/// validates the camera.
 void validate(const TumConfig& config, const std::string& prefix);
 
 /// A TUM ground-truth pose: the optical centre's position in the world and the unit quaternion

@@ -56,8 +56,10 @@ void walk(const World& world, const Pose& p, const Vec3& d, double range, OnCell
   traverse_ray_3d_indexed(world.geometry, p.x, p.y, p.z, d[0], d[1], d[2], range,
                           [&](std::uint32_t idx, double t, int direction) {
                             if (world.cells[idx] == CellState::Outside) return false;
-                            if constexpr (std::is_invocable_v<OnCell, std::uint32_t, double, int>) return on_cell(idx, t, direction);
-                            else return on_cell(idx, t);
+                            if constexpr (std::is_invocable_v<OnCell, std::uint32_t, double, int>)
+                              return on_cell(idx, t, direction);
+                            else
+                              return on_cell(idx, t);
                           });
 }
 
@@ -170,9 +172,9 @@ NodeView depth_image_view(const World& region, const Pose& pose, const CameraCon
   check_world(region);
   if (image.width != c.width || image.height != c.height ||
       image.depth.size() != static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height))
-    throw InputError("depth: image of " + std::to_string(image.width) + " x " + std::to_string(image.height) + " with " +
-                     std::to_string(image.depth.size()) + " pixels, but sensor.camera is " + std::to_string(c.width) +
-                     " x " + std::to_string(c.height));
+    throw InputError("depth: image of " + std::to_string(image.width) + " x " + std::to_string(image.height) +
+                     " with " + std::to_string(image.depth.size()) + " pixels, but sensor.camera is " +
+                     std::to_string(c.width) + " x " + std::to_string(c.height));
   std::vector<float> ray_depth;
   ray_depth.reserve(static_cast<std::size_t>(c.ray_count()));
   for (int j = 0; j < c.rays_y(); ++j)
@@ -243,8 +245,8 @@ DepthImage render_depth_image(const World& world, const Pose& pose, const Camera
         hit_t = t;
         return false;
       });
-      if (hit_t >= c.min_range) img.depth[static_cast<std::size_t>(v) * c.width + u] =
-          static_cast<float>(hit_t / length_per_depth(c, u, v));
+      if (hit_t >= c.min_range)
+        img.depth[static_cast<std::size_t>(v) * c.width + u] = static_cast<float>(hit_t / length_per_depth(c, u, v));
     }
   return img;
 }

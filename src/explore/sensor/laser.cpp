@@ -18,7 +18,6 @@ void validate(const LaserConfig& c, const std::string& prefix) {
   if (!(c.range > 0)) throw InputError(prefix + "range: must be positive");
 }
 
-
 namespace {
 
 /// Distance (metres) from (x, y), inside the grid, along unit direction (dx, dy) to the grid's border.

@@ -78,7 +78,8 @@ void RayCells::Builder::push_new(std::uint32_t cell) {
 void RayCells::Builder::push_ray(const std::uint32_t* cells, const std::uint32_t* dirs, std::size_t n) {
   if (n == 0) return;
   bool known = out_.coded_ && ray_empty_;
-  for (std::size_t i = 1; i < n && known; ++i) known = dirs[i] < direction_code_.size() && direction_code_[dirs[i]] >= 0;
+  for (std::size_t i = 1; i < n && known; ++i)
+    known = dirs[i] < direction_code_.size() && direction_code_[dirs[i]] >= 0;
   if (!known) {  // a first ray, a new direction or the plain form: cell by cell
     for (std::size_t i = 0; i < n; ++i) push(cells[i], i == 0 ? -1 : static_cast<int>(dirs[i]));
     return;

@@ -30,11 +30,16 @@ class RayCells {
   class CodedRays {
    public:
     explicit CodedRays(const RayCells& rays)
-        : first_(rays.first_.data()), lead_(rays.lead_.data()), codes_(rays.codes_.data()), steps_(rays.steps_.data()) {}
+        : first_(rays.first_.data()),
+          lead_(rays.lead_.data()),
+          codes_(rays.codes_.data()),
+          steps_(rays.steps_.data()) {}
     std::uint32_t first(std::size_t r) const { return first_[r]; }
     /// The cell at lead_position(r).
     std::uint32_t lead(std::size_t r) const { return lead_[r]; }
-    std::uint32_t next(std::uint32_t previous, std::uint32_t position) const { return previous + steps_[codes_[position]]; }
+    std::uint32_t next(std::uint32_t previous, std::uint32_t position) const {
+      return previous + steps_[codes_[position]];
+    }
 
    private:
     const std::uint32_t* first_;
@@ -143,7 +148,9 @@ class RayCells::Builder {
     push(cell);
   }
   /// Cells so far: the position of the next one pushed.
-  std::uint32_t size() const { return static_cast<std::uint32_t>(out_.coded_ ? out_.codes_.size() : out_.plain_.size()); }
+  std::uint32_t size() const {
+    return static_cast<std::uint32_t>(out_.coded_ ? out_.codes_.size() : out_.plain_.size());
+  }
   RayCells finish();
 
  private:
@@ -159,7 +166,7 @@ class RayCells::Builder {
 
   RayCells out_;
   bool ray_empty_ = true;
-  std::uint32_t last_ = 0;  ///< the current ray's last cell
+  std::uint32_t last_ = 0;                                     ///< the current ray's last cell
   std::array<int, 6> direction_code_{-1, -1, -1, -1, -1, -1};  ///< push(cell, direction): code per face, −1 unknown
 };
 

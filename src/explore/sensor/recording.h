@@ -13,10 +13,10 @@ namespace explore {
 /// One recorded depth frame, kept at the camera's ray subsampling. Its ground-truth pose is
 /// World::frame_poses[f] (the node of frame f).
 struct RecordedFrame {
-  double timestamp = 0.0;      ///< of the depth image (seconds)
+  double timestamp = 0.0;        ///< of the depth image (seconds)
   std::vector<float> ray_depth;  ///< z-depth (metres, 0 = no return) at each subsampled ray's pixel
-  std::string depth_file;      ///< the depth image, as listed in depth.txt (relative to the sequence)
-  bool interpolated = false;   ///< pose interpolated between two ground-truth stamps (else the nearest)
+  std::string depth_file;        ///< the depth image, as listed in depth.txt (relative to the sequence)
+  bool interpolated = false;     ///< pose interpolated between two ground-truth stamps (else the nearest)
 };
 
 /// How the depth frames of a sequence were matched to ground truth and rgb (recording/tum_sequence.h).
@@ -30,10 +30,10 @@ struct TumAssociation {
 };
 
 struct RecordedSequence {
-  std::string source;          ///< the sequence directory
-  CameraConfig camera;         ///< intrinsics and range of the recording's camera, and the ray stride
+  std::string source;   ///< the sequence directory
+  CameraConfig camera;  ///< intrinsics and range of the recording's camera, and the ray stride
   std::vector<RecordedFrame> frames;
-  TumAssociation association;  ///< counts of the depth frames read, dropped and kept
+  TumAssociation association;    ///< counts of the depth frames read, dropped and kept
   std::size_t fused_points = 0;  ///< depth pixels (within the camera's range) fused into the world
 };
 

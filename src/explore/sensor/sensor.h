@@ -13,8 +13,9 @@ enum class SensorKind { Laser, DepthCamera };
 struct SensorConfig {
   SensorConfig() = default;
   /// A laser or a camera alone converts implicitly: build_instance(world, nodes, LaserConfig{}, ...).
-  SensorConfig(const LaserConfig& l) : kind(SensorKind::Laser), laser(l) {}          // NOLINT(google-explicit-constructor)
-  SensorConfig(const CameraConfig& c) : kind(SensorKind::DepthCamera), camera(c) {}  // NOLINT(google-explicit-constructor)
+  SensorConfig(const LaserConfig& l) : kind(SensorKind::Laser), laser(l) {}  // NOLINT(google-explicit-constructor)
+  SensorConfig(const CameraConfig& c)
+      : kind(SensorKind::DepthCamera), camera(c) {}  // NOLINT(google-explicit-constructor)
 
   SensorKind kind = SensorKind::Laser;  ///< sensor.type: "laser" (2D worlds) or "depth_camera" (3D worlds)
   LaserConfig laser;                    ///< sensor.fov_deg, sensor.rays, sensor.range

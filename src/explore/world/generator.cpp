@@ -25,22 +25,43 @@ std::unique_ptr<GeneratorParams> make_office_room_params();
 const std::vector<GeneratorKind>& generator_kinds() {
   // 3D grids: large enough that views on a ring of radius up to 2 m around the scene stay inside.
   static const std::vector<GeneratorKind> kinds = {
-      {"parallel_lines", "two parallel segments under a random affine map (concentrated information)", 2,
-       {500, 500, 1, 1.0}, make_parallel_lines_params},
-      {"periphery_blocks", "blocks in a band along the border (distributed information)", 2, {500, 500, 1, 1.0},
+      {"parallel_lines",
+       "two parallel segments under a random affine map (concentrated information)",
+       2,
+       {500, 500, 1, 1.0},
+       make_parallel_lines_params},
+      {"periphery_blocks",
+       "blocks in a band along the border (distributed information)",
+       2,
+       {500, 500, 1, 1.0},
        make_periphery_blocks_params},
-      {"poisson_disks", "disks at the points of a spatial Poisson process", 2, {500, 500, 1, 1.0},
+      {"poisson_disks",
+       "disks at the points of a spatial Poisson process",
+       2,
+       {500, 500, 1, 1.0},
        make_poisson_disks_params},
       {"block_world", "rectangles of varied sizes, some rotated", 2, {500, 500, 1, 1.0}, make_block_world_params},
-      {"floor_plan", "a building: rooms along corridors, doors, furniture, Outside beyond the walls", 2,
-       {900, 900, 1, 0.05}, make_floor_plan_params},
-      {"office_desk", "a desk with a monitor, lamp, clutter and a chair", 3, {120, 120, 60, 0.04},
+      {"floor_plan",
+       "a building: rooms along corridors, doors, furniture, Outside beyond the walls",
+       2,
+       {900, 900, 1, 0.05},
+       make_floor_plan_params},
+      {"office_desk",
+       "a desk with a monitor, lamp, clutter and a chair",
+       3,
+       {120, 120, 60, 0.04},
        make_office_desk_params},
       {"ladder", "one ladder or step ladder of random shape", 3, {120, 120, 65, 0.04}, make_ladder_params},
-      {"construction_site", "sparse pallets, pipes, barrels, piles and a wall over a wide area", 3,
-       {120, 120, 30, 0.1}, make_construction_site_params},
-      {"office_room", "a furnished office: workstations, bookshelves, partitions, cartons hiding each other", 3,
-       {180, 150, 50, 0.05}, make_office_room_params},
+      {"construction_site",
+       "sparse pallets, pipes, barrels, piles and a wall over a wide area",
+       3,
+       {120, 120, 30, 0.1},
+       make_construction_site_params},
+      {"office_room",
+       "a furnished office: workstations, bookshelves, partitions, cartons hiding each other",
+       3,
+       {180, 150, 50, 0.05},
+       make_office_room_params},
   };
   return kinds;
 }
@@ -72,8 +93,13 @@ GeneratorConfig::GeneratorConfig(const std::string& name)
 }
 
 GeneratorConfig::GeneratorConfig(const GeneratorConfig& other)
-    : width(other.width), height(other.height), depth(other.depth), resolution(other.resolution),
-      surface_only(other.surface_only), kind_(other.kind_), params_(other.params_->clone()) {}
+    : width(other.width),
+      height(other.height),
+      depth(other.depth),
+      resolution(other.resolution),
+      surface_only(other.surface_only),
+      kind_(other.kind_),
+      params_(other.params_->clone()) {}
 
 GeneratorConfig& GeneratorConfig::operator=(const GeneratorConfig& other) {
   if (this != &other) *this = GeneratorConfig(other);

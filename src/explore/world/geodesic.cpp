@@ -42,7 +42,7 @@ struct PaddedGrid {
   std::vector<std::uint8_t> moves8;
   std::vector<std::uint32_t> moves26;
   int steps = 0;
-  std::ptrdiff_t offset[26] = {};    ///< index offset of step q
+  std::ptrdiff_t offset[26] = {};  ///< index offset of step q
   /// Per step, the offsets of the cells its unit box adds beside the start: the cells it passes.
   std::vector<std::vector<std::ptrdiff_t>> passes;
   /// Inverse of index(): the grid cell of padded cell c (-1 or the size on the padding).
@@ -114,8 +114,10 @@ void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Sear
   s.bucket[0].push_back(static_cast<std::uint32_t>(source));
   using Mask = std::conditional_t<kSteps == 8, std::uint8_t, std::uint32_t>;
   const Mask* moves;
-  if constexpr (kSteps == 8) moves = g.moves8.data();
-  else moves = g.moves26.data();
+  if constexpr (kSteps == 8)
+    moves = g.moves8.data();
+  else
+    moves = g.moves26.data();
   // A local copy: the stores into dist below could alias the grid's tables for the compiler.
   std::ptrdiff_t offset[kSteps];
   for (int q = 0; q < kSteps; ++q) offset[q] = g.offset[q];
@@ -191,8 +193,10 @@ void astar(const PaddedGrid& g, std::size_t source, std::size_t target, Search& 
   s.heap.push_back({free_space_cells(g, source, target), 0.0, static_cast<std::uint32_t>(source)});
   using Mask = std::conditional_t<kSteps == 8, std::uint8_t, std::uint32_t>;
   const Mask* moves;
-  if constexpr (kSteps == 8) moves = g.moves8.data();
-  else moves = g.moves26.data();
+  if constexpr (kSteps == 8)
+    moves = g.moves8.data();
+  else
+    moves = g.moves26.data();
   while (!s.heap.empty()) {
     std::pop_heap(s.heap.begin(), s.heap.end(), later);
     const Search::Open top = s.heap.back();
@@ -212,7 +216,8 @@ void astar(const PaddedGrid& g, std::size_t source, std::size_t target, Search& 
       if (dist[to] == kInf) s.touched.push_back(static_cast<std::uint32_t>(to));
       dist[to] = nd;
       s.parent[static_cast<std::size_t>(to)] = static_cast<std::uint32_t>(c);
-      s.heap.push_back({nd + free_space_cells(g, static_cast<std::size_t>(to), target), nd, static_cast<std::uint32_t>(to)});
+      s.heap.push_back(
+          {nd + free_space_cells(g, static_cast<std::size_t>(to), target), nd, static_cast<std::uint32_t>(to)});
       std::push_heap(s.heap.begin(), s.heap.end(), later);
     }
   }
@@ -227,8 +232,10 @@ void update_moves(PaddedGrid& g, std::size_t c) {
       clear &= g.free[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + o)] != 0;
     m |= static_cast<std::uint32_t>(clear) << q;
   }
-  if (g.steps == 26) g.moves26[c] = m;
-  else g.moves8[c] = static_cast<std::uint8_t>(m);
+  if (g.steps == 26)
+    g.moves26[c] = m;
+  else
+    g.moves8[c] = static_cast<std::uint8_t>(m);
 }
 
 /// The cells `open(cx, cy, cz)` lets a robot through, padded, with each cell's steps.
@@ -239,7 +246,8 @@ PaddedGrid padded_cells(const GridGeometry& geo, Open open) {
   g.width = geo.width + 2;
   g.height = geo.height + 2;
   g.depth = volumetric ? geo.depth + 2 : 1;
-  g.free.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height) * static_cast<std::size_t>(g.depth), 0);
+  g.free.assign(
+      static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height) * static_cast<std::size_t>(g.depth), 0);
   for (int cz = 0; cz < geo.depth; ++cz)
     for (int cy = 0; cy < geo.height; ++cy)
       for (int cx = 0; cx < geo.width; ++cx) g.free[g.index(cx, cy, cz)] = open(cx, cy, cz);
@@ -264,8 +272,10 @@ PaddedGrid padded_cells(const GridGeometry& geo, Open open) {
           passes.push_back(std::move(cells));
           ++g.steps;
         }
-  if (volumetric) g.moves26.assign(g.free.size(), 0);
-  else g.moves8.assign(g.free.size(), 0);
+  if (volumetric)
+    g.moves26.assign(g.free.size(), 0);
+  else
+    g.moves8.assign(g.free.size(), 0);
   for (int cz = 0; cz < geo.depth; ++cz)
     for (int cy = 0; cy < geo.height; ++cy)
       for (int cx = 0; cx < geo.width; ++cx) update_moves(g, g.index(cx, cy, cz));
@@ -274,11 +284,13 @@ PaddedGrid padded_cells(const GridGeometry& geo, Open open) {
 
 /// The world's free cells, padded, with each cell's steps.
 PaddedGrid padded_free_cells(const World& world) {
-  return padded_cells(world.geometry, [&world](int cx, int cy, int cz) { return world.at(cx, cy, cz) == CellState::Free; });
+  return padded_cells(world.geometry,
+                      [&world](int cx, int cy, int cz) { return world.at(cx, cy, cz) == CellState::Free; });
 }
 
 /// The padded cell of pose i, which must be free.
-std::size_t start_cell(const World& world, const PaddedGrid& g, const Pose& pose, std::size_t i, const std::string& what) {
+std::size_t start_cell(const World& world, const PaddedGrid& g, const Pose& pose, std::size_t i,
+                       const std::string& what) {
   int cx, cy, cz = 0;
   const bool inside = world.geometry.volumetric() ? world.geometry.cell_of(pose.x, pose.y, pose.z, cx, cy, cz)
                                                   : world.geometry.cell_of(pose.x, pose.y, cx, cy);
@@ -306,14 +318,19 @@ std::vector<double> geodesic_distance_table(const World& world, const std::vecto
     std::size_t targets = 0;
     for (std::size_t j = i + 1; j < n; ++j)
       if (!search.target[cell[j]]) search.target[cell[j]] = 1, ++targets;
-    if (g.steps == 8) dijkstra<false, 8>(g, cell[i], targets, search);
-    else dijkstra<false, 26>(g, cell[i], targets, search);
+    if (g.steps == 8)
+      dijkstra<false, 8>(g, cell[i], targets, search);
+    else
+      dijkstra<false, 26>(g, cell[i], targets, search);
     for (std::size_t j = i + 1; j < n; ++j) {
       const double settled = search.dist[cell[j]];  // negated distance, or still positive / inf: not reached
       double d;
-      if (cell[j] == cell[i]) d = distance(poses[i], poses[j]);
-      else if (settled < 0) d = -settled * geo.resolution;
-      else d = kInf;
+      if (cell[j] == cell[i])
+        d = distance(poses[i], poses[j]);
+      else if (settled < 0)
+        d = -settled * geo.resolution;
+      else
+        d = kInf;
       table[i * n + j] = d;
     }
   });
@@ -329,8 +346,10 @@ std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b
   Search search;
   search.target.assign(g.free.size(), 0);
   search.target[to] = 1;
-  if (g.steps == 8) dijkstra<true, 8>(g, from, 1, search);
-  else dijkstra<true, 26>(g, from, 1, search);
+  if (g.steps == 8)
+    dijkstra<true, 8>(g, from, 1, search);
+  else
+    dijkstra<true, 26>(g, from, 1, search);
   if (!(search.dist[to] < 0)) return {};
   std::vector<Pose> route = {b};
   for (std::size_t c = search.parent[to]; c != from; c = search.parent[c]) {
@@ -360,8 +379,10 @@ struct TravelGrid::Impl {
     return geometry.index(cx, cy, cz);
   }
   void run(std::size_t source, std::size_t targets, double limit_cells) {
-    if (grid.steps == 8) dijkstra<false, 8, true>(grid, source, targets, search, limit_cells);
-    else dijkstra<false, 26, true>(grid, source, targets, search, limit_cells);
+    if (grid.steps == 8)
+      dijkstra<false, 8, true>(grid, source, targets, search, limit_cells);
+    else
+      dijkstra<false, 26, true>(grid, source, targets, search, limit_cells);
   }
 };
 
@@ -377,7 +398,8 @@ TravelGrid::TravelGrid(const GridGeometry& geometry, const std::vector<std::uint
     : impl_(std::make_unique<Impl>()) {
   if (traversable.size() != geometry.size()) throw std::logic_error("TravelGrid: one byte per cell expected");
   impl_->geometry = geometry;
-  impl_->grid = padded_cells(geometry, [&](int cx, int cy, int cz) { return traversable[geometry.index(cx, cy, cz)] != 0; });
+  impl_->grid =
+      padded_cells(geometry, [&](int cx, int cy, int cz) { return traversable[geometry.index(cx, cy, cz)] != 0; });
   impl_->search.target.assign(impl_->grid.free.size(), 0);
 }
 
@@ -422,8 +444,10 @@ std::vector<double> TravelGrid::costs(std::uint32_t from, const std::vector<std:
   for (std::size_t j = 0; j < to.size(); ++j) {
     m.search.target[padded[j]] = 0;
     const double settled = m.search.dist[padded[j]];
-    if (to[j] == from) out[j] = 0.0;
-    else if (settled < 0 && -settled <= limit_cells) out[j] = -settled * m.geometry.resolution;
+    if (to[j] == from)
+      out[j] = 0.0;
+    else if (settled < 0 && -settled <= limit_cells)
+      out[j] = -settled * m.geometry.resolution;
   }
   return out;
 }
@@ -433,8 +457,10 @@ std::vector<std::uint32_t> TravelGrid::route(std::uint32_t from, std::uint32_t t
   Impl& m = *impl_;
   const std::size_t source = m.padded(from), target = m.padded(to);
   const double limit_cells = limit / m.geometry.resolution;
-  if (m.grid.steps == 8) astar<8>(m.grid, source, target, m.search, limit_cells);
-  else astar<26>(m.grid, source, target, m.search, limit_cells);
+  if (m.grid.steps == 8)
+    astar<8>(m.grid, source, target, m.search, limit_cells);
+  else
+    astar<26>(m.grid, source, target, m.search, limit_cells);
   if (!(m.search.dist[target] < 0) || -m.search.dist[target] > limit_cells) return {};
   std::vector<std::uint32_t> cells = {to};
   for (std::size_t c = m.search.parent[target]; c != source; c = m.search.parent[c]) cells.push_back(m.unpadded(c));
@@ -442,7 +468,8 @@ std::vector<std::uint32_t> TravelGrid::route(std::uint32_t from, std::uint32_t t
   return {cells.rbegin(), cells.rend()};
 }
 
-double step_cells(const GridGeometry& geometry, std::uint32_t from, std::uint32_t to, std::vector<std::uint32_t>& passed) {
+double step_cells(const GridGeometry& geometry, std::uint32_t from, std::uint32_t to,
+                  std::vector<std::uint32_t>& passed) {
   int a[3], b[3];
   geometry.coords(from, a[0], a[1], a[2]);
   geometry.coords(to, b[0], b[1], b[2]);

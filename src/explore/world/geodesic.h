@@ -85,6 +85,7 @@ class TravelGrid {
 
 /// The cells a step between neighbouring cells passes (its unit box beside `from`, `to` included) into
 /// `passed`; returns the step's length in cells (1, √2 or √3).
-double step_cells(const GridGeometry& geometry, std::uint32_t from, std::uint32_t to, std::vector<std::uint32_t>& passed);
+double step_cells(const GridGeometry& geometry, std::uint32_t from, std::uint32_t to,
+                  std::vector<std::uint32_t>& passed);
 
 }  // namespace explore

@@ -29,7 +29,7 @@ struct GridGeometry {
   double origin_x = 0.0;    ///< metric x of the lower-left corner of cell (0, 0, 0)
   double origin_y = 0.0;
   double origin_z = 0.0;
-  int dims = 2;             ///< 2: a plane of cells seen by a laser; 3: voxels seen by a depth camera
+  int dims = 2;  ///< 2: a plane of cells seen by a laser; 3: voxels seen by a depth camera
 
   bool volumetric() const { return dims == 3; }
   /// Same size, resolution, origin and dimension: cell i means the same place in both grids.

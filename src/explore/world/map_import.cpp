@@ -25,7 +25,8 @@ std::string next_token(std::istream& in, const std::string& path) {
   int c;
   while ((c = in.get()) != EOF) {
     if (c == '#') {
-      while ((c = in.get()) != EOF && c != '\n') {}
+      while ((c = in.get()) != EOF && c != '\n') {
+      }
       continue;
     }
     if (std::isspace(c)) {
@@ -61,7 +62,8 @@ Image read_pgm(const std::string& path) {
   img.maxval = parse_header_int(in, path, "maxval");
   if (img.width <= 0 || img.height <= 0) throw InputError(path + ": PGM has zero width or height");
   if (img.maxval <= 0 || img.maxval > 65535) throw InputError(path + ": PGM maxval must be in 1..65535");
-  // 20000 × 20000 cells is 400 M cells (≈ 5.4 GB per running episode, docs/ROBUSTNESS.md); beyond that we refuse clearly.
+  // 20000 × 20000 cells is 400 M cells (≈ 5.4 GB per running episode, docs/ROBUSTNESS.md); beyond that we refuse
+  // clearly.
   if (static_cast<long long>(img.width) * img.height > 400'000'000LL)
     throw InputError(path + ": map of " + std::to_string(img.width) + " x " + std::to_string(img.height) +
                      " cells exceeds the supported 400 million cells");
@@ -72,7 +74,8 @@ Image read_pgm(const std::string& path) {
   in.seekg(0, std::ios::end);
   const std::streamoff left = in.tellg() - here;
   in.seekg(here);
-  const std::size_t needed = magic[1] == '5' ? n * (img.maxval < 256 ? 1 : 2) : 2 * n - 1;  // P2: a digit and a blank each
+  const std::size_t needed =
+      magic[1] == '5' ? n * (img.maxval < 256 ? 1 : 2) : 2 * n - 1;  // P2: a digit and a blank each
   if (!in || left < 0 || static_cast<std::size_t>(left) < needed)
     throw InputError(path + ": truncated PGM data (" + std::to_string(img.width) + " x " + std::to_string(img.height) +
                      " pixels need at least " + std::to_string(needed) + " bytes, the file has " +
@@ -86,8 +89,7 @@ Image read_pgm(const std::string& path) {
     if (static_cast<std::size_t>(in.gcount()) != raw.size())
       throw InputError(path + ": truncated PGM data (expected " + std::to_string(raw.size()) + " bytes, got " +
                        std::to_string(in.gcount()) + ")");
-    for (std::size_t i = 0; i < n; ++i)
-      img.pixels[i] = bytes == 1 ? raw[i] : (raw[2 * i] << 8) | raw[2 * i + 1];
+    for (std::size_t i = 0; i < n; ++i) img.pixels[i] = bytes == 1 ? raw[i] : (raw[2 * i] << 8) | raw[2 * i + 1];
   } else {
     for (std::size_t i = 0; i < n; ++i) {
       long v;
@@ -101,7 +103,7 @@ Image read_pgm(const std::string& path) {
 }
 
 World image_to_world(const Image& img, double resolution, double ox, double oy, const MapThresholds& t,
-                       const std::string& source) {
+                     const std::string& source) {
   World w;
   w.geometry.width = img.width;
   w.geometry.height = img.height;
@@ -115,8 +117,10 @@ World image_to_world(const Image& img, double resolution, double ox, double oy, 
       const double v = static_cast<double>(img.pixels[static_cast<std::size_t>(row) * img.width + cx]) / img.maxval;
       const double p = t.negate ? v : 1.0 - v;
       CellState s = CellState::Outside;
-      if (p > t.occupied_thresh) s = CellState::Occupied;
-      else if (p < t.free_thresh) s = CellState::Free;
+      if (p > t.occupied_thresh)
+        s = CellState::Occupied;
+      else if (p < t.free_thresh)
+        s = CellState::Free;
       const int cy = img.height - 1 - row;  // image row 0 is the top of the map
       w.cells[w.geometry.index(cx, cy)] = s;
     }
@@ -171,8 +175,8 @@ World load_map_yaml(const std::string& yaml_path) {
     check_thresholds(t, yaml_path);
     std::filesystem::path img_path(image);
     if (img_path.is_relative()) img_path = std::filesystem::path(yaml_path).parent_path() / img_path;
-    return image_to_world(read_pgm(img_path.string()), resolution, origin[0].as<double>(), origin[1].as<double>(),
-                          t, yaml_path);
+    return image_to_world(read_pgm(img_path.string()), resolution, origin[0].as<double>(), origin[1].as<double>(), t,
+                          yaml_path);
   } catch (const YAML::Exception& e) {
     throw InputError(yaml_path + ": malformed field (line " + std::to_string(e.mark.line + 1) + ")");
   }
@@ -199,8 +203,8 @@ void save_map_yaml(const World& world, const std::string& yaml_path) {
   write_file_atomic(pgm.string(), image);
   std::ostringstream out;
   out.precision(17);  // resolution and origin read back exactly, so coverage can be recomputed bit for bit
-  out << "image: " << pgm.filename().string() << "\nresolution: " << g.resolution << "\norigin: [" << g.origin_x
-      << ", " << g.origin_y << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  out << "image: " << pgm.filename().string() << "\nresolution: " << g.resolution << "\norigin: [" << g.origin_x << ", "
+      << g.origin_y << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
   write_file_atomic(yaml_path, out.str());
 }
 

@@ -13,7 +13,6 @@ namespace explore {
 
 namespace {
 
-
 void check_start(const World& world, const Pose& start) {
   const auto& g = world.geometry;
   int cx, cy, cz = 0;
@@ -21,9 +20,11 @@ void check_start(const World& world, const Pose& start) {
   where << "start: pose (" << start.x << ", " << start.y;
   if (g.volumetric()) where << ", " << start.z;
   where << ") ";
-  const bool inside = g.volumetric() ? g.cell_of(start.x, start.y, start.z, cx, cy, cz) : g.cell_of(start.x, start.y, cx, cy);
+  const bool inside =
+      g.volumetric() ? g.cell_of(start.x, start.y, start.z, cx, cy, cz) : g.cell_of(start.x, start.y, cx, cy);
   if (!inside) throw InputError(where.str() + "is outside the world of " + world.source);
-  if (world.at(cx, cy, cz) == CellState::Occupied) throw InputError(where.str() + "is inside an obstacle in " + world.source);
+  if (world.at(cx, cy, cz) == CellState::Occupied)
+    throw InputError(where.str() + "is inside an obstacle in " + world.source);
   if (world.at(cx, cy, cz) == CellState::Outside)
     throw InputError(where.str() + "lies in the unknown (outside) part of " + world.source);
 }
@@ -76,10 +77,11 @@ void sample_views(const World& world, int count, Rng& rng, const ViewSamplingCon
   long attempts = 0;
   while (static_cast<int>(nodes.size()) < count) {
     if (++attempts > max_attempts)
-      throw InputError(world.source + ": could not place " + std::to_string(count) +
-                       (vc.placement == ViewPlacement::Ring
-                            ? " views in free space within views.radius_min..radius_max and views.height_min..height_max"
-                            : " views in free space with views.clearance within views.height_min..height_max"));
+      throw InputError(
+          world.source + ": could not place " + std::to_string(count) +
+          (vc.placement == ViewPlacement::Ring
+               ? " views in free space within views.radius_min..radius_max and views.height_min..height_max"
+               : " views in free space with views.clearance within views.height_min..height_max"));
     Pose p;
     if (vc.placement == ViewPlacement::Ring) {
       // Uniform in the annulus: radius with density ∝ r.

@@ -20,11 +20,11 @@ enum class ViewPlacement { Ring, FreeSpace };
 struct ViewSamplingConfig {
   ViewPlacement placement = ViewPlacement::Ring;  ///< views.placement: ring | free_space
   // ring
-  double radius_min = 0.8;   ///< metres from the scene centre (horizontal)
+  double radius_min = 0.8;  ///< metres from the scene centre (horizontal)
   double radius_max = 2.0;
   double aim_jitter_deg = 15.0;  ///< heading and pitch deviate from looking at the centre by up to this
   // both
-  double height_min = 0.4;   ///< metres above the bottom of the scene's objects
+  double height_min = 0.4;  ///< metres above the bottom of the scene's objects
   double height_max = 1.8;
   // free_space: a position uniform over the grid within the height band, kept if every voxel within
   // `clearance` of it (a cube) is Free, looking in a uniform heading with a uniform pitch
@@ -46,7 +46,6 @@ void validate(const ViewSamplingConfig& config, const std::string& prefix);
 /// world on a free cell, otherwise InputError naming the field "start"), else the first sampled node.
 /// The same (world, count, seed, start) always gives the same nodes.
 std::vector<Pose> sample_nodes(const World& world, int count, std::uint64_t seed,
-                               const std::optional<Pose>& start = std::nullopt,
-                               const ViewSamplingConfig& views = {});
+                               const std::optional<Pose>& start = std::nullopt, const ViewSamplingConfig& views = {});
 
 }  // namespace explore

@@ -79,10 +79,18 @@ bool ply_type(const std::string& w, PlyType& t) {
 
 int ply_size(PlyType t) {
   switch (t) {
-    case PlyType::Int8: case PlyType::Uint8: return 1;
-    case PlyType::Int16: case PlyType::Uint16: return 2;
-    case PlyType::Int32: case PlyType::Uint32: case PlyType::Float32: return 4;
-    default: return 8;
+    case PlyType::Int8:
+    case PlyType::Uint8:
+      return 1;
+    case PlyType::Int16:
+    case PlyType::Uint16:
+      return 2;
+    case PlyType::Int32:
+    case PlyType::Uint32:
+    case PlyType::Float32:
+      return 4;
+    default:
+      return 8;
   }
 }
 
@@ -119,14 +127,40 @@ class PlyBody {
     at_ += n;
     if (format_ == 2) std::reverse(b, b + n);  // big endian → little endian
     switch (t) {
-      case PlyType::Int8: return static_cast<std::int8_t>(b[0]);
-      case PlyType::Uint8: return b[0];
-      case PlyType::Int16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-      case PlyType::Uint16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-      case PlyType::Int32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-      case PlyType::Uint32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-      case PlyType::Float32: { float v; std::memcpy(&v, b, 4); return v; }
-      default: { double v; std::memcpy(&v, b, 8); return v; }
+      case PlyType::Int8:
+        return static_cast<std::int8_t>(b[0]);
+      case PlyType::Uint8:
+        return b[0];
+      case PlyType::Int16: {
+        std::int16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case PlyType::Uint16: {
+        std::uint16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case PlyType::Int32: {
+        std::int32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case PlyType::Uint32: {
+        std::uint32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case PlyType::Float32: {
+        float v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      default: {
+        double v;
+        std::memcpy(&v, b, 8);
+        return v;
+      }
     }
   }
 
@@ -146,9 +180,16 @@ class PlyBody {
     if (ply_integer(t)) {
       const long long x = std::strtoll(word.c_str(), &end, 10);
       v = static_cast<double>(x);
-      const double lo = t == PlyType::Int8 ? -128.0 : t == PlyType::Int16 ? -32768.0 : t == PlyType::Int32 ? -2147483648.0 : 0.0;
-      const double hi = t == PlyType::Int8 ? 127.0 : t == PlyType::Uint8 ? 255.0 : t == PlyType::Int16 ? 32767.0
-                        : t == PlyType::Uint16 ? 65535.0 : t == PlyType::Int32 ? 2147483647.0 : 4294967295.0;
+      const double lo = t == PlyType::Int8    ? -128.0
+                        : t == PlyType::Int16 ? -32768.0
+                        : t == PlyType::Int32 ? -2147483648.0
+                                              : 0.0;
+      const double hi = t == PlyType::Int8     ? 127.0
+                        : t == PlyType::Uint8  ? 255.0
+                        : t == PlyType::Int16  ? 32767.0
+                        : t == PlyType::Uint16 ? 65535.0
+                        : t == PlyType::Int32  ? 2147483647.0
+                                               : 4294967295.0;
       if (*end != '\0' || errno == ERANGE || v < lo || v > hi)
         throw InputError(path_ + ": malformed PLY data (" + what() + " '" + word.substr(0, 40) + "')");
     } else {
@@ -253,8 +294,9 @@ bool check_ply_file(const std::string& path) {
         const double length = body.next(p.count_type, what);
         if (length < 0) throw InputError(path + ": negative list length in " + what());
         if (p.face_indices && (length < 3 || length > kMaxPolygon))
-          throw InputError(path + ": face " + std::to_string(i) + " has " + std::to_string(static_cast<long long>(length)) +
-                           " vertices (3 to " + std::to_string(kMaxPolygon) + " are supported)");
+          throw InputError(path + ": face " + std::to_string(i) + " has " +
+                           std::to_string(static_cast<long long>(length)) + " vertices (3 to " +
+                           std::to_string(kMaxPolygon) + " are supported)");
         for (long long k = 0; k < static_cast<long long>(length); ++k) {
           const double v = body.next(p.type, what);
           if (p.face_indices && !(v >= 0 && v < static_cast<double>(vertices) && v == std::floor(v)))
@@ -284,9 +326,18 @@ void check_obj_file(const std::string& path) {
     const char* t = line.c_str();
     t += std::strspn(t, " \t");
     auto blank = [](char c) { return c == ' ' || c == '\t'; };
-    if (t[0] == 'v' && blank(t[1])) { ++v; continue; }
-    if (t[0] == 'v' && t[1] == 't' && blank(t[2])) { ++vt; continue; }
-    if (t[0] == 'v' && t[1] == 'n' && blank(t[2])) { ++vn; continue; }
+    if (t[0] == 'v' && blank(t[1])) {
+      ++v;
+      continue;
+    }
+    if (t[0] == 'v' && t[1] == 't' && blank(t[2])) {
+      ++vt;
+      continue;
+    }
+    if (t[0] == 'v' && t[1] == 'n' && blank(t[2])) {
+      ++vn;
+      continue;
+    }
     if (!((t[0] == 'f' || t[0] == 'l' || t[0] == 'p') && blank(t[1]))) continue;
     const std::string where = path + " line " + std::to_string(line_number);
     t += 2;
@@ -409,7 +460,8 @@ void check_pcd_file(const std::string& path) {
   long long point_size = 0, values = 0;
   for (std::size_t i = 0; i < names.size(); ++i) point_size += sizes[i] * counts[i], values += counts[i];
   if (points * point_size > INT_MAX)
-    throw InputError(path + ": PCD data of " + std::to_string(points * point_size) + " bytes is above the supported 2 GB");
+    throw InputError(path + ": PCD data of " + std::to_string(points * point_size) +
+                     " bytes is above the supported 2 GB");
   const auto left = static_cast<long long>(bytes.size() - at);
   if (data == "ascii") {
     if (points > left / values + 1)
@@ -430,9 +482,9 @@ void check_pcd_file(const std::string& path) {
                        std::to_string(left - 8) + " bytes left)");
     // LZF expands at most 264 / 3 = 88 times.
     if (static_cast<long long>(uncompressed) != points * point_size || uncompressed > 88ull * compressed + 64)
-      throw InputError(path + ": malformed PCD data (uncompressed size " + std::to_string(uncompressed) + ", expected " +
-                       std::to_string(points * point_size) + " from at most " + std::to_string(compressed) +
-                       " compressed bytes)");
+      throw InputError(path + ": malformed PCD data (uncompressed size " + std::to_string(uncompressed) +
+                       ", expected " + std::to_string(points * point_size) + " from at most " +
+                       std::to_string(compressed) + " compressed bytes)");
   }
 }
 
@@ -477,11 +529,13 @@ void check_octree_file(const std::string& path, bool binary) {
   if (id.empty()) throw InputError(path + ": malformed OctoMap header (no id)");
   if (!(res > 0 && std::isfinite(res))) throw InputError(path + ": malformed OctoMap header (res must be positive)");
   if (id == "1") id = "OcTree";  // liboctomap's deprecated id
-  std::size_t node_bytes = 4;  // .ot: OcTree and OcTreeStamped nodes store a float (readData is not virtual)
+  std::size_t node_bytes = 4;    // .ot: OcTree and OcTreeStamped nodes store a float (readData is not virtual)
   if (!binary) {
-    if (id == "ColorOcTree") node_bytes = 7;  // float + 3 colour bytes
+    if (id == "ColorOcTree")
+      node_bytes = 7;  // float + 3 colour bytes
     else if (id != "OcTree" && id != "OcTreeStamped")
-      throw InputError(path + ": OctoMap tree type '" + id + "' is not supported (OcTree, ColorOcTree, OcTreeStamped are)");
+      throw InputError(path + ": OctoMap tree type '" + id +
+                       "' is not supported (OcTree, ColorOcTree, OcTreeStamped are)");
   }
   if (binary && size == 0) return;  // liboctomap reads no nodes
   const std::streamoff start = s.tellg();
@@ -594,23 +648,33 @@ void check_stl_file(const std::string& path) {
   std::size_t facets = 0, solids = 0;
   std::vector<std::string> lines(1);
   for (char c : data) {
-    if (c == '\n' || c == '\r') lines.emplace_back();
-    else lines.back() += c;
+    if (c == '\n' || c == '\r')
+      lines.emplace_back();
+    else
+      lines.back() += c;
   }
   for (const std::string& l : lines) {
     ++line_no;
     const std::vector<std::string> w = words_of(l);
     if (w.empty()) continue;
     const std::string& k = w[0];
-    if (state == 0 && k == "solid") state = 1, ++solids;
-    else if (state == 1 && k == "facet" && w.size() > 1 && w[1] == "normal") numbers(w, 2), state = 2;
-    else if (state == 1 && k == "endsolid") state = 0;
-    else if (state == 2 && k == "outer" && w.size() == 2 && w[1] == "loop") state = 3, vertices = 0;
-    else if (state == 3 && k == "vertex" && vertices < 3) numbers(w, 1), ++vertices;
-    else if (state == 3 && k == "endloop" && w.size() == 1 && vertices == 3) state = 4;
-    else if (state == 4 && k == "endfacet" && w.size() == 1) state = 1, ++facets;
-    else fail(solids == 0 && line_no == 1 ? "neither binary (84 + 50 bytes per triangle) nor starting with 'solid'"
-                                          : "unexpected '" + l.substr(0, 60) + "'");
+    if (state == 0 && k == "solid")
+      state = 1, ++solids;
+    else if (state == 1 && k == "facet" && w.size() > 1 && w[1] == "normal")
+      numbers(w, 2), state = 2;
+    else if (state == 1 && k == "endsolid")
+      state = 0;
+    else if (state == 2 && k == "outer" && w.size() == 2 && w[1] == "loop")
+      state = 3, vertices = 0;
+    else if (state == 3 && k == "vertex" && vertices < 3)
+      numbers(w, 1), ++vertices;
+    else if (state == 3 && k == "endloop" && w.size() == 1 && vertices == 3)
+      state = 4;
+    else if (state == 4 && k == "endfacet" && w.size() == 1)
+      state = 1, ++facets;
+    else
+      fail(solids == 0 && line_no == 1 ? "neither binary (84 + 50 bytes per triangle) nor starting with 'solid'"
+                                       : "unexpected '" + l.substr(0, 60) + "'");
   }
   if (state != 0) fail("the file ends inside a solid");
   if (solids == 0) fail("empty");
@@ -618,4 +682,3 @@ void check_stl_file(const std::string& path) {
 }
 
 }  // namespace explore
-

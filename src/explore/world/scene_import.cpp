@@ -31,7 +31,6 @@
 namespace explore {
 namespace {
 
-
 /// A proper rotation (det +1) from the file's frame to the world frame (z up).
 struct Rotation {
   double m[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
@@ -540,7 +539,8 @@ void validate(const SceneImportConfig& c, const std::string& prefix) {
     throw InputError(prefix + "margin: must be a non-negative number of metres, got " + format_number(c.margin));
   if (c.max_voxels == 0) throw InputError(prefix + "max_voxels: must be positive");
   if (!(c.scale > 0 && std::isfinite(c.scale)))
-    throw InputError(prefix + "scale: must be a positive number of metres per file unit, got " + format_number(c.scale));
+    throw InputError(prefix + "scale: must be a positive number of metres per file unit, got " +
+                     format_number(c.scale));
 }
 
 double parse_scene_scale(const std::string& text, const std::string& field) {
@@ -637,7 +637,8 @@ World load_scene(const std::string& path, const SceneImportConfig& config, Scene
       const bool was_finite = finite(p);
       for (double& v : p) v *= config.scale;
       if (was_finite && !finite(p))
-        throw InputError(path + ": a coordinate times world.scale " + format_number(config.scale) + " is too large to use");
+        throw InputError(path + ": a coordinate times world.scale " + format_number(config.scale) +
+                         " is too large to use");
     }
     for (Leaf& l : leaves) l.size *= config.scale;
   }

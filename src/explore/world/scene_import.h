@@ -15,7 +15,7 @@ struct SceneImportConfig {
   /// Which direction of the file points up (world.up): +x, -x, +y, -y, +z, -z; a direction "x y z"
   /// (e.g. a table normal); or "auto": the normal of the dominant plane (table, floor) of the data.
   std::string up = "+z";
-  double margin = 2.0;                  ///< free space added around the objects' bounding box, metres (world.margin)
+  double margin = 2.0;  ///< free space added around the objects' bounding box, metres (world.margin)
   /// Metres per unit of the file (world.scale: a factor, or mm, cm, m; parse_scene_scale). Applied to
   /// every coordinate (and an octree's leaf sizes) as the file is read, before levelling and voxelisation.
   double scale = 1.0;

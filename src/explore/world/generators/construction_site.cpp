@@ -70,7 +70,8 @@ void build_pallets(Scene& s, const ConstructionSiteParams& p, Rng& rng) {
       for (double x : {-0.5 * L + 0.07, 0.0, 0.5 * L - 0.07}) s.box_on(base * at(x, y, 0.022), 0.07, 0.05, 0.039);
     }
     for (double x : {-0.5 * L + 0.07, 0.0, 0.5 * L - 0.07}) s.box_on(base * at(x, 0, 0.1), 0.07, 0.5 * W, 0.011);
-    for (int b = 0; b < 5; ++b) s.box_on(base * at(0, -0.5 * W + 0.06 + b * (W - 0.12) / 4, 0.122), 0.5 * L, 0.06, 0.011);
+    for (int b = 0; b < 5; ++b)
+      s.box_on(base * at(0, -0.5 * W + 0.06 + b * (W - 0.12) / 4, 0.122), 0.5 * L, 0.06, 0.011);
     z += 0.144;
   }
   if (rng.bernoulli(0.4))  // load: bags, bricks or a crate
@@ -189,13 +190,27 @@ void build_construction_site(World& w, const ConstructionSiteParams& p, Rng& rng
     Scene obj;
     const int kind = (i == 0 && wall) ? 6 : static_cast<int>(rng.integer(0, 5));
     switch (kind) {
-      case 0: build_pallets(obj, p, rng); break;
-      case 1: build_pipes(obj, p, rng); break;
-      case 2: build_barrels(obj, rng); break;
-      case 3: build_block_pile(obj, rng); break;
-      case 4: build_heap(obj, rng); break;
-      case 5: build_cable_reel(obj, rng); break;
-      default: build_wall(obj, p, rng); break;
+      case 0:
+        build_pallets(obj, p, rng);
+        break;
+      case 1:
+        build_pipes(obj, p, rng);
+        break;
+      case 2:
+        build_barrels(obj, rng);
+        break;
+      case 3:
+        build_block_pile(obj, rng);
+        break;
+      case 4:
+        build_heap(obj, rng);
+        break;
+      case 5:
+        build_cable_reel(obj, rng);
+        break;
+      default:
+        build_wall(obj, p, rng);
+        break;
     }
     obj.transform(at(V3{}, rot_z(rng.uniform(-kPi, kPi))));
     Box3 b = obj.bounds();
@@ -203,8 +218,9 @@ void build_construction_site(World& w, const ConstructionSiteParams& p, Rng& rng
     b = obj.bounds();
     const double r = 0.5 * std::hypot(b.hi.x - b.lo.x, b.hi.y - b.lo.y) + res;
     if (b.hi.z > g.extent_z() - 2 * res)
-      throw InputError("world.depth: a " + metres(g.extent_z()) + " m tall grid is too low for construction_site objects " +
-                       "(one is " + metres(b.hi.z) + " m tall above the floor); enlarge world.depth or lower wall_height_max");
+      throw InputError("world.depth: a " + metres(g.extent_z()) +
+                       " m tall grid is too low for construction_site objects " + "(one is " + metres(b.hi.z) +
+                       " m tall above the floor); enlarge world.depth or lower wall_height_max");
     const double hx = std::min(0.5 * (b.hi.x - b.lo.x) + res, r), hy = std::min(0.5 * (b.hi.y - b.lo.y) + res, r);
     if (x_lo + hx > x_hi - hx || y_lo + hy > y_hi - hy) continue;
     for (int t = 0; t < 60; ++t) {

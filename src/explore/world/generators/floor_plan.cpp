@@ -1,8 +1,9 @@
 // world.generator: floor_plan. A building at SLAM-map scale: rows of rooms along parallel corridors,
 // joined by cross corridors, with walls of real thickness, doors, furniture along the walls and tables
 // in the rooms, and Outside (unknown, as in a real map) beyond the building's envelope, which may be
-// L-shaped, and in the rooms a SLAM run would not have entered. Every room has a door onto a corridor and every corridor meets a cross corridor, so all free
-// space is connected when furniture keeps clear of the doors. Lengths are in metres.
+// L-shaped, and in the rooms a SLAM run would not have entered. Every room has a door onto a corridor and every
+// corridor meets a cross corridor, so all free space is connected when furniture keeps clear of the doors. Lengths are
+// in metres.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -34,12 +35,12 @@ struct Room {
 };
 
 struct FloorPlanParams : GeneratorParamsBase<FloorPlanParams> {
-  double margin = 1.0;                                   ///< at least this much Outside around the building
+  double margin = 1.0;                                       ///< at least this much Outside around the building
   double building_min_frac = 0.75, building_max_frac = 1.0;  ///< building side / (grid side − 2 margin)
   double corridor_width_min = 1.4, corridor_width_max = 2.4;
-  double room_depth_min = 3.0, room_depth_max = 7.0;     ///< a row of rooms, corridor to back wall
-  double room_width_min = 2.5, room_width_max = 6.0;     ///< along the corridor
-  int cross_corridors_min = 1, cross_corridors_max = 2;  ///< corridors across all rows, joining the others
+  double room_depth_min = 3.0, room_depth_max = 7.0;          ///< a row of rooms, corridor to back wall
+  double room_width_min = 2.5, room_width_max = 6.0;          ///< along the corridor
+  int cross_corridors_min = 1, cross_corridors_max = 2;       ///< corridors across all rows, joining the others
   double wall_thickness_min = 0.1, wall_thickness_max = 0.2;  ///< inner walls (at least one cell)
   double exterior_wall_thickness = 0.3;
   double door_width_min = 0.8, door_width_max = 1.2;
@@ -133,8 +134,10 @@ void FloorPlanParams::draw(World& world, Rng& rng) const {
   const bool along_x = bx >= by;
   const Box env = along_x ? Box{x0, y0, x0 + bx, y0 + by} : Box{y0, x0, y0 + by, x0 + bx};
   auto fill = [&](const Box& b, CellState s) {
-    if (along_x) raster2d::fill_box(world, b.u0, b.v0, b.u1, b.v1, s);
-    else raster2d::fill_box(world, b.v0, b.u0, b.v1, b.u1, s);
+    if (along_x)
+      raster2d::fill_box(world, b.u0, b.v0, b.u1, b.v1, s);
+    else
+      raster2d::fill_box(world, b.v0, b.u0, b.v1, b.u1, s);
   };
   const double ext = std::max(exterior_wall_thickness, res);
   const double wall = std::max(rng.uniform(wall_thickness_min, wall_thickness_max), res);
@@ -142,7 +145,8 @@ void FloorPlanParams::draw(World& world, Rng& rng) const {
   fill(env, CellState::Free);
 
   // Bands across v: a row of rooms, a corridor, a row of rooms.
-  const double band_mean = 2 * 0.5 * (room_depth_min + room_depth_max) + 0.5 * (corridor_width_min + corridor_width_max);
+  const double band_mean =
+      2 * 0.5 * (room_depth_min + room_depth_max) + 0.5 * (corridor_width_min + corridor_width_max);
   const double band_need = 2 * room_depth_min + corridor_width_max;  // validate() makes env.dv() at least this
   const int bands = std::max(1, std::min(static_cast<int>(std::lround(env.dv() / band_mean)),
                                          static_cast<int>(std::floor(env.dv() / band_need))));
@@ -256,7 +260,8 @@ void FloorPlanParams::draw(World& world, Rng& rng) const {
     const double extra = std::max(0.0, ext - wall);
     const bool first_row = cut.v0 < env.v0, at_start = cut.u0 < env.u0;
     const double v_in = first_row ? cut.v1 : cut.v0;
-    fill(first_row ? Box{cut.u0, v_in - extra, cut.u1, v_in} : Box{cut.u0, v_in, cut.u1, v_in + extra}, CellState::Occupied);
+    fill(first_row ? Box{cut.u0, v_in - extra, cut.u1, v_in} : Box{cut.u0, v_in, cut.u1, v_in + extra},
+         CellState::Occupied);
     const double u_in = at_start ? cut.u1 : cut.u0;
     const double v_lo = first_row ? env.v0 - ext / 2 : v_in, v_hi = first_row ? v_in : env.v1 + ext / 2;
     fill(at_start ? Box{u_in - extra, v_lo, u_in, v_hi} : Box{u_in, v_lo, u_in + extra, v_hi}, CellState::Occupied);
@@ -287,10 +292,13 @@ void FloorPlanParams::draw(World& world, Rng& rng) const {
         const bool along_u = side < 2;
         const double span = along_u ? in.du() : in.dv();
         const double len = std::min(rng.uniform(furniture_length_min, furniture_length_max), span);
-        const double depth = std::min(rng.uniform(furniture_depth_min, furniture_depth_max), 0.4 * (along_u ? in.dv() : in.du()));
+        const double depth =
+            std::min(rng.uniform(furniture_depth_min, furniture_depth_max), 0.4 * (along_u ? in.dv() : in.du()));
         const double at = rng.uniform(0.0, span - len);
-        Box f = along_u ? Box{in.u0 + at, side == 0 ? in.v0 : in.v1 - depth, in.u0 + at + len, side == 0 ? in.v0 + depth : in.v1}
-                        : Box{side == 2 ? in.u0 : in.u1 - depth, in.v0 + at, side == 2 ? in.u0 + depth : in.u1, in.v0 + at + len};
+        Box f = along_u ? Box{in.u0 + at, side == 0 ? in.v0 : in.v1 - depth, in.u0 + at + len,
+                              side == 0 ? in.v0 + depth : in.v1}
+                        : Box{side == 2 ? in.u0 : in.u1 - depth, in.v0 + at, side == 2 ? in.u0 + depth : in.u1,
+                              in.v0 + at + len};
         if (!clear_of_doors(room, f) ||
             std::any_of(placed.begin(), placed.end(), [&](const Box& q) { return overlaps(q, f); }))
           continue;
@@ -304,7 +312,8 @@ void FloorPlanParams::draw(World& world, Rng& rng) const {
       const double cu = 0.5 * (in.u0 + in.u1) + rng.uniform(-0.1, 0.1) * in.du();
       const double cv = 0.5 * (in.v0 + in.v1) + rng.uniform(-0.1, 0.1) * in.dv();
       const Box t{cu - tu / 2, cv - tv / 2, cu + tu / 2, cv + tv / 2};
-      if (clear_of_doors(room, t) && std::none_of(placed.begin(), placed.end(), [&](const Box& q) { return overlaps(q, t); }))
+      if (clear_of_doors(room, t) &&
+          std::none_of(placed.begin(), placed.end(), [&](const Box& q) { return overlaps(q, t); }))
         fill(t, CellState::Occupied);
     }
   }

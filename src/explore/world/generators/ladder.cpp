@@ -15,15 +15,15 @@ using namespace scene3d;
 using namespace param_checks;
 
 struct LadderParams : GeneratorParamsBase<LadderParams> {
-  double height_min = 1.2, height_max = 2.2;  ///< metres, floor to the top of the ladder
-  double width_min = 0.35, width_max = 0.6;   ///< distance between the rails at the feet
-  double taper_max = 0.25;                    ///< top width = width · (1 − U(0, taper_max))
-  int rungs_min = 4, rungs_max = 10;          ///< rungs (or steps) of the climbing section
-  double tilt_min_deg = 0.0, tilt_max_deg = 20.0;     ///< lean from vertical of a straight ladder
-  double a_frame_probability = 0.4;                   ///< a free-standing A-frame step ladder instead
-  double spread_min_deg = 8.0, spread_max_deg = 16.0; ///< each A-frame side's angle from vertical
-  double extension_probability = 0.25;  ///< a straight ladder is a two-section extension ladder
-  double flat_step_probability = 0.5;   ///< flat steps instead of round rungs
+  double height_min = 1.2, height_max = 2.2;            ///< metres, floor to the top of the ladder
+  double width_min = 0.35, width_max = 0.6;             ///< distance between the rails at the feet
+  double taper_max = 0.25;                              ///< top width = width · (1 − U(0, taper_max))
+  int rungs_min = 4, rungs_max = 10;                    ///< rungs (or steps) of the climbing section
+  double tilt_min_deg = 0.0, tilt_max_deg = 20.0;       ///< lean from vertical of a straight ladder
+  double a_frame_probability = 0.4;                     ///< a free-standing A-frame step ladder instead
+  double spread_min_deg = 8.0, spread_max_deg = 16.0;   ///< each A-frame side's angle from vertical
+  double extension_probability = 0.25;                  ///< a straight ladder is a two-section extension ladder
+  double flat_step_probability = 0.5;                   ///< flat steps instead of round rungs
   double rail_depth_min = 0.05, rail_depth_max = 0.09;  ///< rail cross-section across the ladder plane
   double offset_max = 0.1;  ///< the ladder centre is shifted from the grid centre by up to this
 
@@ -72,9 +72,9 @@ struct LadderParams : GeneratorParamsBase<LadderParams> {
 // ladder. Ladder frame: origin on the floor, x along the rungs, sections lean in the y–z plane.
 
 struct Section {
-  V3 bottom;          ///< centre between the rails' feet
-  V3 up;              ///< unit direction along the rails (in the y–z plane)
-  double length;      ///< along `up`
+  V3 bottom;      ///< centre between the rails' feet
+  V3 up;          ///< unit direction along the rails (in the y–z plane)
+  double length;  ///< along `up`
   double w_bottom, w_top;
 };
 
@@ -95,8 +95,10 @@ void build_rungs(Scene& sc, const Section& sec, int n, bool flat, double s0, dou
   for (int k = 0; k < n; ++k) {
     const double s = n == 1 ? 0.5 * (s0 + s1) : s0 + (s1 - s0) * k / (n - 1);
     const V3 a = rail_point(sec, -1, s), b = rail_point(sec, 1, s);
-    if (flat) sc.box(at(0.5 * (a + b)), 0.5 * norm(b - a) + 0.5 * rw, step_d, step_t);
-    else sc.rod(a, b, rr);
+    if (flat)
+      sc.box(at(0.5 * (a + b)), 0.5 * norm(b - a) + 0.5 * rw, step_d, step_t);
+    else
+      sc.rod(a, b, rr);
   }
 }
 
@@ -124,9 +126,10 @@ Scene build_ladder(const LadderParams& p, Rng& rng) {
       sc.rod(rail_point(back, -1, s), rail_point(back, 1, s), 0.012);
     }
     sc.box(at(0, 0, H - 0.5 * cap_h), 0.5 * wt + rw + 0.02, rng.uniform(0.06, 0.12), 0.5 * cap_h);  // top cap
-    if (rng.bernoulli(0.8)) {  // spreader bars
+    if (rng.bernoulli(0.8)) {                                                                       // spreader bars
       const double sf = front.length * rng.uniform(0.4, 0.55), sb = sf * std::cos(a1) / std::cos(a2);
-      for (double sx : {-1.0, 1.0}) sc.bar(rail_point(front, sx, sf), rail_point(back, sx, sb), 0.008, 0.015, {1, 0, 0});
+      for (double sx : {-1.0, 1.0})
+        sc.bar(rail_point(front, sx, sf), rail_point(back, sx, sb), 0.008, 0.015, {1, 0, 0});
     }
     if (rng.bernoulli(0.3)) {  // paint shelf hinged on the back rails
       const double sb = back.length * rng.uniform(0.7, 0.8);

@@ -17,15 +17,15 @@ using namespace scene3d;
 using namespace param_checks;
 
 struct OfficeDeskParams : GeneratorParamsBase<OfficeDeskParams> {
-  double desk_width_min = 1.2, desk_width_max = 1.8;     ///< metres along the desk's long side
-  double desk_depth_min = 0.6, desk_depth_max = 0.9;     ///< metres, front to back
-  double desk_height_min = 0.70, desk_height_max = 0.78; ///< height of the desk top above the floor
-  double monitor_width_min = 0.45, monitor_width_max = 0.70;   ///< screen width
-  double monitor_height_min = 0.28, monitor_height_max = 0.42; ///< screen height
-  double dual_monitor_probability = 0.25;  ///< two screens side by side (when the desk is wide enough)
-  double lamp_probability = 0.8;           ///< an articulated desk lamp at a back corner
-  double chair_probability = 0.9;          ///< a chair in front of the desk
-  int clutter_min = 3, clutter_max = 10;   ///< small objects on the desk: mugs, books, bottles, ...
+  double desk_width_min = 1.2, desk_width_max = 1.8;            ///< metres along the desk's long side
+  double desk_depth_min = 0.6, desk_depth_max = 0.9;            ///< metres, front to back
+  double desk_height_min = 0.70, desk_height_max = 0.78;        ///< height of the desk top above the floor
+  double monitor_width_min = 0.45, monitor_width_max = 0.70;    ///< screen width
+  double monitor_height_min = 0.28, monitor_height_max = 0.42;  ///< screen height
+  double dual_monitor_probability = 0.25;            ///< two screens side by side (when the desk is wide enough)
+  double lamp_probability = 0.8;                     ///< an articulated desk lamp at a back corner
+  double chair_probability = 0.9;                    ///< a chair in front of the desk
+  int clutter_min = 3, clutter_max = 10;             ///< small objects on the desk: mugs, books, bottles, ...
   int floor_clutter_min = 0, floor_clutter_max = 2;  ///< bins, PC towers, cartons next to / under the desk
   double offset_max = 0.1;  ///< the scene centre is shifted from the grid centre by up to this (x and y)
 
@@ -82,8 +82,10 @@ struct Desk {
 /// the screen and a thin screen slab tilted back about its bottom edge, maybe with a back casing.
 void build_monitor(Scene& s, const Frame& base, double mw, double mh, Rng& rng) {
   const double bh = rng.uniform(0.01, 0.02), bw = rng.uniform(0.09, 0.13), bd = rng.uniform(0.07, 0.10);
-  if (rng.bernoulli(0.4)) s.cylinder_on(base, std::max(bw, bd), 2 * bh);
-  else s.box_on(base, bw, bd, bh);
+  if (rng.bernoulli(0.4))
+    s.cylinder_on(base, std::max(bw, bd), 2 * bh);
+  else
+    s.box_on(base, bw, bd, bh);
   const double bottom = 2 * bh + rng.uniform(0.04, 0.12);  // screen's lower edge above the desk top
   const double neck_y = 0.5 * bd, nd = 0.015;
   s.box_on(base * at(0, neck_y, bh), 0.025, nd, 0.5 * (bottom - bh + 0.4 * mh));
@@ -246,8 +248,10 @@ void build_desk_body(Scene& s, Desk& desk, Mask2D& floor, Rng& rng) {
   desk.knee_lo = -0.5 * w;
   desk.knee_hi = 0.5 * w;
   auto leg = [&](double x, double y, double half, bool round) {
-    if (round) s.cylinder_on(at(x, y, 0), half, post_h);
-    else s.box_on(at(x, y, 0), half, half, 0.5 * post_h);
+    if (round)
+      s.cylinder_on(at(x, y, 0), half, post_h);
+    else
+      s.box_on(at(x, y, 0), half, half, 0.5 * post_h);
     floor.mark(x, y, half + 0.02, half + 0.02, 0);
   };
   auto panel = [&](double x, double half_t, double half_d) {
@@ -288,19 +292,23 @@ void build_desk_body(Scene& s, Desk& desk, Mask2D& floor, Rng& rng) {
           s.box(at(px, -half_d - 0.008, zc), 0.5 * pw - 0.02, 0.008, 0.5 * dh - 0.012);
           s.box(at(px, -half_d - 0.025, zc + 0.25 * dh), 0.05, 0.01, 0.008);
         }
-        if (sx < 0) desk.knee_lo = -0.5 * w + inset + pw;
-        else desk.knee_hi = 0.5 * w - inset - pw;
+        if (sx < 0)
+          desk.knee_lo = -0.5 * w + inset + pw;
+        else
+          desk.knee_hi = 0.5 * w - inset - pw;
       } else {
         const double x = sx * (0.5 * w - inset - pt);
         panel(x, pt, half_d);
-        if (sx < 0) desk.knee_lo = std::max(desk.knee_lo, x + pt);
-        else desk.knee_hi = std::min(desk.knee_hi, x - pt);
+        if (sx < 0)
+          desk.knee_lo = std::max(desk.knee_lo, x + pt);
+        else
+          desk.knee_hi = std::min(desk.knee_hi, x - pt);
       }
     }
     if (rng.bernoulli(0.7)) {  // modesty panel at the back
       const double mh = rng.uniform(0.3, 0.5), y = 0.5 * d - rng.uniform(0.03, 0.12);
-      s.box(at(0.5 * (desk.knee_lo + desk.knee_hi), y, h - 0.5 * t - 0.5 * mh), 0.5 * (desk.knee_hi - desk.knee_lo) + 0.01,
-            0.01, 0.5 * mh);
+      s.box(at(0.5 * (desk.knee_lo + desk.knee_hi), y, h - 0.5 * t - 0.5 * mh),
+            0.5 * (desk.knee_hi - desk.knee_lo) + 0.01, 0.01, 0.5 * mh);
       floor.mark(0, y, 0.5 * w, 0.04, 0);
     }
   }
@@ -352,8 +360,10 @@ void build_chair(Scene& s, const Desk& desk, Mask2D& floor, Rng& rng) {
     for (double sx : {-1.0, 1.0}) {
       for (double sy : {-1.0, 1.0}) {
         const Frame foot = c * at(sx * (0.5 * sw - lh - 0.01), sy * (0.5 * sd - lh - 0.01), 0);
-        if (round) s.cylinder_on(foot, lh, sh - 0.5 * st);
-        else s.box_on(foot, lh, lh, 0.5 * (sh - 0.5 * st));
+        if (round)
+          s.cylinder_on(foot, lh, sh - 0.5 * st);
+        else
+          s.box_on(foot, lh, lh, 0.5 * (sh - 0.5 * st));
       }
       s.box_on(pivot * at(sx * (0.5 * bw - lh), 0, 0), lh, 0.5 * bt, 0.5 * (gap + bh));  // back posts
     }
@@ -368,9 +378,12 @@ bool build_floor_item(Scene& s, const Desk& desk, Mask2D& floor, Rng& rng) {
   const int kind = static_cast<int>(rng.integer(0, 2));
   const double under = desk.h - desk.t - 0.1;  // below an apron
   double hx, hy, hz;
-  if (kind == 0) hx = hy = rng.uniform(0.12, 0.17), hz = 0.5 * rng.uniform(0.25, 0.4);
-  else if (kind == 1) hx = rng.uniform(0.09, 0.11), hy = rng.uniform(0.2, 0.25), hz = 0.5 * rng.uniform(0.38, 0.48);
-  else hx = rng.uniform(0.15, 0.25), hy = rng.uniform(0.15, 0.25), hz = 0.5 * rng.uniform(0.15, 0.45);
+  if (kind == 0)
+    hx = hy = rng.uniform(0.12, 0.17), hz = 0.5 * rng.uniform(0.25, 0.4);
+  else if (kind == 1)
+    hx = rng.uniform(0.09, 0.11), hy = rng.uniform(0.2, 0.25), hz = 0.5 * rng.uniform(0.38, 0.48);
+  else
+    hx = rng.uniform(0.15, 0.25), hy = rng.uniform(0.15, 0.25), hz = 0.5 * rng.uniform(0.15, 0.45);
   const double yaw = kind == 1 ? rng.uniform(-0.2, 0.2) : rng.uniform(-kPi, kPi);
   for (int t = 0; t < 30; ++t) {
     const double x = rng.uniform(-0.5 * desk.w - 0.3, 0.5 * desk.w + 0.3);

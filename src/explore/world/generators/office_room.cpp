@@ -20,10 +20,10 @@ using namespace param_checks;
 struct OfficeRoomParams : GeneratorParamsBase<OfficeRoomParams> {
   double room_width_min = 5.0, room_width_max = 8.0;  ///< metres along x, inside the walls
   double room_depth_min = 4.0, room_depth_max = 6.5;  ///< metres along y, inside the walls
-  int desks_min = 2, desks_max = 4;            ///< workstations (desk, monitors, clutter, chair)
-  int shelves_min = 1, shelves_max = 3;        ///< bookshelves, backs against a wall
+  int desks_min = 2, desks_max = 4;                   ///< workstations (desk, monitors, clutter, chair)
+  int shelves_min = 1, shelves_max = 3;               ///< bookshelves, backs against a wall
   double shelf_height_min = 1.2, shelf_height_max = 2.0;
-  int partitions_min = 0, partitions_max = 2;  ///< free-standing screens between workstations
+  int partitions_min = 0, partitions_max = 2;        ///< free-standing screens between workstations
   int carton_stacks_min = 1, carton_stacks_max = 4;  ///< stacks of 1-3 cartons on the floor
   double aisle = 0.6;  ///< metres kept free between two pieces of furniture (walls excepted), where views can stand
 
@@ -78,7 +78,10 @@ struct OfficeRoomParams : GeneratorParamsBase<OfficeRoomParams> {
 class Floor {
  public:
   Floor(double w, double d, double aisle)
-      : w_(w), d_(d), grow_(0.5 * aisle), mask_(-grow_ - 1e-6, w + grow_ + 1e-6, -grow_ - 1e-6, d + grow_ + 1e-6, 0.05) {}
+      : w_(w),
+        d_(d),
+        grow_(0.5 * aisle),
+        mask_(-grow_ - 1e-6, w + grow_ + 1e-6, -grow_ - 1e-6, d + grow_ + 1e-6, 0.05) {}
 
   /// Finds a spot for a footprint of half sizes (hx, hy) at `yaw` in the rectangle [x0, x1] × [y0, y1]
   /// (centres), marks it and returns true; false after `tries` misses.
@@ -122,9 +125,10 @@ Scene build_shelf(double w, double d, double h, Rng& rng) {
       } else {  // a run of books, upright or leaning a little
         const int books = static_cast<int>(rng.integer(3, 12));
         for (int b = 0; b < books && x < 0.5 * w - t - 0.05; ++b) {
-          const double bt = rng.uniform(0.015, 0.05), bh = room * rng.uniform(0.55, 0.95), bd = (d - 0.05) * rng.uniform(0.6, 0.95);
-          s.box_on(at(V3{x + 0.5 * bt, 0.5 * d - 0.01 - 0.5 * bd, z}, rot_y(rng.uniform(-0.05, 0.05))), 0.5 * bt, 0.5 * bd,
-                   0.5 * bh);
+          const double bt = rng.uniform(0.015, 0.05), bh = room * rng.uniform(0.55, 0.95),
+                       bd = (d - 0.05) * rng.uniform(0.6, 0.95);
+          s.box_on(at(V3{x + 0.5 * bt, 0.5 * d - 0.01 - 0.5 * bd, z}, rot_y(rng.uniform(-0.05, 0.05))), 0.5 * bt,
+                   0.5 * bd, 0.5 * bh);
           x += bt + 0.002;
         }
         x += rng.uniform(0.02, 0.1);
@@ -179,14 +183,16 @@ void OfficeRoomParams::draw(World& world, Rng& rng) const {
   // Shelves first, backs to a wall: the walls they need are free at the start.
   const int shelves = static_cast<int>(rng.integer(shelves_min, shelves_max));
   for (int i = 0; i < shelves; ++i) {
-    const double sw = rng.uniform(0.8, 1.6), sd = rng.uniform(0.28, 0.4), sh = rng.uniform(shelf_height_min, shelf_height_max);
+    const double sw = rng.uniform(0.8, 1.6), sd = rng.uniform(0.28, 0.4),
+                 sh = rng.uniform(shelf_height_min, shelf_height_max);
     const int wall = static_cast<int>(rng.integer(0, 3));  // 0: y = 0, 1: x = w, 2: y = d, 3: x = 0
     const double yaw = wall == 0 ? kPi : wall == 1 ? -0.5 * kPi : wall == 2 ? 0.0 : 0.5 * kPi;  // back (+y) to the wall
     const bool along_x = wall % 2 == 0;
     const double hx = along_x ? 0.5 * sw : 0.5 * sd, hy = along_x ? 0.5 * sd : 0.5 * sw;
     double x = 0, y = 0;
-    const bool ok = along_x ? floor.place(hx, w - hx, wall == 0 ? hy : d - hy, wall == 0 ? hy : d - hy, hx, hy, 0, rng, x, y)
-                            : floor.place(wall == 3 ? hx : w - hx, wall == 3 ? hx : w - hx, hy, d - hy, hx, hy, 0, rng, x, y);
+    const bool ok =
+        along_x ? floor.place(hx, w - hx, wall == 0 ? hy : d - hy, wall == 0 ? hy : d - hy, hx, hy, 0, rng, x, y)
+                : floor.place(wall == 3 ? hx : w - hx, wall == 3 ? hx : w - hx, hy, d - hy, hx, hy, 0, rng, x, y);
     if (ok) room.append(build_shelf(sw, sd, sh, rng), at(V3{x, y, 0}, rot_z(yaw)));
   }
   const int desks = static_cast<int>(rng.integer(desks_min, desks_max));
@@ -210,7 +216,8 @@ void OfficeRoomParams::draw(World& world, Rng& rng) const {
     double hx, hy, x, y;
     const Scene cartons = build_cartons(rng, hx, hy);
     const double r = std::hypot(hx, hy) + 0.03;  // any turn of the stack fits in this square
-    if (floor.place(r, w - r, r, d - r, r, r, 0, rng, x, y)) room.append(cartons, at(V3{x, y, 0}, rot_z(rng.uniform(-kPi, kPi))));
+    if (floor.place(r, w - r, r, d - r, r, r, 0, rng, x, y))
+      room.append(cartons, at(V3{x, y, 0}, rot_z(rng.uniform(-kPi, kPi))));
   }
 
   room.transform(at(x0, y0, g.origin_z + res));

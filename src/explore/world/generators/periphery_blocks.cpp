@@ -36,10 +36,14 @@ struct PeripheryBlocksParams : GeneratorParamsBase<PeripheryBlocksParams> {
       const double perimeter = 2 * (ex + ey);
       const double s = rng.uniform(0.0, perimeter), depth = rng.uniform(0.0, band);
       Vec2 c;
-      if (s < ex) c = {s, depth};
-      else if (s < 2 * ex) c = {s - ex, ey - depth};
-      else if (s < 2 * ex + ey) c = {depth, s - 2 * ex};
-      else c = {ex - depth, s - 2 * ex - ey};
+      if (s < ex)
+        c = {s, depth};
+      else if (s < 2 * ex)
+        c = {s - ex, ey - depth};
+      else if (s < 2 * ex + ey)
+        c = {depth, s - 2 * ex};
+      else
+        c = {ex - depth, s - 2 * ex - ey};
       const double sx = rng.uniform(size_min_frac, size_max_frac) * side;
       const double sy = rng.uniform(size_min_frac, size_max_frac) * side;
       raster2d::fill_convex(w, raster2d::rectangle(c, sx, sy, 0.0));

@@ -135,8 +135,7 @@ inline V3 local_half_extent(const Prim& p) {
 inline Box3 bounds(const Prim& p) {
   const V3 h = local_half_extent(p);
   Box3 b;
-  for (int i = 0; i < 8; ++i)
-    b.add(p.pose.apply({(i & 1) ? h.x : -h.x, (i & 2) ? h.y : -h.y, (i & 4) ? h.z : -h.z}));
+  for (int i = 0; i < 8; ++i) b.add(p.pose.apply({(i & 1) ? h.x : -h.x, (i & 2) ? h.y : -h.y, (i & 4) ? h.z : -h.z}));
   return b;
 }
 
@@ -308,7 +307,11 @@ inline void place_centred(Scene& s, const GridGeometry& g, double offset_max, Rn
 class Mask2D {
  public:
   Mask2D(double xmin, double xmax, double ymin, double ymax, double cell)
-      : xmin_(xmin), ymin_(ymin), xmax_(xmax), ymax_(ymax), cell_(cell),
+      : xmin_(xmin),
+        ymin_(ymin),
+        xmax_(xmax),
+        ymax_(ymax),
+        cell_(cell),
         nx_(std::max(1, static_cast<int>(std::ceil((xmax - xmin) / cell)))),
         ny_(std::max(1, static_cast<int>(std::ceil((ymax - ymin) / cell)))),
         m_(static_cast<std::size_t>(nx_) * ny_, 0) {}
@@ -349,8 +352,8 @@ class Mask2D {
 };
 
 /// Tries up to `tries` random positions in [x0, x1] x [y0, y1] for a footprint; marks it on success.
-inline bool place_on(Mask2D& mask, Rng& rng, double x0, double x1, double y0, double y1, double hx, double hy, double yaw,
-              double& x, double& y, int tries = 30) {
+inline bool place_on(Mask2D& mask, Rng& rng, double x0, double x1, double y0, double y1, double hx, double hy,
+                     double yaw, double& x, double& y, int tries = 30) {
   for (int t = 0; t < tries; ++t) {
     x = rng.uniform(x0, x1);
     y = rng.uniform(y0, y1);
