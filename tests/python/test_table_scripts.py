@@ -1,5 +1,5 @@
 """The generated-table scripts behind docs/baselines/, docs/oracle/ and docs/learning/ (scripts/lambda_table.py,
-frontier_table.py, oracle_table.py, label_planner_table.py, lomo_table.py, belief_travel_table.py) on small
+frontier_table.py, oracle_table.py, label_planner_table.py, lomo_table.py, belief_travel_table.py, hallucination_table.py) on small
 results.json files made here: the λ and the frontier scales chosen are the dev mean's argmax, a preset block
 is replaced, not appended twice, the ceiling verdict follows the issue's rule, time records are read as
 /usr/bin/time -v writes them, and models are named by what they are."""
@@ -179,3 +179,25 @@ def test_belief_travel_table_names_each_model_by_the_travel_it_was_trained_with(
     assert "| intel | belief | 2 | ExpLOre, trained with belief travel | 0.2500 | frontier_cost |" in table
     assert "| intel | belief | 2 | ExpLOre | 0.2000 | frontier_cost |" in table
     assert "| intel | belief | **+0.0500 [+0.0400, +0.0600]** |" in table  # the second model minus the first
+
+
+def test_hallucination_table_names_each_posterior_and_reads_its_diagnostics(tmp_path):
+    ds = tmp_path / "demo"
+    refs = {h: [0.10, 0.12, 0.11, 0.13] for h in HEURISTICS}
+    refs["proximity_count"] = [0.20, 0.22, 0.21, 0.23]
+    refs["explore:models/demo.bin"] = [0.30, 0.32, 0.31, 0.33]
+    write_results(str(ds / "references"), "dev", refs, config={"eval": {"node_sets": 2}})
+    for variant, finals, ess in (("reweight_K64", [0.15, 0.17, 0.16, 0.18], [50.0, 3.0, 2.0, 1.0, 1.0]),
+                                 ("composite_K16", [0.40, 0.42, 0.41, 0.43], [16.0] * 5)):
+        write_results(str(ds / variant), "dev", {"hallucinating_oracle": finals})
+        with open(ds / variant / "episodes.jsonl", "w") as f:
+            for _ in range(4):
+                f.write(json.dumps({"policy": "hallucinating_oracle",
+                                    "diagnostics": {"ess": ess, "posterior_log_loss": [0.2] * 5}}) + "\n")
+    table = run(os.path.join(SCRIPTS, "hallucination_table.py"), str(tmp_path))
+    assert "| minus proximity_count (paired) | minus ExpLOre (paired) |" in table
+    assert "| ExpLOre | 0.315 |" in table and "| proximity_count (best heuristic) | 0.215 |" in table
+    composite = next(l for l in table.splitlines() if l.startswith("| hallucinating_oracle composite, K = 16 |"))
+    assert "| +0.200 [+0.200, +0.200] | +0.100 [+0.100, +0.100] | 16.0 / 16.0 / 16.0 | 0.200 / 0.200 / 0.200 |" in composite
+    assert "| 50.0 / 1.0 / 1.0 |" in table  # reweight's collapse, read from its episodes
+    assert table.index("composite, K = 16") < table.index("reweight, K = 64")
