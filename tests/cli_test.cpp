@@ -786,6 +786,30 @@ TEST(CliProtocol, ResultsCarryPairedDifferencesAndGapShares) {
   EXPECT_EQ(replay.status, 0) << replay.out << replay.err;
 }
 
+TEST(CliProtocol, TheCompositePosteriorIsRecordedAndItsEpisodesReplayBitForBit) {
+  TempDir dir("cli_composite");
+  write_text(dir.file("c.yaml"), kBaseConfig);
+  const CliResult r =
+      run_cli(dir, "eval --config '" + dir.file("c.yaml") +
+                       "' --episodes --no-html --set eval.worlds=2 --set eval.node_sets=1 "
+                       "--set \"policies=[hallucinating_oracle]\" --set hallucinating_oracle.pool_size=3 "
+                       "--set hallucinating_oracle.posterior=composite --out '" +
+                       dir.file("e") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto about = load_results(dir.file("e"))["policies"]["hallucinating_oracle"]["about"];
+  EXPECT_EQ(about["posterior"], "composite");
+  EXPECT_FALSE(about.contains("epsilon")) << "ε is reweight's alone";
+  EXPECT_NE(read_text(dir.file("e") + "/report.md").find("posterior composite, K = 3"), std::string::npos);
+  for (const auto& e : read_jsonl(dir.file("e") + "/episodes.jsonl"))
+    for (const auto& x : e["diagnostics"]["ess"]) EXPECT_EQ(x.get<double>(), 3.0) << "equally weighted samples";
+  const CliResult replay = run_cli(dir, "replay --run '" + dir.file("e") + "'");
+  EXPECT_EQ(replay.status, 0) << replay.out << replay.err;
+  const CliResult bad = run_cli(dir, "eval --config '" + dir.file("c.yaml") +
+                                         "' --set hallucinating_oracle.posterior=smc --out '" + dir.file("bad") + "'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("hallucinating_oracle.posterior"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, OracleGapMeasuresTheOracleAgainstTheExactOptimumOnAnyThreadCount) {
   TempDir dir("cli_gap");
   write_text(dir.file("c.yaml"), kBaseConfig);
