@@ -227,6 +227,30 @@ TEST_P(EveryPosterior, ItsChoicesDoNotChangeWhenCellsTheRobotNeverObservedChange
   }
 }
 
+/// Checks that composite `sample` holds every cell the episode's path observed as observed and the
+/// prior's state elsewhere; returns how many cells differ from the prior.
+std::size_t expect_agrees_with_observations(const World& sample, const World& prior, const Episode& ep) {
+  std::vector<std::uint8_t> observed(sample.cells.size(), 0);
+  for (int node : ep.path)
+    ep.instance.views[static_cast<std::size_t>(node)].for_each_measured(
+        [&](std::uint32_t c) {
+          observed[c] = 1;
+          EXPECT_EQ(sample.cells[c], CellState::Free) << c;
+        },
+        [&](std::uint32_t c) {
+          observed[c] = 1;
+          EXPECT_EQ(sample.cells[c], CellState::Occupied) << c;
+        });
+  std::size_t changed = 0;
+  for (std::size_t c = 0; c < sample.cells.size(); ++c) {
+    if (!observed[c]) {
+      EXPECT_EQ(sample.cells[c], prior.cells[c]) << "an unobserved cell keeps the prior's state";
+    }
+    changed += sample.cells[c] != prior.cells[c];
+  }
+  return changed;
+}
+
 TEST(HallucinatingOracle, ACompositeSampleAgreesWithEveryObservedCellAndIsTheSameAsOneBuiltAfresh) {
   Truth s = setup_2d(8);
   const auto pool = pool_of(SensorConfig(kLaser), other_worlds(4000, 4));
@@ -239,25 +263,7 @@ TEST(HallucinatingOracle, ACompositeSampleAgreesWithEveryObservedCellAndIsTheSam
     if (feasible.empty()) break;
     const int a = policy.select(ep, feasible, rng);
     for (std::size_t k = 0; k < 4; ++k) {
-      const World& sample = *policy.sample(k);
-      const World& prior = *pool->groups[0].worlds[k];
-      std::vector<std::uint8_t> observed(sample.cells.size(), 0);
-      for (int node : ep.path)
-        s.instance.views[static_cast<std::size_t>(node)].for_each_measured(
-            [&](std::uint32_t c) {
-              observed[c] = 1;
-              EXPECT_EQ(sample.cells[c], CellState::Free) << c;
-            },
-            [&](std::uint32_t c) {
-              observed[c] = 1;
-              EXPECT_EQ(sample.cells[c], CellState::Occupied) << c;
-            });
-      for (std::size_t c = 0; c < sample.cells.size(); ++c) {
-        if (!observed[c]) {
-          EXPECT_EQ(sample.cells[c], prior.cells[c]) << "an unobserved cell keeps the prior's state";
-        }
-        changed_cells += sample.cells[c] != prior.cells[c];
-      }
+      changed_cells += expect_agrees_with_observations(*policy.sample(k), *pool->groups[0].worlds[k], ep);
       EXPECT_EQ(policy.weights()[k], 0.25) << "every composite sample agrees with the history: equal weights";
     }
     // The values come from the completed worlds as if built from scratch (the incremental recasts
@@ -361,6 +367,34 @@ TEST(HallucinatingOracle, Works3DWithTheDepthCamera) {
     ep.apply(a);
   }
   EXPECT_GT(policy.weights()[1], 0.99) << "the true desk explains the depth images";
+}
+
+TEST(HallucinatingOracle, CompositeWorks3DAndItsSamplesAgreeWithTheDepthImages) {
+  GeneratorConfig g("office_desk");
+  auto truth = std::make_shared<const World>(generate_world(g, 3));
+  CameraConfig cam;
+  cam.stride = 16;
+  ProblemInstance inst =
+      build_instance(truth, sample_nodes(*truth, 12, 5, std::nullopt, ViewSamplingConfig{}), cam, "desk");
+  auto pool = pool_of(SensorConfig(cam), {std::make_shared<const World>(generate_world(g, 40)),
+                                          std::make_shared<const World>(generate_world(g, 41))});
+  HallucinatingOraclePolicy policy(pool, composite_posterior());
+  EpisodeConfig ec;
+  ec.budget = 8, ec.horizon = 4;
+  Episode ep(inst, ec);
+  Rng rng(1);
+  std::size_t changed = 0;
+  while (ep.step < ec.horizon) {
+    const auto feasible = ep.feasible_actions();
+    if (feasible.empty()) break;
+    const int a = policy.select(ep, feasible, rng);
+    ASSERT_TRUE(std::binary_search(feasible.begin(), feasible.end(), a));
+    for (std::size_t k = 0; k < 2; ++k)
+      changed += expect_agrees_with_observations(*policy.sample(k), *pool->groups[0].worlds[k], ep);
+    ep.apply(a);
+  }
+  EXPECT_GE(ep.step, 2);
+  EXPECT_GT(changed, 0u) << "the depth images contradicted the other desks somewhere";
 }
 
 TEST_P(EveryPosterior, EvaluationIsTheSameOnOneAndTwoThreads) {
