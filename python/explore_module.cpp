@@ -222,6 +222,7 @@ PYBIND11_MODULE(_explore, m) {
       py::arg("path"), py::arg("overrides"),
       "The configuration resolved with every default, as a JSON string; ValueError naming a bad file or field.");
 
+  m.def("metric_names", &explore::metric_names, "The names of the columns of Planner.next_view's metrics.");
   m.def("overrides_list", &overrides_from, py::arg("overrides"), "A dict of overrides as --set KEY=VALUE strings.");
 
   m.def(

@@ -201,6 +201,10 @@ TEST(Planner, ReportsEveryCandidatesMetricsAndScores) {
   planner.mark_visited(0);
   const explore::ViewChoice a = planner.next_view(candidates[0], 20, 4);
   ASSERT_EQ(a.metrics.size(), 4u);
+  const std::vector<std::string> names = explore::metric_names();
+  ASSERT_EQ(a.metrics[0].size(), names.size()) << "one value per named metric";
+  EXPECT_EQ(names[static_cast<int>(explore::Metric::UnobservedVoxel)], "unobserved_voxel");
+  EXPECT_EQ(names.front(), "average_entropy");
   EXPECT_EQ(a.feasible, (std::vector<std::uint8_t>{0, 1, 1, 1}));
   EXPECT_TRUE(std::isnan(a.scores[0]));
   for (int i = 1; i < 4; ++i) {

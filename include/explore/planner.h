@@ -25,7 +25,6 @@
 #include "explore/core/geometry.h"
 #include "explore/episode/episode.h"
 #include "explore/error.h"
-#include "explore/gain/info_gain.h"
 #include "explore/sensor/sensor.h"
 #include "explore/world/grid.h"
 
@@ -77,11 +76,15 @@ struct ViewChoice {
   /// The policy's score (higher is better: the heuristics' IG share − λ · distance share, a learned
   /// model's predicted Q); NaN for infeasible candidates and for policies that do not score (random).
   std::vector<double> scores;
-  /// Every registered information-gain metric on the current belief, in registry order
-  /// (explore::metric_name(k) names entry k): Isler et al.'s six (average_entropy, occlusion_aware,
-  /// unobserved_voxel, rear_side_voxel, rear_side_entropy, proximity_count), then unknown_count.
-  std::vector<GainVector> metrics;
+  /// Per candidate, every registered information-gain metric on the current belief, in the order of
+  /// explore::metric_names() (entry k is named metric_names()[k]): Isler et al.'s six (average_entropy,
+  /// occlusion_aware, unobserved_voxel, rear_side_voxel, rear_side_entropy, proximity_count), then unknown_count.
+  std::vector<std::vector<double>> metrics;
 };
+
+/// The names of the information-gain metrics ViewChoice::metrics reports, in its order. A plain list,
+/// so that a build with another metric registered changes the values, not the type.
+std::vector<std::string> metric_names();
 
 class Planner {
  public:

@@ -17,10 +17,12 @@ from ._explore import Model, load_model  # noqa: F401  (re-exported)
 from .env import Discrete, Env, to_gymnasium  # noqa: F401
 
 __all__ = ["Config", "load_config", "evaluate", "train", "load_model", "Model", "Planner", "Env", "Discrete",
-           "to_gymnasium", "feature_names"]
+           "to_gymnasium", "feature_names", "metric_names"]
 
 feature_names = list(_explore.Environment.feature_names)
 """The names of the learned policy's features, the columns of obs["features"] and of Model.predict."""
+metric_names = list(_explore.metric_names())
+"""The names of the information-gain metrics, the columns of Planner.next_view()["metrics"]."""
 
 
 class Config:
@@ -168,7 +170,8 @@ class Planner:
         """{"index", "pose", "route", "policy", "feasible", "scores", "metrics"}: the chosen candidate (-1:
         none is feasible), the route the budget was priced with (poses from the robot to the view: two with
         straight-line travel, the cells of a route on the planner's belief with travel.known: belief), and
-        per candidate its feasibility, the policy's score and the registered metrics."""
+        per candidate its feasibility, the policy's score and the registered metrics (columns named by
+        explore.metric_names)."""
         return self._impl.next_view(current_pose, float(budget_left), int(steps_left))
 
     def belief(self):

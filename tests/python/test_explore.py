@@ -178,7 +178,8 @@ def test_the_planner_takes_numpy_maps_and_scans():
     assert cands.shape == (30, 3)
     v = planner.next_view((100.0, 100.0, 0.0), budget_left=500.0, steps_left=10)
     assert 0 <= v["index"] < 30 and v["feasible"][v["index"]] == 1
-    assert v["metrics"].shape[0] == 30 and v["scores"].shape == (30,)
+    assert v["metrics"].shape == (30, len(explore.metric_names)) and v["scores"].shape == (30,)
+    assert explore.metric_names[:2] == ["average_entropy", "occlusion_aware"]
     assert v["route"].shape == (2, 3)  # straight-line travel: the robot, then the view
     assert tuple(v["route"][0]) == (100.0, 100.0, 0.0) and np.array_equal(v["route"][1], v["pose"])
     # Travel planned on the planner's own belief: the route runs from the robot to the view through

@@ -20,6 +20,12 @@
 #include "explore/world/node_set.h"
 
 namespace explore {
+
+std::vector<std::string> metric_names() {
+  std::vector<std::string> names;
+  for (int k = 0; k < kMetricCount; ++k) names.emplace_back(metric_name(k));
+  return names;
+}
 namespace {
 
 /// Policies that read the ground truth (Episode::coverage or the world's objects).
@@ -333,7 +339,10 @@ ViewChoice Planner::next_view(const Pose& current_pose, double budget_left, int 
   out.feasible.assign(n, 0);
   out.scores.assign(n, std::numeric_limits<double>::quiet_NaN());
   out.metrics.resize(n);
-  for (std::size_t i = 0; i < n; ++i) out.metrics[i] = episode.gain(static_cast<int>(i));
+  for (std::size_t i = 0; i < n; ++i) {
+    const GainVector gains = episode.gain(static_cast<int>(i));
+    out.metrics[i].assign(gains.begin(), gains.end());
+  }
   const std::vector<int> feasible = episode.feasible_actions();
   try {
     if (!feasible.empty()) {
