@@ -23,7 +23,7 @@
 
 #include "explore/belief/evidence_grid.h"
 #include "explore/core/geometry.h"
-#include "explore/episode/episode.h"
+#include "explore/episode/episode_config.h"
 #include "explore/error.h"
 #include "explore/sensor/sensor.h"
 #include "explore/world/grid.h"

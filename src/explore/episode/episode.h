@@ -8,22 +8,11 @@
 #include <vector>
 
 #include "explore/belief/evidence_grid.h"
+#include "explore/episode/episode_config.h"
 #include "explore/episode/instance.h"
 #include "explore/gain/info_gain.h"
 
 namespace explore {
-
-struct EpisodeConfig {
-  double budget = 2500.0;  ///< B: maximum path length (metres), measured as the instance's travel cost says
-  int horizon = 30;        ///< T: maximum number of sensing steps after the start
-  BeliefConfig belief;
-  /// travel.known: what geodesic travel is planned on. Truth: the instance's distance table. Belief: the
-  /// robot's belief (Episode::travel_cost), driven and replanned by Episode::apply; needs an instance
-  /// with geodesic distances (they say which nodes can be reached at all).
-  TravelKnown travel_known = TravelKnown::Truth;
-};
-
-void validate(const EpisodeConfig& config);
 
 /// The state a policy decides on. Non-clairvoyant policies must read only `belief`, `path`, `cost`,
 /// `step`, travel_cost() and the instance's node poses and views (geometry); `coverage` is the ground

@@ -8,27 +8,9 @@
 
 #include "explore/core/geometry.h"
 #include "explore/world/grid.h"
+#include "explore/world/travel_mode.h"
 
 namespace explore {
-
-/// How the travel cost between two nodes is measured.
-enum class TravelCost {
-  Euclidean,  ///< straight-line distance, through obstacles (the paper's setting)
-  Geodesic,   ///< shortest path through the world's free cells (travel_distance_table)
-};
-
-/// What geodesic travel is planned on (travel.known, docs/CONFIG.md "Travel").
-enum class TravelKnown {
-  Truth,   ///< the ground truth's free cells: the robot is told the floor plan (and the objects)
-  Belief,  ///< the robot's own belief, free or unknown, replanned at each step and on each contact
-};
-
-/// "truth" or "belief"; throws InputError naming `field` otherwise.
-TravelKnown parse_travel_known(const std::string& name, const std::string& field);
-
-/// "euclidean" or "geodesic"; throws InputError naming `field` otherwise.
-TravelCost parse_travel_cost(const std::string& name, const std::string& field);
-const char* travel_cost_name(TravelCost cost);
 
 /// Geodesic travel costs between every pair of `poses` (row-major n × n, metres): the length of the
 /// shortest path from the cell of one pose to the cell of the other through Free cells, 8-connected in

@@ -1,0 +1,23 @@
+#pragma once
+// What an episode runs under: the budget B, the horizon T, the belief's update model and what travel is
+// planned on. Apart from episode.h so that the public planner header needs neither the episode runner
+// nor the information-gain code.
+#include "explore/belief/evidence_grid.h"
+#include "explore/world/travel_mode.h"
+
+namespace explore {
+
+struct EpisodeConfig {
+  double budget = 2500.0;  ///< B: maximum path length (metres), measured as the instance's travel cost says
+  int horizon = 30;        ///< T: maximum number of sensing steps after the start
+  BeliefConfig belief;
+  /// travel.known: what geodesic travel is planned on. Truth: the instance's distance table. Belief: the
+  /// robot's belief (Episode::travel_cost), driven and replanned by Episode::apply; needs an instance
+  /// with geodesic distances (they say which nodes can be reached at all).
+  TravelKnown travel_known = TravelKnown::Truth;
+};
+
+/// Throws InputError naming the field (budget, horizon, belief.*) that is out of range.
+void validate(const EpisodeConfig& config);
+
+}  // namespace explore
