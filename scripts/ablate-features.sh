@@ -21,7 +21,7 @@ declare -A variants=(
   [beyond_fan]="$legacy,unknown_visible_frac,nearby_gain_share,nearby_count_share,gain_rate_rel"
 )
 order=(legacy16 resolution_free nearby rate beyond_fan)
-policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random"
+policies="$($bin policies --kind heuristic --comma),random"
 for v in "${order[@]}"; do
   if [[ ! -f $out/$v/train/model.bin ]]; then
     rm -rf "$out/$v/train"

@@ -25,7 +25,7 @@ declare -A variants=(
   [learner_rollout]="train.boost.objective=pairwise train.query_all_actions=false train.actions_per_state=8 train.rollout=learner"
 )
 order=(advantage pairwise advantage_states pairwise_states advantage_60 pairwise_60 learner_rollout)
-policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random"
+policies="$($bin policies --kind heuristic --comma),random"
 for v in "${order[@]}"; do
   if [[ ! -f $out/$v/train/training.json ]] || ! python3 - "$out/$v/train/training.json" <<'PY'
 import json, sys

@@ -21,7 +21,7 @@ model=${MODEL:-models/real2d.bin}
 maps=../shared/data/maps2d
 [[ -f $maps/intel.pgm ]] || { echo "belief-travel: $maps is absent (the shared real maps); nothing to do" >&2; exit 1; }
 [[ -x $bin ]] || scripts/build.sh
-policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+policies=$($bin policies --kind heuristic --comma)  # the registry's heuristics (explore policies)
 policies+=",frontier_nearest,frontier_cost,random,explore:${model//,/,explore:}"
 runs=()
 for map in intel aces csail; do

@@ -16,7 +16,7 @@ bin=${EXPLORE_BIN:-./build/explore}
 threads=${THREADS:-0}
 read -r -a presets <<< "${PRESETS:-paper2d_block_world paper2d_poisson_disks}"
 [[ -x $bin ]] || scripts/build.sh
-heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+heuristics=$($bin policies --kind heuristic --comma)  # the registry's (explore policies)
 for preset in "${presets[@]}"; do
   config=configs/$preset.yaml
   for ls in none best; do

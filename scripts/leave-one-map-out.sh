@@ -32,7 +32,7 @@ if [[ -z $model ]]; then
     "$bin" train --config configs/real2d_train.yaml --out "$out/train" --threads "$threads"
   fi
 fi
-policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+policies=$($bin policies --kind heuristic --comma)  # the registry's heuristics (explore policies)
 policies+=",frontier_nearest,frontier_cost,random,explore:${model//,/,explore:}"
 folds=()
 for map in intel aces csail; do

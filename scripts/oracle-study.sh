@@ -88,7 +88,7 @@ for p in "${presets[@]}"; do
   mapfile -t extra_sets < <(sets_of "$extra")
   dir=$out/ceiling/$name
   [[ -f $dir/results.json ]] && continue
-  policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+  policies=$($bin policies --kind heuristic --comma)  # the registry's heuristics (explore policies)
   policies+=",frontier_nearest,frontier_cost,random,greedy,oracle,oracle_open_loop"
   [[ $model != - ]] && policies+=",explore:${model//,/,explore:}"
   "$bin" eval --config "$config" --out "$dir" --threads "$threads" --no-html "${extra_sets[@]}" --set "policies=[$policies]"

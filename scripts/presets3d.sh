@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 out=${1:-out/presets3d}
 bin=${EXPLORE_BIN:-./build/explore}
 [[ -x $bin ]] || scripts/build.sh
-heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+heuristics=$($bin policies --kind heuristic --comma)  # the registry's (explore policies)
 run() {  # preset out_dir policies [--set ...]: skipped when finished (results.json is written last)
   local cfg=$1 dir=$2 pols=$3
   shift 3

@@ -21,6 +21,7 @@ if [[ -f $out/train/config.json ]]; then
 else
   train_fresh
 fi
+heuristics=$(./build/explore policies --kind heuristic --comma)  # the registry's (explore policies)
 ./build/explore eval --config configs/quickstart.yaml --out $out/eval --episodes --set \
-  "policies=[average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,greedy,hallucinating_oracle,oracle,explore:$out/train/model.bin]"
+  "policies=[$heuristics,random,greedy,hallucinating_oracle,oracle,explore:$out/train/model.bin]"
 echo "quickstart: open $out/eval/report.html in a browser (or read $out/eval/report.md)"

@@ -24,7 +24,7 @@ for source in learner oracle; do
     "$bin" train --config configs/real2d_train.yaml --out "$dir" --threads "$threads" --set train.rollout="$source"
   fi
 done
-heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+heuristics=$($bin policies --kind heuristic --comma)  # the registry's (explore policies)
 policies="$heuristics,random,oracle,explore:$out/learner/model.bin,explore:$out/oracle/model.bin"
 runs=(dev_buildings)
 [[ -f $out/dev_buildings/results.json ]] ||

@@ -16,7 +16,7 @@ cd "$(dirname "$0")/.."
 out=${1:-out/reproduction}
 bin=${EXPLORE_BIN:-./build/explore}  # EXPLORE_BIN: a fixed copy of the binary, for a study that runs while you build
 [[ -x $bin ]] || scripts/build.sh
-heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+heuristics=$($bin policies --kind heuristic --comma)  # the registry's (explore policies)
 
 train() {  # config dir [--set ...]: a fresh run, or resume (a finished run resumes to a no-op)
   local cfg=$1 dir=$2

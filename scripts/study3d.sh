@@ -12,7 +12,7 @@ out=${1:-out/study3d}
 bin=${EXPLORE_BIN:-./build/explore}  # EXPLORE_BIN: a fixed copy of the binary, for a study that runs while you build
 [[ -x $bin ]] || scripts/build.sh
 scripts/fetch-test-data.sh
-policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count,random,greedy,oracle"
+policies="$($bin policies --kind heuristic --comma),random,greedy,oracle"
 dir=$out/office_desk
 model=$dir/train/model.bin
 

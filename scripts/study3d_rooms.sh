@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 out=${1:-out/study3d_rooms}
 bin=${EXPLORE_BIN:-./build/explore}  # EXPLORE_BIN: a fixed copy of the binary, for a study that runs while you build
 [[ -x $bin ]] || scripts/build.sh
-heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+heuristics=$($bin policies --kind heuristic --comma)  # the registry's (explore policies)
 mkdir -p docs/study3d
 for preset in ${PRESETS:-room3d_office room3d_construction_site}; do
   dir=$out/$preset

@@ -18,7 +18,7 @@ source scripts/shipped-models.inc.sh  # shipped_presets: name -> "train config |
 order=("${shipped_order[@]}")
 names=("$@")
 [[ ${#names[@]} -gt 0 ]] || names=("${order[@]}")
-heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+heuristics=$($bin policies --kind heuristic --comma)  # the registry's (explore policies)
 commit() {
   local c
   c=$(git rev-parse --short=12 HEAD)

@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 out=${1:-out/reproduction}
 bin=${EXPLORE_BIN:-./build/explore}
 [[ -x $bin ]] || scripts/build.sh
-heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+heuristics=$($bin policies --kind heuristic --comma)  # the registry's (explore policies)
 datasets="periphery_blocks parallel_lines poisson_disks block_world"
 
 once() {  # out_dir, then the eval arguments: skipped when out_dir/results.json exists

@@ -20,7 +20,7 @@ grid=${GRID:-"0 0.03 0.1 0.3 1 3 10"}
 bin=${EXPLORE_BIN:-./build/explore}
 threads=${THREADS:-0}
 [[ -x $bin ]] || scripts/build.sh
-heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+heuristics=$($bin policies --kind heuristic --comma)  # the registry's (explore policies)
 mkdir -p docs/baselines
 for preset in "${presets[@]}"; do
   config=configs/$preset.yaml

@@ -306,6 +306,22 @@ TEST(Cli, SmallRunWritesResultsPicturesAndReport) {
   EXPECT_NE(j["policies"], load_results(out3)["policies"]);
 }
 
+TEST(Cli, PoliciesListsTheRegistryForScripts) {
+  TempDir dir("cli_policies");
+  const CliResult h = run_cli(dir, "policies --kind heuristic --comma");
+  ASSERT_EQ(h.status, 0) << h.err;
+  EXPECT_EQ(h.out,
+            "average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count\n");
+  const CliResult all = run_cli(dir, "policies --kind heuristic --all");
+  EXPECT_NE(all.out.find("\nunknown_count\n"), std::string::npos) << all.out;
+  const CliResult table = run_cli(dir, "policies");
+  EXPECT_NE(table.out.find("explore:MODEL_FILE"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("hallucinating_oracle   yardstick"), std::string::npos) << table.out;
+  const CliResult bad = run_cli(dir, "policies --kind nothing");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("no registered policy is of kind 'nothing'"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, DefaultSnapshotStepsAcceptAShortHorizon) {
   // eval.snapshot_steps is not set: its default ([7, 15, 30]) must not make a valid horizon of 5 an error.
   TempDir dir("cli_snap");

@@ -28,6 +28,8 @@
 #include "explore/training.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
+#include "explore/learn/learned_policy.h"
+#include "explore/policy/policy.h"
 #include "explore/world/map_import.h"
 
 namespace {
@@ -251,6 +253,25 @@ int run_train(const std::string& config_path, const std::string& out_dir, const 
   return 0;
 }
 
+/// `explore policies`: the registry, the one list of policy names and kinds that scripts read.
+int run_policies(const std::string& kind, bool comma, bool with_hidden) {
+  register_learned_policies();
+  const std::vector<PolicyInfo> registered = registered_policies();
+  if (!kind.empty()) {
+    std::string line;
+    for (const PolicyInfo& p : registered)
+      if (p.kind == kind && (with_hidden || p.in_default_list))
+        line += (line.empty() ? "" : comma ? "," : "\n") + p.name;
+    if (line.empty()) throw InputError("policies --kind: no registered policy is of kind '" + kind + "'");
+    std::printf("%s\n", line.c_str());
+    return 0;
+  }
+  for (const PolicyInfo& p : registered)
+    std::printf("%-22s %-12s %s%s\n", p.name.c_str(), p.kind.c_str(), p.description.c_str(),
+                p.in_default_list ? "" : " (not in the default list)");
+  return 0;
+}
+
 }  // namespace
 
 int run_command(int argc, char** argv) {
@@ -316,6 +337,16 @@ int run_command(int argc, char** argv) {
                   "seconds per instance for the exact search (default 30; 0 = none); a cut-short instance is marked "
                   "not proven optimal");
 
+  std::string list_kind;
+  bool list_comma = false;
+  auto* policies = app.add_subcommand("policies", "list the registered policies: name, kind, what it is");
+  policies->add_option("--kind", list_kind,
+                       "only this kind (heuristic, baseline, clairvoyant, yardstick, learned), names only");
+  policies->add_flag("--comma", list_comma, "with --kind: the names on one line, comma separated (for scripts)");
+  bool list_all = false;
+  policies->add_flag("--all", list_all,
+                     "with --kind: also the policies left out of the default `policies` list (e.g. unknown_count)");
+
   auto* world = app.add_subcommand("world", "world utilities");
   world->require_subcommand(1);
   auto* exportc =
@@ -351,6 +382,7 @@ int run_command(int argc, char** argv) {
     if (replay->parsed()) return run_replay(run_dir, replay_episode_index, replay_out, replay_html, threads);
     if (gap->parsed()) return run_oracle_gap_command(config_path, out_dir, sets, threads, split, gap_time_limit);
     if (train->parsed()) return run_train(config_path, out_dir, resume_dir, sets, threads);
+    if (policies->parsed()) return run_policies(list_kind, list_comma, list_all);
     if (exportc->parsed()) return run_world_export(config_path, sets, world_index, world_out);
     if (drawc->parsed()) return run_world_draw(config_path, sets, world_index, draw_count, world_out);
   } catch (const InputError& e) {

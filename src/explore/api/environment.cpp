@@ -97,6 +97,9 @@ class CallbackPolicyAdapter : public Policy {
   CallbackPolicyAdapter(std::shared_ptr<const CallbackPolicy> fn, std::string name)
       : fn_(std::move(fn)), name_(std::move(name)) {}
   std::string name() const override { return name_; }
+  std::string about() const override {
+    return R"({"kind": "callback", "what": "a policy registered with register_callback_policy"})";
+  }
   int select(const Episode& episode, const std::vector<int>& feasible, Rng&) override {
     const int a = (*fn_)(observe_episode(episode, feasible, true), truth_of(episode, feasible, false, OracleConfig{}));
     if (!std::binary_search(feasible.begin(), feasible.end(), a))
@@ -112,7 +115,7 @@ class CallbackPolicyAdapter : public Policy {
 
 void register_callback_family() {
   register_policy_family(
-      "callback:", "NAME for a policy registered with register_callback_policy",
+      "callback:", "NAME", "callback", "a policy registered with register_callback_policy",
       [](const std::string& name, const std::string& full, const PolicySettings&) -> std::unique_ptr<Policy> {
         return std::make_unique<CallbackPolicyAdapter>(find_callback(name), full);
       },

@@ -26,7 +26,7 @@ int LearnedPolicy::select(const Episode& ep, const std::vector<int>& feasible, R
 
 void register_learned_policies() {
   register_policy_family(
-      "explore:", "MODEL_FILE for a learned policy",
+      "explore:", "MODEL_FILE", "learned", "a learned policy",
       [](const std::string& model, const std::string& name, const PolicySettings&) -> std::unique_ptr<Policy> {
         return std::make_unique<LearnedPolicy>(QModel::load_shared(model), name);
       },

@@ -102,9 +102,21 @@ void check_policy_name(const std::string& name);
 using PolicyFamilyFactory =
     std::function<std::unique_ptr<Policy>(const std::string&, const std::string&, const PolicySettings&)>;
 using PolicyFamilyCheck = std::function<void(const std::string&)>;
-/// Registers a family once (later registrations of the same prefix do nothing); thread-safe.
-/// `description` completes the unknown-name message ("explore:" + "MODEL_FILE for a learned policy").
-void register_policy_family(const std::string& prefix, const std::string& description, PolicyFamilyFactory make,
-                            PolicyFamilyCheck check);
+/// Registers a family once (later registrations of the same prefix do nothing); thread-safe. The
+/// unknown-name message lists it as prefix + argument + " for " + description ("explore:MODEL_FILE for a
+/// learned policy"); `kind` is its policies' kind (registered_policies()).
+void register_policy_family(const std::string& prefix, const std::string& argument, const std::string& kind,
+                            const std::string& description, PolicyFamilyFactory make, PolicyFamilyCheck check);
+
+/// A registered policy: its name (for a family, prefix + argument, e.g. "explore:MODEL_FILE"), its kind
+/// (heuristic, baseline, clairvoyant, yardstick, learned, callback: the `kind` of its about()), what it
+/// is in one line, and whether it is in the default `policies` list.
+struct PolicyInfo {
+  std::string name, kind, description;
+  bool in_default_list = false;
+};
+/// Every registered policy in registry order, then the families registered so far: the one list that
+/// `explore policies`, the scripts and the report read.
+std::vector<PolicyInfo> registered_policies();
 
 }  // namespace explore

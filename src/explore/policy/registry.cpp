@@ -17,28 +17,38 @@ namespace {
 
 using Factory = std::function<std::unique_ptr<Policy>(const PolicySettings&)>;
 
-/// Every policy by name: one heuristic per registered metric (gain/metric_list.h), then the others.
-const std::vector<std::pair<std::string, Factory>>& registry() {
-  static const std::vector<std::pair<std::string, Factory>> r = [] {
-    std::vector<std::pair<std::string, Factory>> v;
+struct Entry {
+  std::string name, kind, description;
+  Factory make;
+};
+
+/// Every policy by name, with its kind (the `kind` of its about(), docs/CONFIG.md) and what it is: one
+/// heuristic per registered metric (gain/metric_list.h), then the others.
+const std::vector<Entry>& registry() {
+  static const std::vector<Entry> r = [] {
+    std::vector<Entry> v;
     for (int m = 0; m < kMetricCount; ++m)
-      v.emplace_back(metric_name(m), [m](const PolicySettings& s) {
-        return std::make_unique<HeuristicPolicy>(m, s.lambda_for(metric_name(m)));
-      });
-    v.emplace_back("frontier_nearest",
-                   [](const PolicySettings& s) { return std::make_unique<FrontierNearestPolicy>(s.frontier); });
-    v.emplace_back("frontier_cost",
-                   [](const PolicySettings& s) { return std::make_unique<FrontierCostPolicy>(s.frontier); });
-    v.emplace_back("random", [](const PolicySettings&) { return std::make_unique<RandomPolicy>(); });
-    v.emplace_back("greedy", [](const PolicySettings&) { return std::make_unique<GreedyPolicy>(); });
-    v.emplace_back("oracle", [](const PolicySettings& s) { return std::make_unique<OraclePolicy>(true, s.oracle); });
-    v.emplace_back("oracle_open_loop",
-                   [](const PolicySettings& s) { return std::make_unique<OraclePolicy>(false, s.oracle); });
-    v.emplace_back("oracle_argmax_q",
-                   [](const PolicySettings& s) { return std::make_unique<OracleArgmaxQPolicy>(s.oracle); });
-    v.emplace_back("hallucinating_oracle", [](const PolicySettings& s) {
-      return std::make_unique<HallucinatingOraclePolicy>(s.pool, s.hallucination);
-    });
+      v.push_back({metric_name(m), "heuristic", std::string("information gain ") + metric_name(m) + " - λ · distance",
+                   [m](const PolicySettings& s) {
+                     return std::make_unique<HeuristicPolicy>(m, s.lambda_for(metric_name(m)));
+                   }});
+    v.push_back({"frontier_nearest", "baseline", "frontier exploration: the view nearest the closest frontier",
+                 [](const PolicySettings& s) { return std::make_unique<FrontierNearestPolicy>(s.frontier); }});
+    v.push_back({"frontier_cost", "baseline", "frontier exploration with explore_lite's cost (distance and size)",
+                 [](const PolicySettings& s) { return std::make_unique<FrontierCostPolicy>(s.frontier); }});
+    v.push_back({"random", "baseline", "a feasible node uniformly at random",
+                 [](const PolicySettings&) { return std::make_unique<RandomPolicy>(); }});
+    v.push_back({"greedy", "clairvoyant", "the node of highest true gain per step",
+                 [](const PolicySettings&) { return std::make_unique<GreedyPolicy>(); }});
+    v.push_back({"oracle", "clairvoyant", "the clairvoyant oracle, re-planning after each step",
+                 [](const PolicySettings& s) { return std::make_unique<OraclePolicy>(true, s.oracle); }});
+    v.push_back({"oracle_open_loop", "clairvoyant", "the clairvoyant oracle's first plan, followed",
+                 [](const PolicySettings& s) { return std::make_unique<OraclePolicy>(false, s.oracle); }});
+    v.push_back({"oracle_argmax_q", "clairvoyant", "argmax of the true Q of the oracle (a perfect posterior)",
+                 [](const PolicySettings& s) { return std::make_unique<OracleArgmaxQPolicy>(s.oracle); }});
+    v.push_back(
+        {"hallucinating_oracle", "yardstick", "argmax of the oracle's Q averaged over a posterior of worlds",
+         [](const PolicySettings& s) { return std::make_unique<HallucinatingOraclePolicy>(s.pool, s.hallucination); }});
     return v;
   }();
   return r;
@@ -55,7 +65,7 @@ bool in_default_list(const std::string& name) {
 
 std::string known_names() {
   std::string out;
-  for (const auto& [n, f] : registry()) out += (out.empty() ? "" : ", ") + n;
+  for (const Entry& e : registry()) out += (out.empty() ? "" : ", ") + e.name;
   return out;
 }
 
@@ -64,8 +74,8 @@ std::string known_names() {
 const std::vector<std::string>& builtin_policy_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v;
-    for (const auto& [n, f] : registry())
-      if (in_default_list(n)) v.push_back(n);
+    for (const Entry& e : registry())
+      if (in_default_list(e.name)) v.push_back(e.name);
     return v;
   }();
   return names;
@@ -74,7 +84,7 @@ const std::vector<std::string>& builtin_policy_names() {
 namespace {
 
 struct Family {
-  std::string prefix, description;
+  std::string prefix, argument, kind, description;
   PolicyFamilyFactory make;
   PolicyFamilyCheck check;
 };
@@ -96,18 +106,26 @@ bool find_family(const std::string& name, Family& out) {
 std::string family_names() {
   std::lock_guard<std::mutex> lock(families_mutex);
   std::string out;
-  for (const Family& f : families()) out += ", or " + f.prefix + f.description;
+  for (const Family& f : families()) out += ", or " + f.prefix + f.argument + " for " + f.description;
   return out;
 }
 
 }  // namespace
 
-void register_policy_family(const std::string& prefix, const std::string& description, PolicyFamilyFactory make,
-                            PolicyFamilyCheck check) {
+std::vector<PolicyInfo> registered_policies() {
+  std::vector<PolicyInfo> out;
+  for (const Entry& e : registry()) out.push_back({e.name, e.kind, e.description, in_default_list(e.name)});
+  std::lock_guard<std::mutex> lock(families_mutex);
+  for (const Family& f : families()) out.push_back({f.prefix + f.argument, f.kind, f.description, false});
+  return out;
+}
+
+void register_policy_family(const std::string& prefix, const std::string& argument, const std::string& kind,
+                            const std::string& description, PolicyFamilyFactory make, PolicyFamilyCheck check) {
   std::lock_guard<std::mutex> lock(families_mutex);
   for (const Family& f : families())
     if (f.prefix == prefix) return;  // registered already
-  families().push_back({prefix, description, std::move(make), std::move(check)});
+  families().push_back({prefix, argument, kind, description, std::move(make), std::move(check)});
 }
 
 void check_policy_name(const std::string& name) {
@@ -116,16 +134,16 @@ void check_policy_name(const std::string& name) {
     family.check(name.substr(family.prefix.size()));
     return;
   }
-  for (const auto& [n, f] : registry())
-    if (n == name) return;
+  for (const Entry& e : registry())
+    if (e.name == name) return;
   throw InputError("policies: unknown policy '" + name + "' (known: " + known_names() + family_names() + ")");
 }
 
 std::unique_ptr<Policy> make_policy(const std::string& name, const PolicySettings& settings) {
   Family family;
   if (find_family(name, family)) return family.make(name.substr(family.prefix.size()), name, settings);
-  for (const auto& [n, f] : registry())
-    if (n == name) return f(settings);
+  for (const Entry& e : registry())
+    if (e.name == name) return e.make(settings);
   check_policy_name(name);
   return nullptr;  // unreachable: check_policy_name throws
 }
