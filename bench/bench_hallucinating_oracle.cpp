@@ -1,6 +1,7 @@
 // One decision of the hallucinating oracle on the 2D paper preset (configs/paper2d_periphery_blocks.yaml:
 // |A| = 300, T = 30, B = 2500) with K = 64 prior worlds on 2 threads, as docs/PERFORMANCE.md records.
-// BM_LayPool is the once-per-episode cost of laying the K pool worlds on the instance's nodes;
+// BM_LayPool is the once-per-episode cost of laying the K pool worlds on the instance's nodes and
+// absorbing the start scan (reweight 0, composite 1);
 // BM_Decision the cost of each decision after it (the posterior's update, K x |A_feas| oracle
 // roll-outs), at the first step (30 steps left: the longest roll-outs) and after 10 oracle steps, with
 // the reweight (0) and the composite (1) posterior; BM_CompositeUpkeep the composite posterior's update
@@ -45,21 +46,21 @@ const Fixture& fixture() {
   return *f;
 }
 
+HallucinationSettings with_posterior(HallucinationSettings h, std::int64_t composite) {
+  h.posterior = composite ? Posterior::Composite : Posterior::Reweight;
+  return h;
+}
+
 void BM_LayPool(benchmark::State& state) {
   const Fixture& f = fixture();
   Episode ep(*f.instance, f.config.episode);
   Rng rng(1);
   for (auto _ : state) {
-    HallucinatingOraclePolicy policy(f.pool, f.config.policy.hallucination);
-    benchmark::DoNotOptimize(policy.select(ep, ep.feasible_actions(), rng));
+    HallucinatingOraclePolicy policy(f.pool, with_posterior(f.config.policy.hallucination, state.range(0)));
+    policy.observe(ep);
   }
 }
-BENCHMARK(BM_LayPool)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
-
-HallucinationSettings with_posterior(HallucinationSettings h, std::int64_t composite) {
-  h.posterior = composite ? Posterior::Composite : Posterior::Reweight;
-  return h;
-}
+BENCHMARK(BM_LayPool)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 void BM_Decision(benchmark::State& state) {
   const Fixture& f = fixture();

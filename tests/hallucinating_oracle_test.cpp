@@ -70,6 +70,30 @@ int clairvoyant_argmax_q(const Episode& ep, const std::vector<int>& feasible, co
   return best;
 }
 
+HallucinationSettings reweight_posterior() {
+  HallucinationSettings h;
+  h.posterior = Posterior::Reweight;
+  return h;
+}
+
+HallucinationSettings composite_posterior() {
+  HallucinationSettings h;
+  h.posterior = Posterior::Composite;
+  return h;
+}
+
+class EveryPosterior : public ::testing::TestWithParam<Posterior> {
+ protected:
+  HallucinationSettings settings() const {
+    HallucinationSettings h;
+    h.posterior = GetParam();
+    return h;
+  }
+};
+INSTANTIATE_TEST_SUITE_P(HallucinatingOracle, EveryPosterior,
+                         ::testing::Values(Posterior::Reweight, Posterior::Composite),
+                         [](const auto& info) { return std::string(posterior_name(info.param)); });
+
 TEST(RayLikelihood, CountsAgreeingAndDisagreeingCells) {
   World w;
   w.geometry.width = 6, w.geometry.height = 1;
@@ -102,7 +126,7 @@ TEST(HallucinatingOracle, WithTheTrueWorldAsItsOnlyPriorItChoosesTheClairvoyantA
   for (std::uint64_t seed : {1, 2, 3}) {
     Truth s = setup_2d(seed);
     const auto sensor_pool = pool_of(SensorConfig(kLaser), {s.truth});
-    HallucinatingOraclePolicy policy(sensor_pool, HallucinationSettings{});
+    HallucinatingOraclePolicy policy(sensor_pool, reweight_posterior());
     OracleArgmaxQPolicy argmax_q(sensor_pool->oracle);
     Episode ep(s.instance, s.episode);
     Rng rng(1);
@@ -127,7 +151,7 @@ TEST(HallucinatingOracle, WorldsThatContradictTheMeasurementsLoseWeight) {
   std::vector<std::shared_ptr<const World>> worlds = other_worlds(1000, 5);
   worlds.insert(worlds.begin() + 2, s.truth);  // the true world hides among them, at index 2
   auto pool = pool_of(SensorConfig(kLaser), worlds);
-  HallucinatingOraclePolicy policy(pool, HallucinationSettings{});
+  HallucinatingOraclePolicy policy(pool, reweight_posterior());
   Episode ep(s.instance, s.episode);
   Rng rng(1);
   std::vector<double> wrong_mass;
@@ -177,24 +201,6 @@ std::vector<int> hallucinated_choices(const ProblemInstance& instance, const Epi
   }
   return choices;
 }
-
-HallucinationSettings composite_posterior() {
-  HallucinationSettings h;
-  h.posterior = Posterior::Composite;
-  return h;
-}
-
-class EveryPosterior : public ::testing::TestWithParam<Posterior> {
- protected:
-  HallucinationSettings settings() const {
-    HallucinationSettings h;
-    h.posterior = GetParam();
-    return h;
-  }
-};
-INSTANTIATE_TEST_SUITE_P(HallucinatingOracle, EveryPosterior,
-                         ::testing::Values(Posterior::Reweight, Posterior::Composite),
-                         [](const auto& info) { return std::string(posterior_name(info.param)); });
 
 TEST_P(EveryPosterior, ItsChoicesDoNotChangeWhenCellsTheRobotNeverObservedChange) {
   for (std::uint64_t seed : {6, 7}) {
@@ -336,7 +342,7 @@ TEST(HallucinatingOracle, CompositeWithTheTrueWorldAsItsOnlyPriorIsTheTruthAndCh
 TEST(HallucinatingOracle, TopKValuesOnlyTheHeaviestWorlds) {
   Truth s = setup_2d(5);
   auto pool = pool_of(SensorConfig(kLaser), other_worlds(2000, 6));
-  HallucinationSettings top;
+  HallucinationSettings top = reweight_posterior();
   top.top_k = 2;
   HallucinatingOraclePolicy policy(pool, top);
   Episode ep(s.instance, s.episode);
@@ -354,7 +360,7 @@ TEST(HallucinatingOracle, Works3DWithTheDepthCamera) {
   ProblemInstance inst = build_instance(truth, sample_nodes(*truth, 12, 5, std::nullopt, views), cam, "desk");
   std::vector<std::shared_ptr<const World>> worlds = {std::make_shared<const World>(generate_world(g, 40)), truth};
   auto pool = pool_of(SensorConfig(cam), worlds);
-  HallucinatingOraclePolicy policy(pool, HallucinationSettings{});
+  HallucinatingOraclePolicy policy(pool, reweight_posterior());
   EpisodeConfig ec;
   ec.budget = 8, ec.horizon = 4;
   Episode ep(inst, ec);
