@@ -10,6 +10,7 @@ import sys
 from models_table import load
 from reproduction_table import t_quantile_975
 
+BASELINE_RUN = "reweight_K64"  # hallucinating_oracle's defaults before the composite posterior
 HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
               "rear_side_entropy", "proximity_count"]
 
@@ -59,7 +60,7 @@ def main():
           f"`scripts/hallucination_sensitivity.sh` at commit {commit}. Final reward, mean [95% CI over "
           "instances]; the paired columns are the differences to the best heuristic and to ExpLOre "
           "(models/paper2d_DATASET.bin: labels from the oracle's roll-outs, boosted trees) on the same "
-          "instances, 95% CI over worlds. ESS: the posterior's effective sample size 1 / Σ w² at the "
+          "instances, 95% CI over worlds, and of each variant to the earlier default (reweight, K = 64). ESS: the posterior's effective sample size 1 / Σ w² at the "
           "first, the fifth and the last decision, mean over the episodes (composite samples are "
           "equally weighted: ESS = K); log loss: the posterior's predicted occupancy of the cells the "
           "path has not observed, against the truth (nats per cell, p clamped to [0.001, 0.999]; "
@@ -81,6 +82,9 @@ def main():
             rows.append((label + (" (best heuristic)" if name == best else ""), p, "-", "-"))
         runs = [r for r in os.listdir(os.path.join(out, ds))
                 if r != "references" and os.path.exists(os.path.join(out, ds, r, "results.json"))]
+        # The earlier default (reweight, K = 64), for the paired difference of every variant to it.
+        baseline = (load(os.path.join(out, ds, BASELINE_RUN, "results.json"))["policies"]["hallucinating_oracle"]
+                    if BASELINE_RUN in runs else None)
         for run in sorted(runs, key=variant_order):
             r = load(os.path.join(out, ds, run, "results.json"))
             posterior, k = variant_order(run)
@@ -88,15 +92,20 @@ def main():
             rows.append((f"hallucinating_oracle {posterior}, K = {k}", r["policies"]["hallucinating_oracle"],
                          at_decisions(run_dir, "ess", 1), at_decisions(run_dir, "posterior_log_loss", 3)))
         print(f"## {ds}\n")
-        vs_learned = f" | minus ExpLOre (paired)" if learned else ""
-        print(f"| policy | final reward | 95% CI | minus {best} (paired){vs_learned} | ESS first / 5th / last "
-              "| log loss first / 5th / last |")
-        print("|---|---|---|---|" + ("---|" if learned else "") + "---|---|")
+        vs_learned = " | minus ExpLOre (paired)" if learned else ""
+        print(f"| policy | final reward | 95% CI | minus {best} (paired){vs_learned} | minus reweight, K = 64 "
+              "(paired) | ESS first / 5th / last | log loss first / 5th / last |")
+        print("|---|---|---|---|" + ("---|" if learned else "") + "---|---|---|")
         for label, p, e, loss in rows:
             cells = []
             for other in [best] + ([learned] if learned else []):
                 m, half = paired_by_world(p["final_per_instance"], pol[other]["final_per_instance"], node_sets)
                 cells.append(f"{m:+.3f} [{m - half:+.3f}, {m + half:+.3f}]")
+            if baseline is not None and label.startswith("hallucinating_oracle"):
+                m, half = paired_by_world(p["final_per_instance"], baseline["final_per_instance"], node_sets)
+                cells.append(f"{m:+.3f} [{m - half:+.3f}, {m + half:+.3f}]")
+            else:
+                cells.append("-")
             lo, hi = p["final"]["ci95"]
             print(f"| {label} | {p['final']['mean']:.3f} | [{lo:.3f}, {hi:.3f}] | " + " | ".join(cells) + f" | {e} | {loss} |")
         print()

@@ -198,6 +198,7 @@ def test_hallucination_table_names_each_posterior_and_reads_its_diagnostics(tmp_
     assert "| minus proximity_count (paired) | minus ExpLOre (paired) |" in table
     assert "| ExpLOre | 0.315 |" in table and "| proximity_count (best heuristic) | 0.215 |" in table
     composite = next(l for l in table.splitlines() if l.startswith("| hallucinating_oracle composite, K = 16 |"))
-    assert "| +0.200 [+0.200, +0.200] | +0.100 [+0.100, +0.100] | 16.0 / 16.0 / 16.0 | 0.200 / 0.200 / 0.200 |" in composite
+    assert ("| +0.200 [+0.200, +0.200] | +0.100 [+0.100, +0.100] | +0.250 [+0.250, +0.250] | 16.0 / 16.0 / 16.0 "
+            "| 0.200 / 0.200 / 0.200 |") in composite
     assert "| 50.0 / 1.0 / 1.0 |" in table  # reweight's collapse, read from its episodes
-    assert table.index("composite, K = 16") < table.index("reweight, K = 64")
+    assert table.index("| hallucinating_oracle composite, K = 16") < table.index("| hallucinating_oracle reweight, K = 64")
