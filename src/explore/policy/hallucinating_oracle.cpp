@@ -74,7 +74,7 @@ HallucinatingOraclePolicy::HallucinatingOraclePolicy(std::shared_ptr<const Hallu
 std::shared_ptr<const World> HallucinatingOraclePolicy::sample(std::size_t k) const {
   if (worlds_.empty()) return nullptr;
   if (!composite_.empty()) return composite_[k];
-  return pool_->groups.empty() ? nullptr : worlds_[k] ? worlds_[k]->world : nullptr;
+  return worlds_[k] ? worlds_[k]->world : nullptr;
 }
 
 namespace {

@@ -34,7 +34,7 @@ bool parse_posterior(const std::string& name, Posterior& out);
 /// The hallucinating oracle's options (hallucinating_oracle.* in a config; docs/CONFIG.md).
 struct HallucinationSettings {
   /// hallucinating_oracle.posterior: composite, chosen on the dev split of the four 2D paper presets
-  /// (docs/reproduction/hallucination.md: at or above reweight on each).
+  /// (docs/reproduction/hallucination.md: above reweight on parallel_lines, level on the other three).
   Posterior posterior = Posterior::Composite;
   /// K: prior worlds in the pool. With 64, a decision on the 2D paper preset takes 0.16-0.30 s on 2
   /// threads (docs/PERFORMANCE.md) and the posterior still has several worlds to spread over early on.
