@@ -7,8 +7,7 @@ import json
 import os
 import sys
 
-HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
-              "rear_side_entropy", "proximity_count"]
+from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
 
 
 def main():

@@ -11,8 +11,7 @@ from models_table import load
 from reproduction_table import t_quantile_975
 
 BASELINE_RUN = "reweight_K64"  # hallucinating_oracle's defaults before the composite posterior
-HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
-              "rear_side_entropy", "proximity_count"]
+from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
 
 
 def paired_by_world(a, b, node_sets):

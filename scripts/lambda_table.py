@@ -10,8 +10,7 @@ import os
 import subprocess
 import sys
 
-HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
-              "rear_side_entropy", "proximity_count"]
+from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
 
 
 MARK = "# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh"

@@ -13,8 +13,7 @@ import sys
 from models_table import algorithm, load  # which learned algorithm a model is; JSON or a clear exit
 from reproduction_table import paired  # mean of a − b with its 95% Student-t interval over instances
 
-HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
-              "rear_side_entropy", "proximity_count"]
+from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
 FRONTIER = ["frontier_nearest", "frontier_cost"]  # the frontier exploration that ROS users run
 
 

@@ -9,6 +9,8 @@ import os
 import re
 import sys
 
+# The six Isler et al. heuristics, as `explore policies --kind heuristic` lists them (the registry; a test
+# compares the two). The one copy: the other table scripts import it.
 HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
               "rear_side_entropy", "proximity_count"]
 TRAIN = {"real2d": "configs/real2d_train.yaml", "real2d_learner_rollouts": "configs/real2d_train.yaml"}

@@ -9,8 +9,7 @@ import sys
 
 from models_table import algorithm as describe_learned  # one wording for every table
 
-HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
-              "rear_side_entropy", "proximity_count"]
+from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
 ORDER = HEURISTICS + ["random", "greedy", "hallucinating_oracle", "oracle", "explore"]
 
 

@@ -202,3 +202,15 @@ def test_hallucination_table_names_each_posterior_and_reads_its_diagnostics(tmp_
             "| 0.200 / 0.200 / 0.200 |") in composite
     assert "| 50.0 / 1.0 / 1.0 |" in table  # reweight's collapse, read from its episodes
     assert table.index("| hallucinating_oracle composite, K = 16") < table.index("| hallucinating_oracle reweight, K = 64")
+
+
+def test_the_tables_heuristics_are_the_registrys():
+    binary = os.environ.get("EXPLORE_BINARY")
+    if not binary:
+        import pytest
+        pytest.skip("EXPLORE_BINARY is not set (ctest sets it)")
+    listed = subprocess.run([binary, "policies", "--kind", "heuristic", "--comma"], capture_output=True, text=True,
+                            check=True).stdout.strip().split(",")
+    sys.path.insert(0, SCRIPTS)
+    from models_table import HEURISTICS as tables
+    assert tables == listed == HEURISTICS
