@@ -69,7 +69,7 @@ double Episode::gain(int n, int metric) const {
   if (metric < 0 || metric >= kMetricCount)
     throw std::out_of_range("Episode::gain: no metric " + std::to_string(metric));
   sync_gain_revision();
-  const auto bit = static_cast<std::uint8_t>(1u << metric);
+  const auto bit = static_cast<GainBits>(std::uint64_t{1} << metric);
   if (!(gain_current_[n] & bit)) {
     gain_[n][metric] = evaluate_metric(belief, instance.views[n], metric);
     gain_current_[n] |= bit;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -87,10 +88,15 @@ struct Episode {
   mutable std::pair<int, std::uint64_t> belief_costs_key_{-1, 0};  ///< (path length, belief revision) they are for
 
   mutable std::vector<GainVector> gain_;
+  /// One bit per registered metric: a byte while there are at most 8 (the memory of today's episodes),
+  /// wider for more, up to 64.
+  using GainBits = std::conditional_t<kMetricCount <= 8, std::uint8_t,
+                                      std::conditional_t<kMetricCount <= 32, std::uint32_t, std::uint64_t>>;
+  static_assert(kMetricCount <= 64, "gain_current_ holds one bit per metric, in at most 64 bits");
   /// per node: bit k set when gain_[n][k] is up to date (kAllGains: the whole vector)
-  mutable std::vector<std::uint8_t> gain_current_;
-  static_assert(kMetricCount <= 8, "gain_current_ holds one bit per metric");
-  static constexpr std::uint8_t kAllGains = static_cast<std::uint8_t>((1u << kMetricCount) - 1);
+  mutable std::vector<GainBits> gain_current_;
+  static constexpr GainBits kAllGains =
+      static_cast<GainBits>(kMetricCount == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << kMetricCount) - 1);
   mutable std::uint64_t gain_revision_ = 0;  ///< the belief revision gain_current_ refers to
 };
 
