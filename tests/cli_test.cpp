@@ -815,6 +815,14 @@ TEST(CliProtocol, TheCompositePosteriorIsRecordedAndItsEpisodesReplayBitForBit) 
   const auto about = load_results(dir.file("e"))["policies"]["hallucinating_oracle"]["about"];
   EXPECT_EQ(about["posterior"], "composite");
   EXPECT_FALSE(about.contains("epsilon")) << "ε is reweight's alone";
+  // The posterior's measure per decision, summarised over the instances.
+  const auto posterior = load_results(dir.file("e"))["policies"]["hallucinating_oracle"]["posterior"];
+  ASSERT_TRUE(posterior.is_object());
+  ASSERT_FALSE(posterior["log_loss"].empty());
+  EXPECT_EQ(posterior["log_loss"].size(), posterior["accuracy"].size());
+  EXPECT_EQ(posterior["ess"][0], 3.0);
+  EXPECT_EQ(posterior["instances"][0], 2);
+  EXPECT_GT(posterior["log_loss"][0].get<double>(), 0.0);
   EXPECT_NE(read_text(dir.file("e") + "/report.md").find("posterior composite, K = 3"), std::string::npos);
   for (const auto& e : read_jsonl(dir.file("e") + "/episodes.jsonl"))
     for (const auto& x : e["diagnostics"]["ess"]) EXPECT_EQ(x.get<double>(), 3.0) << "equally weighted samples";

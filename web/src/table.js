@@ -23,6 +23,14 @@ export function policyAbout(about) {
   return about.what ? `${about.kind}: ${about.what}` : about.kind || '';
 }
 
+// The hallucinating oracle's posterior measure (results.json `posterior`), first and last decision.
+export function posteriorNote(posterior) {
+  if (!posterior || !Array.isArray(posterior.log_loss) || posterior.log_loss.length === 0) return '';
+  const first = posterior.log_loss[0], last = posterior.log_loss[posterior.log_loss.length - 1];
+  return `; posterior log loss on the unobserved cells ${first.toFixed(3)} at the first decision, ` +
+    `${last.toFixed(3)} at the last (nats per cell)`;
+}
+
 export function policyKind(name, about) {
   if (about && about.kind === 'learned' && about.algorithm && about.label_source) return about.algorithm;
   if (HEURISTICS.includes(name)) return 'heuristic';
@@ -155,7 +163,7 @@ export function renderTable(container, results) {
       const about = (P[r.name] || {}).about;
       const kind = policyKind(r.name, about);
       tr.appendChild(h('td', { class: 'num narrow muted', text: r.order }));
-      const what = policyAbout(about);
+      const what = policyAbout(about) + posteriorNote((P[r.name] || {}).posterior);
       tr.appendChild(h('td', { class: 'policy', title: what ? `${r.name}: ${what}` : r.name },
         h('span', { class: 'policy-name', text: r.name }),
         kind ? h('span', { class: `badge badge-${about && about.kind === 'learned' ? 'learned' : kind.split(' ')[0]}`, text: kind }) : null,

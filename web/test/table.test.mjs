@@ -1,6 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { policyAbout, policyKind } from '../src/table.js';
+import { policyAbout, policyKind, posteriorNote } from '../src/table.js';
 
 test('a learned policy is named by the algorithm its model file records', () => {
   const about = { kind: 'learned', algorithm: 'ExpLOre-API', label_source: 'learner', label: 'advantage',
@@ -24,4 +24,10 @@ test('heuristics show their λ, clairvoyant policies their planner', () => {
   assert.equal(policyAbout({ kind: 'baseline', what: 'a feasible node uniformly at random' }),
     'baseline: a feasible node uniformly at random');
   assert.equal(policyKind('average_entropy', { kind: 'heuristic', lambda: 0.1 }), 'heuristic');
+});
+
+test('the hallucinating oracle\'s posterior measure is summarised from results.json', () => {
+  assert.equal(posteriorNote(undefined), '');
+  assert.equal(posteriorNote({ log_loss: [0.2, 0.25, 0.3] }),
+    '; posterior log loss on the unobserved cells 0.200 at the first decision, 0.300 at the last (nats per cell)');
 });

@@ -44,6 +44,37 @@ void export_snapshot_3d(const ProblemInstance& inst, const PolicyEvaluation& p, 
 
 nlohmann::json ci_json(double low, double high) { return nlohmann::json::array({low, high}); }
 
+/// The mean over instances of diagnostic `name` at decision `step` (0-based), and how many instances
+/// reached it.
+std::pair<double, std::size_t> mean_diagnostic(const PolicyEvaluation& p, const std::string& name, std::size_t step) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& per_instance : p.diagnostics)
+    for (const auto& [key, values] : per_instance)
+      if (key == name && step < values.size()) sum += values[step], ++n;
+  return {n ? sum / static_cast<double>(n) : 0.0, n};
+}
+
+/// Per decision, the mean over the instances that reached it of the posterior's diagnostics (the
+/// hallucinating oracle's log loss, accuracy and ESS), or null for a policy without them.
+nlohmann::json posterior_json(const PolicyEvaluation& p) {
+  if (mean_diagnostic(p, "posterior_log_loss", 0).second == 0) return nullptr;
+  nlohmann::json j{{"what",
+                    "the posterior's predicted occupancy of the cells the path has not observed, against the "
+                    "truth: log loss in nats per cell (p clamped to [0.001, 0.999]), accuracy of p > 0.5, "
+                    "and the effective sample size; per decision, mean over the instances that reached it"}};
+  for (const char* key : {"log_loss", "accuracy", "ess", "instances"}) j[key] = nlohmann::json::array();
+  for (std::size_t step = 0;; ++step) {
+    const auto [loss, n] = mean_diagnostic(p, "posterior_log_loss", step);
+    if (n == 0) break;
+    j["log_loss"].push_back(loss);
+    j["accuracy"].push_back(mean_diagnostic(p, "posterior_accuracy", step).first);
+    j["ess"].push_back(mean_diagnostic(p, "ess", step).first);
+    j["instances"].push_back(n);
+  }
+  return j;
+}
+
 }  // namespace
 
 std::string about_summary(const std::string& about_text) {
@@ -160,6 +191,7 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
     // The share of the budget driven, and how many robots stopped on their way (belief travel only).
     pj["mean_budget_share"] = p.final_cost.empty() ? 0.0 : cost / p.final_cost.size() / c.episode.budget;
     pj["stranded"] = std::count(p.stranded.begin(), p.stranded.end(), std::uint8_t{1});
+    if (const nlohmann::json posterior = posterior_json(p); !posterior.is_null()) pj["posterior"] = posterior;
     nlohmann::json paired = nlohmann::json::object();  // this policy minus each other, on the same instances
     for (const auto& q : eval.policies) {
       if (&q == &p) continue;
@@ -178,17 +210,6 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
 }
 
 namespace {
-
-/// The mean over instances of diagnostic `name` at decision `step` (0-based), and how many instances
-/// reached it.
-std::pair<double, std::size_t> mean_diagnostic(const PolicyEvaluation& p, const std::string& name, std::size_t step) {
-  double sum = 0;
-  std::size_t n = 0;
-  for (const auto& per_instance : p.diagnostics)
-    for (const auto& [key, values] : per_instance)
-      if (key == name && step < values.size()) sum += values[step], ++n;
-  return {n ? sum / static_cast<double>(n) : 0.0, n};
-}
 
 /// The section on the hallucinating oracle's posterior (its per-decision diagnostics), or "".
 std::string posterior_section(const Evaluation& eval) {
