@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -262,7 +263,12 @@ int run_policies(const std::string& kind, bool comma, bool with_hidden) {
     for (const PolicyInfo& p : registered)
       if (p.kind == kind && (with_hidden || p.in_default_list))
         line += (line.empty() ? "" : comma ? "," : "\n") + p.name;
-    if (line.empty()) throw InputError("policies --kind: no registered policy is of kind '" + kind + "'");
+    if (line.empty()) {
+      const bool hidden =
+          std::any_of(registered.begin(), registered.end(), [&](const PolicyInfo& p) { return p.kind == kind; });
+      throw InputError("policies --kind: no registered policy is of kind '" + kind + "'" +
+                       (hidden ? " in the default list (add --all)" : ""));
+    }
     std::printf("%s\n", line.c_str());
     return 0;
   }
