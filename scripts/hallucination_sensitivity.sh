@@ -17,7 +17,7 @@ mkdir -p "$out"
 # The commit of the binary's sources, for the table (EXPLORE_BIN: a copy built from HEAD).
 git rev-parse --short=12 HEAD > "$out/commit" 2>/dev/null || echo unknown > "$out/commit"
 if [[ -n $(git status --porcelain -- src 2>/dev/null) ]]; then echo "$(cat "$out/commit") with uncommitted src changes" > "$out/commit"; fi
-heuristics="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+heuristics=$($bin policies --kind heuristic --comma)  # the registry's (explore policies)
 small="--set eval.worlds=5 --set eval.node_sets=4"
 
 once() {  # out_dir, then the eval arguments: skipped when out_dir/results.json exists
