@@ -828,10 +828,14 @@ TEST(CliProtocol, TheCompositePosteriorIsRecordedAndItsEpisodesReplayBitForBit) 
     for (const auto& x : e["diagnostics"]["ess"]) EXPECT_EQ(x.get<double>(), 3.0) << "equally weighted samples";
   const CliResult replay = run_cli(dir, "replay --run '" + dir.file("e") + "'");
   EXPECT_EQ(replay.status, 0) << replay.out << replay.err;
-  const CliResult bad = run_cli(dir, "eval --config '" + dir.file("c.yaml") +
-                                         "' --set hallucinating_oracle.posterior=smc --out '" + dir.file("bad") + "'");
-  EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("hallucinating_oracle.posterior"), std::string::npos) << bad.err;
+  for (const char* wrong : {"posterior=smc", "likelihood=per_cell", "temperature=0"}) {
+    const CliResult bad = run_cli(dir, "eval --config '" + dir.file("c.yaml") + "' --set hallucinating_oracle." +
+                                           wrong + " --out '" + dir.file("bad") + "'");
+    EXPECT_EQ(bad.status, 2) << wrong;
+    const std::string key =
+        std::string("hallucinating_oracle.") + std::string(wrong).substr(0, std::string(wrong).find('='));
+    EXPECT_NE(bad.err.find(key), std::string::npos) << bad.err;
+  }
 }
 
 TEST(Cli, OracleGapMeasuresTheOracleAgainstTheExactOptimumOnAnyThreadCount) {

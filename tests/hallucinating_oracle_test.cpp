@@ -112,6 +112,41 @@ TEST(RayLikelihood, CountsAgreeingAndDisagreeingCells) {
   EXPECT_DOUBLE_EQ(ray_log_likelihood(v, w, eps), 4 * std::log1p(-eps) + 2 * std::log(eps));
 }
 
+TEST(RayLikelihood, OverUniqueCellsACellCrossedByTwoRaysCountsOnce) {
+  World w;
+  w.geometry.width = 6, w.geometry.height = 1;
+  w.cells.assign(6, CellState::Free);
+  w.cells[1] = CellState::Occupied;  // an object where both rays went through
+  NodeView v;                        // two rays over cells 0..3, both hitting cell 3
+  v.cells = explore::RayCells({0, 1, 2, 3, 0, 1, 2, 3}, {0, 4, 8});
+  v.ray_hit = {3, 7};
+  const double eps = 0.1, agree = std::log1p(-eps), disagree = std::log(eps);
+  EXPECT_DOUBLE_EQ(ray_log_likelihood(v, w, eps), 2 * (2 * agree + 2 * disagree)) << "per ray: cells 1 and 3 twice";
+  EXPECT_DOUBLE_EQ(view_log_likelihood(v, w, eps), 2 * agree + 2 * disagree) << "unique: cells 0, 2 agree; 1, 3 not";
+}
+
+TEST(HallucinatingOracle, ATemperatureDividesTheLogWeights) {
+  Truth s = setup_2d(4);
+  const auto pool = pool_of(SensorConfig(kLaser), other_worlds(1000, 4));
+  auto log_weights_after_two_steps = [&](double temperature, bool unique) {
+    HallucinationSettings h = reweight_posterior();
+    h.temperature = temperature, h.unique_cells = unique;
+    HallucinatingOraclePolicy policy(pool, h);
+    Episode ep(s.instance, s.episode);
+    Rng rng(1);
+    ep.apply(ep.feasible_actions().front());
+    policy.select(ep, ep.feasible_actions(), rng);
+    return policy.log_weights();
+  };
+  for (bool unique : {false, true}) {
+    const auto plain = log_weights_after_two_steps(1.0, unique), soft = log_weights_after_two_steps(4.0, unique);
+    ASSERT_EQ(plain.size(), soft.size());
+    for (std::size_t k = 0; k < plain.size(); ++k) EXPECT_NEAR(soft[k], plain[k] / 4.0, 1e-9 * std::abs(plain[k]));
+  }
+  const auto per_ray = log_weights_after_two_steps(1.0, false), unique = log_weights_after_two_steps(1.0, true);
+  EXPECT_GT(unique[0], per_ray[0]) << "fewer cells, so fewer nats against each world";
+}
+
 TEST(Weights, SumToOneAndNeverUnderflowToNan) {
   double ess = 0;
   const auto w = normalised_weights({-1e6, -1e6 - 3, -2e6}, &ess);

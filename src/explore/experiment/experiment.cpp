@@ -190,6 +190,16 @@ void read_hallucination(ConfigTree& t, ExperimentConfig& c) {
   h.epsilon = t.get_double("hallucinating_oracle.epsilon", h.epsilon);
   if (!(h.epsilon > 0 && h.epsilon < 0.5))
     throw InputError(t.where("hallucinating_oracle.epsilon") + " must be in (0, 0.5): a per-cell error probability");
+  const std::string likelihood =
+      t.get_string("hallucinating_oracle.likelihood", h.unique_cells ? "unique_cells" : "per_ray");
+  if (likelihood != "per_ray" && likelihood != "unique_cells")
+    throw InputError(t.where("hallucinating_oracle.likelihood") + " must be 'per_ray' or 'unique_cells', not '" +
+                     likelihood + "'");
+  h.unique_cells = likelihood == "unique_cells";
+  h.temperature = t.get_double("hallucinating_oracle.temperature", h.temperature);
+  if (!(h.temperature > 0 && std::isfinite(h.temperature)))
+    throw InputError(t.where("hallucinating_oracle.temperature") +
+                     " must be a positive number (1 = the plain likelihood)");
   h.top_k = t.get_int("hallucinating_oracle.top_k", h.top_k);
   if (h.top_k < 0) throw InputError(t.where("hallucinating_oracle.top_k") + " must be >= 0 (0 = every pool world)");
   h.threads = t.get_int("hallucinating_oracle.threads", h.threads);

@@ -26,7 +26,11 @@ std::string HallucinatingOraclePolicy::about() const {
                    {"posterior", posterior_name(settings_.posterior)},
                    {"pool_size", settings_.pool_size},
                    {"top_k", settings_.top_k}};
-  if (settings_.posterior == Posterior::Reweight) j["epsilon"] = settings_.epsilon;
+  if (settings_.posterior == Posterior::Reweight) {
+    j["epsilon"] = settings_.epsilon;
+    j["likelihood"] = settings_.unique_cells ? "unique_cells" : "per_ray";
+    j["temperature"] = settings_.temperature;
+  }
   if (pool_)
     j["planner"] = {{"exponents", pool_->oracle.exponents},
                     {"local_search", local_search_name(pool_->oracle.local_search)},
@@ -46,6 +50,16 @@ double ray_log_likelihood(const NodeView& view, const World& world, double epsil
   view.for_each_measured([&](std::uint32_t c) { disagreements += world.cells[c] == CellState::Occupied, ++cells; },
                          [&](std::uint32_t c) { disagreements += world.cells[c] != CellState::Occupied, ++cells; });
   return static_cast<double>(cells - disagreements) * agree + static_cast<double>(disagreements) * disagree;
+}
+
+double view_log_likelihood(const NodeView& view, const World& world, double epsilon) {
+  const double agree = std::log1p(-epsilon), disagree = std::log(epsilon);
+  const NodeView::MeasuredCells cells = view.measured_cells(world.cells.size());
+  std::size_t disagreements = 0;
+  for (std::uint32_t c : cells.free) disagreements += world.cells[c] == CellState::Occupied;
+  for (std::uint32_t c : cells.hit) disagreements += world.cells[c] != CellState::Occupied;
+  const std::size_t total = cells.free.size() + cells.hit.size();
+  return static_cast<double>(total - disagreements) * agree + static_cast<double>(disagreements) * disagree;
 }
 
 std::vector<double> normalised_weights(const std::vector<double>& log_weights, double* ess) {
@@ -193,7 +207,10 @@ void HallucinatingOraclePolicy::absorb_measurements(const Episode& ep) {
     const NodeView& recorded = ep.instance.views[node];
     std::vector<double> delta(worlds.size(), 0.0);
     parallel_for(worlds.size(), settings_.threads, [&](std::size_t k) {
-      if (worlds_[k]) delta[k] = ray_log_likelihood(recorded, *worlds[k], settings_.epsilon);
+      if (!worlds_[k]) return;
+      const double l = settings_.unique_cells ? view_log_likelihood(recorded, *worlds[k], settings_.epsilon)
+                                              : ray_log_likelihood(recorded, *worlds[k], settings_.epsilon);
+      delta[k] = settings_.temperature == 1.0 ? l : l / settings_.temperature;
     });
     for (std::size_t k = 0; k < worlds.size(); ++k) {
       if (!worlds_[k]) continue;

@@ -38,6 +38,10 @@ struct HallucinationPool {
 /// independent and cells crossed by several rays count once per ray. Cost: O(cells of the view).
 double ray_log_likelihood(const NodeView& recorded, const World& world, double epsilon);
 
+/// The same over the view's unique measured cells (NodeView::measured_cells): each cell counts once,
+/// a cell both crossed and hit as hit. Cost: O(cells of the view) and one pass over its cell range.
+double view_log_likelihood(const NodeView& recorded, const World& world, double epsilon);
+
 /// Normalised weights from log-weights (softmax, largest first subtracted so nothing underflows to a
 /// NaN) and their effective sample size 1 / Σ w².
 std::vector<double> normalised_weights(const std::vector<double>& log_weights, double* effective_sample_size);

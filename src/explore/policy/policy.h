@@ -43,6 +43,13 @@ struct HallucinationSettings {
   /// where the world has an object, or a hit where it has none). It keeps every log-weight finite; 0.05
   /// is a noisy-laser figure, and smaller values make the posterior collapse onto one world sooner.
   double epsilon = 0.05;
+  /// Reweight only: hallucinating_oracle.likelihood. false ("per_ray"): every cell of every recorded
+  /// ray counts, so a cell crossed by several rays counts once per ray; true ("unique_cells"): each
+  /// cell a view measured counts once (hit wins over free, as in the belief update).
+  bool unique_cells = false;
+  /// Reweight only: hallucinating_oracle.temperature τ: each view's log-likelihood is divided by τ
+  /// before it is added, so τ > 1 softens the collapse onto one world (1 = the plain likelihood).
+  double temperature = 1.0;
   /// Value only the top_k worlds by posterior weight (renormalised; with equal weights, the first
   /// top_k); 0 = every pool world.
   int top_k = 0;
