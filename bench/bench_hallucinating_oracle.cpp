@@ -62,12 +62,19 @@ void BM_LayPool(benchmark::State& state) {
 }
 BENCHMARK(BM_LayPool)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
-void BM_Decision(benchmark::State& state) {
-  const Fixture& f = fixture();
+/// The fixture's episode after `steps` decisions of the re-planning oracle.
+Episode after_oracle_steps(const Fixture& f, std::int64_t steps) {
   Episode ep(*f.instance, f.config.episode);
   Rng rng(1);
   OraclePolicy oracle(true);
-  for (int t = 0; t < state.range(0); ++t) ep.apply(oracle.select(ep, ep.feasible_actions(), rng));
+  for (std::int64_t t = 0; t < steps; ++t) ep.apply(oracle.select(ep, ep.feasible_actions(), rng));
+  return ep;
+}
+
+void BM_Decision(benchmark::State& state) {
+  const Fixture& f = fixture();
+  Episode ep = after_oracle_steps(f, state.range(0));
+  Rng rng(1);
   HallucinatingOraclePolicy policy(f.pool, with_posterior(f.config.policy.hallucination, state.range(1)));
   const auto feasible = ep.feasible_actions();
   policy.select(ep, feasible, rng);  // lays the pool
@@ -88,12 +95,7 @@ BENCHMARK(BM_Decision)
 
 void BM_CompositeUpkeep(benchmark::State& state) {
   const Fixture& f = fixture();
-  Episode ep(*f.instance, f.config.episode);
-  Rng rng(1);
-  OraclePolicy oracle(true);
-  for (int t = 0; t < state.range(0); ++t) ep.apply(oracle.select(ep, ep.feasible_actions(), rng));
-  Episode next = ep;
-  next.apply(oracle.select(next, next.feasible_actions(), rng));
+  const Episode ep = after_oracle_steps(f, state.range(0)), next = after_oracle_steps(f, state.range(0) + 1);
   for (auto _ : state) {
     state.PauseTiming();
     HallucinatingOraclePolicy policy(f.pool, with_posterior(f.config.policy.hallucination, 1));

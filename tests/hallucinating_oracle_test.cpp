@@ -157,11 +157,11 @@ TEST(Weights, SumToOneAndNeverUnderflowToNan) {
   EXPECT_LE(ess, 3.0);
 }
 
-TEST(HallucinatingOracle, WithTheTrueWorldAsItsOnlyPriorItChoosesTheClairvoyantArgmaxQ) {
+TEST_P(EveryPosterior, WithTheTrueWorldAsItsOnlyPriorItPlansInTheTruthAndChoosesTheClairvoyantArgmaxQ) {
   for (std::uint64_t seed : {1, 2, 3}) {
     Truth s = setup_2d(seed);
     const auto sensor_pool = pool_of(SensorConfig(kLaser), {s.truth});
-    HallucinatingOraclePolicy policy(sensor_pool, reweight_posterior());
+    HallucinatingOraclePolicy policy(sensor_pool, settings());
     OracleArgmaxQPolicy argmax_q(sensor_pool->oracle);
     Episode ep(s.instance, s.episode);
     Rng rng(1);
@@ -172,6 +172,7 @@ TEST(HallucinatingOracle, WithTheTrueWorldAsItsOnlyPriorItChoosesTheClairvoyantA
       const int a = policy.select(ep, feasible, rng);
       EXPECT_EQ(a, clairvoyant_argmax_q(ep, feasible, sensor_pool->oracle)) << "seed " << seed << " step " << ep.step;
       EXPECT_EQ(a, argmax_q.select(ep, feasible, rng)) << "oracle_argmax_q is the same decision rule";
+      EXPECT_EQ(policy.sample(0)->cells, s.truth->cells) << "a composite of the truth is the truth";
       ASSERT_EQ(policy.weights().size(), 1u);
       EXPECT_EQ(policy.weights()[0], 1.0);
       ep.apply(a);
@@ -353,25 +354,6 @@ TEST_P(EveryPosterior, ThePosteriorMeasureIsPerfectForTheTrueWorldAndWorseForOth
   EXPECT_GT(other_loss.front(), loss.front());
   EXPECT_LT(other_accuracy.front(), 1.0);
   EXPECT_GT(other_accuracy.front(), 0.5) << "most unobserved cells are free in both";
-}
-
-TEST(HallucinatingOracle, CompositeWithTheTrueWorldAsItsOnlyPriorIsTheTruthAndChoosesTheClairvoyantArgmaxQ) {
-  for (std::uint64_t seed : {1, 2}) {
-    Truth s = setup_2d(seed);
-    const auto pool = pool_of(SensorConfig(kLaser), {s.truth});
-    HallucinatingOraclePolicy policy(pool, composite_posterior());
-    OracleArgmaxQPolicy argmax_q(pool->oracle);
-    Episode ep(s.instance, s.episode);
-    Rng rng(1);
-    while (ep.step < s.episode.horizon) {
-      const auto feasible = ep.feasible_actions();
-      if (feasible.empty()) break;
-      const int a = policy.select(ep, feasible, rng);
-      EXPECT_EQ(policy.sample(0)->cells, s.truth->cells);
-      EXPECT_EQ(a, argmax_q.select(ep, feasible, rng)) << "seed " << seed << " step " << ep.step;
-      ep.apply(a);
-    }
-  }
 }
 
 TEST(HallucinatingOracle, TopKValuesOnlyTheHeaviestWorlds) {

@@ -9,15 +9,7 @@ namespace explore {
 CellBox view_box(const GridGeometry& g, const NodeView& view) {
   CellBox box;
   for (std::size_t r = 0; r < view.ray_count(); ++r)
-    view.cells.for_each_cell(r, [&](std::uint32_t c) {
-      int xyz[3];
-      g.coords(c, xyz[0], xyz[1], xyz[2]);
-      for (int k = 0; k < 3; ++k) {
-        if (box.lo[k] > box.hi[k]) box.lo[k] = box.hi[k] = xyz[k];  // first cell
-        box.lo[k] = std::min(box.lo[k], xyz[k]);
-        box.hi[k] = std::max(box.hi[k], xyz[k]);
-      }
-    });
+    view.cells.for_each_cell(r, [&](std::uint32_t c) { box.add(g, c); });
   return box;
 }
 

@@ -25,10 +25,21 @@ inline bool reachable(double travel_cost) { return travel_cost < std::numeric_li
 struct CellBox {
   int lo[3] = {0, 0, 0};
   int hi[3] = {-1, -1, -1};  ///< lo > hi: empty
+  bool empty() const { return lo[0] > hi[0]; }
   bool overlaps(const CellBox& o) const {
     for (int k = 0; k < 3; ++k)
       if (hi[k] < o.lo[k] || o.hi[k] < lo[k]) return false;
     return true;
+  }
+  /// Grows the box to hold cell `c` of grid `g`.
+  void add(const GridGeometry& g, std::uint32_t c) {
+    int xyz[3];
+    g.coords(c, xyz[0], xyz[1], xyz[2]);
+    const bool first = empty();
+    for (int k = 0; k < 3; ++k) {
+      if (first || xyz[k] < lo[k]) lo[k] = xyz[k];
+      if (first || xyz[k] > hi[k]) hi[k] = xyz[k];
+    }
   }
 };
 

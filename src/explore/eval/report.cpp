@@ -212,26 +212,28 @@ nlohmann::json results_json(const Evaluation& eval, const ExperimentConfig& c, c
 namespace {
 
 /// The section on the hallucinating oracle's posterior (its per-decision diagnostics), or "".
-std::string posterior_section(const Evaluation& eval) {
+/// The section on the hallucinating oracle's posterior, from results.json's per-decision summary
+/// (posterior_json), or "".
+std::string posterior_section(const Evaluation& eval, const nlohmann::json& recorded) {
   std::ostringstream md;
+  if (!recorded.is_object() || !recorded.contains("policies")) return "";
   for (const auto& p : eval.policies) {
-    if (mean_diagnostic(p, "posterior_log_loss", 0).second == 0) continue;
+    const auto it = recorded["policies"].find(p.name);
+    if (it == recorded["policies"].end() || !it->contains("posterior")) continue;
+    const nlohmann::json& post = (*it)["posterior"];
     md << "\nThe posterior of " << p.name << ", against the truth on the cells its path has not observed (mean over "
        << "the instances that reached the decision; log loss in nats per cell, its predicted occupancy clamped to "
           "[0.001, 0.999]; accuracy of p > 0.5; ESS = 1 / Σ w²):\n\n"
           "| decision | log loss | accuracy | ESS | instances |\n|---|---|---|---|---|\n";
-    std::size_t last = 0;
-    for (const auto& per_instance : p.diagnostics)
-      for (const auto& [key, values] : per_instance)
-        if (key == "posterior_log_loss") last = std::max(last, values.size());
+    const std::size_t last = post["log_loss"].size();
     std::vector<std::size_t> steps;  // decisions 1, 5, 10 and the last, each once
     for (std::size_t step : {std::size_t{0}, std::size_t{4}, std::size_t{9}, last - 1})
       if (step < last && (steps.empty() || step > steps.back())) steps.push_back(step);
     for (std::size_t step : steps) {
-      const auto [loss, n] = mean_diagnostic(p, "posterior_log_loss", step);
       char buf[160];
-      std::snprintf(buf, sizeof buf, "| %zu | %.4f | %.4f | %.1f | %zu |\n", step + 1, loss,
-                    mean_diagnostic(p, "posterior_accuracy", step).first, mean_diagnostic(p, "ess", step).first, n);
+      std::snprintf(buf, sizeof buf, "| %zu | %.4f | %.4f | %.1f | %zu |\n", step + 1,
+                    post["log_loss"][step].get<double>(), post["accuracy"][step].get<double>(),
+                    post["ess"][step].get<double>(), post["instances"][step].get<std::size_t>());
       md << buf;
     }
   }
@@ -330,7 +332,7 @@ void write_report(const Evaluation& eval, const ExperimentConfig& c, const std::
            << "] (bootstrap over " << g["units"].get<int>() << " " << g["unit"].get<std::string>() << "s).\n";
       }
   }
-  md << posterior_section(eval);
+  md << posterior_section(eval, recorded);
   md << "\n![cumulative reward](curves.png)\n\n";
   if (eval.snapshot_instance)
     for (const auto& p : eval.policies) md << "![" << p.name << "](snapshots_" << file_safe(p.name) << ".png)\n\n";

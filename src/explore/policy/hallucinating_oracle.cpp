@@ -105,16 +105,6 @@ CellBox reach_box(const GridGeometry& g, const Pose& pose, double reach) {
   return box;
 }
 
-void extend(CellBox& box, const GridGeometry& g, std::uint32_t cell) {
-  int xyz[3];
-  g.coords(cell, xyz[0], xyz[1], xyz[2]);
-  for (int k = 0; k < 3; ++k) {
-    if (box.lo[k] > box.hi[k]) box.lo[k] = box.hi[k] = xyz[k];
-    box.lo[k] = std::min(box.lo[k], xyz[k]);
-    box.hi[k] = std::max(box.hi[k], xyz[k]);
-  }
-}
-
 }  // namespace
 
 void HallucinatingOraclePolicy::lay_pool(const ProblemInstance& instance) {
@@ -157,9 +147,6 @@ void HallucinatingOraclePolicy::lay_pool(const ProblemInstance& instance) {
   covered_.assign(worlds.size(), {});
   for (std::size_t k = 0; k < worlds.size(); ++k)
     if (usable(k)) covered_[k].assign(worlds_[k]->object_count(), 0);
-  if (!composite && std::none_of(worlds_.begin(), worlds_.end(), [](const auto& w) { return w != nullptr; }))
-    throw InputError("hallucinating_oracle: no prior world has an object that these nodes see (" + instance.label +
-                     ")");
 }
 
 void HallucinatingOraclePolicy::complete_worlds(const Episode& ep) {
@@ -173,13 +160,12 @@ void HallucinatingOraclePolicy::complete_worlds(const Episode& ep) {
     for (std::size_t i = first; i < ep.path.size(); ++i)
       ep.instance.views[static_cast<std::size_t>(ep.path[i])].for_each_measured(
           [&](std::uint32_t c) {
-            if (w.cells[c] != CellState::Free) w.cells[c] = CellState::Free, extend(changed, g, c);
+            if (w.cells[c] != CellState::Free) w.cells[c] = CellState::Free, changed.add(g, c);
           },
           [&](std::uint32_t c) {
-            if (w.cells[c] != CellState::Occupied) w.cells[c] = CellState::Occupied, extend(changed, g, c);
+            if (w.cells[c] != CellState::Occupied) w.cells[c] = CellState::Occupied, changed.add(g, c);
           });
-    const bool any_change = changed.lo[0] <= changed.hi[0];
-    if (any_change) {
+    if (!changed.empty()) {
       // A view changes only where one of its rays touched a changed cell, all of which lie in reach.
       for (std::size_t n = 0; n < reach_boxes_.size(); ++n)
         if (reach_boxes_[n].overlaps(changed))
@@ -228,8 +214,10 @@ void HallucinatingOraclePolicy::observe(const Episode& ep) {
 int HallucinatingOraclePolicy::select(const Episode& ep, const std::vector<int>& feasible, Rng&) {
   observe(ep);
   if (std::none_of(log_weights_.begin(), log_weights_.end(), [](double l) { return std::isfinite(l); }))
-    throw InputError("hallucinating_oracle: no posterior world has an object that these nodes see (" +
-                     ep.instance.label + ")");
+    throw InputError(
+        "hallucinating_oracle: no prior world (completed by the observations, with composite) has an "
+        "object that these nodes see (" +
+        ep.instance.label + ")");
   double ess = 0;
   weights_ = normalised_weights(log_weights_, &ess);
   // The worlds to average over: all, or the top_k by weight (ties to the lower pool index), renormalised.
