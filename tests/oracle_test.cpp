@@ -44,6 +44,39 @@ TEST(Route, ApproximationIsCloseToBruteForceOnSmallSets) {
   EXPECT_LT(worst, 1.25);
 }
 
+TEST(Route, InsertedNodeKeepsEveryCachedInsertionEqualToAFreshOneBitForBit) {
+  // Points on a coarse integer grid, so that equal insertion costs (the tie rules) occur often.
+  Rng rng(11);
+  for (int trial = 0; trial < 100; ++trial) {
+    const int n = 12;
+    std::vector<std::pair<double, double>> pts(n);
+    for (auto& p : pts) p = {static_cast<double>(rng.index(5)), static_cast<double>(rng.index(5))};
+    const DistanceFn d = [&](int a, int b) {
+      return std::hypot(pts[a].first - pts[b].first, pts[a].second - pts[b].second);
+    };
+    std::vector<int> route;
+    std::vector<CachedInsertion> cache(n);
+    for (int v = 1; v < n; ++v) cache[v].extra = cheapest_insertion(0, route, v, d, cache[v].pos);
+    std::vector<int> outside;
+    for (int v = 1; v < n; ++v) outside.push_back(v);
+    while (!outside.empty()) {
+      const std::size_t pick = rng.index(outside.size());
+      const int node = outside[pick];
+      outside.erase(outside.begin() + static_cast<long>(pick));
+      const std::size_t old_size = route.size(), pos = cache[node].pos;
+      route.insert(route.begin() + static_cast<long>(pos), node);
+      const InsertedNode<DistanceFn> inserted(0, route, node, pos, old_size, d);
+      for (int v : outside) {
+        inserted.update(v, cache[v]);
+        std::size_t fresh_pos;
+        const double fresh = cheapest_insertion(0, route, v, d, fresh_pos);
+        ASSERT_EQ(cache[v].extra, fresh) << "trial " << trial << ", node " << v;
+        ASSERT_EQ(cache[v].pos, fresh_pos) << "trial " << trial << ", node " << v;
+      }
+    }
+  }
+}
+
 TEST(Route, TwoOptNeverLengthensAndFixesACrossing) {
   // Square corners visited in a crossing order from (0,0): 0 -> (1,1) -> (1,0) -> (0,1) is worse than
   // 0 -> (1,0) -> (1,1) -> (0,1).

@@ -41,13 +41,9 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
     candidate.assign(inst.nodes.size(), 0);
     for (int v : candidates) candidate[v] = 1;
   }
-  // Each candidate's cheapest insertion is kept between additions: inserting node b into edge (u, w)
-  // leaves every other edge's insertion cost as it was (the same floating-point expression on the same
-  // distances), so a candidate is recomputed only when its own edge was the one split, or when 2-opt
-  // reordered the route. Ties resolve as in cheapest_insertion: appending first, then the earliest edge.
-  struct Insertion {
-    double extra = 0;
-    std::size_t pos = 0;                 ///< before route[pos]; route.size() = append
+  // Each candidate's cheapest insertion is kept between additions (InsertedNode, oracle/route.h) and
+  // recomputed when 2-opt reordered the route.
+  struct Insertion : CachedInsertion {
     double scaled_for = -1, scaled = 1;  ///< extra^exponent, for the extra it was computed from
   };
   const auto scale = [exponent](double x) { return std::pow(x, exponent); };
@@ -85,38 +81,14 @@ OraclePlan plan_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>
     before_two_opt = plan.route;
     plan.cost = two_opt(current, plan.route, d);
     const bool reordered = before_two_opt != plan.route;
-    // The new edges' end points and lengths, the same for every candidate. Distances are symmetric bit
-    // for bit (distance() depends on |dx|, |dy|, |dz| only), so d(w, v) stands for d(v, w): rows of the
-    // table, read along v, instead of its columns.
-    const std::size_t new_append = plan.route.size();
-    const int prev = best_pos == 0 ? current : plan.route[best_pos - 1];
-    const bool has_next = best_pos + 1 < new_append;
-    const int next = has_next ? plan.route[best_pos + 1] : -1;
-    const double prev_best = d(prev, best), best_next = has_next ? d(best, next) : 0.0;
+    const InsertedNode<decltype(d)> inserted(current, plan.route, best, best_pos, old_size, d);
     for (int v : candidates) {
       if (in_route[v] || gain[v] == 0) continue;
-      Insertion& ins = insertion[v];
-      const bool was_append = ins.pos == old_size;
-      if (reordered || ins.pos == best_pos) {  // its edge was split (or its append end moved), or all moved
+      if (reordered) {  // 2-opt moved every edge
         recompute(v);
         continue;
       }
-      if (!was_append && ins.pos > best_pos) ++ins.pos;  // the same edge, one place later
-      const std::size_t append_pos = new_append;
-      if (was_append) ins.pos = append_pos;  // still the append (the last node did not change)
-      // The lexicographic order (extra, append before any edge, then earlier edges first) is the one
-      // cheapest_insertion's scan produces; offer the new options under it.
-      auto offer = [&](double e, std::size_t pos) {
-        const bool kept_append = ins.pos == append_pos, offered_append = pos == append_pos;
-        if (e < ins.extra || (e == ins.extra && !kept_append && (offered_append || pos < ins.pos)))
-          ins.extra = e, ins.pos = pos;
-      };
-      const double best_v = d(best, v);
-      offer(d(prev, v) + best_v - prev_best, best_pos);  // the new edge (prev, best)
-      if (has_next)
-        offer(best_v + d(next, v) - best_next, best_pos + 1);  // the new edge (best, next)
-      else
-        offer(best_v, append_pos);  // best was appended: the new end of the path
+      inserted.update(v, insertion[v]);
     }
     if (indexed) {
       candidate[best] = 0;

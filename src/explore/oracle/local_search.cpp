@@ -14,6 +14,9 @@ namespace {
 /// freed budget).
 constexpr int kRepairCandidates = 8;
 
+/// local_id of an object that no listed node newly covers.
+constexpr std::uint32_t kNoLocalId = 0xffffffffu;
+
 /// One candidate move: put `in` into the route (at `pos` of the route without position `out`, or of
 /// the whole route when out < 0), raising the gain by `delta` at the estimated length `cost`.
 struct Move {
@@ -40,28 +43,78 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
   for (int v : plan.route) in_route[static_cast<std::size_t>(v)] = 1;
   // The nodes that can enter: unvisited, reachable within the budget, with something of their own.
   const std::vector<int> candidates = plan_candidates(inst, covered, visited, current, budget_left);
+  // Each node's objects not covered before the plan, renumbered densely: the moves below read these
+  // lists millions of times, and most of a node's objects are already covered late in an episode.
+  // hits(v) is empty for a node outside the candidates and the route.
+  std::vector<std::uint32_t> local_id(inst.object_count(), kNoLocalId);
+  std::vector<std::uint32_t> hit_begin(static_cast<std::size_t>(n) + 1, 0), hit_ids;
+  std::vector<int> listed = candidates;
+  listed.insert(listed.end(), plan.route.begin(), plan.route.end());
+  std::sort(listed.begin(), listed.end());
+  listed.erase(std::unique(listed.begin(), listed.end()), listed.end());
+  std::uint32_t local_count = 0;
+  {
+    std::size_t next = 0;
+    for (int v = 0; v < n; ++v) {
+      hit_begin[static_cast<std::size_t>(v)] = static_cast<std::uint32_t>(hit_ids.size());
+      if (next == listed.size() || listed[next] != v) continue;
+      ++next;
+      for (std::uint32_t id : inst.object_hits[v]) {
+        if (covered[id]) continue;
+        if (local_id[id] == kNoLocalId) local_id[id] = local_count++;
+        hit_ids.push_back(local_id[id]);
+      }
+    }
+    hit_begin[static_cast<std::size_t>(n)] = static_cast<std::uint32_t>(hit_ids.size());
+  }
+  const auto hits_of = [&](int v) {
+    return std::pair<const std::uint32_t*, const std::uint32_t*>(hit_ids.data() + hit_begin[v],
+                                                                 hit_ids.data() + hit_begin[v + 1]);
+  };
+  // The inverse: the listed nodes that cover each renumbered object.
+  std::vector<std::uint32_t> node_begin(local_count + 1, 0), nodes_of(hit_ids.size());
+  for (std::uint32_t o : hit_ids) ++node_begin[o + 1];
+  for (std::uint32_t o = 0; o < local_count; ++o) node_begin[o + 1] += node_begin[o];
+  {
+    std::vector<std::uint32_t> fill(node_begin.begin(), node_begin.end() - 1);
+    for (int v : listed)
+      for (std::uint32_t k = hit_begin[v]; k < hit_begin[v + 1]; ++k)
+        nodes_of[fill[hit_ids[k]]++] = static_cast<std::uint32_t>(v);
+  }
   // times[o]: how many route nodes cover object o (objects covered before the plan are never counted).
-  std::vector<std::uint32_t> times(inst.object_count(), 0);
+  std::vector<std::uint32_t> times(local_count, 0);
   auto count = [&](int v, int by) {
-    for (std::uint32_t id : inst.object_hits[v])
-      if (!covered[id]) times[id] = static_cast<std::uint32_t>(static_cast<int>(times[id]) + by);
+    const auto [b, e] = hits_of(v);
+    for (const std::uint32_t* o = b; o != e; ++o)
+      times[*o] = static_cast<std::uint32_t>(static_cast<int>(times[*o]) + by);
   };
   for (int v : plan.route) count(v, +1);
   // What v adds to the route as the counts stand, and what u alone holds in it.
   auto adds = [&](int v) {
     long g = 0;
-    for (std::uint32_t id : inst.object_hits[v]) g += !covered[id] && times[id] == 0;
+    const auto [b, e] = hits_of(v);
+    for (const std::uint32_t* o = b; o != e; ++o) g += times[*o] == 0;
     return g;
   };
   auto holds_alone = [&](int u) {
     long g = 0;
-    for (std::uint32_t id : inst.object_hits[u]) g += !covered[id] && times[id] == 1;
+    const auto [b, e] = hits_of(u);
+    for (const std::uint32_t* o = b; o != e; ++o) g += times[*o] == 1;
     return g;
   };
   plan.cost = path_length(current, plan.route, d);
 
   std::vector<Move> moves;
   std::vector<int> without;
+  std::vector<std::uint32_t> shares(static_cast<std::size_t>(n), 0);  // == stamp: shares with the node swapped out
+  std::uint32_t stamp = 0;
+  // The refill's state, by place in `outside`: each node's insertion, what it adds, whether it is in.
+  std::vector<CachedInsertion> start_insertion, insertion;
+  std::vector<long> start_gain, gain;
+  std::vector<std::uint8_t> taken;
+  std::vector<std::pair<long, std::size_t>> by_gain;  // the refill by gain alone: (gain, place in outside)
+  std::vector<int> before_two_opt;
+  std::vector<int> outside_index(static_cast<std::size_t>(n), -1);  // a node's place in `outside`, or -1
   for (int done = 0; done < max_moves; ++done) {
     moves.clear();
     std::vector<std::pair<long, int>> outside;  // (what it adds, node), most first
@@ -70,6 +123,8 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
     std::sort(outside.begin(), outside.end(), [](const auto& a, const auto& b) {
       return a.first != b.first ? a.first > b.first : a.second < b.second;
     });
+    std::fill(outside_index.begin(), outside_index.end(), -1);
+    for (std::size_t k = 0; k < outside.size(); ++k) outside_index[outside[k].second] = static_cast<int>(k);
     long best_delta = 0;  // the best positive gain found so far: moves that cannot beat it are skipped
     if (static_cast<int>(plan.route.size()) < steps_left) {
       // Also into the route driven the other way round: the end of an open path is free, so a node
@@ -95,6 +150,15 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
     for (std::size_t i = 0; i < plan.route.size(); ++i) {
       const int u = plan.route[i];
       const long loss = holds_alone(u);
+      // Only the nodes that share an object u holds alone add more without u than with it; for the
+      // others what they add is what the sorted list says.
+      ++stamp;
+      {
+        const auto [b, e] = hits_of(u);
+        for (const std::uint32_t* o = b; o != e; ++o)
+          if (times[*o] == 1)
+            for (std::uint32_t k = node_begin[*o]; k < node_begin[*o + 1]; ++k) shares[nodes_of[k]] = stamp;
+      }
       count(u, -1);
       without = plan.route;
       without.erase(without.begin() + static_cast<long>(i));
@@ -104,7 +168,7 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
         // swap must beat the best move so far; an even swap (the same gain, a shorter route) is
         // looked for only while no move raises the gain.
         if (best_delta > 0 && g_with_u <= best_delta) break;
-        const long delta = adds(v) - loss;
+        const long delta = (shares[v] == stamp ? adds(v) : g_with_u) - loss;
         if (delta < 0 || (delta == 0 && best_delta > 0)) continue;
         std::size_t pos;
         const double cost = cost_without + cheapest_insertion(current, without, v, d, pos);
@@ -145,42 +209,87 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
         length = path_length(current, left, d);
       }
       // The refill by gain per metre, then by gain alone (a binding horizon): the better one is offered.
-      for (const bool per_metre : {true, false}) {
-        std::vector<int> filled = left, added;
-        double filled_length = length;
-        long gained = 0;
-        const double extra = cheapest_insertion(current, filled, v, d, pos);
-        if (filled_length + extra > budget_left || static_cast<int>(filled.size()) >= steps_left) break;
-        gained += adds(v);
-        count(v, +1), added.push_back(v);
-        filled.insert(filled.begin() + static_cast<long>(pos), v);
-        filled_length = two_opt(current, filled, d);
-        while (static_cast<int>(filled.size()) < steps_left) {
-          int best = -1;
-          std::size_t best_pos = 0;
-          double best_score = 0;
-          long best_gain = 0;
-          for (const auto& [unused, x] : outside) {
-            if (std::find(added.begin(), added.end(), x) != added.end()) continue;
-            const long g = adds(x);
-            if (g <= 0) continue;
-            std::size_t p;
-            const double e = cheapest_insertion(current, filled, x, d, p);
-            if (filled_length + e > budget_left) continue;
-            const double score = per_metre ? static_cast<double>(g) / std::max(e, 1e-6) : static_cast<double>(g);
-            if (score > best_score) best_score = score, best = x, best_pos = p, best_gain = g;
-          }
-          if (best < 0) break;
-          gained += best_gain;
-          count(best, +1), added.push_back(best);
-          filled.insert(filled.begin() + static_cast<long>(best_pos), best);
-          filled_length = two_opt(current, filled, d);
+      // Both start from the route with v put in. Each outside node's insertion into the growing route
+      // is kept (InsertedNode) and what it adds is counted down as the refill covers objects, so that a
+      // refill step costs one pass over the outside nodes.
+      const double v_extra = cheapest_insertion(current, left, v, d, pos);
+      if (length + v_extra <= budget_left && static_cast<int>(left.size()) < steps_left) {
+        std::vector<int> start = left;
+        start.insert(start.begin() + static_cast<long>(pos), v);
+        const double start_length = two_opt(current, start, d);
+        const long v_gain = adds(v);
+        count(v, +1);
+        start_insertion.resize(outside.size());
+        start_gain.resize(outside.size());
+        for (std::size_t k = 0; k < outside.size(); ++k) {
+          start_insertion[k].extra = cheapest_insertion(current, start, outside[k].second, d, start_insertion[k].pos);
+          start_gain[k] = adds(outside[k].second);
         }
-        for (int x : added) count(x, -1);
-        const long delta = gained - lost;
-        if (delta <= best_delta) continue;
-        moves.push_back({delta, filled_length, -2, v, 0, std::move(filled)});
-        best_delta = delta;
+        for (const bool per_metre : {true, false}) {
+          std::vector<int> filled = start, added = {v};
+          insertion = start_insertion;
+          gain = start_gain;
+          taken.assign(outside.size(), 0);
+          taken[static_cast<std::size_t>(outside_index[v])] = 1;
+          double filled_length = start_length;
+          long gained = v_gain;
+          while (static_cast<int>(filled.size()) < steps_left) {
+            std::size_t best = outside.size();
+            if (per_metre) {
+              double best_score = 0;
+              for (std::size_t k = 0; k < outside.size(); ++k) {
+                if (taken[k] || gain[k] <= 0) continue;
+                const double e = insertion[k].extra;
+                if (filled_length + e > budget_left) continue;
+                const double score = static_cast<double>(gain[k]) / std::max(e, 1e-6);
+                if (score > best_score) best_score = score, best = k;
+              }
+            } else {
+              // The node of most gain that fits, the earliest in `outside` among equals.
+              by_gain.clear();
+              for (std::size_t k = 0; k < outside.size(); ++k)
+                if (!taken[k] && gain[k] > 0) by_gain.emplace_back(gain[k], k);
+              std::sort(by_gain.begin(), by_gain.end(), [](const auto& x, const auto& y) {
+                return x.first != y.first ? x.first > y.first : x.second < y.second;
+              });
+              for (const auto& [g, k] : by_gain)
+                if (filled_length + insertion[k].extra <= budget_left) {
+                  best = k;
+                  break;
+                }
+            }
+            if (best == outside.size()) break;
+            const int x = outside[best].second;
+            gained += gain[best];
+            {  // the objects x covers first are no longer added by the nodes that share them
+              const auto [hb, he] = hits_of(x);
+              for (const std::uint32_t* o = hb; o != he; ++o)
+                if (times[*o] == 0)
+                  for (std::uint32_t k = node_begin[*o]; k < node_begin[*o + 1]; ++k)
+                    if (outside_index[nodes_of[k]] >= 0) --gain[static_cast<std::size_t>(outside_index[nodes_of[k]])];
+            }
+            count(x, +1), added.push_back(x), taken[best] = 1;
+            const std::size_t old_size = filled.size(), x_pos = insertion[best].pos;
+            filled.insert(filled.begin() + static_cast<long>(x_pos), x);
+            before_two_opt = filled;
+            filled_length = two_opt(current, filled, d);
+            const bool reordered = before_two_opt != filled;
+            const InsertedNode<decltype(d)> inserted(current, filled, x, x_pos, old_size, d);
+            for (std::size_t k = 0; k < outside.size(); ++k) {
+              if (taken[k]) continue;
+              if (reordered)
+                insertion[k].extra = cheapest_insertion(current, filled, outside[k].second, d, insertion[k].pos);
+              else
+                inserted.update(outside[k].second, insertion[k]);
+            }
+          }
+          for (std::size_t k = 1; k < added.size(); ++k) count(added[k], -1);
+          const long delta = gained - lost;
+          if (delta <= best_delta) continue;
+          moves.push_back({delta, filled_length, -2, v, 0, std::move(filled)});
+          best_delta = delta;
+        }
+        count(v, -1);
       }
       for (int u : ejected) count(u, +1);
     }

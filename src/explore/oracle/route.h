@@ -40,6 +40,67 @@ double cheapest_insertion(int start, const std::vector<int>& route, int node, co
   return best;
 }
 
+/// A node's cheapest insertion into a route, kept while the route grows (see InsertedNode).
+struct CachedInsertion {
+  double extra = 0;
+  std::size_t pos = 0;  ///< before route[pos]; route.size() = append
+};
+
+/// One node put into a route at `pos` without reordering the rest, and what every cached insertion
+/// needs to follow it: inserting into edge (u, w) leaves every other edge's insertion cost as it was
+/// (the same floating-point expression on the same distances), so a cached insertion is recomputed only
+/// when its own edge was the one split. The result equals cheapest_insertion bit for bit, ties included
+/// (appending first, then the earliest edge). Distances must be symmetric bit for bit (distance() depends
+/// on |dx|, |dy|, |dz| only), so d(node, v) stands for d(v, node): rows of the table, read along v.
+template <class D>
+class InsertedNode {
+ public:
+  /// `route` already holds `node` at `pos`; it had `old_size` nodes before.
+  InsertedNode(int start, const std::vector<int>& route, int node, std::size_t pos, std::size_t old_size, const D& d)
+      : start_(start), route_(route), node_(node), pos_(pos), old_size_(old_size), d_(d) {
+    prev_ = pos == 0 ? start : route[pos - 1];
+    has_next_ = pos + 1 < route.size();
+    next_ = has_next_ ? route[pos + 1] : -1;
+    prev_node_ = d(prev_, node);
+    node_next_ = has_next_ ? d(node, next_) : 0.0;
+  }
+
+  /// Brings v's cached insertion up to date with the route.
+  void update(int v, CachedInsertion& ins) const {
+    const bool was_append = ins.pos == old_size_;
+    if (ins.pos == pos_) {  // its edge was split (or its append end moved)
+      ins.extra = cheapest_insertion(start_, route_, v, d_, ins.pos);
+      return;
+    }
+    if (!was_append && ins.pos > pos_) ++ins.pos;  // the same edge, one place later
+    const std::size_t append_pos = route_.size();
+    if (was_append) ins.pos = append_pos;  // still the append (the last node did not change)
+    // The lexicographic order (extra, append before any edge, then earlier edges first) is the one
+    // cheapest_insertion's scan produces; offer the new options under it.
+    auto offer = [&](double e, std::size_t pos) {
+      const bool kept_append = ins.pos == append_pos, offered_append = pos == append_pos;
+      if (e < ins.extra || (e == ins.extra && !kept_append && (offered_append || pos < ins.pos)))
+        ins.extra = e, ins.pos = pos;
+    };
+    const double node_v = d_(node_, v);
+    offer(d_(prev_, v) + node_v - prev_node_, pos_);  // the new edge (prev, node)
+    if (has_next_)
+      offer(node_v + d_(next_, v) - node_next_, pos_ + 1);  // the new edge (node, next)
+    else
+      offer(node_v, append_pos);  // node was appended: the new end of the path
+  }
+
+ private:
+  int start_;
+  const std::vector<int>& route_;
+  int node_;
+  std::size_t pos_, old_size_;
+  const D& d_;
+  int prev_ = -1, next_ = -1;
+  bool has_next_ = false;
+  double prev_node_ = 0, node_next_ = 0;
+};
+
 /// Improves the route in place by 2-opt moves (segment reversals) until none shortens it; the start
 /// stays fixed and the end is free. Returns the new length.
 template <class D>
