@@ -150,25 +150,27 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
     for (std::size_t i = 0; i < plan.route.size(); ++i) {
       const int u = plan.route[i];
       const long loss = holds_alone(u);
-      // Only the nodes that share an object u holds alone add more without u than with it; for the
-      // others what they add is what the sorted list says.
-      ++stamp;
-      {
-        const auto [b, e] = hits_of(u);
-        for (const std::uint32_t* o = b; o != e; ++o)
-          if (times[*o] == 1)
-            for (std::uint32_t k = node_begin[*o]; k < node_begin[*o + 1]; ++k) shares[nodes_of[k]] = stamp;
-      }
       count(u, -1);
       without = plan.route;
       without.erase(without.begin() + static_cast<long>(i));
       const double cost_without = path_length(current, without, d);
+      bool marked = false;
       for (const auto& [g_with_u, v] : outside) {
         // v adds at most g_with_u + loss without u, so the swap gains at most g_with_u: a positive
         // swap must beat the best move so far; an even swap (the same gain, a shorter route) is
         // looked for only while no move raises the gain.
         if (best_delta > 0 && g_with_u <= best_delta) break;
-        const long delta = (shares[v] == stamp ? adds(v) : g_with_u) - loss;
+        // Without u, only the nodes that share an object u held alone add more than the sorted list
+        // says: a node that adds less than u held needs its recount only if it is one of them (marked
+        // once per u, when first needed: now u's objects of count 0 are those it held alone).
+        if (g_with_u < loss && !marked) {
+          marked = true, ++stamp;
+          const auto [b, e] = hits_of(u);
+          for (const std::uint32_t* o = b; o != e; ++o)
+            if (times[*o] == 0)
+              for (std::uint32_t k = node_begin[*o]; k < node_begin[*o + 1]; ++k) shares[nodes_of[k]] = stamp;
+        }
+        const long delta = (g_with_u >= loss || shares[v] == stamp ? adds(v) : g_with_u) - loss;
         if (delta < 0 || (delta == 0 && best_delta > 0)) continue;
         std::size_t pos;
         const double cost = cost_without + cheapest_insertion(current, without, v, d, pos);
@@ -219,20 +221,27 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
         const double start_length = two_opt(current, start, d);
         const long v_gain = adds(v);
         count(v, +1);
-        start_insertion.resize(outside.size());
-        start_gain.resize(outside.size());
-        for (std::size_t k = 0; k < outside.size(); ++k) {
-          start_insertion[k].extra = cheapest_insertion(current, start, outside[k].second, d, start_insertion[k].pos);
-          start_gain[k] = adds(outside[k].second);
+        // Priced only when the route has room for a refill (with a binding horizon it often has none).
+        if (static_cast<int>(start.size()) < steps_left) {
+          start_insertion.resize(outside.size());
+          start_gain.resize(outside.size());
+          for (std::size_t k = 0; k < outside.size(); ++k) {  // gains only fall: a node adding nothing stays out
+            start_gain[k] = adds(outside[k].second);
+            if (start_gain[k] > 0)
+              start_insertion[k].extra =
+                  cheapest_insertion(current, start, outside[k].second, d, start_insertion[k].pos);
+          }
         }
         for (const bool per_metre : {true, false}) {
           std::vector<int> filled = start, added = {v};
-          insertion = start_insertion;
-          gain = start_gain;
-          taken.assign(outside.size(), 0);
-          taken[static_cast<std::size_t>(outside_index[v])] = 1;
           double filled_length = start_length;
           long gained = v_gain;
+          if (static_cast<int>(filled.size()) < steps_left) {
+            insertion = start_insertion;
+            gain = start_gain;
+            taken.assign(outside.size(), 0);
+            taken[static_cast<std::size_t>(outside_index[v])] = 1;
+          }
           while (static_cast<int>(filled.size()) < steps_left) {
             std::size_t best = outside.size();
             if (per_metre) {
@@ -276,7 +285,7 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
             const bool reordered = before_two_opt != filled;
             const InsertedNode<decltype(d)> inserted(current, filled, x, x_pos, old_size, d);
             for (std::size_t k = 0; k < outside.size(); ++k) {
-              if (taken[k]) continue;
+              if (taken[k] || gain[k] <= 0) continue;
               if (reordered)
                 insertion[k].extra = cheapest_insertion(current, filled, outside[k].second, d, insertion[k].pos);
               else
