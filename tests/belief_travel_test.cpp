@@ -92,6 +92,139 @@ TEST(BeliefTravel, ChangingCellsOneByOneEqualsBuildingTheGridAfresh) {
   }
 }
 
+TEST(BeliefTravel, InflatedCellsMarkedOneByOneEqualBuildingTheGridAfresh) {
+  // travel.inflation: a cell is open only where no untraversable cell lies within the radius. Marking
+  // cells one at a time (set_traversable) gives the open cells and costs of a grid built from the final
+  // mask, on a plane and in voxels; and an open cell is never within the radius of an untraversable one.
+  explore::Rng rng(7);
+  for (int dims : {2, 3}) {
+    explore::GridGeometry g;
+    g.width = 16;
+    g.height = 13;
+    g.depth = dims == 3 ? 7 : 1;
+    g.dims = dims;
+    g.resolution = 0.1;
+    const double inflation = 0.25;  // 2.5 cells: a disc of radius 2 cells around each
+    std::vector<std::uint8_t> traversable(g.size(), 1);
+    explore::TravelGrid grid(g, traversable, inflation);
+    std::vector<std::uint32_t> to(g.size());
+    for (std::uint32_t c = 0; c < g.size(); ++c) to[c] = c;
+    for (int change = 0; change < 40; ++change) {
+      const auto c = static_cast<std::uint32_t>(rng.index(g.size()));
+      traversable[c] = rng.uniform() < 0.7 ? 0 : 1;
+      grid.set_traversable(c, traversable[c] != 0);
+      const explore::TravelGrid fresh(g, traversable, inflation);
+      for (std::uint32_t k = 0; k < g.size(); ++k) ASSERT_EQ(grid.open(k), fresh.open(k)) << dims << "D, cell " << k;
+      const auto from = static_cast<std::uint32_t>(rng.index(g.size()));
+      explore::TravelGrid fresh_search = fresh;
+      ASSERT_EQ(grid.costs(from, to, INFINITY), fresh_search.costs(from, to, INFINITY))
+          << dims << "D, change " << change;
+    }
+    for (std::uint32_t a = 0; a < g.size(); ++a) {
+      if (!grid.open(a)) continue;
+      int ax, ay, az;
+      g.coords(a, ax, ay, az);
+      for (std::uint32_t b = 0; b < g.size(); ++b) {
+        if (traversable[b]) continue;
+        int bx, by, bz;
+        g.coords(b, bx, by, bz);
+        ASSERT_GT(
+            std::sqrt(double((ax - bx) * (ax - bx) + (ay - by) * (ay - by) + (az - bz) * (az - bz))) * g.resolution,
+            inflation)
+            << "open cell " << a << " within the radius of " << b;
+      }
+    }
+  }
+}
+
+TEST(BeliefTravel, AnInflatedRobotFitsThroughADoorOnlyWhereItIsWideEnough) {
+  // A wall across a 21 x 11 plane (x = 10) with a door of 5 cells (y = 3..7): the door's middle cell is
+  // 3 cells from the jambs, so a radius of 2.5 cells passes and one of 3.5 does not.
+  explore::GridGeometry g;
+  g.width = 21;
+  g.height = 11;
+  g.resolution = 1.0;
+  std::vector<std::uint8_t> traversable(g.size(), 1);
+  for (int y = 0; y < g.height; ++y)
+    if (y < 3 || y > 7) traversable[g.index(10, y, 0)] = 0;
+  const std::uint32_t from = g.index(2, 5, 0), to = g.index(18, 5, 0);
+  explore::TravelGrid narrow(g, traversable, 2.5);
+  const std::vector<std::uint32_t> route = narrow.route(from, to, INFINITY);
+  ASSERT_FALSE(route.empty());
+  for (std::uint32_t c : route) {
+    int cx, cy, cz;
+    g.coords(c, cx, cy, cz);
+    for (int y = 0; y < g.height; ++y) {
+      if (!traversable[g.index(10, y, 0)]) {
+        EXPECT_GT(std::hypot(cx - 10, cy - y), 2.5) << "route cell " << cx << "," << cy;
+      }
+    }
+  }
+  explore::TravelGrid wide(g, traversable, 3.5);
+  EXPECT_TRUE(wide.route(from, to, INFINITY).empty());
+  EXPECT_EQ(wide.costs(from, {to}, INFINITY)[0], INFINITY);
+}
+
+/// 30 x 20 cells of 1 m, a wall at x = 15 with a door of 5 cells (y = 8..12), an object beside the start.
+std::shared_ptr<const World> door_world() {
+  World world;
+  world.geometry.width = 30;
+  world.geometry.height = 20;
+  world.cells.assign(world.geometry.size(), CellState::Free);
+  for (int y = 0; y < 20; ++y)
+    if (y < 8 || y > 12) world.cells[world.geometry.index(15, y)] = CellState::Occupied;
+  world.cells[world.geometry.index(5, 5)] = CellState::Occupied;
+  world.source = "door";
+  return std::make_shared<const World>(world);
+}
+
+TEST(BeliefTravel, AFootprintKeepsEveryDriveClearOfTheWallsOnTruthAndOnBelief) {
+  // travel.inflation = 1.5 m on 1 m cells: the robot's centre keeps more than 1.5 m from every wall
+  // cell, so only the door's middle three rows let it through; the truth's distance table goes round
+  // through them, and a robot driving on its belief (a laser too short to see the wall) bumps, learns
+  // and drives through them too, never nearer a wall than its radius.
+  const double radius = 1.5;
+  const auto world = door_world();
+  const World fits = explore::inflate_obstacles(*world, radius);
+  EXPECT_EQ(fits.at(15, 8), CellState::Occupied);  // 1 m from the jamb at y = 7
+  EXPECT_EQ(fits.at(15, 9), CellState::Free);      // 2 m from it
+  EXPECT_EQ(fits.at(14, 3), CellState::Occupied);
+  explore::LaserConfig laser;
+  laser.range = 3.0;
+  laser.rays = 32;
+  laser.fov_deg = 360;
+  const std::vector<Pose> nodes = {{5.5, 2.5, 0}, {25.5, 2.5, 0}};
+  const auto point = explore::build_instance(world, nodes, laser, "door", explore::TravelCost::Geodesic, 1);
+  const auto robot = explore::build_instance(world, nodes, laser, "door", explore::TravelCost::Geodesic, 1, &fits);
+  EXPECT_GT(robot.distance(0, 1), point.distance(0, 1));      // the door's edge rows are out of reach
+  EXPECT_GT(robot.distance(0, 1), 2 * std::hypot(9.5, 6.5));  // to the door's middle rows (y >= 9) and back
+
+  explore::EpisodeConfig cfg;
+  cfg.budget = INFINITY;
+  cfg.travel_known = explore::TravelKnown::Belief;
+  cfg.travel_inflation = radius;
+  explore::Episode ep(robot, cfg);
+  ASSERT_EQ(ep.feasible_actions(), std::vector<int>({1}));
+  ep.apply(1);
+  ASSERT_FALSE(ep.stranded);
+  EXPECT_EQ(ep.current(), 1);
+  EXPECT_GE(ep.cost, robot.distance(0, 1) - 1e-9);  // no shorter than the truth's way for its footprint
+  ASSERT_EQ(ep.routes.size(), 1u);
+  bool through_door = false;
+  for (const Pose& p : ep.routes[0]) {
+    int cx, cy;
+    ASSERT_TRUE(world->geometry.cell_of(p.x, p.y, cx, cy));
+    for (int y = 0; y < world->geometry.height; ++y)
+      for (int x = 0; x < world->geometry.width; ++x)
+        if (world->at(x, y) != CellState::Free) {
+          ASSERT_GT(std::hypot(cx - x, cy - y), radius)
+              << "route cell " << cx << "," << cy << " near " << x << "," << y;
+        }
+    through_door |= cx == 15 && cy >= 9 && cy <= 11;
+  }
+  EXPECT_TRUE(through_door);
+}
+
 TEST(BeliefTravel, RoutesAreShortestInVoxelsAndOnPlanesWithEveryStepOpen) {
   // The route search (A*) against the cost search (Dijkstra) on random masks: the same length bit for
   // bit, in 2D and 3D, on open and cluttered grids, and nothing where the cost search finds nothing.
@@ -342,6 +475,19 @@ TEST(BeliefTravel, ConfigKeys) {
                                    "it needs travel.cost: geodesic, not euclidean");
   explore_test::expect_input_error([&] { read("world: {generator: block_world}\ntravel: {known: belief}\n"); },
                                    "it needs travel.cost: geodesic");
+  EXPECT_EQ(read(map).episode.travel_inflation, 0.0);
+  EXPECT_EQ(read(map + "travel: {known: belief, inflation: 0.3}\n").episode.travel_inflation, 0.3);
+  EXPECT_EQ(read(map + "travel: {inflation: 0.3}\n").episode.travel_inflation, 0.3);  // truth travel too
+  explore_test::expect_input_error([&] { read(map + "travel: {known: belief, inflation: -0.1}\n"); },
+                                   "travel.inflation: must be a finite number of metres, at least 0");
+  explore_test::expect_input_error([&] { read(map + "travel: {inflation: .nan}\n"); },
+                                   "'travel.inflation' must be a number");
+  explore_test::expect_input_error([&] { read("world: {generator: block_world}\ntravel: {inflation: 0.3}\n"); },
+                                   "'travel.inflation': the robot's footprint shapes geodesic routes; it needs "
+                                   "travel.cost: geodesic, not euclidean");
+  explore_test::expect_input_error(
+      [&] { read("world: {generator: office_desk}\ntravel: {cost: geodesic, inflation: 0.3}\n"); },
+      "'travel.inflation': a footprint is supported on 2D maps only");
   explore_test::expect_input_error(
       [&] {
         read(map +

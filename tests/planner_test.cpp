@@ -348,6 +348,41 @@ TEST(Planner, RefusesBadInputWithTheFieldNamed) {
   EXPECT_EQ(open_room.route.back().x, open_room.pose.x);
 }
 
+TEST(Planner, AFootprintLeavesTheBandItStandsInAndNeverChoosesACandidateNearAWall) {
+  // A 10 x 10 m map of 1 m cells, unknown but for an occupied cell at (2, 1) beside the robot at (1, 1):
+  // with travel.inflation = 2.5 m the robot's cell and all its neighbours are closed, yet it drives out
+  // (through the band's traversable cells within 2.5 m of it) and, once out, never enters the band
+  // again; a candidate within 2.5 m of the wall cell cannot be reached.
+  explore::PlannerConfig c;
+  c.grid.width = c.grid.height = 10;
+  c.grid.resolution = 1.0;
+  c.episode.budget = 100, c.episode.horizon = 5;
+  c.episode.travel_known = explore::TravelKnown::Belief;
+  c.episode.travel_inflation = 2.5;
+  Planner planner(c);
+  explore::OccupancyGridMap map;
+  map.width = map.height = 10;
+  map.resolution = 1.0;
+  map.data.assign(100, -1);
+  map.data[1 * 10 + 2] = 100;
+  planner.set_belief(map);
+  planner.set_candidates({{4.5, 1.5, 0}, {8.5, 8.5, 0}});  // (4, 1): 2 m from the wall cell, 3 m from the robot
+  const explore::ViewChoice v = planner.next_view(Pose{1.5, 1.5, 0}, 100, 5);
+  ASSERT_EQ(v.index, 1);
+  EXPECT_FALSE(v.feasible[0]);
+  ASSERT_GE(v.route.size(), 3u);
+  bool out = false;
+  for (std::size_t k = 1; k + 1 < v.route.size(); ++k) {
+    const bool clear = std::hypot(std::floor(v.route[k].x) - 2, std::floor(v.route[k].y) - 1) > 2.5;
+    EXPECT_TRUE(clear || !out) << "route point " << k << " is back in the band";
+    out |= clear;
+  }
+  EXPECT_TRUE(out);
+  explore::PlannerConfig straight = c;
+  straight.episode.travel_known = explore::TravelKnown::Truth;
+  expect_input_error([&] { Planner p(straight); }, "a footprint needs travel.known: belief");
+}
+
 /// A 2 x 2 x 1 m room of 5 cm voxels with a wall at x = 1.5 m.
 explore::World wall_room() {
   explore::World world = explore_test::free_world_3d(40, 40, 20, 0.05);

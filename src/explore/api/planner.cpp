@@ -69,6 +69,12 @@ void validate(const PlannerConfig& c) {
   else
     validate(c.sensor.camera, "sensor.camera.");
   validate(c.episode);
+  if (c.episode.travel_inflation > 0 && c.episode.travel_known != TravelKnown::Belief)
+    throw InputError(
+        "travel.inflation: the online planner measures straight lines unless it plans on its belief; "
+        "a footprint needs travel.known: belief");
+  if (c.episode.travel_inflation > 0 && g.volumetric())
+    throw InputError("travel.inflation: a footprint is supported on 2D maps only");
   if (!(c.lambda >= 0) || !std::isfinite(c.lambda)) throw InputError("lambda: must be finite and >= 0");
   if (clairvoyant(c.policy))
     throw InputError("policy: '" + c.policy +

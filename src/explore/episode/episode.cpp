@@ -1,6 +1,7 @@
 #include "explore/episode/episode.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -18,6 +19,8 @@ void validate(const EpisodeConfig& c) {
   if (c.horizon < 1) throw InputError("horizon: must be at least 1");
   if (c.horizon > 100000) throw InputError("horizon: at most 100000 steps supported");
   validate(c.belief, "belief.");
+  if (!(c.travel_inflation >= 0) || !std::isfinite(c.travel_inflation))
+    throw InputError("travel.inflation: must be a finite number of metres, at least 0");
 }
 
 Episode::Episode(const ProblemInstance& inst, const EpisodeConfig& cfg)
@@ -95,10 +98,10 @@ TravelGrid& Episode::travel_grid() const {
   if (!travel_grid_) {
     std::vector<std::uint8_t> mask(cells);
     for (std::size_t c = 0; c < cells; ++c) mask[c] = open(c);
-    travel_grid_.emplace(instance.world->geometry, mask);
+    travel_grid_.emplace(instance.world->geometry, mask, config.travel_inflation);
   } else if (travel_grid_revision_ != belief.revision()) {
     // A scan changes few cells' classes; set_open does nothing for a cell whose state stays.
-    for (std::size_t c = 0; c < cells; ++c) travel_grid_->set_open(static_cast<std::uint32_t>(c), open(c));
+    for (std::size_t c = 0; c < cells; ++c) travel_grid_->set_traversable(static_cast<std::uint32_t>(c), open(c));
   }
   travel_grid_revision_ = belief.revision();
   return *travel_grid_;
@@ -177,6 +180,7 @@ double Episode::drive_to(int a) {
   double driven = 0.0;  // cells, summed in driving order as the search sums them
   bool arrived = at == goal;
   std::vector<std::uint32_t> passed;
+  const std::vector<std::array<int, 3>> footprint = inflation_disc(g, config.travel_inflation);
   while (!arrived) {
     // The slack lets the search reach a goal the feasibility check, in metres, just admitted.
     const std::vector<std::uint32_t> cells = travel_grid().route(at, goal, left - driven * g.resolution + g.resolution);
@@ -186,6 +190,14 @@ double Episode::drive_to(int a) {
       const double length = step_cells(g, at, cells[k], passed);
       bool clear = true;
       for (std::uint32_t c : passed) clear &= truth.cells[c] == CellState::Free;
+      // The robot's footprint (travel.inflation) at the next cell must be clear of the truth as well.
+      const auto footprint_blocked = [&](std::uint32_t c, int dx, int dy, int dz) {
+        int x, y, z;
+        g.coords(c, x, y, z);
+        return g.contains(x + dx, y + dy, z + dz) && truth.cells[g.index(x + dx, y + dy, z + dz)] != CellState::Free;
+      };
+      for (std::size_t o = 1; o < footprint.size() && clear; ++o)
+        clear = !footprint_blocked(cells[k], footprint[o][0], footprint[o][1], footprint[o][2]);
       if (clear) {
         if ((driven + length) * g.resolution > left) break;  // the budget ends before the next cell
         driven += length;
@@ -202,8 +214,17 @@ double Episode::drive_to(int a) {
           for (int dx = -1; dx <= 1; ++dx)
             if (g.contains(cx + dx, cy + dy, cz + dz)) {
               const std::uint32_t c = g.index(cx + dx, cy + dy, cz + dz);
-              if (truth.cells[c] != CellState::Free) blocked_[c] = 1, travel_grid_->set_open(c, false);
+              if (truth.cells[c] != CellState::Free) blocked_[c] = 1, travel_grid_->set_traversable(c, false);
             }
+      // With a footprint: also what it touched around the next cell (farther than the radius from where
+      // it is, which was clear, so the robot's own cell stays open).
+      for (std::size_t o = 1; o < footprint.size(); ++o)
+        if (footprint_blocked(cells[k], footprint[o][0], footprint[o][1], footprint[o][2])) {
+          int x, y, z;
+          g.coords(cells[k], x, y, z);
+          const std::uint32_t c = g.index(x + footprint[o][0], y + footprint[o][1], z + footprint[o][2]);
+          blocked_[c] = 1, travel_grid_->set_traversable(c, false);
+        }
       bumped = true;
     }
     if (!bumped) {

@@ -15,9 +15,15 @@ struct EpisodeConfig {
   /// robot's belief (Episode::travel_cost), driven and replanned by Episode::apply; needs an instance
   /// with geodesic distances (they say which nodes can be reached at all).
   TravelKnown travel_known = TravelKnown::Truth;
+  /// travel.inflation (metres, geodesic travel on 2D maps): the robot's footprint radius. Nodes are drawn
+  /// only where the robot fits (no obstacle within this radius, centre to centre) and the truth's
+  /// distance table keeps that clearance (inflate_obstacles); a belief route keeps it from every cell the
+  /// belief holds occupied or the robot bumped into, and a drive stops at a wall the footprint touches.
+  /// 0: a point robot, the setting of every published table.
+  double travel_inflation = 0.0;
 };
 
-/// Throws InputError naming the field (budget, horizon, belief.*) that is out of range.
+/// Throws InputError naming the field (budget, horizon, belief.*, travel.inflation) that is out of range.
 void validate(const EpisodeConfig& config);
 
 }  // namespace explore

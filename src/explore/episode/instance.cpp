@@ -105,7 +105,7 @@ ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<P
 }
 
 ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes, const SensorConfig& sensor,
-                               std::string label, TravelCost travel, int threads) {
+                               std::string label, TravelCost travel, int threads, const World* travel_world) {
   if (travel == TravelCost::Geodesic && nodes.size() > kMaxDistanceTableNodes)
     throw InputError("travel.cost: geodesic travel needs a distance table, which holds at most " +
                      std::to_string(kMaxDistanceTableNodes) + " nodes (nodes is " + std::to_string(nodes.size()) + ")");
@@ -125,9 +125,9 @@ ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<P
   finish_coverage(inst);
   inst.view_boxes.reserve(inst.views.size());
   for (const NodeView& view : inst.views) inst.view_boxes.push_back(view_box(inst.world->geometry, view));
-  inst.distances = travel == TravelCost::Geodesic
-                       ? geodesic_distance_table(*inst.world, inst.nodes, threads, inst.label)
-                       : distance_table(inst.nodes);
+  inst.distances = travel == TravelCost::Geodesic ? geodesic_distance_table(travel_world ? *travel_world : *inst.world,
+                                                                            inst.nodes, threads, inst.label)
+                                                  : distance_table(inst.nodes);
   return inst;
 }
 

@@ -91,9 +91,11 @@ ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<P
                                std::string label);
 
 /// The same, with the travel cost between nodes measured as `travel` says (world/geodesic.h; geodesic
-/// distances are computed on `threads` threads and need at most kMaxDistanceTableNodes nodes).
+/// distances are computed on `threads` threads and need at most kMaxDistanceTableNodes nodes). Geodesic
+/// distances are measured in `travel_world` where given (the world as a robot with a footprint drives
+/// it, inflate_obstacles), in `world` otherwise.
 ProblemInstance build_instance(std::shared_ptr<const World> world, std::vector<Pose> nodes, const SensorConfig& sensor,
-                               std::string label, TravelCost travel, int threads);
+                               std::string label, TravelCost travel, int threads, const World* travel_world = nullptr);
 
 /// The coverage part of build_instance(world, nodes, sensor, label) alone: object_hits, object_cells,
 /// coverable, the object -> nodes index and the given `distances` (those of the same nodes in another

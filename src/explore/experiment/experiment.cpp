@@ -330,6 +330,8 @@ ExperimentConfig read_experiment(ConfigTree& t) {
         t.get_string("travel.cost", travel_cost_name(imported ? TravelCost::Geodesic : TravelCost::Euclidean)),
         "travel.cost");
     c.episode.travel_known = parse_travel_known(t.get_string("travel.known", "truth"), "travel.known");
+    c.episode.travel_inflation = t.get_double("travel.inflation", c.episode.travel_inflation);
+    validate(c.episode);  // again, now with the travel keys
   } catch (const InputError& e) {
     throw with_origin(t, e);
   }
@@ -338,6 +340,14 @@ ExperimentConfig read_experiment(ConfigTree& t) {
                      ": belief plans geodesic routes on the robot's belief; it needs "
                      "travel.cost: geodesic, not " +
                      travel_cost_name(c.travel));
+  if (c.episode.travel_inflation > 0 && c.travel != TravelCost::Geodesic)
+    throw InputError(t.where("travel.inflation") +
+                     ": the robot's footprint shapes geodesic routes; it needs travel.cost: geodesic, not " +
+                     travel_cost_name(c.travel));
+  if (c.episode.travel_inflation > 0 && c.world.volumetric())
+    throw InputError(t.where("travel.inflation") +
+                     ": a footprint is supported on 2D maps only (3D nodes are camera "
+                     "views, not poses a robot stands at)");
   // Its hallucinated worlds keep the instance's node-to-node table, the true floor plan's: planning on
   // it while the robot drives on its belief would leak the floor plan into a non-clairvoyant yardstick.
   if (c.episode.travel_known == TravelKnown::Belief &&

@@ -1,12 +1,14 @@
 #include "explore/experiment/instances.h"
 
 #include <cstdio>
+#include <optional>
 
 #include "explore/core/error.h"
 #include "explore/core/memory.h"
 #include "explore/core/parallel.h"
 #include "explore/core/splits.h"
 #include "explore/world/generator.h"
+#include "explore/world/geodesic.h"
 #include "explore/world/node_set.h"
 
 namespace explore {
@@ -33,9 +35,14 @@ namespace {
 /// an instance. `label_prefix` tells training and validation instances apart in messages.
 ProblemInstance node_set_instance(const ExperimentConfig& c, Stream stream, std::shared_ptr<const World> world,
                                   std::size_t w, std::size_t k, const std::string& label_prefix) {
-  auto nodes = sample_nodes(*world, c.nodes, stream_node_set_seed(c.seed, stream, w, k), c.start, c.views);
+  // A robot with a footprint (travel.inflation) stands and drives only where it fits.
+  std::optional<World> fits;
+  if (c.episode.travel_inflation > 0) fits.emplace(inflate_obstacles(*world, c.episode.travel_inflation));
+  auto nodes =
+      sample_nodes(fits ? *fits : *world, c.nodes, stream_node_set_seed(c.seed, stream, w, k), c.start, c.views);
   std::string label = label_prefix + world->source + " / node set " + std::to_string(k);
-  return build_instance(std::move(world), std::move(nodes), c.sensor, std::move(label), c.travel, 1);
+  return build_instance(std::move(world), std::move(nodes), c.sensor, std::move(label), c.travel, 1,
+                        fits ? &*fits : nullptr);
 }
 
 }  // namespace

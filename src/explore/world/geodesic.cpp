@@ -1,6 +1,7 @@
 #include "explore/world/geodesic.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -367,6 +368,26 @@ struct TravelGrid::Impl {
   GridGeometry geometry;
   PaddedGrid grid;
   Search search;
+  // Inflation (empty without): the cell offsets within the radius, each cell's traversable mark, and
+  // how many untraversable cells lie within the radius of each cell (open where none).
+  std::vector<std::array<int, 3>> disc;
+  std::vector<std::uint8_t> traversable;
+  std::vector<std::uint32_t> near;
+
+  /// Adds `by` to the count of every cell within the radius of `cell`; calls open_changed(n, open)
+  /// for each cell whose count reaches or leaves 0.
+  template <class F>
+  void spread(std::uint32_t cell, int by, const F& open_changed) {
+    int cx, cy, cz;
+    geometry.coords(cell, cx, cy, cz);
+    for (const auto& o : disc) {
+      if (!geometry.contains(cx + o[0], cy + o[1], cz + o[2])) continue;
+      const std::uint32_t n = geometry.index(cx + o[0], cy + o[1], cz + o[2]);
+      const std::uint32_t before = near[n];
+      near[n] = static_cast<std::uint32_t>(static_cast<std::int64_t>(before) + by);
+      if ((before == 0) != (near[n] == 0)) open_changed(n, near[n] == 0);
+    }
+  }
 
   std::size_t padded(std::uint32_t cell) const {
     int cx, cy, cz;
@@ -403,6 +424,55 @@ TravelGrid::TravelGrid(const GridGeometry& geometry, const std::vector<std::uint
   impl_->search.target.assign(impl_->grid.free.size(), 0);
 }
 
+std::vector<std::array<int, 3>> inflation_disc(const GridGeometry& geometry, double inflation) {
+  std::vector<std::array<int, 3>> disc = {{0, 0, 0}};
+  const double limit = inflation > 0 ? inflation / geometry.resolution : 0.0;
+  const int r = static_cast<int>(std::floor(limit)), rz = geometry.volumetric() ? r : 0;
+  for (int dz = -rz; dz <= rz; ++dz)
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx)
+        if ((dx != 0 || dy != 0 || dz != 0) && std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz)) <= limit)
+          disc.push_back({dx, dy, dz});
+  return disc;
+}
+
+World inflate_obstacles(const World& world, double inflation) {
+  World out = world;
+  const GridGeometry& g = world.geometry;
+  const std::vector<std::array<int, 3>> disc = inflation_disc(g, inflation);
+  for (std::uint32_t c = 0; c < world.cells.size(); ++c) {
+    if (world.cells[c] == CellState::Free) continue;
+    int cx, cy, cz;
+    g.coords(c, cx, cy, cz);
+    for (const auto& o : disc)
+      if (g.contains(cx + o[0], cy + o[1], cz + o[2])) {
+        CellState& n = out.cells[g.index(cx + o[0], cy + o[1], cz + o[2])];
+        if (n == CellState::Free) n = CellState::Occupied;
+      }
+  }
+  return out;
+}
+
+TravelGrid::TravelGrid(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable, double inflation)
+    : impl_(std::make_unique<Impl>()) {
+  if (traversable.size() != geometry.size()) throw std::logic_error("TravelGrid: one byte per cell expected");
+  impl_->geometry = geometry;
+  std::vector<std::array<int, 3>> disc = inflation_disc(geometry, inflation);
+  if (disc.size() == 1) {  // the radius reaches no other cell's centre
+    impl_->grid =
+        padded_cells(geometry, [&](int cx, int cy, int cz) { return traversable[geometry.index(cx, cy, cz)] != 0; });
+  } else {
+    impl_->disc = std::move(disc);
+    impl_->traversable.assign(traversable.begin(), traversable.end());
+    impl_->near.assign(geometry.size(), 0);
+    for (std::uint32_t c = 0; c < traversable.size(); ++c)
+      if (!traversable[c]) impl_->spread(c, +1, [](std::uint32_t, bool) {});
+    impl_->grid =
+        padded_cells(geometry, [&](int cx, int cy, int cz) { return impl_->near[geometry.index(cx, cy, cz)] == 0; });
+  }
+  impl_->search.target.assign(impl_->grid.free.size(), 0);
+}
+
 TravelGrid::TravelGrid(const TravelGrid& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
 TravelGrid& TravelGrid::operator=(const TravelGrid& o) {
   if (this != &o) impl_ = std::make_unique<Impl>(*o.impl_);
@@ -430,7 +500,47 @@ void TravelGrid::set_open(std::uint32_t cell, bool open) {
   }
 }
 
+void TravelGrid::set_traversable(std::uint32_t cell, bool traversable) {
+  if (impl_->disc.empty()) return set_open(cell, traversable);
+  if ((impl_->traversable[cell] != 0) == traversable) return;
+  impl_->traversable[cell] = traversable;
+  impl_->spread(cell, traversable ? -1 : +1, [this](std::uint32_t n, bool open) { set_open(n, open); });
+}
+
+namespace {
+
+/// A robot whose own cell the inflation closes (it stands nearer an obstacle than its radius: an online
+/// planner's robot on a map built elsewhere) may leave that band: while one search runs, the traversable
+/// cells within the radius of its cell are open. The destructor closes them again.
+class LeaveTheBand {
+ public:
+  LeaveTheBand(TravelGrid& grid, const GridGeometry& g, const std::vector<std::array<int, 3>>& disc,
+               const std::vector<std::uint8_t>& traversable, std::uint32_t from)
+      : grid_(grid) {
+    if (disc.empty() || grid.open(from)) return;
+    int cx, cy, cz;
+    g.coords(from, cx, cy, cz);
+    for (const auto& o : disc) {
+      if (!g.contains(cx + o[0], cy + o[1], cz + o[2])) continue;
+      const std::uint32_t c = g.index(cx + o[0], cy + o[1], cz + o[2]);
+      if (traversable[c] && !grid.open(c)) grid.set_open(c, true), opened_.push_back(c);
+    }
+  }
+  ~LeaveTheBand() {
+    for (std::uint32_t c : opened_) grid_.set_open(c, false);
+  }
+  LeaveTheBand(const LeaveTheBand&) = delete;
+  LeaveTheBand& operator=(const LeaveTheBand&) = delete;
+
+ private:
+  TravelGrid& grid_;
+  std::vector<std::uint32_t> opened_;
+};
+
+}  // namespace
+
 std::vector<double> TravelGrid::costs(std::uint32_t from, const std::vector<std::uint32_t>& to, double limit) {
+  const LeaveTheBand leave(*this, impl_->geometry, impl_->disc, impl_->traversable, from);
   Impl& m = *impl_;
   std::vector<std::size_t> padded(to.size());
   std::size_t targets = 0;
@@ -454,6 +564,7 @@ std::vector<double> TravelGrid::costs(std::uint32_t from, const std::vector<std:
 
 std::vector<std::uint32_t> TravelGrid::route(std::uint32_t from, std::uint32_t to, double limit) {
   if (from == to) return {from};
+  const LeaveTheBand leave(*this, impl_->geometry, impl_->disc, impl_->traversable, from);
   Impl& m = *impl_;
   const std::size_t source = m.padded(from), target = m.padded(to);
   const double limit_cells = limit / m.geometry.resolution;

@@ -1,6 +1,7 @@
 #pragma once
 // Travel through the world instead of through walls: shortest paths between sensing poses over the free
 // cells of a 2D grid or the free voxels of a 3D one (travel.cost: geodesic, docs/CONFIG.md "Travel").
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -31,6 +32,16 @@ std::vector<double> geodesic_distance_table(const World& world, const std::vecto
 /// Throws InputError as geodesic_distance_table does. Cost: one search.
 std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b);
 
+/// The cell offsets (dx, dy, dz) whose centres lie within `inflation` metres of a cell's centre, the
+/// cell itself first; just {0, 0, 0} when the radius reaches no other cell. dz is 0 on a plane.
+std::vector<std::array<int, 3>> inflation_disc(const GridGeometry& geometry, double inflation);
+
+/// The world as a robot of radius `inflation` metres can drive it (travel.inflation): a copy whose Free
+/// cells with a non-Free cell (an obstacle, or Outside) within that radius, centre to centre, are
+/// Occupied. The poses such a robot can stand at are its Free cells. Cost: one pass over the non-Free
+/// cells, each marking inflation_disc's cells.
+World inflate_obstacles(const World& world, double inflation);
+
 /// Travel planned on cells other than the ground truth's (travel.known: belief): the cells of `geometry` a
 /// robot may drive through, kept between searches and changed cell by cell, with the steps and rules of
 /// geodesic_distance_table. The cell a search starts from need not be open (the robot is there). Cells
@@ -42,6 +53,9 @@ class TravelGrid {
   explicit TravelGrid(const GridGeometry& geometry);
   /// Cell c open where traversable[c] is nonzero (one byte per cell).
   TravelGrid(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable);
+  /// Cell c open where no cell whose centre is within `inflation` metres of c's (c itself included) is
+  /// untraversable: the robot's footprint (travel.inflation). 0 is the constructor above.
+  TravelGrid(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable, double inflation);
   TravelGrid(const TravelGrid& other);
   TravelGrid& operator=(const TravelGrid& other);
   TravelGrid(TravelGrid&&) noexcept;
@@ -51,6 +65,11 @@ class TravelGrid {
   bool open(std::uint32_t cell) const;
   /// Opens or closes one cell; the steps of its neighbours follow. Cost: 9 or 27 cells' steps.
   void set_open(std::uint32_t cell, bool open);
+  /// Marks one cell traversable or not: without inflation set_open; with it every cell within the
+  /// inflation radius opens or closes with it. Nothing happens where the cell's mark stays.
+  void set_traversable(std::uint32_t cell, bool traversable);
+  /// With inflation, a search from a cell the inflation closes may first pass the traversable cells
+  /// within the radius of it (the robot leaves the band it stands in).
   /// Costs in metres from `from` to each cell of `to`: +inf where unreachable or farther than `limit`
   /// metres, 0 for `from` itself. Cost: one search, stopped once every target is settled or the limit passed.
   std::vector<double> costs(std::uint32_t from, const std::vector<std::uint32_t>& to, double limit);
