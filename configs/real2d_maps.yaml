@@ -15,7 +15,9 @@ sensor:
 eval:
   node_sets: 10
 # travel.cost is pinned to euclidean (straight lines, the paper's setting), the travel of the numbers in
-# docs/REPRODUCTION.md; the default for imported maps is geodesic (around walls): --set travel.cost=geodesic.
+# docs/REPRODUCTION.md; the default for imported maps is geodesic (around walls): --set travel.cost=geodesic,
+# then planned on the robot's own belief by default (travel.known: belief); the published real-map tables
+# with geodesic travel on the floor plan add --set travel.known=truth.
 travel:
   cost: euclidean
 

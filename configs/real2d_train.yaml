@@ -31,6 +31,7 @@ world:
   resolutions: [0.05, 0.075, 0.1]
 travel:
   cost: geodesic
+  known: truth  # the shipped models were trained and tested on the true floor plan (belief is the default here)
 sensor:
   fov_deg: 90
   rays: 64

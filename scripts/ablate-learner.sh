@@ -14,7 +14,7 @@ out=${1:-out/ablate-learner}
 bin=${EXPLORE_BIN:-./build/explore}
 threads=${THREADS:-0}
 config=configs/real2d_floorplan_train.yaml
-common=(--set travel.cost=geodesic --threads "$threads")
+common=(--set travel.cost=geodesic --set travel.known=truth --threads "$threads")
 declare -A variants=(
   [advantage]=""
   [pairwise]="train.boost.objective=pairwise"

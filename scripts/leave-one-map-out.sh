@@ -39,7 +39,7 @@ for map in intel aces csail; do
   folds+=("$map")
   [[ -f $out/$map/results.json ]] && continue
   "$bin" eval --split test --config configs/real2d_maps.yaml --out "$out/$map" --threads "$threads" --no-html \
-    --set "world.maps=[$maps/$map.pgm]" --set travel.cost=geodesic --set eval.node_sets="$node_sets" \
+    --set "world.maps=[$maps/$map.pgm]" --set travel.cost=geodesic --set travel.known=truth --set eval.node_sets="$node_sets" \
     --set "policies=[$policies]"
 done
 # The same folds at 0.1 m per cell, as ROS map_server maps (YAML + PGM, unknown areas marked): each map
@@ -51,7 +51,7 @@ for map in intel aces csail; do
   [[ -f $out/${map}_0.1m/results.json ]] && continue
   python3 scripts/coarsen_map.py "$maps/$map.pgm" 0.05 2 "$out/maps_0.1/$map.yaml"
   "$bin" eval --split test --config configs/real2d_maps.yaml --out "$out/${map}_0.1m" --threads "$threads" --no-html \
-    --set "world.maps=[$out/maps_0.1/$map.yaml]" --set travel.cost=geodesic --set eval.node_sets="$node_sets" \
+    --set "world.maps=[$out/maps_0.1/$map.yaml]" --set travel.cost=geodesic --set travel.known=truth --set eval.node_sets="$node_sets" \
     --set "policies=[$policies]"
 done
 # The same three folds with travel planned on the robot's belief (travel.known: belief: occupied cells

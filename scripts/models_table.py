@@ -14,7 +14,7 @@ import sys
 HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel",
               "rear_side_entropy", "proximity_count"]
 TRAIN = {"real2d": "configs/real2d_train.yaml", "real2d_learner_rollouts": "configs/real2d_train.yaml"}
-SHARED_MAPS = "configs/real2d_maps.yaml with --set travel.cost=geodesic (the three shared SLAM maps)"
+SHARED_MAPS = "configs/real2d_maps.yaml with --set travel.cost=geodesic --set travel.known=truth (the three shared SLAM maps)"
 TEST = {"real2d": SHARED_MAPS, "real2d_learner_rollouts": SHARED_MAPS}
 
 

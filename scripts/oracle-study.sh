@@ -38,7 +38,7 @@ presets=(
   "room3d_construction_site|configs/room3d_construction_site.yaml||-"
 )
 if [[ $have_maps == 1 ]]; then
-  presets+=("real2d_maps_geodesic|configs/real2d_maps.yaml|travel.cost=geodesic|models/real2d.bin,models/real2d_learner_rollouts.bin"
+  presets+=("real2d_maps_geodesic|configs/real2d_maps.yaml|travel.cost=geodesic travel.known=truth|models/real2d.bin,models/real2d_learner_rollouts.bin"
             "real2d_maps_belief|configs/real2d_maps.yaml|travel.cost=geodesic travel.known=belief|models/real2d.bin,models/real2d_learner_rollouts.bin")
 fi
 
@@ -62,7 +62,8 @@ for g in parallel_lines periphery_blocks poisson_disks block_world; do
   gap "${g}_B400" "configs/paper2d_$g.yaml" --set eval.worlds=20 --set eval.node_sets=10 --set budget=400
 done
 if [[ $have_maps == 1 && $steps == *" 1 "* ]]; then
-  gap real2d_maps_geodesic configs/real2d_maps.yaml --set travel.cost=geodesic --set eval.node_sets=67
+  gap real2d_maps_geodesic configs/real2d_maps.yaml --set travel.cost=geodesic --set travel.known=truth \
+    --set eval.node_sets=67
 fi
 
 # 2. The planner sweep: name|oracle.exponents|oracle.local_search

@@ -33,7 +33,7 @@ if [[ -f ../shared/data/maps2d/intel.pgm ]]; then
   runs+=(dev_maps)
   [[ -f $out/dev_maps/results.json ]] ||
     "$bin" eval --config configs/real2d_maps.yaml --out "$out/dev_maps" --threads "$threads" --no-html \
-      --set travel.cost=geodesic --set "policies=[$policies]"
+      --set travel.cost=geodesic --set travel.known=truth --set "policies=[$policies]"
   # And as a robot drives there: routes planned on its own belief (travel.known: belief).
   runs+=(dev_maps_belief)
   [[ -f $out/dev_maps_belief/results.json ]] ||

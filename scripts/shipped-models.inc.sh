@@ -9,8 +9,8 @@ declare -A shipped_presets=(
   [paper2d_periphery_blocks]="configs/paper2d_periphery_blocks.yaml|configs/paper2d_periphery_blocks.yaml|"
   [paper2d_poisson_disks]="configs/paper2d_poisson_disks.yaml|configs/paper2d_poisson_disks.yaml|"
   [paper2d_block_world]="configs/paper2d_block_world.yaml|configs/paper2d_block_world.yaml|"
-  [real2d]="configs/real2d_train.yaml|configs/real2d_maps.yaml|travel.cost=geodesic|"
-  [real2d_learner_rollouts]="configs/real2d_train.yaml|configs/real2d_maps.yaml|travel.cost=geodesic|train.rollout=learner"
+  [real2d]="configs/real2d_train.yaml|configs/real2d_maps.yaml|travel.cost=geodesic travel.known=truth|"
+  [real2d_learner_rollouts]="configs/real2d_train.yaml|configs/real2d_maps.yaml|travel.cost=geodesic travel.known=truth|train.rollout=learner"
   [paper3d_office_desk]="configs/paper3d_office_desk.yaml|configs/paper3d_office_desk.yaml|"
 )
 # The order of models/README.md.

@@ -467,7 +467,22 @@ explore::ExperimentConfig read(const std::string& yaml) {
 
 TEST(BeliefTravel, ConfigKeys) {
   const std::string map = "world: {maps: [a.pgm], resolution: 0.05}\n";
-  EXPECT_EQ(read(map).episode.travel_known, explore::TravelKnown::Truth);
+  // A robot in a building it has not seen: belief by default with geodesic travel on imported maps and
+  // generated buildings; the paper's worlds and straight lines keep the truth.
+  EXPECT_EQ(read(map).episode.travel_known, explore::TravelKnown::Belief);
+  EXPECT_EQ(read(map + "travel: {known: truth}\n").episode.travel_known, explore::TravelKnown::Truth);
+  EXPECT_EQ(read(map + "travel: {cost: euclidean}\n").episode.travel_known, explore::TravelKnown::Truth);
+  EXPECT_EQ(read("world: {generator: floor_plan}\ntravel: {cost: geodesic}\n").episode.travel_known,
+            explore::TravelKnown::Belief);
+  EXPECT_EQ(read("world: {generator: floor_plan}\n").episode.travel_known, explore::TravelKnown::Truth);
+  EXPECT_EQ(read("world: {generator: block_world}\ntravel: {cost: geodesic}\n").episode.travel_known,
+            explore::TravelKnown::Truth);
+  explore_test::expect_input_error(
+      [&] {
+        read(map +
+             "policies: [random, hallucinating_oracle]\nhallucinating_oracle: {prior: configs/real2d_train.yaml}\n");
+      },
+      "belief is the default with geodesic travel on imported maps");
   EXPECT_EQ(read(map + "travel: {known: belief}\n").episode.travel_known, explore::TravelKnown::Belief);
   explore_test::expect_input_error([&] { read(map + "travel: {known: map}\n"); },
                                    "travel.known must be truth or belief");

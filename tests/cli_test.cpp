@@ -875,7 +875,8 @@ TEST(Cli, OracleGapMeasuresTheOracleAgainstTheExactOptimumOnAnyThreadCount) {
 TEST(CliProtocol, TheHallucinatingOracleOnMapsNeedsAPrior) {
   TempDir dir("cli_prior");
   explore_test::write_pgm_p5(dir.file("m.pgm"), block_map());
-  write_text(dir.file("c.yaml"), map_config(dir.file("m.pgm"), "policies: [hallucinating_oracle]\n"));
+  write_text(dir.file("c.yaml"),
+             map_config(dir.file("m.pgm"), "policies: [hallucinating_oracle]\ntravel: {known: truth}\n"));
   const CliResult r = run_cli(dir, "eval --config '" + dir.file("c.yaml") + "' --out '" + dir.file("o") + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.first_err_line().find("hallucinating_oracle.prior"), std::string::npos) << r.err;

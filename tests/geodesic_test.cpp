@@ -273,7 +273,7 @@ TEST(Geodesic, EvalOnAMapWithWallsRecordsGeodesicCostsAndReplaysThem) {
                            "world: {maps: ['" +
                                dir.file("map.pgm") +
                                "'], resolution: 0.5}\n"
-                               "eval: {node_sets: 3, snapshot_steps: [1]}\ntravel: {cost: geodesic}\n"
+                               "eval: {node_sets: 3, snapshot_steps: [1]}\ntravel: {cost: geodesic, known: truth}\n"
                                "policies: [unobserved_voxel, random, oracle]\n");
   ASSERT_EQ(explore_test::run_explore(
                 dir, "eval --config '" + dir.file("c.yaml") + "' --episodes --out '" + dir.file("geo") + "'"),

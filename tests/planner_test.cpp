@@ -63,7 +63,9 @@ TEST(Version, TheLibraryReportsTheVersionOfItsHeadersAndTheCli) {
 TEST(Planner, DrivenByScansOnAMapChoosesExactlyTheViewsEvalRecords) {
   TempDir dir("planner_eval");
   explore_test::write_floor_plan(dir.file("plan.pgm"));
-  write_text(dir.file("map.yaml"), map_config(dir.file("plan.pgm")));
+  // Straight-line travel, as the online planner measures it without belief travel (an imported map's
+  // default is geodesic travel on the belief).
+  write_text(dir.file("map.yaml"), map_config(dir.file("plan.pgm")) + "travel: {cost: euclidean}\n");
   // A small learned model, trained on generated worlds with the same budget and horizon.
   write_text(dir.file("train.yaml"),
              "seed: 11\nbudget: 30\nhorizon: 6\nnodes: 40\nsensor:\n  range: 6\n  rays: 48\n  fov_deg: 120\n"
@@ -74,12 +76,10 @@ TEST(Planner, DrivenByScansOnAMapChoosesExactlyTheViewsEvalRecords) {
       << read_text(dir.file("err.txt"));
   const std::string model = "explore:" + dir.file("t") + "/model.bin";
   const std::string run = dir.file("run");
-  // Straight-line travel, as the online planner measures it (an imported map's default is geodesic).
-  ASSERT_EQ(
-      run_explore(dir, "eval --config '" + dir.file("map.yaml") + "' --episodes --set travel.cost=euclidean --out '" +
-                           run + "' --set \"policies=[average_entropy,unobserved_voxel,proximity_count,random," +
-                           model + "]\""),
-      0)
+  ASSERT_EQ(run_explore(dir, "eval --config '" + dir.file("map.yaml") + "' --episodes --out '" + run +
+                                 "' --set \"policies=[average_entropy,unobserved_voxel,proximity_count,random," +
+                                 model + "]\""),
+            0)
       << read_text(dir.file("err.txt"));
 
   // The simulated robot's world: the map itself, as eval loads it.

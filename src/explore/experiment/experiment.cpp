@@ -329,7 +329,12 @@ ExperimentConfig read_experiment(ConfigTree& t) {
     c.travel = parse_travel_cost(
         t.get_string("travel.cost", travel_cost_name(imported ? TravelCost::Geodesic : TravelCost::Euclidean)),
         "travel.cost");
-    c.episode.travel_known = parse_travel_known(t.get_string("travel.known", "truth"), "travel.known");
+    // A robot in a building it does not know drives on its own map: belief by default on imported 2D
+    // maps and generated buildings when travel is geodesic; the paper's worlds keep the truth.
+    const bool building = c.world.from_files() ? imported && !c.world.volumetric() : c.world.generator.buildings();
+    const bool on_belief = building && c.travel == TravelCost::Geodesic;
+    c.episode.travel_known =
+        parse_travel_known(t.get_string("travel.known", on_belief ? "belief" : "truth"), "travel.known");
     c.episode.travel_inflation = t.get_double("travel.inflation", c.episode.travel_inflation);
     validate(c.episode);  // again, now with the travel keys
   } catch (const InputError& e) {
@@ -354,7 +359,8 @@ ExperimentConfig read_experiment(ConfigTree& t) {
       std::find(c.policies.begin(), c.policies.end(), "hallucinating_oracle") != c.policies.end())
     throw InputError(t.where("travel.known") +
                      ": belief is not supported with hallucinating_oracle, which plans its "
-                     "routes on the true floor plan; drop it from policies or use travel.known: truth");
+                     "routes on the true floor plan; drop it from policies or use travel.known: truth (belief is the "
+                     "default with geodesic travel on imported maps and generated buildings)");
   read_sensor(t, c);
   read_start_and_views(t, c);
   c.node_sets = t.get_int("eval.node_sets", c.node_sets);

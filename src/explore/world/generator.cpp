@@ -45,7 +45,8 @@ const std::vector<GeneratorKind>& generator_kinds() {
        "a building: rooms along corridors, doors, furniture, Outside beyond the walls",
        2,
        {900, 900, 1, 0.05},
-       make_floor_plan_params},
+       make_floor_plan_params,
+       true},
       {"office_desk",
        "a desk with a monitor, lamp, clutter and a chair",
        3,
@@ -243,6 +244,12 @@ std::string GeneratorMixture::name() const {
   std::string n;
   for (const auto& g : generators) n += (n.empty() ? "" : "+") + g.name();
   return n;
+}
+
+bool GeneratorMixture::buildings() const {
+  for (const auto& g : generators)
+    if (!g.kind().building) return false;
+  return true;
 }
 
 GeneratorConfig GeneratorMixture::draw(std::uint64_t seed) const {

@@ -62,6 +62,9 @@ struct GeneratorKind {
   int dims = 2;             ///< 2 or 3
   GridDefaults grid;        ///< the world.width/height/depth/resolution defaults
   std::unique_ptr<GeneratorParams> (*make_params)();  ///< the parameters' defaults
+  /// A building a robot explores (floor_plan): with geodesic travel, travel.known defaults to belief,
+  /// as on imported maps.
+  bool building = false;
 };
 
 /// Every generator, in registration order (the 2D ones first).
@@ -127,6 +130,8 @@ struct GeneratorMixture {
   bool single() const { return generators.size() == 1 && resolutions.empty(); }
   /// "floor_plan", or "floor_plan+block_world" for a mixture of generators.
   std::string name() const;
+  /// Every generator of the mixture draws buildings (GeneratorKind::building).
+  bool buildings() const;
   /// The generator and grid of the world drawn with `seed`.
   GeneratorConfig draw(std::uint64_t seed) const;
 };
