@@ -13,7 +13,8 @@ struct EpisodeConfig {
   BeliefConfig belief;
   /// travel.known: what geodesic travel is planned on. Truth: the instance's distance table. Belief: the
   /// robot's belief (Episode::travel_cost), driven and replanned by Episode::apply; needs an instance
-  /// with geodesic distances (they say which nodes can be reached at all).
+  /// with geodesic distances (they say which nodes can be reached at all). A config file's default is
+  /// Belief with geodesic travel on imported 2D maps and generated buildings (read_experiment).
   TravelKnown travel_known = TravelKnown::Truth;
   /// travel.inflation (metres, geodesic travel on 2D maps): the robot's footprint radius. Nodes are drawn
   /// only where the robot fits (no obstacle within this radius, centre to centre) and the truth's
