@@ -65,21 +65,33 @@ TEST(BeliefTravel, CellCostsAndRoutesEqualAHeapDijkstraOnRandomMasks) {
   }
 }
 
+/// A width x height plane (dims 2) or width x height x depth block (dims 3) of 0.1 m cells.
+explore::GridGeometry small_grid(int dims, int width, int height, int depth) {
+  explore::GridGeometry g;
+  g.width = width;
+  g.height = height;
+  g.depth = dims == 3 ? depth : 1;
+  g.dims = dims;
+  g.resolution = 0.1;
+  return g;
+}
+
+/// Every cell index of `g`, in order.
+std::vector<std::uint32_t> every_cell(const explore::GridGeometry& g) {
+  std::vector<std::uint32_t> cells(g.size());
+  for (std::uint32_t c = 0; c < g.size(); ++c) cells[c] = c;
+  return cells;
+}
+
 TEST(BeliefTravel, ChangingCellsOneByOneEqualsBuildingTheGridAfresh) {
   // Cells opened and closed one at a time give the same costs as a grid built from the final mask, on
   // a plane and in voxels, searched again after each change (each search resets the last one's cells).
   explore::Rng rng(5);
   for (int dims : {2, 3}) {
-    explore::GridGeometry g;
-    g.width = 14;
-    g.height = 11;
-    g.depth = dims == 3 ? 6 : 1;
-    g.dims = dims;
-    g.resolution = 0.1;
+    const explore::GridGeometry g = small_grid(dims, 14, 11, 6);
     std::vector<std::uint8_t> open(g.size(), 1);
     explore::TravelGrid grid(g, open);
-    std::vector<std::uint32_t> to(g.size());
-    for (std::uint32_t c = 0; c < g.size(); ++c) to[c] = c;
+    const std::vector<std::uint32_t> to = every_cell(g);
     for (int change = 0; change < 60; ++change) {
       const auto c = static_cast<std::uint32_t>(rng.index(g.size()));
       open[c] = rng.uniform() < 0.6 ? 0 : 1;
@@ -98,17 +110,11 @@ TEST(BeliefTravel, InflatedCellsMarkedOneByOneEqualBuildingTheGridAfresh) {
   // mask, on a plane and in voxels; and an open cell is never within the radius of an untraversable one.
   explore::Rng rng(7);
   for (int dims : {2, 3}) {
-    explore::GridGeometry g;
-    g.width = 16;
-    g.height = 13;
-    g.depth = dims == 3 ? 7 : 1;
-    g.dims = dims;
-    g.resolution = 0.1;
+    const explore::GridGeometry g = small_grid(dims, 16, 13, 7);
     const double inflation = 0.25;  // 2.5 cells: a disc of radius 2 cells around each
     std::vector<std::uint8_t> traversable(g.size(), 1);
     explore::TravelGrid grid(g, traversable, inflation);
-    std::vector<std::uint32_t> to(g.size());
-    for (std::uint32_t c = 0; c < g.size(); ++c) to[c] = c;
+    const std::vector<std::uint32_t> to = every_cell(g);
     for (int change = 0; change < 40; ++change) {
       const auto c = static_cast<std::uint32_t>(rng.index(g.size()));
       traversable[c] = rng.uniform() < 0.7 ? 0 : 1;

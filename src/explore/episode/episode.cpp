@@ -191,13 +191,8 @@ double Episode::drive_to(int a) {
       bool clear = true;
       for (std::uint32_t c : passed) clear &= truth.cells[c] == CellState::Free;
       // The robot's footprint (travel.inflation) at the next cell must be clear of the truth as well.
-      const auto footprint_blocked = [&](std::uint32_t c, int dx, int dy, int dz) {
-        int x, y, z;
-        g.coords(c, x, y, z);
-        return g.contains(x + dx, y + dy, z + dz) && truth.cells[g.index(x + dx, y + dy, z + dz)] != CellState::Free;
-      };
-      for (std::size_t o = 1; o < footprint.size() && clear; ++o)
-        clear = !footprint_blocked(cells[k], footprint[o][0], footprint[o][1], footprint[o][2]);
+      if (footprint.size() > 1)
+        for_each_in_disc(g, cells[k], footprint, [&](std::uint32_t c) { clear &= truth.cells[c] == CellState::Free; });
       if (clear) {
         if ((driven + length) * g.resolution > left) break;  // the budget ends before the next cell
         driven += length;
@@ -218,13 +213,10 @@ double Episode::drive_to(int a) {
             }
       // With a footprint: also what it touched around the next cell (farther than the radius from where
       // it is, which was clear, so the robot's own cell stays open).
-      for (std::size_t o = 1; o < footprint.size(); ++o)
-        if (footprint_blocked(cells[k], footprint[o][0], footprint[o][1], footprint[o][2])) {
-          int x, y, z;
-          g.coords(cells[k], x, y, z);
-          const std::uint32_t c = g.index(x + footprint[o][0], y + footprint[o][1], z + footprint[o][2]);
-          blocked_[c] = 1, travel_grid_->set_traversable(c, false);
-        }
+      if (footprint.size() > 1)
+        for_each_in_disc(g, cells[k], footprint, [&](std::uint32_t c) {
+          if (truth.cells[c] != CellState::Free) blocked_[c] = 1, travel_grid_->set_traversable(c, false);
+        });
       bumped = true;
     }
     if (!bumped) {

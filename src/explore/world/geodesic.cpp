@@ -378,15 +378,11 @@ struct TravelGrid::Impl {
   /// for each cell whose count reaches or leaves 0.
   template <class F>
   void spread(std::uint32_t cell, int by, const F& open_changed) {
-    int cx, cy, cz;
-    geometry.coords(cell, cx, cy, cz);
-    for (const auto& o : disc) {
-      if (!geometry.contains(cx + o[0], cy + o[1], cz + o[2])) continue;
-      const std::uint32_t n = geometry.index(cx + o[0], cy + o[1], cz + o[2]);
+    for_each_in_disc(geometry, cell, disc, [&](std::uint32_t n) {
       const std::uint32_t before = near[n];
       near[n] = static_cast<std::uint32_t>(static_cast<std::int64_t>(before) + by);
       if ((before == 0) != (near[n] == 0)) open_changed(n, near[n] == 0);
-    }
+    });
   }
 
   std::size_t padded(std::uint32_t cell) const {
@@ -413,16 +409,11 @@ TravelGrid::TravelGrid(const GridGeometry& geometry) : impl_(std::make_unique<Im
   impl_->search.target.assign(impl_->grid.free.size(), 0);
 }
 
-// Not delegating to the constructor above: that would build the padded grid twice, a full pass over a
-// large map that an online planner's first decision pays for.
+// The inflated constructor with radius 0, which builds the padded grid once (delegating to the
+// all-closed one above would build it twice, a full pass over a large map that an online planner's
+// first decision pays for).
 TravelGrid::TravelGrid(const GridGeometry& geometry, const std::vector<std::uint8_t>& traversable)
-    : impl_(std::make_unique<Impl>()) {
-  if (traversable.size() != geometry.size()) throw std::logic_error("TravelGrid: one byte per cell expected");
-  impl_->geometry = geometry;
-  impl_->grid =
-      padded_cells(geometry, [&](int cx, int cy, int cz) { return traversable[geometry.index(cx, cy, cz)] != 0; });
-  impl_->search.target.assign(impl_->grid.free.size(), 0);
-}
+    : TravelGrid(geometry, traversable, 0.0) {}
 
 std::vector<std::array<int, 3>> inflation_disc(const GridGeometry& geometry, double inflation) {
   std::vector<std::array<int, 3>> disc = {{0, 0, 0}};
@@ -440,16 +431,11 @@ World inflate_obstacles(const World& world, double inflation) {
   World out = world;
   const GridGeometry& g = world.geometry;
   const std::vector<std::array<int, 3>> disc = inflation_disc(g, inflation);
-  for (std::uint32_t c = 0; c < world.cells.size(); ++c) {
-    if (world.cells[c] == CellState::Free) continue;
-    int cx, cy, cz;
-    g.coords(c, cx, cy, cz);
-    for (const auto& o : disc)
-      if (g.contains(cx + o[0], cy + o[1], cz + o[2])) {
-        CellState& n = out.cells[g.index(cx + o[0], cy + o[1], cz + o[2])];
-        if (n == CellState::Free) n = CellState::Occupied;
-      }
-  }
+  for (std::uint32_t c = 0; c < world.cells.size(); ++c)
+    if (world.cells[c] != CellState::Free)
+      for_each_in_disc(g, c, disc, [&](std::uint32_t n) {
+        if (out.cells[n] == CellState::Free) out.cells[n] = CellState::Occupied;
+      });
   return out;
 }
 
@@ -518,13 +504,9 @@ class LeaveTheBand {
                const std::vector<std::uint8_t>& traversable, std::uint32_t from)
       : grid_(grid) {
     if (disc.empty() || grid.open(from)) return;
-    int cx, cy, cz;
-    g.coords(from, cx, cy, cz);
-    for (const auto& o : disc) {
-      if (!g.contains(cx + o[0], cy + o[1], cz + o[2])) continue;
-      const std::uint32_t c = g.index(cx + o[0], cy + o[1], cz + o[2]);
+    for_each_in_disc(g, from, disc, [&](std::uint32_t c) {
       if (traversable[c] && !grid.open(c)) grid.set_open(c, true), opened_.push_back(c);
-    }
+    });
   }
   ~LeaveTheBand() {
     for (std::uint32_t c : opened_) grid_.set_open(c, false);

@@ -36,6 +36,16 @@ std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b
 /// cell itself first; just {0, 0, 0} when the radius reaches no other cell. dz is 0 on a plane.
 std::vector<std::array<int, 3>> inflation_disc(const GridGeometry& geometry, double inflation);
 
+/// Calls f(n) for every cell n of `geometry` at an offset of `disc` from `cell` that lies in the grid.
+template <class F>
+void for_each_in_disc(const GridGeometry& geometry, std::uint32_t cell, const std::vector<std::array<int, 3>>& disc,
+                      const F& f) {
+  int cx, cy, cz;
+  geometry.coords(cell, cx, cy, cz);
+  for (const auto& o : disc)
+    if (geometry.contains(cx + o[0], cy + o[1], cz + o[2])) f(geometry.index(cx + o[0], cy + o[1], cz + o[2]));
+}
+
 /// The world as a robot of radius `inflation` metres can drive it (travel.inflation): a copy whose Free
 /// cells with a non-Free cell (an obstacle, or Outside) within that radius, centre to centre, are
 /// Occupied. The poses such a robot can stand at are its Free cells. Cost: one pass over the non-Free
