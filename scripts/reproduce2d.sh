@@ -7,7 +7,8 @@
 # ExpLOre (the presets' learner: every feasible action's advantage, boosted trees) it trains the
 # paper's Algorithm 1 as printed (one action per sampled state, its raw Q from the re-planning
 # oracle's roll-out, a random forest; its iteration chosen on the validation stream like every model)
-# and evaluates both in the same test look. Interrupted runs resume.
+# and evaluates both in the same test look. Interrupted runs resume (a training from its checkpoint, an
+# evaluation from the instances it finished: explore eval keeps them in OUT/eval_checkpoint).
 # Usage: scripts/reproduce2d.sh [OUT_DIR]   (default out/reproduction; about 15 minutes per dataset
 # on 2 cores at the paper's N = 100). REPRO_ITERATIONS=K trains new runs with N = K instead (a shorter
 # study; the tables then say so through training.json). Finished trainings and evaluations are kept.

@@ -17,8 +17,11 @@ struct EvaluationOptions {
   std::vector<std::string> overrides;  ///< KEY=VALUE, as --set
   int threads = -1;                    ///< −1: the configuration's `threads`; 0 = all cores
   std::string split = "dev";           ///< "dev" (make choices here) or "test" (final numbers, once)
-  std::string out_dir;                 ///< where results.json, curves, snapshots and report.md go; empty: nowhere
-  bool episodes = false;               ///< also write out_dir/episodes.jsonl (explore replay reads it)
+  /// where results.json, curves, snapshots and report.md go; empty: nowhere. While the evaluation runs,
+  /// out_dir/eval_checkpoint keeps each finished instance, so that a run interrupted and started again
+  /// resumes (the same results, bit for bit; docs/CONFIG.md, "Evaluation"); it is removed at the end.
+  std::string out_dir;
+  bool episodes = false;  ///< also write out_dir/episodes.jsonl (explore replay reads it)
   /// split "test" with an out_dir: the log that records each test evaluation (time, commit, config
   /// hash, policies); results.json and report.md say how many times this config's test split has been
   /// evaluated. Empty = test_looks.jsonl in out_dir's parent.

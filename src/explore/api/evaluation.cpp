@@ -1,7 +1,10 @@
 #include "explore/evaluation.h"
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 
+#include "explore/core/checked_file.h"
 #include "explore/core/cluster.h"
 #include "explore/core/error.h"
 #include "explore/core/files.h"
@@ -14,8 +17,33 @@
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
 #include "explore/learn/trainer.h"
+#include "explore/version.h"
 
 namespace explore {
+
+namespace {
+
+// What an evaluation's kept instances must have been made with: the resolved configuration (but the
+// thread count, which changes no result), the version and commit of the build, and the bytes of every
+// file it reads besides the worlds (each explore:MODEL, the hallucinating oracle's prior config).
+std::string evaluation_fingerprint(const nlohmann::json& resolved, const ExperimentConfig& config) {
+  nlohmann::json problem = resolved;
+  problem.erase("threads");
+  std::string text = problem.dump() + "\n" + EXPLORE_VERSION_STRING + "\n" + build_commit();
+  auto add_file = [&](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text += "\n" + path + " " + std::to_string(fnv1a64(bytes));
+  };
+  for (const std::string& p : config.policies)
+    if (p.rfind("explore:", 0) == 0) add_file(p.substr(8));
+  if (!config.prior.file.empty()) add_file(config.prior.file);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(text)));
+  return hex;
+}
+
+}  // namespace
 
 EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   ConfigTree tree = ConfigTree::load(o.config_path, o.overrides);
@@ -28,18 +56,23 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   tree.check_unknown_keys();
   if (o.episodes && o.out_dir.empty()) throw InputError("--episodes: needs an output directory");
   if (Cluster::root() && !o.out_dir.empty()) ensure_directory(o.out_dir);
+  const EvalCheckpoint checkpoint = o.out_dir.empty() ? EvalCheckpoint{}
+                                                      : EvalCheckpoint(o.out_dir + "/eval_checkpoint",
+                                                                       evaluation_fingerprint(tree.resolved(), config));
   if (o.on_start) {
-    char line[200];
-    std::snprintf(line, sizeof line, "%s split, %d instances x %zu policies, T = %d, B = %g, |A| = %d", o.split.c_str(),
-                  config.instance_count(), config.policies.size(), config.episode.horizon, config.episode.budget,
-                  config.nodes);
+    char line[260];
+    const std::size_t kept = checkpoint.count(static_cast<std::size_t>(config.instance_count()));
+    std::snprintf(
+        line, sizeof line, "%s split, %d instances x %zu policies, T = %d, B = %g, |A| = %d%s", o.split.c_str(),
+        config.instance_count(), config.policies.size(), config.episode.horizon, config.episode.budget, config.nodes,
+        kept ? (", resuming: " + std::to_string(kept) + " finished earlier (" + checkpoint.dir() + ")").c_str() : "");
     o.on_start(line);
   }
   const bool test_look = o.split == "test" && !o.out_dir.empty();
   const std::string test_log = o.test_log.empty() ? default_test_log(o.out_dir) : o.test_log;
   if (test_look && Cluster::root())
     count_test_looks(test_log, tree.resolved());  // a damaged log: refused before the run
-  const Evaluation eval = evaluate(config, o.progress);
+  const Evaluation eval = evaluate(config, o.progress, checkpoint);
   EvaluationOutcome out;
   out.root = Cluster::root();
   if (!out.root) return out;
@@ -63,6 +96,7 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
     out.html_skipped = html.skipped;
     out.html_largest_episode_bytes = html.largest_episode_bytes;
   }
+  checkpoint.remove();  // everything it held is in the results now
   for (const PolicyEvaluation& p : eval.policies) {
     PolicyOutcome r{p.name, p.final.mean, p.final.low, p.final.high, {}};
     for (const auto& e : p.episodes) r.final_per_instance.push_back(e.empty() ? 0.0 : e.back());

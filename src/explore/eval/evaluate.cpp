@@ -1,6 +1,7 @@
 #include "explore/eval/evaluate.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 
@@ -101,7 +102,8 @@ std::uint64_t episode_seed(const ExperimentConfig& c, std::size_t i, const std::
   return derive_seed(stream_episode_seed(c.seed, c.split, i), policy);
 }
 
-Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::size_t, std::size_t)>& progress) {
+Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::size_t, std::size_t)>& progress,
+                    const EvalCheckpoint& checkpoint) {
   const auto t0 = std::chrono::steady_clock::now();
   Evaluation out;
   out.threads = resolve_threads(c.threads);
@@ -118,10 +120,15 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
   // One work unit per instance, spread over the MPI ranks (if any) and their threads; each unit's
   // results travel as bytes and are decoded in instance order on every rank.
   std::shared_ptr<const ProblemInstance> snapshot;
+  std::atomic<std::size_t> resumed{0};
   const std::size_t mine = (n + Cluster::size() - 1 - Cluster::rank()) / Cluster::size();
   const auto payloads = Cluster::map_all(
       n, out.threads,
       [&](std::size_t i) {
+        if (auto kept = checkpoint.load(i)) {
+          ++resumed;
+          return std::move(*kept);
+        }
         const std::size_t w = i / c.node_sets, k = i % c.node_sets;
         auto shared = std::make_shared<const ProblemInstance>(build_eval_instance(c, worlds[w], w, k));
         const ProblemInstance& inst = *shared;
@@ -133,7 +140,10 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
                                     snap ? c.snapshot_steps : std::vector<int>{});
         }
         if (snap) snapshot = shared;
-        return encode_unit(InstanceRecord{w, k, inst.label, inst.nodes, inst.coverable, inst.object_count()}, episodes);
+        std::string bytes =
+            encode_unit(InstanceRecord{w, k, inst.label, inst.nodes, inst.coverable, inst.object_count()}, episodes);
+        checkpoint.store(i, bytes);
+        return bytes;
       },
       [&](std::size_t done) {
         if (progress) progress(done, mine);
@@ -172,6 +182,7 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
     out.policies.push_back(std::move(pe));
   }
   out.coverable_fraction = mean_ci95(coverable);
+  out.resumed = resumed.load();
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

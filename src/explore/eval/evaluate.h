@@ -8,6 +8,7 @@
 #include "explore/core/stats.h"
 #include "explore/episode/episode.h"
 #include "explore/episode/instance.h"
+#include "explore/eval/eval_checkpoint.h"
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/instances.h"
 #include "explore/world/grid.h"
@@ -49,6 +50,7 @@ struct Evaluation {
   MeanCI coverable_fraction;                                 ///< F(V) / all object cells, over instances
   double wall_seconds = 0.0;
   int threads = 1;
+  std::size_t resumed = 0;  ///< instances read from the checkpoint instead of run (on this rank)
 };
 
 /// The seed of policy `policy`'s episode on instance i of the configuration's split.
@@ -57,7 +59,9 @@ std::uint64_t episode_seed(const ExperimentConfig& config, std::size_t instance,
 /// The instance list is worlds × node sets (instance i = world i / node_sets, node set i % node_sets).
 /// Instances run in parallel on config.threads threads; every random choice derives from config.seed
 /// and the instance index, so results do not depend on the thread count. `progress(done, total)` is
-/// called after each instance.
-Evaluation evaluate(const ExperimentConfig& config, const std::function<void(std::size_t, std::size_t)>& progress = {});
+/// called after each instance. With an active `checkpoint`, each finished instance is kept there and
+/// the instances it already holds are read instead of run (the same results, bit for bit).
+Evaluation evaluate(const ExperimentConfig& config, const std::function<void(std::size_t, std::size_t)>& progress = {},
+                    const EvalCheckpoint& checkpoint = {});
 
 }  // namespace explore
