@@ -4,7 +4,7 @@
 // voxels before it, and a search() per voxel. Same belief (copied voxel by voxel into the OcTree as
 // log-odds), same views, same camera, one process. Prints a Markdown table: times, their ratio, and
 // how far the values agree. Usage: explore_bench_octomap_reference [geb079.bt]
-// (default: Debian's /usr/share/doc/liboctomap-dev/examples/data/geb079.bt). Figures: docs/PERFORMANCE.md.
+// (default: Debian's /usr/share/doc/liboctomap-dev/examples/data/geb079.bt). What it showed: docs/PERFORMANCE.md.
 #include <octomap/OcTree.h>
 
 #include <algorithm>

@@ -15,14 +15,23 @@ A ratio table compares a walk with the memory stream in each of several records:
     ...
     <!-- /bench-ratio -->
 one row per record: the walk's and the stream's median steps per second (counters steps_per_s and
-steps_per_s_at_13B) and how many times faster the stream is."""
+steps_per_s_at_13B) and how many times faster the stream is.
+
+A script table is what a committed table script prints from a committed file:
+    <!-- bench-script script="scripts/NAME.py" args="docs/perf/FILE.jsonl" -->
+    ...
+    <!-- /bench-script -->
+`--update` runs the script (a Python file directly under scripts/, with this interpreter, from the current
+directory, args split on spaces) and puts what it prints between the markers."""
 import json
 import re
 import statistics
+import subprocess
 import sys
 
 MARK = re.compile(r'<!-- bench-table record="([^"]+)"(?: filter="([^"]*)")? -->\n.*?<!-- /bench-table -->', re.S)
 RATIO = re.compile(r'<!-- bench-ratio records="([^"]+)" walk="([^"]+)" stream="([^"]+)" -->\n.*?<!-- /bench-ratio -->', re.S)
+SCRIPT = re.compile(r'<!-- bench-script script="([^"]+)"(?: args="([^"]*)")? -->\n.*?<!-- /bench-script -->', re.S)
 
 
 def fmt_time(value, unit):
@@ -98,6 +107,15 @@ def ratio_table(paths, walk, stream):
     return "\n".join(lines)
 
 
+def script_table(script, args):
+    if not re.fullmatch(r"scripts/[\w.-]+\.py", script):
+        sys.exit(f"bench_table: {script}: a script table names a Python file directly under scripts/")
+    run = subprocess.run([sys.executable, script, *args.split()], capture_output=True, text=True)
+    if run.returncode != 0:
+        sys.exit(f"bench_table: {script} {args}: failed ({run.stderr.strip()})")
+    return run.stdout.rstrip("\n")
+
+
 def update(md_path):
     with open(md_path) as f:
         text = f.read()
@@ -110,8 +128,14 @@ def update(md_path):
         head = m.group(0).split("\n", 1)[0]
         return f"{head}\n{ratio_table(m.group(1), m.group(2), m.group(3))}\n<!-- /bench-ratio -->"
 
+    def render_script(m):
+        head = m.group(0).split("\n", 1)[0]
+        return f"{head}\n{script_table(m.group(1), m.group(2) or '')}\n<!-- /bench-script -->"
+
     new, n = MARK.subn(render, text)
     new, k = RATIO.subn(render_ratio, new)
+    n += k
+    new, k = SCRIPT.subn(render_script, new)
     n += k
     with open(md_path, "w") as f:
         f.write(new)

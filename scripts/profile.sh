@@ -5,7 +5,8 @@
 # The paper-scale presets are configs/paper2d_periphery_blocks.yaml and configs/paper3d_office_desk.yaml;
 # the runs here keep their world, sensor, T, B and |A| and shorten N (and, under callgrind, the number of
 # instances and points) so that they finish in minutes. Prints a Markdown table (scripts/profile_table.py);
-# the raw profiles stay in .cache/profile/. Figures: docs/PERFORMANCE.md.
+# the raw profiles stay in .cache/profile/. The tables are not kept; docs/PERFORMANCE.md ("End-to-end
+# profile of training") says what they showed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tool=${1:?usage: scripts/profile.sh perf|callgrind 2d|3d}

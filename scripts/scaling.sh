@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # How evaluation time and memory grow with map size, number of nodes, sensor rays and horizon (2D),
 # and with camera rays (3D): one factor at a time around a base setting, three or more sizes each.
-# Prints Markdown tables (wall seconds and peak resident memory from /usr/bin/time). Figures in
-# docs/PERFORMANCE.md. Usage: scripts/scaling.sh [THREADS] (default 2).
+# Prints Markdown tables (wall seconds and peak resident memory from /usr/bin/time); none is kept, and
+# docs/PERFORMANCE.md ("Scaling with problem size") says what they showed. Usage: scripts/scaling.sh [THREADS] (default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=./build/explore

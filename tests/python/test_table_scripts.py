@@ -1,4 +1,4 @@
-"""The generated-table scripts behind docs/baselines/, docs/oracle/ and docs/learning/ (scripts/lambda_table.py,
+"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/lambda_table.py, bench_table.py, ablation_table.py,
 frontier_table.py, oracle_table.py, label_planner_table.py, lomo_table.py, belief_travel_table.py, hallucination_table.py) on small
 results.json files made here: the λ and the frontier scales chosen are the dev mean's argmax, a preset block
 is replaced, not appended twice, the ceiling verdict follows the issue's rule, time records are read as
@@ -214,3 +214,38 @@ def test_the_tables_heuristics_are_the_registrys():
     sys.path.insert(0, SCRIPTS)
     from models_table import HEURISTICS as tables
     assert tables == listed == HEURISTICS
+
+
+def test_bench_table_pastes_a_committed_scripts_table_and_refuses_other_scripts(tmp_path):
+    page = tmp_path / "page.md"
+    block = ('<!-- bench-script script="scripts/python_env_table.py" args="docs/perf/python_env.jsonl" -->\n'
+             "stale\n<!-- /bench-script -->\n")
+    page.write_text("# Page\n\n" + block)
+    run(os.path.join(SCRIPTS, "bench_table.py"), "--update", str(page))
+    once = page.read_text()
+    expected = run(os.path.join(SCRIPTS, "python_env_table.py"), "docs/perf/python_env.jsonl").rstrip("\n")
+    assert "stale" not in once and expected in once and once.endswith("<!-- /bench-script -->\n")
+    run(os.path.join(SCRIPTS, "bench_table.py"), "--update", str(page))
+    assert page.read_text() == once  # a second update changes nothing
+    page.write_text(block.replace("scripts/python_env_table.py", "/tmp/elsewhere.py"))
+    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "bench_table.py"), "--update", str(page)],
+                       capture_output=True, text=True, cwd=SOURCE)
+    assert r.returncode != 0 and "directly under scripts/" in (r.stderr + r.stdout)
+
+
+def test_ablation_table_compares_with_the_best_baseline_frontier_included_and_names_its_commit(tmp_path):
+    out = tmp_path / "ablate"
+    models = {v: f"explore:{out}/{v}/train/model.bin" for v in ("preset", "states")}
+    finals = {"average_entropy": [0.20, 0.22], "frontier_cost": [0.25, 0.27], models["preset"]: [0.30, 0.32],
+              models["states"]: [0.28, 0.29]}
+    write_results(str(out / "dev"), "dev", finals, config={"budget": 150, "eval": {"worlds": 2, "node_sets": 1}})
+    doc = json.loads((out / "dev" / "results.json").read_text())
+    for p in doc["policies"].values():
+        p["per_step"] = [0.1] * 30
+        p["mean_path_length"] = 100.0
+    (out / "dev" / "results.json").write_text(json.dumps(doc))
+    (out / "commit").write_text("0123456789ab\n")
+    table = run(os.path.join(SCRIPTS, "ablation_table.py"), "--kind", "learner", str(out), "preset", "states")
+    assert "at commit 0123456789ab" in table and "vs frontier_cost (best baseline)" in table
+    assert "| preset | 0.3100 [0.3000, 0.3200] | - | +0.0500" in table
+    assert "| states | 0.2850" in table and "| frontier_cost | 0.2600 |" in table

@@ -93,7 +93,7 @@ TrainContext make_train_context(const ExperimentConfig& experiment, const TrainC
   std::vector<std::shared_ptr<const World>> worlds = train_worlds;
   worlds.insert(worlds.end(), validation_worlds.begin(), validation_worlds.end());
   require_memory_for_episodes(worlds, static_cast<std::size_t>(threads), 0, "train");
-  // Training keeps every instance, and their views dominate its memory (3D: about 34 MB per desk of 50
+  // Training keeps every instance, and their views dominate its memory (3D: about 33 MB per desk of 50
   // views, docs/PERFORMANCE.md): the first instance tells what all of them will need.
   ctx.train_instances.push_back(node_set_instance(experiment, Stream::Train, train_worlds[0], 0, 0, "train "));
   const std::size_t count = train_worlds.size() * static_cast<std::size_t>(train.node_sets) +

@@ -36,8 +36,8 @@ struct HallucinationSettings {
   /// hallucinating_oracle.posterior: composite, chosen on the dev split of the four 2D paper presets
   /// (docs/reproduction/hallucination.md: above reweight on parallel_lines, level on the other three).
   Posterior posterior = Posterior::Composite;
-  /// K: prior worlds in the pool. With 64, a decision on the 2D paper preset takes 0.16-0.30 s on 2
-  /// threads (docs/PERFORMANCE.md) and the posterior still has several worlds to spread over early on.
+  /// K: prior worlds in the pool. With 64 the posterior still has several worlds to spread over early on;
+  /// a decision's cost grows with K (docs/PERFORMANCE.md, "The hallucinating oracle").
   int pool_size = 64;
   /// ε (reweight only): probability that one cell of a recorded ray disagrees with a pool world (a free cell crossed
   /// where the world has an object, or a hit where it has none). It keeps every log-weight finite; 0.05

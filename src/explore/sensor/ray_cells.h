@@ -3,8 +3,8 @@
 // traversal, which steps to a face neighbour each time, so a view takes only a few distinct index
 // steps (3D: six, ±1, ±width, ±width·height; 2D: four). After its first cell, each cell of a ray is
 // stored as one byte naming its step from the cell before: 1 byte per cell instead of a 4-byte index.
-// 3D training keeps 5,400 views of about 555,000 cells each, and their indices were four fifths of its
-// memory (docs/PERFORMANCE.md, "3D training at the paper's scale").
+// 3D training keeps 5,400 views of about 555,000 cells each, and their ray cells are most of each view's
+// bytes (docs/PERFORMANCE.md, "3D training at the paper's scale").
 #include <array>
 #include <cstddef>
 #include <cstdint>
