@@ -1,31 +1,36 @@
 #!/usr/bin/env bash
-# The learner ablation of docs/LEARNING.md ("What is fitted: objective, subsampling, selection"):
-# ExpLOre trained on generated buildings (configs/real2d_floorplan_train.yaml, with geodesic travel as
-# on the real maps) with each variant below, then every model and every heuristic evaluated together
-# on the dev stream of floor plans (10 worlds x 4 node sets), so that all differences are paired on the
-# same instances. The real maps are never used here.
+# The learner ablation of docs/LEARNING.md ("What is fitted, and who rolls out"): the real-map preset
+# configs/real2d_train.yaml (generated buildings, geodesic travel on the true floor plan, its tuned
+# baselines) trained with each variant below, then every model, every heuristic and both frontier
+# baselines evaluated together on the preset's dev stream (10 worlds x 4 node sets), so that all
+# differences are paired on the same instances. Training validates on its own stream, disjoint from
+# dev; the real maps are never used here.
 #   scripts/ablate-learner.sh [OUT_DIR=out/ablate-learner]
 # Writes OUT_DIR/VARIANT/train (model, training.json), OUT_DIR/dev/results.json and
 # docs/learning/learner.md (scripts/ablation_table.py). A finished training is reused; EXPLORE_BIN
-# runs a fixed copy of the binary; THREADS (default: all cores) is passed to train and eval.
+# runs a fixed copy of the binary (OUT_DIR/commit records the commit it was built from); THREADS
+# (default: all cores) is passed to train and eval.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/ablate-learner}
 bin=${EXPLORE_BIN:-./build/explore}
 threads=${THREADS:-0}
-config=configs/real2d_floorplan_train.yaml
-common=(--set travel.cost=geodesic --set travel.known=truth --threads "$threads")
+config=configs/real2d_train.yaml
+common=(--threads "$threads")
+# Each variant's keys on top of the preset (oracle roll-outs, 8 random actions per state, pairwise).
 declare -A variants=(
-  [advantage]=""
-  [pairwise]="train.boost.objective=pairwise"
-  [advantage_states]="train.subsample=states"
-  [pairwise_states]="train.boost.objective=pairwise train.subsample=states"
-  [advantage_60]="train.iterations=60"
-  [pairwise_60]="train.boost.objective=pairwise train.iterations=60"
-  [learner_rollout]="train.boost.objective=pairwise train.query_all_actions=false train.actions_per_state=8 train.rollout=learner"
+  [preset]=""
+  [squared_error]="train.boost.objective=squared_error"
+  [states]="train.subsample=states"
+  [iterations_60]="train.iterations=60"
+  [learner_rollout]="train.rollout=learner"
 )
-order=(advantage pairwise advantage_states pairwise_states advantage_60 pairwise_60 learner_rollout)
-policies="$($bin policies --kind heuristic --comma),random"
+# Labelling every feasible action (train.query_all_actions: true, the paper presets' learner) is left out
+# here: at |A| = 300 it took 137 s an iteration on 2 cores against about 8 s, an hour per variant.
+order=(preset squared_error states iterations_60 learner_rollout)
+mkdir -p "$out"
+[[ -f $out/commit ]] || git rev-parse --short=12 HEAD > "$out/commit"
+policies="$($bin policies --kind heuristic --comma),frontier_nearest,frontier_cost,random"
 for v in "${order[@]}"; do
   if [[ ! -f $out/$v/train/training.json ]] || ! python3 - "$out/$v/train/training.json" <<'PY'
 import json, sys
@@ -46,7 +51,7 @@ PY
 done
 # The models that a 3-iteration selection window would return (train.selection_window: 3), chosen from
 # each run's own validation record: the same runs, another choice among their iterations.
-for v in advantage pairwise; do
+for v in preset learner_rollout; do
   k=$(python3 - "$out/$v/train/training.json" <<'PY'
 import json, sys
 it = [r["validation"]["mean"] for r in json.load(open(sys.argv[1]))["iterations"]]
@@ -60,5 +65,5 @@ PY
 done
 "$bin" eval --config $config --out "$out/dev" "${common[@]}" --set eval.worlds=10 --set "policies=[$policies]"
 mkdir -p docs/learning
-python3 scripts/ablation_table.py --kind learner "$out" "${order[@]}" advantage_window3 pairwise_window3 > docs/learning/learner.md
+python3 scripts/ablation_table.py --kind learner "$out" "${order[@]}" preset_window3 learner_rollout_window3 > docs/learning/learner.md
 echo "ablate-learner: wrote docs/learning/learner.md"
