@@ -27,7 +27,8 @@ declare -A variants=(
 )
 order=(resolution_free legacy16 nearby rate beyond_fan)
 mkdir -p "$out"
-[[ -f $out/commit ]] || git rev-parse --short=12 HEAD > "$out/commit"
+# The commit the binary was built from (explore --version names it), written when the study starts.
+[[ -f $out/commit ]] || "$bin" --version | sed -n 's/.*(commit \(.*\))$/\1/p' > "$out/commit"
 policies="$($bin policies --kind heuristic --comma),frontier_nearest,frontier_cost,random"
 for v in "${order[@]}"; do
   if [[ ! -f $out/$v/train/model.bin ]]; then

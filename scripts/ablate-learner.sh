@@ -29,7 +29,8 @@ declare -A variants=(
 # here: at |A| = 300 it took 137 s an iteration on 2 cores against about 8 s, an hour per variant.
 order=(preset squared_error states iterations_60 learner_rollout)
 mkdir -p "$out"
-[[ -f $out/commit ]] || git rev-parse --short=12 HEAD > "$out/commit"
+# The commit the binary was built from (explore --version names it), written when the study starts.
+[[ -f $out/commit ]] || "$bin" --version | sed -n 's/.*(commit \(.*\))$/\1/p' > "$out/commit"
 policies="$($bin policies --kind heuristic --comma),frontier_nearest,frontier_cost,random"
 for v in "${order[@]}"; do
   if [[ ! -f $out/$v/train/training.json ]] || ! python3 - "$out/$v/train/training.json" <<'PY'

@@ -25,6 +25,7 @@
 #include "explore/eval/export3d.h"
 #include "explore/eval/render3d.h"
 #include "explore/eval/report.h"
+#include "explore/eval/test_looks.h"
 #include "explore/evaluation.h"
 #include "explore/training.h"
 #include "explore/experiment/config_tree.h"
@@ -283,7 +284,8 @@ int run_policies(const std::string& kind, bool comma, bool with_hidden) {
 int run_command(int argc, char** argv) {
   CLI::App app{"explore: budgeted information gathering (ExpLOre, ICRA 2017) and information-gain heuristics"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(EXPLORE_VERSION));
+  // The commit too, so that a study run with a copied binary can say what built it.
+  app.set_version_flag("--version", std::string(EXPLORE_VERSION) + " (commit " + build_commit() + ")");
 
   std::string config_path, out_dir, world_out;
   std::vector<std::string> sets;
