@@ -3,6 +3,8 @@
 // option is honoured and validated.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -237,6 +239,81 @@ TEST(FloorPlan, LooksTheSameAtAnyResolution) {
       EXPECT_NEAR(fa, fb, 0.03) << seed << " state " << static_cast<int>(s);
     }
   }
+}
+
+/// How the cells of `after` differ from `before`: counts[from][to] over the cells.
+std::array<std::array<std::size_t, 3>, 3> changes(const World& before, const World& after) {
+  std::array<std::array<std::size_t, 3>, 3> n{};
+  for (std::size_t c = 0; c < before.cells.size(); ++c)
+    ++n[static_cast<int>(before.cells[c])][static_cast<int>(after.cells[c])];
+  return n;
+}
+
+TEST(FloorPlan, EachSlamArtefactChangesOnlyWhatItDescribes) {
+  // The artefacts are drawn after the plan from the same random stream, so the plain plan of the same
+  // seed is what they start from: every changed cell must be one the artefact's rule allows.
+  constexpr int F = 0, O = 1, X = 2;  // Free, Occupied, Outside
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    const World plain = explore::generate_world(GeneratorConfig("floor_plan"), seed);
+    auto with = [&](const char* key, double value) {
+      GeneratorConfig c("floor_plan");
+      c.set(key, value);
+      return explore::generate_world(c, seed);
+    };
+    {  // walls mapped only in part: wall cells become unknown, nothing else changes
+      const auto n = changes(plain, with("wall_gap_probability", 0.5));
+      EXPECT_GT(n[O][X], 0u) << seed;
+      EXPECT_EQ(n[O][F] + n[F][O] + n[F][X] + n[X][F] + n[X][O], 0u) << seed;
+    }
+    {  // rough walls: free cells beside a wall become occupied
+      const World rough = with("wall_roughness_probability", 0.2);
+      const auto n = changes(plain, rough);
+      EXPECT_GT(n[F][O], 0u) << seed;
+      EXPECT_EQ(n[O][F] + n[O][X] + n[F][X] + n[X][F] + n[X][O], 0u) << seed;
+      const auto& g = plain.geometry;
+      for (int cy = 1; cy + 1 < g.height; ++cy)
+        for (int cx = 1; cx + 1 < g.width; ++cx)
+          if (plain.at(cx, cy) == CellState::Free && rough.at(cx, cy) == CellState::Occupied) {
+            const bool by_wall =
+                plain.at(cx - 1, cy) == CellState::Occupied || plain.at(cx + 1, cy) == CellState::Occupied ||
+                plain.at(cx, cy - 1) == CellState::Occupied || plain.at(cx, cy + 1) == CellState::Occupied;
+            ASSERT_TRUE(by_wall) << seed << ": a rough cell at " << cx << ", " << cy << " touches no wall";
+          }
+    }
+    {  // streaks through doors into unexplored rooms: unknown cells mapped free, still one free region
+      const World streaked = with("door_streaks_max", 4);
+      const auto n = changes(plain, streaked);
+      EXPECT_GT(n[X][F], 0u) << seed;
+      EXPECT_EQ(n[O][F] + n[O][X] + n[F][O] + n[F][X] + n[X][O], 0u) << seed;
+      const auto parts = explore_test::component_sizes(streaked, CellState::Free, false);
+      EXPECT_GE(static_cast<double>(parts[0]), 0.99 * static_cast<double>(streaked.count(CellState::Free))) << seed;
+    }
+    {  // windows: exterior wall mapped free, and streaks into the unknown beyond
+      const auto n = changes(plain, with("window_probability", 0.5));
+      EXPECT_GT(n[O][F], 0u) << seed;
+      EXPECT_GT(n[X][F], 0u) << seed;
+      EXPECT_EQ(n[O][X] + n[F][O] + n[F][X] + n[X][O], 0u) << seed;
+    }
+  }
+}
+
+TEST(FloorPlan, SlamArtefactSettingsOutOfRangeAreRefusedByName) {
+  auto refused = [](const char* key, double value, const char* field) {
+    GeneratorConfig c("floor_plan");
+    c.set(key, value);
+    try {
+      explore::validate(c, "world.");
+      ADD_FAILURE() << key << " = " << value << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(std::string("world.floor_plan.") + field, 0), 0u) << e.what();
+    }
+  };
+  refused("wall_gap_probability", 1.5, "wall_gap_probability");
+  refused("wall_gap_length_min", 3.0, "wall_gap_length_min");  // above wall_gap_length_max
+  refused("wall_roughness_probability", -0.1, "wall_roughness_probability");
+  refused("door_streaks_max", 21, "door_streaks_max");
+  refused("window_probability", 2, "window_probability");
+  refused("window_streak_length", -1, "window_streak_length");
 }
 
 TEST(FloorPlan, AGridTooSmallForABuildingIsRefusedByName) {

@@ -3,7 +3,8 @@
 // in the rooms, and Outside (unknown, as in a real map) beyond the building's envelope, which may be
 // L-shaped, and in the rooms a SLAM run would not have entered. Every room has a door onto a corridor and every
 // corridor meets a cross corridor, so all free space is connected when furniture keeps clear of the doors. Lengths are
-// in metres.
+// in metres. Optionally (all off by default) the artefacts of a map made by SLAM: walls mapped only in part, rough
+// wall surfaces, and laser streaks through the doors of unexplored rooms and through windows into the unknown.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -34,6 +35,8 @@ struct Room {
   std::vector<Door> doors;
 };
 
+struct PlanGrid;
+
 struct FloorPlanParams : GeneratorParamsBase<FloorPlanParams> {
   double margin = 1.0;                                       ///< at least this much Outside around the building
   double building_min_frac = 0.75, building_max_frac = 1.0;  ///< building side / (grid side − 2 margin)
@@ -54,6 +57,20 @@ struct FloorPlanParams : GeneratorParamsBase<FloorPlanParams> {
   /// A room is Outside inside its walls, as in a SLAM map of a building whose rooms the robot did not
   /// all enter (its door then opens onto unknown space).
   double unexplored_room_probability = 0.25;
+  // SLAM-map artefacts (0: none, and no random draw for them, so a plan without them is unchanged).
+  /// Per room wall side: a stretch of it (wall_gap_length_min … max metres) was never mapped and is
+  /// Outside (unknown): rays stop there as at the wall, but a robot's map shows a hole.
+  double wall_gap_probability = 0.0;
+  double wall_gap_length_min = 0.5, wall_gap_length_max = 2.5;
+  /// Per free cell beside a wall (4-neighbour): it is occupied, a rough wall surface as scan noise draws it.
+  double wall_roughness_probability = 0.0;
+  /// Per unexplored room's door: this many free laser streaks (one cell wide) into the unknown room,
+  /// each ending at its far wall or, with probability 1/2, short of it.
+  int door_streaks_max = 0;
+  /// Per exterior room side: a window (a stretch of the exterior wall that the laser passed through,
+  /// mapped free) with a few streaks into the Outside beyond it, up to window_streak_length metres.
+  double window_probability = 0.0;
+  double window_streak_length = 4.0;
 
   void visit(ParamVisitor& v) override {
     v("margin", margin);
@@ -73,6 +90,12 @@ struct FloorPlanParams : GeneratorParamsBase<FloorPlanParams> {
     v("table_probability", table_probability);
     v("door_clearance", door_clearance);
     v("unexplored_room_probability", unexplored_room_probability);
+    v("wall_gap_probability", wall_gap_probability);
+    v("wall_gap_length_min", wall_gap_length_min), v("wall_gap_length_max", wall_gap_length_max);
+    v("wall_roughness_probability", wall_roughness_probability);
+    v("door_streaks_max", door_streaks_max);
+    v("window_probability", window_probability);
+    v("window_streak_length", window_streak_length);
   }
 
   void validate(const GridGeometry& grid, const std::string& prefix) const override {
@@ -96,6 +119,12 @@ struct FloorPlanParams : GeneratorParamsBase<FloorPlanParams> {
     require_probability(table_probability, prefix + "table_probability");
     require_non_negative(door_clearance, prefix + "door_clearance");
     require_probability(unexplored_room_probability, prefix + "unexplored_room_probability");
+    require_probability(wall_gap_probability, prefix + "wall_gap_probability");
+    require_range(wall_gap_length_min, wall_gap_length_max, prefix, "wall_gap_length");
+    require_probability(wall_roughness_probability, prefix + "wall_roughness_probability");
+    require(door_streaks_max >= 0 && door_streaks_max <= 20, prefix + "door_streaks_max", "must be in [0, 20]");
+    require_probability(window_probability, prefix + "window_probability");
+    require_non_negative(window_streak_length, prefix + "window_streak_length");
     // The smallest building must hold one row of rooms on each side of a corridor.
     const double shorter = std::min(grid.extent_x(), grid.extent_y()) - 2 * margin;
     const double need = 2 * room_depth_min + corridor_width_max;
@@ -105,6 +134,57 @@ struct FloorPlanParams : GeneratorParamsBase<FloorPlanParams> {
   }
 
   void draw(World& world, Rng& rng) const override;
+
+ private:
+  void draw_slam_artefacts(const PlanGrid& plan, const std::vector<Room>& rooms, const std::vector<char>& removed,
+                           const std::vector<char>& unexplored, const Box& env, double wall, double ext,
+                           Rng& rng) const;
+};
+
+/// The plan's frame on the world's grid: cells looked up and changed by plan coordinates (u, v).
+struct PlanGrid {
+  World& world;
+  bool along_x;  ///< u is x (else u is y)
+
+  CellState* at(double u, double v) const {
+    const GridGeometry& g = world.geometry;
+    const double x = along_x ? u : v, y = along_x ? v : u;
+    const int cx = static_cast<int>(std::floor(g.to_grid_x(x))), cy = static_cast<int>(std::floor(g.to_grid_y(y)));
+    return g.contains(cx, cy) ? &world.cells[g.index(cx, cy)] : nullptr;
+  }
+  /// Every cell whose centre lies in box b and holds `from` is set to `to`.
+  void replace(const Box& b, CellState from, CellState to) const {
+    const GridGeometry& g = world.geometry;
+    const double x0 = along_x ? b.u0 : b.v0, x1 = along_x ? b.u1 : b.v1;
+    const double y0 = along_x ? b.v0 : b.u0, y1 = along_x ? b.v1 : b.u1;
+    const int cx0 = std::max(0, static_cast<int>(std::ceil(g.to_grid_x(x0) - 0.5)));
+    const int cx1 = std::min(g.width - 1, static_cast<int>(std::floor(g.to_grid_x(x1) - 0.5)));
+    const int cy0 = std::max(0, static_cast<int>(std::ceil(g.to_grid_y(y0) - 0.5)));
+    const int cy1 = std::min(g.height - 1, static_cast<int>(std::floor(g.to_grid_y(y1) - 0.5)));
+    for (int cy = cy0; cy <= cy1; ++cy)
+      for (int cx = cx0; cx <= cx1; ++cx) {
+        CellState& c = world.cells[g.index(cx, cy)];
+        if (c == from) c = to;
+      }
+  }
+  /// A laser streak from (u, v) along `angle` (radians in the plan's frame): the Outside cells on its way
+  /// become free, as a beam that passed through them maps them; it ends at the first occupied cell (its
+  /// hit), at the grid's border or after `length` metres. Drawn two cells wide where it runs diagonally,
+  /// so that it is one 4-connected strip.
+  void streak(double u, double v, double angle, double length) const {
+    const double step = 0.5 * world.geometry.resolution, du = std::cos(angle) * step, dv = std::sin(angle) * step;
+    CellState* last = nullptr;
+    for (double t = 0; t <= length; t += step, u += du, v += dv) {
+      CellState* c = at(u, v);
+      if (!c || *c == CellState::Occupied) return;
+      if (c != last && last) {  // a diagonal move: also the cell beside it along u
+        CellState* side = at(u - du, v);
+        if (side && *side == CellState::Outside) *side = CellState::Free;
+      }
+      if (*c == CellState::Outside) *c = CellState::Free;
+      last = c;
+    }
+  }
 };
 
 /// Splits [a, b] (at least lo long) into pieces of width in [lo, hi]; where what is left cannot be cut
@@ -276,12 +356,14 @@ void FloorPlanParams::draw(World& world, Rng& rng) const {
     return true;
   };
   auto overlaps = [](const Box& a, const Box& b) { return a.u0 < b.u1 && b.u0 < a.u1 && a.v0 < b.v1 && b.v0 < a.v1; };
+  std::vector<char> unexplored(rooms.size(), 0);
   for (std::size_t i = 0; i < rooms.size(); ++i) {
     if (removed[i]) continue;
     const Room& room = rooms[i];
     const Box in{room.box.u0 + wall / 2, room.box.v0 + wall / 2, room.box.u1 - wall / 2, room.box.v1 - wall / 2};
     if (rng.bernoulli(unexplored_room_probability)) {
       fill(in, CellState::Outside);
+      unexplored[i] = 1;
       continue;
     }
     std::vector<Box> placed;
@@ -316,6 +398,87 @@ void FloorPlanParams::draw(World& world, Rng& rng) const {
           std::none_of(placed.begin(), placed.end(), [&](const Box& q) { return overlaps(q, t); }))
         fill(t, CellState::Occupied);
     }
+  }
+  draw_slam_artefacts(PlanGrid{world, along_x}, rooms, removed, unexplored, env, wall, ext, rng);
+}
+
+void FloorPlanParams::draw_slam_artefacts(const PlanGrid& plan, const std::vector<Room>& rooms,
+                                          const std::vector<char>& removed, const std::vector<char>& unexplored,
+                                          const Box& env, double wall, double ext, Rng& rng) const {
+  const double kPi = std::acos(-1.0), spread = kPi / 3;  // streaks fan out ±60° about their direction
+  // Laser streaks through the doors of rooms the robot did not enter.
+  if (door_streaks_max > 0)
+    for (std::size_t i = 0; i < rooms.size(); ++i) {
+      if (removed[i] || !unexplored[i]) continue;
+      const Box& b = rooms[i].box;
+      const double cu = 0.5 * (b.u0 + b.u1), cv = 0.5 * (b.v0 + b.v1), reach = std::hypot(b.du(), b.dv());
+      for (const Door& d : rooms[i].doors) {
+        const double inward = std::atan2(cv - d.v, cu - d.u);
+        const int count = static_cast<int>(rng.integer(1, door_streaks_max));
+        for (int k = 0; k < count; ++k) {
+          const double angle = inward + rng.uniform(-spread, spread);
+          const double length = rng.bernoulli(0.5) ? 2 * reach : rng.uniform(0.2, 1.0) * reach;
+          plan.streak(d.u, d.v, angle, length);
+        }
+      }
+    }
+  // Windows: a stretch of the exterior wall the laser passed through, and its streaks outside.
+  if (window_probability > 0)
+    for (std::size_t i = 0; i < rooms.size(); ++i) {
+      if (removed[i] || unexplored[i]) continue;
+      const Box& b = rooms[i].box;
+      for (int side = 0; side < 4; ++side) {
+        const double line = side == 0 ? b.v0 : side == 1 ? b.v1 : side == 2 ? b.u0 : b.u1;
+        const double edge = side == 0 ? env.v0 : side == 1 ? env.v1 : side == 2 ? env.u0 : env.u1;
+        if (std::abs(line - edge) > 1e-6 || !rng.bernoulli(window_probability)) continue;
+        const bool along_u = side < 2;
+        const double span = along_u ? b.du() : b.dv();
+        if (span < 2.0) continue;
+        const double len = rng.uniform(1.0, std::min(2.5, span - 1.0)), at = rng.uniform(0.5, span - 0.5 - len);
+        const double lo = (along_u ? b.u0 : b.v0) + at, mid = lo + len / 2;
+        const Box pane =
+            along_u ? Box{lo, line - ext, lo + len, line + ext} : Box{line - ext, lo, line + ext, lo + len};
+        plan.replace(pane, CellState::Occupied, CellState::Free);
+        const double outward = side == 0 ? -kPi / 2 : side == 1 ? kPi / 2 : side == 2 ? kPi : 0.0;
+        const int count = static_cast<int>(rng.integer(2, 5));
+        for (int k = 0; k < count; ++k)
+          plan.streak(along_u ? mid : line, along_u ? line : mid, outward + rng.uniform(-spread, spread),
+                      rng.uniform(0.3, 1.0) * window_streak_length);
+      }
+    }
+  // Walls mapped only in part: a stretch of a room's side never seen, unknown in the map (after the streaks,
+  // which a wall stops).
+  if (wall_gap_probability > 0)
+    for (std::size_t i = 0; i < rooms.size(); ++i) {
+      if (removed[i]) continue;
+      const Box& b = rooms[i].box;
+      const double band = std::max(wall, ext);
+      for (int side = 0; side < 4; ++side) {
+        if (!rng.bernoulli(wall_gap_probability)) continue;
+        const bool along_u = side < 2;
+        const double span = along_u ? b.du() : b.dv();
+        const double len = std::min(rng.uniform(wall_gap_length_min, wall_gap_length_max), span);
+        const double at = rng.uniform(0.0, span - len);
+        const double line = side == 0 ? b.v0 : side == 1 ? b.v1 : side == 2 ? b.u0 : b.u1;
+        const Box gap = along_u ? Box{b.u0 + at, line - band / 2, b.u0 + at + len, line + band / 2}
+                                : Box{line - band / 2, b.v0 + at, line + band / 2, b.v0 + at + len};
+        plan.replace(gap, CellState::Occupied, CellState::Outside);
+      }
+    }
+  // Rough wall surfaces: free cells beside a wall (as the plan stood before this pass) turned occupied.
+  if (wall_roughness_probability > 0) {
+    World& w = plan.world;
+    const GridGeometry& g = w.geometry;
+    const std::vector<CellState> before = w.cells;
+    for (int cy = 1; cy + 1 < g.height; ++cy)
+      for (int cx = 1; cx + 1 < g.width; ++cx) {
+        const std::uint32_t c = g.index(cx, cy);
+        if (before[c] != CellState::Free) continue;
+        const bool by_wall =
+            before[g.index(cx - 1, cy)] == CellState::Occupied || before[g.index(cx + 1, cy)] == CellState::Occupied ||
+            before[g.index(cx, cy - 1)] == CellState::Occupied || before[g.index(cx, cy + 1)] == CellState::Occupied;
+        if (by_wall && rng.bernoulli(wall_roughness_probability)) w.cells[c] = CellState::Occupied;
+      }
   }
 }
 
