@@ -53,7 +53,7 @@ std::vector<Variant> variants() {
   add("xgboost_forest", "trees 100", [](RegressorConfig& c) { c.forest.trees = 100; });
   add("xgboost_forest", "min leaf 20", [](RegressorConfig& c) { c.forest.min_samples_per_leaf = 20; });
   add("xgboost_forest", "depth 8", [](RegressorConfig& c) { c.forest.max_depth = 8; });
-  add("xgboost_boosted", "defaults (200 rounds, eta 0.1, depth 6, subsample 0.8)", [](RegressorConfig&) {});
+  add("xgboost_boosted", "defaults (100 rounds, eta 0.1, depth 6, subsample 0.8)", [](RegressorConfig&) {});
   add("xgboost_boosted", "100 rounds", [](RegressorConfig& c) { c.boost.rounds = 100; });
   add("xgboost_boosted", "300 rounds", [](RegressorConfig& c) { c.boost.rounds = 300; });
   add("xgboost_boosted", "300 rounds, depth 4", [](RegressorConfig& c) {

@@ -4,8 +4,8 @@
 # evaluate it against every heuristic, random, greedy and the oracle on unseen desks and on real
 # tabletop scans (configs/real3d_scans.yaml); with a TUM fr1/desk download in
 # data/rgbd_dataset_freiburg1_desk also on that recording. Interrupted runs resume; finished steps are
-# kept. Every evaluation is on the test split. Usage: scripts/study3d.sh [OUT_DIR] (default out/study3d; about 20 minutes on 2 cores, peak
-# memory about 3.7 GB while training, docs/PERFORMANCE.md).
+# kept. Every evaluation is on the test split. Usage: scripts/study3d.sh [OUT_DIR] (default out/study3d; its training's
+# peak memory is in models/README.md, paper3d_office_desk, and docs/PERFORMANCE.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/study3d}

@@ -8,11 +8,11 @@
 # Usage: scripts/test-sanitizers.sh [asan|tsan|all]   (default: all)
 # Both builds are RelWithDebInfo at -O1, without the benchmarks, and reuse their build folder.
 # SANITIZER_DEBUG_FLAGS (default -g1: line tables only, so every report still names file:line and the
-# inlined frames; about 12% faster to compile than -g, measured on tests/training_test.cpp with clang)
+# inlined frames, and faster to compile than -g)
 # takes -g for full debug information when a finding is to be debugged.
 # Both are unity builds (SANITIZER_UNITY, default 1; 0 compiles file by file): CMake compiles the
 # sources in batches of SANITIZER_UNITY_BATCH (default 8) files, so the shared headers (Eigen, Open3D,
-# nlohmann::json, gtest) are parsed once per batch. The ASan build took 194 s against 350 s file by
+# nlohmann::json, gtest) are parsed once per batch, which made the ASan build much faster than file by
 # file (docs/ROBUSTNESS.md, "CI time"). What it costs: ASan's initialization-order check cannot see an
 # order dependency between two files of one batch (their globals are initialised in one unit, in order).
 set -euo pipefail

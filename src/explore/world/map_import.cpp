@@ -62,8 +62,8 @@ Image read_pgm(const std::string& path) {
   img.maxval = parse_header_int(in, path, "maxval");
   if (img.width <= 0 || img.height <= 0) throw InputError(path + ": PGM has zero width or height");
   if (img.maxval <= 0 || img.maxval > 65535) throw InputError(path + ": PGM maxval must be in 1..65535");
-  // 20000 × 20000 cells is 400 M cells (≈ 5.4 GB per running episode, docs/ROBUSTNESS.md); beyond that we refuse
-  // clearly.
+  // 20000 × 20000 cells is 400 M cells (≈ 5.2 GB of belief per running episode at 13 bytes a cell, docs/ROBUSTNESS.md);
+  // beyond that we refuse clearly.
   if (static_cast<long long>(img.width) * img.height > 400'000'000LL)
     throw InputError(path + ": map of " + std::to_string(img.width) + " x " + std::to_string(img.height) +
                      " cells exceeds the supported 400 million cells");
