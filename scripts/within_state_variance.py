@@ -36,7 +36,7 @@ def read_dataset(path):
     at += 20
     payload = blob[at:at + size]
     (n,) = struct.unpack_from("<Q", payload, 0)
-    record = struct.Struct(f"<{FEATURES}fII")  # features, q, iteration, state
+    record = struct.Struct(f"<{FEATURES}ffII")  # features, q, iteration, state
     return [record.unpack_from(payload, 8 + i * record.size) for i in range(n)]
 
 

@@ -249,3 +249,27 @@ def test_ablation_table_compares_with_the_best_baseline_frontier_included_and_na
     assert "at commit 0123456789ab" in table and "vs frontier_cost (best baseline)" in table
     assert "| preset | 0.3100 [0.3000, 0.3200] | - | +0.0500" in table
     assert "| states | 0.2850" in table and "| frontier_cost | 0.2600 |" in table
+
+
+def test_within_state_variance_reads_the_dataset_format_the_trainer_writes(tmp_path):
+    # Two states of three actions each: Q = state's level + the action's part, so the within-state share
+    # of the variance is the actions' part over the total, and the feature 7 (distance / budget) that
+    # drives the action's part correlates -1 with it.
+    import struct
+    rows = []
+    for state, level in ((0, 0.5), (1, 0.1)):
+        for action, part in enumerate((-0.02, 0.0, 0.02)):
+            features = [0.0] * 20
+            features[7] = -part
+            rows.append(struct.pack("<20ffII", *features, level + part, 1, state))
+    payload = struct.pack("<Q", len(rows)) + b"".join(rows)
+    kind = b"dataset"
+    blob = b"EXPLORE\x1a" + struct.pack("<I", len(kind)) + kind + struct.pack("<IQQ", 3, len(payload), 0) + payload
+    (tmp_path / "dataset.bin").write_bytes(blob)
+    out = run(os.path.join(SCRIPTS, "within_state_variance.py"), str(tmp_path / "dataset.bin"))
+    values = [0.5 + p for p in (-0.02, 0.0, 0.02)] + [0.1 + p for p in (-0.02, 0.0, 0.02)]
+    mean = sum(values) / 6
+    share = 4 * 0.02 ** 2 / sum((v - mean) ** 2 for v in values)
+    assert "states with >= 2 labelled actions: 2; actions: 6" in out
+    assert f"within-state share of the variance of Q: {share:.3f}" in out
+    assert "   7 distance / budget        -1.000" in out
