@@ -60,13 +60,14 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
                                                       : EvalCheckpoint(o.out_dir + "/eval_checkpoint",
                                                                        evaluation_fingerprint(tree.resolved(), config));
   if (o.on_start) {
-    char line[260];
-    const std::size_t kept = checkpoint.count(static_cast<std::size_t>(config.instance_count()));
-    std::snprintf(
-        line, sizeof line, "%s split, %d instances x %zu policies, T = %d, B = %g, |A| = %d%s", o.split.c_str(),
-        config.instance_count(), config.policies.size(), config.episode.horizon, config.episode.budget, config.nodes,
-        kept ? (", resuming: " + std::to_string(kept) + " finished earlier (" + checkpoint.dir() + ")").c_str() : "");
-    o.on_start(line);
+    char line[200];
+    std::snprintf(line, sizeof line, "%s split, %d instances x %zu policies, T = %d, B = %g, |A| = %d", o.split.c_str(),
+                  config.instance_count(), config.policies.size(), config.episode.horizon, config.episode.budget,
+                  config.nodes);
+    std::string summary = line;
+    if (const std::size_t kept = checkpoint.count(static_cast<std::size_t>(config.instance_count())))
+      summary += ", resuming: " + std::to_string(kept) + " finished earlier (" + checkpoint.dir() + ")";
+    o.on_start(summary);
   }
   const bool test_look = o.split == "test" && !o.out_dir.empty();
   const std::string test_log = o.test_log.empty() ? default_test_log(o.out_dir) : o.test_log;

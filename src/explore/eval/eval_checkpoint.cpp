@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <stdexcept>
 
 #include "explore/core/checked_file.h"
 #include "explore/core/error.h"
