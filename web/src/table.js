@@ -4,8 +4,9 @@
 import { h } from './dom.js';
 import { fmt, fmtSigned, fmtCI } from './format.js';
 
-export const HEURISTICS = ['average_entropy', 'occlusion_aware', 'unobserved_voxel', 'rear_side_voxel', 'rear_side_entropy', 'proximity_count'];
-const ORACLES = ['oracle', 'oracle_open_loop', 'hallucinating_oracle', 'oracle_argmax_q', 'greedy'];
+// What each policy is comes from results.json (`about.kind`, written from the policy registry), so no
+// policy name is typed here: a heuristic added to the registry shows as one without a change to the page.
+const KIND_LABEL = { yardstick: 'oracle (belief)' };
 
 // What results.json says a policy is (its `about`: kind, a learned model's algorithm and labels, a
 // heuristic's λ), in one line for the policy cell's title; empty for results written before it.
@@ -32,12 +33,9 @@ export function posteriorNote(posterior) {
 }
 
 export function policyKind(name, about) {
-  if (about && about.kind === 'learned' && about.algorithm && about.label_source) return about.algorithm;
-  if (HEURISTICS.includes(name)) return 'heuristic';
-  if (ORACLES.includes(name)) return name === 'hallucinating_oracle' ? 'oracle (belief)' : 'clairvoyant';
-  if (name.startsWith('explore:')) return 'learned';
-  if (name === 'random') return 'baseline';
-  return '';
+  if (!about || typeof about !== 'object' || !about.kind) return name.startsWith('explore:') ? 'learned' : '';
+  if (about.kind === 'learned' && about.algorithm && about.label_source) return about.algorithm;
+  return KIND_LABEL[about.kind] || about.kind;
 }
 
 // Policies in config order where the config lists them, then any others in results order.
@@ -47,11 +45,12 @@ export function policyOrder(results) {
   return [...cfg, ...names.filter((n) => !cfg.includes(n))];
 }
 
+// The heuristic (about.kind, as results.json records it) of highest mean, else the first policy.
 export function defaultReference(results, order) {
   const P = results.policies || {};
   let best = null;
-  for (const n of HEURISTICS) {
-    const m = P[n] && P[n].final && P[n].final.mean;
+  for (const n of order) {
+    const m = P[n] && P[n].about && P[n].about.kind === 'heuristic' && P[n].final && P[n].final.mean;
     if (Number.isFinite(m) && (best === null || m > P[best].final.mean)) best = n;
   }
   return best ?? order[0] ?? null;

@@ -331,6 +331,15 @@ function simulate(w, { id, instance, nodeSetId, nodes, policy, start, horizon, b
 // ---------------------------------------------------------------------------------------------------
 // results.json look-alike.
 
+// What explore writes as each policy's `about` (its kind from the registry); the page reads kinds from here.
+function aboutFor(name) {
+  if (HEURISTICS.includes(name)) return { kind: 'heuristic', lambda: 0.1, metric: name };
+  if (name === 'random') return { kind: 'baseline', what: 'a feasible node uniformly at random' };
+  if (name === 'hallucinating_oracle') return { kind: 'yardstick', posterior: 'composite', pool_size: 64 };
+  if (name === LEARNED) return { kind: 'learned', algorithm: 'ExpLOre' };
+  return { kind: 'clairvoyant' };
+}
+
 function results(policies, T, instances, dims) {
   const r = rng(99);
   const base = {
@@ -344,6 +353,7 @@ function results(policies, T, instances, dims) {
     const half = 0.02 + r() * 0.03;
     const perInst = Array.from({ length: instances }, () => fin + (r() - 0.5) * 0.1);
     P[name] = {
+      about: aboutFor(name),
       final: { mean: per[T - 1] + 1e-9 * r(), ci95: [per[T - 1] - half, per[T - 1] + half], n: instances },
       final_per_instance: perInst,
       mean_path_length: (dims === 2 ? 180 : 9) * (0.7 + r() * 0.6),

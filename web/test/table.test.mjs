@@ -1,6 +1,6 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { policyAbout, policyKind, posteriorNote } from '../src/table.js';
+import { defaultReference, policyAbout, policyKind, posteriorNote } from '../src/table.js';
 
 test('a learned policy is named by the algorithm its model file records', () => {
   const about = { kind: 'learned', algorithm: 'ExpLOre-API', label_source: 'learner', label: 'advantage',
@@ -30,4 +30,18 @@ test('the hallucinating oracle\'s posterior measure is summarised from results.j
   assert.equal(posteriorNote(undefined), '');
   assert.equal(posteriorNote({ log_loss: [0.2, 0.25, 0.3] }),
     '; posterior log loss on the unobserved cells 0.200 at the first decision, 0.300 at the last (nats per cell)');
+});
+
+test('kinds and the default reference come from results.json, not from typed names', () => {
+  assert.equal(policyKind('some_new_heuristic', { kind: 'heuristic', lambda: 0.3 }), 'heuristic');
+  assert.equal(policyKind('hallucinating_oracle', { kind: 'yardstick' }), 'oracle (belief)');
+  assert.equal(policyKind('frontier_cost', { kind: 'baseline' }), 'baseline');
+  assert.equal(policyKind('average_entropy'), '', 'no about: no kind to show');
+  const results = { policies: {
+    random: { about: { kind: 'baseline' }, final: { mean: 0.9 } },
+    some_new_heuristic: { about: { kind: 'heuristic' }, final: { mean: 0.4 } },
+    average_entropy: { about: { kind: 'heuristic' }, final: { mean: 0.3 } },
+  } };
+  assert.equal(defaultReference(results, ['random', 'average_entropy', 'some_new_heuristic']), 'some_new_heuristic');
+  assert.equal(defaultReference({ policies: { a: { final: { mean: 1 } } } }, ['a']), 'a');
 });

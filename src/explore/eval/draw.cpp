@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <iterator>
 #include <memory>
 
 #include "explore/core/error.h"
 #include "explore/eval/cairo_util.h"
+#include "explore/policy/policy.h"
 
 namespace explore {
 namespace {
@@ -43,26 +45,26 @@ void paint_grid(cairo_surface_t* image, const GridGeometry& g, Rgb&& rgb) {
 }  // namespace
 
 void policy_colour(const std::string& name, double& r, double& g, double& b) {
-  struct Entry {
-    const char* name;
+  struct Colour {
     double r, g, b;
   };
-  static const Entry table[] = {
-      {"average_entropy", 0.12, 0.47, 0.71},
-      {"occlusion_aware", 1.00, 0.50, 0.05},
-      {"unobserved_voxel", 0.17, 0.63, 0.17},
-      {"rear_side_voxel", 0.84, 0.15, 0.16},
-      {"rear_side_entropy", 0.58, 0.40, 0.74},
-      {"proximity_count", 0.55, 0.34, 0.29},
-      {"random", 0.50, 0.50, 0.50},
-      {"greedy", 0.09, 0.75, 0.81},
-      {"oracle", 0.0, 0.0, 0.0},
-  };
-  for (const auto& e : table)
-    if (name == e.name) {
-      r = e.r, g = e.g, b = e.b;
-      return;
-    }
+  // The heuristics take these in the registry's order (so a new heuristic gets the next one, and no
+  // policy name is typed here twice); the other built-in policies have their own.
+  static const Colour heuristic_palette[] = {{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17},
+                                             {0.84, 0.15, 0.16}, {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29},
+                                             {0.89, 0.47, 0.76}, {0.74, 0.74, 0.13}};
+  static const std::map<std::string, Colour> colours = [] {
+    std::map<std::string, Colour> m{
+        {"random", {0.50, 0.50, 0.50}}, {"greedy", {0.09, 0.75, 0.81}}, {"oracle", {0.0, 0.0, 0.0}}};
+    std::size_t next = 0;
+    for (const PolicyInfo& p : registered_policies())
+      if (p.kind == "heuristic") m[p.name] = heuristic_palette[next++ % std::size(heuristic_palette)];
+    return m;
+  }();
+  if (const auto it = colours.find(name); it != colours.end()) {
+    r = it->second.r, g = it->second.g, b = it->second.b;
+    return;
+  }
   // Learned policies and anything else: magenta family, varied by name so two models differ.
   const double h = static_cast<double>(std::hash<std::string>{}(name) % 7) / 7.0;
   r = 0.85, g = 0.1 + 0.3 * h, b = 0.65;
