@@ -28,7 +28,7 @@ for arg in "$@"; do
   labels+=("${arg%%=*}") bins+=("${arg#*=}")
   [[ -x ${arg#*=} ]] || { echo "belief-travel-speed: ${arg#*=} is not an executable file" >&2; exit 2; }
 done
-policies="average_entropy,occlusion_aware,unobserved_voxel,rear_side_voxel,rear_side_entropy,proximity_count"
+policies="$("${bins[0]}" policies --kind heuristic --comma)"  # the registry's heuristics (explore policies)
 policies+=",frontier_nearest,frontier_cost,random,explore:models/real2d.bin"
 rm -rf "$out"
 mkdir -p "$out" docs/perf
