@@ -30,6 +30,12 @@ mkdir -p "$out"
 # The commit the binary was built from (explore --version names it), written when the study starts.
 [[ -f $out/commit ]] || "$bin" --version | sed -n 's/.*(commit \(.*\))$/\1/p' > "$out/commit"
 policies="$($bin policies --kind heuristic --comma),frontier_nearest,frontier_cost,random"
+# The preset's own feature set is the learner ablation's `preset` run (the same config and seed, so the
+# same model): reused when LEARNER_OUT (default out/ablate-learner) holds it.
+learner_out=${LEARNER_OUT:-out/ablate-learner}
+if [[ ! -f $out/resolution_free/train/model.bin && -f $learner_out/preset/train/model.bin ]]; then
+  mkdir -p "$out/resolution_free" && cp -r "$learner_out/preset/train" "$out/resolution_free/train"
+fi
 for v in "${order[@]}"; do
   if [[ ! -f $out/$v/train/model.bin ]]; then
     rm -rf "$out/$v/train"
