@@ -21,6 +21,9 @@ model=${MODEL:-models/real2d.bin}
 maps=../shared/data/maps2d
 [[ -f $maps/intel.pgm ]] || { echo "belief-travel: $maps is absent (the shared real maps); nothing to do" >&2; exit 1; }
 [[ -x $bin ]] || scripts/build.sh
+mkdir -p "$out"
+# The commit the binary was built from (explore --version names it), for the table.
+[[ -f $out/commit ]] || "$bin" --version | sed -n 's/.*(commit \(.*\))$/\1/p' > "$out/commit"
 policies=$($bin policies --kind heuristic --comma)  # the registry's heuristics (explore policies)
 policies+=",frontier_nearest,frontier_cost,random,explore:${model//,/,explore:}"
 runs=()

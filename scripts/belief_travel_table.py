@@ -13,13 +13,26 @@ from lomo_table import FRONTIER, HEURISTICS  # the same baselines, in the same o
 from models_table import algorithm, load  # which learned algorithm a model is; JSON or a clear exit
 
 
+ARTEFACTS = ("wall_gap_probability", "wall_roughness_probability", "door_streaks_max", "window_probability")
+
+
 def trained_travel(model):
-    """The travel.known a model was trained with: its training run's config.json beside it, if there is one."""
+    """How a model was trained, from its training run's config.json beside it, if there is one: the
+    travel.known, and ", on SLAM-artefact floor plans" when its floor_plan generator drew any."""
     config = os.path.join(os.path.dirname(model), "config.json")
     if not os.path.exists(config):
         return None
     c = load(config)
-    return ((c.get("config") or c).get("travel") or {}).get("known", "truth")
+    c = c.get("config") or c
+    plan = (c.get("world") or {}).get("floor_plan") or {}
+    slam = ", on SLAM-artefact floor plans" if any(plan.get(k, 0) for k in ARTEFACTS) else ""
+    return (c.get("travel") or {}).get("known", "truth") + " travel" + slam
+
+
+def commit(out):
+    """OUT_DIR/commit, which scripts/belief-travel.sh writes from the binary it runs, or 'unrecorded'."""
+    path = os.path.join(out, "commit")
+    return open(path).read().strip() if os.path.exists(path) else "unrecorded"
 
 
 def main():
@@ -42,12 +55,13 @@ def main():
              "distribution of generated buildings, with belief travel. Differences are the model minus the best baseline of that row (heuristics "
              "at the preset's tuned λ, and the frontier baselines where evaluated), paired over the map's "
              "instances, with 95% Student-t CIs; **bold** where the CI is above 0. The wall time is the whole "
-             f"evaluation's ({len(first)} policies, 2 threads on the machine of docs/PERFORMANCE.md).", "",
+             f"evaluation's ({len(first)} policies, 2 threads on the machine of docs/PERFORMANCE.md); the commit of "
+             f"the binary that made the runs: {commit(out)}.", "",
              "The models:", ""]
     for p in learned:
         travel = trained_travel(p[len("explore:"):])
         about = first[p].get("about") or {}
-        name[p] = about.get("algorithm", "ExpLOre") + (f", trained with {travel} travel" if travel else "")
+        name[p] = about.get("algorithm", "ExpLOre") + (f", trained with {travel}" if travel else "")
         lines.append(f"- {name[p]} (`{p[len('explore:'):]}`): {algorithm(about)}"
                      + ("" if travel else "; the travel it was trained with is in models/README.md") + ".")
     lines += ["", "| map | travel.known | instances | model | its reward | best baseline | its reward | model − best | "
