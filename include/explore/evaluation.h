@@ -20,6 +20,7 @@ struct EvaluationOptions {
   /// where results.json, curves, snapshots and report.md go; empty: nowhere. While the evaluation runs,
   /// out_dir/eval_checkpoint keeps each finished instance, so that a run interrupted and started again
   /// resumes (the same results, bit for bit; docs/CONFIG.md, "Evaluation"); it is removed at the end.
+  /// An evaluation with a callback: policy keeps nothing (its code cannot be fingerprinted).
   std::string out_dir;
   bool episodes = false;  ///< also write out_dir/episodes.jsonl (explore replay reads it)
   /// split "test" with an out_dir: the log that records each test evaluation (time, commit, config

@@ -92,6 +92,23 @@ def test_a_failing_or_wrong_callable_raises_naming_the_policy():
         explore.evaluate(cfg, [visited])
 
 
+def test_an_evaluation_with_a_callable_keeps_no_instances_to_resume_from(tmp_path):
+    # A callable's code cannot be fingerprinted, so an interrupted evaluation with one must not leave
+    # instances that a run with a changed callable would reuse.
+    cfg = explore.load_config(QUICKSTART, overrides=SMALL)
+    calls = []
+
+    def tires(obs, info):
+        calls.append(1)
+        if len(calls) > 30:  # after a few instances have finished
+            raise KeyError("interrupted")
+        return int(np.argmax(info["action_mask"]))
+
+    with pytest.raises(RuntimeError, match="callback:tires"):
+        explore.evaluate(cfg, ["random", tires], out_dir=str(tmp_path / "run"), threads=1)
+    assert not (tmp_path / "run" / "eval_checkpoint").exists()
+
+
 def test_the_belief_view_is_zero_copy_and_follows_the_episode():
     env = explore.Env(explore.load_config(QUICKSTART, overrides=SMALL))
     obs, info = env.reset(options={"instance": 1})

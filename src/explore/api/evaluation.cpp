@@ -1,5 +1,6 @@
 #include "explore/evaluation.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -56,9 +57,14 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   tree.check_unknown_keys();
   if (o.episodes && o.out_dir.empty()) throw InputError("--episodes: needs an output directory");
   if (Cluster::root() && !o.out_dir.empty()) ensure_directory(o.out_dir);
-  const EvalCheckpoint checkpoint = o.out_dir.empty() ? EvalCheckpoint{}
-                                                      : EvalCheckpoint(o.out_dir + "/eval_checkpoint",
-                                                                       evaluation_fingerprint(tree.resolved(), config));
+  // A callback policy (Python code) cannot be fingerprinted: such an evaluation keeps nothing, rather
+  // than resume with instances its callback may have made before it was changed.
+  const bool callbacks = std::any_of(config.policies.begin(), config.policies.end(),
+                                     [](const std::string& p) { return p.rfind("callback:", 0) == 0; });
+  const EvalCheckpoint checkpoint =
+      o.out_dir.empty() || callbacks
+          ? EvalCheckpoint{}
+          : EvalCheckpoint(o.out_dir + "/eval_checkpoint", evaluation_fingerprint(tree.resolved(), config));
   if (o.on_start) {
     char line[200];
     std::snprintf(line, sizeof line, "%s split, %d instances x %zu policies, T = %d, B = %g, |A| = %d", o.split.c_str(),
