@@ -1,4 +1,4 @@
-"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/lambda_table.py, bench_table.py, ablation_table.py,
+"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/lambda_table.py, bench_table.py, ablation_table.py, reproduction_table.py, within_state_variance.py,
 frontier_table.py, oracle_table.py, label_planner_table.py, lomo_table.py, belief_travel_table.py, hallucination_table.py) on small
 results.json files made here: the λ and the frontier scales chosen are the dev mean's argmax, a preset block
 is replaced, not appended twice, the ceiling verdict follows the issue's rule, time records are read as
@@ -273,3 +273,26 @@ def test_within_state_variance_reads_the_dataset_format_the_trainer_writes(tmp_p
     assert "states with >= 2 labelled actions: 2; actions: 6" in out
     assert f"within-state share of the variance of Q: {share:.3f}" in out
     assert "   7 distance / budget        -1.000" in out
+
+
+def test_reproduction_table_names_the_learned_algorithm_marks_undefined_gap_shares_and_the_commits(tmp_path):
+    out = tmp_path / "reproduction"
+    model = "explore:out/m/model.bin"
+    finals = {"average_entropy": [0.20, 0.22], "proximity_count": [0.18, 0.19], "oracle": [0.90, 0.92],
+              model: [0.30, 0.33]}
+    write_results(str(out / "block_world" / "test_10x10"), "test", finals)
+    rj = out / "block_world" / "test_10x10" / "results.json"
+    doc = json.loads(rj.read_text())
+    doc["policies"][model]["about"] = {"kind": "learned", "algorithm": "ExpLOre", "label_source": "oracle",
+                                       "label": "advantage", "actions_per_state": "all",
+                                       "regressor": "xgboost_boosted", "objective": "squared_error"}
+    doc["gap_shares"] = {model: {"best_heuristic": "average_entropy",
+                                 "vs_oracle": {"defined": False, "why": "fewer than 10 worlds"}}}
+    doc["test_looks"] = {"count": 1, "commit": "0123456789ab"}
+    rj.write_text(json.dumps(doc))
+    table = run(os.path.join(SCRIPTS, "reproduction_table.py"), str(out))
+    assert "commit 0123456789ab (1 evaluation)" in table
+    row = next(line for line in table.splitlines() if line.startswith("| block_world | test_10x10 |"))
+    assert "ExpLOre (labels: oracle roll-outs, advantage, every action per state; xgboost_boosted, squared_error)" in row
+    assert "average_entropy 0.210" in row and "| 0.315 |" in row
+    assert row.rstrip().endswith("| - | n/a (fewer than 10 worlds) |")
