@@ -436,10 +436,13 @@ void FloorPlanParams::draw_slam_artefacts(const PlanGrid& plan, const std::vecto
         if (span < 2.0) continue;
         const double len = rng.uniform(1.0, std::min(2.5, span - 1.0)), at = rng.uniform(0.5, span - 0.5 - len);
         const double lo = (along_u ? b.u0 : b.v0) + at, mid = lo + len / 2;
-        const Box pane =
-            along_u ? Box{lo, line - ext, lo + len, line + ext} : Box{line - ext, lo, line + ext, lo + len};
-        plan.replace(pane, CellState::Occupied, CellState::Free);
+        // The pane is the wall's own cells: the room's wall reaches wall / 2 inside the line, the exterior
+        // wall ext / 2 outside it; furniture standing against the wall stays.
         const double outward = side == 0 ? -kPi / 2 : side == 1 ? kPi / 2 : side == 2 ? kPi : 0.0;
+        const double in = wall / 2, out = std::max(wall, ext) / 2;
+        const double a = side % 2 == 0 ? line - out : line - in, c = side % 2 == 0 ? line + in : line + out;
+        const Box pane = along_u ? Box{lo, a, lo + len, c} : Box{a, lo, c, lo + len};
+        plan.replace(pane, CellState::Occupied, CellState::Free);
         const int count = static_cast<int>(rng.integer(2, 5));
         for (int k = 0; k < count; ++k)
           plan.streak(along_u ? mid : line, along_u ? line : mid, outward + rng.uniform(-spread, spread),
