@@ -26,7 +26,7 @@ declare -A variants=(
   [learner_rollout]="train.rollout=learner"
 )
 # Labelling every feasible action (train.query_all_actions: true, the paper presets' learner) is left out
-# here: at |A| = 300 it took 137 s an iteration on 2 cores against about 8 s, an hour per variant.
+# here: at |A| = 300 it labels each state with up to 300 oracle roll-outs instead of 8, too slow a run.
 order=(preset squared_error states iterations_60 learner_rollout)
 mkdir -p "$out"
 # The commit the binary was built from (explore --version names it), written when the study starts.
