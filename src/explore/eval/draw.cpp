@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <iterator>
+#include <map>
 #include <memory>
 
 #include "explore/core/error.h"

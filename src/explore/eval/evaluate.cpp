@@ -1,7 +1,6 @@
 #include "explore/eval/evaluate.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 
@@ -120,15 +119,11 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
   // One work unit per instance, spread over the MPI ranks (if any) and their threads; each unit's
   // results travel as bytes and are decoded in instance order on every rank.
   std::shared_ptr<const ProblemInstance> snapshot;
-  std::atomic<std::size_t> resumed{0};
   const std::size_t mine = (n + Cluster::size() - 1 - Cluster::rank()) / Cluster::size();
   const auto payloads = Cluster::map_all(
       n, out.threads,
       [&](std::size_t i) {
-        if (auto kept = checkpoint.load(i)) {
-          ++resumed;
-          return std::move(*kept);
-        }
+        if (auto kept = checkpoint.load(i)) return std::move(*kept);
         const std::size_t w = i / c.node_sets, k = i % c.node_sets;
         auto shared = std::make_shared<const ProblemInstance>(build_eval_instance(c, worlds[w], w, k));
         const ProblemInstance& inst = *shared;
@@ -182,7 +177,6 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
     out.policies.push_back(std::move(pe));
   }
   out.coverable_fraction = mean_ci95(coverable);
-  out.resumed = resumed.load();
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

@@ -50,7 +50,6 @@ struct Evaluation {
   MeanCI coverable_fraction;                                 ///< F(V) / all object cells, over instances
   double wall_seconds = 0.0;
   int threads = 1;
-  std::size_t resumed = 0;  ///< instances read from the checkpoint instead of run (on this rank)
 };
 
 /// The seed of policy `policy`'s episode on instance i of the configuration's split.

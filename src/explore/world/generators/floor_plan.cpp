@@ -152,20 +152,19 @@ struct PlanGrid {
     const int cx = static_cast<int>(std::floor(g.to_grid_x(x))), cy = static_cast<int>(std::floor(g.to_grid_y(y)));
     return g.contains(cx, cy) ? &world.cells[g.index(cx, cy)] : nullptr;
   }
-  /// Every cell whose centre lies in box b and holds `from` is set to `to`.
+  /// Every cell whose centre lies in box b is set to `s`.
+  void fill(const Box& b, CellState s) const {
+    if (along_x)
+      raster2d::fill_box(world, b.u0, b.v0, b.u1, b.v1, s);
+    else
+      raster2d::fill_box(world, b.v0, b.u0, b.v1, b.u1, s);
+  }
+  /// The same box: only its cells that hold `from` are set to `to`.
   void replace(const Box& b, CellState from, CellState to) const {
-    const GridGeometry& g = world.geometry;
-    const double x0 = along_x ? b.u0 : b.v0, x1 = along_x ? b.u1 : b.v1;
-    const double y0 = along_x ? b.v0 : b.u0, y1 = along_x ? b.v1 : b.u1;
-    const int cx0 = std::max(0, static_cast<int>(std::ceil(g.to_grid_x(x0) - 0.5)));
-    const int cx1 = std::min(g.width - 1, static_cast<int>(std::floor(g.to_grid_x(x1) - 0.5)));
-    const int cy0 = std::max(0, static_cast<int>(std::ceil(g.to_grid_y(y0) - 0.5)));
-    const int cy1 = std::min(g.height - 1, static_cast<int>(std::floor(g.to_grid_y(y1) - 0.5)));
-    for (int cy = cy0; cy <= cy1; ++cy)
-      for (int cx = cx0; cx <= cx1; ++cx) {
-        CellState& c = world.cells[g.index(cx, cy)];
-        if (c == from) c = to;
-      }
+    if (along_x)
+      raster2d::replace_in_box(world, b.u0, b.v0, b.u1, b.v1, from, to);
+    else
+      raster2d::replace_in_box(world, b.v0, b.u0, b.v1, b.u1, from, to);
   }
   /// A laser streak from (u, v) along `angle` (radians in the plan's frame): the Outside cells on its way
   /// become free, as a beam that passed through them maps them; it ends at the first occupied cell (its
@@ -186,6 +185,25 @@ struct PlanGrid {
     }
   }
 };
+
+/// Side k of a box (0: v = v0, 1: v = v1, 2: u = u0, 3: u = u1): the line it lies on, whether it runs
+/// along u, and where along it it starts and how long it is.
+struct BoxSide {
+  double line, start, span;
+  bool along_u;
+};
+BoxSide box_side(const Box& b, int k) {
+  const bool along_u = k < 2;
+  return {k == 0   ? b.v0
+          : k == 1 ? b.v1
+          : k == 2 ? b.u0
+                   : b.u1,
+          along_u ? b.u0 : b.v0, along_u ? b.du() : b.dv(), along_u};
+}
+/// The box from lo to hi along side s and from a to c across it.
+Box side_box(const BoxSide& s, double lo, double hi, double a, double c) {
+  return s.along_u ? Box{lo, a, hi, c} : Box{a, lo, c, hi};
+}
 
 /// Splits [a, b] (at least lo long) into pieces of width in [lo, hi]; where what is left cannot be cut
 /// into two pieces of at least lo, the last piece is longer than hi.
@@ -213,12 +231,8 @@ void FloorPlanParams::draw(World& world, Rng& rng) const {
   const double y0 = g.origin_y + margin + rng.uniform(0.0, room_y - by);
   const bool along_x = bx >= by;
   const Box env = along_x ? Box{x0, y0, x0 + bx, y0 + by} : Box{y0, x0, y0 + by, x0 + bx};
-  auto fill = [&](const Box& b, CellState s) {
-    if (along_x)
-      raster2d::fill_box(world, b.u0, b.v0, b.u1, b.v1, s);
-    else
-      raster2d::fill_box(world, b.v0, b.u0, b.v1, b.u1, s);
-  };
+  const PlanGrid plan{world, along_x};
+  auto fill = [&plan](const Box& b, CellState s) { plan.fill(b, s); };
   const double ext = std::max(exterior_wall_thickness, res);
   const double wall = std::max(rng.uniform(wall_thickness_min, wall_thickness_max), res);
   fill({env.u0 - ext / 2, env.v0 - ext / 2, env.u1 + ext / 2, env.v1 + ext / 2}, CellState::Occupied);
@@ -399,7 +413,7 @@ void FloorPlanParams::draw(World& world, Rng& rng) const {
         fill(t, CellState::Occupied);
     }
   }
-  draw_slam_artefacts(PlanGrid{world, along_x}, rooms, removed, unexplored, env, wall, ext, rng);
+  draw_slam_artefacts(plan, rooms, removed, unexplored, env, wall, ext, rng);
 }
 
 void FloorPlanParams::draw_slam_artefacts(const PlanGrid& plan, const std::vector<Room>& rooms,
@@ -428,24 +442,21 @@ void FloorPlanParams::draw_slam_artefacts(const PlanGrid& plan, const std::vecto
       if (removed[i] || unexplored[i]) continue;
       const Box& b = rooms[i].box;
       for (int side = 0; side < 4; ++side) {
-        const double line = side == 0 ? b.v0 : side == 1 ? b.v1 : side == 2 ? b.u0 : b.u1;
-        const double edge = side == 0 ? env.v0 : side == 1 ? env.v1 : side == 2 ? env.u0 : env.u1;
-        if (std::abs(line - edge) > 1e-6 || !rng.bernoulli(window_probability)) continue;
-        const bool along_u = side < 2;
-        const double span = along_u ? b.du() : b.dv();
-        if (span < 2.0) continue;
-        const double len = rng.uniform(1.0, std::min(2.5, span - 1.0)), at = rng.uniform(0.5, span - 0.5 - len);
-        const double lo = (along_u ? b.u0 : b.v0) + at, mid = lo + len / 2;
+        const BoxSide s = box_side(b, side);
+        const double line = s.line;
+        if (std::abs(line - box_side(env, side).line) > 1e-6 || !rng.bernoulli(window_probability)) continue;
+        if (s.span < 2.0) continue;
+        const double len = rng.uniform(1.0, std::min(2.5, s.span - 1.0)), at = rng.uniform(0.5, s.span - 0.5 - len);
+        const double lo = s.start + at, mid = lo + len / 2;
         // The pane is the wall's own cells: the room's wall reaches wall / 2 inside the line, the exterior
         // wall ext / 2 outside it; furniture standing against the wall stays.
         const double outward = side == 0 ? -kPi / 2 : side == 1 ? kPi / 2 : side == 2 ? kPi : 0.0;
         const double in = wall / 2, out = std::max(wall, ext) / 2;
         const double a = side % 2 == 0 ? line - out : line - in, c = side % 2 == 0 ? line + in : line + out;
-        const Box pane = along_u ? Box{lo, a, lo + len, c} : Box{a, lo, c, lo + len};
-        plan.replace(pane, CellState::Occupied, CellState::Free);
+        plan.replace(side_box(s, lo, lo + len, a, c), CellState::Occupied, CellState::Free);
         const int count = static_cast<int>(rng.integer(2, 5));
         for (int k = 0; k < count; ++k)
-          plan.streak(along_u ? mid : line, along_u ? line : mid, outward + rng.uniform(-spread, spread),
+          plan.streak(s.along_u ? mid : line, s.along_u ? line : mid, outward + rng.uniform(-spread, spread),
                       rng.uniform(0.3, 1.0) * window_streak_length);
       }
     }
@@ -458,14 +469,11 @@ void FloorPlanParams::draw_slam_artefacts(const PlanGrid& plan, const std::vecto
       const double band = std::max(wall, ext);
       for (int side = 0; side < 4; ++side) {
         if (!rng.bernoulli(wall_gap_probability)) continue;
-        const bool along_u = side < 2;
-        const double span = along_u ? b.du() : b.dv();
-        const double len = std::min(rng.uniform(wall_gap_length_min, wall_gap_length_max), span);
-        const double at = rng.uniform(0.0, span - len);
-        const double line = side == 0 ? b.v0 : side == 1 ? b.v1 : side == 2 ? b.u0 : b.u1;
-        const Box gap = along_u ? Box{b.u0 + at, line - band / 2, b.u0 + at + len, line + band / 2}
-                                : Box{line - band / 2, b.v0 + at, line + band / 2, b.v0 + at + len};
-        plan.replace(gap, CellState::Occupied, CellState::Outside);
+        const BoxSide s = box_side(b, side);
+        const double len = std::min(rng.uniform(wall_gap_length_min, wall_gap_length_max), s.span);
+        const double at = rng.uniform(0.0, s.span - len);
+        plan.replace(side_box(s, s.start + at, s.start + at + len, s.line - band / 2, s.line + band / 2),
+                     CellState::Occupied, CellState::Outside);
       }
     }
   // Rough wall surfaces: free cells beside a wall (as the plan stood before this pass) turned occupied.

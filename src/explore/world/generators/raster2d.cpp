@@ -63,7 +63,11 @@ void fill_disk(World& w, Vec2 c, double r) {
     }
 }
 
-void fill_box(World& w, double x0, double y0, double x1, double y1, CellState state) {
+namespace {
+
+/// Calls fn(cell) for every cell whose centre lies in [x0, x1] × [y0, y1] (metres).
+template <typename F>
+void for_each_in_box(World& w, double x0, double y0, double x1, double y1, F&& fn) {
   const auto& g = w.geometry;
   // Cell c's centre is at (c + 0.5) · resolution from the origin: the first centre >= x0 and the last <= x1.
   const int cx0 = std::max(0, static_cast<int>(std::ceil(g.to_grid_x(x0) - 0.5)));
@@ -71,7 +75,19 @@ void fill_box(World& w, double x0, double y0, double x1, double y1, CellState st
   const int cy0 = std::max(0, static_cast<int>(std::ceil(g.to_grid_y(y0) - 0.5)));
   const int cy1 = std::min(g.height - 1, static_cast<int>(std::floor(g.to_grid_y(y1) - 0.5)));
   for (int cy = cy0; cy <= cy1; ++cy)
-    for (int cx = cx0; cx <= cx1; ++cx) w.cells[g.index(cx, cy)] = state;
+    for (int cx = cx0; cx <= cx1; ++cx) fn(w.cells[g.index(cx, cy)]);
+}
+
+}  // namespace
+
+void fill_box(World& w, double x0, double y0, double x1, double y1, CellState state) {
+  for_each_in_box(w, x0, y0, x1, y1, [state](CellState& c) { c = state; });
+}
+
+void replace_in_box(World& w, double x0, double y0, double x1, double y1, CellState from, CellState to) {
+  for_each_in_box(w, x0, y0, x1, y1, [from, to](CellState& c) {
+    if (c == from) c = to;
+  });
 }
 
 std::vector<Vec2> rectangle(Vec2 centre, double sx, double sy, double angle) {
