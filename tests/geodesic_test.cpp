@@ -79,6 +79,52 @@ TEST(Geodesic, EqualsAHeapDijkstraOnRandomGrids) {
   EXPECT_GT(unreachable, 10) << "the random grids should cut some nodes off";
 }
 
+// The router pads the world once and reuses its search state: every route it gives, in any order,
+// must be geodesic_path's from a fresh search and a shortest one (its cell steps sum to the table's).
+TEST(Geodesic, ARouterGivesFreshSearchesRoutesInAnyOrder) {
+  explore::Rng rng(23);
+  int routes = 0, unreachable = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const World world =
+        random_grid(rng, 8 + static_cast<int>(rng.index(16)), 6 + static_cast<int>(rng.index(14)), 0.3);
+    if (world.count(CellState::Free) < 2) continue;
+    const std::vector<Pose> nodes = explore::sample_nodes(world, 8, static_cast<std::uint64_t>(trial));
+    const std::vector<double> table = explore::geodesic_distance_table(world, nodes, 1);
+    const auto& g = world.geometry;
+    explore::GeodesicRouter router(world);
+    for (int k = 0; k < 40; ++k) {
+      const std::size_t i = rng.index(nodes.size()), j = rng.index(nodes.size());
+      const std::vector<Pose> got = router.path(nodes[i], nodes[j]);
+      const std::vector<Pose> fresh = explore::GeodesicRouter(world).path(nodes[i], nodes[j]);
+      ASSERT_EQ(got.size(), fresh.size()) << "trial " << trial << " " << i << " -> " << j;
+      for (std::size_t p = 0; p < got.size(); ++p) {
+        EXPECT_EQ(got[p].x, fresh[p].x);
+        EXPECT_EQ(got[p].y, fresh[p].y);
+      }
+      const double want = table[i * nodes.size() + j];
+      if (std::isinf(want)) {
+        EXPECT_TRUE(got.empty());
+        ++unreachable;
+        continue;
+      }
+      ASSERT_GE(got.size(), 2u);
+      int ix, iy, jx, jy;
+      ASSERT_TRUE(g.cell_of(nodes[i].x, nodes[i].y, ix, iy));
+      ASSERT_TRUE(g.cell_of(nodes[j].x, nodes[j].y, jx, jy));
+      if (ix == jx && iy == jy) continue;  // the same cell: {a, b}, Euclidean in the table
+      std::vector<Pose> centres = {{g.cell_center_x(ix), g.cell_center_y(iy), 0.0}};
+      centres.insert(centres.end(), got.begin() + 1, got.end() - 1);
+      centres.push_back({g.cell_center_x(jx), g.cell_center_y(jy), 0.0});
+      double length = 0;
+      for (std::size_t p = 1; p < centres.size(); ++p) length += explore::distance(centres[p - 1], centres[p]);
+      EXPECT_NEAR(length, want, 1e-9 * (1 + want)) << "trial " << trial << " " << i << " -> " << j;
+      ++routes;
+    }
+  }
+  EXPECT_GT(routes, 300);
+  EXPECT_GT(unreachable, 5) << "the random grids should cut some nodes off";
+}
+
 /// The 3D counterpart: 26 steps, each needing every cell of its unit box beside the start free.
 std::vector<double> heap_dijkstra_3d(const World& world, int sx, int sy, int sz) {
   const auto& g = world.geometry;

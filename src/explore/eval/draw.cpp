@@ -8,10 +8,12 @@
 #include <iterator>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "explore/core/error.h"
 #include "explore/eval/cairo_util.h"
 #include "explore/policy/policy.h"
+#include "explore/world/geodesic.h"
 
 namespace explore {
 namespace {
@@ -163,13 +165,16 @@ void draw_curves(const std::vector<Curve>& curves, const std::string& title, con
 
 void draw_snapshots(const World& world, const std::vector<Pose>& nodes, const std::vector<Snapshot>& snapshots,
                     const std::string& title, const std::string& png_path, TravelCost travel) {
-  // The route of each step, searched once per step whatever the number of panels that show it.
+  // The route of each step, searched once per step whatever the number of panels that show it, on the
+  // world's cells padded once (GeodesicRouter) when the first route is needed.
   std::map<std::pair<int, int>, std::vector<Pose>> routes;
+  std::optional<GeodesicRouter> router;
   auto route = [&](int a, int b) -> const std::vector<Pose>& {
     auto& r = routes[{a, b}];
-    if (r.empty())
-      r = travel == TravelCost::Geodesic ? geodesic_path(world, nodes[a], nodes[b])
-                                         : std::vector<Pose>{nodes[a], nodes[b]};
+    if (r.empty()) {
+      if (travel == TravelCost::Geodesic && !router) router.emplace(world);
+      r = router ? router->path(nodes[a], nodes[b]) : std::vector<Pose>{nodes[a], nodes[b]};
+    }
     return r;
   };
   if (snapshots.empty()) return;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "explore/episode/policy.h"
 #include "explore/learn/features.h"
@@ -194,10 +195,12 @@ nlohmann::json EpisodeTrace::to_json(const EpisodeRecord& record, const EpisodeR
     // shows the episode up to its last scan, one route per step of the path.
     for (std::size_t k = 0; k + 1 < result.path.size(); ++k) add_route(result.routes[k]);
   } else {
+    std::optional<GeodesicRouter> router;  // the world's cells padded once for all the episode's routes
+    if (config_.travel == TravelCost::Geodesic) router.emplace(world);
     for (std::size_t k = 0; k + 1 < result.path.size(); ++k) {
       const Pose& a = instance_.nodes[static_cast<std::size_t>(result.path[k])];
       const Pose& b = instance_.nodes[static_cast<std::size_t>(result.path[k + 1])];
-      add_route(config_.travel == TravelCost::Geodesic ? geodesic_path(world, a, b) : std::vector<Pose>{a, b});
+      add_route(router ? router->path(a, b) : std::vector<Pose>{a, b});
     }
   }
   j["routes"] = std::move(routes);

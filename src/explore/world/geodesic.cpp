@@ -340,17 +340,35 @@ std::vector<double> geodesic_distance_table(const World& world, const std::vecto
   return table;
 }
 
-std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b) {
-  const PaddedGrid g = padded_free_cells(world);
+struct GeodesicRouter::Impl {
+  const World* world;
+  PaddedGrid grid;
+  Search search;
+};
+
+GeodesicRouter::GeodesicRouter(const World& world) : impl_(std::make_unique<Impl>()) {
+  impl_->world = &world;
+  impl_->grid = padded_free_cells(world);
+  impl_->search.target.assign(impl_->grid.free.size(), 0);
+}
+GeodesicRouter::GeodesicRouter(GeodesicRouter&&) noexcept = default;
+GeodesicRouter& GeodesicRouter::operator=(GeodesicRouter&&) noexcept = default;
+GeodesicRouter::~GeodesicRouter() = default;
+
+std::vector<Pose> GeodesicRouter::path(const Pose& a, const Pose& b) {
+  const World& world = *impl_->world;
+  const PaddedGrid& g = impl_->grid;
+  Search& search = impl_->search;
   const std::size_t from = start_cell(world, g, a, 0, "path"), to = start_cell(world, g, b, 1, "path");
   if (from == to) return {a, b};
-  Search search;
-  search.target.assign(g.free.size(), 0);
+  // The sparse search settles what the full one settles in the same order (only the reset differs), so
+  // the parents along the route, and the route, are the same.
   search.target[to] = 1;
   if (g.steps == 8)
-    dijkstra<true, 8>(g, from, 1, search);
+    dijkstra<true, 8, true>(g, from, 1, search);
   else
-    dijkstra<true, 26>(g, from, 1, search);
+    dijkstra<true, 26, true>(g, from, 1, search);
+  search.target[to] = 0;
   if (!(search.dist[to] < 0)) return {};
   std::vector<Pose> route = {b};
   for (std::size_t c = search.parent[to]; c != from; c = search.parent[c]) {
@@ -362,6 +380,10 @@ std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b
   }
   route.push_back(a);
   return {route.rbegin(), route.rend()};
+}
+
+std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b) {
+  return GeodesicRouter(world).path(a, b);
 }
 
 struct TravelGrid::Impl {

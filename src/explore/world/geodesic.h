@@ -29,8 +29,27 @@ std::vector<double> geodesic_distance_table(const World& world, const std::vecto
 
 /// The route geodesic travel takes from `a` to `b`, for drawing: a's position, the centres of the cells
 /// of one shortest path between their cells, then b's position. Empty if b cannot be reached from a.
-/// Throws InputError as geodesic_distance_table does. Cost: one search.
+/// Throws InputError as geodesic_distance_table does. Cost: a pass over the world's cells, then one
+/// search; for many routes in one world, GeodesicRouter pays the pass once.
 std::vector<Pose> geodesic_path(const World& world, const Pose& a, const Pose& b);
+
+/// geodesic_path's routes in one world, its free cells padded once: an episode's routes for drawing or
+/// its trace (one per step, for every policy) each paid a pass over the whole map before, most of a
+/// truth-travel evaluation of a large SLAM map. Each route is geodesic_path's, bit for bit. The world
+/// must outlive the router.
+class GeodesicRouter {
+ public:
+  explicit GeodesicRouter(const World& world);
+  GeodesicRouter(GeodesicRouter&&) noexcept;
+  GeodesicRouter& operator=(GeodesicRouter&&) noexcept;
+  ~GeodesicRouter();
+  /// geodesic_path(world, a, b). Cost: one search, resetting only the cells the previous one touched.
+  std::vector<Pose> path(const Pose& a, const Pose& b);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// The cell offsets (dx, dy, dz) whose centres lie within `inflation` metres of a cell's centre, the
 /// cell itself first; just {0, 0, 0} when the radius reaches no other cell. dz is 0 on a plane.
