@@ -89,19 +89,20 @@ std::uint32_t Episode::node_cell(int n) const {
   return g.index(cx, cy, cz);
 }
 
+bool Episode::open_for_travel(std::uint32_t cell) const {
+  return belief.classify(cell) != BeliefClass::Occupied && (blocked_.empty() || !blocked_[cell]);
+}
+
 TravelGrid& Episode::travel_grid() const {
-  const std::size_t cells = instance.world->geometry.size();
-  auto open = [&](std::size_t c) {
-    return belief.classify(static_cast<std::uint32_t>(c)) != BeliefClass::Occupied &&
-           (blocked_.empty() || !blocked_[c]);
-  };
+  const auto cells = static_cast<std::uint32_t>(instance.world->geometry.size());
   if (!travel_grid_) {
     std::vector<std::uint8_t> mask(cells);
-    for (std::size_t c = 0; c < cells; ++c) mask[c] = open(c);
+    for (std::uint32_t c = 0; c < cells; ++c) mask[c] = open_for_travel(c);
     travel_grid_.emplace(instance.world->geometry, mask, config.travel_inflation);
   } else if (travel_grid_revision_ != belief.revision()) {
-    // A scan changes few cells' classes; set_open does nothing for a cell whose state stays.
-    for (std::size_t c = 0; c < cells; ++c) travel_grid_->set_traversable(static_cast<std::uint32_t>(c), open(c));
+    // A belief changed from outside (the online planner's): every cell is checked; set_traversable does
+    // nothing for a cell whose state stays. apply() keeps the grid current after its own scans.
+    for (std::uint32_t c = 0; c < cells; ++c) travel_grid_->set_traversable(c, open_for_travel(c));
   }
   travel_grid_revision_ = belief.revision();
   return *travel_grid_;
@@ -249,7 +250,15 @@ double Episode::apply(int a) {
   visited[a] = 1;
   ++step;
   const bool cache_was_current = gain_revision_ == belief.revision();
+  const bool travel_grid_was_current = travel_grid_ && travel_grid_revision_ == belief.revision();
   belief.integrate(instance.views[a]);
+  if (travel_grid_was_current) {
+    // A scan changes the class of the cells it measures only: those are brought up to date now, instead
+    // of a pass over the whole map before the next search (most of a large map's per-step upkeep).
+    const auto update = [this](std::uint32_t c) { travel_grid_->set_traversable(c, open_for_travel(c)); };
+    instance.views[a].for_each_measured(update, update);
+    travel_grid_revision_ = belief.revision();
+  }
   if (cache_was_current && !instance.view_boxes.empty()) {
     // Only views whose cells can share a cell with view a may have changed.
     const CellBox& changed = instance.view_boxes[a];

@@ -79,6 +79,7 @@ struct Episode {
   std::uint32_t node_cell(int n) const;
   /// The cells the robot may plan through: not occupied on its belief, not bumped into.
   TravelGrid& travel_grid() const;
+  bool open_for_travel(std::uint32_t cell) const;
   double drive_to(int a);
 
   std::vector<std::uint8_t> blocked_;  ///< per cell, belief travel: bumped into (empty until the first contact)
