@@ -16,6 +16,7 @@
 #include "explore/experiment/experiment.h"
 #include "explore/policy/hallucinating_oracle.h"
 #include "explore/policy/oracle_policy.h"
+#include "explore/experiment/standard_policies.h"
 
 #ifndef EXPLORE_SOURCE_DIR
 #define EXPLORE_SOURCE_DIR "."
@@ -39,7 +40,7 @@ const Fixture& fixture() {
   tree.apply_override("policies=[hallucinating_oracle]");
   tree.apply_override("hallucinating_oracle.pool_size=64");
   tree.apply_override("hallucinating_oracle.threads=2");
-  f->config = read_experiment(tree);
+  f->config = read_experiment(tree, explore::standard_policies());
   auto world = std::make_shared<const World>(build_world(f->config, 0));
   f->pool = build_prior_pool(f->config, {world});
   f->instance = std::make_unique<ProblemInstance>(build_eval_instance(f->config, world, 0, 0));

@@ -8,13 +8,14 @@
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
 #include "explore/learn/trainer.h"
+#include "explore/experiment/standard_policies.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     explore::ConfigTree tree = explore::ConfigTree::from_string(text, "fuzz.yaml");
-    const explore::ExperimentConfig config = explore::read_experiment(tree);
+    const explore::ExperimentConfig config = explore::read_experiment(tree, explore::standard_policies());
     explore::read_train_config(tree);
     tree.check_unknown_keys();
     (void)tree.resolved().dump(2);

@@ -4,12 +4,13 @@
 
 #include "explore/core/error.h"
 #include "explore/eval/episodes.h"
+#include "explore/experiment/standard_policies.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = fuzz::input_file("results.json", data, size);
   try {
-    explore::read_results_config(path);
+    explore::read_results_config(path, explore::standard_policies());
   } catch (const explore::InputError& e) {
     fuzz::caught(e);
   }

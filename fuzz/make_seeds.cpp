@@ -25,6 +25,7 @@
 #include "explore/experiment/experiment.h"
 #include "explore/learn/q_model.h"
 #include "explore/learn/trainer.h"
+#include "explore/experiment/standard_policies.h"
 
 namespace fs = std::filesystem;
 
@@ -164,7 +165,7 @@ void compressed_pcd(const std::string& dir) {
 void results(const std::string& dir, const std::string& configs) {
   for (const char* name : {"quickstart", "paper3d_office_desk"}) {
     explore::ConfigTree tree = explore::ConfigTree::from_file(configs + "/" + name + ".yaml");
-    explore::read_experiment(tree);
+    explore::read_experiment(tree, explore::standard_policies());
     explore::read_train_config(tree);
     tree.check_unknown_keys();
     nlohmann::json j;

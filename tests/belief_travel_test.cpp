@@ -16,6 +16,7 @@
 #include "explore/experiment/instances.h"
 #include "explore/learn/trainer.h"
 #include "explore/world/geodesic.h"
+#include "explore/experiment/standard_policies.h"
 #include "test_util.h"
 
 namespace {
@@ -468,7 +469,7 @@ TEST(BeliefTravel, WhereNothingBlocksTheWayBeliefAndTruthCostTheSame) {
 
 explore::ExperimentConfig read(const std::string& yaml) {
   explore::ConfigTree t = explore::ConfigTree::from_string(yaml, "travel.yaml");
-  return explore::read_experiment(t);
+  return explore::read_experiment(t, explore::standard_policies());
 }
 
 TEST(BeliefTravel, ConfigKeys) {
@@ -539,7 +540,7 @@ TEST(BeliefTravel, EvalOnAMapWithWallsDrivesOnFreeCellsWithinBudgetAndReplays) {
   EXPECT_NE(explore_test::read_text(dir.file("out.txt")).find("9 of 9 episodes reproduced exactly"), std::string::npos)
       << explore_test::read_text(dir.file("out.txt"));
   explore::ConfigTree tree = explore::ConfigTree::from_file(dir.file("c.yaml"));
-  const explore::ExperimentConfig c = explore::read_experiment(tree);
+  const explore::ExperimentConfig c = explore::read_experiment(tree, explore::standard_policies());
   const auto world = std::make_shared<const World>(explore::build_world(c, 0));
   int checked = 0, longer = 0;
   for (const auto& e : explore_test::read_jsonl(dir.file("belief") + "/episodes.jsonl")) {

@@ -289,7 +289,7 @@ TEST(Cli, SmallRunWritesResultsPicturesAndReport) {
     EXPECT_DOUBLE_EQ(p["per_step"].back().get<double>(), mean) << name;
     EXPECT_TRUE(is_png(out1 + "/snapshots_" + name + ".png")) << name;
   }
-  const auto& builtin = explore::builtin_policy_names();
+  const auto& builtin = explore::PolicyRegistry::default_names();
   EXPECT_EQ(names, std::set<std::string>(builtin.begin(), builtin.end())) << "default: every built-in policy";
   EXPECT_TRUE(is_png(out1 + "/curves.png"));
   EXPECT_TRUE(explore_test::fs::exists(out1 + "/report.md"));

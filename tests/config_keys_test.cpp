@@ -7,6 +7,7 @@
 #include "explore/core/error.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
+#include "explore/experiment/standard_policies.h"
 
 namespace explore {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 ExperimentConfig read(const std::string& extra) {
   ConfigTree t =
       ConfigTree::from_string("world: {generator: block_world, width: 50, height: 50}\n" + extra, "test.yaml");
-  ExperimentConfig c = read_experiment(t);
+  ExperimentConfig c = read_experiment(t, explore::standard_policies());
   read_train_config(t);
   t.check_unknown_keys();
   return c;

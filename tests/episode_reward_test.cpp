@@ -82,7 +82,7 @@ TEST(EpisodeReward, GreedyCumulativeRewardIsMonotoneAndBounded) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const ProblemInstance inst = make_instance("block_world", seed, 50);
     const EpisodeConfig config = unlimited(20);
-    auto policy = explore::make_policy(greedy_name, explore::PolicySettings{});
+    auto policy = explore::PolicyRegistry().make(greedy_name, explore::PolicySettings{});
     const auto result = explore::run_episode(inst, *policy, config, 42);
     ASSERT_EQ(result.cumulative_reward.size(), 20u);
     double prev = 0.0;
@@ -108,7 +108,7 @@ TEST(EpisodeReward, RewardsOfAStepSumToTheCumulativeCurve) {
   // Replaying a run's path with Episode::apply reproduces its cumulative rewards.
   const ProblemInstance inst = make_instance("periphery_blocks", 8, 50);
   const EpisodeConfig config = unlimited(15);
-  auto policy = explore::make_policy("random", explore::PolicySettings{});
+  auto policy = explore::PolicyRegistry().make("random", explore::PolicySettings{});
   const auto result = explore::run_episode(inst, *policy, config, 5);
   ASSERT_EQ(result.path.size(), 16u);
   explore::Episode ep(inst, config);

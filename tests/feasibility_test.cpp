@@ -48,16 +48,16 @@ std::vector<explore::ProblemInstance> instances() {
 
 TEST(Feasibility, EveryPolicyStaysWithinBudgetAndVisitsNodesOnce) {
   const auto insts = instances();
-  ASSERT_FALSE(explore::builtin_policy_names().empty());
+  ASSERT_FALSE(explore::PolicyRegistry::default_names().empty());
   int budget_bound = 0;  // runs that stopped before the horizon because nothing was left within budget
-  for (const auto& name : explore::builtin_policy_names()) {
+  for (const auto& name : explore::PolicyRegistry::default_names()) {
     for (double budget : {15.0, 40.0, 120.0}) {
       explore::EpisodeConfig config;
       config.budget = budget;
       config.horizon = 25;
       for (std::size_t i = 0; i < insts.size(); ++i) {
         const auto& inst = insts[i];
-        auto policy = explore::make_policy(name, explore::PolicySettings{});
+        auto policy = explore::PolicyRegistry().make(name, explore::PolicySettings{});
         ASSERT_NE(policy, nullptr) << name;
         const auto result = explore::run_episode(inst, *policy, config, 1000 + i);
         const std::string where = name + ", budget " + std::to_string(budget) + ", instance " + std::to_string(i);

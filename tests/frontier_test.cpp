@@ -18,6 +18,7 @@
 #include "explore/policy/frontier.h"
 #include "explore/policy/policy.h"
 #include "explore/sensor/laser.h"
+#include "explore/experiment/standard_policies.h"
 #include "test_util.h"
 
 namespace {
@@ -243,7 +244,7 @@ TEST(Frontier, ConfigKeysAreReadAndCheckedByName) {
   auto read = [](const std::string& extra) {
     explore::ConfigTree t =
         explore::ConfigTree::from_string("world: {generator: block_world, width: 50, height: 50}\n" + extra, "f.yaml");
-    const explore::ExperimentConfig c = explore::read_experiment(t);
+    const explore::ExperimentConfig c = explore::read_experiment(t, explore::standard_policies());
     t.check_unknown_keys();
     return c.policy.frontier;
   };

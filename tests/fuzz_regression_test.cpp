@@ -21,6 +21,7 @@
 #include "explore/learn/trainer.h"
 #include "explore/world/map_import.h"
 #include "explore/world/scene_import.h"
+#include "explore/experiment/standard_policies.h"
 #include "test_util.h"
 
 namespace {
@@ -45,7 +46,7 @@ void expect_input_error(const std::function<void()>& f, const std::string& prefi
 /// What fuzz/fuzz_config.cpp does with a config text (and `explore eval` before it runs anything).
 void read_config(const std::string& text) {
   explore::ConfigTree tree = explore::ConfigTree::from_string(text, "fuzz.yaml");
-  explore::read_experiment(tree);
+  explore::read_experiment(tree, explore::standard_policies());
   explore::read_train_config(tree);
   tree.check_unknown_keys();
   (void)tree.resolved().dump(2);

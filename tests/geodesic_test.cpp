@@ -14,6 +14,7 @@
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/instances.h"
 #include "explore/world/node_set.h"
+#include "explore/experiment/standard_policies.h"
 #include "test_util.h"
 
 namespace {
@@ -85,8 +86,7 @@ TEST(Geodesic, ARouterGivesFreshSearchesRoutesInAnyOrder) {
   explore::Rng rng(23);
   int routes = 0, unreachable = 0;
   for (int trial = 0; trial < 20; ++trial) {
-    const World world =
-        random_grid(rng, 8 + static_cast<int>(rng.index(16)), 6 + static_cast<int>(rng.index(14)), 0.3);
+    const World world = random_grid(rng, 8 + static_cast<int>(rng.index(16)), 6 + static_cast<int>(rng.index(14)), 0.3);
     if (world.count(CellState::Free) < 2) continue;
     const std::vector<Pose> nodes = explore::sample_nodes(world, 8, static_cast<std::uint64_t>(trial));
     const std::vector<double> table = explore::geodesic_distance_table(world, nodes, 1);
@@ -281,7 +281,7 @@ TEST(Geodesic, AWallMakesTheOtherSideInfeasibleAndTheDoorTheWay) {
 TEST(Geodesic, TravelCostInAnExperiment) {
   auto read = [](const std::string& yaml) {
     explore::ConfigTree t = explore::ConfigTree::from_string(yaml, "travel.yaml");
-    return explore::read_experiment(t);
+    return explore::read_experiment(t, explore::standard_policies());
   };
   const std::string base =
       "seed: 2\nbudget: 150\nhorizon: 6\nnodes: 40\nworld: {generator: block_world, width: 80, height: 80}\n";
@@ -332,7 +332,7 @@ TEST(Geodesic, EvalOnAMapWithWallsRecordsGeodesicCostsAndReplaysThem) {
   // Each step's cost is the geodesic table's entry, so the path never passes through the wall, and the
   // budget holds.
   explore::ConfigTree tree = explore::ConfigTree::from_file(dir.file("c.yaml"));
-  const explore::ExperimentConfig config = explore::read_experiment(tree);
+  const explore::ExperimentConfig config = explore::read_experiment(tree, explore::standard_policies());
   const auto world = std::make_shared<const World>(explore::build_world(config, 0));
   int checked = 0;
   for (const auto& e : explore_test::read_jsonl(dir.file("geo") + "/episodes.jsonl")) {

@@ -15,6 +15,7 @@
 #include "explore/policy/hallucinating_oracle.h"
 #include "explore/policy/oracle_policy.h"
 #include "explore/world/generator.h"
+#include "explore/experiment/standard_policies.h"
 
 namespace explore {
 namespace {
@@ -436,7 +437,7 @@ hallucinating_oracle: {pool_size: 6}
     t.apply_override("threads=" + std::to_string(threads));
     t.apply_override("hallucinating_oracle.threads=" + std::to_string(inner));
     t.apply_override(std::string("hallucinating_oracle.posterior=") + posterior_name(GetParam()));
-    ExperimentConfig c = read_experiment(t);
+    ExperimentConfig c = read_experiment(t, explore::standard_policies());
     EXPECT_EQ(c.policy.hallucination.posterior, GetParam());
     return evaluate(c);
   };
@@ -452,7 +453,7 @@ policies: [hallucinating_oracle]
 hallucinating_oracle: {pool_size: 3}
 )",
                                          "test");
-  const ExperimentConfig c = read_experiment(t);
+  const ExperimentConfig c = read_experiment(t, explore::standard_policies());
   auto worlds = build_worlds(c);
   const auto pool = build_prior_pool(c, worlds);
   ASSERT_EQ(pool->groups.size(), 1u);

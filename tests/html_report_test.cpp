@@ -15,6 +15,7 @@
 #include "explore/eval/report_page.h"
 #include "explore/evaluation.h"
 #include "explore/policy/policy.h"
+#include "explore/experiment/standard_policies.h"
 #include "test_util.h"
 
 namespace explore {
@@ -82,7 +83,7 @@ TEST(EpisodeTrace, ItsDeltasRebuildTheBeliefAndTheCoverageOfEveryDecision) {
   config.episode.budget = 200;
   config.episode.horizon = 8;
   config.sensor = LaserConfig{90, 32, 20.0};  // the instance's laser
-  auto policy = make_policy("average_entropy", config.policy);
+  auto policy = explore::standard_policies()->make("average_entropy", config.policy);
   EpisodeTrace trace(instance, config);
   std::vector<int> every_step(config.episode.horizon + 1);
   for (int k = 0; k <= config.episode.horizon; ++k) every_step[k] = k;
@@ -222,7 +223,7 @@ TEST(HtmlReport, EvalWritesThePageAndOneDataFilePerEpisodeAndWorld) {
 
   // The same files for any thread count; `explore replay --html` writes them again from the run.
   const std::string one = read_text(dir.file("run/report/episodes/000003.js"));
-  const HtmlReportOutcome again = write_html_report(dir.file("run"), true, 2);
+  const HtmlReportOutcome again = write_html_report(dir.file("run"), explore::standard_policies(), true, 2);
   EXPECT_EQ(again.episodes, 4u);
   EXPECT_EQ(read_text(dir.file("run/report/episodes/000003.js")), one);
   EXPECT_EQ(read_text(dir.file("run/report.html")), html);
@@ -232,9 +233,10 @@ TEST(HtmlReport, EvalWritesThePageAndOneDataFilePerEpisodeAndWorld) {
   const std::size_t rewards = jsonl.find("\"step_reward\":[");
   jsonl.insert(rewards + 15, "1");  // the first step's reward, 0.x, becomes 10.x
   write_text(dir.file("run/episodes.jsonl"), jsonl);
-  explore_test::expect_input_error([&] { write_html_report(dir.file("run"), true, 1); },
+  explore_test::expect_input_error([&] { write_html_report(dir.file("run"), explore::standard_policies(), true, 1); },
                                    "episodes.jsonl: episode 0 (average_entropy, instance 0) does not reproduce");
-  explore_test::expect_input_error([&] { write_html_report(dir.file("nowhere"), true, 1); }, "results.json");
+  explore_test::expect_input_error(
+      [&] { write_html_report(dir.file("nowhere"), explore::standard_policies(), true, 1); }, "results.json");
 
   // An eval without --episodes into the same folder writes the table and curves only: the doctored
   // episodes.jsonl of the earlier run beside it is not read.

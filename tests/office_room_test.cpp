@@ -14,6 +14,7 @@
 #include "explore/experiment/generator_config.h"
 #include "explore/world/generator.h"
 #include "explore/world/node_set.h"
+#include "explore/experiment/standard_policies.h"
 #include "test_util.h"
 
 namespace explore {
@@ -118,7 +119,7 @@ TEST(OfficeRoom, BadParametersNameTheirField) {
 
 ExperimentConfig read(const std::string& yaml) {
   ConfigTree t = ConfigTree::from_string(yaml, "views.yaml");
-  ExperimentConfig c = read_experiment(t);
+  ExperimentConfig c = read_experiment(t, explore::standard_policies());
   t.check_unknown_keys();
   return c;
 }

@@ -16,6 +16,7 @@
 #include "explore/oracle/route.h"
 #include "explore/policy/oracle_policy.h"
 #include "explore/world/generator.h"
+#include "explore/experiment/standard_policies.h"
 
 namespace explore {
 namespace {
@@ -180,7 +181,7 @@ TEST(Oracle, PolicyStaysFeasibleAndBeatsGreedyOnAverage) {
       EXPECT_LE(r.cumulative_cost.back(), cfg.budget + 1e-9);
       if (replan) oracle_total += r.cumulative_reward.back();
     }
-    auto greedy = make_policy("greedy", {});
+    auto greedy = explore::standard_policies()->make("greedy", {});
     greedy_total += run_episode(inst, *greedy, cfg, 1).cumulative_reward.back();
   }
   EXPECT_GE(oracle_total, greedy_total * 0.98);

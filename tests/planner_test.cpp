@@ -15,6 +15,7 @@
 #include "explore/experiment/experiment.h"
 #include "explore/learn/learned_policy.h"
 #include "explore/simulation.h"
+#include "explore/experiment/standard_policies.h"
 #include "test_util.h"
 
 namespace {
@@ -84,8 +85,7 @@ TEST(Planner, DrivenByScansOnAMapChoosesExactlyTheViewsEvalRecords) {
 
   // The simulated robot's world: the map itself, as eval loads it.
   explore::ConfigTree tree = explore::ConfigTree::from_file(dir.file("map.yaml"));
-  explore::register_learned_policies();
-  const explore::ExperimentConfig experiment = explore::read_experiment(tree);
+  const explore::ExperimentConfig experiment = explore::read_experiment(tree, explore::standard_policies());
   const explore::World world = explore::build_world(experiment, 0);
   ASSERT_GT(world.count(explore::CellState::Outside), 0u) << "the map must have outside cells";
   const double budget = experiment.episode.budget;
@@ -138,7 +138,7 @@ TEST(Planner, WithBeliefTravelChoosesTheViewsAndPlansTheRoutesEvalRecords) {
             0)
       << read_text(dir.file("err.txt"));
   explore::ConfigTree tree = explore::ConfigTree::from_file(dir.file("map.yaml"));
-  const explore::ExperimentConfig experiment = explore::read_experiment(tree);
+  const explore::ExperimentConfig experiment = explore::read_experiment(tree, explore::standard_policies());
   const explore::World world = explore::build_world(experiment, 0);
   const double budget = experiment.episode.budget;
   const int horizon = experiment.episode.horizon;

@@ -9,6 +9,7 @@
 #include "explore/eval/evaluate.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
+#include "explore/experiment/standard_policies.h"
 
 namespace explore {
 namespace {
@@ -38,7 +39,7 @@ TEST(Splits, NoTwoStreamsShareAWorldOrANodeSetSeed) {
 TEST(Splits, EvaluationDrawsFromItsSplitAndDefaultsToDev) {
   auto config = [](const std::string& extra) {
     ConfigTree t = ConfigTree::from_string("world: {generator: block_world, width: 50, height: 50}\n" + extra, "test");
-    return read_experiment(t);
+    return read_experiment(t, explore::standard_policies());
   };
   const ExperimentConfig dev = config(""), test = config("split: test\n");
   EXPECT_EQ(dev.split, Stream::Dev);

@@ -24,6 +24,7 @@
 #include "explore/learn/trainer.h"
 #include "explore/policy/oracle_policy.h"
 #include "explore/policy/policy.h"
+#include "explore/experiment/standard_policies.h"
 #include "test_util.h"
 
 namespace explore {
@@ -68,7 +69,7 @@ TrainSetup make_setup(const std::vector<std::string>& sets = {}) {
   ConfigTree tree = ConfigTree::from_string(kTrainConfig, "test");
   for (const auto& s : sets) tree.apply_override(s);
   TrainSetup s;
-  s.experiment = read_experiment(tree);
+  s.experiment = read_experiment(tree, explore::standard_policies());
   s.train = read_train_config(tree);
   tree.check_unknown_keys();
   s.resolved = tree.resolved().dump();
@@ -147,7 +148,7 @@ TEST(Training, LearnerRolloutLabelEqualsTheReturnOfTheRolloutThatProducedIt) {
       for (std::size_t j = 0; j < feasible.size() && j < 3; ++j) {
         const int a = feasible[j];
         const std::uint64_t seed = 1000 + i * 10 + j;
-        auto labeller = make_policy(name, {});
+        auto labeller = explore::standard_policies()->make(name, {});
         const double label = policy_q_label(ep, a, *labeller, seed);
         // The same episode, driven to its end by a fresh policy with the same seed.
         Episode run(inst, s.experiment.episode);
@@ -155,7 +156,7 @@ TEST(Training, LearnerRolloutLabelEqualsTheReturnOfTheRolloutThatProducedIt) {
         for (std::size_t k = 1; k < ep.path.size(); ++k) total += run.apply(ep.path[k]);
         ASSERT_DOUBLE_EQ(total, gathered);
         total += run.apply(a);
-        auto driver = make_policy(name, {});
+        auto driver = explore::standard_policies()->make(name, {});
         Rng policy_rng(seed);
         while (run.step < s.experiment.episode.horizon) {
           const auto f = run.feasible_actions();

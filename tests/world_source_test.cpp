@@ -5,6 +5,7 @@
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/instances.h"
+#include "explore/experiment/standard_policies.h"
 #include "test_util.h"
 
 namespace explore {
@@ -12,7 +13,7 @@ namespace {
 
 ExperimentConfig read(const std::string& yaml, const std::string& origin = "sources.yaml") {
   ConfigTree t = ConfigTree::from_string(yaml, origin);
-  ExperimentConfig c = read_experiment(t);
+  ExperimentConfig c = read_experiment(t, explore::standard_policies());
   t.check_unknown_keys();
   return c;
 }

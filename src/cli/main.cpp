@@ -30,7 +30,7 @@
 #include "explore/training.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
-#include "explore/learn/learned_policy.h"
+#include "explore/experiment/standard_policies.h"
 #include "explore/policy/policy.h"
 #include "explore/world/map_import.h"
 
@@ -106,7 +106,7 @@ int run_eval(const std::string& config_path, const std::string& out_dir, const s
 int run_world_export(const std::string& config_path, const std::vector<std::string>& sets, int index,
                      const std::string& out_path) {
   ConfigTree tree = load_config(config_path, sets, -1);
-  const ExperimentConfig config = read_experiment(tree);
+  const ExperimentConfig config = read_experiment(tree, standard_policies());
   read_train_config(tree);
   tree.check_unknown_keys();
   if (index < 0 || index >= config.world_count())
@@ -138,7 +138,7 @@ int run_world_export(const std::string& config_path, const std::vector<std::stri
 int run_world_draw(const std::string& config_path, const std::vector<std::string>& sets, int first, int count,
                    const std::string& out_path) {
   ConfigTree tree = load_config(config_path, sets, -1);
-  const ExperimentConfig config = read_experiment(tree);
+  const ExperimentConfig config = read_experiment(tree, standard_policies());
   read_train_config(tree);
   tree.check_unknown_keys();
   if (config.world.volumetric())
@@ -171,14 +171,15 @@ int run_replay(const std::string& run_dir, int episode, std::string out_dir, boo
   if (html) {
     if (episode >= 0) throw InputError("--html: writes the report of every episode; leave out --episode");
     Progress progress("report");
-    const HtmlReportOutcome o = write_html_report(run_dir, true, threads < 0 ? 0 : threads, std::ref(progress));
+    const HtmlReportOutcome o =
+        write_html_report(run_dir, standard_policies(), true, threads < 0 ? 0 : threads, std::ref(progress));
     if (!o.written) throw InputError("--html: report.html cannot be written: " + o.skipped);
     std::printf(
         "replay: %zu episodes reproduced exactly; wrote %s/report.html (%zu worlds, largest episode file %.0f KB)\n",
         o.episodes, run_dir.c_str(), o.worlds, o.largest_episode_bytes / 1024.0);
     return 0;
   }
-  const ExperimentConfig config = read_results_config(run_dir + "/results.json");
+  const ExperimentConfig config = read_results_config(run_dir + "/results.json", standard_policies());
   const auto records = read_episodes_jsonl(run_dir + "/episodes.jsonl");
   if (episode >= static_cast<int>(records.size()))
     throw InputError("--episode: the run has " + std::to_string(records.size()) + " episodes (0-based)");
@@ -221,7 +222,7 @@ int run_oracle_gap_command(const std::string& config_path, const std::string& ou
   refuse_split_key(tree, "explore oracle-gap");
   parse_eval_split(split, "--split");
   tree.apply_override("split=" + split);
-  const ExperimentConfig config = read_experiment(tree);
+  const ExperimentConfig config = read_experiment(tree, standard_policies());
   read_train_config(tree);
   tree.check_unknown_keys();
   if (!(time_limit_s >= 0)) throw InputError("--time-limit: must be >= 0 seconds (0 = none)");
@@ -257,8 +258,7 @@ int run_train(const std::string& config_path, const std::string& out_dir, const 
 
 /// `explore policies`: the registry, the one list of policy names and kinds that scripts read.
 int run_policies(const std::string& kind, bool comma, bool with_hidden) {
-  register_learned_policies();
-  const std::vector<PolicyInfo> registered = registered_policies();
+  const std::vector<PolicyInfo> registered = standard_policies()->policies();
   if (!kind.empty()) {
     std::string line;
     for (const PolicyInfo& p : registered)

@@ -17,7 +17,8 @@
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/instances.h"
 #include "explore/learn/features.h"
-#include "explore/learn/learned_policy.h"
+#include "explore/api/api_policies.h"
+#include "explore/experiment/standard_policies.h"
 #include "explore/learn/trainer.h"
 #include "explore/policy/policy.h"
 
@@ -113,21 +114,22 @@ class CallbackPolicyAdapter : public Policy {
   std::string name_;
 };
 
-void register_callback_family() {
-  register_policy_family(
-      "callback:", "NAME", "callback", "a policy registered with register_callback_policy",
-      [](const std::string& name, const std::string& full, const PolicySettings&) -> std::unique_ptr<Policy> {
-        return std::make_unique<CallbackPolicyAdapter>(find_callback(name), full);
-      },
-      [](const std::string& name) { find_callback(name); });
-}
-
 }  // namespace
+
+std::shared_ptr<const PolicyRegistry> api_policies() {
+  auto registry = std::make_shared<PolicyRegistry>(*standard_policies());
+  registry->add_family(
+      {"callback:", "NAME", "callback", "a policy registered with register_callback_policy",
+       [](const std::string& name, const std::string& full, const PolicySettings&) -> std::unique_ptr<Policy> {
+         return std::make_unique<CallbackPolicyAdapter>(find_callback(name), full);
+       },
+       [](const std::string& name) { find_callback(name); }});
+  return registry;
+}
 
 void register_callback_policy(const std::string& name, CallbackPolicy fn) {
   if (name.empty()) throw InputError("callback policy: the name must not be empty");
   if (!fn) throw InputError("callback policy " + name + ": no function given");
-  register_callback_family();
   std::lock_guard<std::mutex> lock(callbacks_mutex);
   callbacks()[name] = std::make_shared<const CallbackPolicy>(std::move(fn));
 }
@@ -184,14 +186,12 @@ struct Environment::State {
 };
 
 Environment::Environment(const EnvironmentOptions& o) : state_(std::make_unique<State>()) {
-  register_learned_policies();
-  register_callback_family();
   ConfigTree tree = ConfigTree::load(o.config_path, o.overrides);
   if (o.threads >= 0) tree.apply_override("threads=" + std::to_string(o.threads));
   refuse_split_key(tree, "explore eval");
   parse_eval_split(o.split, "split");
   tree.apply_override("split=" + o.split);
-  state_->config = read_experiment(tree);
+  state_->config = read_experiment(tree, api_policies());
   read_train_config(tree);  // a config may carry the train section it was trained with
   tree.check_unknown_keys();
   state_->worlds.resize(static_cast<std::size_t>(state_->config.world_count()));
@@ -279,8 +279,9 @@ int Environment::policy_action(const std::string& name) {
   if (feasible.empty()) throw InputError("policy " + name + ": no feasible node is left (the episode has terminated)");
   auto it = s.policies.find(name);
   if (it == s.policies.end()) {
-    check_policy_name(name);
-    State::RunningPolicy running{make_policy(name, s.settings_for(name)),
+    const PolicyRegistry& registry = *s.config.policy_registry;
+    registry.check(name);
+    State::RunningPolicy running{registry.make(name, s.settings_for(name)),
                                  Rng(episode_seed(s.config, s.instance, name))};
     it = s.policies.emplace(name, std::move(running)).first;
   }

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "explore/api/api_policies.h"
 #include "explore/core/checked_file.h"
 #include "explore/core/cluster.h"
 #include "explore/core/error.h"
@@ -52,7 +53,7 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   refuse_split_key(tree, "explore eval");
   parse_eval_split(o.split, "--split");
   tree.apply_override("split=" + o.split);
-  const ExperimentConfig config = read_experiment(tree);
+  const ExperimentConfig config = read_experiment(tree, api_policies());
   read_train_config(tree);  // a config may carry the train section it was trained with
   tree.check_unknown_keys();
   if (o.episodes && o.out_dir.empty()) throw InputError("--episodes: needs an output directory");
@@ -97,8 +98,8 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
   if (!o.out_dir.empty()) write_report(eval, config, out.results_json, o.out_dir);
   if (o.episodes) write_episodes_jsonl(eval, config, o.out_dir + "/episodes.jsonl");
   if (o.html && !o.out_dir.empty()) {
-    const HtmlReportOutcome html =
-        write_html_report(o.out_dir, o.episodes, config.threads, o.episodes ? o.html_progress : nullptr);
+    const HtmlReportOutcome html = write_html_report(o.out_dir, config.policy_registry, o.episodes, config.threads,
+                                                     o.episodes ? o.html_progress : nullptr);
     out.html_written = html.written;
     out.html_skipped = html.skipped;
     out.html_largest_episode_bytes = html.largest_episode_bytes;
@@ -115,7 +116,7 @@ EvaluationOutcome run_evaluation(const EvaluationOptions& o) {
 std::string resolve_configuration(const std::string& config_path, const std::vector<std::string>& overrides) {
   ConfigTree tree = ConfigTree::load(config_path, overrides);
   refuse_split_key(tree, "explore eval");
-  read_experiment(tree);
+  read_experiment(tree, api_policies());
   read_train_config(tree);
   tree.check_unknown_keys();
   return tree.resolved().dump(2);

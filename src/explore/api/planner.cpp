@@ -15,7 +15,7 @@
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
 #include "explore/gain/info_gain.h"
-#include "explore/learn/learned_policy.h"
+#include "explore/api/api_policies.h"
 #include "explore/policy/policy.h"
 #include "explore/world/node_set.h"
 
@@ -80,8 +80,7 @@ void validate(const PlannerConfig& c) {
     throw InputError("policy: '" + c.policy +
                      "' reads the ground truth, which an online planner does not have; evaluate it offline "
                      "(explore eval, explore::run_evaluation)");
-  register_learned_policies();
-  check_policy_name(c.policy);
+  api_policies()->check(c.policy);
 }
 
 }  // namespace
@@ -96,6 +95,7 @@ struct Planner::State {
   std::vector<std::uint8_t> visited;
   /// Candidates plus one last node for the robot's current pose: the policies' episode state.
   ProblemInstance instance;
+  std::shared_ptr<const PolicyRegistry> registry = api_policies();  ///< what `policy` is made from
   std::unique_ptr<Policy> policy;
   Rng rng;
   /// Belief travel: the grid routes are planned on, kept between decisions and updated cell by cell
@@ -115,7 +115,7 @@ struct Planner::State {
   void new_policy() {
     PolicySettings settings;
     settings.lambda = config.lambda;
-    policy = make_policy(config.policy, settings);
+    policy = registry->make(config.policy, settings);
   }
 
   /// Rebuilds the candidates' views on the current grid (their rays ignore obstacles, so they depend
@@ -158,7 +158,7 @@ Planner Planner::from_config_file(const std::string& path, const std::vector<std
   ConfigTree tree = ConfigTree::from_file(path);
   for (const std::string& o : overrides) tree.apply_override(o);
   const bool travel_given = tree.has("travel.cost");
-  ExperimentConfig experiment = read_experiment(tree);
+  ExperimentConfig experiment = read_experiment(tree, api_policies());
   // An imported map's default is geodesic travel, on a floor plan this planner does not have: online,
   // travel is measured in straight lines, or planned on the planner's own belief (travel.known: belief).
   const bool on_belief = experiment.episode.travel_known == TravelKnown::Belief;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "explore/api/api_policies.h"
 #include "explore/core/cluster.h"
 #include "explore/core/error.h"
 #include "explore/core/files.h"
@@ -65,7 +66,7 @@ TrainingOutcome train_model(const TrainingOptions& o) {
   ConfigTree tree = ConfigTree::load(config_path, resume ? std::vector<std::string>{} : o.overrides);
   if (o.threads >= 0) tree.apply_override("threads=" + std::to_string(o.threads));
   if (!resume) refuse_split_key(tree, "explore train");
-  const ExperimentConfig experiment = read_experiment(tree);
+  const ExperimentConfig experiment = read_experiment(tree, api_policies());
   const TrainConfig train = read_train_config(tree);
   if (resume) accept_legacy_generator_keys(tree, experiment);  // a run of an older build
   tree.check_unknown_keys();

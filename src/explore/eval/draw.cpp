@@ -59,7 +59,7 @@ void policy_colour(const std::string& name, double& r, double& g, double& b) {
     std::map<std::string, Colour> m{
         {"random", {0.50, 0.50, 0.50}}, {"greedy", {0.09, 0.75, 0.81}}, {"oracle", {0.0, 0.0, 0.0}}};
     std::size_t next = 0;
-    for (const PolicyInfo& p : registered_policies())
+    for (const PolicyInfo& p : PolicyRegistry().policies())  // the built-in heuristics
       if (p.kind == "heuristic") m[p.name] = heuristic_palette[next++ % std::size(heuristic_palette)];
     return m;
   }();

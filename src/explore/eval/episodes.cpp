@@ -1,6 +1,7 @@
 #include "explore/eval/episodes.h"
 
 #include <fstream>
+#include <stdexcept>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -8,7 +9,6 @@
 #include "explore/core/error.h"
 #include "explore/core/files.h"
 #include "explore/eval/prior_pool.h"
-#include "explore/learn/learned_policy.h"
 #include "explore/learn/trainer.h"
 #include "explore/policy/policy.h"
 
@@ -162,7 +162,7 @@ std::vector<EpisodeRecord> read_episodes_jsonl(const std::string& path) {
   return out;
 }
 
-ExperimentConfig read_results_config(const std::string& results_path) {
+ExperimentConfig read_results_config(const std::string& results_path, std::shared_ptr<const PolicyRegistry> registry) {
   std::ifstream in(results_path);
   if (!in) throw InputError(results_path + ": not found (replay needs the directory of an explore eval run)");
   nlohmann::json results;
@@ -173,7 +173,7 @@ ExperimentConfig read_results_config(const std::string& results_path) {
   }
   if (!results.contains("config")) throw InputError(results_path + ": has no config");
   ConfigTree tree = ConfigTree::from_string(results["config"].dump(), results_path);
-  ExperimentConfig config = read_experiment(tree);
+  ExperimentConfig config = read_experiment(tree, std::move(registry));
   read_train_config(tree);
   accept_legacy_generator_keys(tree, config);  // runs of older builds
   tree.check_unknown_keys();
@@ -198,9 +198,9 @@ ReplayOutcome replay_episode(const ExperimentConfig& c, const ProblemInstance& i
       o.detail = "node " + std::to_string(n) + " differs from the recorded pose";
     }
   if (!o.nodes_match && o.detail.empty()) o.detail = "the node set has a different size";
-  register_learned_policies();
+  if (!c.policy_registry) throw std::logic_error("replay_episode: the configuration has no policy registry");
   // The hallucinating oracle's pool is rebuilt for this world's grid: the same seeds, the same worlds.
-  auto policy = make_policy(r.policy, r.policy == "hallucinating_oracle"
+  auto policy = c.policy_registry->make(r.policy, r.policy == "hallucinating_oracle"
                                           ? [&] {
                                               ExperimentConfig one = c;
                                               one.policies = {r.policy};

@@ -38,8 +38,9 @@ std::vector<EpisodeRecord> read_episodes_jsonl(const std::string& path);
 
 /// The configuration of an `explore eval` run as `explore replay` reads it: the "config" object of its
 /// results.json (the resolved configuration), validated as a config file is (read_experiment, the
-/// train section, no unknown keys). Throws InputError naming the file.
-ExperimentConfig read_results_config(const std::string& results_path);
+/// train section, no unknown keys), its policies checked against `registry`. Throws InputError naming
+/// the file.
+ExperimentConfig read_results_config(const std::string& results_path, std::shared_ptr<const PolicyRegistry> registry);
 
 struct ReplayOutcome {
   bool nodes_match = false, path_match = false, rewards_match = false, costs_match = false;

@@ -1,6 +1,7 @@
 #include "explore/eval/evaluate.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <chrono>
 #include <cstdio>
 
@@ -11,7 +12,6 @@
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/eval/prior_pool.h"
-#include "explore/learn/learned_policy.h"
 #include "explore/policy/policy.h"
 #include "explore/world/map_import.h"
 #include "explore/world/scene_import.h"
@@ -108,7 +108,8 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
   out.threads = resolve_threads(c.threads);
   const auto worlds = build_worlds(c);
   const PolicySettings settings = policy_settings_for(c, worlds);  // with the prior pool, if needed
-  register_learned_policies();
+  if (!c.policy_registry) throw std::logic_error("evaluate: the configuration has no policy registry");
+  const PolicyRegistry& registry = *c.policy_registry;
   const std::size_t n = static_cast<std::size_t>(c.instance_count());
   const std::size_t np = c.policies.size();
   require_memory_for_episodes(worlds, std::min<std::size_t>(n, static_cast<std::size_t>(out.threads)),
@@ -130,7 +131,7 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
         const bool snap = static_cast<int>(i) == c.snapshot_instance;
         std::vector<EpisodeResult> episodes(np);
         for (std::size_t p = 0; p < np; ++p) {
-          auto policy = make_policy(c.policies[p], settings);
+          auto policy = registry.make(c.policies[p], settings);
           episodes[p] = run_episode(inst, *policy, c.episode, episode_seed(c, i, c.policies[p]),
                                     snap ? c.snapshot_steps : std::vector<int>{});
         }
@@ -155,7 +156,7 @@ Evaluation evaluate(const ExperimentConfig& c, const std::function<void(std::siz
   for (std::size_t p = 0; p < np; ++p) {
     PolicyEvaluation pe;
     pe.name = c.policies[p];
-    pe.about = make_policy(c.policies[p], settings)->about();
+    pe.about = registry.make(c.policies[p], settings)->about();
     for (std::size_t i = 0; i < n; ++i) {
       pe.episodes.push_back(results[i][p].cumulative_reward);
       pe.steps.push_back(results[i][p].step_reward);

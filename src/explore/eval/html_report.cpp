@@ -59,7 +59,8 @@ nlohmann::json read_json_file(const std::string& path) {
 
 }  // namespace
 
-HtmlReportOutcome write_html_report(const std::string& run_dir, bool with_episodes, int threads,
+HtmlReportOutcome write_html_report(const std::string& run_dir, std::shared_ptr<const PolicyRegistry> registry,
+                                    bool with_episodes, int threads,
                                     const std::function<void(std::size_t, std::size_t)>& progress) {
   HtmlReportOutcome out;
   const std::string_view page = report_page_template();
@@ -68,7 +69,7 @@ HtmlReportOutcome write_html_report(const std::string& run_dir, bool with_episod
     return out;
   }
   const std::string results_path = run_dir + "/results.json";
-  const ExperimentConfig config = read_results_config(results_path);
+  const ExperimentConfig config = read_results_config(results_path, std::move(registry));
   const nlohmann::json results = read_json_file(results_path);
   const std::string episodes_path = run_dir + "/episodes.jsonl";
   std::vector<EpisodeRecord> records;

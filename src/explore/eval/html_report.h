@@ -5,7 +5,10 @@
 // one lazily loaded data file per episode and per world beside the page.
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
+
+#include "explore/policy/policy.h"
 
 namespace explore {
 
@@ -23,8 +26,9 @@ struct HtmlReportOutcome {
 /// and the curves only. Episodes run on `threads` threads (0 = all cores); the files do not depend on
 /// the thread count. `progress(done, total)` follows the instances. Throws InputError naming the file
 /// for a missing or malformed results.json or episodes.jsonl, and for an episode that does not
-/// reproduce its record.
-HtmlReportOutcome write_html_report(const std::string& run_dir, bool episodes, int threads,
+/// reproduce its record. The run's policies are made from `registry` (the one the run used).
+HtmlReportOutcome write_html_report(const std::string& run_dir, std::shared_ptr<const PolicyRegistry> registry,
+                                    bool episodes, int threads,
                                     const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 }  // namespace explore

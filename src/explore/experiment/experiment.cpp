@@ -4,11 +4,11 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <stdexcept>
 
 #include "explore/core/error.h"
 #include "explore/core/geometry.h"
 #include "explore/experiment/generator_config.h"
-#include "explore/learn/learned_policy.h"
 #include "explore/policy/frontier.h"
 
 namespace explore {
@@ -271,9 +271,10 @@ void read_oracle_planner(ConfigTree& t, OracleConfig& oracle, const std::string&
     throw InputError(t.where(local_search) + " must be 'none', 'best' or 'each', not '" + ls + "'");
 }
 
-ExperimentConfig read_experiment(ConfigTree& t) {
-  register_learned_policies();  // explore:MODEL names are checked below
+ExperimentConfig read_experiment(ConfigTree& t, std::shared_ptr<const PolicyRegistry> registry) {
+  if (!registry) throw std::logic_error("read_experiment: no policy registry");
   ExperimentConfig c;
+  c.policy_registry = std::move(registry);
   c.seed = t.get_uint64("seed", c.seed);
   // Recorded only when given (explore eval always gives it), so training configs carry no split.
   if (t.has("split")) c.split = parse_eval_split(t.get_string("split", stream_name(c.split)), t.where("split"));
@@ -296,11 +297,11 @@ ExperimentConfig read_experiment(ConfigTree& t) {
     if (t.has(key)) c.policy.heuristic_lambda[metric_name(m)] = read_lambda(key, c.policy.lambda);
   }
   read_oracle_planner(t, c.policy.oracle);
-  c.policies = t.get_strings("policies", builtin_policy_names());
+  c.policies = t.get_strings("policies", PolicyRegistry::default_names());
   if (c.policies.empty()) throw InputError(t.where("policies") + " must name at least one policy");
   for (const auto& p : c.policies) {
     try {
-      check_policy_name(p);
+      c.policy_registry->check(p);
     } catch (const InputError& e) {
       throw with_origin(t, e);
     }
@@ -393,7 +394,7 @@ ExperimentConfig read_experiment(ConfigTree& t) {
   if (t.has("planner.policy")) {
     c.planner_policy = t.get_string("planner.policy", "");
     try {
-      check_policy_name(c.planner_policy);
+      c.policy_registry->check(c.planner_policy);
     } catch (const InputError& e) {
       throw InputError(t.where("planner.policy") + ": " + e.what());
     }

@@ -2,6 +2,7 @@
 // The experiment configuration shared by `explore eval` (and later `explore train`): every parameter
 // with its documented default (docs/CONFIG.md). Loading validates everything up front.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,9 @@ struct ExperimentConfig {
   ViewSamplingConfig views;   ///< 3D node sampling (views.*)
   PolicySettings policy;      ///< lambda
   std::vector<std::string> policies;
+  /// The registry `policies` and planner.policy were checked against (read_experiment's): the one that
+  /// evaluations, replays, the environment and the planner make them from.
+  std::shared_ptr<const PolicyRegistry> policy_registry;
   WorldSource world;   ///< world.generator (default), or world.maps, world.scenes, world.tum
   int worlds = 10;     ///< eval.worlds: generated worlds (generator source only)
   int node_sets = 10;  ///< eval.node_sets: random node sets per world
@@ -76,7 +80,9 @@ TrainConfig read_train_config(ConfigTree& tree);
 void read_oracle_planner(ConfigTree& tree, OracleConfig& oracle, const std::string& prefix = "oracle");
 
 /// Reads and validates an experiment from a config tree (overrides already applied) and records the
-/// resolved values in the tree. The caller reads any other sections, then calls check_unknown_keys().
-ExperimentConfig read_experiment(ConfigTree& tree);
+/// resolved values in the tree; policy names are checked against `registry` (usually
+/// standard_policies()), which the config keeps. The caller reads any other sections, then calls
+/// check_unknown_keys().
+ExperimentConfig read_experiment(ConfigTree& tree, std::shared_ptr<const PolicyRegistry> registry);
 
 }  // namespace explore

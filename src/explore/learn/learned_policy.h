@@ -1,6 +1,6 @@
 #pragma once
 // π̂(s, ψ) = argmax over feasible actions of Q̂(features(s, ψ, a)), and the `explore:MODEL` policy
-// family that makes it available by name (policy/policy.h, register_policy_family).
+// family that makes it available by name (policy/policy.h, PolicyRegistry::add_family).
 #include <memory>
 
 #include "explore/learn/q_model.h"
@@ -24,8 +24,8 @@ class LearnedPolicy : public Policy {
   std::string name_;
 };
 
-/// Registers the `explore:MODEL_FILE` family with the policy registry (once; later calls do nothing).
-/// The layers that read policy names (experiment, eval, api) call it before they do.
-void register_learned_policies();
+/// Adds the `explore:MODEL_FILE` family to `registry` (experiment/standard_policies.h does, for every
+/// run). A name's check loads the model (QModel::load_shared), so an unusable file is refused early.
+void add_learned_policies(PolicyRegistry& registry);
 
 }  // namespace explore

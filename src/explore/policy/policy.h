@@ -1,6 +1,6 @@
 #pragma once
-// The built-in policies by name. The Policy interface itself lives beside the episode runner
-// (episode/policy.h); new policies register a factory in policy/registry.cpp.
+// The policies by name (PolicyRegistry). The Policy interface itself lives beside the episode runner
+// (episode/policy.h); a new built-in policy is its class plus one line in policy/registry.cpp.
 #include <functional>
 #include <map>
 #include <memory>
@@ -94,28 +94,16 @@ struct PolicySettings {
   std::shared_ptr<const HallucinationPool> pool;
 };
 
-/// Names of the built-in policies, in report order: the default `policies` list. The hallucinating
-/// oracle and oracle_argmax_q are built in too but left out of it (they cost K × |A| and |A| oracle
-/// roll-outs per decision).
-const std::vector<std::string>& builtin_policy_names();
-
-/// Creates a policy by name; throws InputError for an unknown name (listing the known ones).
-std::unique_ptr<Policy> make_policy(const std::string& name, const PolicySettings& settings);
-
-/// Throws InputError (field "policies") if a name is unknown; cheap, for validating configs early.
-void check_policy_name(const std::string& name);
-
-/// A family of policies named PREFIX + argument, e.g. "explore:" + a model file, registered by a layer
-/// above this one (learn/learned_policy.h) so that the registry needs nothing from it. `make(argument,
-/// full name, settings)` builds one; `check(argument)` throws InputError when the argument is unusable.
-using PolicyFamilyFactory =
-    std::function<std::unique_ptr<Policy>(const std::string&, const std::string&, const PolicySettings&)>;
-using PolicyFamilyCheck = std::function<void(const std::string&)>;
-/// Registers a family once (later registrations of the same prefix do nothing); thread-safe. The
+/// A family of policies named PREFIX + argument, e.g. "explore:" + a model file, added by a layer above
+/// this one (learn/learned_policy.h) so that the registry needs nothing from it. `make(argument, full
+/// name, settings)` builds one; `check(argument)` throws InputError when the argument is unusable. The
 /// unknown-name message lists it as prefix + argument + " for " + description ("explore:MODEL_FILE for a
-/// learned policy"); `kind` is its policies' kind (registered_policies()).
-void register_policy_family(const std::string& prefix, const std::string& argument, const std::string& kind,
-                            const std::string& description, PolicyFamilyFactory make, PolicyFamilyCheck check);
+/// learned policy"); `kind` is its policies' kind.
+struct PolicyFamily {
+  std::string prefix, argument, kind, description;
+  std::function<std::unique_ptr<Policy>(const std::string&, const std::string&, const PolicySettings&)> make;
+  std::function<void(const std::string&)> check;
+};
 
 /// A registered policy: its name (for a family, prefix + argument, e.g. "explore:MODEL_FILE"), its kind
 /// (heuristic, baseline, clairvoyant, yardstick, learned, callback: the `kind` of its about()), what it
@@ -124,8 +112,34 @@ struct PolicyInfo {
   std::string name, kind, description;
   bool in_default_list = false;
 };
-/// Every registered policy in registry order, then the families registered so far: the one list that
-/// `explore policies`, the scripts and the report read.
-std::vector<PolicyInfo> registered_policies();
+
+/// The policies a run can name: the built-in ones (policy/registry.cpp: one heuristic per registered
+/// metric, then the baselines, the clairvoyant policies and the hallucinating oracle) and the families
+/// added to this registry. A plain value with no global state: the assembly layer builds one
+/// (experiment/standard_policies.h: the built-ins and explore:MODEL; the API adds callback:NAME) and
+/// hands it down to what reads policy names.
+class PolicyRegistry {
+ public:
+  /// The built-in policies, no family.
+  PolicyRegistry() = default;
+  /// Adds a family; std::logic_error if one with the same prefix is there already.
+  void add_family(PolicyFamily family);
+  /// Names of the built-in policies in report order that the default `policies` list holds: the
+  /// hallucinating oracle and oracle_argmax_q are built in too but left out (they cost K × |A| and |A|
+  /// oracle roll-outs per decision), as are families.
+  static const std::vector<std::string>& default_names();
+  /// Every policy in registry order, then the families in the order they were added: the one list that
+  /// `explore policies`, the scripts and the report read.
+  std::vector<PolicyInfo> policies() const;
+  /// Throws InputError (field "policies") if a name is unknown, listing the known ones; cheap, for
+  /// validating configs early.
+  void check(const std::string& name) const;
+  /// Creates a policy by name; throws InputError as check() does.
+  std::unique_ptr<Policy> make(const std::string& name, const PolicySettings& settings) const;
+
+ private:
+  const PolicyFamily* family_of(const std::string& name) const;
+  std::vector<PolicyFamily> families_;
+};
 
 }  // namespace explore

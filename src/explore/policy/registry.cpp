@@ -1,9 +1,9 @@
-// Policy registry: a name maps to a factory. Adding a policy is one class plus one line here; each
-// registered information-gain metric brings its heuristic; a family of policies named by a prefix
-// (explore:MODEL) registers itself from its own layer.
+// The built-in policies: a name maps to a factory. Adding a policy is one class plus one line here;
+// each registered information-gain metric brings its heuristic; a family of policies named by a prefix
+// (explore:MODEL) is added to a PolicyRegistry by its own layer.
 #include <functional>
 #include <map>
-#include <mutex>
+#include <stdexcept>
 
 #include "explore/core/error.h"
 #include "explore/policy/frontier.h"
@@ -63,15 +63,9 @@ bool in_default_list(const std::string& name) {
   return !parse_metric(name, m) || metric_in_default_policies(static_cast<int>(m));
 }
 
-std::string known_names() {
-  std::string out;
-  for (const Entry& e : registry()) out += (out.empty() ? "" : ", ") + e.name;
-  return out;
-}
-
 }  // namespace
 
-const std::vector<std::string>& builtin_policy_names() {
+const std::vector<std::string>& PolicyRegistry::default_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v;
     for (const Entry& e : registry())
@@ -81,71 +75,45 @@ const std::vector<std::string>& builtin_policy_names() {
   return names;
 }
 
-namespace {
-
-struct Family {
-  std::string prefix, argument, kind, description;
-  PolicyFamilyFactory make;
-  PolicyFamilyCheck check;
-};
-
-std::mutex families_mutex;
-std::vector<Family>& families() {
-  static std::vector<Family> f;
-  return f;
+void PolicyRegistry::add_family(PolicyFamily family) {
+  for (const PolicyFamily& f : families_)
+    if (f.prefix == family.prefix) throw std::logic_error("PolicyRegistry: family " + f.prefix + " added twice");
+  families_.push_back(std::move(family));
 }
 
-/// The family whose prefix starts `name`, if any (a copy: registration may run on another thread).
-bool find_family(const std::string& name, Family& out) {
-  std::lock_guard<std::mutex> lock(families_mutex);
-  for (const Family& f : families())
-    if (name.rfind(f.prefix, 0) == 0) return out = f, true;
-  return false;
+const PolicyFamily* PolicyRegistry::family_of(const std::string& name) const {
+  for (const PolicyFamily& f : families_)
+    if (name.rfind(f.prefix, 0) == 0) return &f;
+  return nullptr;
 }
 
-std::string family_names() {
-  std::lock_guard<std::mutex> lock(families_mutex);
-  std::string out;
-  for (const Family& f : families()) out += ", or " + f.prefix + f.argument + " for " + f.description;
-  return out;
-}
-
-}  // namespace
-
-std::vector<PolicyInfo> registered_policies() {
+std::vector<PolicyInfo> PolicyRegistry::policies() const {
   std::vector<PolicyInfo> out;
   for (const Entry& e : registry()) out.push_back({e.name, e.kind, e.description, in_default_list(e.name)});
-  std::lock_guard<std::mutex> lock(families_mutex);
-  for (const Family& f : families()) out.push_back({f.prefix + f.argument, f.kind, f.description, false});
+  for (const PolicyFamily& f : families_) out.push_back({f.prefix + f.argument, f.kind, f.description, false});
   return out;
 }
 
-void register_policy_family(const std::string& prefix, const std::string& argument, const std::string& kind,
-                            const std::string& description, PolicyFamilyFactory make, PolicyFamilyCheck check) {
-  std::lock_guard<std::mutex> lock(families_mutex);
-  for (const Family& f : families())
-    if (f.prefix == prefix) return;  // registered already
-  families().push_back({prefix, argument, kind, description, std::move(make), std::move(check)});
-}
-
-void check_policy_name(const std::string& name) {
-  Family family;
-  if (find_family(name, family)) {
-    family.check(name.substr(family.prefix.size()));
+void PolicyRegistry::check(const std::string& name) const {
+  if (const PolicyFamily* family = family_of(name)) {
+    family->check(name.substr(family->prefix.size()));
     return;
   }
   for (const Entry& e : registry())
     if (e.name == name) return;
-  throw InputError("policies: unknown policy '" + name + "' (known: " + known_names() + family_names() + ")");
+  std::string known;
+  for (const Entry& e : registry()) known += (known.empty() ? "" : ", ") + e.name;
+  for (const PolicyFamily& f : families_) known += ", or " + f.prefix + f.argument + " for " + f.description;
+  throw InputError("policies: unknown policy '" + name + "' (known: " + known + ")");
 }
 
-std::unique_ptr<Policy> make_policy(const std::string& name, const PolicySettings& settings) {
-  Family family;
-  if (find_family(name, family)) return family.make(name.substr(family.prefix.size()), name, settings);
+std::unique_ptr<Policy> PolicyRegistry::make(const std::string& name, const PolicySettings& settings) const {
+  if (const PolicyFamily* family = family_of(name))
+    return family->make(name.substr(family->prefix.size()), name, settings);
   for (const Entry& e : registry())
     if (e.name == name) return e.make(settings);
-  check_policy_name(name);
-  return nullptr;  // unreachable: check_policy_name throws
+  check(name);
+  return nullptr;  // unreachable: check throws
 }
 
 }  // namespace explore
