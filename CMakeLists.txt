@@ -231,8 +231,9 @@ endif()
 
 # --- The installable package (docs/API.md) ---------------------------------------------------------
 # libexplore.so (target explore::explore) holds the whole library with its dependencies linked
-# privately; the installed headers are the public ones (include/explore/*.h) and the library headers
-# they include, found by following their #include lines, none of which names a third-party library.
+# privately; the installed headers are the public ones, include/explore/*.h, which include each other
+# and the standard library only (scripts/test-install.sh checks the install, check_layers.py the
+# includes).
 include(GNUInstallDirs)  # before the first CMAKE_INSTALL_* below (a fresh configure has no cached ones)
 set_target_properties(explore_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(explore_shared SHARED cmake/libexplore.cpp)
@@ -249,27 +250,8 @@ target_link_libraries(explore_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,explo
 target_include_directories(explore_shared INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(explore::explore ALIAS explore_shared)
 
-file(GLOB EXPLORE_PUBLIC_HEADERS ${CMAKE_SOURCE_DIR}/include/explore/*.h)
-set(explore_header_queue ${EXPLORE_PUBLIC_HEADERS})
-set(EXPLORE_INSTALLED_LIBRARY_HEADERS "")
-while(explore_header_queue)
-  list(POP_FRONT explore_header_queue header)
-  # Re-configure when a scanned header changes: a new #include there changes what is installed.
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${header})
-  file(STRINGS ${header} include_lines REGEX "^#include \"explore/[a-z0-9_]+/[a-z0-9_]+\\.h\"")
-  foreach(line ${include_lines})
-    string(REGEX REPLACE "^#include \"(explore/[a-z0-9_/]+\\.h)\".*" "\\1" rel "${line}")
-    if(NOT rel IN_LIST EXPLORE_INSTALLED_LIBRARY_HEADERS)
-      list(APPEND EXPLORE_INSTALLED_LIBRARY_HEADERS ${rel})
-      list(APPEND explore_header_queue ${CMAKE_SOURCE_DIR}/src/${rel})
-    endif()
-  endforeach()
-endwhile()
+file(GLOB EXPLORE_PUBLIC_HEADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/include/explore/*.h)
 install(FILES ${EXPLORE_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/explore)
-foreach(rel ${EXPLORE_INSTALLED_LIBRARY_HEADERS})
-  get_filename_component(dir ${rel} DIRECTORY)
-  install(FILES ${CMAKE_SOURCE_DIR}/src/${rel} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir})
-endforeach()
 install(TARGETS explore_shared EXPORT exploreTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS explore RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT exploreTargets NAMESPACE explore:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/explore)

@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include "explore/belief/evidence_grid.h"
+#include "explore/belief.h"
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/gain/info_gain.h"

@@ -7,7 +7,7 @@
 #include <map>
 #include <memory>
 
-#include "explore/belief/evidence_grid.h"
+#include "explore/belief.h"
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/gain/fused_walk.h"

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "explore/belief/evidence_grid.h"
+#include "explore/belief.h"
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/gain/info_gain.h"

@@ -19,14 +19,16 @@
 #include <string>
 #include <vector>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 #include "explore/learn/regressor.h"
 #include "explore/learn/trainer.h"
 
 namespace {
 
+using explore::BoostConfig;
 using explore::FeatureVector;
+using explore::ForestConfig;
 using explore::Regressor;
 using explore::RegressorConfig;
 using Clock = std::chrono::steady_clock;
@@ -47,30 +49,30 @@ std::vector<Variant> variants() {
     v.push_back({kind, params, c});
   };
   add("random_forest", "defaults (trees 50, min leaf 5)", [](RegressorConfig&) {});
-  add("random_forest", "trees 100", [](RegressorConfig& c) { c.forest.trees = 100; });
-  add("random_forest", "min leaf 20", [](RegressorConfig& c) { c.forest.min_samples_per_leaf = 20; });
+  add("random_forest", "trees 100", [](RegressorConfig& c) { c.params<ForestConfig>().trees = 100; });
+  add("random_forest", "min leaf 20", [](RegressorConfig& c) { c.params<ForestConfig>().min_samples_per_leaf = 20; });
   add("xgboost_forest", "defaults (trees 50, min leaf 5, depth 20)", [](RegressorConfig&) {});
-  add("xgboost_forest", "trees 100", [](RegressorConfig& c) { c.forest.trees = 100; });
-  add("xgboost_forest", "min leaf 20", [](RegressorConfig& c) { c.forest.min_samples_per_leaf = 20; });
-  add("xgboost_forest", "depth 8", [](RegressorConfig& c) { c.forest.max_depth = 8; });
+  add("xgboost_forest", "trees 100", [](RegressorConfig& c) { c.params<ForestConfig>().trees = 100; });
+  add("xgboost_forest", "min leaf 20", [](RegressorConfig& c) { c.params<ForestConfig>().min_samples_per_leaf = 20; });
+  add("xgboost_forest", "depth 8", [](RegressorConfig& c) { c.params<ForestConfig>().max_depth = 8; });
   add("xgboost_boosted", "defaults (100 rounds, eta 0.1, depth 6, subsample 0.8)", [](RegressorConfig&) {});
-  add("xgboost_boosted", "100 rounds", [](RegressorConfig& c) { c.boost.rounds = 100; });
-  add("xgboost_boosted", "300 rounds", [](RegressorConfig& c) { c.boost.rounds = 300; });
+  add("xgboost_boosted", "100 rounds", [](RegressorConfig& c) { c.params<BoostConfig>().rounds = 100; });
+  add("xgboost_boosted", "300 rounds", [](RegressorConfig& c) { c.params<BoostConfig>().rounds = 300; });
   add("xgboost_boosted", "300 rounds, depth 4", [](RegressorConfig& c) {
-    c.boost.rounds = 300;
-    c.boost.max_depth = 4;
+    c.params<BoostConfig>().rounds = 300;
+    c.params<BoostConfig>().max_depth = 4;
   });
   add("xgboost_boosted", "100 rounds, eta 0.05, depth 4", [](RegressorConfig& c) {
-    c.boost.rounds = 100;
-    c.boost.learning_rate = 0.05;
-    c.boost.max_depth = 4;
+    c.params<BoostConfig>().rounds = 100;
+    c.params<BoostConfig>().learning_rate = 0.05;
+    c.params<BoostConfig>().max_depth = 4;
   });
   return v;
 }
 
 std::unique_ptr<Regressor> train(const Variant& v, const std::vector<FeatureVector>& x, const std::vector<float>& y,
                                  std::uint64_t seed, int threads) {
-  if (v.config.kind == "random_forest") return explore::train_dlib_forest(x, y, v.config.forest, seed);
+  if (v.config.kind == "random_forest") return explore::train_dlib_forest(x, y, v.config.params<ForestConfig>(), seed);
   return explore::train_xgboost(x, y, v.config, seed, threads);
 }
 

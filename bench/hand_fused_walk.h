@@ -7,7 +7,7 @@
 #include <array>
 #include <cstdint>
 
-#include "explore/belief/evidence_grid.h"
+#include "explore/belief.h"
 #include "explore/sensor/node_view.h"
 
 namespace explore_reference {

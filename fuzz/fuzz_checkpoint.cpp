@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "explore/core/checked_file.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/learn/trainer.h"
 #include "fuzz_util.h"
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
 #include "explore/learn/trainer.h"

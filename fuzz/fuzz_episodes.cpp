@@ -1,7 +1,7 @@
 // Fuzz target: episodes.jsonl, the per-episode record `explore replay` reads (read_episodes_jsonl).
 #include <cstdint>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/eval/episodes.h"
 #include "fuzz_util.h"
 

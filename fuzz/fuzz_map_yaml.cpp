@@ -2,7 +2,7 @@
 // `image: map.pgm` field resolves and the thresholds, origin and negate fields are reached.
 #include <cstdint>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/world/map_import.h"
 #include "fuzz_util.h"
 

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "explore/core/checked_file.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/learn/q_model.h"
 #include "fuzz_util.h"
 

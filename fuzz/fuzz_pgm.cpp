@@ -1,7 +1,7 @@
 // Fuzz target: a bare PGM map (P5 / P2), as world.maps reads it with world.resolution.
 #include <cstdint>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/world/map_import.h"
 #include "fuzz_util.h"
 

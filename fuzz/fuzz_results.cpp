@@ -2,7 +2,7 @@
 // object through ConfigTree and read_experiment, the train section and the unknown-key check).
 #include <cstdint>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/eval/episodes.h"
 #include "explore/experiment/standard_policies.h"
 #include "fuzz_util.h"

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/world/scene_import.h"
 #include "fuzz_util.h"
 

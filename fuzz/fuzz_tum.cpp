@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/recording/tum_sequence.h"
 #include "fuzz_util.h"
 

@@ -78,16 +78,16 @@ void models(const std::string& dir) {
   }
   explore::RegressorConfig forest;
   forest.kind = "random_forest";
-  forest.forest.trees = 2;
-  forest.forest.min_samples_per_leaf = 10;
+  forest.params<explore::ForestConfig>().trees = 2;
+  forest.params<explore::ForestConfig>().min_samples_per_leaf = 10;
   explore::RegressorConfig xgb_forest;
   xgb_forest.kind = "xgboost_forest";
-  xgb_forest.forest.trees = 2;
-  xgb_forest.forest.max_depth = 2;
+  xgb_forest.params<explore::ForestConfig>().trees = 2;
+  xgb_forest.params<explore::ForestConfig>().max_depth = 2;
   explore::RegressorConfig boosted;
   boosted.kind = "xgboost_boosted";
-  boosted.boost.rounds = 2;
-  boosted.boost.max_depth = 2;
+  boosted.params<explore::BoostConfig>().rounds = 2;
+  boosted.params<explore::BoostConfig>().max_depth = 2;
   const std::string tmp = dir + "/.tmp_model";
   const struct {
     const char* name;

@@ -7,8 +7,12 @@ import os
 import re
 import sys
 
-# The data flow, lowest first. cli is the binary (src/cli), above everything.
-LAYERS = ["core", "world", "sensor", "recording", "belief", "gain", "episode", "oracle", "policy", "learn", "experiment", "eval", "api", "cli"]
+# The data flow, lowest first. "types" are the public headers that define the value types the API
+# names (include/explore/, PUBLIC_TYPES): below everything, so that the library's own code uses the
+# very types a user sees. The other public headers are "api"; cli is the binary (src/cli), above all.
+PUBLIC_TYPES = {"error.h", "version.h", "geometry.h", "grid.h", "travel_mode.h", "belief.h", "episode_config.h",
+                "sensors.h", "views.h"}
+LAYERS = ["types", "core", "world", "sensor", "recording", "belief", "gain", "episode", "oracle", "policy", "learn", "experiment", "eval", "api", "cli"]
 
 # Upward includes allowed as exceptions (including file -> included header). None remain; an entry
 # here needs a reason written beside it, and a new upward include fails the check.
@@ -22,7 +26,7 @@ PUBLIC_INCLUDE = re.compile(r'^\s*#\s*include\s+"explore/([a-z0-9_]+\.h)"')
 def layer_of(path):
     parts = path.split("/")
     if parts[0] == "include":
-        return "api"
+        return "types" if parts[-1] in PUBLIC_TYPES else "api"
     if parts[0] == "cli":
         return "cli"
     return parts[1] if parts[0] == "explore" else None
@@ -51,7 +55,8 @@ def main():
                 for lineno, line in enumerate(f, 1):
                     public = PUBLIC_INCLUDE.match(line)
                     if public:
-                        if rank["api"] > rank[here]:
+                        there = "types" if public.group(1) in PUBLIC_TYPES else "api"
+                        if rank[there] > rank[here]:
                             bad.append(f"{rel}:{lineno}: {here} includes the public header {public.group(1)}, a layer above it")
                         continue
                     m = INCLUDE.match(line)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the build into a temporary prefix, then builds examples/ against the *installed* package
 # twice (CMake find_package(explore) and pkg-config), runs the example on a small experiment, and checks
-# that the installed headers include no third-party library. Run by the test suite
+# that the install holds the public headers only, which include no third-party library. Run by the test suite
 # (Install.ExampleBuildsAgainstTheInstalledPackage). Usage: scripts/test-install.sh BUILD_DIR
 set -euo pipefail
 build=$(cd "${1:?usage: scripts/test-install.sh BUILD_DIR}" && pwd)
@@ -13,12 +13,18 @@ prefix="$tmp/prefix"
 cmake --install "$build" --prefix "$prefix" > "$tmp/install.log"
 echo "installed $(find "$prefix" -type f | wc -l) files into a temporary prefix"
 
-# The public headers and the library headers they pull in name only the standard library (and the
-# compiler's own SSE2 intrinsics, <emmintrin.h>, which gain/metric.h includes on x86-64).
+# The install is sealed: the public headers (include/explore/*.h) and no header of the library's own
+# folders, so nothing internal can leak into a user's build (docs/API.md).
+outside=$(find "$prefix/include" -type f ! -path "$prefix/include/explore/*.h" -o -type f -path "$prefix/include/explore/*/*" | sort)
+if [ -n "$outside" ]; then
+  echo "installed headers outside include/explore/*.h:"; echo "$outside"; exit 1
+fi
+# They include each other and the standard library only.
 third_party=$(grep -rhoE '^#include <[^>]+>' "$prefix/include" | sort -u |
-  grep -vE '<(algorithm|array|cmath|cstddef|cstdint|cstdio|cstring|emmintrin\.h|functional|limits|memory|optional|stdexcept|string|type_traits|utility|vector)>' || true)
-if [ -n "$third_party" ]; then
-  echo "installed headers include non-standard headers:"; echo "$third_party"; exit 1
+  grep -vE '<(algorithm|array|cmath|cstddef|cstdint|cstdio|cstring|functional|limits|memory|optional|stdexcept|string|type_traits|utility|vector)>' || true)
+internal=$(grep -rhoE '^#include "[^"]+"' "$prefix/include" | sort -u | grep -vE '^#include "explore/[a-z0-9_]+\.h"$' || true)
+if [ -n "$third_party$internal" ]; then
+  echo "installed headers include non-standard or non-public headers:"; echo "$third_party$internal"; exit 1
 fi
 
 config="$tmp/robot.yaml"

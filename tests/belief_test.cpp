@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "explore/belief/evidence_grid.h"
+#include "explore/belief.h"
 #include "explore/sensor/laser.h"
 #include "test_util.h"
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 #include "explore/episode/policy.h"
 #include "explore/eval/episode_trace.h"

@@ -11,7 +11,7 @@
 #include <tuple>
 #include <vector>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 #include "explore/sensor/camera.h"
 #include "explore/sensor/sensor.h"

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/standard_policies.h"

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "explore/belief/evidence_grid.h"
-#include "explore/core/error.h"
+#include "explore/belief.h"
+#include "explore/error.h"
 #include "test_util.h"
 
 namespace {

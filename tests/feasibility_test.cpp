@@ -11,7 +11,7 @@
 #include "explore/episode/instance.h"
 #include "explore/policy/policy.h"
 #include "explore/world/generator.h"
-#include "explore/world/node_set.h"
+#include "explore/views.h"
 #include "test_util.h"
 
 namespace {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "explore/belief/evidence_grid.h"
-#include "explore/core/error.h"
+#include "explore/belief.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 #include "explore/episode/episode.h"
 #include "explore/experiment/config_tree.h"

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "explore/core/checked_file.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/eval/episodes.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
@@ -26,6 +26,7 @@
 
 namespace {
 
+using explore::BoostConfig;
 using explore::InputError;
 using explore_test::TempDir;
 using explore_test::write_text;
@@ -259,8 +260,8 @@ TEST(FuzzRegression, XGBoostTreeWithAParentPastTheNodesIsRefused) {
   }
   explore::RegressorConfig config;
   config.kind = "xgboost_boosted";
-  config.boost.rounds = 2;
-  config.boost.max_depth = 2;
+  config.params<BoostConfig>().rounds = 2;
+  config.params<BoostConfig>().max_depth = 2;
   std::string bytes = explore::train_xgboost(x, y, config, 1, 1)->serialize();
   EXPECT_NO_THROW(explore::load_xgboost(bytes, "model.bin"));
   const std::string key = "parents[$l#L";

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "explore/belief/evidence_grid.h"
+#include "explore/belief.h"
 #include "explore/gain/info_gain.h"
 #include "explore/sensor/camera.h"
 #include "test_util.h"

@@ -14,7 +14,7 @@
 #include "explore/policy/heuristic.h"
 #include "explore/sensor/camera.h"
 #include "explore/world/generator.h"
-#include "explore/world/node_set.h"
+#include "explore/views.h"
 #include "test_util.h"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/generator_config.h"
 #include "explore/world/generator.h"

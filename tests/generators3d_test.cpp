@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/generator_config.h"

@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <queue>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 #include "explore/episode/episode.h"
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/instances.h"
-#include "explore/world/node_set.h"
+#include "explore/views.h"
 #include "explore/experiment/standard_policies.h"
 #include "test_util.h"
 

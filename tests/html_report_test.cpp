@@ -8,7 +8,7 @@
 #include <random>
 
 #include "explore/core/encode.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/episode/episode.h"
 #include "explore/eval/episode_trace.h"
 #include "explore/eval/html_report.h"

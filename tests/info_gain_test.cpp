@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "../bench/hand_fused_walk.h"
-#include "explore/belief/evidence_grid.h"
+#include "explore/belief.h"
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/gain/fused_walk.h"
 #include "explore/gain/info_gain.h"
 #include "explore/world/generator.h"
-#include "explore/world/node_set.h"
+#include "explore/views.h"
 
 namespace {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/world/generator.h"
 #include "explore/world/map_import.h"
-#include "explore/world/node_set.h"
+#include "explore/views.h"
 #include "test_util.h"
 
 namespace {

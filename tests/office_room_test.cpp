@@ -1,5 +1,5 @@
 // The office_room generator (world/generators/office_room.cpp) and views sampled anywhere in the free
-// space (views.placement: free_space, world/node_set.h): a room of furniture with Outside beyond its
+// space (views.placement: free_space, explore/views.h): a room of furniture with Outside beyond its
 // walls, aisles where a robot's views stand, and the config keys of each placement.
 #include <gtest/gtest.h>
 
@@ -7,13 +7,13 @@
 #include <cmath>
 #include <set>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/generator_config.h"
 #include "explore/world/generator.h"
-#include "explore/world/node_set.h"
+#include "explore/views.h"
 #include "explore/experiment/standard_policies.h"
 #include "test_util.h"
 

@@ -6,7 +6,7 @@
 #include <functional>
 #include <memory>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 #include "explore/episode/episode.h"
 #include "explore/oracle/exact.h"

@@ -9,7 +9,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/eval/evaluate.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"

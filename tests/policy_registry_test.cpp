@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/experiment/standard_policies.h"
 #include "explore/policy/hallucinating_oracle.h"
 #include "explore/policy/policy.h"

@@ -10,7 +10,7 @@
 #include "explore/sensor/camera.h"
 #include "explore/sensor/ray_cells.h"
 #include "explore/world/generator.h"
-#include "explore/world/node_set.h"
+#include "explore/views.h"
 
 namespace {
 

@@ -26,7 +26,7 @@
 #include <tuple>
 #include <vector>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 #include "test_util.h"
 

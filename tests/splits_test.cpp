@@ -5,7 +5,7 @@
 #include <iterator>
 #include <set>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/eval/evaluate.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"

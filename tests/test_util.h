@@ -20,11 +20,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/episode/instance.h"
 #include "explore/world/generator.h"
-#include "explore/world/grid.h"
-#include "explore/world/node_set.h"
+#include "explore/grid.h"
+#include "explore/views.h"
 
 namespace explore_test {
 

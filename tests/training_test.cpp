@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "explore/core/checked_file.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/instances.h"
@@ -223,7 +223,7 @@ TEST(Training, ModelRoundTripGivesIdenticalPredictions) {
   for (const std::string kind : {"random_forest", "xgboost_boosted", "xgboost_forest"}) {
     RegressorConfig rc;
     rc.kind = kind;
-    rc.forest.trees = 10;
+    rc.params<ForestConfig>().trees = 10;
     const QModel m = QModel::train(x, y, rc, 9);
     TempDir dir("model_rt");
     m.save(dir.file("m.model"));
@@ -271,7 +271,7 @@ class BadModelFile : public ::testing::Test {
     std::vector<float> y(40);
     for (int i = 0; i < 40; ++i) x[i][0] = static_cast<float>(i), y[i] = static_cast<float>(i % 7);
     RegressorConfig rc;
-    rc.forest.trees = 3;
+    rc.params<ForestConfig>().trees = 3;
     QModel::train(x, y, rc, 1).save(dir_.file("good.model"));
     good_ = read_text(dir_.file("good.model"));
   }
@@ -393,7 +393,7 @@ TEST(FeatureMask, ReadByNameSavedWithTheModelAndHeldAtZero) {
   FeatureMask mask = FeatureMask::all();
   mask.on[17] = false;
   RegressorConfig config;
-  config.boost.rounds = 20;
+  config.params<BoostConfig>().rounds = 20;
   const QModel m = QModel::train(x, y, config, 3, 1, mask);
   TempDir dir("feature_mask");
   m.save(dir.file("m.model"));

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/recording/tum_sequence.h"
 #include "explore/sensor/camera.h"
 #include "test_util.h"

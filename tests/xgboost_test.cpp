@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "explore/core/checked_file.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 #include "explore/learn/q_model.h"
 #include "explore/learn/regressor.h"
@@ -18,7 +18,9 @@
 
 namespace {
 
+using explore::BoostConfig;
 using explore::FeatureVector;
+using explore::ForestConfig;
 using explore::kFeatureCount;
 
 struct Data {
@@ -44,8 +46,8 @@ Data make_data(std::size_t n, std::uint64_t seed) {
 explore::RegressorConfig config(const std::string& kind) {
   explore::RegressorConfig c;
   c.kind = kind;
-  c.forest.trees = 20;
-  c.boost.rounds = 40;
+  c.params<ForestConfig>().trees = 20;
+  c.params<BoostConfig>().rounds = 40;
   return c;
 }
 
@@ -159,7 +161,7 @@ Ranked make_ranked(int states, int actions, std::uint64_t seed, bool shift) {
 
 explore::RegressorConfig pairwise_config() {
   explore::RegressorConfig c = config("xgboost_boosted");
-  c.boost.objective = "pairwise";
+  c.params<BoostConfig>().objective = "pairwise";
   return c;
 }
 
@@ -209,7 +211,7 @@ TEST(XGBoostPairwise, ConfigurationErrorsNameTheKey) {
   c.kind = "xgboost_forest";
   EXPECT_THROW(explore::validate(c, "train."), explore::InputError);
   c = pairwise_config();
-  c.boost.objective = "listwise";
+  c.params<BoostConfig>().objective = "listwise";
   try {
     explore::validate(c, "train.");
     ADD_FAILURE() << "unknown objective accepted";
@@ -217,7 +219,7 @@ TEST(XGBoostPairwise, ConfigurationErrorsNameTheKey) {
     EXPECT_NE(std::string(e.what()).find("train.boost.objective"), std::string::npos) << e.what();
   }
   c = pairwise_config();
-  c.boost.pairs_per_row = 0;
+  c.params<BoostConfig>().pairs_per_row = 0;
   EXPECT_THROW(explore::validate(c, "train."), explore::InputError);
 }
 

@@ -5,4 +5,14 @@
 //
 //   try { planner = explore::Planner::from_config_file(path); }
 //   catch (const explore::InputError& e) { std::fprintf(stderr, "%s\n", e.what()); return 2; }
-#include "explore/core/error.h"
+#include <stdexcept>
+#include <string>
+
+namespace explore {
+
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(const std::string& what) : std::runtime_error(what) {}
+};
+
+}  // namespace explore

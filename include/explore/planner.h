@@ -21,12 +21,12 @@
 #include <string>
 #include <vector>
 
-#include "explore/belief/evidence_grid.h"
-#include "explore/core/geometry.h"
-#include "explore/episode/episode_config.h"
+#include "explore/belief.h"
+#include "explore/geometry.h"
+#include "explore/episode_config.h"
 #include "explore/error.h"
-#include "explore/sensor/sensor.h"
-#include "explore/world/grid.h"
+#include "explore/sensors.h"
+#include "explore/grid.h"
 
 namespace explore {
 

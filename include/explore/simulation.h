@@ -7,10 +7,9 @@
 #include <vector>
 
 #include "explore/error.h"
-#include "explore/sensor/camera.h"
-#include "explore/sensor/laser.h"
-#include "explore/world/grid.h"
-#include "explore/world/node_set.h"
+#include "explore/sensors.h"
+#include "explore/grid.h"
+#include "explore/views.h"
 
 namespace explore {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "explore/core/cluster.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore/core/splits.h"
 #include "explore/eval/draw.h"

@@ -8,7 +8,7 @@
 #include <map>
 #include <mutex>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/episode/episode.h"
 #include "explore/episode/policy.h"
 #include "explore/eval/evaluate.h"

@@ -8,7 +8,7 @@
 #include "explore/api/api_policies.h"
 #include "explore/core/checked_file.h"
 #include "explore/core/cluster.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore/core/splits.h"
 #include "explore/eval/episodes.h"

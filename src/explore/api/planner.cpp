@@ -7,7 +7,7 @@
 #include <limits>
 #include <optional>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/episode/policy.h"
@@ -17,7 +17,7 @@
 #include "explore/gain/info_gain.h"
 #include "explore/api/api_policies.h"
 #include "explore/policy/policy.h"
-#include "explore/world/node_set.h"
+#include "explore/views.h"
 
 namespace explore {
 

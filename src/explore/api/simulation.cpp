@@ -1,7 +1,7 @@
 #include "explore/simulation.h"
 
 #include "explore/api/api_policies.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/eval/evaluate.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"

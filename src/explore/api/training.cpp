@@ -10,7 +10,7 @@
 
 #include "explore/api/api_policies.h"
 #include "explore/core/cluster.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore/experiment/config_tree.h"
 #include "explore/experiment/experiment.h"

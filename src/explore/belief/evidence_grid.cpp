@@ -1,10 +1,11 @@
-#include "explore/belief/evidence_grid.h"
+#include "explore/belief.h"
+#include "explore/sensor/node_view.h"
 
 #include <stdexcept>
 
 #include <algorithm>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore {
 

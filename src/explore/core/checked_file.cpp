@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/files.h"
 
 namespace explore {

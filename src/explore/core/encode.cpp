@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore {
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore {
 

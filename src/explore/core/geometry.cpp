@@ -1,4 +1,4 @@
-#include "explore/core/geometry.h"
+#include "explore/geometry.h"
 
 #include <cmath>
 

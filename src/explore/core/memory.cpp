@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore {
 

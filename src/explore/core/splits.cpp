@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 
 namespace explore {

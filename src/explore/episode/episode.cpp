@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/memory.h"
 #include "explore/core/rng.h"
 #include "explore/episode/policy.h"

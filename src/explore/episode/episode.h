@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "explore/belief/evidence_grid.h"
-#include "explore/episode/episode_config.h"
+#include "explore/belief.h"
+#include "explore/episode_config.h"
 #include "explore/episode/instance.h"
 #include "explore/gain/info_gain.h"
 

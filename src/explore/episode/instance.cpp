@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore {
 

@@ -9,8 +9,8 @@
 
 #include "explore/sensor/sensor.h"
 #include "explore/world/geodesic.h"
-#include "explore/world/grid.h"
-#include "explore/world/node_set.h"
+#include "explore/grid.h"
+#include "explore/views.h"
 
 namespace explore {
 

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore {
 

@@ -10,7 +10,7 @@
 #include <memory>
 #include <optional>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/eval/cairo_util.h"
 #include "explore/policy/policy.h"
 #include "explore/world/geodesic.h"

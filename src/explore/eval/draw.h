@@ -6,7 +6,7 @@
 #include "explore/core/stats.h"
 #include "explore/episode/episode.h"
 #include "explore/world/geodesic.h"
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 namespace explore {
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore/eval/prior_pool.h"
 #include "explore/learn/trainer.h"

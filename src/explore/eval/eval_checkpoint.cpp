@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "explore/core/checked_file.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/files.h"
 
 namespace explore {

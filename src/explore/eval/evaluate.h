@@ -11,7 +11,7 @@
 #include "explore/eval/eval_checkpoint.h"
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/instances.h"
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 namespace explore {
 

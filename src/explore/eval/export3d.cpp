@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore/world/octomap_messages.h"
 

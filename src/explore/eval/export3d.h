@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "explore/belief/evidence_grid.h"
-#include "explore/world/grid.h"
+#include "explore/belief.h"
+#include "explore/grid.h"
 
 namespace explore {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "explore/core/encode.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore/core/parallel.h"
 #include "explore/eval/episode_trace.h"

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/memory.h"
 #include "explore/core/parallel.h"
 #include "explore/world/generator.h"

@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "explore/core/error.h"
-#include "explore/core/geometry.h"
+#include "explore/error.h"
+#include "explore/geometry.h"
 #include "explore/eval/cairo_util.h"
 #include "explore/sensor/traversal.h"
 

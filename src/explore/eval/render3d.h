@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "explore/belief/evidence_grid.h"
+#include "explore/belief.h"
 #include "explore/episode/episode.h"
 #include "explore/episode/instance.h"
 

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "explore/core/checked_file.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore_git_commit.h"
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore {
 namespace {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore {
 

@@ -6,8 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "explore/core/error.h"
-#include "explore/core/geometry.h"
+#include "explore/error.h"
+#include "explore/geometry.h"
 #include "explore/experiment/generator_config.h"
 #include "explore/policy/frontier.h"
 

@@ -14,7 +14,7 @@
 #include "explore/learn/trainer.h"
 #include "explore/policy/policy.h"
 #include "explore/sensor/sensor.h"
-#include "explore/world/node_set.h"
+#include "explore/views.h"
 
 namespace explore {
 

@@ -3,13 +3,13 @@
 #include <cstdio>
 #include <optional>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/memory.h"
 #include "explore/core/parallel.h"
 #include "explore/core/splits.h"
 #include "explore/world/generator.h"
 #include "explore/world/geodesic.h"
-#include "explore/world/node_set.h"
+#include "explore/views.h"
 
 namespace explore {
 

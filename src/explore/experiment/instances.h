@@ -10,7 +10,7 @@
 #include "explore/episode/instance.h"
 #include "explore/experiment/experiment.h"
 #include "explore/learn/trainer.h"
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 namespace explore {
 

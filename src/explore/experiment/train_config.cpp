@@ -1,6 +1,6 @@
 // Reading the train.* section: the trainer's own parameters (learn/trainer.h), read with the same rules
 // as every other section.
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/experiment/experiment.h"
 
 namespace explore {
@@ -32,16 +32,18 @@ TrainConfig read_train_config(ConfigTree& t) {
                      " 'advantage' needs train.actions_per_state >= 2 or train.query_all_actions");
   auto& r = c.regressor;
   r.kind = t.get_string("train.regressor", r.kind);
-  r.forest.trees = t.get_int("train.forest.trees", r.forest.trees);
-  r.forest.min_samples_per_leaf = t.get_int("train.forest.min_samples_per_leaf", r.forest.min_samples_per_leaf);
-  r.forest.feature_fraction = t.get_double("train.forest.feature_fraction", r.forest.feature_fraction);
-  r.forest.max_depth = t.get_int("train.forest.max_depth", r.forest.max_depth);
-  r.boost.rounds = t.get_int("train.boost.rounds", r.boost.rounds);
-  r.boost.learning_rate = t.get_double("train.boost.learning_rate", r.boost.learning_rate);
-  r.boost.max_depth = t.get_int("train.boost.max_depth", r.boost.max_depth);
-  r.boost.subsample = t.get_double("train.boost.subsample", r.boost.subsample);
-  r.boost.objective = t.get_string("train.boost.objective", r.boost.objective);
-  r.boost.pairs_per_row = t.get_int("train.boost.pairs_per_row", r.boost.pairs_per_row);
+  // Every registered group's parameters, under train.<group>.<key> (learn/regressor.h).
+  for (const auto& [group, params] : r.groups()) {
+    struct Reader : RegressorParamVisitor {
+      ConfigTree& t;
+      std::string prefix;
+      Reader(ConfigTree& tree, std::string p) : t(tree), prefix(std::move(p)) {}
+      void operator()(const char* key, int& value) override { value = t.get_int(prefix + key, value); }
+      void operator()(const char* key, double& value) override { value = t.get_double(prefix + key, value); }
+      void operator()(const char* key, std::string& value) override { value = t.get_string(prefix + key, value); }
+    } reader(t, "train." + group + ".");
+    params->visit(reader);
+  }
   if (t.has("train.features")) {
     c.features = FeatureMask::from_names(t.get_strings("train.features", {}), t.where("train.features"));
     if (c.features.names().empty()) throw InputError(t.where("train.features") + " must name at least one feature");
@@ -75,7 +77,7 @@ TrainConfig read_train_config(ConfigTree& t) {
   if (c.points_per_iteration > 10000000)
     throw InputError(t.where("train.points_per_iteration") + " must be at most 10000000");
   if (!(c.alpha >= 0 && c.alpha <= 1)) throw InputError(t.where("train.alpha") + " must be in [0, 1]");
-  if (r.boost.objective == "pairwise" && c.actions_per_state < 2 && !c.query_all_actions)
+  if (r.params<BoostConfig>().objective == "pairwise" && c.actions_per_state < 2 && !c.query_all_actions)
     throw InputError(
         t.where("train.boost.objective") +
         " 'pairwise' compares actions of one state: it needs train.actions_per_state >= 2 or train.query_all_actions");

@@ -12,7 +12,7 @@
 #include "explore/experiment/config_tree.h"
 #include "explore/sensor/sensor.h"
 #include "explore/world/generator.h"
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 namespace explore {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "explore/belief/evidence_grid.h"
+#include "explore/belief.h"
 #include "explore/gain/metric.h"
 #include "explore/gain/metric_list.h"
 #include "explore/sensor/node_view.h"

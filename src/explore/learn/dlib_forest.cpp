@@ -5,7 +5,7 @@
 #include <cstring>
 #include <sstream>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/learn/regressor.h"
 
 namespace explore {

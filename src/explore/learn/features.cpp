@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/gain/info_gain.h"
 
 namespace explore {

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/learn/features.h"
 
 namespace explore {

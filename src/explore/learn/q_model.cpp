@@ -8,32 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "explore/core/checked_file.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore {
-
-void validate(const RegressorConfig& c, const std::string& prefix) {
-  find_regressor_kind(c.kind, prefix + "regressor");
-  const auto& f = c.forest;
-  if (f.trees < 1 || f.trees > 10000) throw InputError(prefix + "forest.trees: must be in [1, 10000]");
-  if (f.min_samples_per_leaf < 1) throw InputError(prefix + "forest.min_samples_per_leaf: must be at least 1");
-  if (!(f.feature_fraction > 0 && f.feature_fraction <= 1))
-    throw InputError(prefix + "forest.feature_fraction: must be in (0, 1]");
-  if (f.max_depth < 1 || f.max_depth > 64) throw InputError(prefix + "forest.max_depth: must be in [1, 64]");
-  const auto& b = c.boost;
-  if (b.rounds < 1 || b.rounds > 100000) throw InputError(prefix + "boost.rounds: must be in [1, 100000]");
-  if (!(b.learning_rate > 0 && b.learning_rate <= 1))
-    throw InputError(prefix + "boost.learning_rate: must be in (0, 1]");
-  if (b.max_depth < 1 || b.max_depth > 64) throw InputError(prefix + "boost.max_depth: must be in [1, 64]");
-  if (!(b.subsample > 0 && b.subsample <= 1)) throw InputError(prefix + "boost.subsample: must be in (0, 1]");
-  if (b.objective != "squared_error" && b.objective != "pairwise")
-    throw InputError(prefix + "boost.objective: must be 'squared_error' or 'pairwise'");
-  if (b.objective == "pairwise" && c.kind != "xgboost_boosted")
-    throw InputError(prefix + "boost.objective: 'pairwise' needs " + prefix + "regressor: xgboost_boosted, not '" +
-                     c.kind + "'");
-  if (b.pairs_per_row < 1 || b.pairs_per_row > 1000)
-    throw InputError(prefix + "boost.pairs_per_row: must be in [1, 1000]");
-}
 
 namespace {
 

@@ -1,25 +1,66 @@
 #pragma once
-// The regressor behind QModel. Each library-backed kind implements this interface in its own file and
-// registers a trainer and a loader with one line in learn/regressor_registry.cpp.
+// The regressor behind QModel. Each library-backed kind implements this interface in its own file, with
+// its parameter group (a RegressorParams) unless it shares one, and registers a trainer, a loader and
+// the group with one line in learn/regressor_registry.cpp.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "explore/learn/features.h"
 
 namespace explore {
 
-struct ForestConfig {
+/// Walks one group of regressor parameters, each once with its key under train.<group> (reading the
+/// config, recording the resolved values), so that a group lists its parameters in one place.
+class RegressorParamVisitor {
+ public:
+  virtual ~RegressorParamVisitor() = default;
+  virtual void operator()(const char* key, int& value) = 0;
+  virtual void operator()(const char* key, double& value) = 0;
+  virtual void operator()(const char* key, std::string& value) = 0;
+};
+
+/// One group of regressor parameters (train.<group>.*). A kind names the group it reads in its registry
+/// line (learn/regressor_registry.cpp); every registered group is read, validated and recorded whatever
+/// the kind, as train.forest.* is with xgboost_boosted, so that a config may set both.
+class RegressorParams {
+ public:
+  virtual ~RegressorParams() = default;
+  virtual std::unique_ptr<RegressorParams> clone() const = 0;
+  /// Every parameter, once, in the order of the docs (docs/CONFIG.md).
+  virtual void visit(RegressorParamVisitor& visitor) = 0;
+  /// Throws InputError naming `prefix` + the key (prefix e.g. "train.forest."); `kind` is the configured
+  /// regressor, for a setting that only some kinds support.
+  virtual void validate(const std::string& prefix, const std::string& kind) const = 0;
+};
+
+/// The clone() that every group's struct needs, written once.
+template <class Derived>
+class RegressorParamsBase : public RegressorParams {
+ public:
+  std::unique_ptr<RegressorParams> clone() const override {
+    return std::make_unique<Derived>(static_cast<const Derived&>(*this));
+  }
+};
+
+/// train.forest.*: random_forest and xgboost_forest.
+struct ForestConfig : RegressorParamsBase<ForestConfig> {
+  static constexpr const char* kGroup = "forest";
   int trees = 50;                ///< number of trees
   int min_samples_per_leaf = 5;  ///< a node with fewer samples becomes a leaf
   double feature_fraction =
       1.0 / 3.0;       ///< fraction of the features (kFeatureCount) tried at each split (as in Breiman's RF)
   int max_depth = 20;  ///< xgboost kinds only (dlib grows trees until min_samples_per_leaf)
+  void visit(RegressorParamVisitor& v) override;
+  void validate(const std::string& prefix, const std::string& kind) const override;
 };
 
-struct BoostConfig {
+/// train.boost.*: xgboost_boosted.
+struct BoostConfig : RegressorParamsBase<BoostConfig> {
+  static constexpr const char* kGroup = "boost";
   int rounds = 100;            ///< boosting rounds (xgboost_boosted)
   double learning_rate = 0.1;  ///< shrinkage
   int max_depth = 6;
@@ -30,17 +71,47 @@ struct BoostConfig {
   /// policy only takes the argmax within a state. Needs the rows' state groups (xgboost_boosted only).
   std::string objective = "squared_error";
   int pairs_per_row = 8;  ///< pairwise: partners drawn per row and round, from the row's state
+  void visit(RegressorParamVisitor& v) override;
+  void validate(const std::string& prefix, const std::string& kind) const override;
 };
 
-struct RegressorConfig {
+/// The regressor's kind and every registered parameter group (train.regressor, train.<group>.*).
+/// Copies are deep.
+class RegressorConfig {
+ public:
+  /// The default kind, and each group of the registry with its defaults.
+  RegressorConfig();
+  RegressorConfig(const RegressorConfig& other);
+  RegressorConfig& operator=(const RegressorConfig& other);
+  RegressorConfig(RegressorConfig&&) noexcept = default;
+  RegressorConfig& operator=(RegressorConfig&&) noexcept = default;
+  ~RegressorConfig();
+
   /// "xgboost_boosted" (gradient-boosted trees, the default: as accurate as the forest on held-out Q,
   /// 5x faster to train and predict, and the best policy in docs/LEARNING.md), "random_forest" (dlib,
   /// the paper's learner) or "xgboost_forest" (XGBoost in random-forest mode).
   std::string kind = "xgboost_boosted";
-  ForestConfig forest;
-  BoostConfig boost;
+
+  /// The group named `name`; std::logic_error for a group no registered kind reads.
+  RegressorParams& group(const std::string& name);
+  const RegressorParams& group(const std::string& name) const;
+  /// A group by its struct: params<ForestConfig>().trees.
+  template <class P>
+  P& params() {
+    return dynamic_cast<P&>(group(P::kGroup));
+  }
+  template <class P>
+  const P& params() const {
+    return dynamic_cast<const P&>(group(P::kGroup));
+  }
+  /// Every group with its name, in registry order.
+  const std::vector<std::pair<std::string, std::unique_ptr<RegressorParams>>>& groups() const { return groups_; }
+
+ private:
+  std::vector<std::pair<std::string, std::unique_ptr<RegressorParams>>> groups_;
 };
 
+/// Throws InputError for an unknown kind or a group's bad value (prefix e.g. "train.").
 void validate(const RegressorConfig& config, const std::string& prefix);
 
 class Regressor {
@@ -58,11 +129,13 @@ class Regressor {
 using StateGroups = std::vector<std::uint32_t>;
 
 /// A regressor kind of the registry (learn/regressor_registry.cpp): `train` fits one on (x, y) with
-/// the config and seed (`threads` > 0 caps the library's training threads), `load` reads the bytes its
-/// serialize() wrote and throws InputError(`origin` + ...) for bytes it cannot read.
+/// the config (its group: config.params<P>()) and seed (`threads` > 0 caps the library's training threads), `load`
+/// reads the bytes its serialize() wrote and throws InputError(`origin` + ...) for bytes it cannot read.
 struct RegressorKind {
-  std::string name;         ///< the train.regressor value
-  std::string description;  ///< for docs and error messages
+  std::string name;                                   ///< the train.regressor value
+  std::string description;                            ///< for docs and error messages
+  std::string params_group;                           ///< the train.<group>.* it reads (kinds may share one)
+  std::unique_ptr<RegressorParams> (*make_params)();  ///< that group's defaults
   std::unique_ptr<Regressor> (*train)(const std::vector<FeatureVector>& x, const std::vector<float>& y,
                                       const StateGroups& groups, const RegressorConfig& config, std::uint64_t seed,
                                       int threads);

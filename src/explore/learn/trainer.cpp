@@ -11,7 +11,7 @@
 
 #include "explore/core/bytes.h"
 #include "explore/core/cluster.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore/core/parallel.h"
 #include "explore/core/rng.h"
@@ -32,7 +32,7 @@ std::string describe_training(const TrainConfig& t) {
   j["label"] = t.label;
   j["actions_per_state"] = t.query_all_actions ? nlohmann::json("all") : nlohmann::json(t.actions_per_state);
   j["regressor"] = t.regressor.kind;
-  if (t.regressor.kind == "xgboost_boosted") j["objective"] = t.regressor.boost.objective;
+  if (t.regressor.kind == "xgboost_boosted") j["objective"] = t.regressor.params<BoostConfig>().objective;
   j["oracle"] = {{"exponents", t.oracle.exponents},
                  {"local_search", local_search_name(t.oracle.local_search)},
                  {"replan", t.oracle.replan}};

@@ -6,7 +6,7 @@
 
 #include "explore/core/bytes.h"
 #include "explore/core/checked_file.h"
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore {
 

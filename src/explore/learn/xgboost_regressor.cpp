@@ -39,7 +39,7 @@
 #include <string>
 #include <vector>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/rng.h"
 #include "explore/learn/regressor.h"
 
@@ -453,11 +453,34 @@ void check_xgboost_model(const nlohmann::json& doc, const std::string& origin) {
 
 }  // namespace
 
+void BoostConfig::visit(RegressorParamVisitor& v) {
+  v("rounds", rounds);
+  v("learning_rate", learning_rate);
+  v("max_depth", max_depth);
+  v("subsample", subsample);
+  v("objective", objective);
+  v("pairs_per_row", pairs_per_row);
+}
+
+void BoostConfig::validate(const std::string& prefix, const std::string& kind) const {
+  if (rounds < 1 || rounds > 100000) throw InputError(prefix + "rounds: must be in [1, 100000]");
+  if (!(learning_rate > 0 && learning_rate <= 1)) throw InputError(prefix + "learning_rate: must be in (0, 1]");
+  if (max_depth < 1 || max_depth > 64) throw InputError(prefix + "max_depth: must be in [1, 64]");
+  if (!(subsample > 0 && subsample <= 1)) throw InputError(prefix + "subsample: must be in (0, 1]");
+  if (objective != "squared_error" && objective != "pairwise")
+    throw InputError(prefix + "objective: must be 'squared_error' or 'pairwise'");
+  // prefix is "<train.>boost.": the regressor key sits beside the group.
+  const std::string regressor = prefix.substr(0, prefix.size() - std::string(kGroup).size() - 1) + "regressor";
+  if (objective == "pairwise" && kind != "xgboost_boosted")
+    throw InputError(prefix + "objective: 'pairwise' needs " + regressor + ": xgboost_boosted, not '" + kind + "'");
+  if (pairs_per_row < 1 || pairs_per_row > 1000) throw InputError(prefix + "pairs_per_row: must be in [1, 1000]");
+}
+
 std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, const std::vector<float>& y,
                                          const RegressorConfig& config, std::uint64_t seed, int threads,
                                          const StateGroups& groups) {
   const bool forest = config.kind == "xgboost_forest";
-  const bool pairwise = !forest && config.boost.objective == "pairwise";
+  const bool pairwise = !forest && config.params<BoostConfig>().objective == "pairwise";
   if (!forest && config.kind != "xgboost_boosted") throw std::logic_error("train_xgboost: kind " + config.kind);
   if (x.empty() || x.size() != y.size()) throw std::logic_error("train_xgboost: empty or mismatched data");
   if (x.size() >= (std::size_t{1} << 29)) throw InputError("xgboost: more than 2^29 training rows");
@@ -491,7 +514,7 @@ std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, co
   if (threads > 0) set(h, "nthread", std::to_string(threads));
   int rounds = 1;
   if (forest) {
-    const ForestConfig& f = config.forest;
+    const ForestConfig& f = config.params<ForestConfig>();
     set(h, "num_parallel_tree", std::to_string(f.trees));
     set(h, "learning_rate", "1");
     set(h, "subsample", "0.632");
@@ -501,7 +524,7 @@ std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, co
     // Leaves are (nearly) plain means of their samples, as in a random forest; xgboost.XGBRFRegressor's default.
     set(h, "lambda", "1e-5");
   } else {
-    const BoostConfig& b = config.boost;
+    const BoostConfig& b = config.params<BoostConfig>();
     rounds = b.rounds;
     set(h, "learning_rate", num(b.learning_rate));
     set(h, "max_depth", std::to_string(b.max_depth));
@@ -516,7 +539,7 @@ std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, co
     check(XGBoosterPredict(h, dm, /*option_mask=output margin*/ 1, 0, /*training=*/1, &len, &margin), "margins");
     if (len != n) throw std::runtime_error("xgboost: unexpected margin count");
     if (pairwise)
-      pairwise_gradients(margin, y, groups, config.boost.pairs_per_row,
+      pairwise_gradients(margin, y, groups, config.params<BoostConfig>().pairs_per_row,
                          derive_seed(seed, "pairs", {static_cast<std::uint64_t>(round)}), grad, hess);
     else
       squared_error_gradients(margin, y, grad);

@@ -7,7 +7,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/oracle/coverage_sets.h"
 
 namespace explore {

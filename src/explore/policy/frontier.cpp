@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore {
 

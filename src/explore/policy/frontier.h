@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "explore/belief/evidence_grid.h"
+#include "explore/belief.h"
 #include "explore/policy/policy.h"
 
 namespace explore {

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/parallel.h"
 #include "explore/episode/episode.h"
 

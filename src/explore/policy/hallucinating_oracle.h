@@ -12,7 +12,7 @@
 #include "explore/oracle/oracle.h"
 #include "explore/policy/policy.h"
 #include "explore/sensor/sensor.h"
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 namespace explore {
 

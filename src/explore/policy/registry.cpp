@@ -5,7 +5,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/policy/frontier.h"
 #include "explore/policy/hallucinating_oracle.h"
 #include "explore/policy/heuristic.h"

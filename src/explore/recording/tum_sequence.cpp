@@ -16,7 +16,7 @@
 #include <limits>
 #include <sstream>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore/core/parallel.h"
 

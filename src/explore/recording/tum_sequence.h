@@ -7,8 +7,8 @@
 
 #include "explore/sensor/camera.h"
 #include "explore/sensor/recording.h"
-#include "explore/world/grid.h"
-#include "explore/world/node_set.h"
+#include "explore/grid.h"
+#include "explore/views.h"
 
 namespace explore {
 

@@ -5,7 +5,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/sensor/traversal.h"
 
 namespace explore {

@@ -5,8 +5,8 @@
 #include <limits>
 #include <string>
 
-#include "explore/core/error.h"
-#include "explore/core/geometry.h"
+#include "explore/error.h"
+#include "explore/geometry.h"
 #include "explore/sensor/traversal.h"
 
 namespace explore {

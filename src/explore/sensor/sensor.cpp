@@ -1,6 +1,6 @@
 #include "explore/sensor/sensor.h"
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/sensor/recording.h"
 
 namespace explore {

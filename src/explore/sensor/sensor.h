@@ -5,24 +5,9 @@
 
 #include "explore/sensor/camera.h"
 #include "explore/sensor/laser.h"
+#include "explore/sensors.h"
 
 namespace explore {
-
-enum class SensorKind { Laser, DepthCamera };
-
-struct SensorConfig {
-  SensorConfig() = default;
-  /// A laser or a camera alone converts implicitly: build_instance(world, nodes, LaserConfig{}, ...).
-  SensorConfig(const LaserConfig& l) : kind(SensorKind::Laser), laser(l) {}  // NOLINT(google-explicit-constructor)
-  SensorConfig(const CameraConfig& c)
-      : kind(SensorKind::DepthCamera), camera(c) {}  // NOLINT(google-explicit-constructor)
-
-  SensorKind kind = SensorKind::Laser;  ///< sensor.type: "laser" (2D worlds) or "depth_camera" (3D worlds)
-  LaserConfig laser;                    ///< sensor.fov_deg, sensor.rays, sensor.range
-  CameraConfig camera;                  ///< sensor.camera.*
-};
-
-const char* sensor_kind_name(SensorKind kind);
 
 /// The view of node `pose`: laser or camera ray casting, or, for a node that is a recorded frame
 /// (pose.frame >= 0), the recorded depth measured at that frame. Throws InputError if the sensor does

@@ -5,7 +5,7 @@
 #include <limits>
 #include <type_traits>
 
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 namespace explore {
 

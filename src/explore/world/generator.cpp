@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/world/generators/scene3d.h"
 
 namespace explore {

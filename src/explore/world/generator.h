@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "explore/core/rng.h"
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 namespace explore {
 

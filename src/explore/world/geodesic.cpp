@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/parallel.h"
 
 namespace explore {

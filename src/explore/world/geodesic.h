@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "explore/core/geometry.h"
-#include "explore/world/grid.h"
-#include "explore/world/travel_mode.h"
+#include "explore/geometry.h"
+#include "explore/grid.h"
+#include "explore/travel_mode.h"
 
 namespace explore {
 

@@ -1,8 +1,8 @@
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 #include <algorithm>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore {
 

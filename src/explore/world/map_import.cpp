@@ -8,7 +8,7 @@
 #include <sstream>
 #include <vector>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/core/files.h"
 
 namespace explore {

@@ -2,7 +2,7 @@
 // Import of real occupancy maps: the ROS map_server convention (YAML + image) and bare PGM files.
 #include <string>
 
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 namespace explore {
 

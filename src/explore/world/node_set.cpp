@@ -1,12 +1,12 @@
-#include "explore/world/node_set.h"
+#include "explore/views.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
 
-#include "explore/core/error.h"
-#include "explore/core/geometry.h"
+#include "explore/error.h"
+#include "explore/geometry.h"
 #include "explore/core/rng.h"
 
 namespace explore {

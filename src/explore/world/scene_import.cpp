@@ -22,8 +22,8 @@
 #include <mutex>
 #include <sstream>
 
-#include "explore/core/error.h"
-#include "explore/core/geometry.h"
+#include "explore/error.h"
+#include "explore/geometry.h"
 #include "explore/core/rng.h"
 #include "explore/world/octomap_messages.h"
 #include "explore/world/scene_file_checks.h"

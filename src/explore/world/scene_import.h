@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 namespace explore {
 

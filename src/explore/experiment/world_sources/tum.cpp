@@ -2,7 +2,7 @@
 // (recording/tum_sequence.h, docs/TUM.md). The nodes are the recorded frames.
 #include <algorithm>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 #include "explore/experiment/world_source.h"
 #include "explore/recording/tum_sequence.h"
 

@@ -1,5 +1,5 @@
 // world.generator: block_world. Random rectangles of varied sizes, some axis-aligned and some rotated.
-#include "explore/core/geometry.h"
+#include "explore/geometry.h"
 #include "explore/world/generator.h"
 #include "explore/world/generators/param_checks.h"
 #include "explore/world/generators/raster2d.h"

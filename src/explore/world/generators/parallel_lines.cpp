@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "explore/core/geometry.h"
+#include "explore/geometry.h"
 #include "explore/world/generator.h"
 #include "explore/world/generators/param_checks.h"
 #include "explore/world/generators/raster2d.h"

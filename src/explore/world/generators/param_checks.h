@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "explore/core/error.h"
+#include "explore/error.h"
 
 namespace explore::param_checks {
 

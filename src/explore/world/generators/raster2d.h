@@ -2,7 +2,7 @@
 // Drawing shapes into a 2D grid, for the 2D generators: a cell is an object when its centre is inside.
 #include <vector>
 
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 namespace explore::raster2d {
 

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "explore/core/error.h"
-#include "explore/core/geometry.h"
+#include "explore/error.h"
+#include "explore/geometry.h"
 #include "explore/core/rng.h"
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 namespace explore::scene3d {
 

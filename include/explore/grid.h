@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "explore/core/geometry.h"
+#include "explore/geometry.h"
 
 namespace explore {
 

@@ -5,10 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "explore/sensor/node_view.h"
-#include "explore/world/grid.h"
+#include "explore/grid.h"
 
 namespace explore {
+
+struct NodeView;  // sensor/node_view.h: what integrate() reads
 
 /// Defaults follow the reference implementation of Isler et al. (rpg_ig_active_reconstruction).
 struct BeliefConfig {

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "explore/core/geometry.h"
-#include "explore/world/grid.h"
+#include "explore/geometry.h"
+#include "explore/grid.h"
 
 namespace explore {
 

@@ -2,8 +2,8 @@
 // What an episode runs under: the budget B, the horizon T, the belief's update model and what travel is
 // planned on. Apart from episode.h so that the public planner header needs neither the episode runner
 // nor the information-gain code.
-#include "explore/belief/evidence_grid.h"
-#include "explore/world/travel_mode.h"
+#include "explore/belief.h"
+#include "explore/travel_mode.h"
 
 namespace explore {
 
