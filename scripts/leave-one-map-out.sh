@@ -23,6 +23,10 @@ node_sets=${NODE_SETS:-30}
 maps=../shared/data/maps2d
 [[ -f $maps/intel.pgm ]] || { echo "leave-one-map-out: $maps is absent (the shared real maps); nothing to do" >&2; exit 1; }
 [[ -x $bin ]] || scripts/build.sh
+mkdir -p "$out"
+# The commit the binary was built from (explore --version names it), for the dev run's line in the
+# table (a test look records its own).
+[[ -f $out/commit ]] || "$bin" --version | sed -n 's/.*(commit \(.*\))$/\1/p' > "$out/commit"
 model=${MODEL:-}
 if [[ -z $model ]]; then
   model=$out/train/model.bin

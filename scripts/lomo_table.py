@@ -17,6 +17,23 @@ from models_table import HEURISTICS  # the six heuristics: one copy, in models_t
 FRONTIER = ["frontier_nearest", "frontier_cost"]  # the frontier exploration that ROS users run
 
 
+def builds_line(out, folds):
+    """Which builds made the runs: a test look records its build's commit (results.json test_looks), the
+    dev run the commit in OUT_DIR/commit, which leave-one-map-out.sh writes."""
+    by_commit = {}
+    for fold in folds + ["dev_buildings"]:
+        path = os.path.join(out, fold, "results.json")
+        if not os.path.exists(path):
+            continue
+        commit = (load(path).get("test_looks") or {}).get("commit")
+        if commit is None and os.path.exists(os.path.join(out, "commit")):
+            commit = open(os.path.join(out, "commit")).read().strip()
+        by_commit.setdefault(commit or "unrecorded", []).append(fold)
+    parts = [f"{c} ({', '.join(f)})" for c, f in by_commit.items()]
+    return ("Built at commit " + "; ".join(parts) + " (`+dirty`: with uncommitted changes to that commit). "
+            "Command: `scripts/leave-one-map-out.sh`.")
+
+
 def main():
     if len(sys.argv) < 4:
         sys.exit(__doc__)
@@ -42,7 +59,7 @@ def main():
              "evaluation of each fold, on the same instances.", ""]
     for p in learned:
         lines.append(f"- {name[p]} (`{p[len('explore:'):]}`): {algorithm(first[p].get('about'))}.")
-    lines.append("")
+    lines += ["", builds_line(out, folds), ""]
     header = "| fold (held-out map) | model | instances | reward | " + " | ".join(baselines + ["random"]) + " |"
     lines += [header, "|" + "---|" * (4 + len(baselines) + 1)]
     above_all = {p: 0 for p in learned}

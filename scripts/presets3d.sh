@@ -10,6 +10,10 @@ cd "$(dirname "$0")/.."
 out=${1:-out/presets3d}
 bin=${EXPLORE_BIN:-./build/explore}
 [[ -x $bin ]] || scripts/build.sh
+mkdir -p "$out"
+# The commit the binary was built from (explore --version names it), for the table (a run older than
+# this file is "unrecorded").
+[[ -f $out/commit ]] || "$bin" --version | sed -n 's/.*(commit \(.*\))$/\1/p' > "$out/commit"
 heuristics=$($bin policies --kind heuristic --comma)  # the registry's (explore policies)
 run() {  # preset out_dir policies [--set ...]: skipped when finished (results.json is written last)
   local cfg=$1 dir=$2 pols=$3

@@ -129,8 +129,10 @@ def test_lomo_table_gives_every_model_its_row_on_the_same_folds(tmp_path):
             p["mean_path_length"] = 100.0  # no mean_budget_share or stranded: results.json before they were
         doc["policies"][a]["about"] = {"algorithm": "ExpLOre"}
         doc["policies"][b]["about"] = {"algorithm": "ExpLOre-API"}
+        doc["test_looks"] = {"count": 1, "commit": "abc123" if fold == "intel" else "def456+dirty"}
         path.write_text(json.dumps(doc))
     table = run(os.path.join(SCRIPTS, "lomo_table.py"), str(tmp_path), "m/a.bin,m/b.bin", "intel", "aces")
+    assert "Built at commit abc123 (intel); def456+dirty (aces)" in table  # each test look's build
     rows = [line for line in table.splitlines() if line.startswith("| intel |") or line.startswith("| aces |")]
     assert sum("| ExpLOre |" in r for r in rows) == 2 and sum("| ExpLOre-API |" in r for r in rows) == 2
     assert "frontier_cost" in table
