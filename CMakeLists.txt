@@ -247,6 +247,9 @@ endif()
 set_target_properties(explore_shared PROPERTIES OUTPUT_NAME explore EXPORT_NAME explore
                       VERSION ${PROJECT_VERSION} SOVERSION ${explore_soversion})
 target_link_libraries(explore_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,explore_core>")
+# Only the public API is exported (cmake/libexplore.map); the library's own symbols stay local.
+target_link_options(explore_shared PRIVATE "-Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/libexplore.map")
+set_property(TARGET explore_shared APPEND PROPERTY LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cmake/libexplore.map)
 target_include_directories(explore_shared INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(explore::explore ALIAS explore_shared)
 

@@ -16,6 +16,7 @@ packages=(
   python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-visualization-msgs  # rostopic echo of the nodes' topics
   clang libclang-rt-14-dev  # scripts/fuzz.sh: clang 14 and its libFuzzer / sanitizer runtimes (libclang_rt.fuzzer)
   clang-format-14           # scripts/format.sh and the test Format.TheTreeIsClangFormatted
+  abigail-tools             # scripts/test-install.sh: abidiff of libexplore.so against cmake/abi/
   chromium                  # the HTML report's browser test (web/test/e2e.mjs drives it headless)
 )
 missing=()

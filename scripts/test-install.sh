@@ -58,10 +58,24 @@ rc=0
 [ "$rc" -eq 2 ] && grep -q "no_such_config.yaml" "$tmp/bad_run.txt" ||
   { echo "a missing config gave exit $rc, expected 2 and a message naming the file:"; cat "$tmp/bad_run.txt"; exit 1; }
 
+# The ABI of this MINOR: every function and variable cmake/abi/$soname.abi lists is still exported (abidiff
+# of Debian's abigail-tools; a removed or renamed one is incompatible, a new one is not). The baseline is
+# written once per MINOR, when the version is raised (docs/API.md):
+#   abidw --no-show-locs --no-corpus-path --no-comp-dir-path BUILD/libexplore.so > cmake/abi/SONAME.abi
+# Symbols only: the release build has no debug information, so a changed struct layout is not seen here.
+command -v abidiff > /dev/null || { echo "abidiff is missing (Debian's abigail-tools; scripts/install-deps.sh installs it)"; exit 1; }
+baseline=$root/cmake/abi/$soname.abi
+[ -f "$baseline" ] || { echo "no ABI baseline $baseline for this MINOR: write it with abidw (see this script)"; exit 1; }
+abi_rc=0
+abidiff "$baseline" "$(find "$prefix" -name "$soname")" > "$tmp/abidiff.txt" || abi_rc=$?
+if (( abi_rc & 11 )); then  # 1: abidiff failed, 2: usage, 8: an incompatible change
+  echo "the library's ABI broke against $baseline (abidiff exit $abi_rc):"; cat "$tmp/abidiff.txt"; exit 1
+fi
+
 pc=$(find "$prefix" -name explore.pc)
 export PKG_CONFIG_PATH=$(dirname "$pc")
 # shellcheck disable=SC2046  # pkg-config's flags are words
 c++ -O1 "$root/examples/planner_scan_loop.cpp" -o "$tmp/pc_example" $(pkg-config --cflags --libs explore)
 LD_LIBRARY_PATH=$(dirname "$(find "$prefix" -name 'libexplore.so')") "$tmp/pc_example" "$config" unobserved_voxel > "$tmp/pc_run.txt"
 cmp "$tmp/cmake_run.txt" "$tmp/pc_run.txt" || { echo "the pkg-config build printed something else"; exit 1; }
-echo "test-install: the example built against the installed package (CMake and pkg-config) and ran $steps steps"
+echo "test-install: the example built against the installed package (CMake and pkg-config) and ran $steps steps; the ABI keeps $(grep -c '<elf-symbol ' "$baseline") symbols of $(basename "$baseline")"
