@@ -30,7 +30,7 @@ Episode::Episode(const ProblemInstance& inst, const EpisodeConfig& cfg)
       coverage(inst),
       visited(inst.nodes.size(), 0),
       gain_(inst.nodes.size()),
-      gain_current_(inst.nodes.size(), 0) {
+      gain_current_(inst.nodes.size()) {
   path.push_back(0);
   visited[0] = 1;
   belief.integrate(inst.views[0]);
@@ -45,7 +45,7 @@ Episode::Episode(const ProblemInstance& inst, const EpisodeConfig& cfg, Evidence
       coverage(inst),
       visited(inst.nodes.size(), 0),
       gain_(inst.nodes.size()),
-      gain_current_(inst.nodes.size(), 0) {
+      gain_current_(inst.nodes.size()) {
   if (!belief.geometry().same_placement(inst.world->geometry))
     throw std::logic_error("Episode: the belief's grid is not the instance's grid");
   path.push_back(current);
@@ -55,15 +55,15 @@ Episode::Episode(const ProblemInstance& inst, const EpisodeConfig& cfg, Evidence
 
 void Episode::sync_gain_revision() const {
   if (gain_revision_ == belief.revision()) return;
-  std::fill(gain_current_.begin(), gain_current_.end(), 0);  // changed outside apply(): nothing is known
+  for (auto& bits : gain_current_) bits.clear();  // changed outside apply(): nothing is known
   gain_revision_ = belief.revision();
 }
 
 const GainVector& Episode::gain(int n) const {
   sync_gain_revision();
-  if (gain_current_[n] != kAllGains) {
+  if (!gain_current_[n].all()) {
     gain_[n] = evaluate_gain(belief, instance.views[n]);
-    gain_current_[n] = kAllGains;
+    gain_current_[n].set_all();
   }
   return gain_[n];
 }
@@ -72,10 +72,9 @@ double Episode::gain(int n, int metric) const {
   if (metric < 0 || metric >= kMetricCount)
     throw std::out_of_range("Episode::gain: no metric " + std::to_string(metric));
   sync_gain_revision();
-  const auto bit = static_cast<GainBits>(std::uint64_t{1} << metric);
-  if (!(gain_current_[n] & bit)) {
+  if (!gain_current_[n].test(metric)) {
     gain_[n][metric] = evaluate_metric(belief, instance.views[n], metric);
-    gain_current_[n] |= bit;
+    gain_current_[n].set(metric);
   }
   return gain_[n][metric];
 }
@@ -263,7 +262,7 @@ double Episode::apply(int a) {
     // Only views whose cells can share a cell with view a may have changed.
     const CellBox& changed = instance.view_boxes[a];
     for (std::size_t n = 0; n < gain_current_.size(); ++n)
-      if (gain_current_[n] && instance.view_boxes[n].overlaps(changed)) gain_current_[n] = 0;
+      if (gain_current_[n].any() && instance.view_boxes[n].overlaps(changed)) gain_current_[n].clear();
     gain_revision_ = belief.revision();
   }
   return static_cast<double>(coverage.add(a)) / static_cast<double>(instance.coverable);

@@ -11,6 +11,7 @@
 #include "explore/belief.h"
 #include "explore/episode_config.h"
 #include "explore/episode/instance.h"
+#include "explore/episode/metric_bits.h"
 #include "explore/gain/info_gain.h"
 
 namespace explore {
@@ -89,15 +90,8 @@ struct Episode {
   mutable std::pair<int, std::uint64_t> belief_costs_key_{-1, 0};  ///< (path length, belief revision) they are for
 
   mutable std::vector<GainVector> gain_;
-  /// One bit per registered metric: a byte while there are at most 8 (the memory of today's episodes),
-  /// wider for more, up to 64.
-  using GainBits = std::conditional_t<kMetricCount <= 8, std::uint8_t,
-                                      std::conditional_t<kMetricCount <= 32, std::uint32_t, std::uint64_t>>;
-  static_assert(kMetricCount <= 64, "gain_current_ holds one bit per metric, in at most 64 bits");
-  /// per node: bit k set when gain_[n][k] is up to date (kAllGains: the whole vector)
-  mutable std::vector<GainBits> gain_current_;
-  static constexpr GainBits kAllGains =
-      static_cast<GainBits>(kMetricCount == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << kMetricCount) - 1);
+  /// per node: bit k set when gain_[n][k] is up to date (all set: the whole vector)
+  mutable std::vector<MetricBits<kMetricCount>> gain_current_;
   mutable std::uint64_t gain_revision_ = 0;  ///< the belief revision gain_current_ refers to
 };
 
