@@ -21,7 +21,7 @@
 #include "explore/episode/instance.h"
 #include "explore/gain/info_gain.h"
 #include "explore/world/generator.h"
-#include "explore/world/scene_import.h"
+#include "explore/io/scene_import.h"
 
 namespace {
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 
 #include "explore/error.h"
-#include "explore/world/map_import.h"
+#include "explore/io/map_import.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {

@@ -2,7 +2,7 @@
 #include <cstdint>
 
 #include "explore/error.h"
-#include "explore/world/map_import.h"
+#include "explore/io/map_import.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

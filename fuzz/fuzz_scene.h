@@ -7,7 +7,7 @@
 #include <string>
 
 #include "explore/error.h"
-#include "explore/world/scene_import.h"
+#include "explore/io/scene_import.h"
 #include "fuzz_util.h"
 
 namespace fuzz {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "explore/error.h"
-#include "explore/recording/tum_sequence.h"
+#include "explore/io/tum_sequence.h"
 #include "fuzz_util.h"
 
 namespace {

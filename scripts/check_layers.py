@@ -12,7 +12,7 @@ import sys
 # very types a user sees. The other public headers are "api"; cli is the binary (src/cli), above all.
 PUBLIC_TYPES = {"error.h", "version.h", "geometry.h", "grid.h", "travel_mode.h", "belief.h", "episode_config.h",
                 "sensors.h", "views.h"}
-LAYERS = ["types", "core", "world", "sensor", "recording", "belief", "gain", "episode", "oracle", "policy", "learn", "experiment", "eval", "api", "cli"]
+LAYERS = ["types", "core", "world", "sensor", "io", "belief", "gain", "episode", "oracle", "policy", "learn", "experiment", "eval", "api", "cli"]
 
 # Upward includes allowed as exceptions (including file -> included header). None remain; an entry
 # here needs a reason written beside it, and a new upward include fails the check.

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "explore/policy/policy.h"
-#include "explore/recording/tum_sequence.h"
+#include "explore/io/tum_sequence.h"
 #include "explore/world/generator.h"
 #include "test_util.h"
 

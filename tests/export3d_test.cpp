@@ -1,6 +1,6 @@
-// 3D export (eval/export3d.h): voxel PLY read back with Open3D (points and colours), the belief as an
+// 3D export (io/export3d.h): voxel PLY read back with Open3D (points and colours), the belief as an
 // OctoMap read back with liboctomap (.bt: occupied / free per voxel; .ot: the log-odds), errors.
-#include "explore/eval/export3d.h"
+#include "explore/io/export3d.h"
 
 #include <gtest/gtest.h>
 #include <octomap/AbstractOcTree.h>

@@ -19,8 +19,8 @@
 #include "explore/learn/q_model.h"
 #include "explore/learn/regressor.h"
 #include "explore/learn/trainer.h"
-#include "explore/world/map_import.h"
-#include "explore/world/scene_import.h"
+#include "explore/io/map_import.h"
+#include "explore/io/scene_import.h"
 #include "explore/experiment/standard_policies.h"
 #include "test_util.h"
 

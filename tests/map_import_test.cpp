@@ -9,7 +9,7 @@
 
 #include "explore/error.h"
 #include "explore/world/generator.h"
-#include "explore/world/map_import.h"
+#include "explore/io/map_import.h"
 #include "explore/views.h"
 #include "test_util.h"
 

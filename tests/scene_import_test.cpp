@@ -1,9 +1,9 @@
-// Scene import (world/scene_import.h): exact mesh voxelisation checked against an independent exact
+// Scene import (io/scene_import.h): exact mesh voxelisation checked against an independent exact
 // test (Open3D's port of Akenine-Möller's tribox3) and against sampling and distance bounds; meshes
 // (PLY, OBJ, STL), clouds (PLY, PCD ascii / binary_compressed, organised with NaNs) and OctoMap trees
 // (.bt, .ot) written here and loaded; the up-axis rotations; bad input; and the real PCL scans from
 // scripts/fetch-test-data.sh (skipped with a message when they are not in the cache).
-#include "explore/world/scene_import.h"
+#include "explore/io/scene_import.h"
 
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>

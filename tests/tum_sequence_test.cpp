@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "explore/error.h"
-#include "explore/recording/tum_sequence.h"
+#include "explore/io/tum_sequence.h"
 #include "explore/sensor/camera.h"
 #include "test_util.h"
 

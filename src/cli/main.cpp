@@ -22,7 +22,7 @@
 #include "explore/eval/html_report.h"
 #include "explore/eval/oracle_gap.h"
 #include "explore/eval/evaluate.h"
-#include "explore/eval/export3d.h"
+#include "explore/io/export3d.h"
 #include "explore/eval/render3d.h"
 #include "explore/eval/report.h"
 #include "explore/eval/test_looks.h"
@@ -32,7 +32,7 @@
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/standard_policies.h"
 #include "explore/policy/policy.h"
-#include "explore/world/map_import.h"
+#include "explore/io/map_import.h"
 
 namespace {
 

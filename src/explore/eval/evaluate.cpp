@@ -13,8 +13,8 @@
 #include "explore/episode/instance.h"
 #include "explore/eval/prior_pool.h"
 #include "explore/policy/policy.h"
-#include "explore/world/map_import.h"
-#include "explore/world/scene_import.h"
+#include "explore/io/map_import.h"
+#include "explore/io/scene_import.h"
 
 namespace explore {
 

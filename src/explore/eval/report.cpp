@@ -8,7 +8,7 @@
 
 #include "explore/core/files.h"
 #include "explore/eval/draw.h"
-#include "explore/eval/export3d.h"
+#include "explore/io/export3d.h"
 #include "explore/eval/paired.h"
 #include "explore/eval/render3d.h"
 

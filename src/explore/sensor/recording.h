@@ -1,7 +1,7 @@
 #pragma once
 // What a real recording adds to a world: the depth its camera measured at each recorded frame, which
 // becomes that node's measurement instead of a ray cast (sensor.cpp). Loaders live a layer up
-// (recording/tum_sequence.h); the frames' poses are World::frame_poses.
+// (io/tum_sequence.h); the frames' poses are World::frame_poses.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -19,7 +19,7 @@ struct RecordedFrame {
   bool interpolated = false;     ///< pose interpolated between two ground-truth stamps (else the nearest)
 };
 
-/// How the depth frames of a sequence were matched to ground truth and rgb (recording/tum_sequence.h).
+/// How the depth frames of a sequence were matched to ground truth and rgb (io/tum_sequence.h).
 struct TumAssociation {
   std::size_t depth_frames = 0;         ///< data lines in depth.txt
   std::size_t without_groundtruth = 0;  ///< dropped: no ground-truth stamp within max_time_difference

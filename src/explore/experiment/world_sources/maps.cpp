@@ -1,6 +1,6 @@
-// world.maps: 2D occupancy maps, each a map_server YAML or a PGM (world/map_import.h, docs/CONFIG.md, "World").
+// world.maps: 2D occupancy maps, each a map_server YAML or a PGM (io/map_import.h, docs/CONFIG.md, "World").
 #include "explore/experiment/world_source.h"
-#include "explore/world/map_import.h"
+#include "explore/io/map_import.h"
 
 namespace explore {
 namespace {

@@ -1,8 +1,8 @@
 // world.scenes: 3D scenes, each a mesh (PLY, OBJ, STL, ...), a point cloud (PCD, PLY) or an OctoMap
-// (world/scene_import.h, docs/WORLDS3D-IMPORT.md).
+// (io/scene_import.h, docs/WORLDS3D-IMPORT.md).
 #include "explore/error.h"
 #include "explore/experiment/world_source.h"
-#include "explore/world/scene_import.h"
+#include "explore/io/scene_import.h"
 
 namespace explore {
 namespace {

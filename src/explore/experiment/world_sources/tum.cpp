@@ -1,10 +1,10 @@
 // world.tum: real RGB-D recordings in the TUM benchmark format, each a sequence directory
-// (recording/tum_sequence.h, docs/TUM.md). The nodes are the recorded frames.
+// (io/tum_sequence.h, docs/TUM.md). The nodes are the recorded frames.
 #include <algorithm>
 
 #include "explore/error.h"
 #include "explore/experiment/world_source.h"
-#include "explore/recording/tum_sequence.h"
+#include "explore/io/tum_sequence.h"
 
 namespace explore {
 namespace {

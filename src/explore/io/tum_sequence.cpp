@@ -1,4 +1,4 @@
-#include "explore/recording/tum_sequence.h"
+#include "explore/io/tum_sequence.h"
 
 #include <Eigen/Geometry>
 #include <open3d/geometry/Image.h>

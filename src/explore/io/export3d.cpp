@@ -1,4 +1,4 @@
-#include "explore/eval/export3d.h"
+#include "explore/io/export3d.h"
 
 #include <octomap/OcTree.h>
 
@@ -14,7 +14,7 @@
 
 #include "explore/error.h"
 #include "explore/core/files.h"
-#include "explore/world/octomap_messages.h"
+#include "explore/io/octomap_messages.h"
 
 namespace explore {
 namespace {

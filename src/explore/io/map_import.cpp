@@ -1,4 +1,4 @@
-#include "explore/world/map_import.h"
+#include "explore/io/map_import.h"
 
 #include <yaml-cpp/yaml.h>
 

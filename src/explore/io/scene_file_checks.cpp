@@ -1,4 +1,4 @@
-#include "explore/world/scene_file_checks.h"
+#include "explore/io/scene_file_checks.h"
 
 #include <algorithm>
 #include <cerrno>

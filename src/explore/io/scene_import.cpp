@@ -1,4 +1,4 @@
-#include "explore/world/scene_import.h"
+#include "explore/io/scene_import.h"
 
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
@@ -25,8 +25,8 @@
 #include "explore/error.h"
 #include "explore/geometry.h"
 #include "explore/core/rng.h"
-#include "explore/world/octomap_messages.h"
-#include "explore/world/scene_file_checks.h"
+#include "explore/io/octomap_messages.h"
+#include "explore/io/scene_file_checks.h"
 
 namespace explore {
 namespace {
