@@ -32,9 +32,9 @@ class RegressorParams {
   virtual std::unique_ptr<RegressorParams> clone() const = 0;
   /// Every parameter, once, in the order of the docs (docs/CONFIG.md).
   virtual void visit(RegressorParamVisitor& visitor) = 0;
-  /// Throws InputError naming `prefix` + the key (prefix e.g. "train.forest."); `kind` is the configured
-  /// regressor, for a setting that only some kinds support.
-  virtual void validate(const std::string& prefix, const std::string& kind) const = 0;
+  /// Throws InputError naming the key as `section` + group + "." + key (section e.g. "train."); `kind` is
+  /// the configured regressor (section + "regressor"), for a setting that only some kinds support.
+  virtual void validate(const std::string& section, const std::string& kind) const = 0;
 };
 
 /// The clone() that every group's struct needs, written once.
@@ -55,7 +55,7 @@ struct ForestConfig : RegressorParamsBase<ForestConfig> {
       1.0 / 3.0;       ///< fraction of the features (kFeatureCount) tried at each split (as in Breiman's RF)
   int max_depth = 20;  ///< xgboost kinds only (dlib grows trees until min_samples_per_leaf)
   void visit(RegressorParamVisitor& v) override;
-  void validate(const std::string& prefix, const std::string& kind) const override;
+  void validate(const std::string& section, const std::string& kind) const override;
 };
 
 /// train.boost.*: xgboost_boosted.
@@ -72,7 +72,7 @@ struct BoostConfig : RegressorParamsBase<BoostConfig> {
   std::string objective = "squared_error";
   int pairs_per_row = 8;  ///< pairwise: partners drawn per row and round, from the row's state
   void visit(RegressorParamVisitor& v) override;
-  void validate(const std::string& prefix, const std::string& kind) const override;
+  void validate(const std::string& section, const std::string& kind) const override;
 };
 
 /// The regressor's kind and every registered parameter group (train.regressor, train.<group>.*).

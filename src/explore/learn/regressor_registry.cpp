@@ -34,7 +34,8 @@ void ForestConfig::visit(RegressorParamVisitor& v) {
   v("max_depth", max_depth);
 }
 
-void ForestConfig::validate(const std::string& prefix, const std::string&) const {
+void ForestConfig::validate(const std::string& section, const std::string&) const {
+  const std::string prefix = section + kGroup + ".";
   if (trees < 1 || trees > 10000) throw InputError(prefix + "trees: must be in [1, 10000]");
   if (min_samples_per_leaf < 1) throw InputError(prefix + "min_samples_per_leaf: must be at least 1");
   if (!(feature_fraction > 0 && feature_fraction <= 1))
@@ -85,7 +86,7 @@ const RegressorParams& RegressorConfig::group(const std::string& name) const {
 
 void validate(const RegressorConfig& c, const std::string& prefix) {
   find_regressor_kind(c.kind, prefix + "regressor");
-  for (const auto& [name, params] : c.groups()) params->validate(prefix + name + ".", c.kind);
+  for (const auto& [name, params] : c.groups()) params->validate(prefix, c.kind);
 }
 
 const RegressorKind& find_regressor_kind(const std::string& name, const std::string& field) {

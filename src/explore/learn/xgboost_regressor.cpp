@@ -462,15 +462,15 @@ void BoostConfig::visit(RegressorParamVisitor& v) {
   v("pairs_per_row", pairs_per_row);
 }
 
-void BoostConfig::validate(const std::string& prefix, const std::string& kind) const {
+void BoostConfig::validate(const std::string& section, const std::string& kind) const {
+  const std::string prefix = section + kGroup + ".";
   if (rounds < 1 || rounds > 100000) throw InputError(prefix + "rounds: must be in [1, 100000]");
   if (!(learning_rate > 0 && learning_rate <= 1)) throw InputError(prefix + "learning_rate: must be in (0, 1]");
   if (max_depth < 1 || max_depth > 64) throw InputError(prefix + "max_depth: must be in [1, 64]");
   if (!(subsample > 0 && subsample <= 1)) throw InputError(prefix + "subsample: must be in (0, 1]");
   if (objective != "squared_error" && objective != "pairwise")
     throw InputError(prefix + "objective: must be 'squared_error' or 'pairwise'");
-  // prefix is "<train.>boost.": the regressor key sits beside the group.
-  const std::string regressor = prefix.substr(0, prefix.size() - std::string(kGroup).size() - 1) + "regressor";
+  const std::string regressor = section + "regressor";
   if (objective == "pairwise" && kind != "xgboost_boosted")
     throw InputError(prefix + "objective: 'pairwise' needs " + regressor + ": xgboost_boosted, not '" + kind + "'");
   if (pairs_per_row < 1 || pairs_per_row > 1000) throw InputError(prefix + "pairs_per_row: must be in [1, 1000]");
