@@ -60,28 +60,94 @@ if(EXPLORE_SANITIZE)
   message(STATUS "explore: sanitizers on (${EXPLORE_SANITIZE})")
 endif()
 
-file(GLOB_RECURSE EXPLORE_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/explore/*.cpp)
-add_library(explore_core STATIC ${EXPLORE_LIB_SOURCES})
-target_include_directories(explore_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(explore_core PUBLIC Threads::Threads yaml-cpp nlohmann_json::nlohmann_json
-                      Boost::boost PkgConfig::CAIRO dlib::dlib xgboost::xgboost Open3D::Open3D
-                      ZLIB::ZLIB ${OCTOMAP_LIBRARIES})
-target_include_directories(explore_core SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
-target_compile_definitions(explore_core PUBLIC EXPLORE_VERSION="${PROJECT_VERSION}")
+# --- The library, in components along the layers (docs/ARCHITECTURE.md, "Components") --------------
+# Each component is an object library compiled once, made into a static archive for the binaries built
+# here (the CLI, the tests, Python, ROS) and into a shared library for the install. The folders of
+# src/explore/ each belong to one component, in the levels of scripts/check_layers.py:
+#   core    grids, sensors, belief, gain, episodes, the oracle, the heuristics and the online Planner
+#   io      map, mesh, point-cloud, OctoMap and TUM import and export (Open3D, OctoMap)
+#   learn   features, regressors, training, the learned policy, MPI work units (dlib, XGBoost, MPI)
+#   report  the Cairo pictures (Cairo)
+#   full    configurations, evaluation, the HTML report, the rest of the public API (libexplore.so)
+# io, learn and report are each built on core alone, full on all four. A shared component is linked with
+# --no-undefined, so a folder that calls into a component it does not depend on fails the build.
+set(EXPLORE_COMPONENTS core io learn report full)
+set(EXPLORE_FOLDERS_core core world sensor belief gain episode oracle policy online)
+set(EXPLORE_FOLDERS_io io)
+set(EXPLORE_FOLDERS_learn learn)
+set(EXPLORE_FOLDERS_report report)
+set(EXPLORE_FOLDERS_full experiment eval api)
+set(EXPLORE_DEPENDS_core "")
+set(EXPLORE_DEPENDS_io core)
+set(EXPLORE_DEPENDS_learn core)
+set(EXPLORE_DEPENDS_report core)
+set(EXPLORE_DEPENDS_full report learn io core)  # in link order: a static archive before what it needs
+
+# What every component's sources compile with (the in-tree include paths, header-only libraries).
+add_library(explore_build_flags INTERFACE)
+target_include_directories(explore_build_flags INTERFACE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(explore_build_flags INTERFACE Threads::Threads nlohmann_json::nlohmann_json Boost::boost ZLIB::ZLIB)
+target_compile_definitions(explore_build_flags INTERFACE EXPLORE_VERSION="${PROJECT_VERSION}")
+
+set(explore_assigned_folders "")
+foreach(component ${EXPLORE_COMPONENTS})
+  set(sources "")
+  foreach(folder ${EXPLORE_FOLDERS_${component}})
+    if(NOT IS_DIRECTORY ${CMAKE_SOURCE_DIR}/src/explore/${folder})
+      message(FATAL_ERROR "EXPLORE_FOLDERS_${component}: src/explore/${folder} does not exist")
+    endif()
+    file(GLOB_RECURSE folder_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/explore/${folder}/*.cpp)
+    list(APPEND sources ${folder_sources})
+    list(APPEND explore_assigned_folders ${folder})
+  endforeach()
+  add_library(explore_${component}_objects OBJECT ${sources})
+  set_target_properties(explore_${component}_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(explore_${component}_objects PUBLIC explore_build_flags)
+  add_library(explore_${component}_static STATIC $<TARGET_OBJECTS:explore_${component}_objects>)
+  target_link_libraries(explore_${component}_static PUBLIC explore_build_flags)
+  foreach(dependency ${EXPLORE_DEPENDS_${component}})
+    target_link_libraries(explore_${component}_static PUBLIC explore_${dependency}_static)
+  endforeach()
+endforeach()
+# Every folder of src/explore/ is in a component (a new folder needs its line above and in check_layers.py).
+file(GLOB explore_folders LIST_DIRECTORIES true RELATIVE ${CMAKE_SOURCE_DIR}/src/explore ${CMAKE_SOURCE_DIR}/src/explore/*)
+foreach(folder ${explore_folders})
+  if(IS_DIRECTORY ${CMAKE_SOURCE_DIR}/src/explore/${folder} AND NOT folder IN_LIST explore_assigned_folders)
+    message(FATAL_ERROR "src/explore/${folder} is in no component: add it to an EXPLORE_FOLDERS_* list in CMakeLists.txt")
+  endif()
+endforeach()
+
+# Each component's own third-party libraries: on its objects (to compile) and on its archive (to link).
+function(explore_component_uses component visibility)
+  target_link_libraries(explore_${component}_objects PUBLIC ${ARGN})
+  target_link_libraries(explore_${component}_static ${visibility} ${ARGN})
+endfunction()
+explore_component_uses(io PUBLIC Open3D::Open3D ${OCTOMAP_LIBRARIES} yaml-cpp)  # yaml-cpp: a SLAM map's .yaml
+target_include_directories(explore_io_objects SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+target_include_directories(explore_io_static SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+explore_component_uses(learn PUBLIC dlib::dlib xgboost::xgboost)
+explore_component_uses(report PUBLIC PkgConfig::CAIRO)
+explore_component_uses(full PUBLIC yaml-cpp)
+if(MPI_CXX_FOUND)
+  explore_component_uses(learn PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(explore_learn_objects PUBLIC EXPLORE_WITH_MPI=1)
+  target_compile_definitions(explore_learn_static PUBLIC EXPLORE_WITH_MPI=1)
+  message(STATUS "explore: MPI support on (MPI ${MPI_CXX_VERSION})")
+else()
+  message(STATUS "explore: MPI not found; building without it (one process)")
+endif()
+# The full library's sources include the other components' headers.
+target_link_libraries(explore_full_objects PUBLIC explore_io_objects explore_learn_objects explore_report_objects)
 # The commit of the build, for the record of test-split evaluations (eval/test_looks.h).
 add_custom_target(explore_git_commit
                   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/explore_git_commit.h
                           -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake
                   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/explore_git_commit.h)
-add_dependencies(explore_core explore_git_commit)
-target_include_directories(explore_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
-if(MPI_CXX_FOUND)
-  target_link_libraries(explore_core PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(explore_core PUBLIC EXPLORE_WITH_MPI=1)
-  message(STATUS "explore: MPI support on (MPI ${MPI_CXX_VERSION})")
-else()
-  message(STATUS "explore: MPI not found; building without it (one process)")
-endif()
+add_dependencies(explore_full_objects explore_git_commit)
+target_include_directories(explore_full_objects PRIVATE ${CMAKE_BINARY_DIR}/generated)
+# What the binaries built here link: every component, statically.
+add_library(explore_all INTERFACE)
+target_link_libraries(explore_all INTERFACE explore_full_static)
 
 # --- The HTML report's page (web/, docs/REPORT.md) --------------------------------------------------
 # web/build.mjs bundles the page with esbuild (from `npm ci` in web/, which scripts/install-deps.sh
@@ -117,7 +183,7 @@ else()
 endif()
 # The page is one long string literal: longer than the 65,536 characters ISO C++ promises, fine for GCC and clang.
 set_source_files_properties(${explore_page_cpp} PROPERTIES COMPILE_OPTIONS "-Wno-overlength-strings")
-target_sources(explore_core PRIVATE ${explore_page_cpp})
+target_sources(explore_full_objects PRIVATE ${explore_page_cpp})
 
 # The information-gain walks' loops start on a 64-byte boundary, so their speed does not depend on
 # where the linker places them: the same walk measured 1.8 and 2.9 ms in two binaries whose only
@@ -131,7 +197,7 @@ if(NOT EXPLORE_AVX2_WALK)
 endif()
 
 add_executable(explore src/cli/main.cpp)
-target_link_libraries(explore PRIVATE explore_core CLI11::CLI11)
+target_link_libraries(explore PRIVATE explore_all CLI11::CLI11)
 
 if(EXPLORE_BUILD_TESTS)
   enable_testing()
@@ -151,7 +217,7 @@ if(EXPLORE_BUILD_TESTS)
     set(EXPLORE_TEST_SOURCES ${explore_test_subset})
   endif()
   add_executable(explore_tests ${EXPLORE_TEST_SOURCES})
-  target_link_libraries(explore_tests PRIVATE explore_core GTest::gtest GTest::gtest_main)
+  target_link_libraries(explore_tests PRIVATE explore_all GTest::gtest GTest::gtest_main)
   target_compile_definitions(explore_tests PRIVATE
       EXPLORE_BINARY="$<TARGET_FILE:explore>"
       EXPLORE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -186,23 +252,23 @@ endif()
 if(EXPLORE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(explore_bench bench/bench_gain.cpp)
-  target_link_libraries(explore_bench PRIVATE explore_core benchmark::benchmark)
+  target_link_libraries(explore_bench PRIVATE explore_all benchmark::benchmark)
   # Our information gain against an OctoMap castRay / computeRayKeys reference (docs/PERFORMANCE.md).
   add_executable(explore_bench_octomap_reference bench/bench_octomap_reference.cpp)
-  target_link_libraries(explore_bench_octomap_reference PRIVATE explore_core)
+  target_link_libraries(explore_bench_octomap_reference PRIVATE explore_all)
   add_executable(explore_bench_hallucinating_oracle bench/bench_hallucinating_oracle.cpp)
-  target_link_libraries(explore_bench_hallucinating_oracle PRIVATE explore_core benchmark::benchmark)
+  target_link_libraries(explore_bench_hallucinating_oracle PRIVATE explore_all benchmark::benchmark)
   target_compile_definitions(explore_bench_hallucinating_oracle PRIVATE EXPLORE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_executable(explore_bench_3d bench/bench_3d.cpp)
-  target_link_libraries(explore_bench_3d PRIVATE explore_core benchmark::benchmark)
+  target_link_libraries(explore_bench_3d PRIVATE explore_all benchmark::benchmark)
   # Held-out comparison of the regressor kinds on a dataset.bin (docs/LEARNING-REGRESSORS.md).
   add_executable(explore_bench_regressors bench/bench_regressors.cpp)
-  target_link_libraries(explore_bench_regressors PRIVATE explore_core)
+  target_link_libraries(explore_bench_regressors PRIVATE explore_all)
 endif()
 
 # libFuzzer targets, one per input parser (fuzz/fuzz_*.cpp; docs/FUZZING.md, scripts/fuzz.sh). clang
-# only: explore_core is instrumented for coverage (fuzzer-no-link) and built with ASan + UBSan, so every
-# target that links it (the CLI included) links the sanitizer runtimes.
+# only: every component is instrumented for coverage (fuzzer-no-link) and built with ASan + UBSan, so
+# every target that links them (the CLI included) links the sanitizer runtimes.
 option(EXPLORE_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 if(EXPLORE_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -211,32 +277,35 @@ if(EXPLORE_BUILD_FUZZERS)
                         "CC=clang CXX=clang++ (Debian: apt-get install clang libclang-rt-14-dev)")
   endif()
   set(EXPLORE_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  target_compile_options(explore_core PRIVATE -fsanitize=fuzzer-no-link ${EXPLORE_FUZZ_SANITIZERS})
-  target_link_options(explore_core INTERFACE -fsanitize=address,undefined)
+  foreach(component ${EXPLORE_COMPONENTS})
+    target_compile_options(explore_${component}_objects PRIVATE -fsanitize=fuzzer-no-link ${EXPLORE_FUZZ_SANITIZERS})
+  endforeach()
+  target_link_options(explore_all INTERFACE -fsanitize=address,undefined)
   file(GLOB EXPLORE_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/fuzz/fuzz_*.cpp)
   foreach(fuzz_source ${EXPLORE_FUZZ_SOURCES})
     get_filename_component(fuzz_name ${fuzz_source} NAME_WE)
     add_executable(${fuzz_name} ${fuzz_source})
     target_compile_options(${fuzz_name} PRIVATE -fsanitize=fuzzer ${EXPLORE_FUZZ_SANITIZERS})
     target_link_options(${fuzz_name} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(${fuzz_name} PRIVATE explore_core)
+    target_link_libraries(${fuzz_name} PRIVATE explore_all)
   endforeach()
   # Writes the binary seeds of fuzz/corpus with the project's own writers (docs/FUZZING.md).
   add_executable(explore_fuzz_seeds fuzz/make_seeds.cpp)
-  target_link_libraries(explore_fuzz_seeds PRIVATE explore_core)
+  target_link_libraries(explore_fuzz_seeds PRIVATE explore_all)
   target_compile_definitions(explore_fuzz_seeds PRIVATE EXPLORE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   list(LENGTH EXPLORE_FUZZ_SOURCES fuzz_count)
   message(STATUS "explore: libFuzzer targets on (${fuzz_count} in fuzz/; scripts/fuzz.sh runs them)")
 endif()
 
 # --- The installable package (docs/API.md) ---------------------------------------------------------
-# libexplore.so (target explore::explore) holds the whole library with its dependencies linked
-# privately; the installed headers are the public ones, include/explore/*.h, which include each other
-# and the standard library only (scripts/test-install.sh checks the install, check_layers.py the
-# includes).
+# One shared library per component, each on the ones below it: libexplore_core.so (explore::core),
+# libexplore_io.so (explore::io), libexplore_learn.so (explore::learn), libexplore_report.so
+# (explore::report) and libexplore.so (explore::explore, the full library, on all four). Third-party
+# libraries are linked privately, so a program on explore::core alone loads none of Open3D, XGBoost,
+# dlib, Cairo or MPI. The installed headers are the public ones, include/explore/*.h, which include
+# each other and the standard library only (scripts/test-install.sh checks the install, check_layers.py
+# the includes).
 include(GNUInstallDirs)  # before the first CMAKE_INSTALL_* below (a fresh configure has no cached ones)
-set_target_properties(explore_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-add_library(explore_shared SHARED cmake/libexplore.cpp)
 # The ABI rule of docs/API.md: before 1.0 any MINOR may break it (SOVERSION 0.MINOR), from 1.0 on only a
 # MAJOR does (SOVERSION MAJOR).
 if(PROJECT_VERSION_MAJOR EQUAL 0)
@@ -244,23 +313,63 @@ if(PROJECT_VERSION_MAJOR EQUAL 0)
 else()
   set(explore_soversion ${PROJECT_VERSION_MAJOR})
 endif()
-set_target_properties(explore_shared PROPERTIES OUTPUT_NAME explore EXPORT_NAME explore
-                      VERSION ${PROJECT_VERSION} SOVERSION ${explore_soversion})
-target_link_libraries(explore_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,explore_core>")
-# Only the public API is exported (cmake/libexplore.map); the library's own symbols stay local.
-target_link_options(explore_shared PRIVATE "-Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/libexplore.map")
-set_property(TARGET explore_shared APPEND PROPERTY LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cmake/libexplore.map)
-target_include_directories(explore_shared INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-add_library(explore::explore ALIAS explore_shared)
+# Symbol versions (cmake/libexplore.map): the public API is EXPLORE_PUBLIC in every library. A component
+# that another one builds on also exports its own code as EXPLORE_INTERNAL, which only the components
+# link against (its headers are not installed, and the ABI check leaves it out); libexplore.so exports
+# the public API only.
+file(READ ${CMAKE_SOURCE_DIR}/cmake/libexplore.map explore_public_map)
+string(REPLACE "  local: *;\n" "" explore_component_map "${explore_public_map}")
+string(APPEND explore_component_map "\n/* The component's own code, for the components above it (CMakeLists.txt). */\nEXPLORE_INTERNAL {\n  global: *;\n};\n")
+file(WRITE ${CMAKE_BINARY_DIR}/libexplore_component.map "${explore_component_map}")
+# --no-undefined: a component that calls into one it does not depend on fails to link. Not in sanitizer
+# builds, whose shared libraries leave the sanitizer runtime's symbols to the program that loads them.
+set(explore_no_undefined "-Wl,--no-undefined")
+if(EXPLORE_SANITIZE OR EXPLORE_BUILD_FUZZERS)
+  set(explore_no_undefined "")
+endif()
+set(explore_installed_libraries "")
+foreach(component ${EXPLORE_COMPONENTS})
+  add_library(explore_${component} SHARED $<TARGET_OBJECTS:explore_${component}_objects>)
+  list(APPEND explore_installed_libraries explore_${component})
+  if(component STREQUAL "full")
+    set_target_properties(explore_full PROPERTIES OUTPUT_NAME explore EXPORT_NAME explore)
+    set(map ${CMAKE_SOURCE_DIR}/cmake/libexplore.map)
+  else()
+    set_target_properties(explore_${component} PROPERTIES OUTPUT_NAME explore_${component} EXPORT_NAME ${component})
+    set(map ${CMAKE_BINARY_DIR}/libexplore_component.map)
+  endif()
+  # $ORIGIN: an installed component finds the ones it builds on beside itself, wherever the prefix is.
+  set_target_properties(explore_${component} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${explore_soversion}
+                        INSTALL_RPATH "$ORIGIN")
+  target_link_libraries(explore_${component} PRIVATE explore_build_flags)
+  foreach(dependency ${EXPLORE_DEPENDS_${component}})
+    target_link_libraries(explore_${component} PUBLIC explore_${dependency})
+  endforeach()
+  target_link_options(explore_${component} PRIVATE "-Wl,--version-script=${map}" ${explore_no_undefined})
+  set_property(TARGET explore_${component} APPEND PROPERTY LINK_DEPENDS ${map})
+  target_include_directories(explore_${component} INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  add_library(explore::${component} ALIAS explore_${component})
+endforeach()
+target_link_libraries(explore_io PRIVATE Open3D::Open3D ${OCTOMAP_LIBRARIES} yaml-cpp)
+target_link_libraries(explore_learn PRIVATE dlib::dlib xgboost::xgboost)
+if(MPI_CXX_FOUND)
+  target_link_libraries(explore_learn PRIVATE MPI::MPI_CXX)
+endif()
+target_link_libraries(explore_report PRIVATE PkgConfig::CAIRO)
+target_link_libraries(explore_full PRIVATE yaml-cpp)
 
 file(GLOB EXPLORE_PUBLIC_HEADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/include/explore/*.h)
 install(FILES ${EXPLORE_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/explore)
-install(TARGETS explore_shared EXPORT exploreTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS ${explore_installed_libraries} EXPORT exploreTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS explore RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT exploreTargets NAMESPACE explore:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/explore)
 include(CMakePackageConfigHelpers)
+# find_package(explore COMPONENTS core io learn report): each names its target; explore::explore is
+# always there.
 file(WRITE ${CMAKE_BINARY_DIR}/exploreConfig.cmake.in
-     "@PACKAGE_INIT@\ninclude(\"\${CMAKE_CURRENT_LIST_DIR}/exploreTargets.cmake\")\ncheck_required_components(explore)\n")
+     "@PACKAGE_INIT@\ninclude(\"\${CMAKE_CURRENT_LIST_DIR}/exploreTargets.cmake\")\n"
+     "foreach(component core io learn report)\n  set(explore_\${component}_FOUND TRUE)\nendforeach()\n"
+     "check_required_components(explore)\n")
 configure_package_config_file(${CMAKE_BINARY_DIR}/exploreConfig.cmake.in ${CMAKE_BINARY_DIR}/exploreConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/explore)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/exploreConfigVersion.cmake COMPATIBILITY SameMinorVersion)
@@ -268,8 +377,14 @@ install(FILES ${CMAKE_BINARY_DIR}/exploreConfig.cmake ${CMAKE_BINARY_DIR}/explor
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/explore)
 # The .pc file finds its prefix from its own place, so an install with --prefix elsewhere works too.
 file(RELATIVE_PATH EXPLORE_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+# explore.pc is the full library, explore-core.pc the core component alone.
+set(EXPLORE_PC_NAME explore)
+set(EXPLORE_PC_LIBS "-lexplore -lexplore_report -lexplore_learn -lexplore_io -lexplore_core")
 configure_file(${CMAKE_SOURCE_DIR}/cmake/explore.pc.in ${CMAKE_BINARY_DIR}/explore.pc @ONLY)
-install(FILES ${CMAKE_BINARY_DIR}/explore.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+set(EXPLORE_PC_NAME explore-core)
+set(EXPLORE_PC_LIBS "-lexplore_core")
+configure_file(${CMAKE_SOURCE_DIR}/cmake/explore.pc.in ${CMAKE_BINARY_DIR}/explore-core.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/explore.pc ${CMAKE_BINARY_DIR}/explore-core.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # --- The Python module (docs/PYTHON.md) ------------------------------------------------------------
 # explore._explore, built against Debian's Python 3.11 (/usr/bin/python3; the first python3 on PATH may
@@ -291,7 +406,7 @@ if(EXPLORE_PYTHON)
   set(EXPLORE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/explore)
   pybind11_add_module(explore_python MODULE NO_EXTRAS python/explore_module.cpp)  # NO_EXTRAS: no LTO (link time on 2 cores)
   set_target_properties(explore_python PROPERTIES OUTPUT_NAME _explore LIBRARY_OUTPUT_DIRECTORY ${EXPLORE_PYTHON_DIR})
-  target_link_libraries(explore_python PRIVATE explore_core)
+  target_link_libraries(explore_python PRIVATE explore_all)
   file(GLOB EXPLORE_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/explore/*.py)
   foreach(src ${EXPLORE_PYTHON_SOURCES})
     get_filename_component(name ${src} NAME)
@@ -334,7 +449,7 @@ if(EXPLORE_ROS)
     add_executable(${node} ${CMAKE_SOURCE_DIR}/ros/src/${node}.cpp)
     set_target_properties(${node} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${EXPLORE_ROS_PACKAGE})
     target_include_directories(${node} SYSTEM PRIVATE ${EXPLORE_ROS_INCLUDES})
-    target_link_libraries(${node} PRIVATE explore_core ${EXPLORE_ROS_LIBS})
+    target_link_libraries(${node} PRIVATE explore_all ${EXPLORE_ROS_LIBS})
     install(TARGETS ${node} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endforeach()
   file(GLOB EXPLORE_ROS_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/ros/package.xml ${CMAKE_SOURCE_DIR}/ros/launch/*.launch
@@ -349,7 +464,7 @@ if(EXPLORE_ROS)
     add_executable(explore_ros_tests ${CMAKE_SOURCE_DIR}/tests/ros/ros_test.cpp)
     target_include_directories(explore_ros_tests SYSTEM PRIVATE ${EXPLORE_ROS_INCLUDES})
     target_include_directories(explore_ros_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-    target_link_libraries(explore_ros_tests PRIVATE explore_core GTest::gtest ${EXPLORE_ROS_LIBS})
+    target_link_libraries(explore_ros_tests PRIVATE explore_all GTest::gtest ${EXPLORE_ROS_LIBS})
     target_compile_definitions(explore_ros_tests PRIVATE EXPLORE_BINARY="$<TARGET_FILE:explore>"
                                EXPLORE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" EXPLORE_ROS_BIN_DIR="${EXPLORE_ROS_PACKAGE}")
     add_dependencies(explore_ros_tests explore explore_ros explore_ros_sim)

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""Include-graph check: every #include "explore/<layer>/..." in src/ must point to the same layer or one
-below it, in the order written here (docs/ARCHITECTURE.md). Exits 1 listing each upward include that is
-not in KNOWN_UPWARD (exceptions with a reason written beside them; none today). Standard library only.
+"""Include-graph check: every #include "explore/<layer>/..." in src/ must point to the same folder or to a
+level below it, in the order written here (docs/ARCHITECTURE.md). Folders on one level are siblings
+that may not include each other: io, learn and report are separate libraries (CMake components), each
+built on core alone. Exits 1 listing each upward or sideways include that is not in KNOWN_UPWARD
+(exceptions with a reason written beside them; none today). Standard library only.
 Usage: check_layers.py [REPO_ROOT]"""
 import os
 import re
@@ -11,8 +13,13 @@ import sys
 # names (include/explore/, PUBLIC_TYPES): below everything, so that the library's own code uses the
 # very types a user sees. The other public headers are "api"; cli is the binary (src/cli), above all.
 PUBLIC_TYPES = {"error.h", "version.h", "geometry.h", "grid.h", "travel_mode.h", "belief.h", "episode_config.h",
-                "sensors.h", "views.h"}
-LAYERS = ["types", "core", "world", "sensor", "io", "belief", "gain", "episode", "oracle", "policy", "learn", "experiment", "eval", "api", "cli"]
+                "sensors.h", "views.h", "policy_plugin.h"}
+PUBLIC_HOME = {"planner.h": "online", "model.h": "learn"}
+# Lowest first. The CMake components (CMakeLists.txt, EXPLORE_COMPONENT_FOLDERS) follow these levels:
+# core is types through online, then io, learn and report side by side, then the full library.
+LEVELS = [["types"], ["core"], ["world"], ["sensor"], ["belief"], ["gain"], ["episode"], ["oracle"], ["policy"],
+          ["online"], ["io", "learn", "report"], ["experiment"], ["eval"], ["api"], ["cli"]]
+LAYERS = [name for level in LEVELS for name in level]
 
 # Upward includes allowed as exceptions (including file -> included header). None remain; an entry
 # here needs a reason written beside it, and a new upward include fails the check.
@@ -23,10 +30,14 @@ INCLUDE = re.compile(r'^\s*#\s*include\s+"explore/([a-z0-9_]+)/([^"]+)"')
 PUBLIC_INCLUDE = re.compile(r'^\s*#\s*include\s+"explore/([a-z0-9_]+\.h)"')
 
 
+def public_layer(header):
+    return "types" if header in PUBLIC_TYPES else PUBLIC_HOME.get(header, "api")
+
+
 def layer_of(path):
     parts = path.split("/")
     if parts[0] == "include":
-        return "types" if parts[-1] in PUBLIC_TYPES else "api"
+        return public_layer(parts[-1])
     if parts[0] == "cli":
         return "cli"
     return parts[1] if parts[0] == "explore" else None
@@ -35,7 +46,11 @@ def layer_of(path):
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
     src = os.path.join(root, "src")
-    rank = {name: i for i, name in enumerate(LAYERS)}
+    rank = {name: i for i, level in enumerate(LEVELS) for name in level}
+
+    def not_allowed(here, there):  # above, or a sibling on the same level
+        return rank[there] > rank[here] or (rank[there] == rank[here] and there != here)
+
     bad, seen_known, files = [], set(), 0
     walked = [(d, n, src) for d, _, n in os.walk(src)]
     walked += [(d, n, root) for d, _, n in os.walk(os.path.join(root, "include"))]
@@ -55,9 +70,10 @@ def main():
                 for lineno, line in enumerate(f, 1):
                     public = PUBLIC_INCLUDE.match(line)
                     if public:
-                        there = "types" if public.group(1) in PUBLIC_TYPES else "api"
-                        if rank[there] > rank[here]:
-                            bad.append(f"{rel}:{lineno}: {here} includes the public header {public.group(1)}, a layer above it")
+                        there = public_layer(public.group(1))
+                        if not_allowed(here, there):
+                            bad.append(f"{rel}:{lineno}: {here} includes the public header {public.group(1)} of {there}, "
+                                       "a layer above it or beside it")
                         continue
                     m = INCLUDE.match(line)
                     if not m:
@@ -65,12 +81,13 @@ def main():
                     there = m.group(1)
                     if there not in rank:
                         bad.append(f"{rel}:{lineno}: includes explore/{there}/, a folder not in the layer order")
-                    elif rank[there] > rank[here]:
+                    elif not_allowed(here, there):
                         key = (short, f"{there}/{m.group(2)}")
                         if key in KNOWN_UPWARD:
                             seen_known.add(key)
                         else:
-                            bad.append(f"{rel}:{lineno}: {here} includes {there}/{m.group(2)}, a layer above it")
+                            side = "beside it" if rank[there] == rank[here] else "above it"
+                            bad.append(f"{rel}:{lineno}: {here} includes {there}/{m.group(2)}, a layer {side}")
     for key in sorted(KNOWN_UPWARD - seen_known):
         bad.append(f"{key[0]} no longer includes {key[1]}: remove it from KNOWN_UPWARD in scripts/check_layers.py")
     for b in bad:

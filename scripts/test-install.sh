@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs the build into a temporary prefix, then builds examples/ against the *installed* package
-# twice (CMake find_package(explore) and pkg-config), runs the example on a small experiment, and checks
-# that the install holds the public headers only, which include no third-party library. Run by the test suite
-# (Install.ExampleBuildsAgainstTheInstalledPackage). Usage: scripts/test-install.sh BUILD_DIR
+# (CMake find_package(explore COMPONENTS core) and pkg-config) and runs them: the full library's example
+# on a small experiment, and the core component's alone, whose binary must not load Open3D, XGBoost,
+# dlib, Cairo or MPI. Checks that the install holds the public headers only, which include no
+# third-party library, each library's SONAME, and each library's public ABI against cmake/abi/. Run by
+# the test suite (Install.ExampleBuildsAgainstTheInstalledPackage). Usage: scripts/test-install.sh BUILD_DIR
 set -euo pipefail
 build=$(cd "${1:?usage: scripts/test-install.sh BUILD_DIR}" && pwd)
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -47,10 +49,16 @@ steps=$(grep -c '^step' "$tmp/cmake_run.txt")
 version=$(sed -n 's/^#define EXPLORE_VERSION_STRING "\(.*\)"$/\1/p' "$root/include/explore/version.h")
 grep -qx "explore $version (headers $version)" "$tmp/cmake_run.txt" ||
   { echo "the example did not report library and headers $version:"; head -1 "$tmp/cmake_run.txt"; exit 1; }
-soname=$(objdump -p "$(find "$prefix" -name 'libexplore.so')" | awk '/SONAME/ {print $2}')
-major=${version%%.*} minor=${version#*.}; minor=${minor%%.*}
-want=libexplore.so.$major; [ "$major" = 0 ] && want=libexplore.so.0.$minor
-[ "$soname" = "$want" ] || { echo "SONAME $soname, expected $want (docs/API.md, Versions and stability)"; exit 1; }
+# The core component alone: a Planner configured in code, linked to explore::core only.
+"$tmp/examples/planner_core_only" | tee "$tmp/core_run.txt"
+core_steps=$(grep -c '^step' "$tmp/core_run.txt")
+[ "$core_steps" -ge 3 ] || { echo "the core-only example took $core_steps steps, expected at least 3"; exit 1; }
+heavy=$(ldd "$tmp/examples/planner_core_only" | grep -E 'libOpen3D|libxgboost|libdlib|libcairo|libmpi|libexplore\.so|libexplore_(io|learn|report)' || true)
+[ -z "$heavy" ] || { echo "the core-only example loads more than explore::core:"; echo "$heavy"; exit 1; }
+rc=0
+"$tmp/examples/planner_core_only" --bad-lambda 2> "$tmp/core_bad.txt" || rc=$?
+[ "$rc" -eq 2 ] && grep -q "lambda" "$tmp/core_bad.txt" ||
+  { echo "a bad lambda gave exit $rc, expected 2 and a message naming the field:"; cat "$tmp/core_bad.txt"; exit 1; }
 [ "$steps" -ge 3 ] || { echo "the example took $steps steps, expected at least 3"; exit 1; }
 # A bad input reaches the user's code as explore::InputError (include/explore/error.h), caught by type.
 rc=0
@@ -58,24 +66,41 @@ rc=0
 [ "$rc" -eq 2 ] && grep -q "no_such_config.yaml" "$tmp/bad_run.txt" ||
   { echo "a missing config gave exit $rc, expected 2 and a message naming the file:"; cat "$tmp/bad_run.txt"; exit 1; }
 
-# The ABI of this MINOR: every function and variable cmake/abi/$soname.abi lists is still exported (abidiff
-# of Debian's abigail-tools; a removed or renamed one is incompatible, a new one is not). The baseline is
-# written once per MINOR, when the version is raised (docs/API.md):
-#   abidw --no-show-locs --no-corpus-path --no-comp-dir-path BUILD/libexplore.so > cmake/abi/SONAME.abi
+# Each library: its SONAME, and the public ABI of this MINOR: every function and variable
+# cmake/abi/$soname.abi lists is still exported (abidiff of Debian's abigail-tools; a removed or
+# renamed one is incompatible, a new one is not). The baselines hold the EXPLORE_PUBLIC symbols only: the
+# components' EXPLORE_INTERNAL ones (their own code, for the components above them) may change in any
+# build. They are written once per MINOR, when the version is raised (docs/API.md), for each library L:
+#   abidw --no-show-locs --no-corpus-path --no-comp-dir-path BUILD/L | grep -v "version='EXPLORE_INTERNAL'" > cmake/abi/SONAME.abi
 # Symbols only: the release build has no debug information, so a changed struct layout is not seen here.
 command -v abidiff > /dev/null || { echo "abidiff is missing (Debian's abigail-tools; scripts/install-deps.sh installs it)"; exit 1; }
-baseline=$root/cmake/abi/$soname.abi
-[ -f "$baseline" ] || { echo "no ABI baseline $baseline for this MINOR: write it with abidw (see this script)"; exit 1; }
-abi_rc=0
-abidiff "$baseline" "$(find "$prefix" -name "$soname")" > "$tmp/abidiff.txt" || abi_rc=$?
-if (( abi_rc & 11 )); then  # 1: abidiff failed, 2: usage, 8: an incompatible change
-  echo "the library's ABI broke against $baseline (abidiff exit $abi_rc):"; cat "$tmp/abidiff.txt"; exit 1
-fi
+major=${version%%.*} minor=${version#*.}; minor=${minor%%.*}
+suffix=$major; [ "$major" = 0 ] && suffix=0.$minor
+abi_symbols=0
+for lib in libexplore libexplore_core libexplore_io libexplore_learn libexplore_report; do
+  file=$(find "$prefix" -name "$lib.so" | head -1)
+  [ -n "$file" ] || { echo "$lib.so is not installed"; exit 1; }
+  soname=$(objdump -p "$file" | awk '/SONAME/ {print $2}')
+  [ "$soname" = "$lib.so.$suffix" ] || { echo "$lib: SONAME $soname, expected $lib.so.$suffix (docs/API.md, Versions and stability)"; exit 1; }
+  baseline=$root/cmake/abi/$soname.abi
+  [ -f "$baseline" ] || { echo "no ABI baseline $baseline for this MINOR: write it with abidw (see this script)"; exit 1; }
+  abi_rc=0
+  abidiff "$baseline" "$(dirname "$file")/$soname" > "$tmp/abidiff.txt" || abi_rc=$?
+  if (( abi_rc & 11 )); then  # 1: abidiff failed, 2: usage, 8: an incompatible change
+    echo "$lib's ABI broke against $baseline (abidiff exit $abi_rc):"; cat "$tmp/abidiff.txt"; exit 1
+  fi
+  abi_symbols=$((abi_symbols + $(grep -c '<elf-symbol ' "$baseline")))
+done
 
 pc=$(find "$prefix" -name explore.pc)
 export PKG_CONFIG_PATH=$(dirname "$pc")
+libdir=$(dirname "$(find "$prefix" -name 'libexplore.so')")
 # shellcheck disable=SC2046  # pkg-config's flags are words
 c++ -O1 "$root/examples/planner_scan_loop.cpp" -o "$tmp/pc_example" $(pkg-config --cflags --libs explore)
-LD_LIBRARY_PATH=$(dirname "$(find "$prefix" -name 'libexplore.so')") "$tmp/pc_example" "$config" unobserved_voxel > "$tmp/pc_run.txt"
+LD_LIBRARY_PATH=$libdir "$tmp/pc_example" "$config" unobserved_voxel > "$tmp/pc_run.txt"
 cmp "$tmp/cmake_run.txt" "$tmp/pc_run.txt" || { echo "the pkg-config build printed something else"; exit 1; }
-echo "test-install: the example built against the installed package (CMake and pkg-config) and ran $steps steps; the ABI keeps $(grep -c '<elf-symbol ' "$baseline") symbols of $(basename "$baseline")"
+# shellcheck disable=SC2046
+c++ -O1 "$root/examples/planner_core_only.cpp" -o "$tmp/pc_core_example" $(pkg-config --cflags --libs explore-core)
+LD_LIBRARY_PATH=$libdir "$tmp/pc_core_example" > "$tmp/pc_core_run.txt"
+cmp "$tmp/core_run.txt" "$tmp/pc_core_run.txt" || { echo "the pkg-config build of the core example printed something else"; exit 1; }
+echo "test-install: both examples built against the installed package (CMake and pkg-config) and ran $steps and $core_steps steps, the core one loading explore::core only; the public ABI keeps $abi_symbols symbols over the 5 libraries"

@@ -47,7 +47,7 @@ build() {  # build <dir> <EXPLORE_SANITIZE> [extra cmake arguments...]
 }
 
 # The ASan + UBSan build is made with clang when clang and its libFuzzer runtime are installed
-# (scripts/install-deps.sh installs both), and then also builds the libFuzzer targets: explore_core is
+# (scripts/install-deps.sh installs both), and then also builds the libFuzzer targets: the library is
 # compiled once for the suite and for scripts/fuzz.sh (FUZZ_BUILD_DIR=build-asan, as .ci/run does),
 # instead of once more in build-fuzz. Without clang it is a gcc build, as before, without the targets.
 asan_args=()

@@ -1,6 +1,7 @@
 // The online planner (include/explore/planner.h): driven by simulated scans on an imported map, it
 // chooses exactly the views `explore eval --episodes` records; its inputs are checked.
 #include "explore/planner.h"
+#include "explore/model.h"
 #include "explore/version.h"
 
 #include <gtest/gtest.h>
@@ -223,6 +224,34 @@ TEST(Planner, ReportsEveryCandidatesMetricsAndScores) {
   EXPECT_EQ(planner.visited()[static_cast<std::size_t>(a.index)], 1);
 }
 
+// A hand-made PlannerConfig runs a learned policy once the learn component's family is handed in, and
+// from_config_file hands it in itself: both choose the same view.
+TEST(Planner, RunsALearnedPolicyFromItsPlugin) {
+  const std::string config = std::string(EXPLORE_SOURCE_DIR) + "/configs/quickstart.yaml";
+  const std::string model = "explore:" + std::string(EXPLORE_SOURCE_DIR) + "/models/paper2d_periphery_blocks.bin";
+  Planner from_file = Planner::from_config_file(config, {"planner.policy=" + model});
+  explore::PlannerConfig c = from_file.config();
+  ASSERT_EQ(c.policy_plugins.size(), 2u) << "learned_policies() and callback_policies()";
+  c.policy_plugins = {explore::learned_policies()};
+  Planner by_hand(c);
+  const std::vector<Pose> candidates = explore::sample_nodes(explore::load_world(config), 40, 3);
+  for (Planner* p : {&from_file, &by_hand}) {
+    p->set_candidates(candidates);
+    p->integrate(explore::simulate_laser_scan(explore::load_world(config), candidates[0], c.sensor.laser),
+                 candidates[0]);
+    p->mark_visited(0);
+  }
+  const explore::ViewChoice a = from_file.next_view(candidates[0], c.episode.budget, c.episode.horizon);
+  const explore::ViewChoice b = by_hand.next_view(candidates[0], c.episode.budget, c.episode.horizon);
+  ASSERT_GE(a.index, 0);
+  EXPECT_EQ(a.index, b.index);
+  EXPECT_EQ(a.policy, model);
+  for (std::size_t i = 0; i < a.scores.size(); ++i) {
+    if (std::isnan(a.scores[i])) continue;
+    EXPECT_EQ(a.scores[i], b.scores[i]) << "candidate " << i;
+  }
+}
+
 TEST(Planner, SetBeliefReadsRosOccupancyGrids) {
   explore::PlannerConfig c;
   c.grid.width = 4;
@@ -292,9 +321,32 @@ TEST(Planner, RefusesBadInputWithTheFieldNamed) {
       [&] {
         auto d = c;
         d.policy = "explore:/no/such/model.bin";
+        d.policy_plugins = {explore::learned_policies()};
         Planner p(d);
       },
       "/no/such/model.bin");
+  // Without the learn component's family the name is refused with where the family comes from.
+  expect_input_error(
+      [&] {
+        auto d = c;
+        d.policy = "explore:" + std::string(EXPLORE_SOURCE_DIR) + "/models/paper2d_periphery_blocks.bin";
+        Planner p(d);
+      },
+      "explore::learned_policies()");
+  expect_input_error(
+      [&] {
+        auto d = c;
+        d.policy_plugins = {explore::learned_policies(), nullptr};
+        Planner p(d);
+      },
+      "policy_plugins: entry 1 is null");
+  expect_input_error(
+      [&] {
+        auto d = c;
+        d.policy_plugins = {explore::learned_policies(), explore::learned_policies()};
+        Planner p(d);
+      },
+      "policy_plugins: explore: is given twice");
   expect_input_error(
       [&] {
         auto d = c;

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "explore/error.h"
-#include "explore/eval/render3d.h"
+#include "explore/report/render3d.h"
 #include "test_util.h"
 
 namespace explore {

@@ -23,6 +23,7 @@
 #include "explore/error.h"
 #include "explore/sensors.h"
 #include "explore/grid.h"
+#include "explore/policy_plugin.h"
 
 namespace explore {
 
@@ -134,5 +135,8 @@ using CallbackPolicy = std::function<int(const Observation& observation, const S
 /// evaluation with an InputError naming the policy.
 void register_callback_policy(const std::string& name, CallbackPolicy fn);
 void unregister_callback_policy(const std::string& name);
+/// The callback:NAME family for a hand-made PlannerConfig (PlannerConfig::policy_plugins;
+/// Planner::from_config_file adds it): the functions registered above, looked up when the planner is made.
+std::shared_ptr<const PolicyPlugin> callback_policies();
 
 }  // namespace explore

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "explore/error.h"
+#include "explore/policy_plugin.h"
 
 namespace explore {
 
@@ -28,5 +29,9 @@ class Model {
   explicit Model(std::shared_ptr<const QModel> model) : model_(std::move(model)) {}
   std::shared_ptr<const QModel> model_;
 };
+
+/// The explore:MODEL_FILE family, for a hand-made PlannerConfig (PlannerConfig::policy_plugins;
+/// Planner::from_config_file adds it): a learned policy runs the model file it names.
+std::shared_ptr<const PolicyPlugin> learned_policies();
 
 }  // namespace explore

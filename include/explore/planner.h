@@ -1,7 +1,9 @@
 #pragma once
 // explore::Planner, the online next-best-view API: a belief that grows from the robot's own scans (or is
 // set from a map built elsewhere), a set of candidate views, and the question "where next?", answered
-// by any policy of the registry: the heuristics, random, or a learned model (explore:MODEL_FILE).
+// by any policy of the registry: the heuristics, random, the frontier baselines, or a learned model
+// (explore:MODEL_FILE, with PlannerConfig::policy_plugins). The Planner is in explore::core
+// (libexplore_core.so, no heavy dependency); from_config_file is in the full library (explore::explore).
 //
 //   explore::Planner planner = explore::Planner::from_config_file("configs/real2d_maps.yaml");
 //   planner.integrate(scan, pose);                       // every scan the robot takes
@@ -27,6 +29,7 @@
 #include "explore/error.h"
 #include "explore/sensors.h"
 #include "explore/grid.h"
+#include "explore/policy_plugin.h"
 
 namespace explore {
 
@@ -56,9 +59,14 @@ struct PlannerConfig {
   /// the learned features, as `explore eval` with travel.known: belief does; every candidate and the
   /// current pose must then lie inside the grid.
   EpisodeConfig episode;
-  std::string policy = "average_entropy";  ///< a heuristic, random, or explore:MODEL_FILE
-  double lambda = 0.1;                     ///< the heuristics' distance weight λ (docs/CONFIG.md)
-  std::uint64_t seed = 1;                  ///< the random policy's draws
+  /// a heuristic, random, a frontier baseline, or a name of a plugin's family (explore:MODEL_FILE with
+  /// learned_policies(), callback:NAME with callback_policies())
+  std::string policy = "average_entropy";
+  /// Families of policies beyond the built-in ones (explore/policy_plugin.h); empty in explore::core.
+  /// from_config_file gives learned_policies() and callback_policies().
+  std::vector<std::shared_ptr<const PolicyPlugin>> policy_plugins;
+  double lambda = 0.1;     ///< the heuristics' distance weight λ (docs/CONFIG.md)
+  std::uint64_t seed = 1;  ///< the random policy's draws
 };
 
 /// The answer of Planner::next_view. Per-candidate vectors have one entry per candidate, in the
@@ -91,11 +99,12 @@ class Planner {
   /// Validates the configuration; throws InputError naming the field (policy names included: a model
   /// file that cannot be read is refused here, not at the first next_view).
   explicit Planner(PlannerConfig config);
+  /// In the full library (explore::explore), not in explore::core.
   /// Reads a configuration file with the CLI's rules (unknown keys refused, `overrides` as --set
   /// KEY=VALUE). The grid and its outside cells are those of the config's first world (a map file or
   /// a generated world; its objects are not used); sensor, belief, budget, horizon and lambda as for
   /// `explore eval`. The policy is `planner.policy` (default: the first entry of `policies`) and the
-  /// random policy's seed is `seed`.
+  /// random policy's seed is `seed`; policy_plugins are learned_policies() and callback_policies().
   static Planner from_config_file(const std::string& path, const std::vector<std::string>& overrides = {});
   ~Planner();
   Planner(Planner&&) noexcept;

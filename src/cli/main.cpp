@@ -13,17 +13,17 @@
 #include <string>
 #include <vector>
 
-#include "explore/core/cluster.h"
+#include "explore/learn/cluster.h"
 #include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore/core/splits.h"
-#include "explore/eval/draw.h"
+#include "explore/report/draw.h"
 #include "explore/eval/episodes.h"
 #include "explore/eval/html_report.h"
 #include "explore/eval/oracle_gap.h"
 #include "explore/eval/evaluate.h"
 #include "explore/io/export3d.h"
-#include "explore/eval/render3d.h"
+#include "explore/report/render3d.h"
 #include "explore/eval/report.h"
 #include "explore/eval/test_looks.h"
 #include "explore/evaluation.h"

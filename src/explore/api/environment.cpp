@@ -114,17 +114,27 @@ class CallbackPolicyAdapter : public Policy {
   std::string name_;
 };
 
+PolicyFamily callback_policy_family() {
+  return {"callback:",
+          "NAME",
+          "callback",
+          "a policy registered with register_callback_policy",
+          [](const std::string& name, const std::string& full, const PolicySettings&) -> std::unique_ptr<Policy> {
+            return std::make_unique<CallbackPolicyAdapter>(find_callback(name), full);
+          },
+          [](const std::string& name) { find_callback(name); }};
+}
+
 }  // namespace
 
 std::shared_ptr<const PolicyRegistry> api_policies() {
   auto registry = std::make_shared<PolicyRegistry>(*standard_policies());
-  registry->add_family(
-      {"callback:", "NAME", "callback", "a policy registered with register_callback_policy",
-       [](const std::string& name, const std::string& full, const PolicySettings&) -> std::unique_ptr<Policy> {
-         return std::make_unique<CallbackPolicyAdapter>(find_callback(name), full);
-       },
-       [](const std::string& name) { find_callback(name); }});
+  registry->add_family(callback_policy_family());
   return registry;
+}
+
+std::shared_ptr<const PolicyPlugin> callback_policies() {
+  return std::make_shared<const PolicyPlugin>(PolicyPlugin{callback_policy_family()});
 }
 
 void register_callback_policy(const std::string& name, CallbackPolicy fn) {

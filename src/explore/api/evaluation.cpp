@@ -7,7 +7,7 @@
 
 #include "explore/api/api_policies.h"
 #include "explore/core/checked_file.h"
-#include "explore/core/cluster.h"
+#include "explore/learn/cluster.h"
 #include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore/core/splits.h"

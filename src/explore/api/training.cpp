@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "explore/api/api_policies.h"
-#include "explore/core/cluster.h"
+#include "explore/learn/cluster.h"
 #include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore/experiment/config_tree.h"

@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "explore/core/bytes.h"
-#include "explore/core/cluster.h"
+#include "explore/learn/cluster.h"
 #include "explore/core/memory.h"
 #include "explore/core/parallel.h"
 #include "explore/core/rng.h"

@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "explore/core/files.h"
-#include "explore/eval/draw.h"
+#include "explore/report/draw.h"
 #include "explore/io/export3d.h"
 #include "explore/eval/paired.h"
-#include "explore/eval/render3d.h"
+#include "explore/report/render3d.h"
 
 namespace explore {
 

@@ -24,16 +24,20 @@ int LearnedPolicy::select(const Episode& ep, const std::vector<int>& feasible, R
   return feasible[best];
 }
 
-void add_learned_policies(PolicyRegistry& registry) {
-  registry.add_family(
-      {"explore:", "MODEL_FILE", "learned", "a learned policy",
-       [](const std::string& model, const std::string& name, const PolicySettings&) -> std::unique_ptr<Policy> {
-         return std::make_unique<LearnedPolicy>(QModel::load_shared(model), name);
-       },
-       [](const std::string& model) {
-         if (model.empty()) throw InputError("policies: 'explore:' must be followed by a model file path");
-         QModel::load_shared(model);  // throws InputError if unusable
-       }});
+PolicyFamily learned_policy_family() {
+  return {"explore:",
+          "MODEL_FILE",
+          "learned",
+          "a learned policy",
+          [](const std::string& model, const std::string& name, const PolicySettings&) -> std::unique_ptr<Policy> {
+            return std::make_unique<LearnedPolicy>(QModel::load_shared(model), name);
+          },
+          [](const std::string& model) {
+            if (model.empty()) throw InputError("policies: 'explore:' must be followed by a model file path");
+            QModel::load_shared(model);  // throws InputError if unusable
+          }};
 }
+
+void add_learned_policies(PolicyRegistry& registry) { registry.add_family(learned_policy_family()); }
 
 }  // namespace explore

@@ -24,8 +24,10 @@ class LearnedPolicy : public Policy {
   std::string name_;
 };
 
-/// Adds the `explore:MODEL_FILE` family to `registry` (experiment/standard_policies.h does, for every
-/// run). A name's check loads the model (QModel::load_shared), so an unusable file is refused early.
+/// The `explore:MODEL_FILE` family. A name's check loads the model (QModel::load_shared), so an unusable
+/// file is refused early.
+PolicyFamily learned_policy_family();
+/// Adds learned_policy_family() to `registry` (experiment/standard_policies.h does, for every run).
 void add_learned_policies(PolicyRegistry& registry);
 
 }  // namespace explore

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "explore/core/bytes.h"
-#include "explore/core/cluster.h"
+#include "explore/learn/cluster.h"
 #include "explore/error.h"
 #include "explore/core/files.h"
 #include "explore/core/parallel.h"

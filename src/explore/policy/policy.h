@@ -12,6 +12,7 @@
 #include "explore/episode/episode.h"
 #include "explore/episode/policy.h"
 #include "explore/oracle/oracle.h"
+#include "explore/policy_plugin.h"
 
 namespace explore {
 
@@ -103,6 +104,12 @@ struct PolicyFamily {
   std::string prefix, argument, kind, description;
   std::function<std::unique_ptr<Policy>(const std::string&, const std::string&, const PolicySettings&)> make;
   std::function<void(const std::string&)> check;
+};
+
+/// A family as the public API hands it around (explore/policy_plugin.h, PlannerConfig::policy_plugins):
+/// made by the layer that owns the family (learned_policies(), callback_policies()).
+struct PolicyPlugin {
+  PolicyFamily family;
 };
 
 /// A registered policy: its name (for a family, prefix + argument, e.g. "explore:MODEL_FILE"), its kind

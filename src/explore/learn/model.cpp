@@ -1,9 +1,11 @@
-// explore::Model (include/explore/model.h): the public face of learn/q_model.h.
+// explore::Model and learned_policies() (include/explore/model.h): the public face of learn/q_model.h
+// and learn/learned_policy.h, in the learn component.
 #include "explore/model.h"
 
 #include <algorithm>
 
 #include "explore/learn/features.h"
+#include "explore/learn/learned_policy.h"
 #include "explore/learn/q_model.h"
 
 namespace explore {
@@ -17,6 +19,10 @@ std::vector<double> Model::predict(const float* rows, std::size_t n) const {
   std::vector<FeatureVector> x(n);
   for (std::size_t i = 0; i < n; ++i) std::copy(rows + i * kFeatureCount, rows + (i + 1) * kFeatureCount, x[i].begin());
   return model_->predict(x);
+}
+
+std::shared_ptr<const PolicyPlugin> learned_policies() {
+  return std::make_shared<const PolicyPlugin>(PolicyPlugin{learned_policy_family()});
 }
 
 }  // namespace explore

@@ -1,4 +1,4 @@
-#include "explore/eval/render3d.h"
+#include "explore/report/render3d.h"
 
 #include <cairo.h>
 
@@ -13,7 +13,7 @@
 
 #include "explore/error.h"
 #include "explore/geometry.h"
-#include "explore/eval/cairo_util.h"
+#include "explore/report/cairo_util.h"
 #include "explore/sensor/traversal.h"
 
 namespace explore {

@@ -1,4 +1,4 @@
-#include "explore/core/cluster.h"
+#include "explore/learn/cluster.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,5 +1,7 @@
 // The online planner (include/explore/planner.h): the policies of the registry, run on an Episode that
 // is picked up from the robot's state at each call instead of being simulated from a ground truth.
+// Part of explore::core; Planner::from_config_file, which reads the CLI's configuration, is in the full
+// library (api/planner_config.cpp).
 #include "explore/planner.h"
 
 #include <algorithm>
@@ -11,11 +13,7 @@
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/episode/policy.h"
-#include "explore/eval/evaluate.h"
-#include "explore/experiment/config_tree.h"
-#include "explore/experiment/experiment.h"
 #include "explore/gain/info_gain.h"
-#include "explore/api/api_policies.h"
 #include "explore/policy/policy.h"
 #include "explore/views.h"
 
@@ -51,7 +49,21 @@ std::shared_ptr<World> make_region(const GridGeometry& grid, const std::vector<s
   return region;
 }
 
-void validate(const PlannerConfig& c) {
+/// The policies `c.policy` may name: the built-in ones and the families of c.policy_plugins.
+std::shared_ptr<const PolicyRegistry> planner_registry(const PlannerConfig& c) {
+  auto registry = std::make_shared<PolicyRegistry>();
+  for (std::size_t k = 0; k < c.policy_plugins.size(); ++k) {
+    if (!c.policy_plugins[k]) throw InputError("policy_plugins: entry " + std::to_string(k) + " is null");
+    try {
+      registry->add_family(c.policy_plugins[k]->family);
+    } catch (const std::logic_error&) {
+      throw InputError("policy_plugins: " + c.policy_plugins[k]->family.prefix + " is given twice");
+    }
+  }
+  return registry;
+}
+
+void validate(const PlannerConfig& c, const PolicyRegistry& registry) {
   const GridGeometry& g = c.grid;
   if (g.width < 1 || g.height < 1 || g.depth < 1) throw InputError("grid: width, height and depth must be at least 1");
   if (!(g.resolution > 0) || !std::isfinite(g.resolution)) throw InputError("grid.resolution: must be positive");
@@ -80,7 +92,15 @@ void validate(const PlannerConfig& c) {
     throw InputError("policy: '" + c.policy +
                      "' reads the ground truth, which an online planner does not have; evaluate it offline "
                      "(explore eval, explore::run_evaluation)");
-  api_policies()->check(c.policy);
+  // A learned policy without the component that runs it: say where it comes from, not just "unknown".
+  const std::string learned = "explore:";
+  bool has_learned = false;
+  for (const PolicyInfo& p : registry.policies()) has_learned |= p.name.rfind(learned, 0) == 0;
+  if (c.policy.rfind(learned, 0) == 0 && !has_learned)
+    throw InputError("policy: '" + c.policy +
+                     "' is a learned policy, which needs explore::learned_policies() (explore/model.h, the learn "
+                     "component) in PlannerConfig::policy_plugins; Planner::from_config_file adds it");
+  registry.check(c.policy);
 }
 
 }  // namespace
@@ -95,7 +115,7 @@ struct Planner::State {
   std::vector<std::uint8_t> visited;
   /// Candidates plus one last node for the robot's current pose: the policies' episode state.
   ProblemInstance instance;
-  std::shared_ptr<const PolicyRegistry> registry = api_policies();  ///< what `policy` is made from
+  std::shared_ptr<const PolicyRegistry> registry;  ///< what `policy` is made from (planner_registry)
   std::unique_ptr<Policy> policy;
   Rng rng;
   /// Belief travel: the grid routes are planned on, kept between decisions and updated cell by cell
@@ -103,10 +123,11 @@ struct Planner::State {
   std::optional<TravelGrid> travel_grid;
   std::uint64_t travel_grid_revision = 0;
 
-  explicit State(PlannerConfig c)
+  State(PlannerConfig c, std::shared_ptr<const PolicyRegistry> policies)
       : config(std::move(c)),
         region(make_region(config.grid, config.outside)),
         belief(std::make_shared<EvidenceGrid>(config.grid, config.episode.belief)),
+        registry(std::move(policies)),
         rng(config.seed) {
     new_policy();
   }
@@ -146,53 +167,14 @@ struct Planner::State {
 };
 
 Planner::Planner(PlannerConfig config) {
-  validate(config);
-  state_ = std::make_unique<State>(std::move(config));
+  std::shared_ptr<const PolicyRegistry> registry = planner_registry(config);
+  validate(config, *registry);
+  state_ = std::make_unique<State>(std::move(config), std::move(registry));
 }
 
 Planner::~Planner() = default;
 Planner::Planner(Planner&&) noexcept = default;
 Planner& Planner::operator=(Planner&&) noexcept = default;
-
-Planner Planner::from_config_file(const std::string& path, const std::vector<std::string>& overrides) {
-  ConfigTree tree = ConfigTree::from_file(path);
-  for (const std::string& o : overrides) tree.apply_override(o);
-  const bool travel_given = tree.has("travel.cost");
-  ExperimentConfig experiment = read_experiment(tree, api_policies());
-  // An imported map's default is geodesic travel, on a floor plan this planner does not have: online,
-  // travel is measured in straight lines, or planned on the planner's own belief (travel.known: belief).
-  const bool on_belief = experiment.episode.travel_known == TravelKnown::Belief;
-  if (!travel_given && !on_belief) experiment.travel = TravelCost::Euclidean;
-  PlannerConfig c;
-  c.policy = experiment.planner_policy.empty() ? experiment.policies.front() : experiment.planner_policy;
-  read_train_config(tree);  // a config may carry the train section it was trained with
-  tree.check_unknown_keys();
-  if (experiment.travel == TravelCost::Geodesic && !on_belief)
-    throw InputError(path +
-                     ": travel.cost: geodesic travel on the truth needs the ground truth's floor plan, which an "
-                     "online planner does not have; plan on its own belief (travel.known: belief) or measure "
-                     "straight lines (travel.cost: euclidean)");
-  if (experiment.world.nodes_are_frames())
-    throw InputError(path + ": world." + experiment.world.name() +
-                     ": a recorded sequence has no grid of its own to plan on; give the planner "
-                     "a grid (PlannerConfig) or a map");
-  const World world = build_world(experiment, 0);
-  c.grid = world.geometry;
-  c.outside.resize(world.cells.size());
-  bool any_outside = false;
-  for (std::size_t i = 0; i < world.cells.size(); ++i)
-    any_outside |= (c.outside[i] = world.cells[i] == CellState::Outside);
-  if (!any_outside) c.outside.clear();
-  c.sensor = experiment.sensor;
-  c.episode = experiment.episode;
-  c.lambda = experiment.policy.lambda;
-  c.seed = experiment.seed;
-  try {
-    return Planner(std::move(c));
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
-  }
-}
 
 void Planner::integrate(const LaserScan& scan, const Pose& sensor_pose) {
   if (state_->config.sensor.kind != SensorKind::Laser)

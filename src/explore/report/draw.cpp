@@ -1,4 +1,4 @@
-#include "explore/eval/draw.h"
+#include "explore/report/draw.h"
 
 #include <cairo.h>
 
@@ -11,7 +11,7 @@
 #include <optional>
 
 #include "explore/error.h"
-#include "explore/eval/cairo_util.h"
+#include "explore/report/cairo_util.h"
 #include "explore/policy/policy.h"
 #include "explore/world/geodesic.h"
 

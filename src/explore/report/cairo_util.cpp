@@ -1,4 +1,4 @@
-#include "explore/eval/cairo_util.h"
+#include "explore/report/cairo_util.h"
 
 #include <cstdio>
 
