@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
       const explore::ViewChoice next =
           planner.next_view(pose, config.episode.budget - travelled, config.episode.horizon - step, travelled);
       if (next.index < 0) break;  // nothing reachable within the budget left
-      double route = 0;  // the belief route the budget was priced with
+      double route = 0;           // the belief route the budget was priced with
       for (std::size_t k = 1; k < next.route.size(); ++k) route += explore::distance(next.route[k - 1], next.route[k]);
       travelled += route;
       pose = next.pose;  // the robot drives there and scans
