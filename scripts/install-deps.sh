@@ -10,7 +10,7 @@ packages=(
   openmpi-bin libopenmpi-dev    # optional at build time; installed so the MPI tests run
   libxgboost-dev xgboost  # xgboost (the CLI): Debian's XGBoostTargets.cmake insists that /usr/bin/xgboost exists
   libgtest-dev libgmock-dev libbenchmark-dev
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib  # the Python module, its tests and examples
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-yaml  # the Python module, its tests and examples; PyYAML: scripts/study.py
   libroscpp-dev ros-core libtf2-ros-dev libnav-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev  # the ROS 1 nodes
   libvisualization-msgs-dev libstd-srvs-dev libmap-msgs-dev libros-rosgraph-msgs-dev             # and their tests
   python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-visualization-msgs  # rostopic echo of the nodes' topics

@@ -1,5 +1,5 @@
-"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/lambda_table.py, bench_table.py, ablation_table.py, reproduction_table.py, within_state_variance.py,
-frontier_table.py, oracle_table.py, label_planner_table.py, lomo_table.py, belief_travel_table.py, hallucination_table.py) on small
+"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/lambda_table.py, bench_table.py, reproduction_table.py, within_state_variance.py,
+frontier_table.py, oracle_table.py, lomo_table.py; studies/tables/ablation_table.py, label_planner_table.py, belief_travel_table.py, hallucination_table.py) on small
 results.json files made here: the λ and the frontier scales chosen are the dev mean's argmax, a preset block
 is replaced, not appended twice, the ceiling verdict follows the issue's rule, time records are read as
 /usr/bin/time -v writes them, and models are named by what they are."""
@@ -10,6 +10,7 @@ import sys
 
 SOURCE = os.environ.get("EXPLORE_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 SCRIPTS = os.path.join(SOURCE, "scripts")
+TABLES = os.path.join(SOURCE, "studies", "tables")  # the tables of scripts/study.py's studies
 HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel", "rear_side_entropy",
               "proximity_count"]
 
@@ -85,12 +86,12 @@ def test_label_planner_table_reads_time_records_and_marks_a_ci_that_excludes_0(t
                   dict({h: [0.1, 0.1] for h in HEURISTICS}, random=[0.0, 0.0], **{none: [0.2, 0.2], best: [0.3, 0.3]}))
     (out / "demo" / "none.time").write_text("\tElapsed (wall clock) time (h:mm:ss or m:ss): 4:03.50\n")
     (out / "demo" / "best.time").write_text("\tElapsed (wall clock) time (h:mm:ss or m:ss): 1:02:00\n")
-    table = run(os.path.join(SCRIPTS, "label_planner_table.py"), str(out), "demo")
+    table = run(os.path.join(TABLES, "label_planner_table.py"), str(out), "demo")
     row = next(line for line in table.splitlines() if line.startswith("| demo |"))
     assert "| 0.2000 | 0.3000 | **+0.1000 [+0.0900, +0.1100] (world)** |" in row
     assert row.rstrip().endswith("| 244 / 3720 |")
     (out / "demo" / "best.time").write_text("no record\n")
-    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "label_planner_table.py"), str(out), "demo"],
+    r = subprocess.run([sys.executable, os.path.join(TABLES, "label_planner_table.py"), str(out), "demo"],
                        capture_output=True, text=True, cwd=SOURCE)
     assert r.returncode != 0 and "best.time" in r.stderr
 
@@ -176,7 +177,7 @@ def test_belief_travel_table_names_each_model_by_the_travel_it_was_trained_with(
             p.update(mean_path_length=100.0, stranded=0)
         doc["policies"][a]["about"] = doc["policies"][b]["about"] = {"algorithm": "ExpLOre"}
         path.write_text(json.dumps(doc))
-    table = run(os.path.join(SCRIPTS, "belief_travel_table.py"), str(tmp_path), f"m/shipped.bin,{trained}/model.bin",
+    table = run(os.path.join(TABLES, "belief_travel_table.py"), str(tmp_path), f"m/shipped.bin,{trained}/model.bin",
                 "intel_truth", "intel_belief")
     assert "| intel | belief | 2 | ExpLOre, trained with belief travel | 0.2500 | frontier_cost |" in table
     assert "| intel | belief | 2 | ExpLOre | 0.2000 | frontier_cost |" in table
@@ -196,7 +197,7 @@ def test_hallucination_table_names_each_posterior_and_reads_its_diagnostics(tmp_
             for _ in range(4):
                 f.write(json.dumps({"policy": "hallucinating_oracle",
                                     "diagnostics": {"ess": ess, "posterior_log_loss": [0.2] * 5}}) + "\n")
-    table = run(os.path.join(SCRIPTS, "hallucination_table.py"), str(tmp_path))
+    table = run(os.path.join(TABLES, "hallucination_table.py"), str(tmp_path))
     assert "| minus proximity_count (paired) | minus ExpLOre (paired) |" in table
     assert "| ExpLOre | 0.315 |" in table and "| proximity_count (best heuristic) | 0.215 |" in table
     composite = next(l for l in table.splitlines() if l.startswith("| hallucinating_oracle composite, K = 16 |"))
@@ -247,7 +248,7 @@ def test_ablation_table_compares_with_the_best_baseline_frontier_included_and_na
         p["mean_path_length"] = 100.0
     (out / "dev" / "results.json").write_text(json.dumps(doc))
     (out / "commit").write_text("0123456789ab\n")
-    table = run(os.path.join(SCRIPTS, "ablation_table.py"), "--kind", "learner", str(out), "preset", "states")
+    table = run(os.path.join(TABLES, "ablation_table.py"), "--kind", "learner", str(out), "preset", "states")
     assert "at commit 0123456789ab" in table and "vs frontier_cost (best baseline)" in table
     assert "| preset | 0.3100 [0.3000, 0.3200] | - | +0.0500" in table
     assert "| states | 0.2850" in table and "| frontier_cost | 0.2600 |" in table

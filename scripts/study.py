@@ -1,0 +1,323 @@
+#!/usr/bin/env python3
+"""The one runner of the studies behind the generated tables in docs/ (studies/*.yaml; the schema is
+studies/README.md): each study's trainings and evaluations with resume and skip, then its tables, each
+stamped with the command that made it and the commit of the binary that ran.
+
+  scripts/study.py studies/NAME.yaml [--out DIR] [--dry-run]
+
+EXPLORE_BIN (default ./build/explore) is the binary, THREADS (default 0: every core) its --threads. A
+finished run is kept: a training whose training.json has every planned iteration, an evaluation with
+a results.json. An interrupted training continues (explore train --resume), an interrupted evaluation
+resumes from its eval_checkpoint. --dry-run prints the commands of the runs still to do and runs
+nothing. A malformed study is refused with one line naming the file and the key (exit 2).
+Needs PyYAML (Debian's python3-yaml)."""
+import argparse
+import itertools
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import yaml
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+STUDY_KEYS = {"about", "out", "vars", "runs", "tables", "copies"}
+RUN_KINDS = ("train", "eval", "pick_iteration")
+RUN_KEYS = {"name", "for", "needs", "out", "reuse", "timed", *RUN_KINDS}
+KIND_KEYS = {
+    "train": {"config", "set"},
+    "eval": {"config", "set", "policies", "split", "html", "episodes"},
+    "pick_iteration": {"from", "window"},
+}
+TABLE_KEYS = {"script", "args", "to"}
+COPY_KEYS = {"from", "to"}
+NAME = re.compile(r"\{([a-z_][a-z0-9_]*)(\|safe)?\}")  # {name}, or {name|safe} as a file name
+
+
+class StudyError(Exception):
+    pass
+
+
+def expand(value, values, where):
+    """{name} in every string of `value` replaced by values[name] (an unknown name is an error)."""
+    if isinstance(value, str):
+        def one(m):
+            if m.group(1) not in values:
+                raise StudyError(f"{where}: unknown variable {{{m.group(1)}}}")
+            v = values[m.group(1)]
+            v = v() if callable(v) else str(v)
+            return re.sub(r"[^A-Za-z0-9_-]", "_", v) if m.group(2) else v
+        return NAME.sub(one, value)
+    if isinstance(value, list):
+        return [expand(v, values, where) for v in value]
+    if isinstance(value, dict):
+        return {k: expand(v, values, where) for k, v in value.items()}
+    return value
+
+
+def set_value(v):
+    """A YAML value as explore's --set KEY=VALUE reads it."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, list):
+        return "[" + ",".join(set_value(x) for x in v) + "]"
+    if isinstance(v, dict):
+        return "{" + ",".join(f"{k}: {set_value(x)}" for k, x in v.items()) + "}"
+    return str(v)
+
+
+def check_keys(mapping, allowed, where):
+    if not isinstance(mapping, dict):
+        raise StudyError(f"{where}: must be a mapping")
+    for k in mapping:
+        if k not in allowed:
+            raise StudyError(f"{where}: unknown key '{k}' (known: {', '.join(sorted(allowed))})")
+
+
+class Study:
+    def __init__(self, path, out=None, dry_run=False, overrides=()):
+        self.path = path
+        self.dry_run = dry_run
+        self._heuristics = None
+        try:
+            with open(path) as f:
+                self.doc = yaml.safe_load(f)
+        except OSError as e:
+            raise StudyError(f"{path}: {e.strerror}")
+        except yaml.YAMLError as e:
+            raise StudyError(f"{path}: not valid YAML ({str(e).splitlines()[0]})")
+        check_keys(self.doc, STUDY_KEYS, path)
+        for key in ("out", "runs"):
+            if key not in self.doc:
+                raise StudyError(f"{path}: the key '{key}' is missing")
+        self.bin = os.environ.get("EXPLORE_BIN", "./build/explore")
+        self.threads = os.environ.get("THREADS", "0")
+        rel = os.path.relpath(os.path.abspath(path), ROOT)
+        self.command = (f"scripts/study.py {rel}" + (f" --out {out}" if out else "") +
+                        "".join(f" --var {o}" for o in overrides))
+        given = {}
+        for o in overrides:
+            k, eq, v = o.partition("=")
+            if not eq or k not in (self.doc.get("vars") or {}):
+                raise StudyError(f"--var {o}: not NAME=VALUE for a variable of {path} "
+                                 f"({', '.join(self.doc.get('vars') or {}) or 'it has none'})")
+            given[k] = v
+        self.values = {"bin": self.bin, "threads": self.threads, "heuristics": self.heuristics,
+                       "command": self.command}
+        self.values["out"] = out or expand(self.doc["out"], self.values, f"{path}: out")
+        for k, v in (self.doc.get("vars") or {}).items():
+            if not NAME.fullmatch("{" + str(k) + "}"):
+                raise StudyError(f"{path}: vars: '{k}' is not a variable name (a-z, 0-9, _)")
+            self.values[k] = expand(given.get(k, str(v)), self.values, f"{path}: vars.{k}")
+        self.done_evals = []
+
+    def heuristics(self):
+        """The registry's heuristics, comma-separated (explore policies --kind heuristic --comma)."""
+        if self._heuristics is None:
+            self._heuristics = subprocess.run([self.bin, "policies", "--kind", "heuristic", "--comma"], check=True,
+                                              capture_output=True, text=True, cwd=ROOT).stdout.strip()
+        return self._heuristics
+
+    def commit(self):
+        """OUT/commit: the commit of the binary, written when the study starts (explore --version names it)."""
+        path = os.path.join(ROOT, self.values["out"], "commit")
+        if not os.path.exists(path):
+            version = subprocess.run([self.bin, "--version"], check=True, capture_output=True, text=True,
+                                     cwd=ROOT).stdout
+            m = re.search(r"\(commit (.*)\)\s*$", version)
+            if not self.dry_run:
+                os.makedirs(os.path.dirname(path), exist_ok=True)
+                with open(path, "w") as f:
+                    f.write((m.group(1) if m else "unknown") + "\n")
+            return m.group(1) if m else "unknown"
+        with open(path) as f:
+            return f.read().strip()
+
+    def execute(self, cmd, time_record=None):
+        shown = " ".join(cmd)
+        print(f"study: {shown}", flush=True)
+        if self.dry_run:
+            return
+        if time_record:
+            cmd = ["/usr/bin/time", "-v", "-o", time_record + ".tmp"] + cmd
+        r = subprocess.run(cmd, cwd=ROOT)
+        if r.returncode != 0:
+            raise StudyError(f"{self.path}: '{shown}' failed with exit status {r.returncode}")
+        if time_record:
+            os.replace(os.path.join(ROOT, time_record + ".tmp"), os.path.join(ROOT, time_record))
+
+    def runs(self):
+        """Every run of the study, its `for` grid expanded: (where, values, entry)."""
+        for i, entry in enumerate(self.doc["runs"] or []):
+            where = f"{self.path}: runs[{i}]"
+            check_keys(entry, RUN_KEYS, where)
+            kinds = [k for k in RUN_KINDS if k in entry]
+            if len(kinds) != 1:
+                raise StudyError(f"{where}: needs exactly one of {', '.join(RUN_KINDS)}")
+            if "name" not in entry:
+                raise StudyError(f"{where}: the key 'name' is missing")
+            grid = entry.get("for") or {}
+            check_keys(grid, set(grid), where + ".for")
+            # A list, or a string of words (a variable such as "{presets}", expanded first).
+            axes = [(k, v if isinstance(v, list) else expand(str(v), self.values, where).split()) for k, v in grid.items()]
+            for combo in itertools.product(*[v for _, v in axes]):
+                values = dict(self.values)
+                values.update({k: str(c) for (k, _), c in zip(axes, combo)})
+                yield where, values, entry, kinds[0]
+
+    def run_all(self):
+        commit = self.commit()
+        self.values["commit"] = commit
+        for where, values, entry, kind in self.runs():
+            name = expand(entry["name"], values, where + ".name")
+            where = f"{self.path}: run {name}"
+            spec = entry[kind]
+            check_keys(spec, KIND_KEYS[kind], where + "." + kind)
+            spec = expand(spec, values, where)
+            out = expand(entry.get("out", "{out}/" + name), values, where + ".out")
+            needs = expand(entry.get("needs"), values, where + ".needs")
+            if needs and not os.path.exists(os.path.join(ROOT, needs)):
+                print(f"study: {name} skipped: {needs} is absent", file=sys.stderr)
+                continue
+            getattr(self, "run_" + kind)(where, name, out, spec, entry, values)
+
+    def common(self, spec, where):
+        if "config" not in spec:
+            raise StudyError(f"{where}: the key 'config' is missing")
+        sets = spec.get("set") or {}
+        check_keys(sets, set(sets), where + ".set")
+        return [x for k, v in sets.items() for x in ("--set", f"{k}={set_value(v)}")]
+
+    def run_train(self, where, name, out, spec, entry, values):
+        sets = self.common(spec, where)
+        full = os.path.join(ROOT, out)
+        reuse = expand(entry.get("reuse"), values, where + ".reuse")
+        if reuse and not os.path.exists(full) and os.path.exists(os.path.join(ROOT, reuse, "model.bin")):
+            print(f"study: {name}: reusing {reuse}")
+            if not self.dry_run:
+                shutil.copytree(os.path.join(ROOT, reuse), full)
+        timed = expand(entry.get("timed"), values, where + ".timed")
+        fresh = [self.bin, "train", "--config", spec["config"], "--out", out, "--threads", self.threads] + sets
+        if timed:  # one uninterrupted run, timed whole: finished once its time record is there
+            if os.path.exists(os.path.join(ROOT, timed)):
+                return
+            if not self.dry_run:
+                shutil.rmtree(full, ignore_errors=True)
+                os.makedirs(os.path.dirname(os.path.join(ROOT, timed)), exist_ok=True)
+                stem = timed[:-len(".time")] if timed.endswith(".time") else timed
+                with open(os.path.join(ROOT, stem + ".commit"), "w") as f:  # the binary's commit, beside its time
+                    f.write(values["commit"] + "\n")
+            self.execute(fresh, time_record=timed)
+            return
+        progress = os.path.join(full, "training.json")
+        if os.path.exists(progress) and os.path.exists(os.path.join(full, "model.bin")):
+            with open(progress) as f:
+                j = json.load(f)
+            if j.get("iterations_done") == j.get("iterations_planned"):
+                return
+        if os.path.exists(os.path.join(full, "config.json")):
+            self.execute([self.bin, "train", "--resume", out, "--threads", self.threads])
+        else:
+            self.execute(fresh)
+
+    def run_eval(self, where, name, out, spec, entry, values):
+        sets = self.common(spec, where)
+        if "policies" in spec:
+            policies = spec["policies"]
+            policies = ",".join(policies) if isinstance(policies, list) else str(policies)
+            sets += ["--set", f"policies=[{policies}]"]
+        self.done_evals.append(name)
+        if os.path.exists(os.path.join(ROOT, out, "results.json")):
+            return
+        cmd = [self.bin, "eval", "--config", spec["config"], "--out", out, "--threads", self.threads]
+        if "split" in spec:
+            cmd += ["--split", str(spec["split"])]
+        if not spec.get("html", False):
+            cmd.append("--no-html")
+        if spec.get("episodes", False):
+            cmd.append("--episodes")
+        self.execute(cmd + sets)
+
+    def run_pick_iteration(self, where, name, out, spec, entry, values):
+        """The iteration whose validation mean, averaged over a window of the iterations before it,
+        is highest (the earliest on a tie), copied to OUT/model.bin."""
+        src = os.path.join(ROOT, spec["from"])
+        window = int(spec.get("window", 1))
+        print(f"study: {name}: the best window of {window} iterations of {spec['from']}")
+        if self.dry_run:
+            return
+        with open(os.path.join(src, "training.json")) as f:
+            it = [r["validation"]["mean"] for r in json.load(f)["iterations"]]
+        score = [sum(it[max(0, k - window + 1):k + 1]) / len(it[max(0, k - window + 1):k + 1]) for k in range(len(it))]
+        best = max(range(len(it)), key=lambda k: (score[k], -k)) + 1
+        os.makedirs(os.path.join(ROOT, out), exist_ok=True)
+        shutil.copyfile(os.path.join(src, "models", f"iter_{best:03d}.model"), os.path.join(ROOT, out, "model.bin"))
+
+    def tables(self):
+        env = dict(os.environ, STUDY_COMMAND=self.command, STUDY_COMMIT=self.values["commit"])
+        values = dict(self.values)
+        for i, t in enumerate(self.doc.get("tables") or []):
+            where = f"{self.path}: tables[{i}]"
+            check_keys(t, TABLE_KEYS, where)
+            if "script" not in t:
+                raise StudyError(f"{where}: the key 'script' is missing")
+            args = []
+            for a in t.get("args") or []:  # "*{name}": its words, one argument each; *{evals}: the evaluations run
+                a = str(a)
+                if a == "*{evals}":
+                    args += self.done_evals
+                elif a.startswith("*"):
+                    args += expand(a[1:], values, where).split()
+                else:
+                    args.append(expand(a, values, where))
+            cmd = [sys.executable, os.path.join(ROOT, expand(t["script"], values, where))] + args
+            to = expand(t.get("to"), values, where + ".to")
+            print(f"study: table {' '.join(cmd[1:])}" + (f" > {to}" if to else ""), flush=True)
+            if self.dry_run:
+                continue
+            r = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)
+            if r.returncode != 0:
+                raise StudyError(f"{where}: {t['script']} failed: {r.stderr.strip().splitlines()[-1:] or r.returncode}")
+            if to:
+                path = os.path.join(ROOT, to)
+                os.makedirs(os.path.dirname(path), exist_ok=True)
+                with open(path + ".tmp", "w") as f:
+                    f.write(r.stdout)
+                os.replace(path + ".tmp", path)
+                print(f"study: wrote {to}")
+        for i, c in enumerate(self.doc.get("copies") or []):
+            where = f"{self.path}: copies[{i}]"
+            check_keys(c, COPY_KEYS, where)
+            src, dst = expand(c["from"], values, where), expand(c["to"], values, where)
+            if self.dry_run:
+                print(f"study: copy {src} {dst}")
+                continue
+            if not os.path.exists(os.path.join(ROOT, src)):
+                raise StudyError(f"{where}: {src} does not exist")
+            shutil.copyfile(os.path.join(ROOT, src), os.path.join(ROOT, dst))
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("study", help="studies/NAME.yaml")
+    p.add_argument("--out", help="the study's output folder (default: its `out`)")
+    p.add_argument("--dry-run", action="store_true", help="print the commands of the runs still to do")
+    p.add_argument("--var", action="append", default=[], metavar="NAME=VALUE", help="set one of the study's vars")
+    a = p.parse_args()
+    try:
+        study = Study(a.study, a.out, a.dry_run, a.var)
+        study.run_all()
+        study.tables()
+    except StudyError as e:
+        print(f"study: {e}", file=sys.stderr)
+        return 2
+    except subprocess.CalledProcessError as e:
+        print(f"study: {' '.join(e.cmd)} failed with exit status {e.returncode}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
