@@ -1,5 +1,5 @@
-"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/lambda_table.py, bench_table.py, reproduction_table.py, within_state_variance.py,
-frontier_table.py, oracle_table.py, lomo_table.py; studies/tables/ablation_table.py, label_planner_table.py, belief_travel_table.py, hallucination_table.py) on small
+"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/lambda_table.py, bench_table.py, reproduction_table.py,
+frontier_table.py, oracle_table.py, lomo_table.py; studies/tables/ablation_table.py, label_planner_table.py, belief_travel_table.py, hallucination_table.py, within_state_variance.py) on small
 results.json files made here: the λ and the frontier scales chosen are the dev mean's argmax, a preset block
 is replaced, not appended twice, the ceiling verdict follows the issue's rule, time records are read as
 /usr/bin/time -v writes them, and models are named by what they are."""
@@ -269,13 +269,19 @@ def test_within_state_variance_reads_the_dataset_format_the_trainer_writes(tmp_p
     kind = b"dataset"
     blob = b"EXPLORE\x1a" + struct.pack("<I", len(kind)) + kind + struct.pack("<IQQ", 3, len(payload), 0) + payload
     (tmp_path / "dataset.bin").write_bytes(blob)
-    out = run(os.path.join(SCRIPTS, "within_state_variance.py"), str(tmp_path / "dataset.bin"))
+    out = run(os.path.join(TABLES, "within_state_variance.py"), str(tmp_path / "dataset.bin"))
     values = [0.5 + p for p in (-0.02, 0.0, 0.02)] + [0.1 + p for p in (-0.02, 0.0, 0.02)]
     mean = sum(values) / 6
     share = 4 * 0.02 ** 2 / sum((v - mean) ** 2 for v in values)
     assert "states with >= 2 labelled actions: 2; actions: 6" in out
     assert f"within-state share of the variance of Q: {share:.3f}" in out
     assert "   7 distance / budget        -1.000" in out
+    # The page of docs/learning/within_state.md: the same analysis in a code block under the header.
+    (tmp_path / "commit").write_text("abc123\n")
+    page = run(os.path.join(TABLES, "within_state_variance.py"), "--doc", str(tmp_path))
+    assert page.startswith("# How much of the oracle's Q depends on the action")
+    assert "at commit\nabc123." in page and "studies/within-state-variance.yaml" in page
+    assert page.endswith("```\n" + out + "```\n")
 
 
 def test_reproduction_table_names_the_learned_algorithm_marks_undefined_gap_shares_and_the_commits(tmp_path):
