@@ -1,4 +1,4 @@
-# The block-world training of the 2D reproduction (scripts/reproduce2d.sh, docs/REPRODUCTION.md);
+# The block-world training of the 2D reproduction (studies/reproduce2d.yaml, docs/REPRODUCTION.md);
 # configs/real2d_train.yaml is the real-map preset. Train on synthetic block worlds at the scale of the real SLAM maps in ../shared/data/maps2d
 # (0.05 m per cell, buildings of 45-80 m): a 45 m x 45 m block world, an 8 m, 90-degree laser,
 # T = 30, B = 150 m, |A| = 300. Evaluate the model on the real maps with configs/real2d_maps.yaml.

@@ -12,6 +12,7 @@ resumes from its eval_checkpoint. --dry-run prints the commands of the runs stil
 nothing. A malformed study is refused with one line naming the file and the key (exit 2).
 Needs PyYAML (Debian's python3-yaml)."""
 import argparse
+import glob
 import itertools
 import json
 import os
@@ -24,15 +25,16 @@ import yaml
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 STUDY_KEYS = {"about", "out", "vars", "runs", "tables", "copies"}
-RUN_KINDS = ("train", "eval", "pick_iteration")
-RUN_KEYS = {"name", "for", "needs", "out", "reuse", "timed", *RUN_KINDS}
+RUN_KINDS = ("train", "eval", "pick_iteration", "command")
+RUN_KEYS = {"name", "for", "needs", "out", "reuse", "timed", "done", *RUN_KINDS}
 KIND_KEYS = {
     "train": {"config", "set"},
     "eval": {"config", "set", "policies", "split", "html", "episodes"},
     "pick_iteration": {"from", "window"},
+    "command": {"argv", "creates"},
 }
-TABLE_KEYS = {"script", "args", "to"}
-COPY_KEYS = {"from", "to"}
+TABLE_KEYS = {"script", "args", "to", "for"}
+COPY_KEYS = {"from", "to", "for", "optional"}
 NAME = re.compile(r"\{([a-z_][a-z0-9_]*)(\|safe)?\}")  # {name}, or {name|safe} as a file name
 
 
@@ -177,9 +179,10 @@ class Study:
             check_keys(spec, KIND_KEYS[kind], where + "." + kind)
             spec = expand(spec, values, where)
             out = expand(entry.get("out", "{out}/" + name), values, where + ".out")
-            needs = expand(entry.get("needs"), values, where + ".needs")
-            if needs and not os.path.exists(os.path.join(ROOT, needs)):
-                print(f"study: {name} skipped: {needs} is absent", file=sys.stderr)
+            needs = expand(entry.get("needs") or [], values, where + ".needs")
+            missing = [n for n in ([needs] if isinstance(needs, str) else needs) if not os.path.exists(os.path.join(ROOT, n))]
+            if missing:
+                print(f"study: {name} skipped: {missing[0]} is absent", file=sys.stderr)
                 continue
             getattr(self, "run_" + kind)(where, name, out, spec, entry, values)
 
@@ -188,7 +191,8 @@ class Study:
             raise StudyError(f"{where}: the key 'config' is missing")
         sets = spec.get("set") or {}
         check_keys(sets, set(sets), where + ".set")
-        return [x for k, v in sets.items() for x in ("--set", f"{k}={set_value(v)}")]
+        # A value that is empty once expanded is left out: a variable that is unset by default.
+        return [x for k, v in sets.items() if v != "" for x in ("--set", f"{k}={set_value(v)}")]
 
     def run_train(self, where, name, out, spec, entry, values):
         sets = self.common(spec, where)
@@ -229,7 +233,9 @@ class Study:
             policies = ",".join(policies) if isinstance(policies, list) else str(policies)
             sets += ["--set", f"policies=[{policies}]"]
         self.done_evals.append(name)
-        if os.path.exists(os.path.join(ROOT, out, "results.json")):
+        # `done`: the file whose presence means finished (default results.json; report.md, written last,
+        # for a test look that must leave its report)
+        if os.path.exists(os.path.join(ROOT, out, expand(entry.get("done", "results.json"), values, where))):
             return
         cmd = [self.bin, "eval", "--config", spec["config"], "--out", out, "--threads", self.threads]
         if "split" in spec:
@@ -239,6 +245,21 @@ class Study:
         if spec.get("episodes", False):
             cmd.append("--episodes")
         self.execute(cmd + sets)
+
+    def run_command(self, where, name, out, spec, entry, values):
+        """A program of the repository (a data fetcher, a map converter): argv[0] relative to the root,
+        run unless `creates` exists already."""
+        if not isinstance(spec.get("argv"), list) or not spec["argv"]:
+            raise StudyError(f"{where}.command: argv must be a non-empty list")
+        creates = spec.get("creates")
+        if creates and os.path.exists(os.path.join(ROOT, creates)):
+            return
+        if creates and not self.dry_run:
+            os.makedirs(os.path.dirname(os.path.join(ROOT, creates)) or ROOT, exist_ok=True)
+        argv = [str(a) for a in spec["argv"]]
+        if argv[0] == "python3":
+            argv[0] = sys.executable
+        self.execute(argv)
 
     def run_pick_iteration(self, where, name, out, spec, entry, values):
         """The iteration whose validation mean, averaged over a window of the iterations before it,
@@ -257,10 +278,8 @@ class Study:
 
     def tables(self):
         env = dict(os.environ, STUDY_COMMAND=self.command, STUDY_COMMIT=self.values["commit"])
-        values = dict(self.values)
-        for i, t in enumerate(self.doc.get("tables") or []):
+        for i, t, values in self.grid("tables", TABLE_KEYS):
             where = f"{self.path}: tables[{i}]"
-            check_keys(t, TABLE_KEYS, where)
             if "script" not in t:
                 raise StudyError(f"{where}: the key 'script' is missing")
             args = []
@@ -287,16 +306,32 @@ class Study:
                     f.write(r.stdout)
                 os.replace(path + ".tmp", path)
                 print(f"study: wrote {to}")
-        for i, c in enumerate(self.doc.get("copies") or []):
+        for i, c, values in self.grid("copies", COPY_KEYS):
             where = f"{self.path}: copies[{i}]"
-            check_keys(c, COPY_KEYS, where)
             src, dst = expand(c["from"], values, where), expand(c["to"], values, where)
+            if "*" in src:  # a pattern: its first match in name order
+                matches = sorted(glob.glob(os.path.join(ROOT, src)))
+                src = os.path.relpath(matches[0], ROOT) if matches else src
             if self.dry_run:
                 print(f"study: copy {src} {dst}")
                 continue
             if not os.path.exists(os.path.join(ROOT, src)):
+                if c.get("optional", False):
+                    continue
                 raise StudyError(f"{where}: {src} does not exist")
+            os.makedirs(os.path.dirname(os.path.join(ROOT, dst)), exist_ok=True)
             shutil.copyfile(os.path.join(ROOT, src), os.path.join(ROOT, dst))
+
+    def grid(self, key, allowed):
+        """The entries of tables or copies, each once per combination of its `for` grid."""
+        for i, entry in enumerate(self.doc.get(key) or []):
+            check_keys(entry, allowed, f"{self.path}: {key}[{i}]")
+            axes = [(k, v if isinstance(v, list) else expand(str(v), self.values, f"{self.path}: {key}[{i}]").split())
+                    for k, v in (entry.get("for") or {}).items()]
+            for combo in itertools.product(*[v for _, v in axes]):
+                values = dict(self.values)
+                values.update({k: str(c) for (k, _), c in zip(axes, combo)})
+                yield i, entry, values
 
 
 def main():
