@@ -7,7 +7,7 @@
 #   the ladder, looking in every direction: around and inside the scene, not aimed at it;
 # - a robot's camera: 320 x 240 pixels at fx = fy = 277 (60 x 47 degrees), 0.3-4.0 m, every 8th pixel
 #   (1,200 rays);
-# - T = 12 views within B = 10 m, chosen on the dev split (scripts/presets3d_sweep.sh,
+# - T = 12 views within B = 10 m, chosen on the dev split (studies/presets3d-sweep.yaml,
 #   docs/study3d/presets_sweep.md): there the oracle sees over 90% of what all 100 views see (with T = 8,
 #   B = 6 it stays below 80%), while random reaches about a third of what it reaches with B = inf.
 #   Travel is straight-line (Euclidean), as in the paper's 3D setting.

@@ -9,7 +9,7 @@
 #   (1,200 rays);
 # - T = 30 views within B = 40 m of travel, about 1.3 m per view on a 12 m site: the oracle sees over
 #   80% of what all 100 views see, while a route that wanders runs out (random reaches about three
-#   times as much with B = inf). Chosen on the dev split (scripts/presets3d_sweep.sh, docs/study3d/presets_sweep.md). Travel is
+#   times as much with B = inf). Chosen on the dev split (studies/presets3d-sweep.yaml, docs/study3d/presets_sweep.md). Travel is
 #   straight-line (Euclidean), as in the paper's 3D setting.
 seed: 1
 budget: 40

@@ -11,7 +11,7 @@
 # - T = 30 views within B = 24 m of travel: with this camera the clairvoyant oracle needs about 30 views
 #   to see 80% of what all 100 views see, and 24 m leave under a metre per view, so a route that
 #   wanders runs out (random reaches about 2.5 times as much with B = inf). Chosen on the dev split
-#   (scripts/presets3d_sweep.sh, docs/study3d/presets_sweep.md). Travel is straight-line (Euclidean), as in the paper's 3D setting.
+#   (studies/presets3d-sweep.yaml, docs/study3d/presets_sweep.md). Travel is straight-line (Euclidean), as in the paper's 3D setting.
 seed: 1
 budget: 24
 horizon: 30

@@ -11,7 +11,8 @@ import os
 import sys
 
 from models_table import algorithm, load  # which learned algorithm a model is; JSON or a clear exit
-from reproduction_table import paired  # mean of a − b with its 95% Student-t interval over instances
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "studies", "tables"))
+from reproduction_table import paired  # noqa: E402 (mean of a − b with its 95% Student-t interval over instances)
 
 from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
 FRONTIER = ["frontier_nearest", "frontier_cost"]  # the frontier exploration that ROS users run

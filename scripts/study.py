@@ -165,9 +165,15 @@ class Study:
             # A list, or a string of words (a variable such as "{presets}", expanded first).
             axes = [(k, v if isinstance(v, list) else expand(str(v), self.values, where).split()) for k, v in grid.items()]
             for combo in itertools.product(*[v for _, v in axes]):
-                values = dict(self.values)
-                values.update({k: str(c) for (k, _), c in zip(axes, combo)})
-                yield where, values, entry, kinds[0]
+                yield where, self.combination(axes, combo), entry, kinds[0]
+
+    def combination(self, axes, combo):
+        """The study's values with one combination of a grid set; an element that is a mapping sets
+        several variables at once (for: {cell: [{t: 12, b: 12}, ...]})."""
+        values = dict(self.values)
+        for (k, _), c in zip(axes, combo):
+            values.update({str(n): str(x) for n, x in c.items()} if isinstance(c, dict) else {k: str(c)})
+        return values
 
     def run_all(self):
         commit = self.commit()
@@ -329,9 +335,7 @@ class Study:
             axes = [(k, v if isinstance(v, list) else expand(str(v), self.values, f"{self.path}: {key}[{i}]").split())
                     for k, v in (entry.get("for") or {}).items()]
             for combo in itertools.product(*[v for _, v in axes]):
-                values = dict(self.values)
-                values.update({k: str(c) for (k, _), c in zip(axes, combo)})
-                yield i, entry, values
+                yield i, entry, self.combination(axes, combo)
 
 
 def main():

@@ -51,10 +51,10 @@ runs:
     eval: {config: configs/real2d_blocks_train.yaml, split: test, html: true, set: {eval.worlds: 10, eval.node_sets: 10},
            policies: "{test_policies},explore:{out}/real_maps/train/model.bin,explore:{out}/real_maps/train_algorithm1/model.bin"}
 tables:
-  - script: scripts/reproduction_table.py
+  - script: studies/tables/reproduction_table.py
     args: ["{out}"]
     to: "{out}/results.md"
-  - script: scripts/reproduction_table.py
+  - script: studies/tables/reproduction_table.py
     args: ["{out}"]
     to: docs/reproduction/results.md
 copies:

@@ -1,5 +1,5 @@
-"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/lambda_table.py, bench_table.py, reproduction_table.py,
-frontier_table.py, oracle_table.py, lomo_table.py; studies/tables/ablation_table.py, label_planner_table.py, belief_travel_table.py, hallucination_table.py, within_state_variance.py) on small
+"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/lambda_table.py, bench_table.py,
+frontier_table.py, oracle_table.py, lomo_table.py; studies/tables/ablation_table.py, label_planner_table.py, belief_travel_table.py, hallucination_table.py, within_state_variance.py, reproduction_table.py) on small
 results.json files made here: the λ and the frontier scales chosen are the dev mean's argmax, a preset block
 is replaced, not appended twice, the ceiling verdict follows the issue's rule, time records are read as
 /usr/bin/time -v writes them, and models are named by what they are."""
@@ -299,7 +299,7 @@ def test_reproduction_table_names_the_learned_algorithm_marks_undefined_gap_shar
                                  "vs_oracle": {"defined": False, "why": "fewer than 10 worlds"}}}
     doc["test_looks"] = {"count": 1, "commit": "0123456789ab"}
     rj.write_text(json.dumps(doc))
-    table = run(os.path.join(SCRIPTS, "reproduction_table.py"), str(out))
+    table = run(os.path.join(TABLES, "reproduction_table.py"), str(out))
     assert "commit 0123456789ab (1 evaluation)" in table
     row = next(line for line in table.splitlines() if line.startswith("| block_world | test_10x10 |"))
     assert "ExpLOre (labels: oracle roll-outs, advantage, every action per state; xgboost_boosted, squared_error)" in row
