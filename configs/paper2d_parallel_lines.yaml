@@ -26,7 +26,7 @@ train:
   worlds: 10
   node_sets: 10
 
-# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh
+# lambdas: each heuristic's λ, chosen on dev by studies/tune-lambda.yaml
 # on paper2d_parallel_lines's dev split (docs/baselines/lambda_paper2d_parallel_lines.md).
 lambdas:
   average_entropy: 0.03
@@ -36,7 +36,7 @@ lambdas:
   rear_side_entropy: 0
   proximity_count: 0
 
-# frontier: frontier_cost's gain_scale and goal, chosen on dev by scripts/tune-frontier.sh
+# frontier: frontier_cost's gain_scale and goal, chosen on dev by studies/tune-frontier.yaml
 # on paper2d_parallel_lines's dev split (docs/baselines/frontier_paper2d_parallel_lines.md); potential_scale stays at its
 # default: only the ratio of the two scales matters.
 frontier:

@@ -41,7 +41,7 @@ train:
   validation_worlds: 8
   validation_node_sets: 1
 
-# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh
+# lambdas: each heuristic's λ, chosen on dev by studies/tune-lambda.yaml
 # on paper3d_office_desk's dev split (docs/baselines/lambda_paper3d_office_desk.md).
 lambdas:
   average_entropy: 0.1
@@ -51,7 +51,7 @@ lambdas:
   rear_side_entropy: 10
   proximity_count: 3
 
-# frontier: frontier_cost's gain_scale and goal, chosen on dev by scripts/tune-frontier.sh
+# frontier: frontier_cost's gain_scale and goal, chosen on dev by studies/tune-frontier.yaml
 # on paper3d_office_desk's dev split (docs/baselines/frontier_paper3d_office_desk.md); potential_scale stays at its
 # default: only the ratio of the two scales matters.
 frontier:

@@ -21,7 +21,7 @@ eval:
 travel:
   cost: euclidean
 
-# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh
+# lambdas: each heuristic's λ, chosen on dev by studies/tune-lambda.yaml
 # on real2d_train's dev split (docs/baselines/lambda_real2d_train.md).
 lambdas:
   average_entropy: 0.03
@@ -31,7 +31,7 @@ lambdas:
   rear_side_entropy: 10
   proximity_count: 10
 
-# frontier: frontier_cost's gain_scale and goal, chosen on dev by scripts/tune-frontier.sh
+# frontier: frontier_cost's gain_scale and goal, chosen on dev by studies/tune-frontier.yaml
 # on real2d_train's dev split (docs/baselines/frontier_real2d_train.md); potential_scale stays at its
 # default: only the ratio of the two scales matters.
 frontier:

@@ -48,7 +48,7 @@ train:
   validation_worlds: 8
   validation_node_sets: 1
 
-# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh
+# lambdas: each heuristic's λ, chosen on dev by studies/tune-lambda.yaml
 # on room3d_construction_site's dev split (docs/baselines/lambda_room3d_construction_site.md).
 lambdas:
   average_entropy: 1
@@ -58,7 +58,7 @@ lambdas:
   rear_side_entropy: 10
   proximity_count: 10
 
-# frontier: frontier_cost's gain_scale and goal, chosen on dev by scripts/tune-frontier.sh
+# frontier: frontier_cost's gain_scale and goal, chosen on dev by studies/tune-frontier.yaml
 # on room3d_construction_site's dev split (docs/baselines/frontier_room3d_construction_site.md); potential_scale stays at its
 # default: only the ratio of the two scales matters.
 frontier:

@@ -24,7 +24,8 @@ import sys
 import yaml
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-STUDY_KEYS = {"about", "out", "vars", "runs", "tables", "copies"}
+# `presets` (or any list the study's grids share): a YAML anchor the runs and tables refer to.
+STUDY_KEYS = {"about", "out", "vars", "runs", "tables", "copies", "presets"}
 RUN_KINDS = ("train", "eval", "pick_iteration", "command")
 RUN_KEYS = {"name", "for", "needs", "out", "reuse", "timed", "done", *RUN_KINDS}
 KIND_KEYS = {
@@ -33,7 +34,7 @@ KIND_KEYS = {
     "pick_iteration": {"from", "window"},
     "command": {"argv", "creates"},
 }
-TABLE_KEYS = {"script", "args", "to", "for"}
+TABLE_KEYS = {"script", "args", "to", "for", "each"}
 COPY_KEYS = {"from", "to", "for", "optional"}
 NAME = re.compile(r"\{([a-z_][a-z0-9_]*)(\|safe)?\}")  # {name}, or {name|safe} as a file name
 
@@ -289,12 +290,17 @@ class Study:
             if "script" not in t:
                 raise StudyError(f"{where}: the key 'script' is missing")
             args = []
+            each = [(k, v if isinstance(v, list) else expand(str(v), values, where).split())
+                    for k, v in (t.get("each") or {}).items()]
             for a in t.get("args") or []:  # "*{name}": its words, one argument each; *{evals}: the evaluations run
                 a = str(a)
                 if a == "*{evals}":
                     args += self.done_evals
                 elif a.startswith("*"):
                     args += expand(a[1:], values, where).split()
+                elif each and any("{" + k + "}" in a for k, _ in each):  # once per combination of `each`
+                    args += [expand(a, {**values, **dict(zip([k for k, _ in each], map(str, c)))}, where)
+                             for c in itertools.product(*[v for _, v in each])]
                 else:
                     args.append(expand(a, values, where))
             cmd = [sys.executable, os.path.join(ROOT, expand(t["script"], values, where))] + args

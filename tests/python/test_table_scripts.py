@@ -1,5 +1,5 @@
-"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/lambda_table.py, bench_table.py,
-frontier_table.py, oracle_table.py, lomo_table.py; studies/tables/ablation_table.py, label_planner_table.py, belief_travel_table.py, hallucination_table.py, within_state_variance.py, reproduction_table.py) on small
+"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/bench_table.py,
+oracle_table.py, lomo_table.py; studies/tables/lambda_table.py, frontier_table.py, ablation_table.py, label_planner_table.py, belief_travel_table.py, hallucination_table.py, within_state_variance.py, reproduction_table.py) on small
 results.json files made here: the λ and the frontier scales chosen are the dev mean's argmax, a preset block
 is replaced, not appended twice, the ceiling verdict follows the issue's rule, time records are read as
 /usr/bin/time -v writes them, and models are named by what they are."""
@@ -42,23 +42,30 @@ def test_lambda_table_chooses_the_dev_argmax_and_rewrites_its_block(tmp_path):
         d = tmp_path / f"lambda_{lam}"
         write_results(str(d), "dev", policies)
         runs.append(str(d))
-    table = run(os.path.join(SCRIPTS, "lambda_table.py"), "demo", "configs/demo.yaml", *runs)
+    table = run(os.path.join(TABLES, "lambda_table.py"), "demo", "configs/demo.yaml", *runs)
     assert "| proximity_count | **0.1500** |" in table  # λ = 0 wins for proximity_count
     assert "| average_entropy |" in table and "| 1 (grid's largest) |" in table
     config = tmp_path / "demo.yaml"
     config.write_text("seed: 1\nbudget: 10\n")
     for _ in range(2):  # a second run replaces the block
-        run(os.path.join(SCRIPTS, "lambda_table.py"), "--write", str(config), "demo", "configs/demo.yaml", *runs)
+        run(os.path.join(TABLES, "lambda_table.py"), "--write", str(config), "demo", "configs/demo.yaml", *runs)
     text = config.read_text()
     assert text.count("\nlambdas:\n") == 1 and text.count("# on demo's dev split") == 1
     assert "  proximity_count: 0\n" in text and "  average_entropy: 1\n" in text
     assert text.startswith("seed: 1\nbudget: 10\n")
+    # A block written while scripts/tune-lambda.sh made them is replaced too, not kept beside the new one.
+    config.write_text("seed: 1\n\n# lambdas: each heuristic's λ, chosen on dev by scripts/tune-lambda.sh\n"
+                      "# on demo's dev split (docs/baselines/lambda_demo.md).\nlambdas:\n  average_entropy: 3\n")
+    run(os.path.join(TABLES, "lambda_table.py"), "--write", str(config), "demo", "configs/demo.yaml", *runs)
+    text = config.read_text()
+    assert text.count("\nlambdas:\n") == 1 and "scripts/tune-lambda.sh" not in text
+    assert "chosen on dev by studies/tune-lambda.yaml" in text and "  average_entropy: 1\n" in text
 
 
 def test_lambda_table_refuses_a_test_split(tmp_path):
     d = tmp_path / "lambda_0.1"
     write_results(str(d), "test", {h: [0.1, 0.2] for h in HEURISTICS})
-    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "lambda_table.py"), "demo", "c.yaml", str(d)],
+    r = subprocess.run([sys.executable, os.path.join(TABLES, "lambda_table.py"), "demo", "c.yaml", str(d)],
                        capture_output=True, text=True, cwd=SOURCE)
     assert r.returncode != 0 and "tuned on dev only" in r.stderr
 
@@ -104,16 +111,16 @@ def test_frontier_table_chooses_the_dev_argmax_and_writes_its_block_once(tmp_pat
             best = gain == 1 and goal == "closest"
             write_results(str(d), "dev", {"frontier_cost": [0.3 if best else 0.1 + 0.01 * gain] * 2})
             runs.append(str(d))
-    table = run(os.path.join(SCRIPTS, "frontier_table.py"), "demo", "configs/demo.yaml", *runs)
+    table = run(os.path.join(TABLES, "frontier_table.py"), "demo", "configs/demo.yaml", *runs)
     assert "| 1 | 0.1100 | **0.3000** |" in table and "largest gain_scale" not in table
     config = tmp_path / "demo.yaml"
     config.write_text("seed: 1\nlambdas:\n  average_entropy: 0.1\n")
     for _ in range(2):  # a second run replaces the block
-        run(os.path.join(SCRIPTS, "frontier_table.py"), "--write", str(config), "demo", "configs/demo.yaml", *runs)
+        run(os.path.join(TABLES, "frontier_table.py"), "--write", str(config), "demo", "configs/demo.yaml", *runs)
     text = config.read_text()
     assert text.count("\nfrontier:\n") == 1 and text.endswith("frontier:\n  gain_scale: 1\n  goal: closest\n")
     assert text.startswith("seed: 1\nlambdas:\n  average_entropy: 0.1\n")
-    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "frontier_table.py"), "demo", "c.yaml",
+    r = subprocess.run([sys.executable, os.path.join(TABLES, "frontier_table.py"), "demo", "c.yaml",
                         str(tmp_path / "wrongly_named")], capture_output=True, text=True, cwd=SOURCE)
     assert r.returncode != 0 and "gain_G_goal_X" in r.stderr
 
