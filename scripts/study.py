@@ -27,7 +27,7 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 # `presets` (or any list the study's grids share): a YAML anchor the runs and tables refer to.
 STUDY_KEYS = {"about", "out", "vars", "runs", "tables", "copies", "presets"}
 RUN_KINDS = ("train", "eval", "pick_iteration", "command")
-RUN_KEYS = {"name", "for", "needs", "out", "reuse", "timed", "done", *RUN_KINDS}
+RUN_KEYS = {"name", "for", "needs", "when", "out", "reuse", "timed", "done", *RUN_KINDS}
 KIND_KEYS = {
     "train": {"config", "set"},
     "eval": {"config", "set", "policies", "split", "html", "episodes"},
@@ -36,7 +36,9 @@ KIND_KEYS = {
 }
 TABLE_KEYS = {"script", "args", "to", "for", "each"}
 COPY_KEYS = {"from", "to", "for", "optional"}
-NAME = re.compile(r"\{([a-z_][a-z0-9_]*)(\|safe)?\}")  # {name}, or {name|safe} as a file name
+# {name}, with filters: |first (the part before the first comma), |safe (as a file name)
+NAME = re.compile(r"\{([a-z_][a-z0-9_]*)((?:\|[a-z]+)*)\}")
+FILTERS = {"first": lambda v: v.split(",")[0], "safe": lambda v: re.sub(r"[^A-Za-z0-9_-]", "_", v)}
 
 
 class StudyError(Exception):
@@ -51,7 +53,11 @@ def expand(value, values, where):
                 raise StudyError(f"{where}: unknown variable {{{m.group(1)}}}")
             v = values[m.group(1)]
             v = v() if callable(v) else str(v)
-            return re.sub(r"[^A-Za-z0-9_-]", "_", v) if m.group(2) else v
+            for f in filter(None, m.group(2).split("|")):
+                if f not in FILTERS:
+                    raise StudyError(f"{where}: unknown filter |{f} (known: {', '.join(FILTERS)})")
+                v = FILTERS[f](v)
+            return v
         return NAME.sub(one, value)
     if isinstance(value, list):
         return [expand(v, values, where) for v in value]
@@ -111,7 +117,7 @@ class Study:
                        "command": self.command}
         self.values["out"] = out or expand(self.doc["out"], self.values, f"{path}: out")
         for k, v in (self.doc.get("vars") or {}).items():
-            if not NAME.fullmatch("{" + str(k) + "}"):
+            if not re.fullmatch(r"[a-z_][a-z0-9_]*", str(k)):
                 raise StudyError(f"{path}: vars: '{k}' is not a variable name (a-z, 0-9, _)")
             self.values[k] = expand(given.get(k, str(v)), self.values, f"{path}: vars.{k}")
         self.done_evals = []
@@ -186,6 +192,9 @@ class Study:
             check_keys(spec, KIND_KEYS[kind], where + "." + kind)
             spec = expand(spec, values, where)
             out = expand(entry.get("out", "{out}/" + name), values, where + ".out")
+            # `when`: a variable's value; the run is left out where it is empty, "no" or "false".
+            if "when" in entry and expand(str(entry["when"]), values, where + ".when").strip().lower() in ("", "no", "false"):
+                continue
             needs = expand(entry.get("needs") or [], values, where + ".needs")
             missing = [n for n in ([needs] if isinstance(needs, str) else needs) if not os.path.exists(os.path.join(ROOT, n))]
             if missing:

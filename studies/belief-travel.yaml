@@ -27,5 +27,5 @@ tables:
     args: ["{out}", "{model}", "*{evals}"]
     to: docs/learning/belief_travel.md
 copies:
-  - from: "{out}/intel_belief/snapshots_{learned|safe}.png"
+  - from: "{out}/intel_belief/snapshots_{learned|first|safe}.png"
     to: docs/learning/belief_travel_intel_explore.png

@@ -161,3 +161,55 @@ def test_every_committed_study_reads_and_plans_its_runs(tmp_path):
         for line in r.stdout.splitlines():  # every table script a study names is there
             if line.startswith("study: table "):
                 assert os.path.exists(line.split()[2]), line
+
+
+FEATURES = """
+out: TMP/out
+vars:
+  own: "yes"
+  learned: "explore:{out}/a/model.bin,explore:other.bin"
+runs:
+  - name: a
+    when: "{own}"
+    train: {config: c.yaml}
+  - name: prepare
+    command: {argv: [python3, TMP/touch.py, "{out}/made.txt"], creates: "{out}/made.txt"}
+  - name: "{p}/x_{l}"
+    for: {c: [{p: one, l: 1}, {p: one, l: 2}, {p: two, l: 1}]}
+    eval: {config: c.yaml, policies: "{learned|first}", set: {lambda: "{l}", train.iterations: ""}}
+tables:
+  - for: {p: one two}
+    each: {l: "1 2"}
+    script: TMP/table.py
+    args: ["{out}", "{p}/x_{l}"]
+    to: "TMP/table_{p}.md"
+copies:
+  - {from: "{out}/one/x_*/results.json", to: "TMP/first.json"}
+  - {from: "{out}/{learned|first|safe}.png", to: "TMP/never.png", optional: true}
+"""
+
+
+def test_grids_of_mappings_filters_commands_conditions_and_copies(tmp_path):
+    (tmp_path / "touch.py").write_text("import sys\nopen(sys.argv[1], 'w').write('made')\n")
+    study, env = make_study(tmp_path, FEATURES)
+    r = run(study, env, "--var", "own=no")
+    # Table two asks for two/x_2, which no run made: the table fails, naming its script.
+    assert r.returncode == 2 and "tables[0]" in r.stderr and "table.py failed" in r.stderr, r.stderr
+    out = tmp_path / "out"
+    cmds = log(tmp_path)
+    assert not any(c.startswith("train") for c in cmds), "when: no leaves the training out"
+    assert cmds == [f"eval --config c.yaml --out {out}/{p}/x_{l} --threads 1 --no-html --set lambda={l} "
+                    f"--set policies=[explore:{out}/a/model.bin]" for p, l in (("one", 1), ("one", 2), ("two", 1))]
+    assert (out / "made.txt").read_text() == "made"
+    table = (tmp_path / "table_one.md").read_text().splitlines()
+    assert [line.split()[0] for line in table[1:]] == ["one/x_1", "one/x_2"]  # `each`: one argument per value
+    # With every run there, the tables and copies go through; the command run is not repeated.
+    (out / "two" / "x_2").mkdir()
+    (out / "two" / "x_2" / "results.json").write_text('{"policies": "made by hand"}')
+    (out / "made.txt").write_text("kept")
+    r = run(study, env, "--var", "own=no")
+    assert r.returncode == 0, r.stderr
+    assert (out / "made.txt").read_text() == "kept"
+    assert (tmp_path / "first.json").read_text() == (out / "one" / "x_1" / "results.json").read_text()
+    assert not (tmp_path / "never.png").exists()
+    assert "two/x_2 made by hand" in (tmp_path / "table_two.md").read_text()

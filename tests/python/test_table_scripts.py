@@ -1,5 +1,5 @@
 """The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/bench_table.py,
-oracle_table.py, lomo_table.py; studies/tables/lambda_table.py, frontier_table.py, ablation_table.py, label_planner_table.py, belief_travel_table.py, hallucination_table.py, within_state_variance.py, reproduction_table.py) on small
+oracle_table.py; studies/tables/lomo_table.py, lambda_table.py, frontier_table.py, ablation_table.py, label_planner_table.py, belief_travel_table.py, hallucination_table.py, within_state_variance.py, reproduction_table.py) on small
 results.json files made here: the λ and the frontier scales chosen are the dev mean's argmax, a preset block
 is replaced, not appended twice, the ceiling verdict follows the issue's rule, time records are read as
 /usr/bin/time -v writes them, and models are named by what they are."""
@@ -139,7 +139,7 @@ def test_lomo_table_gives_every_model_its_row_on_the_same_folds(tmp_path):
         doc["policies"][b]["about"] = {"algorithm": "ExpLOre-API"}
         doc["test_looks"] = {"count": 1, "commit": "abc123" if fold == "intel" else "def456+dirty"}
         path.write_text(json.dumps(doc))
-    table = run(os.path.join(SCRIPTS, "lomo_table.py"), str(tmp_path), "m/a.bin,m/b.bin", "intel", "aces")
+    table = run(os.path.join(TABLES, "lomo_table.py"), str(tmp_path), "m/a.bin,m/b.bin", "intel", "aces")
     assert "Built at commit abc123 (intel); def456+dirty (aces)" in table  # each test look's build
     rows = [line for line in table.splitlines() if line.startswith("| intel |") or line.startswith("| aces |")]
     assert sum("| ExpLOre |" in r for r in rows) == 2 and sum("| ExpLOre-API |" in r for r in rows) == 2
@@ -163,7 +163,7 @@ def test_lomo_table_counts_stranded_robots_with_belief_travel(tmp_path):
         for p in doc["policies"].values():
             p.update(mean_path_length=75.0, mean_budget_share=0.5, stranded=1)
         path.write_text(json.dumps(doc))
-    table = run(os.path.join(SCRIPTS, "lomo_table.py"), str(tmp_path), "m/a.bin", "intel_belief", "aces_belief")
+    table = run(os.path.join(TABLES, "lomo_table.py"), str(tmp_path), "m/a.bin", "intel_belief", "aces_belief")
     assert "| intel_belief | 50% (1) |" in table
     assert "| intel_belief, aces_belief | 4 | average_entropy |" in table  # ties: the first baseline
 
