@@ -24,13 +24,14 @@ import sys
 import yaml
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-# `presets` (or any list the study's grids share): a YAML anchor the runs and tables refer to.
-STUDY_KEYS = {"about", "out", "vars", "runs", "tables", "copies", "presets"}
-RUN_KINDS = ("train", "eval", "pick_iteration", "command")
+# `lists`: named lists the study's grids share, as YAML anchors (lists: {presets: &presets [...]}).
+STUDY_KEYS = {"about", "out", "vars", "lists", "runs", "tables", "copies"}
+RUN_KINDS = ("train", "eval", "oracle_gap", "pick_iteration", "command")
 RUN_KEYS = {"name", "for", "needs", "when", "out", "reuse", "timed", "done", *RUN_KINDS}
 KIND_KEYS = {
     "train": {"config", "set"},
     "eval": {"config", "set", "policies", "split", "html", "episodes"},
+    "oracle_gap": {"config", "set"},
     "pick_iteration": {"from", "window"},
     "command": {"argv", "creates"},
 }
@@ -178,8 +179,9 @@ class Study:
         """The study's values with one combination of a grid set; an element that is a mapping sets
         several variables at once (for: {cell: [{t: 12, b: 12}, ...]})."""
         values = dict(self.values)
-        for (k, _), c in zip(axes, combo):
-            values.update({str(n): str(x) for n, x in c.items()} if isinstance(c, dict) else {k: str(c)})
+        for (k, _), c in zip(axes, combo):  # a mapping's values may name the study's variables
+            values.update({str(n): expand(str(x), values, f"{self.path}: for.{k}") for n, x in c.items()}
+                          if isinstance(c, dict) else {k: str(c)})
         return values
 
     def run_all(self):
@@ -276,6 +278,13 @@ class Study:
         if argv[0] == "python3":
             argv[0] = sys.executable
         self.execute(argv)
+
+    def run_oracle_gap(self, where, name, out, spec, entry, values):
+        """explore oracle-gap (the oracle against the exact optimum), finished once oracle_gap.json is there."""
+        sets = self.common(spec, where)
+        if os.path.exists(os.path.join(ROOT, out, "oracle_gap.json")):
+            return
+        self.execute([self.bin, "oracle-gap", "--config", spec["config"], "--out", out, "--threads", self.threads] + sets)
 
     def run_pick_iteration(self, where, name, out, spec, entry, values):
         """The iteration whose validation mean, averaged over a window of the iterations before it,

@@ -10,15 +10,16 @@ about: >
 out: out/tune-lambda
 vars:
   grid: "0 0.03 0.1 0.3 1 3 10"
-presets: &presets
-  - {preset: paper2d_parallel_lines, targets: configs/paper2d_parallel_lines.yaml}
-  - {preset: paper2d_periphery_blocks, targets: configs/paper2d_periphery_blocks.yaml}
-  - {preset: paper2d_poisson_disks, targets: configs/paper2d_poisson_disks.yaml}
-  - {preset: paper2d_block_world, targets: configs/paper2d_block_world.yaml}
-  - {preset: real2d_train, targets: "configs/real2d_train.yaml,configs/real2d_maps.yaml"}
-  - {preset: paper3d_office_desk, targets: configs/paper3d_office_desk.yaml}
-  - {preset: room3d_office, targets: configs/room3d_office.yaml}
-  - {preset: room3d_construction_site, targets: configs/room3d_construction_site.yaml}
+lists:
+  presets: &presets
+    - {preset: paper2d_parallel_lines, targets: configs/paper2d_parallel_lines.yaml}
+    - {preset: paper2d_periphery_blocks, targets: configs/paper2d_periphery_blocks.yaml}
+    - {preset: paper2d_poisson_disks, targets: configs/paper2d_poisson_disks.yaml}
+    - {preset: paper2d_block_world, targets: configs/paper2d_block_world.yaml}
+    - {preset: real2d_train, targets: "configs/real2d_train.yaml,configs/real2d_maps.yaml"}
+    - {preset: paper3d_office_desk, targets: configs/paper3d_office_desk.yaml}
+    - {preset: room3d_office, targets: configs/room3d_office.yaml}
+    - {preset: room3d_construction_site, targets: configs/room3d_construction_site.yaml}
 runs:
   - name: "{preset}/lambda_{l}"
     for: {p: *presets, l: "{grid}"}

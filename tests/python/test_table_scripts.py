@@ -1,5 +1,5 @@
-"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/bench_table.py,
-oracle_table.py; studies/tables/lomo_table.py, lambda_table.py, frontier_table.py, ablation_table.py, label_planner_table.py, belief_travel_table.py, hallucination_table.py, within_state_variance.py, reproduction_table.py) on small
+"""The generated-table scripts behind docs/baselines/, docs/oracle/, docs/learning/ and docs/PERFORMANCE.md (scripts/bench_table.py;
+studies/tables/oracle_table.py, lomo_table.py, lambda_table.py, frontier_table.py, ablation_table.py, label_planner_table.py, belief_travel_table.py, hallucination_table.py, within_state_variance.py, reproduction_table.py) on small
 results.json files made here: the λ and the frontier scales chosen are the dev mean's argmax, a preset block
 is replaced, not appended twice, the ceiling verdict follows the issue's rule, time records are read as
 /usr/bin/time -v writes them, and models are named by what they are."""
@@ -80,7 +80,7 @@ def test_ceiling_verdict_counts_ties_within_1e9(tmp_path):
                   dict(base, random=[0.1] * 3, greedy=[0.5, 0.9, 0.5], oracle=[0.6, 0.8, 0.4],
                        oracle_open_loop=[0.6, 0.8, 0.4]))
     (tmp_path / "commit").write_text("abc\n")
-    table = run(os.path.join(SCRIPTS, "oracle_table.py"), "ceiling", str(tmp_path / "ceiling"))
+    table = run(os.path.join(TABLES, "oracle_table.py"), "ceiling", str(tmp_path / "ceiling"))
     rows = {line.split("|")[1].strip(): line for line in table.splitlines() if line.startswith("| tie") or line.startswith("| below")}
     assert rows["tie"].rstrip().endswith("| met |") and "3 of 3 (100%)" in rows["tie"]
     assert "**not met**" in rows["below"] and "1 of 3 (33%)" in rows["below"]
