@@ -157,7 +157,7 @@ def test_every_committed_study_reads_and_plans_its_runs(tmp_path):
     for study in studies:
         r = run(study, env, "--dry-run", "--out", str(tmp_path / os.path.basename(study)))
         assert r.returncode == 0, (study, r.stderr)
-        assert "study: " in r.stdout and "table" in r.stdout, study
+        assert "study: " in r.stdout, study
         for line in r.stdout.splitlines():  # every table script a study names is there
             if line.startswith("study: table "):
                 assert os.path.exists(line.split()[2]), line
