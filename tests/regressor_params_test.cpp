@@ -18,7 +18,7 @@ namespace {
 
 /// The keys of a group, in visit order.
 std::vector<std::string> keys_of(RegressorParams& params) {
-  struct Lister : RegressorParamVisitor {
+  struct Lister : ParamVisitor {
     std::vector<std::string> keys;
     void operator()(const char* key, int&) override { keys.emplace_back(key); }
     void operator()(const char* key, double&) override { keys.emplace_back(key); }

@@ -3,21 +3,10 @@
 #include <algorithm>
 
 #include "explore/error.h"
+#include "explore/experiment/config_params.h"
 
 namespace explore {
 namespace {
-
-/// Reads each parameter the generator visits from world.<generator>.<key>, keeping its default.
-class ConfigParamReader : public ParamVisitor {
- public:
-  ConfigParamReader(ConfigTree& tree, std::string prefix) : tree_(tree), prefix_(std::move(prefix)) {}
-  void operator()(const char* key, double& value) override { value = tree_.get_double(prefix_ + key, value); }
-  void operator()(const char* key, int& value) override { value = tree_.get_int(prefix_ + key, value); }
-
- private:
-  ConfigTree& tree_;
-  std::string prefix_;
-};
 
 /// The grid keys, shared by every generator of a mixture.
 void read_grid(ConfigTree& t, GeneratorConfig& g) {
@@ -29,7 +18,7 @@ void read_grid(ConfigTree& t, GeneratorConfig& g) {
 }
 
 void read_params(ConfigTree& t, GeneratorConfig& g) {
-  ConfigParamReader reader(t, "world." + g.name() + ".");
+  ConfigParamReader reader(t, "world." + g.name() + ".");  // each parameter the generator visits
   g.params().visit(reader);
 }
 

@@ -1,6 +1,7 @@
 // Reading the train.* section: the trainer's own parameters (learn/trainer.h), read with the same rules
 // as every other section.
 #include "explore/error.h"
+#include "explore/experiment/config_params.h"
 #include "explore/experiment/experiment.h"
 
 namespace explore {
@@ -34,14 +35,7 @@ TrainConfig read_train_config(ConfigTree& t) {
   r.kind = t.get_string("train.regressor", r.kind);
   // Every registered group's parameters, under train.<group>.<key> (learn/regressor.h).
   for (const auto& [group, params] : r.groups()) {
-    struct Reader : RegressorParamVisitor {
-      ConfigTree& t;
-      std::string prefix;
-      Reader(ConfigTree& tree, std::string p) : t(tree), prefix(std::move(p)) {}
-      void operator()(const char* key, int& value) override { value = t.get_int(prefix + key, value); }
-      void operator()(const char* key, double& value) override { value = t.get_double(prefix + key, value); }
-      void operator()(const char* key, std::string& value) override { value = t.get_string(prefix + key, value); }
-    } reader(t, "train." + group + ".");
+    ConfigParamReader reader(t, "train." + group + ".");
     params->visit(reader);
   }
   if (t.has("train.features")) {

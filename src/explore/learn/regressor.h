@@ -9,19 +9,10 @@
 #include <utility>
 #include <vector>
 
+#include "explore/core/param_visitor.h"
 #include "explore/learn/features.h"
 
 namespace explore {
-
-/// Walks one group of regressor parameters, each once with its key under train.<group> (reading the
-/// config, recording the resolved values), so that a group lists its parameters in one place.
-class RegressorParamVisitor {
- public:
-  virtual ~RegressorParamVisitor() = default;
-  virtual void operator()(const char* key, int& value) = 0;
-  virtual void operator()(const char* key, double& value) = 0;
-  virtual void operator()(const char* key, std::string& value) = 0;
-};
 
 /// One group of regressor parameters (train.<group>.*). A kind names the group it reads in its registry
 /// line (learn/regressor_registry.cpp); every registered group is read, validated and recorded whatever
@@ -30,8 +21,9 @@ class RegressorParams {
  public:
   virtual ~RegressorParams() = default;
   virtual std::unique_ptr<RegressorParams> clone() const = 0;
-  /// Every parameter, once, in the order of the docs (docs/CONFIG.md).
-  virtual void visit(RegressorParamVisitor& visitor) = 0;
+  /// Every parameter, once, in the order of the docs (docs/CONFIG.md), with its key under train.<group>
+  /// (reading the config, recording the resolved values: experiment/config_params.h).
+  virtual void visit(ParamVisitor& visitor) = 0;
   /// Throws InputError naming the key as `section` + group + "." + key (section e.g. "train."); `kind` is
   /// the configured regressor (section + "regressor"), for a setting that only some kinds support.
   virtual void validate(const std::string& section, const std::string& kind) const = 0;
@@ -54,7 +46,7 @@ struct ForestConfig : RegressorParamsBase<ForestConfig> {
   double feature_fraction =
       1.0 / 3.0;       ///< fraction of the features (kFeatureCount) tried at each split (as in Breiman's RF)
   int max_depth = 20;  ///< xgboost kinds only (dlib grows trees until min_samples_per_leaf)
-  void visit(RegressorParamVisitor& v) override;
+  void visit(ParamVisitor& v) override;
   void validate(const std::string& section, const std::string& kind) const override;
 };
 
@@ -71,7 +63,7 @@ struct BoostConfig : RegressorParamsBase<BoostConfig> {
   /// policy only takes the argmax within a state. Needs the rows' state groups (xgboost_boosted only).
   std::string objective = "squared_error";
   int pairs_per_row = 8;  ///< pairwise: partners drawn per row and round, from the row's state
-  void visit(RegressorParamVisitor& v) override;
+  void visit(ParamVisitor& v) override;
   void validate(const std::string& section, const std::string& kind) const override;
 };
 

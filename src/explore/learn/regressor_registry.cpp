@@ -27,7 +27,7 @@ std::unique_ptr<RegressorParams> boost_params() { return std::make_unique<BoostC
 
 }  // namespace
 
-void ForestConfig::visit(RegressorParamVisitor& v) {
+void ForestConfig::visit(ParamVisitor& v) {
   v("trees", trees);
   v("min_samples_per_leaf", min_samples_per_leaf);
   v("feature_fraction", feature_fraction);

@@ -453,7 +453,7 @@ void check_xgboost_model(const nlohmann::json& doc, const std::string& origin) {
 
 }  // namespace
 
-void BoostConfig::visit(RegressorParamVisitor& v) {
+void BoostConfig::visit(ParamVisitor& v) {
   v("rounds", rounds);
   v("learning_rate", learning_rate);
   v("max_depth", max_depth);

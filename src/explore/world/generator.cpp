@@ -121,8 +121,12 @@ class KeyFinder : public ParamVisitor {
   void operator()(const char* key, int& value) override {
     if (key_ == key) as_int = &value;
   }
+  void operator()(const char* key, std::string&) override {
+    if (key_ == key) text = true;
+  }
   double* as_double = nullptr;
   int* as_int = nullptr;
+  bool text = false;  ///< the key is a text parameter, which set() and get() (numbers) cannot reach
 
  private:
   const std::string& key_;
@@ -132,6 +136,7 @@ class KeyLister : public ParamVisitor {
  public:
   void operator()(const char* key, double&) override { keys.emplace_back(key); }
   void operator()(const char* key, int&) override { keys.emplace_back(key); }
+  void operator()(const char* key, std::string&) override { keys.emplace_back(key); }
   std::vector<std::string> keys;
 };
 
@@ -147,7 +152,7 @@ void GeneratorConfig::set(const std::string& key, double value) {
     if (!(std::fabs(value) < 2e9) || value != std::floor(value)) throw InputError(field + ": must be a whole number");
     *f.as_int = static_cast<int>(value);
   } else {
-    throw InputError(field + ": unknown parameter of " + name());
+    throw InputError(field + (f.text ? ": is text, not a number" : ": unknown parameter of " + name()));
   }
 }
 
@@ -156,7 +161,8 @@ double GeneratorConfig::get(const std::string& key) const {
   const_cast<GeneratorParams&>(*params_).visit(f);  // visit only hands out references; nothing is written
   if (f.as_double) return *f.as_double;
   if (f.as_int) return *f.as_int;
-  throw InputError("world." + name() + "." + key + ": unknown parameter of " + name());
+  throw InputError("world." + name() + "." + key +
+                   (f.text ? ": is text, not a number" : ": unknown parameter of " + name()));
 }
 
 std::vector<std::string> GeneratorConfig::keys() const {

@@ -10,27 +10,19 @@
 #include <string>
 #include <vector>
 
+#include "explore/core/param_visitor.h"
 #include "explore/core/rng.h"
 #include "explore/grid.h"
 
 namespace explore {
-
-/// Walks a generator's parameters, each once with its config key under world.<generator>. (Config
-/// reading, the resolved config in results.json and GeneratorConfig::set/get are written against
-/// this, so a generator lists its parameters in one place.)
-class ParamVisitor {
- public:
-  virtual ~ParamVisitor() = default;
-  virtual void operator()(const char* key, double& value) = 0;
-  virtual void operator()(const char* key, int& value) = 0;
-};
 
 /// One generator's parameters and how it draws a world from them.
 class GeneratorParams {
  public:
   virtual ~GeneratorParams() = default;
   virtual std::unique_ptr<GeneratorParams> clone() const = 0;
-  /// Every parameter, once, in the order of the docs.
+  /// Every parameter, once, in the order of the docs, with its key under world.<generator>. (Config
+  /// reading, the resolved config in results.json and GeneratorConfig::set/get are written against it.)
   virtual void visit(ParamVisitor& visitor) = 0;
   /// Throws InputError naming the field (prefix e.g. "world.block_world."); `grid` is the world to draw.
   virtual void validate(const GridGeometry& grid, const std::string& prefix) const = 0;
