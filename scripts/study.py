@@ -9,7 +9,8 @@ EXPLORE_BIN (default ./build/explore) is the binary, THREADS (default 0: every c
 finished run is kept: a training whose training.json has every planned iteration, an evaluation with
 a results.json. An interrupted training continues (explore train --resume), an interrupted evaluation
 resumes from its eval_checkpoint. --dry-run prints the commands of the runs still to do and runs
-nothing. A malformed study is refused with one line naming the file and the key (exit 2).
+nothing. A malformed study is refused with one line naming the file and the key (exit 2); a run or a
+table script that fails stops the study with one line naming it (exit 1).
 Needs PyYAML (Debian's python3-yaml)."""
 import argparse
 import glob
@@ -43,7 +44,11 @@ FILTERS = {"first": lambda v: v.split(",")[0], "safe": lambda v: re.sub(r"[^A-Za
 
 
 class StudyError(Exception):
-    pass
+    """A malformed study (exit 2)."""
+
+
+class RunFailed(Exception):
+    """A run or a table script that failed (exit 1)."""
 
 
 def expand(value, values, where):
@@ -154,7 +159,7 @@ class Study:
             cmd = ["/usr/bin/time", "-v", "-o", time_record + ".tmp"] + cmd
         r = subprocess.run(cmd, cwd=ROOT)
         if r.returncode != 0:
-            raise StudyError(f"{self.path}: '{shown}' failed with exit status {r.returncode}")
+            raise RunFailed(f"{self.path}: '{shown}' failed with exit status {r.returncode}")
         if time_record:
             os.replace(os.path.join(ROOT, time_record + ".tmp"), os.path.join(ROOT, time_record))
 
@@ -328,7 +333,8 @@ class Study:
                 continue
             r = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)
             if r.returncode != 0:
-                raise StudyError(f"{where}: {t['script']} failed: {r.stderr.strip().splitlines()[-1:] or r.returncode}")
+                last = r.stderr.strip().splitlines()[-1:] or [f"exit status {r.returncode}"]
+                raise RunFailed(f"{where}: {t['script']} failed: {last[0]}")
             if to:
                 path = os.path.join(ROOT, to)
                 os.makedirs(os.path.dirname(path), exist_ok=True)
@@ -348,7 +354,7 @@ class Study:
             if not os.path.exists(os.path.join(ROOT, src)):
                 if c.get("optional", False):
                     continue
-                raise StudyError(f"{where}: {src} does not exist")
+                raise RunFailed(f"{where}: {src} does not exist")
             os.makedirs(os.path.dirname(os.path.join(ROOT, dst)), exist_ok=True)
             shutil.copyfile(os.path.join(ROOT, src), os.path.join(ROOT, dst))
 
@@ -376,6 +382,9 @@ def main():
     except StudyError as e:
         print(f"study: {e}", file=sys.stderr)
         return 2
+    except RunFailed as e:
+        print(f"study: {e}", file=sys.stderr)
+        return 1
     except subprocess.CalledProcessError as e:
         print(f"study: {' '.join(e.cmd)} failed with exit status {e.returncode}", file=sys.stderr)
         return 1

@@ -193,7 +193,7 @@ def test_grids_of_mappings_filters_commands_conditions_and_copies(tmp_path):
     study, env = make_study(tmp_path, FEATURES)
     r = run(study, env, "--var", "own=no")
     # Table two asks for two/x_2, which no run made: the table fails, naming its script.
-    assert r.returncode == 2 and "tables[0]" in r.stderr and "table.py failed" in r.stderr, r.stderr
+    assert r.returncode == 1 and "tables[0]" in r.stderr and "table.py failed: FileNotFoundError" in r.stderr, r.stderr
     out = tmp_path / "out"
     cmds = log(tmp_path)
     assert not any(c.startswith("train") for c in cmds), "when: no leaves the training out"
