@@ -92,6 +92,30 @@ for lib in libexplore libexplore_core libexplore_io libexplore_learn libexplore_
   abi_symbols=$((abi_symbols + $(grep -c '<elf-symbol ' "$baseline")))
 done
 
+# The public types' layouts: a probe library, built with debug information from the installed headers,
+# with one function per struct or class the headers define (its argument a pointer to it), so that
+# abidw records every public type's size and members (--headers-dir: the installed headers' types).
+# Against this MINOR's baseline a changed or removed type fails (a new member, a reordered one, another
+# size), a new type is fine. The baseline is written with the same commands once per MINOR:
+#   the probe below, then abidw ... > cmake/abi/layout-$suffix.abi
+probe=$tmp/layout_probe.cpp
+{
+  for h in "$prefix"/include/explore/*.h; do echo "#include <explore/$(basename "$h")>"; done
+  echo "namespace explore_layout {"
+  grep -hoE '^(struct|class) [A-Z][A-Za-z0-9]*( final)?( : [^{]*)? \{' "$prefix"/include/explore/*.h | awk '{print $2}' |
+    sort -u | while read -r type; do echo "void $type(const explore::$type*) {}"; done
+  echo "}"
+} > "$probe"
+types=$(grep -c '^void' "$probe")
+(cd "$tmp" && c++ -g -O0 -shared -fPIC -std=c++17 -I"$prefix/include" layout_probe.cpp -o layout_probe.so)  # a relative name: no temporary path in the record
+abidw --no-show-locs --no-corpus-path --no-comp-dir-path --headers-dir "$prefix/include/explore" "$tmp/layout_probe.so" > "$tmp/layout.abi"
+layout_baseline=$root/cmake/abi/layout-$suffix.abi
+[ -f "$layout_baseline" ] || { echo "no layout baseline $layout_baseline for this MINOR: write it (see this script)"; exit 1; }
+abidiff "$layout_baseline" "$tmp/layout.abi" > "$tmp/layout_diff.txt" || true
+if grep -qE '[1-9][0-9]* (Removed|Changed)' "$tmp/layout_diff.txt"; then
+  echo "a public type's layout changed against $layout_baseline (raise the MINOR, docs/API.md):"; cat "$tmp/layout_diff.txt"; exit 1
+fi
+
 pc=$(find "$prefix" -name explore.pc)
 export PKG_CONFIG_PATH=$(dirname "$pc")
 libdir=$(dirname "$(find "$prefix" -name 'libexplore.so')")
@@ -103,4 +127,4 @@ cmp "$tmp/cmake_run.txt" "$tmp/pc_run.txt" || { echo "the pkg-config build print
 c++ -O1 "$root/examples/planner_core_only.cpp" -o "$tmp/pc_core_example" $(pkg-config --cflags --libs explore-core)
 LD_LIBRARY_PATH=$libdir "$tmp/pc_core_example" > "$tmp/pc_core_run.txt"
 cmp "$tmp/core_run.txt" "$tmp/pc_core_run.txt" || { echo "the pkg-config build of the core example printed something else"; exit 1; }
-echo "test-install: both examples built against the installed package (CMake and pkg-config) and ran $steps and $core_steps steps, the core one loading explore::core only; the public ABI keeps $abi_symbols symbols over the 5 libraries"
+echo "test-install: both examples built against the installed package (CMake and pkg-config) and ran $steps and $core_steps steps, the core one loading explore::core only; the public ABI keeps $abi_symbols symbols over the 5 libraries and the layouts of $types public types"
