@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Trains the pretrained models shipped in models/ from their committed presets, evaluates each once on
 # its preset's **test** split (the model, every heuristic and random), and writes models/README.md
-# (scripts/models_table.py) with each model's config, command, commit and test score, then
+# (studies/tables/models_table.py) with each model's config, command, commit and test score, then
 # models/subset_scores.json (scripts/models-subset.sh: the score on a few of those test instances,
 # which the test suite checks exactly).
 #   scripts/train-models.sh [NAME...]   (default: every model below; OUT=out/models holds the runs)
@@ -51,6 +51,6 @@ for name in "${names[@]}"; do
     "$bin" eval --split test --config "$test_config" --out "$dir/test" --threads "$threads" --no-html "${sets[@]}"
   fi
 done
-python3 scripts/models_table.py "$out" "${order[@]}" > models/README.md
+python3 studies/tables/models_table.py "$out" "${order[@]}" > models/README.md
 OUT=$out EXPLORE_BIN=$bin scripts/models-subset.sh  # models/subset_scores.json, which the test suite reproduces
 echo "train-models: wrote models/README.md"

@@ -9,9 +9,8 @@ Usage: belief_travel_table.py OUT_DIR MODEL[,MODEL...] RUN... > docs/learning/be
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))  # the shared table helpers
-from lomo_table import FRONTIER, HEURISTICS  # noqa: E402 # the same baselines, in the same order
-from models_table import algorithm, load  # noqa: E402 # which learned algorithm a model is; JSON or a clear exit
+from lomo_table import FRONTIER, HEURISTICS  # the same baselines, in the same order
+from models_table import algorithm, load  # which learned algorithm a model is; JSON or a clear exit
 
 
 ARTEFACTS = ("wall_gap_probability", "wall_roughness_probability", "door_streaks_max", "window_probability")

@@ -7,12 +7,11 @@ import json
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))  # the shared table helpers
-from models_table import load  # noqa: E402
-from reproduction_table import t_quantile_975  # noqa: E402
+from models_table import load
+from reproduction_table import t_quantile_975
 
 BASELINE_RUN = "reweight_K64"  # hallucinating_oracle's defaults before the composite posterior
-from models_table import HEURISTICS  # noqa: E402 # the six heuristics: one copy, in models_table.py
+from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
 
 
 def paired_by_world(a, b, node_sets):

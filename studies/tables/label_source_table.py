@@ -8,9 +8,8 @@ import os
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))  # the shared table helpers
-from lomo_table import HEURISTICS  # noqa: E402
-from models_table import algorithm  # noqa: E402
+from lomo_table import HEURISTICS
+from models_table import algorithm
 
 
 def main():

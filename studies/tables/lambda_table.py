@@ -10,8 +10,7 @@ import os
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))  # the shared table helpers
-from models_table import HEURISTICS  # noqa: E402 (the six heuristics: one copy, in scripts/models_table.py)
+from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
 
 
 MARK = "# lambdas: each heuristic's λ, chosen on dev by studies/tune-lambda.yaml"

@@ -12,11 +12,10 @@ import sys
 
 COMMAND = os.environ.get("STUDY_COMMAND", "scripts/study.py studies/leave-one-map-out.yaml")
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))  # the shared table helpers
-from models_table import algorithm, load  # noqa: E402 (which learned algorithm a model is; JSON or a clear exit)
-from reproduction_table import paired  # noqa: E402 (mean of a − b with its 95% Student-t interval over instances)
+from models_table import algorithm, load  # which learned algorithm a model is; JSON or a clear exit
+from reproduction_table import paired  # mean of a − b with its 95% Student-t interval over instances
 
-from models_table import HEURISTICS  # noqa: E402 (the six heuristics: one copy, in scripts/models_table.py)
+from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
 FRONTIER = ["frontier_nearest", "frontier_cost"]  # the frontier exploration that ROS users run
 
 

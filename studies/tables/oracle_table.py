@@ -7,8 +7,7 @@ Each table names the commit its runs were made at (DIR/../commit, written by scr
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))  # the shared table helpers
-from models_table import algorithm, load  # noqa: E402 (which learned algorithm a model is; JSON or a clear exit)
+from models_table import algorithm, load  # which learned algorithm a model is; JSON or a clear exit
 
 COMMAND = os.environ.get("STUDY_COMMAND", "scripts/study.py studies/oracle-study.yaml")
 

@@ -10,8 +10,7 @@ import os
 import statistics
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))  # the shared table helpers
-from models_table import HEURISTICS  # noqa: E402 (the six heuristics: one copy, in scripts/models_table.py)
+from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
 # Two-sided 95% Student-t quantiles by degrees of freedom (1..30); beyond that, the normal one.
 T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
         2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,

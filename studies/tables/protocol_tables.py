@@ -8,8 +8,7 @@ import sys
 
 COMMAND = os.environ.get("STUDY_COMMAND", "scripts/study.py studies/transfer2d.yaml")
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))  # the shared table helpers
-from models_table import HEURISTICS  # noqa: E402 (the six heuristics: one copy, in scripts/models_table.py)
+from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
 DATASETS = ["periphery_blocks", "parallel_lines", "poisson_disks", "block_world"]
 
 

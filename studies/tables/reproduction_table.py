@@ -7,10 +7,9 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))  # the shared table helpers
-from models_table import algorithm as describe_learned  # noqa: E402 (one wording for every table)
+from models_table import algorithm as describe_learned  # one wording for every table
 
-from models_table import HEURISTICS  # noqa: E402 (the six heuristics: one copy, in scripts/models_table.py)
+from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
 ORDER = HEURISTICS + ["random", "greedy", "hallucinating_oracle", "oracle", "explore"]
 
 

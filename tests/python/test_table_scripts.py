@@ -221,7 +221,7 @@ def test_the_tables_heuristics_are_the_registrys():
         pytest.skip("EXPLORE_BINARY is not set (ctest sets it)")
     listed = subprocess.run([binary, "policies", "--kind", "heuristic", "--comma"], capture_output=True, text=True,
                             check=True).stdout.strip().split(",")
-    sys.path.insert(0, SCRIPTS)
+    sys.path.insert(0, TABLES)
     from models_table import HEURISTICS as tables
     assert tables == listed == HEURISTICS
 

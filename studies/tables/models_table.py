@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""models/README.md from the runs of scripts/train-models.sh (standard library only): per shipped model,
+"""models/README.md from the runs of scripts/train-models.sh (and the helpers every table script here
+imports: HEURISTICS, algorithm, load) (standard library only): per shipped model,
 its training config and command, the commit it was trained at, training time and peak memory, file
 size, and its score on its preset's test split next to random and the best heuristic (paired
 difference with its 95% CI, clustered by world where the test set has several).
