@@ -8,7 +8,7 @@
 # threads. It also checks that truth travel gives the same results.json from every binary.
 #   scripts/belief-travel-speed.sh ROUNDS LABEL=BINARY LABEL=BINARY [...]
 # Writes OUT (default out/belief-travel-speed)/records.jsonl (one line per evaluation: binary, travel,
-# round, wall seconds) and docs/perf/belief_travel_speed.md (scripts/belief_travel_speed_table.py).
+# round, wall seconds) and docs/perf/belief_travel_speed.md (studies/tables/belief_travel_speed_table.py).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [[ $# -lt 3 || ${1:-} == -h || ${1:-} == --help ]]; then
@@ -44,5 +44,5 @@ for round in $(seq "$rounds"); do
     done
   done
 done
-python3 scripts/belief_travel_speed_table.py "$out" "$map" "${NODE_SETS:-5}" "${labels[@]}" > docs/perf/belief_travel_speed.md
+python3 studies/tables/belief_travel_speed_table.py "$out" "$map" "${NODE_SETS:-5}" "${labels[@]}" > docs/perf/belief_travel_speed.md
 echo "belief-travel-speed: wrote docs/perf/belief_travel_speed.md"

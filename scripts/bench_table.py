@@ -18,11 +18,12 @@ one row per record: the walk's and the stream's median steps per second (counter
 steps_per_s_at_13B) and how many times faster the stream is.
 
 A script table is what a committed table script prints from a committed file:
-    <!-- bench-script script="scripts/NAME.py" args="docs/perf/FILE.jsonl" -->
+    <!-- bench-script script="studies/tables/NAME.py" args="docs/perf/FILE.jsonl" -->
     ...
     <!-- /bench-script -->
-`--update` runs the script (a Python file directly under scripts/, with this interpreter, from the current
-directory, args split on spaces) and puts what it prints between the markers."""
+`--update` runs the script (a Python file directly under studies/tables/, where every table script is,
+with this interpreter, from the current directory, args split on spaces) and puts what it prints
+between the markers."""
 import json
 import re
 import statistics
@@ -108,8 +109,8 @@ def ratio_table(paths, walk, stream):
 
 
 def script_table(script, args):
-    if not re.fullmatch(r"scripts/[\w.-]+\.py", script):
-        sys.exit(f"bench_table: {script}: a script table names a Python file directly under scripts/")
+    if not re.fullmatch(r"studies/tables/[\w.-]+\.py", script):
+        sys.exit(f"bench_table: {script}: a script table names a Python file directly under studies/tables/")
     run = subprocess.run([sys.executable, script, *args.split()], capture_output=True, text=True)
     if run.returncode != 0:
         sys.exit(f"bench_table: {script} {args}: failed ({run.stderr.strip()})")

@@ -4,7 +4,7 @@
 #   scripts/profile.sh callgrind 2d|3d  exact instruction counts of a smaller run (valgrind callgrind)
 # The paper-scale presets are configs/paper2d_periphery_blocks.yaml and configs/paper3d_office_desk.yaml;
 # the runs here keep their world, sensor, T, B and |A| and shorten N (and, under callgrind, the number of
-# instances and points) so that they finish in minutes. Prints a Markdown table (scripts/profile_table.py);
+# instances and points) so that they finish in minutes. Prints a Markdown table (studies/tables/profile_table.py);
 # the raw profiles stay in .cache/profile/. The tables are not kept; docs/PERFORMANCE.md ("End-to-end
 # profile of training") says what they showed.
 set -euo pipefail
@@ -40,4 +40,4 @@ case $tool in
     grep -m1 -E "^[ ]*[0-9,]+ .*PROGRAM TOTALS" "$out/report.txt" >&2 || true ;;
   *) echo "profile: tool must be perf or callgrind, not '$tool'" >&2; exit 2 ;;
 esac
-scripts/profile_table.py "$out/report.txt" 12
+python3 studies/tables/profile_table.py "$out/report.txt" 12

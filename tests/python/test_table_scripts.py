@@ -228,19 +228,19 @@ def test_the_tables_heuristics_are_the_registrys():
 
 def test_bench_table_pastes_a_committed_scripts_table_and_refuses_other_scripts(tmp_path):
     page = tmp_path / "page.md"
-    block = ('<!-- bench-script script="scripts/python_env_table.py" args="docs/perf/python_env.jsonl" -->\n'
+    block = ('<!-- bench-script script="studies/tables/python_env_table.py" args="docs/perf/python_env.jsonl" -->\n'
              "stale\n<!-- /bench-script -->\n")
     page.write_text("# Page\n\n" + block)
     run(os.path.join(SCRIPTS, "bench_table.py"), "--update", str(page))
     once = page.read_text()
-    expected = run(os.path.join(SCRIPTS, "python_env_table.py"), "docs/perf/python_env.jsonl").rstrip("\n")
+    expected = run(os.path.join(TABLES, "python_env_table.py"), "docs/perf/python_env.jsonl").rstrip("\n")
     assert "stale" not in once and expected in once and once.endswith("<!-- /bench-script -->\n")
     run(os.path.join(SCRIPTS, "bench_table.py"), "--update", str(page))
     assert page.read_text() == once  # a second update changes nothing
-    page.write_text(block.replace("scripts/python_env_table.py", "/tmp/elsewhere.py"))
+    page.write_text(block.replace("studies/tables/python_env_table.py", "/tmp/elsewhere.py"))
     r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "bench_table.py"), "--update", str(page)],
                        capture_output=True, text=True, cwd=SOURCE)
-    assert r.returncode != 0 and "directly under scripts/" in (r.stderr + r.stdout)
+    assert r.returncode != 0 and "directly under studies/tables/" in (r.stderr + r.stdout)
 
 
 def test_ablation_table_compares_with_the_best_baseline_frontier_included_and_names_its_commit(tmp_path):

@@ -9,8 +9,7 @@ import statistics
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "studies", "tables"))
-from models_table import load  # noqa: E402 (JSON or a clear exit)
+from models_table import load  # JSON or a clear exit
 
 
 def main():
