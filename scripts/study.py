@@ -27,14 +27,15 @@ import yaml
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 # `lists`: named lists the study's grids share, as YAML anchors (lists: {presets: &presets [...]}).
 STUDY_KEYS = {"about", "out", "vars", "lists", "runs", "tables", "copies"}
-RUN_KINDS = ("train", "eval", "oracle_gap", "pick_iteration", "command")
-RUN_KEYS = {"name", "for", "needs", "when", "out", "reuse", "timed", "done", *RUN_KINDS}
+RUN_KINDS = ("train", "eval", "oracle_gap", "pick_iteration", "command", "copy")
+RUN_KEYS = {"name", "for", "needs", "when", "out", "reuse", "timed", "done", "fresh", *RUN_KINDS}
 KIND_KEYS = {
     "train": {"config", "set"},
-    "eval": {"config", "set", "policies", "split", "html", "episodes"},
+    "eval": {"config", "set", "policies", "split", "html", "episodes", "test_log"},
     "oracle_gap": {"config", "set"},
     "pick_iteration": {"from", "window"},
     "command": {"argv", "creates"},
+    "copy": {"from", "to"},
 }
 TABLE_KEYS = {"script", "args", "to", "for", "each"}
 COPY_KEYS = {"from", "to", "for", "optional"}
@@ -180,10 +181,10 @@ class Study:
             for combo in itertools.product(*[v for _, v in axes]):
                 yield where, self.combination(axes, combo), entry, kinds[0]
 
-    def combination(self, axes, combo):
-        """The study's values with one combination of a grid set; an element that is a mapping sets
-        several variables at once (for: {cell: [{t: 12, b: 12}, ...]})."""
-        values = dict(self.values)
+    def combination(self, axes, combo, base=None):
+        """The study's values (or `base`) with one combination of a grid set; an element that is a
+        mapping sets several variables at once (for: {cell: [{t: 12, b: 12}, ...]})."""
+        values = dict(self.values if base is None else base)
         for (k, _), c in zip(axes, combo):  # a mapping's values may name the study's variables
             values.update({str(n): expand(str(x), values, f"{self.path}: for.{k}") for n, x in c.items()}
                           if isinstance(c, dict) else {k: str(c)})
@@ -202,8 +203,13 @@ class Study:
             # `when`: a variable's value; the run is left out where it is empty, "no" or "false".
             if "when" in entry and expand(str(entry["when"]), values, where + ".when").strip().lower() in ("", "no", "false"):
                 continue
+            # `fresh`: made again every time, its folder removed first (also when it is skipped below, so
+            # that no older result stands in for it), as a check of the current models is.
+            if entry.get("fresh", False) and not self.dry_run:
+                shutil.rmtree(os.path.join(ROOT, out), ignore_errors=True)
             needs = expand(entry.get("needs") or [], values, where + ".needs")
-            missing = [n for n in ([needs] if isinstance(needs, str) else needs) if not os.path.exists(os.path.join(ROOT, n))]
+            needs = [n for n in ([needs] if isinstance(needs, str) else needs) if n]  # an empty one: nothing needed
+            missing = [n for n in needs if not os.path.exists(os.path.join(ROOT, n))]
             if missing:
                 print(f"study: {name} skipped: {missing[0]} is absent", file=sys.stderr)
                 continue
@@ -213,6 +219,12 @@ class Study:
         if "config" not in spec:
             raise StudyError(f"{where}: the key 'config' is missing")
         sets = spec.get("set") or {}
+        if isinstance(sets, str):  # words KEY=VALUE, in order (a variable that holds a run's overrides)
+            words = sets.split()
+            for w in words:
+                if "=" not in w:
+                    raise StudyError(f"{where}.set: '{w}' is not KEY=VALUE")
+            return [x for w in words for x in ("--set", w)]
         check_keys(sets, set(sets), where + ".set")
         # A value that is empty once expanded is left out: a variable that is unset by default.
         return [x for k, v in sets.items() if v != "" for x in ("--set", f"{k}={set_value(v)}")]
@@ -227,6 +239,22 @@ class Study:
                 shutil.copytree(os.path.join(ROOT, reuse), full)
         timed = expand(entry.get("timed"), values, where + ".timed")
         fresh = [self.bin, "train", "--config", spec["config"], "--out", out, "--threads", self.threads] + sets
+        if isinstance(timed, dict):  # a shipped model's records: {time, commit, command} (models/README.md)
+            check_keys(timed, {"time", "commit", "command"}, where + ".timed")
+            if self.training_finished(full):
+                return
+            if os.path.exists(os.path.join(full, "config.json")):  # resumed: its time record stays unwritten
+                self.execute([self.bin, "train", "--resume", out, "--threads", self.threads])
+                return
+            if not self.dry_run:
+                for key, text in (("commit", values["commit"]),
+                                  ("command", " ".join(["explore", "train", "--config", spec["config"]] + sets))):
+                    if key in timed:
+                        os.makedirs(os.path.dirname(os.path.join(ROOT, timed[key])), exist_ok=True)
+                        with open(os.path.join(ROOT, timed[key]), "w") as f:
+                            f.write(text + "\n")
+            self.execute(fresh, time_record=timed.get("time"))
+            return
         if timed:  # one uninterrupted run, timed whole: finished once its time record is there
             if os.path.exists(os.path.join(ROOT, timed)):
                 return
@@ -238,16 +266,35 @@ class Study:
                     f.write(values["commit"] + "\n")
             self.execute(fresh, time_record=timed)
             return
-        progress = os.path.join(full, "training.json")
-        if os.path.exists(progress) and os.path.exists(os.path.join(full, "model.bin")):
-            with open(progress) as f:
-                j = json.load(f)
-            if j.get("iterations_done") == j.get("iterations_planned"):
-                return
+        if self.training_finished(full):
+            return
         if os.path.exists(os.path.join(full, "config.json")):
             self.execute([self.bin, "train", "--resume", out, "--threads", self.threads])
         else:
             self.execute(fresh)
+
+    @staticmethod
+    def training_finished(full):
+        """A training with a model.bin and every planned iteration done (training.json)."""
+        progress = os.path.join(full, "training.json")
+        if not (os.path.exists(progress) and os.path.exists(os.path.join(full, "model.bin"))):
+            return False
+        with open(progress) as f:
+            j = json.load(f)
+        return j.get("iterations_done") == j.get("iterations_planned")
+
+    def run_copy(self, where, name, out, spec, entry, values):
+        """A file copied (a trained model into models/), every time the study runs."""
+        src, dst = spec.get("from"), spec.get("to")
+        if not src or not dst:
+            raise StudyError(f"{where}.copy: needs from and to")
+        print(f"study: copy {src} {dst}")
+        if self.dry_run:
+            return
+        if not os.path.exists(os.path.join(ROOT, src)):
+            raise RunFailed(f"{where}: {src} does not exist")
+        os.makedirs(os.path.dirname(os.path.join(ROOT, dst)) or ROOT, exist_ok=True)
+        shutil.copyfile(os.path.join(ROOT, src), os.path.join(ROOT, dst))
 
     def run_eval(self, where, name, out, spec, entry, values):
         sets = self.common(spec, where)
@@ -258,7 +305,7 @@ class Study:
         self.done_evals.append(name)
         # `done`: the file whose presence means finished (default results.json; report.md, written last,
         # for a test look that must leave its report)
-        if os.path.exists(os.path.join(ROOT, out, expand(entry.get("done", "results.json"), values, where))):
+        if not entry.get("fresh", False) and os.path.exists(os.path.join(ROOT, out, expand(entry.get("done", "results.json"), values, where))):
             return
         cmd = [self.bin, "eval", "--config", spec["config"], "--out", out, "--threads", self.threads]
         if "split" in spec:
@@ -267,6 +314,8 @@ class Study:
             cmd.append("--no-html")
         if spec.get("episodes", False):
             cmd.append("--episodes")
+        if spec.get("test_log"):
+            cmd += ["--test-log", str(spec["test_log"])]
         self.execute(cmd + sets)
 
     def run_command(self, where, name, out, spec, entry, values):
@@ -321,8 +370,9 @@ class Study:
                     args += self.done_evals
                 elif a.startswith("*"):
                     args += expand(a[1:], values, where).split()
-                elif each and any("{" + k + "}" in a for k, _ in each):  # once per combination of `each`
-                    args += [expand(a, {**values, **dict(zip([k for k, _ in each], map(str, c)))}, where)
+                elif each and any("{" + k + "}" in a or isinstance(v[0] if v else None, dict) for k, v in each):
+                    # once per combination of `each` (a mapping element sets several variables)
+                    args += [expand(a, self.combination(each, c, values), where)
                              for c in itertools.product(*[v for _, v in each])]
                 else:
                     args.append(expand(a, values, where))

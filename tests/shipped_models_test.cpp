@@ -1,4 +1,4 @@
-// The pretrained models of models/ (models/README.md, scripts/train-models.sh): every one loads with
+// The pretrained models of models/ (models/README.md, studies/ship-models.yaml): every one loads with
 // this build, beats random on a small instance of its own preset (dev split), and reproduces exactly
 // its recorded score on a few of the test instances of its README score (models/subset_scores.json).
 #include <gtest/gtest.h>
@@ -47,7 +47,7 @@ TEST_P(ShippedModels, LoadsAndBeatsRandomOnASmallInstance) {
   const ShippedModel& m = GetParam();
   const std::string source = EXPLORE_SOURCE_DIR;
   const std::string model = source + "/models/" + m.name + ".bin";
-  ASSERT_TRUE(std::filesystem::exists(model)) << model << " is not shipped (scripts/train-models.sh makes it)";
+  ASSERT_TRUE(std::filesystem::exists(model)) << model << " is not shipped (scripts/study.py studies/ship-models.yaml makes it)";
   EXPECT_NO_THROW(QModel::load(model));
   EvaluationOptions options;
   options.config_path = source + "/" + m.config;
@@ -62,13 +62,13 @@ TEST_P(ShippedModels, LoadsAndBeatsRandomOnASmallInstance) {
 }
 
 // Each model on a few of the test instances of its models/README.md score: the scores that
-// scripts/models-subset.sh recorded in models/subset_scores.json, reproduced exactly by this build (the
+// studies/ship-models.yaml recorded in models/subset_scores.json, reproduced exactly by this build (the
 // same instances, no output directory, so no test look is logged).
 TEST_P(ShippedModels, ReproducesItsTestSubsetScore) {
   const ShippedModel& m = GetParam();
   const std::string source = EXPLORE_SOURCE_DIR;
   std::ifstream in(source + "/models/subset_scores.json");
-  ASSERT_TRUE(in) << "models/subset_scores.json is missing (scripts/models-subset.sh writes it)";
+  ASSERT_TRUE(in) << "models/subset_scores.json is missing (scripts/study.py studies/ship-models.yaml writes it)";
   const nlohmann::json scores = nlohmann::json::parse(in);
   ASSERT_TRUE(scores["models"].contains(m.name)) << m.name << " has no recorded subset score";
   const auto& want = scores["models"][m.name];

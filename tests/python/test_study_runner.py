@@ -212,3 +212,43 @@ def test_grids_of_mappings_filters_commands_conditions_and_copies(tmp_path):
     assert (tmp_path / "first.json").read_text() == (out / "one" / "x_1" / "results.json").read_text()
     assert not (tmp_path / "never.png").exists()
     assert "two/x_2 made by hand" in (tmp_path / "table_two.md").read_text()
+
+
+SHIP = """
+out: TMP/out
+vars:
+  subset: 2
+runs:
+  - name: m/train
+    timed: {time: "{out}/m/time.txt", commit: "{out}/m/commit", command: "{out}/m/command"}
+    train: {config: c.yaml, set: "train.rollout=learner"}
+  - name: m/ship
+    copy: {from: "{out}/m/train/model.bin", to: "TMP/shipped/m.bin"}
+  - name: subset/m
+    fresh: true
+    needs: ["TMP/shipped/m.bin", ""]
+    eval: {config: c.yaml, split: test, set: "eval.worlds=1 eval.node_sets={subset}", test_log: "{out}/looks.jsonl",
+           policies: "explore:TMP/shipped/m.bin"}
+"""
+
+
+def test_a_shipping_study_records_its_training_copies_the_model_and_checks_it_afresh(tmp_path):
+    study, env = make_study(tmp_path, SHIP)
+    r = run(study, env)
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "out"
+    assert log(tmp_path) == [
+        f"train --config c.yaml --out {out}/m/train --threads 1 --set train.rollout=learner",
+        f"eval --config c.yaml --out {out}/subset/m --threads 1 --split test --no-html --test-log {out}/looks.jsonl "
+        f"--set eval.worlds=1 --set eval.node_sets=2 --set policies=[explore:{tmp_path}/shipped/m.bin]",
+    ]
+    assert (out / "m" / "commit").read_text() == "fake123\n"
+    assert (out / "m" / "command").read_text() == "explore train --config c.yaml --set train.rollout=learner\n"
+    assert "Elapsed (wall clock) time" in (out / "m" / "time.txt").read_text()  # /usr/bin/time -v's record
+    assert (tmp_path / "shipped" / "m.bin").read_text() == "final"
+    # Again: the training is kept, the model copied again, the check made afresh.
+    (out / "subset" / "m" / "stale.txt").write_text("x")
+    r = run(study, env)
+    assert r.returncode == 0, r.stderr
+    assert len(log(tmp_path)) == 3 and log(tmp_path)[2].startswith("eval ")
+    assert not (out / "subset" / "m" / "stale.txt").exists()
