@@ -422,7 +422,7 @@ TEST(HallucinatingOracle, CompositeWorks3DAndItsSamplesAgreeWithTheDepthImages) 
 }
 
 TEST_P(EveryPosterior, EvaluationIsTheSameOnOneAndTwoThreads) {
-  auto run = [this](int threads, int inner) {
+  auto run = [](int threads, int inner) {  // GetParam() is static: nothing to capture
     ConfigTree t = ConfigTree::from_string(R"(seed: 5
 budget: 300
 horizon: 5

@@ -47,7 +47,8 @@ TEST_P(ShippedModels, LoadsAndBeatsRandomOnASmallInstance) {
   const ShippedModel& m = GetParam();
   const std::string source = EXPLORE_SOURCE_DIR;
   const std::string model = source + "/models/" + m.name + ".bin";
-  ASSERT_TRUE(std::filesystem::exists(model)) << model << " is not shipped (scripts/study.py studies/ship-models.yaml makes it)";
+  ASSERT_TRUE(std::filesystem::exists(model))
+      << model << " is not shipped (scripts/study.py studies/ship-models.yaml makes it)";
   EXPECT_NO_THROW(QModel::load(model));
   EvaluationOptions options;
   options.config_path = source + "/" + m.config;
