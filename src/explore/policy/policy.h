@@ -76,7 +76,7 @@ struct PolicySettings {
   /// docs/CONFIG.md) lets the gain dominate and breaks near-ties toward closer nodes; λ = 1 would weigh a candidate's
   /// share of the total gain and its share of the total travel distance equally.
   double lambda = 0.1;
-  /// `lambdas`: a heuristic's own λ by policy name, chosen per preset on dev (scripts/tune-lambda.sh,
+  /// `lambdas`: a heuristic's own λ by policy name, chosen per preset on dev (studies/tune-lambda.yaml,
   /// docs/baselines/); a heuristic without an entry uses `lambda`.
   std::map<std::string, double> heuristic_lambda;
   double lambda_for(const std::string& heuristic) const {
