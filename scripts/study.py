@@ -34,7 +34,7 @@ KIND_KEYS = {
     "eval": {"config", "set", "policies", "split", "html", "episodes", "test_log"},
     "oracle_gap": {"config", "set"},
     "pick_iteration": {"from", "window"},
-    "command": {"argv", "creates"},
+    "command": {"argv", "creates", "env", "stdout"},
     "copy": {"from", "to"},
 }
 TABLE_KEYS = {"script", "args", "to", "for", "each"}
@@ -128,6 +128,7 @@ class Study:
                 raise StudyError(f"{path}: vars: '{k}' is not a variable name (a-z, 0-9, _)")
             self.values[k] = expand(given.get(k, str(v)), self.values, f"{path}: vars.{k}")
         self.done_evals = []
+        self.stdout_files = set()  # the files command runs' output went to in this invocation
 
     def heuristics(self):
         """The registry's heuristics, comma-separated (explore policies --kind heuristic --comma)."""
@@ -151,16 +152,30 @@ class Study:
         with open(path) as f:
             return f.read().strip()
 
-    def execute(self, cmd, time_record=None):
+    def execute(self, cmd, time_record=None, env=None, stdout=None):
+        """Runs cmd from the root; `env`: variables added; `stdout`: (path, lines regex, last only) keeps the
+        lines of its output that match (all, or the last one) in a file, made afresh by the first run of
+        this invocation that writes it and appended to by the others."""
         shown = " ".join(cmd)
         print(f"study: {shown}", flush=True)
         if self.dry_run:
             return
         if time_record:
             cmd = ["/usr/bin/time", "-v", "-o", time_record + ".tmp"] + cmd
-        r = subprocess.run(cmd, cwd=ROOT)
+        r = subprocess.run(cmd, cwd=ROOT, env=dict(os.environ, **(env or {})),
+                           stdout=subprocess.PIPE if stdout else None, text=True)
         if r.returncode != 0:
             raise RunFailed(f"{self.path}: '{shown}' failed with exit status {r.returncode}")
+        if stdout:
+            path, pattern, last = stdout
+            lines = [line for line in r.stdout.splitlines() if re.search(pattern, line)]
+            if last:
+                lines = lines[-1:]
+            os.makedirs(os.path.dirname(os.path.join(ROOT, path)) or ROOT, exist_ok=True)
+            with open(os.path.join(ROOT, path), "a" if path in self.stdout_files else "w") as f:
+                f.writelines(line + "\n" for line in lines)
+            self.stdout_files.add(path)
+            print("".join(line + "\n" for line in lines), end="")
         if time_record:
             os.replace(os.path.join(ROOT, time_record + ".tmp"), os.path.join(ROOT, time_record))
 
@@ -331,7 +346,15 @@ class Study:
         argv = [str(a) for a in spec["argv"]]
         if argv[0] == "python3":
             argv[0] = sys.executable
-        self.execute(argv)
+        env = spec.get("env") or {}
+        check_keys(env, set(env), where + ".command.env")
+        out = spec.get("stdout")
+        if out is not None:  # {to, lines (a regular expression, default every line), last}
+            check_keys(out, {"to", "lines", "last"}, where + ".command.stdout")
+            if not out.get("to"):
+                raise StudyError(f"{where}.command.stdout: needs to")
+            out = (out["to"], out.get("lines", ""), bool(out.get("last", False)))
+        self.execute(argv, env={k: str(v) for k, v in env.items()}, stdout=out)
 
     def run_oracle_gap(self, where, name, out, spec, entry, values):
         """explore oracle-gap (the oracle against the exact optimum), finished once oracle_gap.json is there."""

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The table of docs/PERFORMANCE.md, "The Python Env", from docs/perf/python_env.jsonl (written by
-scripts/bench-python-env.sh). Usage: python_env_table.py [JSONL]"""
+studies/bench-python-env.yaml). Usage: python_env_table.py [JSONL]"""
 import json
 import sys
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The table of docs/PERFORMANCE.md, "ROS: map to goal", from docs/perf/ros_map_to_goal.jsonl (written by
-scripts/bench-ros.sh). Usage: ros_bench_table.py [JSONL]"""
+studies/bench-ros.yaml). Usage: ros_bench_table.py [JSONL]"""
 import json
 import sys
 

@@ -252,3 +252,28 @@ def test_a_shipping_study_records_its_training_copies_the_model_and_checks_it_af
     assert r.returncode == 0, r.stderr
     assert len(log(tmp_path)) == 3 and log(tmp_path)[2].startswith("eval ")
     assert not (out / "subset" / "m" / "stale.txt").exists()
+
+
+TIMING = """
+out: TMP/out
+runs:
+  - name: "t_{k}"
+    for: {k: [1, 2]}
+    command:
+      argv: [python3, TMP/say.py, "{k}"]
+      env: {STUDY_TEST_WORD: hello}
+      stdout: {to: TMP/lines.jsonl, lines: '"k"', last: true}
+"""
+
+
+def test_a_timing_study_keeps_the_matching_lines_of_its_commands_in_a_file_made_afresh(tmp_path):
+    (tmp_path / "say.py").write_text(
+        "import json, os, sys\nprint('progress')\n"
+        "print(json.dumps({'k': int(sys.argv[1])}))\n"
+        "print(json.dumps({'k': int(sys.argv[1]) * 10, 'word': os.environ['STUDY_TEST_WORD']}))\nprint('done')\n")
+    (tmp_path / "lines.jsonl").write_text("from an earlier run\n")
+    study, env = make_study(tmp_path, TIMING)
+    for _ in range(2):  # run twice: the file is made afresh each time, then appended to
+        r = run(study, env)
+        assert r.returncode == 0, r.stderr
+        assert (tmp_path / "lines.jsonl").read_text() == '{"k": 10, "word": "hello"}\n{"k": 20, "word": "hello"}\n'
