@@ -30,7 +30,7 @@ runs:
   - name: "coarsen_{map}"
     for: {map: intel aces csail}
     needs: "{maps}/intel.pgm"
-    command: {argv: [python3, scripts/coarsen_map.py, "{maps}/{map}.pgm", "0.05", "2", "{out}/maps_0.1/{map}.yaml"],
+    command: {argv: [python3, studies/tools/coarsen_map.py, "{maps}/{map}.pgm", "0.05", "2", "{out}/maps_0.1/{map}.yaml"],
               creates: "{out}/maps_0.1/{map}.yaml"}
   - name: "{map}_0.1m"
     for: {map: intel aces csail}

@@ -52,7 +52,7 @@ def main():
              f"({', '.join(f'`{m}`' for m in models)}; configs/real2d_train.yaml), so each fold's map, and the two "
              "others, are unseen. Each fold is one map of ../shared/data/maps2d with its **test** node sets, "
              "geodesic travel and the problem of configs/real2d_maps.yaml; the folds named MAP_0.1m are the same "
-             "maps coarsened to 0.1 m per cell (scripts/coarsen_map.py) and read as ROS map_server maps with "
+             "maps coarsened to 0.1 m per cell (studies/tools/coarsen_map.py) and read as ROS map_server maps with "
              "their unknown areas; the folds named MAP_belief are the maps with travel planned on the robot's "
              "belief (`travel.known: belief`: unknown cells open, replanning at each wall met), the others "
              "with travel on the true floor plan. Differences are the model minus the policy, paired over the map's instances, "

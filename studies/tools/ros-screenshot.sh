@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The RViz picture of docs/ROS.md: the closed loop (explore_ros_sim + explore_ros) on the quickstart
 # world, drawn by RViz headless under Xvfb, saved as docs/ros/rviz_closed_loop.png. Needs xvfb, rviz and
-# imagemagick (apt install xvfb rviz imagemagick) and the ROS build. Usage: scripts/ros-screenshot.sh
+# imagemagick (apt install xvfb rviz imagemagick) and the ROS build. Usage: studies/tools/ros-screenshot.sh
+# (or scripts/study.py studies/ros-screenshot.yaml)
 set -euo pipefail
 launch= core= xvfb=
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 tmp=$(mktemp -d)
 port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOME=$tmp ROS_LOG_DIR=$tmp/log
