@@ -30,8 +30,8 @@ STUDY_KEYS = {"about", "out", "vars", "lists", "runs", "tables", "copies"}
 RUN_KINDS = ("train", "eval", "oracle_gap", "pick_iteration", "command", "copy")
 RUN_KEYS = {"name", "for", "needs", "when", "out", "reuse", "timed", "done", "fresh", *RUN_KINDS}
 KIND_KEYS = {
-    "train": {"config", "set"},
-    "eval": {"config", "set", "policies", "split", "html", "episodes", "test_log"},
+    "train": {"config", "set", "binary", "threads"},
+    "eval": {"config", "set", "policies", "split", "html", "episodes", "test_log", "binary", "threads"},
     "oracle_gap": {"config", "set"},
     "pick_iteration": {"from", "window"},
     "command": {"argv", "creates", "env", "stdout"},
@@ -232,7 +232,7 @@ class Study:
 
     def common(self, spec, where):
         if "config" not in spec:
-            raise StudyError(f"{where}: the key 'config' is missing")
+            raise StudyError(f"{where}: the key 'config' is missing (\"\" for every default)")
         sets = spec.get("set") or {}
         if isinstance(sets, str):  # words KEY=VALUE, in order (a variable that holds a run's overrides)
             words = sets.split()
@@ -253,13 +253,15 @@ class Study:
             if not self.dry_run:
                 shutil.copytree(os.path.join(ROOT, reuse), full)
         timed = expand(entry.get("timed"), values, where + ".timed")
-        fresh = [self.bin, "train", "--config", spec["config"], "--out", out, "--threads", self.threads] + sets
+        binary = spec.get("binary") or self.bin  # `binary`: another build for this run (an A/B timing)
+        threads = str(spec.get("threads") or self.threads)  # `threads`: this run's own (a timing study's)
+        fresh = [binary, "train"] + self.config_args(spec) + ["--out", out, "--threads", threads] + sets
         if isinstance(timed, dict):  # a shipped model's records: {time, commit, command} (models/README.md)
             check_keys(timed, {"time", "commit", "command"}, where + ".timed")
             if self.training_finished(full):
                 return
             if os.path.exists(os.path.join(full, "config.json")):  # resumed: its time record stays unwritten
-                self.execute([self.bin, "train", "--resume", out, "--threads", self.threads])
+                self.execute([binary, "train", "--resume", out, "--threads", threads])
                 return
             if not self.dry_run:
                 for key, text in (("commit", values["commit"]),
@@ -284,9 +286,14 @@ class Study:
         if self.training_finished(full):
             return
         if os.path.exists(os.path.join(full, "config.json")):
-            self.execute([self.bin, "train", "--resume", out, "--threads", self.threads])
+            self.execute([binary, "train", "--resume", out, "--threads", threads])
         else:
             self.execute(fresh)
+
+    @staticmethod
+    def config_args(spec):
+        """--config FILE, or nothing for config: "" (every default)."""
+        return ["--config", str(spec["config"])] if spec["config"] else []
 
     @staticmethod
     def training_finished(full):
@@ -322,7 +329,8 @@ class Study:
         # for a test look that must leave its report)
         if not entry.get("fresh", False) and os.path.exists(os.path.join(ROOT, out, expand(entry.get("done", "results.json"), values, where))):
             return
-        cmd = [self.bin, "eval", "--config", spec["config"], "--out", out, "--threads", self.threads]
+        cmd = [spec.get("binary") or self.bin, "eval"] + self.config_args(spec) + [
+            "--out", out, "--threads", str(spec.get("threads") or self.threads)]
         if "split" in spec:
             cmd += ["--split", str(spec["split"])]
         if not spec.get("html", False):
@@ -331,7 +339,11 @@ class Study:
             cmd.append("--episodes")
         if spec.get("test_log"):
             cmd += ["--test-log", str(spec["test_log"])]
-        self.execute(cmd + sets)
+        # `timed: PATH`: /usr/bin/time -v's record of the evaluation (a timing study, with fresh: true)
+        timed = expand(entry.get("timed"), values, where + ".timed")
+        if timed and not self.dry_run:
+            os.makedirs(os.path.dirname(os.path.join(ROOT, timed)) or ROOT, exist_ok=True)
+        self.execute(cmd + sets, time_record=timed or None)
 
     def run_command(self, where, name, out, spec, entry, values):
         """A program of the repository (a data fetcher, a map converter): argv[0] relative to the root,
@@ -408,7 +420,9 @@ class Study:
             if r.returncode != 0:
                 last = r.stderr.strip().splitlines()[-1:] or [f"exit status {r.returncode}"]
                 raise RunFailed(f"{where}: {t['script']} failed: {last[0]}")
-            if to:
+            if to == "-":  # printed, not kept
+                print(r.stdout, end="")
+            elif to:
                 path = os.path.join(ROOT, to)
                 os.makedirs(os.path.dirname(path), exist_ok=True)
                 with open(path + ".tmp", "w") as f:

@@ -277,3 +277,37 @@ def test_a_timing_study_keeps_the_matching_lines_of_its_commands_in_a_file_made_
         r = run(study, env)
         assert r.returncode == 0, r.stderr
         assert (tmp_path / "lines.jsonl").read_text() == '{"k": 10, "word": "hello"}\n{"k": 20, "word": "hello"}\n'
+
+
+AB = """
+out: TMP/out
+lists:
+  builds: &builds [{label: old, binary: TMP/explore_old}, {label: new, binary: TMP/explore}]
+runs:
+  - name: "{label}_{round}"
+    for: {round: [1, 2], b: *builds}
+    fresh: true
+    timed: "{out}/{label}_{round}.time"
+    eval: {config: "", binary: "{binary}", threads: 2, set: "horizon=5 budget=inf"}
+tables:
+  - {script: TMP/walls.py, args: ["{out}"], to: "-"}
+"""
+
+
+def test_an_ab_timing_alternates_builds_times_each_run_and_prints_its_table(tmp_path):
+    (tmp_path / "walls.py").write_text(
+        "import glob, os, sys\nfor f in sorted(glob.glob(os.path.join(sys.argv[1], '*.time'))):\n"
+        "    ok = 'Elapsed (wall clock) time' in open(f).read()\n    print(os.path.basename(f), ok)\n")
+    study, env = make_study(tmp_path, AB)
+    (tmp_path / "explore_old").write_text(FAKE)
+    (tmp_path / "explore_old").chmod(0o755)
+    r = run(study, env)
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "out"
+    # Both builds write the one log: the old one first in each round, every run made afresh.
+    assert log(tmp_path) == [f"eval --out {out}/{b}_{k} --threads 2 --no-html --set horizon=5 --set budget=inf"
+                             for k in (1, 2) for b in ("old", "new")]
+    for line in ("new_1.time True", "new_2.time True", "old_1.time True", "old_2.time True"):
+        assert line in r.stdout, r.stdout  # the table printed, not kept
+    r = run(study, env)
+    assert len(log(tmp_path)) == 8  # timings are made again every time
