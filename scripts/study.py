@@ -18,6 +18,7 @@ import itertools
 import json
 import os
 import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -41,7 +42,8 @@ TABLE_KEYS = {"script", "args", "to", "for", "each"}
 COPY_KEYS = {"from", "to", "for", "optional"}
 # {name}, with filters: |first (the part before the first comma), |safe (as a file name)
 NAME = re.compile(r"\{([a-z_][a-z0-9_]*)((?:\|[a-z]+)*)\}")
-FILTERS = {"first": lambda v: v.split(",")[0], "safe": lambda v: re.sub(r"[^A-Za-z0-9_-]", "_", v)}
+FILTERS = {"first": lambda v: v.split(",")[0], "safe": lambda v: re.sub(r"[^A-Za-z0-9_-]", "_", v),
+           "left": lambda v: v.split("=", 1)[0], "right": lambda v: v.split("=", 1)[-1]}  # of LABEL=PATH
 
 
 class StudyError(Exception):
@@ -112,7 +114,7 @@ class Study:
         self.threads = os.environ.get("THREADS", "0")
         rel = os.path.relpath(os.path.abspath(path), ROOT)
         self.command = (f"scripts/study.py {rel}" + (f" --out {out}" if out else "") +
-                        "".join(f" --var {o}" for o in overrides))
+                        "".join(f" --var {shlex.quote(o)}" for o in overrides))
         given = {}
         for o in overrides:
             k, eq, v = o.partition("=")
@@ -253,6 +255,9 @@ class Study:
             if not self.dry_run:
                 shutil.copytree(os.path.join(ROOT, reuse), full)
         timed = expand(entry.get("timed"), values, where + ".timed")
+        if entry.get("fresh", False) and isinstance(timed, str):  # a timing: made again, its record too
+            if not self.dry_run and os.path.exists(os.path.join(ROOT, timed)):
+                os.remove(os.path.join(ROOT, timed))
         binary = spec.get("binary") or self.bin  # `binary`: another build for this run (an A/B timing)
         threads = str(spec.get("threads") or self.threads)  # `threads`: this run's own (a timing study's)
         fresh = [binary, "train"] + self.config_args(spec) + ["--out", out, "--threads", threads] + sets
@@ -405,7 +410,8 @@ class Study:
                     args += self.done_evals
                 elif a.startswith("*"):
                     args += expand(a[1:], values, where).split()
-                elif each and any("{" + k + "}" in a or isinstance(v[0] if v else None, dict) for k, v in each):
+                elif each and any(re.search(r"\{" + k + r"(\|[a-z]+)*\}", a) or isinstance(v[0] if v else None, dict)
+                                  for k, v in each):
                     # once per combination of `each` (a mapping element sets several variables)
                     args += [expand(a, self.combination(each, c, values), where)
                              for c in itertools.product(*[v for _, v in each])]
