@@ -404,14 +404,15 @@ class Study:
             args = []
             each = [(k, v if isinstance(v, list) else expand(str(v), values, where).split())
                     for k, v in (t.get("each") or {}).items()]
+            # The variables `each` sets: an axis's name, or the keys of its mapping elements.
+            each_names = {str(n) for k, v in each for n in ({k} if not v or not isinstance(v[0], dict) else v[0])}
             for a in t.get("args") or []:  # "*{name}": its words, one argument each; *{evals}: the evaluations run
                 a = str(a)
                 if a == "*{evals}":
                     args += self.done_evals
                 elif a.startswith("*"):
                     args += expand(a[1:], values, where).split()
-                elif each and any(re.search(r"\{" + k + r"(\|[a-z]+)*\}", a) or isinstance(v[0] if v else None, dict)
-                                  for k, v in each):
+                elif each and any(re.search(r"\{" + n + r"(\|[a-z]+)*\}", a) for n in each_names):
                     # once per combination of `each` (a mapping element sets several variables)
                     args += [expand(a, self.combination(each, c, values), where)
                              for c in itertools.product(*[v for _, v in each])]
