@@ -191,12 +191,17 @@ class Study:
                 raise StudyError(f"{where}: needs exactly one of {', '.join(RUN_KINDS)}")
             if "name" not in entry:
                 raise StudyError(f"{where}: the key 'name' is missing")
-            grid = entry.get("for") or {}
-            check_keys(grid, set(grid), where + ".for")
-            # A list, or a string of words (a variable such as "{presets}", expanded first).
-            axes = [(k, v if isinstance(v, list) else expand(str(v), self.values, where).split()) for k, v in grid.items()]
+            axes = self.axes(entry.get("for"), self.values, where + ".for")
             for combo in itertools.product(*[v for _, v in axes]):
                 yield where, self.combination(axes, combo), entry, kinds[0]
+
+    @staticmethod
+    def axes(grid, values, where):
+        """A `for` or `each` grid as (variable, values) pairs: each a list, or a string of words (a
+        variable such as "{presets}", expanded first)."""
+        grid = grid or {}
+        check_keys(grid, set(grid), where)
+        return [(k, v if isinstance(v, list) else expand(str(v), values, where).split()) for k, v in grid.items()]
 
     def combination(self, axes, combo, base=None):
         """The study's values (or `base`) with one combination of a grid set; an element that is a
@@ -402,8 +407,7 @@ class Study:
             if "script" not in t:
                 raise StudyError(f"{where}: the key 'script' is missing")
             args = []
-            each = [(k, v if isinstance(v, list) else expand(str(v), values, where).split())
-                    for k, v in (t.get("each") or {}).items()]
+            each = self.axes(t.get("each"), values, where + ".each")
             # The variables `each` sets: an axis's name, or the keys of its mapping elements.
             each_names = {str(n) for k, v in each for n in ({k} if not v or not isinstance(v[0], dict) else v[0])}
             for a in t.get("args") or []:  # "*{name}": its words, one argument each; *{evals}: the evaluations run
@@ -456,8 +460,7 @@ class Study:
         """The entries of tables or copies, each once per combination of its `for` grid."""
         for i, entry in enumerate(self.doc.get(key) or []):
             check_keys(entry, allowed, f"{self.path}: {key}[{i}]")
-            axes = [(k, v if isinstance(v, list) else expand(str(v), self.values, f"{self.path}: {key}[{i}]").split())
-                    for k, v in (entry.get("for") or {}).items()]
+            axes = self.axes(entry.get("for"), self.values, f"{self.path}: {key}[{i}].for")
             for combo in itertools.product(*[v for _, v in axes]):
                 yield i, entry, self.combination(axes, combo)
 

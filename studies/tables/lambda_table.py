@@ -7,10 +7,9 @@ instead of the table; --write puts that block at the end of each CONFIG_FILE (co
 replacing the block an earlier run wrote there (it starts with the MARK comment line)."""
 import json
 import os
-import subprocess
 import sys
 
-from models_table import HEURISTICS  # the six heuristics: one copy, in models_table.py
+from models_table import HEURISTICS, head_commit  # the six heuristics: one copy, in models_table.py
 
 
 MARK = "# lambdas: each heuristic's λ, chosen on dev by studies/tune-lambda.yaml"
@@ -74,17 +73,6 @@ def emit_block(block, yaml, targets, mark, key):
     for t in targets:
         write_block(t, block, mark, key)
     return yaml or bool(targets)
-
-
-def head_commit():
-    """The binary's commit when scripts/study.py runs the table (STUDY_COMMIT), else the tree's."""
-    if os.environ.get("STUDY_COMMIT"):
-        return os.environ["STUDY_COMMIT"]
-    try:
-        return subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], capture_output=True, text=True,
-                              check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
 
 
 def main():

@@ -8,6 +8,7 @@ Usage: models_table.py OUT_DIR NAME... > models/README.md"""
 import json
 import os
 import re
+import subprocess
 import sys
 
 # The six Isler et al. heuristics, as `explore policies --kind heuristic` lists them (the registry; a test
@@ -17,6 +18,35 @@ HEURISTICS = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_si
 TRAIN = {"real2d": "configs/real2d_train.yaml", "real2d_learner_rollouts": "configs/real2d_train.yaml"}
 SHARED_MAPS = "configs/real2d_maps.yaml with --set travel.cost=geodesic --set travel.known=truth (the three shared SLAM maps)"
 TEST = {"real2d": SHARED_MAPS, "real2d_learner_rollouts": SHARED_MAPS}
+
+
+def head_commit():
+    """The binary's commit when scripts/study.py runs the table (STUDY_COMMIT), else the tree's HEAD."""
+    if os.environ.get("STUDY_COMMIT"):
+        return os.environ["STUDY_COMMIT"]
+    try:
+        return subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], capture_output=True, text=True,
+                              check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def time_record(path):
+    """(wall seconds, user CPU seconds, peak resident kB) from a /usr/bin/time -v record, each None where
+    the record lacks it; an exit naming the running script and the file when it cannot be read."""
+    try:
+        with open(path) as f:
+            text = f.read()
+    except OSError as e:
+        sys.exit(f"{os.path.basename(sys.argv[0])}: {path}: {e}")
+    wall = re.search(r"Elapsed \(wall clock\) time.*: ([\d:.]+)", text)
+    user = re.search(r"User time \(seconds\): ([\d.]+)", text)
+    peak = re.search(r"Maximum resident set size \(kbytes\): (\d+)", text)
+    seconds = None
+    if wall:
+        parts = [float(p) for p in wall.group(1).split(":")]
+        seconds = sum(p * 60 ** (len(parts) - 1 - k) for k, p in enumerate(parts))
+    return seconds, float(user.group(1)) if user else None, int(peak.group(1)) if peak else None
 
 
 def load(path):
@@ -67,13 +97,11 @@ def main():
         peak = "-"
         time_txt = os.path.join(d, "time.txt")
         if os.path.exists(time_txt):
-            m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", open(time_txt).read())
-            wall = re.search(r"Elapsed \(wall clock\) time.*: ([\d:.]+)", open(time_txt).read())
-            if m:
-                peak = f"{int(m.group(1)) / 1e6:.2f} GB"
-            if wall:
-                parts = [float(p) for p in wall.group(1).split(":")]
-                seconds = sum(p * 60 ** (len(parts) - 1 - k) for k, p in enumerate(parts))
+            wall, _, kb = time_record(time_txt)
+            if kb is not None:
+                peak = f"{kb / 1e6:.2f} GB"
+            if wall is not None:
+                seconds = wall
         size = os.path.getsize(os.path.join("models", f"{name}.bin")) if os.path.exists(os.path.join("models", f"{name}.bin")) else 0
         with open(os.path.join(d, "test", "results.json")) as f:
             r = json.load(f)

@@ -6,20 +6,13 @@ import os
 import re
 import sys
 
+from models_table import time_record
+
 FACTORS = [("map", "map size (cells per side, 1 m cells; world and budget scale with it)"),
            ("nodes", "nodes |A|"),
            ("rays", "laser rays"),
            ("horizon", "horizon T (budget unbounded so that it binds)"),
            ("stride", "3D: camera ray stride (office_desk, |A| = 50, T = 10; rays = 4800 at stride 8)")]
-
-
-def record(path):
-    text = open(path).read()
-    wall = re.search(r"Elapsed \(wall clock\) time.*: ([\d:.]+)", text).group(1)
-    parts = [float(p) for p in wall.split(":")]
-    seconds = sum(p * 60 ** (len(parts) - 1 - k) for k, p in enumerate(parts))
-    kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", text).group(1))
-    return seconds, kb // 1024
 
 
 def main():
@@ -36,7 +29,8 @@ def main():
                        key=lambda s: sign * float(re.search(r"[\d.]+", s).group(0)))
         print(f"\n**{title}** ({threads} threads)\n\n| size | wall (s) | peak memory (MB) |\n|---|---|---|")
         for size in sizes:
-            seconds, mb = record(os.path.join(folder, size + ".time"))
+            seconds, _, kb = time_record(os.path.join(folder, size + ".time"))
+            mb = kb // 1024
             label = {"map": f"{size} x {size}", "stride": f"stride {size} ({(640 // int(size)) * (480 // int(size))} rays)"}.get(factor, size)
             print(f"| {label} | {seconds:.2f} | {mb} |")
 
