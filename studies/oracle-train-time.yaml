@@ -2,8 +2,8 @@ about: >
   Training time by oracle planner (docs/oracle/train_time.md, issue 29's training-time target):
   `explore train` of `config` for `iterations` iterations on `threads` threads with each planner (GCB
   alone, the pair [1, 0], the default with local search), the planners alternated in every round in one
-  sitting; with --var base_bin=BINARY also the default planner of an earlier build, named
-  --var "base_name=...". Wall and user CPU seconds from /usr/bin/time -v, the ratio to GCB alone in the
+  sitting; with --var base_bin=BINARY also the default planner and GCB alone of an earlier build,
+  named --var "base_name=..." (the target is a ratio to that build's GCB alone). Wall and user CPU seconds from /usr/bin/time -v, the ratio to GCB alone in the
   same round. Timings: made again every time; run on an idle machine.
 out: out/oracle-train-time
 vars:
@@ -19,6 +19,7 @@ lists:
     - {variant: pair, exponents: "[1,0]", ls: none, vbin: "{bin}"}
     - {variant: default, exponents: "[1,0]", ls: best, vbin: "{bin}"}
     - {variant: base, exponents: "[1,0]", ls: best, vbin: "{base_bin}"}   # left out without base_bin
+    - {variant: base_gcb, exponents: "[1]", ls: none, vbin: "{base_bin}"}  # the earlier build's GCB alone
 runs:
   - name: "{variant}_{round}"
     for: {round: "{rounds}", v: *variants}

@@ -92,6 +92,66 @@ TEST(Route, TwoOptNeverLengthensAndFixesACrossing) {
   EXPECT_NEAR(after, 3.0, 1e-12);
 }
 
+TEST(Route, TwoOptFromAChangedConvergedRouteEqualsAFullRunBitForBit) {
+  // Insertions (what GCB and the refills do), ejections with an insertion (destroy and repair) and
+  // swaps (local search's moves) of a route 2-opt left converged, on points of a coarse grid (ties):
+  // trying first only the moves that remove a new edge must make the same route as a full run.
+  Rng rng(17);
+  int sparse_runs = 0, reversing_runs = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 24;
+    std::vector<std::pair<double, double>> pts(n);
+    for (auto& p : pts) p = {static_cast<double>(rng.index(7)), static_cast<double>(rng.index(7))};
+    const DistanceFn d = [&](int a, int b) {
+      return std::hypot(pts[a].first - pts[b].first, pts[a].second - pts[b].second);
+    };
+    std::vector<int> route, outside;
+    for (int v = 1; v < n; ++v) (rng.uniform() < 0.5 ? route : outside).push_back(v);
+    if (outside.empty()) continue;
+    TwoOptRun settle;
+    two_opt(0, route, d, nullptr, settle);
+    ASSERT_TRUE(settle.converged);
+    ASSERT_TRUE(two_opt_converged(0, route, d));
+    std::vector<int> changed = route;
+    const int kind = static_cast<int>(rng.index(3));
+    if (kind >= 1)  // take out one or two nodes
+      for (int k = 0; k < kind && !changed.empty(); ++k)
+        changed.erase(changed.begin() + static_cast<long>(rng.index(changed.size())));
+    const std::size_t at = rng.index(changed.size() + 1);
+    changed.insert(changed.begin() + static_cast<long>(at), outside[rng.index(outside.size())]);
+    std::vector<int> full = changed, sparse = changed;
+    TwoOptRun full_run, sparse_run;
+    const double full_length = two_opt(0, full, d, nullptr, full_run);
+    std::vector<int> place(n, -1);
+    for (std::size_t k = 0; k < route.size(); ++k) place[route[k]] = static_cast<int>(k);
+    std::vector<std::size_t> fresh;
+    ASSERT_TRUE(new_edges(
+        route, changed, [&](int v) { return long{place[v]}; }, fresh));
+    const double sparse_length = two_opt(0, sparse, d, &fresh, sparse_run);
+    ASSERT_EQ(sparse, full) << "trial " << trial;
+    ASSERT_EQ(sparse_length, full_length);
+    ASSERT_EQ(sparse_run.reversed, full_run.reversed);
+    ASSERT_EQ(sparse_run.converged, full_run.converged);
+    if (kind == 0) {  // one insertion: the short form GCB calls
+      std::vector<int> single = changed;
+      TwoOptRun single_run;
+      ASSERT_EQ(two_opt(0, single, d, at, single_run), full_length);
+      ASSERT_EQ(single, full);
+    }
+    ++sparse_runs, reversing_runs += full_run.reversed;
+  }
+  EXPECT_GT(sparse_runs, 300);
+  EXPECT_GT(reversing_runs, 20) << "changes that 2-opt improves must be among the cases";
+  // Shared nodes out of order: no list (a full run is needed).
+  std::vector<std::size_t> fresh;
+  const std::vector<int> old_route = {1, 2, 3}, turned = {3, 2, 1};
+  EXPECT_FALSE(new_edges(
+      old_route, turned, [&](int v) { return long{v - 1}; }, fresh));
+  ASSERT_TRUE(new_edges(
+      old_route, std::vector<int>{1, 4, 2, 3}, [&](int v) { return v == 4 ? -1L : long{v - 1}; }, fresh));
+  EXPECT_EQ(fresh, (std::vector<std::size_t>{1, 2}));  // into 4 and out of it; the end (3) is old
+}
+
 /// A tiny instance: 40 m x 40 m block world, `n` nodes, short laser.
 ProblemInstance tiny_instance(std::uint64_t seed, int n) {
   GeneratorConfig g("block_world");
@@ -196,7 +256,8 @@ namespace {
 /// GCB as first written (every candidate's insertion and gain recounted after each addition): the
 /// incremental planner must give the same route, gain and cost, bit for bit.
 OraclePlan reference_gcb(const ProblemInstance& inst, const std::vector<std::uint8_t>& covered_in,
-                         const std::vector<std::uint8_t>& visited, int current, double budget_left, int steps_left) {
+                         const std::vector<std::uint8_t>& visited, int current, double budget_left, int steps_left,
+                         double exponent = 1.0) {
   OraclePlan plan;
   if (steps_left <= 0) return plan;
   const auto d = [&inst](int a, int b) { return inst.distance(a, b); };
@@ -227,7 +288,9 @@ OraclePlan reference_gcb(const ProblemInstance& inst, const std::vector<std::uin
       std::size_t pos;
       const double extra = cheapest_insertion(current, plan.route, v, d, pos);
       if (plan.cost + extra > budget_left) continue;
-      const double ratio = static_cast<double>(gain[v]) / std::max(extra, 1e-6);
+      const double ratio = exponent == 1.0   ? static_cast<double>(gain[v]) / std::max(extra, 1e-6)
+                           : exponent == 0.0 ? static_cast<double>(gain[v])
+                                             : static_cast<double>(gain[v]) / std::pow(std::max(extra, 1e-6), exponent);
       if (ratio > best_ratio) best_ratio = ratio, best = v, best_pos = pos, best_extra = extra;
     }
     if (best < 0) break;
@@ -269,18 +332,20 @@ TEST(Gcb, IncrementalPlannerEqualsTheRecountingOneBitForBit) {
         }
         const double budget = rng.uniform(50, 600);
         const int steps = 1 + static_cast<int>(rng.index(25));
-        const OraclePlan want = reference_gcb(inst, covered, visited, current, budget, steps);
-        for (const ProblemInstance* in : {&inst, &unindexed}) {
-          const OraclePlan got = plan_gcb(*in, covered, visited, current, budget, steps);
-          ASSERT_EQ(got.route, want.route) << gen << " seed " << seed << " trial " << trial;
-          ASSERT_EQ(got.gain, want.gain);
-          ASSERT_EQ(got.cost, want.cost);  // exact: the same additions in the same order
+        for (double r : {1.0, 0.0, 0.5}) {  // the cached ratio, gain alone (priced lazily), a power
+          const OraclePlan want = reference_gcb(inst, covered, visited, current, budget, steps, r);
+          for (const ProblemInstance* in : {&inst, &unindexed}) {
+            const OraclePlan got = plan_gcb(*in, covered, visited, current, budget, steps, r);
+            ASSERT_EQ(got.route, want.route) << gen << " seed " << seed << " trial " << trial << " r " << r;
+            ASSERT_EQ(got.gain, want.gain);
+            ASSERT_EQ(got.cost, want.cost);  // exact: the same additions in the same order
+          }
+          ++plans;
         }
-        ++plans;
       }
     }
   }
-  EXPECT_EQ(plans, 108);
+  EXPECT_EQ(plans, 3 * 108);
 }
 
 TEST(CoverageInstance, HasTheSameCoverageAsTheFullInstance) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The table of studies/oracle-train-time.yaml (docs/oracle/train_time.md), from /usr/bin/time -v's
 records OUT_DIR/VARIANT_ROUND/time.txt (standard library only): per oracle planner and round, the wall and
-user CPU seconds of the whole training and the ratio of the wall time to GCB alone in the same round.
+user CPU seconds of the whole training and the ratio of the wall time to GCB alone in the same round (and,
+when the earlier build ran, to its GCB alone: issue 29's training-time target).
 Usage: train_time_table.py OUT_DIR CONFIG ITERATIONS THREADS ROUNDS BASE_NAME NAME|EXPONENTS|LS...
 (ROUNDS: their names, space-separated; a variant without records, the base build when none was given, is
 left out)"""
@@ -25,19 +26,24 @@ def main():
           f"train.iterations={iterations} --threads {threads}` with each planner, the planners alternated {len(rounds)} "
           "times in one\nsitting on the 2-core VM of docs/PERFORMANCE.md. Wall and user CPU seconds of the whole run "
           "(instances,\ncollection, fits, validation); the ratio is to GCB alone in the same round.")
-    if any(v[0] == "base" for v in variants):
-        print(f"The row *default, {base_name}* is the default planner of an earlier build, run in the same rounds.")
+    names = {"base": f"default, {base_name}", "base_gcb": f"gcb, {base_name}"}
+    earlier = any(v[0] == "base_gcb" for v in variants)
+    if any(v[0] in names for v in variants):
+        print(f"The rows *…, {base_name}* are planners of an earlier build, run in the same rounds" +
+              ("; *ratio to earlier gcb* is to that build's GCB alone in the same round." if earlier else "."))
     print()
     print("| planner | oracle.exponents | oracle.local_search | " +
-          "".join(f"round {r} wall (s) | user (s) | ratio | " for r in rounds))
-    print("|---|---|---|" + "---|---|---|" * len(rounds))
+          "".join(f"round {r} wall (s) | user (s) | ratio | " + ("ratio to earlier gcb | " if earlier else "")
+                  for r in rounds))
+    print("|---|---|---|" + ("---|---|---|" + ("---|" if earlier else "")) * len(rounds))
     for name, exps, ls in variants:
-        label = f"default, {base_name}" if name == "base" else name
-        row = f"| {label} | `{exps}` | {ls} |"
+        row = f"| {names.get(name, name)} | `{exps}` | {ls} |"
         for r in rounds:
             wall, user, _ = time_record(os.path.join(out, f"{name}_{r}", "time.txt"))
             base = time_record(os.path.join(out, f"gcb_{r}", "time.txt"))[0]
             row += f" {wall:.2f} | {user:.2f} | {wall / base:.2f} |"
+            if earlier:
+                row += f" {wall / time_record(os.path.join(out, f'base_gcb_{r}', 'time.txt'))[0]:.2f} |"
         print(row)
 
 

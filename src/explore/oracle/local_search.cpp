@@ -103,6 +103,18 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
     return g;
   };
   plan.cost = path_length(current, plan.route, d);
+  // Whether 2-opt has nothing left to improve on the route: then a route changed from it is 2-opt'd
+  // trying first only the moves that remove a new edge (route.h), with the same result.
+  bool route_converged = plan.two_opt_settled || two_opt_converged(current, plan.route, d);
+  std::vector<std::size_t> fresh;
+  std::vector<int> place_in_plan(static_cast<std::size_t>(n), -1);  // a node's index in plan.route, or -1
+  for (std::size_t k = 0; k < plan.route.size(); ++k) place_in_plan[plan.route[k]] = static_cast<int>(k);
+  // 2-opt of a route changed from plan.route, bit for bit a full run.
+  const auto two_opt_from_plan = [&](std::vector<int>& route, TwoOptRun& run) {
+    const bool known = route_converged && new_edges(
+                                              plan.route, route, [&](int v) { return long{place_in_plan[v]}; }, fresh);
+    return two_opt(current, route, d, known ? &fresh : nullptr, run);
+  };
 
   std::vector<Move> moves;
   std::vector<int> without;
@@ -113,7 +125,6 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
   std::vector<long> start_gain, gain;
   std::vector<std::uint8_t> taken;
   std::vector<std::pair<long, std::size_t>> by_gain;  // the refill by gain alone: (gain, place in outside)
-  std::vector<int> before_two_opt;
   std::vector<int> outside_index(static_cast<std::size_t>(n), -1);  // a node's place in `outside`, or -1
   for (int done = 0; done < max_moves; ++done) {
     moves.clear();
@@ -151,9 +162,9 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
       const int u = plan.route[i];
       const long loss = holds_alone(u);
       count(u, -1);
-      without = plan.route;
-      without.erase(without.begin() + static_cast<long>(i));
-      const double cost_without = path_length(current, without, d);
+      // The route without u, made when a swap is first priced (most u have none).
+      bool have_without = false;
+      double cost_without = 0;
       bool marked = false;
       for (const auto& [g_with_u, v] : outside) {
         // v adds at most g_with_u + loss without u, so the swap gains at most g_with_u: a positive
@@ -172,6 +183,12 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
         }
         const long delta = (g_with_u >= loss || shares[v] == stamp ? adds(v) : g_with_u) - loss;
         if (delta < 0 || (delta == 0 && best_delta > 0)) continue;
+        if (!have_without) {
+          have_without = true;
+          without = plan.route;
+          without.erase(without.begin() + static_cast<long>(i));
+          cost_without = path_length(current, without, d);
+        }
         std::size_t pos;
         const double cost = cost_without + cheapest_insertion(current, without, v, d, pos);
         if (cost > budget_left || (delta == 0 && cost >= plan.cost - 1e-9)) continue;
@@ -185,6 +202,14 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
     // Unlike a swap it refills; it reaches a far group of nodes that a route of
     // near nodes has no room left for, which no single insertion or swap can. Tried for the
     // kRepairCandidates outside nodes that add the most.
+    // The first ejection does not depend on v (the whole route, the counts of the whole route): it is
+    // chosen once per round, when first needed.
+    struct Ejection {
+      bool known = false;
+      std::size_t index = 0;
+      long lost = 0;
+      double length = 0;  ///< of the route without it
+    } first_ejection;
     int tried = 0;
     for (const auto& [g_with_all, v] : outside) {
       if (g_with_all <= 0 || tried++ == kRepairCandidates) break;
@@ -195,20 +220,32 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
       for (;;) {
         const double extra = cheapest_insertion(current, left, v, d, pos);
         if ((length + extra <= budget_left && static_cast<int>(left.size()) < steps_left) || left.empty()) break;
+        const bool first = ejected.empty();
         std::size_t eject = 0;
-        double eject_score = -1;
-        for (std::size_t k = 0; k < left.size(); ++k) {
-          const int prev = k == 0 ? current : left[k - 1];
-          double saved = d(prev, left[k]);
-          if (k + 1 < left.size()) saved += d(left[k], left[k + 1]) - d(prev, left[k + 1]);
-          const double score = std::max(saved, 0.0) / (static_cast<double>(holds_alone(left[k])) + 1e-9);
-          if (score > eject_score) eject_score = score, eject = k;
+        long eject_lost = 0;
+        if (first && first_ejection.known) {
+          eject = first_ejection.index, eject_lost = first_ejection.lost;
+        } else {
+          double eject_score = -1;
+          for (std::size_t k = 0; k < left.size(); ++k) {
+            const int prev = k == 0 ? current : left[k - 1];
+            double saved = d(prev, left[k]);
+            if (k + 1 < left.size()) saved += d(left[k], left[k + 1]) - d(prev, left[k + 1]);
+            const double score = std::max(saved, 0.0) / (static_cast<double>(holds_alone(left[k])) + 1e-9);
+            if (score > eject_score) eject_score = score, eject = k;
+          }
+          eject_lost = holds_alone(left[eject]);
         }
-        lost += holds_alone(left[eject]);
+        lost += eject_lost;
         count(left[eject], -1);
         ejected.push_back(left[eject]);
         left.erase(left.begin() + static_cast<long>(eject));
-        length = path_length(current, left, d);
+        if (first && first_ejection.known) {
+          length = first_ejection.length;
+        } else {
+          length = path_length(current, left, d);
+          if (first) first_ejection = {true, eject, eject_lost, length};
+        }
       }
       // The refill by gain per metre, then by gain alone (a binding horizon): the better one is offered.
       // Both start from the route with v put in. Each outside node's insertion into the growing route
@@ -218,7 +255,8 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
       if (length + v_extra <= budget_left && static_cast<int>(left.size()) < steps_left) {
         std::vector<int> start = left;
         start.insert(start.begin() + static_cast<long>(pos), v);
-        const double start_length = two_opt(current, start, d);
+        TwoOptRun start_run;
+        const double start_length = two_opt_from_plan(start, start_run);
         const long v_gain = adds(v);
         count(v, +1);
         // Priced only when the route has room for a refill (with a binding horizon it often has none).
@@ -236,6 +274,7 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
           std::vector<int> filled = start, added = {v};
           double filled_length = start_length;
           long gained = v_gain;
+          TwoOptRun run = start_run;
           if (static_cast<int>(filled.size()) < steps_left) {
             insertion = start_insertion;
             gain = start_gain;
@@ -280,9 +319,8 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
             count(x, +1), added.push_back(x), taken[best] = 1;
             const std::size_t old_size = filled.size(), x_pos = insertion[best].pos;
             filled.insert(filled.begin() + static_cast<long>(x_pos), x);
-            before_two_opt = filled;
-            filled_length = two_opt(current, filled, d);
-            const bool reordered = before_two_opt != filled;
+            filled_length = two_opt(current, filled, d, x_pos, run);
+            const bool reordered = run.reversed;
             const InsertedNode<decltype(d)> inserted(current, filled, x, x_pos, old_size, d);
             for (std::size_t k = 0; k < outside.size(); ++k) {
               if (taken[k] || gain[k] <= 0) continue;
@@ -309,7 +347,8 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
       std::vector<int> route = m.out == -2 ? m.route : plan.route;
       if (m.out >= 0) route.erase(route.begin() + m.out);
       if (m.out != -2) route.insert(route.begin() + static_cast<long>(m.pos), m.in);
-      const double length = two_opt(current, route, d);
+      TwoOptRun run;
+      const double length = two_opt_from_plan(route, run);
       if (length > budget_left || (m.delta == 0 && length >= plan.cost - 1e-9)) continue;
       for (int u : plan.route)  // what left the route
         if (std::find(route.begin(), route.end(), u) == route.end()) count(u, -1), in_route[u] = 0;
@@ -318,11 +357,15 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
       plan.route = std::move(route);
       plan.cost = length;
       plan.gain += static_cast<std::size_t>(m.delta);
+      route_converged = run.converged;
+      std::fill(place_in_plan.begin(), place_in_plan.end(), -1);
+      for (std::size_t k = 0; k < plan.route.size(); ++k) place_in_plan[plan.route[k]] = static_cast<int>(k);
       moved = true;
       break;
     }
     if (!moved) break;
   }
+  plan.two_opt_settled = route_converged;
   return plan;
 }
 

@@ -101,29 +101,115 @@ class InsertedNode {
   double prev_node_ = 0, node_next_ = 0;
 };
 
+/// What a 2-opt run did: whether it stopped because no move improved the route (rather than at its
+/// pass limit), and whether it reversed anything.
+struct TwoOptRun {
+  bool converged = true;
+  bool reversed = false;
+};
+
+/// The edges of `route` that are not edges of `old_route` (open paths from the same start), in
+/// increasing order, into `fresh`: edge e (e < size) leads into route[e] from route[e − 1] (from the
+/// start for e = 0); edge size is the free end, new when the last node is not old_route's last. What
+/// two_opt needs after a route was changed from one it had left converged. False (and no list) when the
+/// nodes the two routes share are not in the same order in both: a move of the new route that removes
+/// two old edges is then not always a move of the old one.
+/// `place(node)` gives a node's index in old_route, or −1.
+template <class Place>
+bool new_edges(const std::vector<int>& old_route, const std::vector<int>& route, const Place& place,
+               std::vector<std::size_t>& fresh) {
+  fresh.clear();
+  long prev = -1, last_old = -1;  // prev: the place of route[e − 1] (−1: new, or the start)
+  for (std::size_t e = 0; e < route.size(); ++e) {
+    const long here = place(route[e]);
+    if (here >= 0) {
+      if (here <= last_old) return false;
+      last_old = here;
+    }
+    if (here < 0 || (e == 0 ? here != 0 : prev < 0 || here != prev + 1)) fresh.push_back(e);
+    prev = here;
+  }
+  if (route.empty() || old_route.empty() || route.back() != old_route.back()) fresh.push_back(route.size());
+  return true;
+}
+
 /// Improves the route in place by 2-opt moves (segment reversals) until none shortens it; the start
 /// stays fixed and the end is free. Returns the new length.
+///
+/// With `fresh` (new_edges): the route was changed from one that an earlier run left converged, and
+/// `fresh` lists its new edges. A move's gain depends only on the two edges it removes and their four
+/// end nodes, so a move that removes no new edge was a move of the earlier route, which none improved:
+/// the first pass tries only the moves that remove a new edge, until one improves, and then everything
+/// as before. The same moves in the same order as a full run, so the same route bit for bit, in O(n)
+/// instead of O(n²) when a change leaves nothing to improve. `run` says how the run ended.
 template <class D>
-double two_opt(int start, std::vector<int>& route, const D& d) {
+double two_opt(int start, std::vector<int>& route, const D& d, const std::vector<std::size_t>* fresh, TwoOptRun& run) {
   const std::size_t n = route.size();
+  bool sparse = fresh != nullptr;
+  run.reversed = false;
   bool improved = n >= 2;
   int passes = 0;
+  // Move (i, j), i < j: reverse route[i..j], removing edge i and edge j + 1 (edge n: the free end);
+  // (before, r_i) and (r_j, after) become (before, r_j) and (r_i, after).
+  const auto try_move = [&](int before, std::size_t i, std::size_t j) {
+    double delta = d(before, route[j]) - d(before, route[i]);
+    if (j + 1 < n) delta += d(route[i], route[j + 1]) - d(route[j], route[j + 1]);
+    if (delta < -1e-9) {
+      std::reverse(route.begin() + static_cast<long>(i), route.begin() + static_cast<long>(j) + 1);
+      improved = true, run.reversed = true, sparse = false;
+    }
+  };
   while (improved && passes++ < 100) {
     improved = false;
     for (std::size_t i = 0; i + 1 < n; ++i) {
       const int before = i == 0 ? start : route[i - 1];
-      for (std::size_t j = i + 1; j < n; ++j) {
-        // Reverse route[i..j]: edges (before, r_i) and (r_j, after) become (before, r_j) and (r_i, after).
-        double delta = d(before, route[j]) - d(before, route[i]);
-        if (j + 1 < n) delta += d(route[i], route[j + 1]) - d(route[j], route[j + 1]);
-        if (delta < -1e-9) {
-          std::reverse(route.begin() + static_cast<long>(i), route.begin() + static_cast<long>(j) + 1);
-          improved = true;
+      if (!sparse || std::find(fresh->begin(), fresh->end(), i) != fresh->end()) {
+        for (std::size_t j = i + 1; j < n; ++j) try_move(before, i, j);
+        continue;
+      }
+      // Edge i is old: only the moves whose second edge j + 1 is new, until one improves.
+      for (std::size_t f : *fresh) {
+        if (f < i + 2) continue;
+        try_move(before, i, f - 1);
+        if (!sparse) {
+          for (std::size_t j = f; j < n; ++j) try_move(before, i, j);
+          break;
         }
       }
     }
   }
+  run.converged = !improved;
   return path_length(start, route, d);
+}
+
+/// 2-opt after route[inserted] was put into a route that an earlier run left converged
+/// (`run.converged` on entry; otherwise a full run): its new edges are `inserted` and the next.
+template <class D>
+double two_opt(int start, std::vector<int>& route, const D& d, std::size_t inserted, TwoOptRun& run) {
+  if (!run.converged || inserted >= route.size()) return two_opt(start, route, d, nullptr, run);
+  const std::vector<std::size_t> fresh = {inserted, inserted + 1};
+  return two_opt(start, route, d, &fresh, run);
+}
+
+template <class D>
+double two_opt(int start, std::vector<int>& route, const D& d) {
+  TwoOptRun run;
+  return two_opt(start, route, d, nullptr, run);
+}
+
+/// Whether no 2-opt move improves the route (what a converged run leaves), without changing it.
+template <class D>
+bool two_opt_converged(int start, const std::vector<int>& route, const D& d) {
+  const std::size_t n = route.size();
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const int before = i == 0 ? start : route[i - 1];
+    for (std::size_t j = i + 1; j < n; ++j) {
+      double delta = d(before, route[j]) - d(before, route[i]);
+      if (j + 1 < n) delta += d(route[i], route[j + 1]) - d(route[j], route[j + 1]);
+      if (delta < -1e-9) return false;
+    }
+  }
+  return true;
 }
 
 /// Cheapest-insertion tour of `nodes` (in the given order of insertion) improved by 2-opt.
