@@ -251,6 +251,58 @@ BENCHMARK_CAPTURE(BM_OracleFamilyPlan, block_world, std::string("block_world"))
     ->DenseRange(0, 5)
     ->Unit(benchmark::kMillisecond);
 
+/// The same planners from 200 mid-episode states of the fixture's instance (random feasible roll-ins of
+/// 0 to 28 steps from node 0, B = 2500, T = 30, seed 3), the states Q labels and the hallucinating
+/// oracle's roll-outs start from: the budget often binds there, and local search works over several
+/// rounds. Time per plan (the loop plans from all 200 states).
+void BM_OracleFamilyPlanMidEpisode(benchmark::State& state, const std::string& generator) {
+  const Fixture& f = fixture(generator);
+  const ProblemInstance& inst = f.instance;
+  struct Start {
+    std::vector<std::uint8_t> covered, visited;
+    int current = 0;
+    double budget = 2500.0;
+    int steps = 30;
+  };
+  std::vector<Start> starts;
+  Rng rng(3);
+  for (int s = 0; s < 200; ++s) {
+    Start st{std::vector<std::uint8_t>(inst.object_count(), 0), std::vector<std::uint8_t>(inst.nodes.size(), 0)};
+    st.visited[0] = 1;
+    for (std::uint32_t id : inst.object_hits[0]) st.covered[id] = 1;
+    const int steps = static_cast<int>(rng.index(29));
+    for (int i = 0; i < steps; ++i) {
+      int v;
+      do v = static_cast<int>(rng.index(inst.nodes.size()));
+      while (st.visited[v]);
+      if (inst.distance(st.current, v) > st.budget) break;
+      st.budget -= inst.distance(st.current, v);
+      st.visited[v] = 1, st.current = v, --st.steps;
+      for (std::uint32_t id : inst.object_hits[v]) st.covered[id] = 1;
+    }
+    starts.push_back(std::move(st));
+  }
+  OracleConfig config;
+  if (state.range(0) <= 1) config.local_search = LocalSearch::None;
+  if (state.range(0) == 0) config.exponents = {1.0};
+  std::size_t gain = 0;
+  for (auto _ : state)
+    for (const Start& st : starts)
+      gain += plan_oracle(inst, st.covered, st.visited, st.current, st.budget, st.steps, config).gain;
+  benchmark::DoNotOptimize(gain);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(starts.size()));
+  state.counters["per_plan_us"] = benchmark::Counter(
+      static_cast<double>(starts.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_OracleFamilyPlanMidEpisode, periphery_blocks, std::string("periphery_blocks"))
+    ->ArgName("planner")
+    ->DenseRange(0, 2)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OracleFamilyPlanMidEpisode, block_world, std::string("block_world"))
+    ->ArgName("planner")
+    ->DenseRange(0, 2)
+    ->Unit(benchmark::kMillisecond);
+
 /// One learned decision: the 16 features of all 300 candidates on the half-explored belief, and the
 /// forest's prediction for each (50 trees grown on 10,000 rows, min 5 samples per leaf, the defaults).
 void BM_LearnedDecision(benchmark::State& state) {

@@ -124,7 +124,6 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
   std::vector<CachedInsertion> start_insertion, insertion;
   std::vector<long> start_gain, gain;
   std::vector<std::uint8_t> taken;
-  std::vector<std::pair<long, std::size_t>> by_gain;  // the refill by gain alone: (gain, place in outside)
   std::vector<int> outside_index(static_cast<std::size_t>(n), -1);  // a node's place in `outside`, or -1
   for (int done = 0; done < max_moves; ++done) {
     moves.clear();
@@ -294,17 +293,10 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
               }
             } else {
               // The node of most gain that fits, the earliest in `outside` among equals.
-              by_gain.clear();
+              long best_gain = 0;
               for (std::size_t k = 0; k < outside.size(); ++k)
-                if (!taken[k] && gain[k] > 0) by_gain.emplace_back(gain[k], k);
-              std::sort(by_gain.begin(), by_gain.end(), [](const auto& x, const auto& y) {
-                return x.first != y.first ? x.first > y.first : x.second < y.second;
-              });
-              for (const auto& [g, k] : by_gain)
-                if (filled_length + insertion[k].extra <= budget_left) {
-                  best = k;
-                  break;
-                }
+                if (!taken[k] && gain[k] > best_gain && filled_length + insertion[k].extra <= budget_left)
+                  best_gain = gain[k], best = k;
             }
             if (best == outside.size()) break;
             const int x = outside[best].second;
