@@ -403,6 +403,26 @@ void BM_PlannerNextView(benchmark::State& state) {
 }
 BENCHMARK(BM_PlannerNextView)->ArgName("belief")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
+/// Everything a new map costs a planner that has one already (what the ROS node does on each /map):
+/// set_belief with the half-mapped building, 300 candidates sampled in its known free space (their views
+/// cast), and one next_view with routes on the belief. belief 0: straight lines; 1: belief routes.
+void BM_PlannerNewMap(benchmark::State& state) {
+  const int belief = static_cast<int>(state.range(0));
+  const OccupancyGridMap map = half_mapped_building();
+  Planner planner(next_view_config(belief));
+  planner.set_belief(map);
+  planner.sample_candidates(300, 7);
+  const Pose at{12.5, 12.5, 0.0};
+  std::uint64_t seed = 7;
+  for (auto _ : state) {
+    planner.set_belief(map);
+    planner.sample_candidates(300, ++seed);
+    const ViewChoice v = planner.next_view(at, 150, 30);
+    benchmark::DoNotOptimize(v.index);
+  }
+}
+BENCHMARK(BM_PlannerNewMap)->ArgName("belief")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

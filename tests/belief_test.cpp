@@ -3,6 +3,7 @@
 // (per_ray_updates = false) or per ray (the default), and the proximity weights behind observed surfaces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -202,6 +203,43 @@ TEST(Belief, ProximityDepthSetting) {
   EvidenceGrid none(strip(8), c);
   none.integrate(line_view(0, 8, 1));
   for (std::uint32_t i = 0; i < 8; ++i) EXPECT_EQ(none.proximity()[i], 0);
+}
+
+TEST(Belief, AssignLevelsEqualsSetProbabilityCellByCell) {
+  // Every level of a ROS OccupancyGrid (and unknown), on a grid with proximity recorded before: the same
+  // floats as set_probability on a fresh grid, proximity cleared; a refused level changes nothing.
+  BeliefConfig config;
+  EvidenceGrid want(strip(110), config), got(strip(110), config);
+  std::vector<std::int8_t> levels(110);
+  for (int i = 0; i < 110; ++i) {
+    levels[i] = static_cast<std::int8_t>(i <= 100 ? i : -1);
+    if (levels[i] >= 0)
+      want.set_probability(static_cast<std::uint32_t>(i),
+                           std::clamp(levels[i] / 100.0, config.clamp_min, config.clamp_max));
+  }
+  got.integrate(line_view(0, 10, 2));
+  const std::uint64_t revision = got.revision();
+  got.assign_levels(levels, "map.data");
+  EXPECT_GT(got.revision(), revision);
+  for (std::uint32_t c = 0; c < 110; ++c) {
+    EXPECT_EQ(got.cells()[c].p, want.cells()[c].p) << "cell " << c;
+    EXPECT_EQ(got.cells()[c].entropy, want.cells()[c].entropy) << "cell " << c;
+    EXPECT_EQ(got.proximity()[c], 0) << "cell " << c;
+  }
+  // The log-odds too: one more hit moves both the same way.
+  for (std::uint32_t c : {1u, 50u, 105u}) {
+    EvidenceGrid a = got, b = want;
+    a.integrate(line_view(c, 1, 0));
+    b.integrate(line_view(c, 1, 0));
+    EXPECT_EQ(a.cells()[c].p, b.cells()[c].p) << "cell " << c;
+  }
+  std::vector<std::int8_t> bad = levels;
+  bad[7] = -2;
+  EvidenceGrid kept = got;
+  explore_test::expect_input_error([&] { got.assign_levels(bad, "map.data"); }, "map.data: cell 7 is -2");
+  for (std::uint32_t c = 0; c < 110; ++c) EXPECT_EQ(got.cells()[c].p, kept.cells()[c].p);
+  explore_test::expect_input_error([&] { got.assign_levels(std::vector<std::int8_t>(3, 0), "map.data"); },
+                                   "3 cells for a grid of 110");
 }
 
 TEST(Belief, SigmoidHelperSanity) {

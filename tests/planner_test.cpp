@@ -384,7 +384,10 @@ TEST(Planner, RefusesBadInputWithTheFieldNamed) {
   bad.width = 2, bad.height = 2, bad.data = {0, 0, 0};
   expect_input_error([&] { p.set_belief(bad); }, "map.data");
   bad.data = {0, 0, 0, 101};
+  const explore::GridGeometry before = p.config().grid;
   expect_input_error([&] { p.set_belief(bad); }, "cell 3 is 101");
+  EXPECT_TRUE(p.config().grid.same_placement(before)) << "a refused map must not re-base the planner";
+  EXPECT_EQ(p.belief().geometry().width, before.width);
   expect_input_error([&] { Planner::from_config_file("/no/such/config.yaml"); }, "/no/such/config.yaml");
   // Belief travel routes from cell to cell: the robot and the candidates must lie in the grid.
   auto b = c;

@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "explore/core/rng.h"
+#include "explore/episode/instance.h"
 #include "explore/sensor/camera.h"
 #include "explore/sensor/ray_cells.h"
+#include "explore/sensor/sensor.h"
 #include "explore/world/generator.h"
 #include "explore/views.h"
 
@@ -112,6 +114,65 @@ TEST(RayCells, CameraViewsAreCoded) {
     EXPECT_TRUE(view.cells.coded());
     EXPECT_LT(view.heap_bytes(), 2 * view.cells.size());
   }
+}
+
+/// view_box by its definition: every cell of every ray added to the box.
+explore::CellBox box_of_every_cell(const explore::GridGeometry& g, const explore::NodeView& view) {
+  explore::CellBox box;
+  for (std::size_t r = 0; r < view.ray_count(); ++r)
+    view.cells.for_each_cell(r, [&](std::uint32_t c) { box.add(g, c); });
+  return box;
+}
+
+void expect_same_box(const explore::CellBox& got, const explore::CellBox& want) {
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(got.lo[k], want.lo[k]) << "axis " << k;
+    EXPECT_EQ(got.hi[k], want.hi[k]) << "axis " << k;
+  }
+}
+
+TEST(RayCells, ViewBoxHoldsExactlyTheCellsOfEveryRay) {
+  // view_box follows a coded view's coordinates step by step: the same box as adding every cell, for
+  // hand-made 3D traversals (empty and one-cell rays among them), laser views, camera views and a
+  // plain view.
+  explore::GridGeometry g3;
+  g3.width = 40, g3.height = 30, g3.depth = 20, g3.dims = 3;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Lists l = traversal_rays(30, seed);
+    explore::NodeView view;
+    view.cells = RayCells(l.cells, l.ray_begin);
+    view.ray_hit.assign(l.ray_begin.size() - 1, 0);
+    ASSERT_TRUE(view.cells.coded());
+    expect_same_box(explore::view_box(g3, view), box_of_every_cell(g3, view));
+  }
+  const auto world2d = explore::generate_world(explore::GeneratorConfig("block_world"), 3);
+  explore::LaserConfig laser;
+  laser.rays = 90;
+  for (const explore::Pose& pose : explore::sample_nodes(world2d, 20, 5)) {
+    const explore::NodeView view = explore::compute_node_view(world2d, pose, explore::SensorConfig{laser});
+    ASSERT_TRUE(view.cells.coded());
+    ASSERT_FALSE(explore::view_box(world2d.geometry, view).empty());
+    expect_same_box(explore::view_box(world2d.geometry, view), box_of_every_cell(world2d.geometry, view));
+  }
+  const auto world3d = explore::generate_world(explore::GeneratorConfig("office_desk"), 7);
+  for (const explore::Pose& pose : explore::sample_nodes(world3d, 3, 11)) {
+    const explore::NodeView view = explore::compute_camera_view(world3d, pose, explore::CameraConfig{});
+    expect_same_box(explore::view_box(world3d.geometry, view), box_of_every_cell(world3d.geometry, view));
+  }
+  Lists l = traversal_rays(50, 4);
+  l.ray_begin.pop_back();
+  explore::Rng rng(5);
+  for (int r = 0; r < 40; ++r) {  // steps a byte cannot name: the plain form
+    l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
+    for (std::size_t k = rng.index(20); k > 0; --k)
+      l.cells.push_back(static_cast<std::uint32_t>(rng.index(40 * 30 * 20)));
+  }
+  l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
+  explore::NodeView plain;
+  plain.cells = RayCells(l.cells, l.ray_begin);
+  plain.ray_hit.assign(l.ray_begin.size() - 1, 0);
+  ASSERT_FALSE(plain.cells.coded());
+  expect_same_box(explore::view_box(g3, plain), box_of_every_cell(g3, plain));
 }
 
 }  // namespace

@@ -73,6 +73,13 @@ class EvidenceGrid {
   /// Sets one cell's log-odds directly (for tests and hand-built beliefs).
   void set_probability(std::uint32_t cell, double p);
 
+  /// Sets every cell at once from occupancy levels as a ROS OccupancyGrid carries them: level v in 0..100
+  /// to probability v / 100 clamped to [clamp_min, clamp_max], −1 (unknown) to the prior; what integrate
+  /// recorded behind surfaces is cleared. The same contents as set_probability cell by cell on a fresh
+  /// grid, in one pass (a 1000 × 1000 map costs 101 logarithms, not a million). Throws InputError naming
+  /// `what` and the first cell outside −1..100 (or a size that is not the grid's), leaving the grid as it was.
+  void assign_levels(const std::vector<std::int8_t>& levels, const std::string& what);
+
   /// Takes `other`'s contents (same grid and model) into this grid's own memory, without reallocating:
   /// read-only views of cells() handed out earlier stay valid and see the new values.
   void assign_contents(const EvidenceGrid& other);

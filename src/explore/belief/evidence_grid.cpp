@@ -55,6 +55,32 @@ void EvidenceGrid::set_probability(std::uint32_t cell, double p) {
   cache_[cell] = CellBelief{static_cast<float>(p), static_cast<float>(binary_entropy(p))};
 }
 
+void EvidenceGrid::assign_levels(const std::vector<std::int8_t>& levels, const std::string& what) {
+  if (levels.size() != cache_.size())
+    throw InputError(what + ": " + std::to_string(levels.size()) + " cells for a grid of " +
+                     std::to_string(cache_.size()));
+  for (std::size_t i = 0; i < levels.size(); ++i)
+    if (levels[i] < -1 || levels[i] > 100)
+      throw InputError(what + ": cell " + std::to_string(i) + " is " + std::to_string(levels[i]) + ", not -1 or 0-100");
+  // Per level what set_probability stores (index 0: unknown, the prior as the constructor sets it).
+  float log_odds[102];
+  CellBelief belief[102];
+  log_odds[0] = static_cast<float>(logit(config_.prior));
+  belief[0] = CellBelief{static_cast<float>(config_.prior), static_cast<float>(binary_entropy(config_.prior))};
+  for (int v = 0; v <= 100; ++v) {
+    const double p = std::clamp(v / 100.0, config_.clamp_min, config_.clamp_max);
+    log_odds[v + 1] = static_cast<float>(logit(p));
+    belief[v + 1] = CellBelief{static_cast<float>(p), static_cast<float>(binary_entropy(p))};
+  }
+  ++revision_;
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    const int k = levels[i] + 1;
+    log_odds_[i] = log_odds[k];
+    cache_[i] = belief[k];
+  }
+  std::fill(proximity_.begin(), proximity_.end(), std::uint8_t{0});
+}
+
 void EvidenceGrid::assign_contents(const EvidenceGrid& other) {
   if (other.cache_.size() != cache_.size()) throw std::logic_error("EvidenceGrid::assign_contents: another grid size");
   ++revision_;

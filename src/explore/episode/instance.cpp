@@ -3,13 +3,59 @@
 #include <algorithm>
 
 #include "explore/error.h"
+#include "explore/sensor/ray_cells.h"
 
 namespace explore {
 
 CellBox view_box(const GridGeometry& g, const NodeView& view) {
+  const RayCells& rays = view.cells;
+  // A coded ray steps to face neighbours, so each code moves one coordinate by ±1: the coordinates follow
+  // from the ray's first cell without a division per cell (the ROS node's first map casts 300 views).
+  // Other steps (rays built by hand), or a grid of width 1 or height 1 where two steps coincide, take
+  // the general way.
+  const std::uint32_t w = static_cast<std::uint32_t>(g.width),
+                      wh = static_cast<std::uint32_t>(g.width) * static_cast<std::uint32_t>(g.height);
+  bool faces = rays.coded() && g.width > 1 && g.height > 1;
+  int move[256][3] = {};
+  for (std::size_t k = 0; faces && k < rays.steps().size(); ++k) {
+    const std::uint32_t step = rays.steps()[k];
+    int* m = move[k];
+    if (step == 1u)
+      m[0] = 1;
+    else if (step == ~0u)
+      m[0] = -1;
+    else if (step == w)
+      m[1] = 1;
+    else if (step == 0u - w)
+      m[1] = -1;
+    else if (g.volumetric() && step == wh)
+      m[2] = 1;
+    else if (g.volumetric() && step == 0u - wh)
+      m[2] = -1;
+    else
+      faces = false;
+  }
   CellBox box;
-  for (std::size_t r = 0; r < view.ray_count(); ++r)
-    view.cells.for_each_cell(r, [&](std::uint32_t c) { box.add(g, c); });
+  if (!faces) {
+    for (std::size_t r = 0; r < view.ray_count(); ++r)
+      view.cells.for_each_cell(r, [&](std::uint32_t c) { box.add(g, c); });
+    return box;
+  }
+  for (std::size_t r = 0; r < view.ray_count(); ++r) {
+    const std::uint32_t b = rays.begin(r), e = rays.end(r);
+    if (b == e) continue;
+    box.add(g, rays.first_cell(r));
+    int x[3];
+    g.coords(rays.first_cell(r), x[0], x[1], x[2]);
+    for (std::uint32_t i = b + 1; i < e; ++i) {
+      const int* m = move[rays.code(i)];
+      for (int k = 0; k < 3; ++k) {
+        x[k] += m[k];
+        box.lo[k] = std::min(box.lo[k], x[k]);
+        box.hi[k] = std::max(box.hi[k], x[k]);
+      }
+    }
+  }
   return box;
 }
 

@@ -209,27 +209,16 @@ void Planner::set_belief(const OccupancyGridMap& map) {
   grid.origin_x = map.origin_x;
   grid.origin_y = map.origin_y;
   const bool rebased = !grid.same_placement(s.config.grid);
-  if (rebased) {
-    if (!s.config.outside.empty())
-      throw InputError("map: its grid differs from the planner's, which has outside cells of its own");
-    s.config.grid = grid;
-    s.region = make_region(grid, {});
-    s.travel_grid.reset();
-    if (!s.candidates.empty()) s.build_instance();
-  }
-  const BeliefConfig& b = s.config.episode.belief;
-  EvidenceGrid belief(grid, b);
-  for (std::size_t i = 0; i < map.data.size(); ++i) {
-    const int v = map.data[i];
-    if (v == -1) continue;
-    if (v < 0 || v > 100)
-      throw InputError("map.data: cell " + std::to_string(i) + " is " + std::to_string(v) + ", not -1 or 0-100");
-    belief.set_probability(static_cast<std::uint32_t>(i), std::clamp(v / 100.0, b.clamp_min, b.clamp_max));
-  }
-  if (rebased)
-    s.belief = std::make_shared<EvidenceGrid>(std::move(belief));
-  else
-    s.belief->assign_contents(belief);
+  if (!rebased) return s.belief->assign_levels(map.data, "map.data");  // unchanged if the data is refused
+  if (!s.config.outside.empty())
+    throw InputError("map: its grid differs from the planner's, which has outside cells of its own");
+  auto belief = std::make_shared<EvidenceGrid>(grid, s.config.episode.belief);
+  belief->assign_levels(map.data, "map.data");  // refused data leaves the planner on its old grid
+  s.config.grid = grid;
+  s.region = make_region(grid, {});
+  s.travel_grid.reset();
+  s.belief = std::move(belief);
+  if (!s.candidates.empty()) s.build_instance();
 }
 
 void Planner::set_candidates(std::vector<Pose> poses) {

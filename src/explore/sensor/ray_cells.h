@@ -90,6 +90,12 @@ class RayCells {
       for (std::uint32_t i = begin(r), n = end(r); i < n; c = rays.next(c, ++i)) f(c);
     });
   }
+  /// Ray r's first cell (0 for an empty ray).
+  std::uint32_t first_cell(std::size_t r) const { return coded_ ? first_[r] : plain_[begin(r)]; }
+  /// Coded form only: the view's distinct steps (index differences, modulo 2^32) by code, and each
+  /// position's code (the step from the cell before; 0 at a ray's first cell).
+  const std::vector<std::uint32_t>& steps() const { return steps_; }
+  std::uint8_t code(std::size_t position) const { return codes_[position]; }
   /// The cell at `position` (decoded from its ray's start: for tests and tools, not for walks).
   std::uint32_t at(std::size_t position) const;
   /// Every cell, decoded, in order.
