@@ -254,7 +254,7 @@ BENCHMARK_CAPTURE(BM_OracleFamilyPlan, block_world, std::string("block_world"))
 /// The same planners from 200 mid-episode states of the fixture's instance (random feasible roll-ins of
 /// 0 to 28 steps from node 0, B = 2500, T = 30, seed 3), the states Q labels and the hallucinating
 /// oracle's roll-outs start from: the budget often binds there, and local search works over several
-/// rounds. Time per plan (the loop plans from all 200 states).
+/// rounds. An iteration plans from all 200 states (items_per_second: plans per second).
 void BM_OracleFamilyPlanMidEpisode(benchmark::State& state, const std::string& generator) {
   const Fixture& f = fixture(generator);
   const ProblemInstance& inst = f.instance;
@@ -291,8 +291,7 @@ void BM_OracleFamilyPlanMidEpisode(benchmark::State& state, const std::string& g
       gain += plan_oracle(inst, st.covered, st.visited, st.current, st.budget, st.steps, config).gain;
   benchmark::DoNotOptimize(gain);
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(starts.size()));
-  state.counters["per_plan_us"] = benchmark::Counter(
-      static_cast<double>(starts.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["plans"] = static_cast<double>(starts.size());  // per iteration: real time / plans is one plan
 }
 BENCHMARK_CAPTURE(BM_OracleFamilyPlanMidEpisode, periphery_blocks, std::string("periphery_blocks"))
     ->ArgName("planner")
