@@ -145,6 +145,31 @@ TEST(RayCells, ViewBoxHoldsExactlyTheCellsOfEveryRay) {
     ASSERT_TRUE(view.cells.coded());
     expect_same_box(explore::view_box(g3, view), box_of_every_cell(g3, view));
   }
+  // Rays that step both ways along an axis (not straight: the box is no longer that of the two ends).
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    explore::Rng rng(seed + 100);
+    Lists l;
+    for (int r = 0; r < 20; ++r) {
+      l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
+      int c[3] = {20, 15, 10};
+      const int stride[3] = {1, 40, 40 * 30}, size[3] = {40, 30, 20};
+      for (std::size_t k = rng.index(40); k > 0; --k) {
+        l.cells.push_back(static_cast<std::uint32_t>(c[0] * stride[0] + c[1] * stride[1] + c[2] * stride[2]));
+        const std::size_t axis = rng.index(3);
+        const int sign = rng.index(2) ? 1 : -1;
+        if (c[axis] + sign >= 0 && c[axis] + sign < size[axis])
+          c[axis] += sign;
+        else
+          c[axis] -= sign;
+      }
+    }
+    l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
+    explore::NodeView view;
+    view.cells = RayCells(l.cells, l.ray_begin);
+    view.ray_hit.assign(l.ray_begin.size() - 1, 0);
+    ASSERT_TRUE(view.cells.coded());
+    expect_same_box(explore::view_box(g3, view), box_of_every_cell(g3, view));
+  }
   const auto world2d = explore::generate_world(explore::GeneratorConfig("block_world"), 3);
   explore::LaserConfig laser;
   laser.rays = 90;

@@ -41,10 +41,31 @@ CellBox view_box(const GridGeometry& g, const NodeView& view) {
       view.cells.for_each_cell(r, [&](std::uint32_t c) { box.add(g, c); });
     return box;
   }
+  // A ray that never steps both ways along an axis (a straight traversal) has the box of its two ends:
+  // its last cell and the codes it used are two cheap running sums (a face view has at most 6 codes,
+  // so `used` holds them all).
+  std::uint32_t opposite[256] = {};  // per code: the bit of the code of the opposite step, if the view has one
+  for (std::size_t k = 0; k < rays.steps().size(); ++k)
+    for (std::size_t j = 0; j < rays.steps().size(); ++j)
+      if (rays.steps()[j] == 0u - rays.steps()[k]) opposite[k] = 1u << j;
+  const std::uint32_t* steps = rays.steps().data();
   for (std::size_t r = 0; r < view.ray_count(); ++r) {
     const std::uint32_t b = rays.begin(r), e = rays.end(r);
     if (b == e) continue;
     box.add(g, rays.first_cell(r));
+    std::uint32_t last = rays.first_cell(r), used = 0;
+    for (std::uint32_t i = b + 1; i < e; ++i) {
+      const std::uint8_t c = rays.code(i);
+      last += steps[c];
+      used |= 1u << c;
+    }
+    bool straight = true;
+    for (std::size_t k = 0; k < rays.steps().size(); ++k)
+      if ((used >> k & 1) && (used & opposite[k])) straight = false;
+    if (straight) {
+      box.add(g, last);
+      continue;
+    }
     int x[3];
     g.coords(rays.first_cell(r), x[0], x[1], x[2]);
     for (std::uint32_t i = b + 1; i < e; ++i) {
