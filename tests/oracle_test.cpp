@@ -152,6 +152,25 @@ TEST(Route, TwoOptFromAChangedConvergedRouteEqualsAFullRunBitForBit) {
   EXPECT_EQ(fresh, (std::vector<std::size_t>{1, 2}));  // into 4 and out of it; the end (3) is old
 }
 
+TEST(Route, DistanceTableHoldsTheDistanceOfEveryOrderedPairBitForBit) {
+  // The table computes each pair once and mirrors it: the route model's insertion caches need
+  // d(a, b) == d(b, a) bit for bit, in 2D (hypot) and 3D (the sum of squares).
+  Rng rng(23);
+  for (const bool flat : {true, false}) {
+    std::vector<Pose> nodes(60);
+    for (Pose& p : nodes) p = Pose{rng.uniform(-50, 50), rng.uniform(-50, 50), flat ? 0.0 : rng.uniform(-3, 3)};
+    nodes[7] = nodes[3];  // a repeated pose: distance 0
+    const std::vector<double> table = distance_table(nodes);
+    ASSERT_EQ(table.size(), nodes.size() * nodes.size());
+    for (std::size_t a = 0; a < nodes.size(); ++a)
+      for (std::size_t b = 0; b < nodes.size(); ++b) {
+        ASSERT_EQ(table[a * nodes.size() + b], distance(nodes[a], nodes[b])) << a << " " << b;
+        ASSERT_EQ(distance(nodes[a], nodes[b]), distance(nodes[b], nodes[a]));
+      }
+    EXPECT_EQ(table[3 * nodes.size() + 7], 0.0);
+  }
+}
+
 /// A tiny instance: 40 m x 40 m block world, `n` nodes, short laser.
 ProblemInstance tiny_instance(std::uint64_t seed, int n) {
   GeneratorConfig g("block_world");

@@ -95,8 +95,10 @@ std::vector<double> distance_table(const std::vector<Pose>& nodes) {
   const std::size_t n = nodes.size();
   if (n > kMaxDistanceTableNodes) return {};  // 8·n² bytes would be too many: compute on the fly
   std::vector<double> table(n * n);
+  // distance() is symmetric bit for bit (a − b is exactly −(b − a), and hypot and squares ignore the
+  // sign), so each pair is computed once.
   for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = 0; b < n; ++b) table[a * n + b] = explore::distance(nodes[a], nodes[b]);
+    for (std::size_t b = a; b < n; ++b) table[a * n + b] = table[b * n + a] = explore::distance(nodes[a], nodes[b]);
   return table;
 }
 
