@@ -75,12 +75,14 @@ def table(results, title):
     for name in ORDER:
         if name not in pol:
             continue
-        p = pol[name]
-        lo, hi = p["final"]["ci95"]
-        mark = " (best heuristic)" if name == best_h else ""
-        bold = "**" if name == "explore" else ""
-        lines.append(f"| {bold}{name}{bold}{mark} | {p['final']['mean']:.3f} | [{lo:.3f}, {hi:.3f}] | "
-                     f"{p['mean_path_length']:.{1 if p['mean_path_length'] < 100 else 0}f} |")
+        # Every learned model its own row, named by its algorithm (two models both shorten to "explore").
+        rows = [(k, v) for k, v in results["policies"].items() if short(k) == name]
+        for key, p in rows:
+            lo, hi = p["final"]["ci95"]
+            mark = " (best heuristic)" if name == best_h else ""
+            label = f"**{name}**: {algorithm(results['policies'], key)}" if name == "explore" else name
+            lines.append(f"| {label}{mark} | {p['final']['mean']:.3f} | [{lo:.3f}, {hi:.3f}] | "
+                         f"{p['mean_path_length']:.{1 if p['mean_path_length'] < 100 else 0}f} |")
     split = results.get("split", "(not recorded: made before the dev/test protocol)")
     lines[0:0] = [f"Split: **{split}**. Config: `{results.get('_config_file', '?')}`; command: `{results.get('_command', '?')}`.", ""]
     learned = [k for k in results["policies"] if k.startswith("explore:")]
