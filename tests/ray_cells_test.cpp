@@ -124,52 +124,58 @@ explore::CellBox box_of_every_cell(const explore::GridGeometry& g, const explore
   return box;
 }
 
-void expect_same_box(const explore::CellBox& got, const explore::CellBox& want) {
+/// view_box(g, view) equals its definition.
+void expect_box_of_every_cell(const explore::GridGeometry& g, const explore::NodeView& view) {
+  const explore::CellBox got = explore::view_box(g, view), want = box_of_every_cell(g, view);
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(got.lo[k], want.lo[k]) << "axis " << k;
     EXPECT_EQ(got.hi[k], want.hi[k]) << "axis " << k;
   }
 }
 
+/// A view of hand-made rays (no hits).
+explore::NodeView view_of(const Lists& l) {
+  explore::NodeView view;
+  view.cells = RayCells(l.cells, l.ray_begin);
+  view.ray_hit.assign(l.ray_begin.size() - 1, 0);
+  return view;
+}
+
+/// Rays on a 40 × 30 × 20 grid that step to face neighbours both ways along an axis (not straight).
+Lists zigzag_rays(int rays, std::uint64_t seed) {
+  explore::Rng rng(seed);
+  const int stride[3] = {1, 40, 40 * 30}, size[3] = {40, 30, 20};
+  Lists l;
+  for (int r = 0; r < rays; ++r) {
+    l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
+    int c[3] = {20, 15, 10};
+    for (std::size_t k = rng.index(40); k > 0; --k) {
+      l.cells.push_back(static_cast<std::uint32_t>(c[0] * stride[0] + c[1] * stride[1] + c[2] * stride[2]));
+      const std::size_t axis = rng.index(3);
+      const int sign = rng.index(2) ? 1 : -1;
+      if (c[axis] + sign >= 0 && c[axis] + sign < size[axis])
+        c[axis] += sign;
+      else
+        c[axis] -= sign;
+    }
+  }
+  l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
+  return l;
+}
+
 TEST(RayCells, ViewBoxHoldsExactlyTheCellsOfEveryRay) {
-  // view_box follows a coded view's coordinates step by step: the same box as adding every cell, for
-  // hand-made 3D traversals (empty and one-cell rays among them), laser views, camera views and a
+  // view_box takes a straight coded ray's box from its ends and follows any other coded ray step by
+  // step: the same box as adding every cell, for hand-made 3D rays, laser views, camera views and a
   // plain view.
   explore::GridGeometry g3;
   g3.width = 40, g3.height = 30, g3.depth = 20, g3.dims = 3;
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    const Lists l = traversal_rays(30, seed);
-    explore::NodeView view;
-    view.cells = RayCells(l.cells, l.ray_begin);
-    view.ray_hit.assign(l.ray_begin.size() - 1, 0);
-    ASSERT_TRUE(view.cells.coded());
-    expect_same_box(explore::view_box(g3, view), box_of_every_cell(g3, view));
-  }
-  // Rays that step both ways along an axis (not straight: the box is no longer that of the two ends).
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    explore::Rng rng(seed + 100);
-    Lists l;
-    for (int r = 0; r < 20; ++r) {
-      l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
-      int c[3] = {20, 15, 10};
-      const int stride[3] = {1, 40, 40 * 30}, size[3] = {40, 30, 20};
-      for (std::size_t k = rng.index(40); k > 0; --k) {
-        l.cells.push_back(static_cast<std::uint32_t>(c[0] * stride[0] + c[1] * stride[1] + c[2] * stride[2]));
-        const std::size_t axis = rng.index(3);
-        const int sign = rng.index(2) ? 1 : -1;
-        if (c[axis] + sign >= 0 && c[axis] + sign < size[axis])
-          c[axis] += sign;
-        else
-          c[axis] -= sign;
-      }
+  // Straight traversals (empty and one-cell rays among them), and rays that step both ways along an axis.
+  for (std::uint64_t seed = 1; seed <= 20; ++seed)
+    for (const Lists& l : {traversal_rays(30, seed), zigzag_rays(20, seed + 100)}) {
+      const explore::NodeView view = view_of(l);
+      ASSERT_TRUE(view.cells.coded());
+      expect_box_of_every_cell(g3, view);
     }
-    l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
-    explore::NodeView view;
-    view.cells = RayCells(l.cells, l.ray_begin);
-    view.ray_hit.assign(l.ray_begin.size() - 1, 0);
-    ASSERT_TRUE(view.cells.coded());
-    expect_same_box(explore::view_box(g3, view), box_of_every_cell(g3, view));
-  }
   const auto world2d = explore::generate_world(explore::GeneratorConfig("block_world"), 3);
   explore::LaserConfig laser;
   laser.rays = 90;
@@ -177,12 +183,12 @@ TEST(RayCells, ViewBoxHoldsExactlyTheCellsOfEveryRay) {
     const explore::NodeView view = explore::compute_node_view(world2d, pose, explore::SensorConfig{laser});
     ASSERT_TRUE(view.cells.coded());
     ASSERT_FALSE(explore::view_box(world2d.geometry, view).empty());
-    expect_same_box(explore::view_box(world2d.geometry, view), box_of_every_cell(world2d.geometry, view));
+    expect_box_of_every_cell(world2d.geometry, view);
   }
   const auto world3d = explore::generate_world(explore::GeneratorConfig("office_desk"), 7);
   for (const explore::Pose& pose : explore::sample_nodes(world3d, 3, 11)) {
     const explore::NodeView view = explore::compute_camera_view(world3d, pose, explore::CameraConfig{});
-    expect_same_box(explore::view_box(world3d.geometry, view), box_of_every_cell(world3d.geometry, view));
+    expect_box_of_every_cell(world3d.geometry, view);
   }
   Lists l = traversal_rays(50, 4);
   l.ray_begin.pop_back();
@@ -193,11 +199,9 @@ TEST(RayCells, ViewBoxHoldsExactlyTheCellsOfEveryRay) {
       l.cells.push_back(static_cast<std::uint32_t>(rng.index(40 * 30 * 20)));
   }
   l.ray_begin.push_back(static_cast<std::uint32_t>(l.cells.size()));
-  explore::NodeView plain;
-  plain.cells = RayCells(l.cells, l.ray_begin);
-  plain.ray_hit.assign(l.ray_begin.size() - 1, 0);
+  const explore::NodeView plain = view_of(l);
   ASSERT_FALSE(plain.cells.coded());
-  expect_same_box(explore::view_box(g3, plain), box_of_every_cell(g3, plain));
+  expect_box_of_every_cell(g3, plain);
 }
 
 }  // namespace

@@ -9,6 +9,13 @@
 
 namespace explore {
 
+namespace {
+
+/// What a cell of probability p caches: p and its entropy, as floats.
+CellBelief cell_belief(double p) { return CellBelief{static_cast<float>(p), static_cast<float>(binary_entropy(p))}; }
+
+}  // namespace
+
 void validate(const BeliefConfig& c, const std::string& prefix) {
   auto open01 = [&](double v, const char* name) {
     if (!(v > 0 && v < 1)) throw InputError(prefix + name + ": must be in (0, 1)");
@@ -38,21 +45,20 @@ EvidenceGrid::EvidenceGrid(const GridGeometry& geometry, const BeliefConfig& con
       free_below_(static_cast<float>(config.free_below)),
       occupied_above_(static_cast<float>(config.occupied_above)),
       log_odds_(geometry.size(), static_cast<float>(logit(config.prior))),
-      cache_(geometry.size(),
-             CellBelief{static_cast<float>(config.prior), static_cast<float>(binary_entropy(config.prior))}),
+      cache_(geometry.size(), cell_belief(config.prior)),
       proximity_(geometry.size(), 0) {}
 
 void EvidenceGrid::update(std::uint32_t cell, float delta) {
   const float l = std::clamp(log_odds_[cell] + delta, l_min_, l_max_);
   log_odds_[cell] = l;
   const double p = 1.0 / (1.0 + std::exp(-static_cast<double>(l)));
-  cache_[cell] = CellBelief{static_cast<float>(p), static_cast<float>(binary_entropy(p))};
+  cache_[cell] = cell_belief(p);
 }
 
 void EvidenceGrid::set_probability(std::uint32_t cell, double p) {
   ++revision_;
   log_odds_[cell] = static_cast<float>(logit(p));
-  cache_[cell] = CellBelief{static_cast<float>(p), static_cast<float>(binary_entropy(p))};
+  cache_[cell] = cell_belief(p);
 }
 
 void EvidenceGrid::assign_levels(const std::vector<std::int8_t>& levels, const std::string& what) {
@@ -66,11 +72,11 @@ void EvidenceGrid::assign_levels(const std::vector<std::int8_t>& levels, const s
   float log_odds[102];
   CellBelief belief[102];
   log_odds[0] = static_cast<float>(logit(config_.prior));
-  belief[0] = CellBelief{static_cast<float>(config_.prior), static_cast<float>(binary_entropy(config_.prior))};
+  belief[0] = cell_belief(config_.prior);
   for (int v = 0; v <= 100; ++v) {
     const double p = std::clamp(v / 100.0, config_.clamp_min, config_.clamp_max);
     log_odds[v + 1] = static_cast<float>(logit(p));
-    belief[v + 1] = CellBelief{static_cast<float>(p), static_cast<float>(binary_entropy(p))};
+    belief[v + 1] = cell_belief(p);
   }
   ++revision_;
   for (std::size_t i = 0; i < levels.size(); ++i) {

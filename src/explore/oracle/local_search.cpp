@@ -107,8 +107,12 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
   // trying first only the moves that remove a new edge (route.h), with the same result.
   bool route_converged = plan.two_opt_settled || two_opt_converged(current, plan.route, d);
   std::vector<std::size_t> fresh;
-  std::vector<int> place_in_plan(static_cast<std::size_t>(n), -1);  // a node's index in plan.route, or -1
-  for (std::size_t k = 0; k < plan.route.size(); ++k) place_in_plan[plan.route[k]] = static_cast<int>(k);
+  std::vector<int> place_in_plan;  // a node's index in plan.route, or -1
+  const auto place_plan = [&] {
+    place_in_plan.assign(static_cast<std::size_t>(n), -1);
+    for (std::size_t k = 0; k < plan.route.size(); ++k) place_in_plan[plan.route[k]] = static_cast<int>(k);
+  };
+  place_plan();
   // 2-opt of a route changed from plan.route, bit for bit a full run.
   const auto two_opt_from_plan = [&](std::vector<int>& route, TwoOptRun& run) {
     const bool known = route_converged && new_edges(
@@ -350,8 +354,7 @@ OraclePlan improve_plan(const ProblemInstance& inst, const std::vector<std::uint
       plan.cost = length;
       plan.gain += static_cast<std::size_t>(m.delta);
       route_converged = run.converged;
-      std::fill(place_in_plan.begin(), place_in_plan.end(), -1);
-      for (std::size_t k = 0; k < plan.route.size(); ++k) place_in_plan[plan.route[k]] = static_cast<int>(k);
+      place_plan();
       moved = true;
       break;
     }

@@ -133,6 +133,16 @@ bool new_edges(const std::vector<int>& old_route, const std::vector<int>& route,
   return true;
 }
 
+/// How much reversing route[i..j] (i < j) changes the open path's length, `before` being the node ahead of
+/// route[i] (the start for i = 0): edges (before, r_i) and (r_j, after) become (before, r_j) and
+/// (r_i, after). Its operands are the four end nodes only.
+template <class D>
+double two_opt_delta(int before, const std::vector<int>& route, std::size_t i, std::size_t j, const D& d) {
+  double delta = d(before, route[j]) - d(before, route[i]);
+  if (j + 1 < route.size()) delta += d(route[i], route[j + 1]) - d(route[j], route[j + 1]);
+  return delta;
+}
+
 /// Improves the route in place by 2-opt moves (segment reversals) until none shortens it; the start
 /// stays fixed and the end is free. Returns the new length.
 ///
@@ -149,12 +159,9 @@ double two_opt(int start, std::vector<int>& route, const D& d, const std::vector
   run.reversed = false;
   bool improved = n >= 2;
   int passes = 0;
-  // Move (i, j), i < j: reverse route[i..j], removing edge i and edge j + 1 (edge n: the free end);
-  // (before, r_i) and (r_j, after) become (before, r_j) and (r_i, after).
+  // Move (i, j), i < j: reverse route[i..j], removing edge i and edge j + 1 (edge n: the free end).
   const auto try_move = [&](int before, std::size_t i, std::size_t j) {
-    double delta = d(before, route[j]) - d(before, route[i]);
-    if (j + 1 < n) delta += d(route[i], route[j + 1]) - d(route[j], route[j + 1]);
-    if (delta < -1e-9) {
+    if (two_opt_delta(before, route, i, j, d) < -1e-9) {
       std::reverse(route.begin() + static_cast<long>(i), route.begin() + static_cast<long>(j) + 1);
       improved = true, run.reversed = true, sparse = false;
     }
@@ -203,11 +210,8 @@ bool two_opt_converged(int start, const std::vector<int>& route, const D& d) {
   const std::size_t n = route.size();
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const int before = i == 0 ? start : route[i - 1];
-    for (std::size_t j = i + 1; j < n; ++j) {
-      double delta = d(before, route[j]) - d(before, route[i]);
-      if (j + 1 < n) delta += d(route[i], route[j + 1]) - d(route[j], route[j + 1]);
-      if (delta < -1e-9) return false;
-    }
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (two_opt_delta(before, route, i, j, d) < -1e-9) return false;
   }
   return true;
 }
