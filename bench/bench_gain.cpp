@@ -361,8 +361,9 @@ OccupancyGridMap half_mapped_building() {
 /// just been given the map (the travel grid built from it). Each call rebuilds the episode state from
 /// the belief, as the ROS node's every decision does (issue 30's target: at most 50 ms, the first
 /// map included).
-PlannerConfig next_view_config(int belief) {
+PlannerConfig next_view_config(int belief, int threads = 1) {
   PlannerConfig c;
+  c.threads = threads;
   c.grid.width = c.grid.height = 1000;
   c.grid.resolution = 0.05;
   LaserConfig laser;
@@ -405,10 +406,11 @@ BENCHMARK(BM_PlannerNextView)->ArgName("belief")->Arg(0)->Arg(1)->Arg(2)->Unit(b
 /// Everything a new map costs a planner that has one already (what the ROS node does on each /map):
 /// set_belief with the half-mapped building, 300 candidates sampled in its known free space (their views
 /// cast), and one next_view with routes on the belief. belief 0: straight lines; 1: belief routes.
+/// threads: PlannerConfig::threads (views cast and gains walked side by side; the same choices).
 void BM_PlannerNewMap(benchmark::State& state) {
   const int belief = static_cast<int>(state.range(0));
   const OccupancyGridMap map = half_mapped_building();
-  Planner planner(next_view_config(belief));
+  Planner planner(next_view_config(belief, static_cast<int>(state.range(1))));
   planner.set_belief(map);
   planner.sample_candidates(300, 7);
   const Pose at{12.5, 12.5, 0.0};
@@ -420,7 +422,10 @@ void BM_PlannerNewMap(benchmark::State& state) {
     benchmark::DoNotOptimize(v.index);
   }
 }
-BENCHMARK(BM_PlannerNewMap)->ArgName("belief")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlannerNewMap)
+    ->ArgNames({"belief", "threads"})
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -144,6 +144,32 @@ TEST(BeliefTravel, InflatedCellsMarkedOneByOneEqualBuildingTheGridAfresh) {
   }
 }
 
+TEST(BeliefTravel, AssigningAWholeMaskEqualsBuildingTheGridAfresh) {
+  // assign_traversable (a whole new belief, the online planner's set_belief) leaves the grid a fresh one
+  // built from the mask would be: open cells and costs, with and without a footprint, on a plane and in
+  // voxels, after masks that change many cells and masks that change few.
+  explore::Rng rng(9);
+  for (int dims : {2, 3})
+    for (double inflation : {0.0, 0.25}) {
+      const explore::GridGeometry g = small_grid(dims, 15, 12, 6);
+      std::vector<std::uint8_t> mask(g.size(), 1);
+      explore::TravelGrid grid(g, mask, inflation);
+      const std::vector<std::uint32_t> to = every_cell(g);
+      for (int change = 0; change < 12; ++change) {
+        const double flip = change % 2 == 0 ? 0.3 : 0.02;
+        for (auto& c : mask)
+          if (rng.uniform() < flip) c = c ? 0 : 1;
+        grid.assign_traversable(mask);
+        explore::TravelGrid fresh(g, mask, inflation);
+        for (std::uint32_t k = 0; k < g.size(); ++k)
+          ASSERT_EQ(grid.open(k), fresh.open(k)) << dims << "D, inflation " << inflation << ", cell " << k;
+        const auto from = static_cast<std::uint32_t>(rng.index(g.size()));
+        ASSERT_EQ(grid.costs(from, to, INFINITY), fresh.costs(from, to, INFINITY))
+            << dims << "D, inflation " << inflation << ", change " << change;
+      }
+    }
+}
+
 TEST(BeliefTravel, AnInflatedRobotFitsThroughADoorOnlyWhereItIsWideEnough) {
   // A wall across a 21 x 11 plane (x = 10) with a door of 5 cells (y = 3..7): the door's middle cell is
   // 3 cells from the jambs, so a radius of 2.5 cells passes and one of 3.5 does not.

@@ -224,6 +224,72 @@ TEST(Planner, ReportsEveryCandidatesMetricsAndScores) {
   EXPECT_EQ(planner.visited()[static_cast<std::size_t>(a.index)], 1);
 }
 
+TEST(Planner, AnswersTheSameOnAnyThreadCount) {
+  // PlannerConfig::threads casts the candidates' views and walks their gains side by side: every
+  // candidate, score, metric and route is the same on 1, 2 and 5 threads, with straight lines and with
+  // routes on the belief, over several decisions.
+  explore::OccupancyGridMap map;
+  map.width = map.height = 160;
+  map.resolution = 0.1;
+  map.data.assign(160 * 160, -1);
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 90; ++x) {
+      const bool wall = (x % 30 == 0 && (y % 30) / 10 != 1) || (y % 30 == 0 && (x % 30) / 10 != 1);
+      map.data[static_cast<std::size_t>(y) * 160 + x] = static_cast<std::int8_t>(wall ? 100 : 0);
+    }
+  for (const auto known : {explore::TravelKnown::Truth, explore::TravelKnown::Belief}) {
+    std::vector<std::vector<explore::ViewChoice>> answers;
+    for (int threads : {1, 2, 5}) {
+      explore::PlannerConfig c;
+      c.grid.width = c.grid.height = 160;
+      c.grid.resolution = 0.1;
+      c.sensor.laser.range = 4;
+      c.sensor.laser.rays = 32;
+      c.episode.budget = 60;
+      c.episode.horizon = 6;
+      c.episode.travel_known = known;
+      c.policy = "unobserved_voxel";
+      c.threads = threads;
+      Planner planner(c);
+      planner.set_belief(map);
+      planner.sample_candidates(120, 3);
+      Pose at{1.5, 1.5, 0.0};
+      double travelled = 0;
+      std::vector<explore::ViewChoice> run;
+      for (int step = 0; step < 4; ++step) {
+        const explore::ViewChoice v = planner.next_view(at, 60 - travelled, 6 - step, travelled);
+        ASSERT_GE(v.index, 0);
+        run.push_back(v);
+        travelled += explore::distance(at, v.pose);
+        at = v.pose;
+      }
+      answers.push_back(run);
+    }
+    for (std::size_t t = 1; t < answers.size(); ++t)
+      for (std::size_t step = 0; step < answers[0].size(); ++step) {
+        const explore::ViewChoice &a = answers[0][step], &b = answers[t][step];
+        EXPECT_EQ(a.index, b.index) << "step " << step;
+        EXPECT_EQ(a.feasible, b.feasible);
+        EXPECT_EQ(a.metrics, b.metrics);
+        ASSERT_EQ(a.scores.size(), b.scores.size());
+        for (std::size_t k = 0; k < a.scores.size(); ++k)
+          EXPECT_TRUE(a.scores[k] == b.scores[k] || (std::isnan(a.scores[k]) && std::isnan(b.scores[k])));
+        ASSERT_EQ(a.route.size(), b.route.size());
+        for (std::size_t k = 0; k < a.route.size(); ++k)
+          EXPECT_TRUE(a.route[k].x == b.route[k].x && a.route[k].y == b.route[k].y);
+      }
+  }
+  explore::PlannerConfig bad;
+  bad.grid.width = bad.grid.height = 10;
+  bad.threads = -1;
+  try {
+    Planner refused(bad);
+    FAIL() << "threads -1 accepted";
+  } catch (const explore::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("threads"), std::string::npos) << e.what();
+  }
+}
+
 // A hand-made PlannerConfig runs a learned policy once the learn component's family is handed in, and
 // from_config_file hands it in itself: both choose the same view.
 TEST(Planner, RunsALearnedPolicyFromItsPlugin) {

@@ -67,6 +67,11 @@ struct PlannerConfig {
   std::vector<std::shared_ptr<const PolicyPlugin>> policy_plugins;
   double lambda = 0.1;     ///< the heuristics' distance weight λ (docs/CONFIG.md)
   std::uint64_t seed = 1;  ///< the random policy's draws
+  /// Threads that cast the candidates' views (set_candidates, sample_candidates, a re-basing
+  /// set_belief) and evaluate their gains (next_view), one candidate per unit; 0 = every core. Each
+  /// candidate's result is computed alone, so every answer is the same for any count.
+  /// from_config_file takes the config's `threads` (default 0).
+  int threads = 1;
 };
 
 /// The answer of Planner::next_view. Per-candidate vectors have one entry per candidate, in the

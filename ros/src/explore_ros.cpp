@@ -72,6 +72,8 @@ class ExploreNode {
     std::vector<std::string> overrides;
     std::string policy;
     if (pnh_.getParam("policy", policy)) overrides.push_back("planner.policy=" + policy);
+    int threads = 0;  // ~threads: those that cast candidate views and walk their gains (0 = every core)
+    if (pnh_.getParam("threads", threads)) overrides.push_back("threads=" + std::to_string(threads));
     planner_ = std::make_unique<explore::Planner>(explore::Planner::from_config_file(config, overrides));
     // ~seed: the random policy's draws only (the config's seed places its worlds). An int, or a string
     // (decimal or 0x hex) for the 64-bit seeds explore eval records, which ROS int parameters cannot hold.

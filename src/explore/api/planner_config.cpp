@@ -47,6 +47,7 @@ Planner Planner::from_config_file(const std::string& path, const std::vector<std
   c.episode = experiment.episode;
   c.lambda = experiment.policy.lambda;
   c.seed = experiment.seed;
+  c.threads = experiment.threads;
   c.policy_plugins = {learned_policies(), callback_policies()};
   try {
     return Planner(std::move(c));

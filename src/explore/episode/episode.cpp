@@ -94,14 +94,13 @@ bool Episode::open_for_travel(std::uint32_t cell) const {
 
 TravelGrid& Episode::travel_grid() const {
   const auto cells = static_cast<std::uint32_t>(instance.world->geometry.size());
-  if (!travel_grid_) {
+  if (!travel_grid_ || travel_grid_revision_ != belief.revision()) {
     std::vector<std::uint8_t> mask(cells);
     for (std::uint32_t c = 0; c < cells; ++c) mask[c] = open_for_travel(c);
-    travel_grid_.emplace(instance.world->geometry, mask, config.travel_inflation);
-  } else if (travel_grid_revision_ != belief.revision()) {
-    // A belief changed from outside (the online planner's): every cell is checked; set_traversable does
-    // nothing for a cell whose state stays. apply() keeps the grid current after its own scans.
-    for (std::uint32_t c = 0; c < cells; ++c) travel_grid_->set_traversable(c, open_for_travel(c));
+    if (!travel_grid_)
+      travel_grid_.emplace(instance.world->geometry, mask, config.travel_inflation);
+    else  // a belief changed from outside (the online planner's); apply() keeps it current after its own scans
+      travel_grid_->assign_traversable(mask);
   }
   travel_grid_revision_ = belief.revision();
   return *travel_grid_;

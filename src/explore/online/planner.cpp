@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "explore/error.h"
+#include "explore/core/parallel.h"
 #include "explore/core/rng.h"
 #include "explore/episode/instance.h"
 #include "explore/episode/policy.h"
@@ -88,6 +89,7 @@ void validate(const PlannerConfig& c, const PolicyRegistry& registry) {
   if (c.episode.travel_inflation > 0 && g.volumetric())
     throw InputError("travel.inflation: a footprint is supported on 2D maps only");
   if (!(c.lambda >= 0) || !std::isfinite(c.lambda)) throw InputError("lambda: must be finite and >= 0");
+  if (c.threads < 0) throw InputError("threads: must be >= 0 (0 = every core)");
   if (clairvoyant(c.policy))
     throw InputError("policy: '" + c.policy +
                      "' reads the ground truth, which an online planner does not have; evaluate it offline "
@@ -147,9 +149,13 @@ struct Planner::State {
     instance.nodes = candidates;
     instance.nodes.push_back(Pose{});  // the current pose, set by next_view
     instance.label = "planner candidates";
-    for (const Pose& pose : candidates) instance.views.push_back(compute_node_view(*region, pose, config.sensor));
-    instance.views.emplace_back();
-    for (const NodeView& view : instance.views) instance.view_boxes.push_back(view_box(region->geometry, view));
+    instance.views.resize(candidates.size() + 1);  // the last, the current pose's, sees nothing
+    instance.view_boxes.resize(candidates.size() + 1);
+    parallel_for(candidates.size(), resolve_threads(config.threads), [&](std::size_t i) {
+      instance.views[i] = compute_node_view(*region, candidates[i], config.sensor);
+      instance.view_boxes[i] = view_box(region->geometry, instance.views[i]);
+    });
+    instance.view_boxes.back() = view_box(region->geometry, instance.views.back());
     instance.object_hits.assign(instance.nodes.size(), {});
     instance.distances = distance_table(instance.nodes);
   }
@@ -316,10 +322,13 @@ ViewChoice Planner::next_view(const Pose& current_pose, double budget_left, int 
   out.feasible.assign(n, 0);
   out.scores.assign(n, std::numeric_limits<double>::quiet_NaN());
   out.metrics.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const GainVector gains = episode.gain(static_cast<int>(i));
+  // Each candidate's gains fill its own slot of the episode's cache (Episode::gain), so the walks may run
+  // side by side; the first call outside syncs the cache with the belief's revision.
+  if (n > 0) episode.gain(0);
+  parallel_for(n, resolve_threads(s.config.threads), [&](std::size_t i) {
+    const GainVector& gains = episode.gain(static_cast<int>(i));
     out.metrics[i].assign(gains.begin(), gains.end());
-  }
+  });
   const std::vector<int> feasible = episode.feasible_actions();
   try {
     if (!feasible.empty()) {

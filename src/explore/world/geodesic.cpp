@@ -143,9 +143,11 @@ void dijkstra(const PaddedGrid& g, std::size_t source, std::size_t targets, Sear
         ++pending;
       };
       // The steps out of c, found once per table (PaddedGrid::moves). A loop of a fixed length (8 or
-      // 26) that the compiler unrolls: looping over the set bits instead made the 2D search 1.26
-      // times slower (BM_GeodesicAllPairs).
+      // 26), unrolled so that each step's length is a constant: looping over the set bits instead made
+      // the 2D search 1.26 times slower (BM_GeodesicAllPairs), and left to itself the compiler kept the
+      // loop of the sparse search, spilling each sum to the stack (a third of BM_PlannerNewMap's search).
       const std::uint32_t m = moves[c];
+#pragma GCC unroll 26
       for (int q = 0; q < kSteps; ++q)
         if (m >> q & 1) relax(c + offset[q], d + step_length(q, kSteps));
     }
@@ -513,6 +515,26 @@ void TravelGrid::set_traversable(std::uint32_t cell, bool traversable) {
   if ((impl_->traversable[cell] != 0) == traversable) return;
   impl_->traversable[cell] = traversable;
   impl_->spread(cell, traversable ? -1 : +1, [this](std::uint32_t n, bool open) { set_open(n, open); });
+}
+
+void TravelGrid::assign_traversable(const std::vector<std::uint8_t>& traversable) {
+  Impl& m = *impl_;
+  if (traversable.size() != m.geometry.size()) throw std::logic_error("TravelGrid: one byte per cell expected");
+  if (!m.disc.empty()) {
+    for (std::uint32_t c = 0; c < traversable.size(); ++c)
+      if ((m.traversable[c] != 0) != (traversable[c] != 0)) set_traversable(c, traversable[c] != 0);
+    return;
+  }
+  // Row by row: the padded index of a row's first cell, then one step along it (no division per cell).
+  const GridGeometry& g = m.geometry;
+  std::uint32_t c = 0;
+  for (int cz = 0; cz < g.depth; ++cz)
+    for (int cy = 0; cy < g.height; ++cy) {
+      const std::size_t row = m.grid.index(0, cy, cz);
+      for (int cx = 0; cx < g.width; ++cx, ++c)
+        if ((m.grid.free[row + static_cast<std::size_t>(cx)] != 0) != (traversable[c] != 0))
+          set_open(c, traversable[c] != 0);
+    }
 }
 
 namespace {

@@ -97,6 +97,9 @@ class TravelGrid {
   /// Marks one cell traversable or not: without inflation set_open; with it every cell within the
   /// inflation radius opens or closes with it. Nothing happens where the cell's mark stays.
   void set_traversable(std::uint32_t cell, bool traversable);
+  /// set_traversable(c, traversable[c] != 0) for every cell (one byte per cell), in one pass that
+  /// skips the cells whose mark stays: what a whole new belief costs where few cells changed.
+  void assign_traversable(const std::vector<std::uint8_t>& traversable);
   /// With inflation, a search from a cell the inflation closes may first pass the traversable cells
   /// within the radius of it (the robot leaves the band it stands in).
   /// Costs in metres from `from` to each cell of `to`: +inf where unreachable or farther than `limit`
