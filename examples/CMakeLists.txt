@@ -2,7 +2,7 @@
 #   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=/path/to/prefix && cmake --build build-examples
 cmake_minimum_required(VERSION 3.18)
 project(explore_examples LANGUAGES CXX)
-find_package(explore 0.3 REQUIRED COMPONENTS core)
+find_package(explore 0.4 REQUIRED COMPONENTS core)
 # The full library: a Planner configured from the CLI's YAML (explore::explore).
 add_executable(planner_scan_loop planner_scan_loop.cpp)
 target_link_libraries(planner_scan_loop PRIVATE explore::explore)

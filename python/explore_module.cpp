@@ -314,14 +314,15 @@ PYBIND11_MODULE(_explore, m) {
 
   py::class_<explore::Environment>(m, "Environment", "explore::Environment: explore eval's instances, step by step.")
       .def(py::init([](const std::string& path, const std::vector<std::string>& overrides, const std::string& split,
-                       int threads, bool neighbourhood) {
+                       int threads, bool neighbourhood, bool routes) {
              explore::EnvironmentOptions o;
              o.config_path = path, o.overrides = overrides, o.split = split, o.threads = threads;
              o.neighbourhood_features = neighbourhood;
+             o.route_features = routes;
              return explore::Environment(o);
            }),
            py::arg("path"), py::arg("overrides"), py::arg("split"), py::arg("threads"),
-           py::arg("neighbourhood_features"))
+           py::arg("neighbourhood_features"), py::arg("route_features") = false)
       .def_property_readonly("instance_count", &explore::Environment::instance_count)
       .def_property_readonly("horizon", &explore::Environment::horizon)
       .def_property_readonly("budget", &explore::Environment::budget)

@@ -14,7 +14,9 @@
 #include "explore/episode/episode.h"
 #include "explore/experiment/experiment.h"
 #include "explore/experiment/instances.h"
+#include "explore/learn/features.h"
 #include "explore/learn/trainer.h"
+#include "explore/policy/frontier.h"
 #include "explore/world/geodesic.h"
 #include "explore/experiment/standard_policies.h"
 #include "test_util.h"
@@ -354,6 +356,76 @@ TEST(BeliefTravel, TheRobotBumpsIntoTheUnseenWallAndDrivesThroughTheDoor) {
   EXPECT_NEAR(length, ep.cost, 1e-9);  // the cost is what it drove (cell centres; the nodes are at centres)
   // Back to node 2 the robot now plans around what it bumped into and what it saw at node 1.
   EXPECT_GE(ep.travel_cost(2), inst.distance(1, 2));
+}
+
+TEST(BeliefTravel, TheWayFeaturesSeeTheUnseenWallAndTheFrontier) {
+  // Features 20-23 (learn/features.h) on the walled world: from the start the belief route to node 1 runs
+  // straight across, through the wall not yet seen (a detour of 1, mostly through unknown cells), while
+  // the floor plan's route goes round by the door; each feature is 0 unless asked for.
+  using explore::feature_index;
+  explore::LaserConfig laser;
+  laser.range = 3.0;
+  laser.rays = 32;
+  laser.fov_deg = 360;
+  // walled_instance's nodes and a fourth, 4 m from the start: only its rays reach the scanned disc's edge.
+  const std::vector<Pose> nodes = {{5.5, 0.5, 0}, {15.5, 0.5, 0}, {5.5, 8.5, 0}, {5.5, 4.5, 0}};
+  const explore::ProblemInstance inst =
+      explore::build_instance(walled_world(), nodes, laser, "wall", explore::TravelCost::Geodesic, 1);
+  const int detour = feature_index("route_detour"), unknown = feature_index("route_unknown_share"),
+            frontier = feature_index("frontier_distance"), faced = feature_index("frontier_faced");
+  ASSERT_GE(detour, 0);
+  explore::FeatureMask asked;
+  for (int f : {detour, unknown, frontier, faced}) asked.on[static_cast<std::size_t>(f)] = true;
+  for (const auto known : {explore::TravelKnown::Belief, explore::TravelKnown::Truth}) {
+    explore::EpisodeConfig cfg;
+    cfg.budget = 100;
+    cfg.travel_known = known;
+    explore::Episode ep(inst, cfg);
+    const std::vector<int> feasible = ep.feasible_actions();
+    ASSERT_EQ(feasible, std::vector<int>({1, 2, 3}));
+    const auto f = explore::compute_features(ep, feasible, asked);
+    const auto none = explore::compute_features(ep, feasible, explore::FeatureMask::legacy16());
+    for (int k : {detour, unknown, frontier, faced}) EXPECT_EQ(none[0][static_cast<std::size_t>(k)], 0.0f);
+    if (known == explore::TravelKnown::Belief)
+      EXPECT_FLOAT_EQ(f[0][static_cast<std::size_t>(detour)], 1.0f);  // 10 m on the belief, 10 m straight
+    else
+      EXPECT_FLOAT_EQ(f[0][static_cast<std::size_t>(detour)], static_cast<float>(inst.distance(0, 1) / 10.0));
+    const std::vector<double> shares = ep.unknown_route_shares(feasible);
+    for (std::size_t i = 0; i < 2; ++i) {
+      // The laser reaches 3 m: most of the 10 m way to node 1 is unknown, none of it measured beyond.
+      EXPECT_GT(shares[i], 0.5);
+      EXPECT_LE(shares[i], 1.0);
+      EXPECT_FLOAT_EQ(f[i][static_cast<std::size_t>(unknown)], static_cast<float>(shares[i]));
+    }
+    // The nearest frontier cell by brute force over find_frontiers' cells, scaled by S = min(B, T · diagonal).
+    const explore::GridGeometry& g = inst.world->geometry;
+    const double scale = std::min(cfg.budget, cfg.horizon * g.diagonal());
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Pose& v = inst.nodes[static_cast<std::size_t>(feasible[i])];
+      double nearest = INFINITY;
+      for (const explore::Frontier& fr : explore::find_frontiers(ep.belief, inst.nodes[0], 0.0))
+        for (std::uint32_t c : fr.free_side) {
+          int cx, cy, cz;
+          g.coords(c, cx, cy, cz);
+          nearest = std::min(nearest, std::hypot(g.cell_center_x(cx) - v.x, g.cell_center_y(cy) - v.y));
+        }
+      ASSERT_TRUE(std::isfinite(nearest));
+      EXPECT_GT(nearest, 0.5);  // every node lies beyond the scanned disc
+      EXPECT_FLOAT_EQ(f[i][static_cast<std::size_t>(frontier)], static_cast<float>(nearest / scale));
+      if (feasible[i] == 3)
+        EXPECT_GT(f[i][static_cast<std::size_t>(faced)], 0.0f) << "node 3 looks at the disc's edge";
+      else
+        EXPECT_EQ(f[i][static_cast<std::size_t>(faced)], 0.0f) << "node " << feasible[i] << " is out of reach of it";
+    }
+  }
+  // After the drive the robot knows the wall it bumped into: the belief route to node 2 goes round it.
+  explore::EpisodeConfig cfg;
+  cfg.budget = INFINITY;
+  cfg.travel_known = explore::TravelKnown::Belief;
+  explore::Episode ep(inst, cfg);
+  ep.apply(1);
+  const auto after = explore::compute_features(ep, {2}, asked);  // node 2, behind the wall
+  EXPECT_GT(after[0][static_cast<std::size_t>(detour)], 1.0f);
 }
 
 TEST(BeliefTravel, OutOfBudgetOnTheWayTheRobotIsStranded) {

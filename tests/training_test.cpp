@@ -406,6 +406,53 @@ TEST(FeatureMask, ReadByNameSavedWithTheModelAndHeldAtZero) {
   EXPECT_NE(back.predict(a), back.predict(b)) << "feature 0 is seen";
   EXPECT_EQ(back.predict(x), m.predict(x));
 }
+TEST(FeatureMask, AModelOfTheEarlierFeaturesReadsTheirInputsOnlyAndIsWrittenAsTheEarlierBuildsWroteIt) {
+  // A model that sees none of the route and frontier features (features 20-23) is trained on the first
+  // kFeatureCountBeforeRoutes inputs, its file lists those names only (the layout of the earlier builds, so
+  // the shipped models load), and what the later features hold never changes its predictions; a model
+  // that sees one of them has every input. Both regressor libraries.
+  ASSERT_EQ(explore::feature_width(FeatureMask::legacy16()), explore::kFeatureCountBeforeRoutes);
+  ASSERT_EQ(explore::feature_width(FeatureMask::all()), kFeatureCount);
+  std::vector<FeatureVector> x;
+  std::vector<float> y;
+  Rng rng(6);
+  for (int i = 0; i < 300; ++i) {
+    FeatureVector f{};
+    for (auto& v : f) v = static_cast<float>(rng.uniform());
+    x.push_back(f);
+    y.push_back(f[2] + f[kFeatureCount - 1]);
+  }
+  FeatureMask earlier = FeatureMask::all(), later = FeatureMask::all();
+  for (int i = explore::kFeatureCountBeforeRoutes; i < kFeatureCount; ++i)
+    earlier.on[static_cast<std::size_t>(i)] = false;
+  for (const char* kind : {"xgboost_boosted", "random_forest"}) {
+    RegressorConfig config;
+    config.kind = kind;
+    config.params<BoostConfig>().rounds = 10;
+    config.params<explore::ForestConfig>().trees = 5;
+    TempDir dir("feature_width");
+    for (const FeatureMask& mask : {earlier, later}) {
+      const QModel m = QModel::train(x, y, config, 3, 1, mask);
+      m.save(dir.file("m.model"));
+      const std::string payload = read_checked_file(dir.file("m.model"), "model", QModel::kFormatVersion);
+      std::uint32_t kind_len = 0, count = 0;
+      std::memcpy(&kind_len, payload.data(), 4);
+      std::memcpy(&count, payload.data() + 4 + kind_len, 4);
+      const QModel back = QModel::load(dir.file("m.model"));
+      EXPECT_EQ(back.predict(x), m.predict(x)) << kind;
+      FeatureVector a = x[0], b = x[0];
+      b[kFeatureCount - 1] = a[kFeatureCount - 1] > 0.5f ? 0.0f : 1.0f;
+      if (mask == earlier) {
+        EXPECT_EQ(count, static_cast<std::uint32_t>(explore::kFeatureCountBeforeRoutes)) << kind;
+        EXPECT_TRUE(back.features() == mask) << kind;
+        EXPECT_EQ(back.predict(a), back.predict(b)) << kind << ": reads a feature it was not given";
+      } else {
+        EXPECT_EQ(count, static_cast<std::uint32_t>(kFeatureCount)) << kind;
+        EXPECT_NE(back.predict(a), back.predict(b)) << kind << ": the last feature is seen";
+      }
+    }
+  }
+}
 TEST_F(BadModelFile, WrongFeatureCount) {
   std::string payload;
   const std::uint32_t kind_len = 13, features = kFeatureCount - 1;

@@ -37,6 +37,10 @@ struct EnvironmentOptions {
   /// than an episode step costs at |A| = 300. Off: they are 0, as for the models trained without them
   /// (train.features: legacy16, the default).
   bool neighbourhood_features = false;
+  /// Also compute the four features of the way and the frontier (route_detour, route_unknown_share,
+  /// frontier_distance, frontier_faced): with belief travel one more search of the belief, and a frontier
+  /// search, per observation. Off: they are 0, as for the models trained without them.
+  bool route_features = false;
 };
 
 /// What a policy may see at one state: no ground truth.

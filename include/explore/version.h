@@ -4,9 +4,9 @@
 // to catch an application built against one version and run against another. The stability rule of
 // each number is in docs/API.md, "Versions and stability".
 #define EXPLORE_VERSION_MAJOR 0
-#define EXPLORE_VERSION_MINOR 3
+#define EXPLORE_VERSION_MINOR 4
 #define EXPLORE_VERSION_PATCH 0
-#define EXPLORE_VERSION_STRING "0.3.0"
+#define EXPLORE_VERSION_STRING "0.4.0"
 
 namespace explore {
 

@@ -55,7 +55,9 @@ class Env:
       features     (|A|, len(explore.feature_names)) float32: ExpLOre's features of each feasible node
                    (rows of infeasible nodes are 0); left out with features=False. The three
                    neighbourhood features (nearby_gain_share, nearby_count_share, gain_rate_rel) compare
-                   every pair of nodes and are 0 unless neighbourhood_features=True
+                   every pair of nodes and are 0 unless neighbourhood_features=True; the four of the
+                   way and the frontier (route_detour, route_unknown_share, frontier_distance,
+                   frontier_faced) cost a search of the belief each and are 0 unless route_features=True
     Info: action_mask (1 for feasible nodes), marginal_coverage (the reward each node would give now:
     ground truth), oracle_q with oracle_q=True (the clairvoyant oracle's Q per feasible node, NaN
     elsewhere: the imitation labels; one oracle roll-out per node), instance, total_reward.
@@ -66,12 +68,14 @@ class Env:
     metadata = {"render_modes": []}
     render_mode = None
 
-    def __init__(self, config, split="dev", features=True, oracle_q=False, neighbourhood_features=False, threads=None):
+    def __init__(self, config, split="dev", features=True, oracle_q=False, neighbourhood_features=False, threads=None,
+                 route_features=False):
         from . import _as_config, _threads  # the package's helpers (a circular import at module level)
 
         cfg = _as_config(config)
         self.config = cfg
-        self._impl = _explore.Environment(cfg.path, cfg.overrides, split, _threads(threads), bool(neighbourhood_features))
+        self._impl = _explore.Environment(cfg.path, cfg.overrides, split, _threads(threads), bool(neighbourhood_features),
+                                          bool(route_features))
         self._features = bool(features)
         self._oracle_q = bool(oracle_q)
         self.instance_count = self._impl.instance_count

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The within-state variance analysis of docs/LEARNING.md ("Choosing the defaults"), from a training
 run's dataset.bin (standard library only). A state is the (iteration, state) pair that every action
-labelled at it records (dataset format version 3). Prints: states and actions, the share of the total variance of Q that lies within
+labelled at it records (dataset format versions 3 and 4). Prints: states and actions, the share of the total variance of Q that lies within
 states, the correlation of the action-dependent part (Q minus its state's mean) with each feature, and
 the R^2 of a linear fit of that part on the features within states. With --doc OUT_DIR: the page
 docs/learning/within_state.md, the analysis of OUT_DIR/dataset.bin under a header naming the command
@@ -15,12 +15,15 @@ import struct
 import sys
 
 MAGIC = b"EXPLORE\x1a"
-FEATURES = 20  # kFeatureCount in src/explore/learn/features.h
-VERSION = 3  # kDatasetVersion in src/explore/learn/training_files.cpp
+# kDatasetVersion in src/explore/learn/training_files.cpp -> the features of its records (kFeatureCount in
+# src/explore/learn/features.h when it was written)
+FEATURES_OF_VERSION = {3: 20, 4: 24}
 NAMES = ["average_entropy", "occlusion_aware", "unobserved_voxel", "rear_side_voxel", "rear_side_entropy",
          "proximity_count", "distance / max distance", "distance / budget", "cos bearing", "sin bearing",
          "cos heading change", "sin heading change", "travelled", "budget left", "time", "unknown amount",
-         "unknown share", "nearby gain share", "nearby count share", "gain rate"]
+         "unknown share", "nearby gain share", "nearby count share", "gain rate", "route detour",
+         "route unknown share", "frontier distance", "frontier faced"]
+FEATURES = 20  # of the file read last (read_dataset sets it)
 
 
 def read_dataset(path):
@@ -36,8 +39,11 @@ def read_dataset(path):
     if kind != "dataset":
         sys.exit(f"{path}: is a '{kind}' file, expected a 'dataset' file")
     version, size, _checksum = struct.unpack_from("<IQQ", blob, at)
-    if version != VERSION:
-        sys.exit(f"{path}: dataset format version {version}, this script reads version {VERSION}")
+    if version not in FEATURES_OF_VERSION:
+        sys.exit(f"{path}: dataset format version {version}, this script reads versions "
+                 f"{', '.join(str(v) for v in FEATURES_OF_VERSION)}")
+    global FEATURES
+    FEATURES = FEATURES_OF_VERSION[version]
     at += 20
     payload = blob[at:at + size]
     (n,) = struct.unpack_from("<Q", payload, 0)

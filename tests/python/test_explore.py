@@ -255,8 +255,8 @@ def test_bad_input_raises_exceptions_naming_the_field(tmp_path):
     config.write_text(TRAIN_YAML)
     out = explore.train(str(config), out_dir=str(tmp_path / "run"), threads=2)
     model = explore.load_model(out["model"])
-    with pytest.raises(ValueError, match=r"features: must be a float32 array of shape \(n, 20\)"):
-        model.predict(np.zeros((3, 20)))
+    with pytest.raises(ValueError, match=r"features: must be a float32 array of shape \(n, 24\)"):
+        model.predict(np.zeros((3, 24)))
     with pytest.raises(ValueError, match="features"):
         model.predict(np.zeros((3, 7), dtype=np.float32))
     with pytest.raises(ValueError, match="holds a training run already"):

@@ -25,17 +25,21 @@
 namespace explore {
 namespace {
 
-/// Every feature but the neighbourhood ones (17-19 of learn/features.h), or all of them.
-FeatureMask observed_features(bool neighbourhood) {
-  if (neighbourhood) return FeatureMask::all();
+/// Every feature but the neighbourhood ones (17-19 of learn/features.h) and those of the way and the
+/// frontier (20-23), each group unless asked for.
+FeatureMask observed_features(bool neighbourhood, bool routes) {
   FeatureMask m = FeatureMask::all();
-  for (const char* name : {"nearby_gain_share", "nearby_count_share", "gain_rate_rel"})
-    m.on[static_cast<std::size_t>(feature_index(name))] = false;
+  if (!neighbourhood)
+    for (const char* name : {"nearby_gain_share", "nearby_count_share", "gain_rate_rel"})
+      m.on[static_cast<std::size_t>(feature_index(name))] = false;
+  if (!routes)
+    for (const char* name : {"route_detour", "route_unknown_share", "frontier_distance", "frontier_faced"})
+      m.on[static_cast<std::size_t>(feature_index(name))] = false;
   return m;
 }
 
 Observation observe_episode(const Episode& ep, const std::vector<int>& feasible, bool with_features,
-                            bool neighbourhood = false) {
+                            bool neighbourhood = false, bool routes = false) {
   Observation o;
   o.step = ep.step;
   o.horizon = ep.config.horizon;
@@ -51,7 +55,7 @@ Observation observe_episode(const Episode& ep, const std::vector<int>& feasible,
   for (int a : feasible) o.action_mask[static_cast<std::size_t>(a)] = 1;
   if (with_features) {
     o.features.assign(n * kFeatureCount, 0.0f);
-    const FeatureMask mask = observed_features(neighbourhood);
+    const FeatureMask mask = observed_features(neighbourhood, routes);
     std::vector<FeatureVector> rows = compute_features(ep, feasible, mask);
     for (FeatureVector& f : rows) mask.apply(f);
     for (std::size_t k = 0; k < feasible.size(); ++k)
@@ -170,6 +174,7 @@ struct Environment::State {
   std::map<std::string, RunningPolicy> policies;  ///< those asked this episode
   std::unique_ptr<PolicySettings> pool_settings;  ///< with the prior pool, built when first needed
   bool neighbourhood_features = false;
+  bool route_features = false;
 
   const Episode& episode() const {
     if (!holder) throw InputError("environment: call reset(instance) first");
@@ -206,6 +211,7 @@ Environment::Environment(const EnvironmentOptions& o) : state_(std::make_unique<
   tree.check_unknown_keys();
   state_->worlds.resize(static_cast<std::size_t>(state_->config.world_count()));
   state_->neighbourhood_features = o.neighbourhood_features;
+  state_->route_features = o.route_features;
 }
 
 Environment::~Environment() = default;
@@ -274,7 +280,8 @@ std::shared_ptr<const void> Environment::episode_handle() const {
 
 Observation Environment::observe(bool with_features) const {
   const Episode& ep = state_->episode();
-  return observe_episode(ep, ep.feasible_actions(), with_features, state_->neighbourhood_features);
+  return observe_episode(ep, ep.feasible_actions(), with_features, state_->neighbourhood_features,
+                         state_->route_features);
 }
 
 StepTruth Environment::truth(bool with_oracle_q) const {

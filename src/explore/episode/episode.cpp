@@ -11,6 +11,7 @@
 #include "explore/core/memory.h"
 #include "explore/core/rng.h"
 #include "explore/episode/policy.h"
+#include "explore/sensor/traversal.h"
 
 namespace explore {
 
@@ -165,6 +166,40 @@ std::vector<Pose> Episode::planned_route(int a) const {
   for (std::size_t k = 1; k + 1 < cells.size(); ++k) route.push_back(cell_centre(g, cells[k]));
   route.push_back(to);
   return route;
+}
+
+std::vector<double> Episode::unknown_route_shares(const std::vector<int>& nodes) const {
+  const GridGeometry& g = instance.world->geometry;
+  const int cur = current();
+  std::vector<double> out(nodes.size(), 0.0);
+  if (config.travel_known == TravelKnown::Belief) {
+    if (stranded) return std::vector<double>(nodes.size(), std::numeric_limits<double>::quiet_NaN());
+    std::vector<std::uint8_t> unknown(g.size());
+    for (std::uint32_t c = 0; c < unknown.size(); ++c) unknown[c] = !belief.measured(c);
+    std::vector<std::uint32_t> cells;
+    for (int n : nodes) cells.push_back(node_cell(n));
+    return travel_grid().route_shares(node_cell(cur), cells, remaining_budget(), unknown);
+  }
+  const Pose& from = instance.nodes[static_cast<std::size_t>(cur)];
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const Pose& to = instance.nodes[static_cast<std::size_t>(nodes[k])];
+    const double length = explore::distance(from, to);
+    if (nodes[k] == cur || !(length > 0)) continue;
+    std::size_t cells = 0, hits = 0;
+    bool first = true;  // the robot's own cell is not on the way, as on a route
+    auto count = [&](std::uint32_t c) {
+      if (!first) ++cells, hits += !belief.measured(c);
+      first = false;
+    };
+    const double dx = (to.x - from.x) / length, dy = (to.y - from.y) / length;
+    if (g.volumetric())
+      traverse_ray_3d(g, from.x, from.y, from.z, dx, dy, (to.z - from.z) / length, length,
+                      [&](int cx, int cy, int cz, double) { return count(g.index(cx, cy, cz)), true; });
+    else
+      traverse_ray(g, from.x, from.y, dx, dy, length, [&](int cx, int cy) { return count(g.index(cx, cy)), true; });
+    out[k] = cells > 0 ? static_cast<double>(hits) / static_cast<double>(cells) : 0.0;
+  }
+  return out;
 }
 
 double Episode::drive_to(int a) {

@@ -54,6 +54,11 @@ struct Episode {
   /// its belief, then a's pose (empty when no route fits in the budget left); with travel.known: truth
   /// the straight segment {current pose, a's pose}. Cost: one search with belief travel.
   std::vector<Pose> planned_route(int a) const;
+  /// Per node of `nodes`: the share of the cells on the way from the current node to it that the belief
+  /// has never measured (the risk of a detour). With travel.known: belief the cells of one shortest route
+  /// on the belief, as travel_cost() prices it (NaN where that is +inf); otherwise the cells of the
+  /// straight segment. 0 for the current node itself. Cost: one search with belief travel.
+  std::vector<double> unknown_route_shares(const std::vector<int>& nodes) const;
   /// The online planner picks up one episode per decision; it keeps the travel grid (belief travel)
   /// between them, swapping its kept grid in before deciding and out after. `revision` is the belief
   /// revision the grid reflects; a grid of another geometry must not be swapped in.

@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <sstream>
+#include <stdexcept>
 
 #include "explore/error.h"
 #include "explore/learn/regressor.h"
@@ -14,10 +15,15 @@ namespace {
 using Forest = dlib::random_forest_regression_function<dlib::dense_feature_extractor>;
 using Sample = dlib::dense_feature_extractor::sample_type;
 
-Sample to_sample(const FeatureVector& f) {
-  Sample s(kFeatureCount);
-  for (int i = 0; i < kFeatureCount; ++i) s(i) = f[i];
+Sample to_sample(const FeatureVector& f, int width) {
+  Sample s(width);
+  for (int i = 0; i < width; ++i) s(i) = f[i];
   return s;
+}
+
+/// The widths a forest may have (features.h).
+bool known_width(std::size_t w) {
+  return w == static_cast<std::size_t>(kFeatureCountBeforeRoutes) || w == static_cast<std::size_t>(kFeatureCount);
 }
 
 // dlib's serialize for forests is a hidden friend, found by argument-dependent lookup only, and a
@@ -26,14 +32,16 @@ void write_forest(const Forest& forest, std::ostream& out) { serialize(forest, o
 
 class DlibForest : public Regressor {
  public:
-  explicit DlibForest(Forest forest) : forest_(std::move(forest)) {}
+  explicit DlibForest(Forest forest)
+      : forest_(std::move(forest)), width_(static_cast<int>(forest_.get_feature_extractor().max_num_feats())) {}
   void predict(const FeatureVector* rows, std::size_t n, double* out) const override {
-    Sample s(kFeatureCount);
+    Sample s(width_);
     for (std::size_t r = 0; r < n; ++r) {
-      for (int i = 0; i < kFeatureCount; ++i) s(i) = rows[r][i];
+      for (int i = 0; i < width_; ++i) s(i) = rows[r][i];
       out[r] = forest_(s);
     }
   }
+  int width() const override { return width_; }
   std::string serialize() const override {
     std::ostringstream out;
     write_forest(forest_, out);
@@ -42,6 +50,7 @@ class DlibForest : public Regressor {
 
  private:
   Forest forest_;
+  int width_;
 };
 
 /// Walks bytes in dlib's serialisation format of a random_forest_regression_function (version strings,
@@ -125,9 +134,10 @@ void check_forest(const Forest& forest, const std::string& origin) {
   auto fail = [&](const std::string& why) {
     throw InputError(origin + ": malformed random-forest payload (" + why + ")");
   };
-  if (forest.get_feature_extractor().max_num_feats() != static_cast<std::size_t>(kFeatureCount))
-    fail("the forest expects " + std::to_string(forest.get_feature_extractor().max_num_feats()) + " features, not " +
-         std::to_string(kFeatureCount));
+  const std::size_t width = forest.get_feature_extractor().max_num_feats();
+  if (!known_width(width))
+    fail("the forest expects " + std::to_string(width) + " features, not " + std::to_string(kFeatureCountBeforeRoutes) +
+         " or " + std::to_string(kFeatureCount));
   const auto& trees = forest.get_internal_tree_nodes();
   const auto& leaves = forest.get_tree_leaves();
   if (trees.size() != leaves.size()) fail("trees and leaf sets differ in number");
@@ -136,7 +146,7 @@ void check_forest(const Forest& forest, const std::string& origin) {
     if (leaves[t].empty()) fail("tree " + std::to_string(t) + " has no leaves");
     for (std::size_t n = 0; n < nodes; ++n) {
       const auto& node = trees[t][n];
-      if (node.split_feature >= static_cast<std::uint32_t>(kFeatureCount))
+      if (node.split_feature >= width)
         fail("tree " + std::to_string(t) + " splits on feature " + std::to_string(node.split_feature));
       for (const std::uint32_t child : {node.left, node.right})
         if (child <= n || child >= total)
@@ -148,7 +158,8 @@ void check_forest(const Forest& forest, const std::string& origin) {
 }  // namespace
 
 std::unique_ptr<Regressor> train_dlib_forest(const std::vector<FeatureVector>& x, const std::vector<float>& y,
-                                             const ForestConfig& config, std::uint64_t seed) {
+                                             const ForestConfig& config, std::uint64_t seed, int width) {
+  if (!known_width(static_cast<std::size_t>(width))) throw std::logic_error("train_dlib_forest: width");
   dlib::random_forest_regression_trainer<dlib::dense_feature_extractor> trainer;
   trainer.set_num_trees(static_cast<std::size_t>(config.trees));
   trainer.set_min_samples_per_leaf(static_cast<std::size_t>(config.min_samples_per_leaf));
@@ -156,7 +167,7 @@ std::unique_ptr<Regressor> train_dlib_forest(const std::vector<FeatureVector>& x
   trainer.set_seed(std::to_string(seed));
   std::vector<Sample> xs;
   xs.reserve(x.size());
-  for (const auto& f : x) xs.push_back(to_sample(f));
+  for (const auto& f : x) xs.push_back(to_sample(f, width));
   const std::vector<double> ys(y.begin(), y.end());
   return std::make_unique<DlibForest>(trainer.train(xs, ys));
 }

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "explore/error.h"
 #include "explore/gain/info_gain.h"
+#include "explore/policy/frontier.h"
 
 namespace explore {
 
@@ -16,7 +18,8 @@ const char* feature_name(int i) {
       v.push_back(std::string("ig_") + metric_name(feature_metric_index(k)));
     for (const char* n : {"distance_rel_max", "distance_rel_budget", "bearing_cos", "bearing_sin", "heading_change_cos",
                           "heading_change_sin", "travelled", "remaining_budget", "time", "unknown_visible_abs",
-                          "unknown_visible_frac", "nearby_gain_share", "nearby_count_share", "gain_rate_rel"})
+                          "unknown_visible_frac", "nearby_gain_share", "nearby_count_share", "gain_rate_rel",
+                          "route_detour", "route_unknown_share", "frontier_distance", "frontier_faced"})
       v.push_back(n);
     return v;
   }();
@@ -27,6 +30,12 @@ int feature_index(const std::string& name) {
   for (int i = 0; i < kFeatureCount; ++i)
     if (name == feature_name(i)) return i;
   return -1;
+}
+
+int feature_width(const FeatureMask& mask) {
+  for (int i = kFeatureCountBeforeRoutes; i < kFeatureCount; ++i)
+    if (mask.on[static_cast<std::size_t>(i)]) return kFeatureCount;
+  return kFeatureCountBeforeRoutes;
 }
 
 FeatureMask FeatureMask::legacy16() {
@@ -61,6 +70,68 @@ std::vector<std::string> FeatureMask::names() const {
     if (on[static_cast<std::size_t>(i)]) out.emplace_back(feature_name(i));
   return out;
 }
+
+namespace {
+
+/// Features 20-23 (features.h): the way to each candidate and the frontier it faces.
+void route_and_frontier_features(const Episode& ep, const std::vector<int>& feasible, const FeatureMask& needed,
+                                 double scale, std::vector<FeatureVector>& out) {
+  constexpr int m = kFeatureMetricCount;
+  const auto& inst = ep.instance;
+  const Pose& cur = inst.nodes[ep.current()];
+  if (needed.on[m + 14])
+    for (std::size_t i = 0; i < feasible.size(); ++i) {
+      const double straight = distance(cur, inst.nodes[feasible[i]]);
+      out[i][m + 14] = straight > 0 ? static_cast<float>(ep.travel_cost(feasible[i]) / straight) : 1.0f;
+    }
+  if (needed.on[m + 15]) {
+    const std::vector<double> shares = ep.unknown_route_shares(feasible);
+    for (std::size_t i = 0; i < feasible.size(); ++i)
+      out[i][m + 15] = std::isfinite(shares[i]) ? static_cast<float>(shares[i]) : 1.0f;
+  }
+  if (!needed.on[m + 16] && !needed.on[m + 17]) return;
+  const GridGeometry& g = ep.belief.geometry();
+  std::vector<std::uint8_t> frontier(g.size(), 0);
+  std::vector<std::array<double, 3>> frontier_at;  // cell centres
+  for (const Frontier& f : find_frontiers(ep.belief, cur, 0.0))
+    for (std::uint32_t c : f.free_side) {
+      if (frontier[c]) continue;
+      frontier[c] = 1;
+      int cx, cy, cz;
+      g.coords(c, cx, cy, cz);
+      frontier_at.push_back({g.cell_center_x(cx), g.cell_center_y(cy), g.volumetric() ? g.cell_center_z(cz) : 0.0});
+    }
+  for (std::size_t i = 0; i < feasible.size(); ++i) {
+    if (needed.on[m + 16]) {
+      const Pose& v = inst.nodes[feasible[i]];
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& p : frontier_at) {
+        const double dx = p[0] - v.x, dy = p[1] - v.y, dz = g.volumetric() ? p[2] - v.z : 0.0;
+        nearest = std::min(nearest, dx * dx + dy * dy + dz * dz);
+      }
+      out[i][m + 16] = static_cast<float>(std::min(1.0, std::sqrt(nearest) / scale));
+    }
+    if (needed.on[m + 17]) {
+      const RayCells& rays = inst.views[feasible[i]].cells;
+      std::size_t faced = 0;
+      for (std::size_t r = 0; r < rays.ray_count(); ++r) {
+        bool blocked = false;
+        rays.for_each_cell(r, [&](std::uint32_t c) {
+          if (blocked) return;
+          if (frontier_class(ep.belief, c) == FrontierCell::Occupied)
+            blocked = true;
+          else
+            faced += frontier[c];
+        });
+      }
+      out[i][m + 17] = rays.ray_count() > 0
+                           ? static_cast<float>(static_cast<double>(faced) / static_cast<double>(rays.ray_count()))
+                           : 0.0f;
+    }
+  }
+}
+
+}  // namespace
 
 std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector<int>& feasible,
                                             const FeatureMask& needed) {
@@ -105,6 +176,7 @@ std::vector<FeatureVector> compute_features(const Episode& ep, const std::vector
     const double cells = static_cast<double>(inst.views[feasible[i]].cells.size());
     f[m + 10] = cells > 0 ? static_cast<float>(unknown / (cells * std::log(2.0))) : 0.0f;
   }
+  route_and_frontier_features(ep, feasible, needed, scale, out);
   // Beyond the fan: the candidates whose views could share cells with this one (overlapping boxes).
   // Quadratic in the candidates, so only when the model sees one of these.
   if (!needed.on[m + 11] && !needed.on[m + 12] && !needed.on[m + 13]) return out;

@@ -12,8 +12,11 @@
 namespace explore {
 
 /// The registered metrics with kFeature (gain/metric_list.h), then ten features of geometry and time,
-/// then four that look beyond the candidate's own fan.
-constexpr int kFeatureCount = kFeatureMetricCount + 14;
+/// then four that look beyond the candidate's own fan, then four of the way there and the frontier.
+constexpr int kFeatureCount = kFeatureMetricCount + 18;
+/// The features of the builds before the last four: a model that sees none of those is trained, saved
+/// and read with this many inputs, so that it and its file are those of the earlier builds.
+constexpr int kFeatureCountBeforeRoutes = kFeatureMetricCount + 14;
 using FeatureVector = std::array<float, kFeatureCount>;
 
 /// Feature names, in order (documented in docs/LEARNING.md), with the numbers of today's registry
@@ -33,7 +36,17 @@ using FeatureVector = std::array<float, kFeatureCount>;
 ///       to see lies around it (an option value);
 ///  18   nearby_count_share: the share of the feasible candidates with such an overlapping view;
 ///  19   gain_rate_rel: (feature 2) / (feature 6 + 0.1), divided by its maximum over the feasible
-///       candidates: gain per distance, the heuristics' trade-off, without their λ.
+///       candidates: gain per distance, the heuristics' trade-off, without their λ;
+///  20   route_detour: the travel cost to the candidate / its straight-line distance (1 in straight-line
+///       travel; a route on the belief or the floor plan around walls is longer);
+///  21   route_unknown_share: the share of the cells on the way that the belief has never measured
+///       (Episode::unknown_route_shares: the belief route with travel.known: belief, else the straight
+///       segment): the risk of a detour behind walls not yet seen;
+///  22   frontier_distance: straight-line metres from the candidate to the nearest frontier cell (a free
+///       cell beside unknown ones, find_frontiers from the robot, no minimum size) / S, at most 1; 1 when
+///       no frontier is left;
+///  23   frontier_faced: the frontier cells on the candidate's rays before each ray meets a cell the
+///       belief holds occupied, per ray: how much of the frontier the view faces.
 /// S = min(B, T · map diagonal), so the features stay finite with B = ∞.
 const char* feature_name(int i);
 /// The index of the feature named `name`, or -1.
@@ -41,6 +54,11 @@ int feature_index(const std::string& name);
 
 /// Which features a model sees: the others are held at 0 in training and prediction, so no tree splits
 /// on them (train.features; docs/LEARNING.md, "Features").
+struct FeatureMask;
+/// The regressor's inputs for a model that sees `mask`: the first kFeatureCountBeforeRoutes features
+/// unless it sees one of the later ones, then all of them.
+int feature_width(const FeatureMask& mask);
+
 struct FeatureMask {
   std::array<bool, kFeatureCount> on{};
   /// The features of the builds before features 16-19 existed: 0-15.
@@ -58,7 +76,8 @@ struct FeatureMask {
 };
 
 /// Features of every candidate in `feasible` at the episode's current state (one belief walk each).
-/// Features 17-19 compare every pair of candidates; they are left at 0 unless `needed` asks for one.
+/// Features 17-19 compare every pair of candidates, 21 costs a search of the belief (with belief
+/// travel), 22-23 a frontier search; each is left at 0 unless `needed` asks for it.
 std::vector<FeatureVector> compute_features(const Episode& episode, const std::vector<int>& feasible,
                                             const FeatureMask& needed = FeatureMask::all());
 

@@ -26,13 +26,14 @@ const std::vector<std::string>& version2_features() {
   return names;
 }
 
-/// Throws unless `names` are this build's features, in order.
+/// Throws unless `names` are this build's features, in order: all of them, or the first
+/// kFeatureCountBeforeRoutes (a model that sees none of the later ones, features.h).
 void check_features(const std::vector<std::string>& names, const std::string& path) {
-  for (std::size_t i = 0; i < std::max<std::size_t>(names.size(), kFeatureCount); ++i) {
+  const std::size_t width =
+      names.size() == static_cast<std::size_t>(kFeatureCountBeforeRoutes) ? names.size() : kFeatureCount;
+  for (std::size_t i = 0; i < std::max<std::size_t>(names.size(), width); ++i) {
     const std::string model = i < names.size() ? "'" + names[i] + "'" : "none";
-    const std::string build = i < static_cast<std::size_t>(kFeatureCount)
-                                  ? std::string("'") + feature_name(static_cast<int>(i)) + "'"
-                                  : "none";
+    const std::string build = i < width ? std::string("'") + feature_name(static_cast<int>(i)) + "'" : "none";
     if (model != build)
       throw InputError(path + ": the model was trained on " + std::to_string(names.size()) +
                        " features and this build computes " + std::to_string(kFeatureCount) + "; feature " +
@@ -50,12 +51,13 @@ QModel QModel::train(const std::vector<FeatureVector>& x, const std::vector<floa
   m.kind_ = config.kind;
   m.mask_ = mask;
   const RegressorKind& kind = find_regressor_kind(config.kind, "train.regressor");
+  const int width = feature_width(mask);  // the inputs of the earlier builds unless a later feature is seen
   if (mask == FeatureMask::all()) {
-    m.impl_ = kind.train(x, y, groups, config, seed, threads);
+    m.impl_ = kind.train(x, y, groups, config, seed, threads, width);
   } else {
     std::vector<FeatureVector> masked = x;
     for (auto& row : masked) mask.apply(row);
-    m.impl_ = kind.train(masked, y, groups, config, seed, threads);
+    m.impl_ = kind.train(masked, y, groups, config, seed, threads, width);
   }
   return m;
 }
@@ -84,12 +86,14 @@ std::vector<double> QModel::predict(const std::vector<FeatureVector>& rows) cons
 std::string QModel::payload_header(const std::string& kind, const FeatureMask& mask, const std::string& about) {
   // u32 kind length, kind, u32 feature count, per feature u32 name length, name and one byte (1: the
   // model sees it, 0: held at 0), u32 length and the `about` JSON text; the library bytes follow
-  // (little-endian).
+  // (little-endian). The features are the regressor's inputs (feature_width), so a model that sees none
+  // of the later features is written as the earlier builds wrote it.
   std::string payload;
   put_u32(payload, static_cast<std::uint32_t>(kind.size()));
   payload += kind;
-  put_u32(payload, static_cast<std::uint32_t>(kFeatureCount));
-  for (int i = 0; i < kFeatureCount; ++i) {
+  const int width = feature_width(mask);
+  put_u32(payload, static_cast<std::uint32_t>(width));
+  for (int i = 0; i < width; ++i) {
     const std::string name = feature_name(i);
     put_u32(payload, static_cast<std::uint32_t>(name.size()));
     payload += name;
@@ -144,11 +148,11 @@ QModel QModel::load(const std::string& path) {
     }
     if (flag) {
       check_features(names, path);
-      for (int i = 0; i < kFeatureCount; ++i)
-        m.mask_.on[static_cast<std::size_t>(i)] = seen[static_cast<std::size_t>(i)];
+      for (std::size_t i = 0; i < names.size(); ++i) m.mask_.on[i] = seen[i];  // the later ones stay off
     }
   }
   check_features(names, path);
+  for (std::size_t i = names.size(); i < static_cast<std::size_t>(kFeatureCount); ++i) m.mask_.on[i] = false;
   if (version >= 5) {
     const std::uint32_t len = u32_at(at);
     if (len > (1u << 20) || payload.size() < at + 4 + len) throw InputError(path + ": truncated model description");
@@ -158,6 +162,9 @@ QModel QModel::load(const std::string& path) {
     at += 4 + len;
   }
   m.impl_ = find_regressor_kind(m.kind_, path + ": regressor").load(payload.substr(at), path);
+  if (m.impl_->width() != static_cast<int>(names.size()))
+    throw InputError(path + ": the model lists " + std::to_string(names.size()) + " features and its " + m.kind_ +
+                     " payload reads " + std::to_string(m.impl_->width()));
   return m;
 }
 

@@ -113,6 +113,9 @@ class Regressor {
   virtual void predict(const FeatureVector* rows, std::size_t n, double* out) const = 0;
   /// Library bytes of the trained model (wrapped by QModel in a checked file).
   virtual std::string serialize() const = 0;
+  /// The features it reads: the first width() of each row (kFeatureCountBeforeRoutes or kFeatureCount;
+  /// features.h, feature_width).
+  virtual int width() const = 0;
 };
 
 /// The rows of one state (a decision) are contiguous: `groups` holds the number of rows of each state in
@@ -121,7 +124,8 @@ class Regressor {
 using StateGroups = std::vector<std::uint32_t>;
 
 /// A regressor kind of the registry (learn/regressor_registry.cpp): `train` fits one on (x, y) with
-/// the config (its group: config.params<P>()) and seed (`threads` > 0 caps the library's training threads), `load`
+/// the config (its group: config.params<P>()) and seed (`threads` > 0 caps the library's training threads) on
+/// the first `width` features of each row, `load`
 /// reads the bytes its serialize() wrote and throws InputError(`origin` + ...) for bytes it cannot read.
 struct RegressorKind {
   std::string name;                                   ///< the train.regressor value
@@ -130,7 +134,7 @@ struct RegressorKind {
   std::unique_ptr<RegressorParams> (*make_params)();  ///< that group's defaults
   std::unique_ptr<Regressor> (*train)(const std::vector<FeatureVector>& x, const std::vector<float>& y,
                                       const StateGroups& groups, const RegressorConfig& config, std::uint64_t seed,
-                                      int threads);
+                                      int threads, int width);
   std::unique_ptr<Regressor> (*load)(const std::string& bytes, const std::string& origin);
 };
 
@@ -141,8 +145,8 @@ const RegressorKind& find_regressor_kind(const std::string& name, const std::str
 
 /// dlib random forest (learn/dlib_forest.cpp).
 std::unique_ptr<Regressor> train_dlib_forest(const std::vector<FeatureVector>& x, const std::vector<float>& y,
-                                             const ForestConfig& config, std::uint64_t seed);
-/// Throws InputError(`origin` + ...) for bytes it cannot read.
+                                             const ForestConfig& config, std::uint64_t seed, int width = kFeatureCount);
+/// Throws InputError(`origin` + ...) for bytes it cannot read, or of a forest of another width.
 std::unique_ptr<Regressor> load_dlib_forest(const std::string& bytes, const std::string& origin);
 
 /// XGBoost, config.kind "xgboost_forest" or "xgboost_boosted" (learn/xgboost_regressor.cpp). Deterministic
@@ -150,7 +154,7 @@ std::unique_ptr<Regressor> load_dlib_forest(const std::string& bytes, const std:
 /// 1 with 2), 0 leaves XGBoost's default (all cores). The "pairwise" objective needs `groups`.
 std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, const std::vector<float>& y,
                                          const RegressorConfig& config, std::uint64_t seed, int threads = 0,
-                                         const StateGroups& groups = {});
+                                         const StateGroups& groups = {}, int width = kFeatureCount);
 /// Either xgboost kind (the model bytes say which). Throws InputError(`origin` + ...) for bytes it cannot read.
 std::unique_ptr<Regressor> load_xgboost(const std::string& bytes, const std::string& origin);
 

@@ -11,15 +11,16 @@ namespace explore {
 namespace {
 
 std::unique_ptr<Regressor> train_forest_kind(const std::vector<FeatureVector>& x, const std::vector<float>& y,
-                                             const StateGroups&, const RegressorConfig& config, std::uint64_t seed,
-                                             int) {
-  return train_dlib_forest(x, y, config.params<ForestConfig>(), seed);  // dlib's forest uses its own thread pool
+                                             const StateGroups&, const RegressorConfig& config, std::uint64_t seed, int,
+                                             int width) {
+  // dlib's forest uses its own thread pool
+  return train_dlib_forest(x, y, config.params<ForestConfig>(), seed, width);
 }
 
 std::unique_ptr<Regressor> train_xgboost_kind(const std::vector<FeatureVector>& x, const std::vector<float>& y,
                                               const StateGroups& groups, const RegressorConfig& config,
-                                              std::uint64_t seed, int threads) {
-  return train_xgboost(x, y, config, seed, threads, groups);
+                                              std::uint64_t seed, int threads, int width) {
+  return train_xgboost(x, y, config, seed, threads, groups, width);
 }
 
 std::unique_ptr<RegressorParams> forest_params() { return std::make_unique<ForestConfig>(); }

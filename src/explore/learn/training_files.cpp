@@ -11,10 +11,10 @@
 namespace explore {
 
 namespace {
-// Version 3: records of 20 features, q, iteration and state (version 2 had no state, version 1 16
-// features; such files are refused by their version).
-constexpr std::uint32_t kDatasetVersion = 3;
-constexpr std::uint32_t kCheckpointVersion = 3;
+// Version 4: records of 24 features, q, iteration and state (version 3 had 20 features, version 2 no
+// state, version 1 16 features; such files are refused by their version).
+constexpr std::uint32_t kDatasetVersion = 4;
+constexpr std::uint32_t kCheckpointVersion = 4;
 }  // namespace
 
 void save_dataset(const std::vector<DataPoint>& data, const std::string& path) {

@@ -92,7 +92,7 @@ constexpr const char* kPredictConfig =
 
 class XGBoostRegressor : public Regressor {
  public:
-  explicit XGBoostRegressor(BoosterPtr booster) : booster_(std::move(booster)) {
+  XGBoostRegressor(BoosterPtr booster, int width) : booster_(std::move(booster)), width_(width) {
     // Predict single-threaded (see the header comment); this does not change the saved model.
     set(booster_.get(), "nthread", "1");
     // Configure now, before the booster is shared between threads.
@@ -114,14 +114,19 @@ class XGBoostRegressor : public Regressor {
   }
 
   BoosterHandle handle() const { return booster_.get(); }
+  int width() const override { return width_; }
 
  private:
   void predict_or_throw(const FeatureVector* rows, std::size_t n, double* out) const {
     static_assert(sizeof(FeatureVector) == kFeatureCount * sizeof(float), "rows must be contiguous floats");
-    // __array_interface__ of the caller's rows: row-major float32 (little-endian), read-only, no copy.
-    char array[192];
-    std::snprintf(array, sizeof array, R"({"data": [%llu, true], "shape": [%zu, %d], "typestr": "<f4", "version": 3})",
-                  static_cast<unsigned long long>(reinterpret_cast<std::uintptr_t>(rows)), n, kFeatureCount);
+    // __array_interface__ of the caller's rows: row-major float32 (little-endian), read-only, no copy; the
+    // first width_ columns of rows of kFeatureCount floats.
+    char array[224];
+    std::snprintf(array, sizeof array,
+                  R"({"data": [%llu, true], "shape": [%zu, %d], "strides": [%zu, %zu], "typestr": "<f4", )"
+                  R"("version": 3})",
+                  static_cast<unsigned long long>(reinterpret_cast<std::uintptr_t>(rows)), n, width_,
+                  sizeof(FeatureVector), sizeof(float));
     const bst_ulong* shape = nullptr;
     bst_ulong dim = 0;
     const float* result = nullptr;
@@ -130,6 +135,7 @@ class XGBoostRegressor : public Regressor {
   }
 
   BoosterPtr booster_;
+  int width_;
 };
 
 /// Rounds each value onto the grid m · 2^-k, |m| <= 2^23, with k from the largest |value|: XGBoost's sums
@@ -371,9 +377,10 @@ const nlohmann::json& member(const nlohmann::json& j, const char* key, const std
 void check_xgboost_model(const nlohmann::json& doc, const std::string& origin) {
   const auto& learner = member(doc, "learner", origin);
   const auto& param = member(learner, "learner_model_param", origin);
-  if (int_param(param, "num_feature", origin) != kFeatureCount)
-    throw InputError(origin + ": xgboost model expects " + std::to_string(int_param(param, "num_feature", origin)) +
-                     " features, not " + std::to_string(kFeatureCount));
+  const long long width = int_param(param, "num_feature", origin);
+  if (width != kFeatureCountBeforeRoutes && width != kFeatureCount)
+    throw InputError(origin + ": xgboost model expects " + std::to_string(width) + " features, not " +
+                     std::to_string(kFeatureCountBeforeRoutes) + " or " + std::to_string(kFeatureCount));
   if (param.contains("num_class") && int_param(param, "num_class", origin) > 1)
     malformed(origin, "a multi-class model");
   if (param.contains("num_target") && int_param(param, "num_target", origin) != 1)
@@ -416,7 +423,7 @@ void check_xgboost_model(const nlohmann::json& doc, const std::string& origin) {
     const auto& type = tree.at("split_type");
     for (long long i = 0; i < n; ++i) {
       const double f = split[i].get<double>(), d = tree.at("default_left")[i].get<double>();
-      if (!(f >= 0 && f < kFeatureCount && f == std::floor(f)))
+      if (!(f >= 0 && f < static_cast<double>(width) && f == std::floor(f)))
         malformed(origin, at + " node " + std::to_string(i) + " splits on feature " + shown(split[i]));
       if (d != 0 && d != 1)
         malformed(origin, at + " node " + std::to_string(i) + " has default_left " + shown(tree.at("default_left")[i]));
@@ -478,7 +485,7 @@ void BoostConfig::validate(const std::string& section, const std::string& kind) 
 
 std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, const std::vector<float>& y,
                                          const RegressorConfig& config, std::uint64_t seed, int threads,
-                                         const StateGroups& groups) {
+                                         const StateGroups& groups, int width) {
   const bool forest = config.kind == "xgboost_forest";
   const bool pairwise = !forest && config.params<BoostConfig>().objective == "pairwise";
   if (!forest && config.kind != "xgboost_boosted") throw std::logic_error("train_xgboost: kind " + config.kind);
@@ -494,8 +501,17 @@ std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, co
   }
   const bst_ulong n = static_cast<bst_ulong>(x.size());
 
+  if (width != kFeatureCountBeforeRoutes && width != kFeatureCount) throw std::logic_error("train_xgboost: width");
+  // The rows' first `width` columns, contiguous (a copy only when that is not every feature).
+  std::vector<float> narrow;
+  const float* rows = x.front().data();
+  if (width < kFeatureCount) {
+    narrow.reserve(x.size() * static_cast<std::size_t>(width));
+    for (const FeatureVector& f : x) narrow.insert(narrow.end(), f.begin(), f.begin() + width);
+    rows = narrow.data();
+  }
   DMatrixHandle dm = nullptr;
-  check(XGDMatrixCreateFromMat(x.front().data(), n, kFeatureCount, std::numeric_limits<float>::quiet_NaN(), &dm),
+  check(XGDMatrixCreateFromMat(rows, n, static_cast<bst_ulong>(width), std::numeric_limits<float>::quiet_NaN(), &dm),
         "XGDMatrixCreateFromMat");
   DMatrixPtr dtrain(dm);
   check(XGDMatrixSetFloatInfo(dm, "label", y.data(), n), "labels");
@@ -545,7 +561,7 @@ std::unique_ptr<Regressor> train_xgboost(const std::vector<FeatureVector>& x, co
       squared_error_gradients(margin, y, grad);
     check(XGBoosterBoostOneIter(h, dm, grad.data(), hess.data(), n), "boost");
   }
-  return std::make_unique<XGBoostRegressor>(std::move(booster));
+  return std::make_unique<XGBoostRegressor>(std::move(booster), width);
 }
 
 std::unique_ptr<Regressor> load_xgboost(const std::string& bytes, const std::string& origin) {
@@ -574,12 +590,13 @@ std::unique_ptr<Regressor> load_xgboost(const std::string& bytes, const std::str
   int rounds = 0;
   if (XGBoosterGetNumFeature(booster.get(), &features) != 0 || XGBoosterBoostedRounds(booster.get(), &rounds) != 0)
     throw InputError(origin + ": malformed xgboost payload (" + last_error() + ")");
-  if (features != static_cast<bst_ulong>(kFeatureCount))
+  if (features != static_cast<bst_ulong>(kFeatureCountBeforeRoutes) &&
+      features != static_cast<bst_ulong>(kFeatureCount))
     throw InputError(origin + ": xgboost model expects " + std::to_string(features) + " features, not " +
-                     std::to_string(kFeatureCount));
+                     std::to_string(kFeatureCountBeforeRoutes) + " or " + std::to_string(kFeatureCount));
   if (rounds < 1) throw InputError(origin + ": xgboost model has no trees");
   try {
-    return std::make_unique<XGBoostRegressor>(std::move(booster));
+    return std::make_unique<XGBoostRegressor>(std::move(booster), static_cast<int>(features));
   } catch (const std::runtime_error& e) {
     throw InputError(origin + ": unusable xgboost model (" + std::string(e.what()).substr(0, 200) + ")");
   }

@@ -605,6 +605,38 @@ std::vector<std::uint32_t> TravelGrid::route(std::uint32_t from, std::uint32_t t
   return {cells.rbegin(), cells.rend()};
 }
 
+std::vector<double> TravelGrid::route_shares(std::uint32_t from, const std::vector<std::uint32_t>& to, double limit,
+                                             const std::vector<std::uint8_t>& counted) {
+  if (counted.size() != impl_->geometry.size()) throw std::logic_error("TravelGrid: one byte per cell expected");
+  const LeaveTheBand leave(*this, impl_->geometry, impl_->disc, impl_->traversable, from);
+  Impl& m = *impl_;
+  std::vector<std::size_t> padded(to.size());
+  std::size_t targets = 0;
+  for (std::size_t j = 0; j < to.size(); ++j) {
+    padded[j] = m.padded(to[j]);
+    if (!m.search.target[padded[j]]) m.search.target[padded[j]] = 1, ++targets;
+  }
+  const double limit_cells = limit / m.geometry.resolution;
+  const std::size_t source = m.padded(from);
+  if (m.grid.steps == 8)
+    dijkstra<true, 8, true>(m.grid, source, targets, m.search, limit_cells);
+  else
+    dijkstra<true, 26, true>(m.grid, source, targets, m.search, limit_cells);
+  std::vector<double> out(to.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t j = 0; j < to.size(); ++j) {
+    m.search.target[padded[j]] = 0;
+    const double settled = m.search.dist[padded[j]];
+    if (to[j] == from) {
+      out[j] = 0.0;
+    } else if (settled < 0 && -settled <= limit_cells) {
+      std::size_t cells = 0, hits = 0;
+      for (std::size_t c = padded[j]; c != source; c = m.search.parent[c]) ++cells, hits += counted[m.unpadded(c)] != 0;
+      out[j] = static_cast<double>(hits) / static_cast<double>(cells);
+    }
+  }
+  return out;
+}
+
 double step_cells(const GridGeometry& geometry, std::uint32_t from, std::uint32_t to,
                   std::vector<std::uint32_t>& passed) {
   int a[3], b[3];

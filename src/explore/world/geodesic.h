@@ -110,6 +110,12 @@ class TravelGrid {
   /// costs() reports, in cells. Cost: one A* search toward `to` (the free-space distance as its
   /// heuristic), which settles a band between the cells rather than a disc around `from`.
   std::vector<std::uint32_t> route(std::uint32_t from, std::uint32_t to, double limit);
+  /// For each cell of `to`: the share of the cells of one shortest route from `from` (its first cell not
+  /// counted) for which counted[cell] is nonzero (one byte per cell); NaN where costs() gives +inf, 0 for
+  /// `from` itself. Cost: one search like costs(), keeping each cell's predecessor, then one walk back
+  /// along each route.
+  std::vector<double> route_shares(std::uint32_t from, const std::vector<std::uint32_t>& to, double limit,
+                                   const std::vector<std::uint8_t>& counted);
 
  private:
   struct Impl;
