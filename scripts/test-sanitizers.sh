@@ -98,7 +98,8 @@ if [[ "$what" != asan ]]; then
   #   TumSequence.*               parallel decoding and fusion of depth images
   #   Geodesic.*                  geodesic travel tables, one search per node, 1 vs 2 threads
   #   HtmlReport.*                report.html's episode traces, one instance per unit, 1 vs 2 threads
-  #   BeliefTravel.*              belief-planned travel in a 2-thread evaluation, 1 vs 2 threads
+  #   BeliefTravel.*              belief-planned travel in a 2-thread evaluation, 1 vs 2 threads; the
+  #                               online planner's views and gains cast side by side on 1, 2 and 5 threads
   # The other tests run on one thread (nothing for TSan to check). Mpi.* is left out: its ranks run
   # with --threads 1, so TSan would only look at Open MPI's own progress threads and shared-memory
   # transport, which synchronise in uninstrumented code.

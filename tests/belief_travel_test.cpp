@@ -16,6 +16,7 @@
 #include "explore/experiment/instances.h"
 #include "explore/learn/features.h"
 #include "explore/learn/trainer.h"
+#include "explore/planner.h"
 #include "explore/policy/frontier.h"
 #include "explore/world/geodesic.h"
 #include "explore/experiment/standard_policies.h"
@@ -426,6 +427,72 @@ TEST(BeliefTravel, TheWayFeaturesSeeTheUnseenWallAndTheFrontier) {
   ep.apply(1);
   const auto after = explore::compute_features(ep, {2}, asked);  // node 2, behind the wall
   EXPECT_GT(after[0][static_cast<std::size_t>(detour)], 1.0f);
+}
+
+TEST(BeliefTravel, TheOnlinePlannerAnswersTheSameOnAnyThreadCount) {
+  // PlannerConfig::threads casts the candidates' views and walks their gains side by side: every
+  // candidate, score, metric and route is the same on 1, 2 and 5 threads, with straight lines and with
+  // routes on the belief, over several decisions.
+  explore::OccupancyGridMap map;
+  map.width = map.height = 160;
+  map.resolution = 0.1;
+  map.data.assign(160 * 160, -1);
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 90; ++x) {
+      const bool wall = (x % 30 == 0 && (y % 30) / 10 != 1) || (y % 30 == 0 && (x % 30) / 10 != 1);
+      map.data[static_cast<std::size_t>(y) * 160 + x] = static_cast<std::int8_t>(wall ? 100 : 0);
+    }
+  for (const auto known : {explore::TravelKnown::Truth, explore::TravelKnown::Belief}) {
+    std::vector<std::vector<explore::ViewChoice>> answers;
+    for (int threads : {1, 2, 5}) {
+      explore::PlannerConfig c;
+      c.grid.width = c.grid.height = 160;
+      c.grid.resolution = 0.1;
+      c.sensor.laser.range = 4;
+      c.sensor.laser.rays = 32;
+      c.episode.budget = 60;
+      c.episode.horizon = 6;
+      c.episode.travel_known = known;
+      c.policy = "unobserved_voxel";
+      c.threads = threads;
+      explore::Planner planner(c);
+      planner.set_belief(map);
+      planner.sample_candidates(120, 3);
+      Pose at{1.5, 1.5, 0.0};
+      double travelled = 0;
+      std::vector<explore::ViewChoice> run;
+      for (int step = 0; step < 4; ++step) {
+        const explore::ViewChoice v = planner.next_view(at, 60 - travelled, 6 - step, travelled);
+        ASSERT_GE(v.index, 0);
+        run.push_back(v);
+        travelled += explore::distance(at, v.pose);
+        at = v.pose;
+      }
+      answers.push_back(run);
+    }
+    for (std::size_t t = 1; t < answers.size(); ++t)
+      for (std::size_t step = 0; step < answers[0].size(); ++step) {
+        const explore::ViewChoice &a = answers[0][step], &b = answers[t][step];
+        EXPECT_EQ(a.index, b.index) << "step " << step;
+        EXPECT_EQ(a.feasible, b.feasible);
+        EXPECT_EQ(a.metrics, b.metrics);
+        ASSERT_EQ(a.scores.size(), b.scores.size());
+        for (std::size_t k = 0; k < a.scores.size(); ++k)
+          EXPECT_TRUE(a.scores[k] == b.scores[k] || (std::isnan(a.scores[k]) && std::isnan(b.scores[k])));
+        ASSERT_EQ(a.route.size(), b.route.size());
+        for (std::size_t k = 0; k < a.route.size(); ++k)
+          EXPECT_TRUE(a.route[k].x == b.route[k].x && a.route[k].y == b.route[k].y);
+      }
+  }
+  explore::PlannerConfig bad;
+  bad.grid.width = bad.grid.height = 10;
+  bad.threads = -1;
+  try {
+    explore::Planner refused(bad);
+    FAIL() << "threads -1 accepted";
+  } catch (const explore::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("threads"), std::string::npos) << e.what();
+  }
 }
 
 TEST(BeliefTravel, OutOfBudgetOnTheWayTheRobotIsStranded) {
