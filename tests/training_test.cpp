@@ -368,6 +368,18 @@ TEST_F(BadModelFile, RecordsItsFeatureNamesAndRefusesOthers) {
     }
   }
 }
+/// `n` rows of features drawn uniformly in [0, 1) from `seed`, each labelled label(row).
+template <class Label>
+void uniform_rows(std::uint64_t seed, int n, Label label, std::vector<FeatureVector>& x, std::vector<float>& y) {
+  Rng rng(seed);
+  for (int i = 0; i < n; ++i) {
+    FeatureVector f{};
+    for (auto& v : f) v = static_cast<float>(rng.uniform());
+    x.push_back(f);
+    y.push_back(label(f));
+  }
+}
+
 TEST(FeatureMask, ReadByNameSavedWithTheModelAndHeldAtZero) {
   EXPECT_EQ(FeatureMask::legacy16().names().size(), 16u);
   EXPECT_EQ(FeatureMask::all().names().size(), static_cast<std::size_t>(kFeatureCount));
@@ -383,13 +395,8 @@ TEST(FeatureMask, ReadByNameSavedWithTheModelAndHeldAtZero) {
   // A model trained without feature 17 predicts the same whatever that feature's value.
   std::vector<FeatureVector> x;
   std::vector<float> y;
-  Rng rng(4);
-  for (int i = 0; i < 400; ++i) {
-    FeatureVector f{};
-    for (auto& v : f) v = static_cast<float>(rng.uniform());
-    x.push_back(f);
-    y.push_back(f[17] + 0.5f * f[0]);
-  }
+  uniform_rows(
+      4, 400, [](const FeatureVector& f) { return f[17] + 0.5f * f[0]; }, x, y);
   FeatureMask mask = FeatureMask::all();
   mask.on[17] = false;
   RegressorConfig config;
@@ -415,13 +422,8 @@ TEST(FeatureMask, AModelOfTheEarlierFeaturesReadsTheirInputsOnlyAndIsWrittenAsTh
   ASSERT_EQ(explore::feature_width(FeatureMask::all()), kFeatureCount);
   std::vector<FeatureVector> x;
   std::vector<float> y;
-  Rng rng(6);
-  for (int i = 0; i < 300; ++i) {
-    FeatureVector f{};
-    for (auto& v : f) v = static_cast<float>(rng.uniform());
-    x.push_back(f);
-    y.push_back(f[2] + f[kFeatureCount - 1]);
-  }
+  uniform_rows(
+      6, 300, [](const FeatureVector& f) { return f[2] + f[kFeatureCount - 1]; }, x, y);
   FeatureMask earlier = FeatureMask::all(), later = FeatureMask::all();
   for (int i = explore::kFeatureCountBeforeRoutes; i < kFeatureCount; ++i)
     earlier.on[static_cast<std::size_t>(i)] = false;

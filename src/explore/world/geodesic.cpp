@@ -419,11 +419,27 @@ struct TravelGrid::Impl {
     grid.coords(c, cx, cy, cz);
     return geometry.index(cx, cy, cz);
   }
-  void run(std::size_t source, std::size_t targets, double limit_cells) {
+  /// One search from `from` until every cell of `to` is settled or `limit` metres are passed (with
+  /// kParents also each cell's predecessor), then each(j, padded cell of to[j], its cost in cells: +inf
+  /// where unreachable or beyond the limit) for every j, in order.
+  template <bool kParents, class F>
+  void search_targets(std::uint32_t from, const std::vector<std::uint32_t>& to, double limit, F&& each) {
+    std::vector<std::size_t> cells(to.size());
+    std::size_t targets = 0;
+    for (std::size_t j = 0; j < to.size(); ++j) {
+      cells[j] = padded(to[j]);
+      if (!search.target[cells[j]]) search.target[cells[j]] = 1, ++targets;
+    }
+    const double limit_cells = limit / geometry.resolution;
     if (grid.steps == 8)
-      dijkstra<false, 8, true>(grid, source, targets, search, limit_cells);
+      dijkstra<kParents, 8, true>(grid, padded(from), targets, search, limit_cells);
     else
-      dijkstra<false, 26, true>(grid, source, targets, search, limit_cells);
+      dijkstra<kParents, 26, true>(grid, padded(from), targets, search, limit_cells);
+    for (std::size_t j = 0; j < to.size(); ++j) {
+      search.target[cells[j]] = 0;
+      const double settled = search.dist[cells[j]];
+      each(j, cells[j], settled < 0 && -settled <= limit_cells ? -settled : kInf);
+    }
   }
 };
 
@@ -567,24 +583,11 @@ class LeaveTheBand {
 
 std::vector<double> TravelGrid::costs(std::uint32_t from, const std::vector<std::uint32_t>& to, double limit) {
   const LeaveTheBand leave(*this, impl_->geometry, impl_->disc, impl_->traversable, from);
-  Impl& m = *impl_;
-  std::vector<std::size_t> padded(to.size());
-  std::size_t targets = 0;
-  for (std::size_t j = 0; j < to.size(); ++j) {
-    padded[j] = m.padded(to[j]);
-    if (!m.search.target[padded[j]]) m.search.target[padded[j]] = 1, ++targets;
-  }
-  const double limit_cells = limit / m.geometry.resolution;
-  m.run(m.padded(from), targets, limit_cells);
   std::vector<double> out(to.size(), kInf);
-  for (std::size_t j = 0; j < to.size(); ++j) {
-    m.search.target[padded[j]] = 0;
-    const double settled = m.search.dist[padded[j]];
-    if (to[j] == from)
-      out[j] = 0.0;
-    else if (settled < 0 && -settled <= limit_cells)
-      out[j] = -settled * m.geometry.resolution;
-  }
+  const double resolution = impl_->geometry.resolution;
+  impl_->search_targets<false>(from, to, limit, [&](std::size_t j, std::size_t, double cells) {
+    out[j] = to[j] == from ? 0.0 : cells * resolution;
+  });
   return out;
 }
 
@@ -610,30 +613,17 @@ std::vector<double> TravelGrid::route_shares(std::uint32_t from, const std::vect
   if (counted.size() != impl_->geometry.size()) throw std::logic_error("TravelGrid: one byte per cell expected");
   const LeaveTheBand leave(*this, impl_->geometry, impl_->disc, impl_->traversable, from);
   Impl& m = *impl_;
-  std::vector<std::size_t> padded(to.size());
-  std::size_t targets = 0;
-  for (std::size_t j = 0; j < to.size(); ++j) {
-    padded[j] = m.padded(to[j]);
-    if (!m.search.target[padded[j]]) m.search.target[padded[j]] = 1, ++targets;
-  }
-  const double limit_cells = limit / m.geometry.resolution;
   const std::size_t source = m.padded(from);
-  if (m.grid.steps == 8)
-    dijkstra<true, 8, true>(m.grid, source, targets, m.search, limit_cells);
-  else
-    dijkstra<true, 26, true>(m.grid, source, targets, m.search, limit_cells);
   std::vector<double> out(to.size(), std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t j = 0; j < to.size(); ++j) {
-    m.search.target[padded[j]] = 0;
-    const double settled = m.search.dist[padded[j]];
+  m.search_targets<true>(from, to, limit, [&](std::size_t j, std::size_t target, double cells) {
     if (to[j] == from) {
       out[j] = 0.0;
-    } else if (settled < 0 && -settled <= limit_cells) {
-      std::size_t cells = 0, hits = 0;
-      for (std::size_t c = padded[j]; c != source; c = m.search.parent[c]) ++cells, hits += counted[m.unpadded(c)] != 0;
-      out[j] = static_cast<double>(hits) / static_cast<double>(cells);
+    } else if (cells < kInf) {
+      std::size_t steps = 0, hits = 0;
+      for (std::size_t c = target; c != source; c = m.search.parent[c]) ++steps, hits += counted[m.unpadded(c)] != 0;
+      out[j] = static_cast<double>(hits) / static_cast<double>(steps);
     }
-  }
+  });
   return out;
 }
 
